@@ -1,0 +1,73 @@
+# rwycap: one non-recursive Makefile.
+ACLOCAL_AMFLAGS = -I m4
+
+AM_CPPFLAGS = -I$(top_builddir) -I$(top_srcdir)
+AM_CFLAGS = -std=gnu11 -pthread $(WARN_CFLAGS) $(SAN_CFLAGS) $(GSL_CFLAGS)
+AM_LDFLAGS = -pthread $(SAN_LDFLAGS)
+
+# ---- the model: a private static library (GSL and libc only) --------------
+noinst_LIBRARIES = src/librwymodel.a
+src_librwymodel_a_SOURCES = \
+	src/dvec.c src/dvec.h \
+	src/params.c src/params.h \
+	src/rng.c src/rng.h \
+	src/link.c src/link.h \
+	src/sched.c src/sched.h \
+	src/engine.c src/engine.h src/engine_impl.h \
+	src/engine_step.c src/engine_event.c \
+	src/stats.c src/stats.h \
+	src/replicate.c src/replicate.h \
+	src/theory.c src/theory.h
+MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
+
+# ---- the program: a thin main and one file per subcommand ------------------
+bin_PROGRAMS = rwycap
+rwycap_SOURCES = \
+	ui/main.c ui/commands.h \
+	ui/cmd_run.c \
+	ui/options.c ui/options.h \
+	ui/outfile.c ui/outfile.h \
+	ui/report.c ui/report.h
+rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
+rwycap_LDADD = $(MODEL_LIBS) $(INIH_LIBS)
+
+dist_man_MANS = man/rwycap.1
+
+# ---- tests ---------------------------------------------------------------------
+TEST_LIB = tests/testlib.c tests/testlib.h
+check_PROGRAMS = \
+	tests/test_rng \
+	tests/test_link \
+	tests/test_sched \
+	tests/test_engine \
+	tests/test_equiv \
+	tests/test_theory
+tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
+tests_test_rng_LDADD = $(MODEL_LIBS)
+tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
+tests_test_link_LDADD = $(MODEL_LIBS)
+tests_test_sched_SOURCES = tests/test_sched.c $(TEST_LIB)
+tests_test_sched_LDADD = $(MODEL_LIBS)
+tests_test_engine_SOURCES = tests/test_engine.c $(TEST_LIB)
+tests_test_engine_LDADD = $(MODEL_LIBS)
+tests_test_equiv_SOURCES = tests/test_equiv.c $(TEST_LIB)
+tests_test_equiv_LDADD = $(MODEL_LIBS)
+tests_test_theory_SOURCES = tests/test_theory.c $(TEST_LIB)
+tests_test_theory_LDADD = $(MODEL_LIBS)
+
+dist_check_SCRIPTS = tests/test_cli.sh tests/test_man.sh
+TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
+AM_TESTS_ENVIRONMENT = \
+	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
+	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE;
+EXTRA_DIST = tests/data README.md .ci/run
+
+# ---- benchmark (figures, not a test) -----------------------------------------------
+EXTRA_PROGRAMS = tests/bench
+tests_bench_SOURCES = tests/bench.c
+tests_bench_LDADD = $(MODEL_LIBS)
+CLEANFILES = tests/bench
+
+bench: tests/bench$(EXEEXT)
+	./tests/bench$(EXEEXT)
+.PHONY: bench

@@ -1,0 +1,60 @@
+/* dvec.c: a growable array of doubles. */
+#include "dvec.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int dvec_reserve(dvec *d, size_t cap)
+{
+    if (cap <= d->cap)
+        return 0;
+    size_t c = d->cap ? d->cap : 64;
+    while (c < cap)
+        c *= 2;
+    double *v = realloc(d->v, c * sizeof *v);
+    if (!v)
+        return -1;
+    d->v = v;
+    d->cap = c;
+    return 0;
+}
+
+int dvec_push(dvec *d, double x)
+{
+    if (d->n == d->cap && dvec_reserve(d, d->n + 1) != 0)
+        return -1;
+    d->v[d->n++] = x;
+    return 0;
+}
+
+int dvec_insert_sorted(dvec *d, double x)
+{
+    if (d->n == d->cap && dvec_reserve(d, d->n + 1) != 0)
+        return -1;
+    size_t i = d->n;
+    while (i > 0 && d->v[i - 1] > x)
+        i--;
+    memmove(d->v + i + 1, d->v + i, (d->n - i) * sizeof *d->v);
+    d->v[i] = x;
+    d->n++;
+    return 0;
+}
+
+size_t dvec_count_le(const dvec *d, double x)
+{
+    size_t lo = 0, hi = d->n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (d->v[mid] <= x)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+void dvec_free(dvec *d)
+{
+    free(d->v);
+    *d = (dvec){ 0 };
+}

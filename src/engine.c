@@ -1,0 +1,514 @@
+/* engine.c: arrivals, records, the clearance and the advance loop. */
+#include "engine_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Link history kept behind the evaluations, for the live view's strip. */
+#define LINK_RETAIN 600.0
+
+const char *rwy_strerror(int code)
+{
+    switch (code) {
+    case RWY_OK: return "success";
+    case RWY_ENOMEM: return "out of memory";
+    case RWY_EINVAL: return "invalid parameters or call";
+    case RWY_ESCRIPT: return "the script has no pilot delay left";
+    case RWY_EGSL: return "GSL could not allocate a random number generator";
+    default: return "unknown error";
+    }
+}
+
+const char *rwy_engine_kind_name(rwy_engine_kind k)
+{
+    return k == RWY_ENGINE_STEP ? "step" : "event";
+}
+
+const char *rwy_phase_name(rwy_phase ph)
+{
+    static const char *const names[] = {
+        [RWY_PH_ENTERING] = "entering", [RWY_PH_HOLDING] = "holding",
+        [RWY_PH_TURNING] = "turning",   [RWY_PH_FINAL] = "final",
+        [RWY_PH_LANDED] = "landed",
+    };
+    return ph <= RWY_PH_LANDED ? names[ph] : "?";
+}
+
+rwy_phase rwy_aircraft_phase(const rwy_aircraft *a, double t)
+{
+    if (a->stream == RWY_SI)
+        return t < a->t_merge ? RWY_PH_FINAL : RWY_PH_LANDED;
+    if (t < a->t_entry)
+        return RWY_PH_ENTERING;
+    if (!a->merged || t < a->t_turn)
+        return RWY_PH_HOLDING;
+    return t < a->t_merge ? RWY_PH_TURNING : RWY_PH_LANDED;
+}
+
+/* ---- arrivals ------------------------------------------------------------ */
+
+static int acvec_push(acvec *v, rwy_aircraft a)
+{
+    if (v->n == v->cap) {
+        size_t c = v->cap ? 2 * v->cap : 256;
+        rwy_aircraft *nv = realloc(v->v, c * sizeof *nv);
+        if (!nv)
+            return RWY_ENOMEM;
+        v->v = nv;
+        v->cap = c;
+    }
+    v->v[v->n++] = a;
+    return RWY_OK;
+}
+
+/* Draws the next arrival of a stream.  1 stored, 0 none (past the cap or
+ * the script's end: the stream is done), negative on error. */
+static int arrivals_next(arrivals *a, const gsl_rng *r, rwy_stream s,
+                         double tsep)
+{
+    double t;
+    if (a->scripted) {
+        if (a->script_pos >= a->nscript) {
+            a->done = true;
+            return 0;
+        }
+        t = a->script[a->script_pos++];
+    } else {
+        t = rwy_rand_shifted_exp(r, fmax(a->last + tsep, a->floor), a->rate);
+    }
+    if (t > a->cap) {
+        a->done = true;
+        return 0;
+    }
+    rwy_aircraft ac = {
+        .id = (uint32_t)a->ac.n + 1, .stream = s, .t_entry = t,
+        .t_clear = NAN, .t_turn = NAN, .t_merge = s == RWY_SI ? t : NAN, .t_hold = NAN,
+        .merged = s == RWY_SI,
+    };
+    if (acvec_push(&a->ac, ac) != RWY_OK)
+        return RWY_ENOMEM;
+    a->last = t;
+    return 1;
+}
+
+int rwy_engine_si_ensure(rwy_engine *e, double x)
+{
+    while (!e->si.done && e->si.last <= x) {
+        int rc = arrivals_next(&e->si, e->rng[RWY_RNG_SI], RWY_SI, e->p.tsep);
+        if (rc < 0)
+            return rc;
+        if (rc == 1 && rwy_sched_insert(&e->sched, e->si.last) != 0)
+            return RWY_ENOMEM;
+    }
+    return RWY_OK;
+}
+
+/* Downwind entries up to t, and the first one after it. */
+static int dw_ensure(rwy_engine *e, double t)
+{
+    while (!e->dw.done && e->dw.last <= t) {
+        int rc = arrivals_next(&e->dw, e->rng[RWY_RNG_DW], RWY_DW, e->p.tsep);
+        if (rc < 0)
+            return rc;
+    }
+    return RWY_OK;
+}
+
+/* ---- derived quantities -------------------------------------------------- */
+
+static void derive(rwy_engine *e)
+{
+    const rwy_params *p = &e->p;
+    if (p->mode == RWY_MODE_DATALINK) {
+        e->tau = (rwy_truncnorm){ .constant = 1, .value = 0 };
+        e->tau_lo = e->tau_hi = 0;
+    } else {
+        /* rwy_params_check() has made sure the interval has mass. */
+        (void)rwy_truncnorm_init(&e->tau, p->tau_mean, p->tau_sd, p->tau_min,
+                                 p->tau_max);
+        e->tau_lo = e->tau.constant ? e->tau.value : p->tau_min;
+        e->tau_hi = e->tau.constant ? e->tau.value : p->tau_max;
+    }
+    e->c_nom = p->latency + p->pilot_mean + p->tbase;
+    e->vis = p->tbase + 2 * p->tsep;
+    e->si.rate = p->lambda_si / 3600.0;
+    e->dw.rate = p->lambda_dw / 3600.0;
+    /* [choice] straight-in slots run T_base + 2 T_sep past the horizon so
+     * the gaps near its end are real. */
+    e->si.cap = e->si.scripted ? INFINITY : p->horizon + e->vis;
+    e->dw.cap = p->horizon;
+}
+
+double rwy_engine_draw_tau(rwy_engine *e)
+{
+    return rwy_truncnorm_draw(&e->tau, e->rng[RWY_RNG_TAU]);
+}
+
+/* ---- life cycle ----------------------------------------------------------- */
+
+static int check_params(const rwy_params *p, char *err, size_t errlen)
+{
+    if (rwy_params_check(p, err, errlen, NULL) != 0)
+        return RWY_EINVAL;
+    return RWY_OK;
+}
+
+static rwy_engine *engine_alloc(const rwy_params *p, rwy_engine_kind kind,
+                                const rwy_script *script, char *err,
+                                size_t errlen)
+{
+    if (check_params(p, err, errlen) != RWY_OK)
+        return NULL;
+    if (kind != RWY_ENGINE_STEP && kind != RWY_ENGINE_EVENT) {
+        snprintf(err, errlen, "engine: unknown kind");
+        return NULL;
+    }
+    rwy_engine *e = calloc(1, sizeof *e);
+    if (!e) {
+        snprintf(err, errlen, "%s", rwy_strerror(RWY_ENOMEM));
+        return NULL;
+    }
+    e->p = *p;
+    e->kind = kind;
+    e->script = script;
+    for (int i = 0; i < RWY_RNG_NSTREAMS; i++) {
+        e->rng[i] = rwy_rng_new();
+        if (!e->rng[i]) {
+            snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
+            rwy_engine_free(e);
+            return NULL;
+        }
+    }
+    if (script) {
+        e->si.scripted = e->dw.scripted = true;
+        e->si.script = script->si;
+        e->si.nscript = script->n_si;
+        e->dw.script = script->dw;
+        e->dw.nscript = script->n_dw;
+    }
+    rwy_sched_init(&e->sched, p->tsep);
+    return e;
+}
+
+rwy_engine *rwy_engine_new(const rwy_params *p, rwy_engine_kind kind,
+                           uint64_t seed, uint64_t rep, char *err,
+                           size_t errlen)
+{
+    rwy_engine *e = engine_alloc(p, kind, NULL, err, errlen);
+    if (e) {
+        int rc = rwy_engine_reset(e, seed, rep);
+        if (rc != RWY_OK) {
+            snprintf(err, errlen, "%s", rwy_strerror(rc));
+            rwy_engine_free(e);
+            return NULL;
+        }
+    }
+    return e;
+}
+
+rwy_engine *rwy_engine_new_script(const rwy_params *p, rwy_engine_kind kind,
+                                  const rwy_script *script, char *err,
+                                  size_t errlen)
+{
+    rwy_engine *e = engine_alloc(p, kind, script, err, errlen);
+    if (e) {
+        int rc = rwy_engine_reset(e, 1, 0);
+        if (rc != RWY_OK) {
+            snprintf(err, errlen, "%s", rwy_strerror(rc));
+            rwy_engine_free(e);
+            return NULL;
+        }
+    }
+    return e;
+}
+
+void rwy_engine_free(rwy_engine *e)
+{
+    if (!e)
+        return;
+    for (int i = 0; i < RWY_RNG_NSTREAMS; i++)
+        if (e->rng[i])
+            gsl_rng_free(e->rng[i]);
+    free(e->si.ac.v);
+    free(e->dw.ac.v);
+    rwy_sched_free(&e->sched);
+    rwy_link_free(&e->link);
+    free(e);
+}
+
+static void arrivals_restart(arrivals *a)
+{
+    a->ac.n = 0;
+    a->last = 0;
+    a->floor = -INFINITY;
+    a->done = false;
+    a->script_pos = 0;
+}
+
+int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
+{
+    for (int i = 0; i < RWY_RNG_NSTREAMS; i++)
+        gsl_rng_set(e->rng[i], rwy_rng_seed32(seed, rep, (rwy_rng_source)i));
+    arrivals_restart(&e->si);
+    arrivals_restart(&e->dw);
+    derive(e);
+    rwy_sched_clear(&e->sched);
+    e->now = 0;
+    e->cur = 0;
+    e->cur_started = false;
+    e->prev_turn = -INFINITY;
+    e->eta_pos = 0;
+    int rc;
+    if (e->script && e->script->link_scripted)
+        rc = rwy_link_init_script(&e->link, e->script->link_up0,
+                                  e->script->link_sw, e->script->n_link_sw);
+    else
+        rc = rwy_link_init(&e->link, e->p.pa, e->p.mu_on, e->rng[RWY_RNG_LINK]);
+    if (rc != 0)
+        return RWY_ENOMEM;
+    if ((rc = dw_ensure(e, 0)) != RWY_OK)
+        return rc;
+    return rwy_engine_si_ensure(e, e->vis);
+}
+
+/* ---- steps 3 and 4 -------------------------------------------------------- */
+
+static int draw_eta(rwy_engine *e, double *eta)
+{
+    if (e->script && e->script->eta) {
+        if (e->eta_pos >= e->script->n_eta)
+            return RWY_ESCRIPT;
+        *eta = e->script->eta[e->eta_pos++];
+        return RWY_OK;
+    }
+    *eta = rwy_rand_gamma_mean(e->rng[RWY_RNG_ETA], e->p.pilot_mean,
+                               e->p.pilot_shape);
+    return RWY_OK;
+}
+
+int rwy_engine_clear(rwy_engine *e, double t)
+{
+    rwy_aircraft *a = &e->dw.ac.v[e->cur];
+    double eta;
+    int rc = draw_eta(e, &eta);
+    if (rc != RWY_OK)
+        return rc;
+    /* [choice] the latency is constant: its draw is its value. */
+    double turn = t + e->p.latency + eta;
+    double merge = turn + e->p.tbase;
+    a->attempts++;
+    if ((rc = rwy_engine_si_ensure(e, merge)) != RWY_OK)
+        return rc;
+    if (!rwy_sched_open(&e->sched, merge)) {
+        e->base = turn;
+        e->n = 0;
+        return 0;
+    }
+    if (rwy_sched_insert(&e->sched, merge) != 0)
+        return RWY_ENOMEM;
+    a->t_clear = t;
+    a->t_turn = turn;
+    a->t_merge = merge;
+    a->t_hold = turn - a->t_entry;
+    a->merged = true;
+    a->immediate = e->cur_at_entry && e->n == 0 && a->attempts == 1;
+    return 1;
+}
+
+/* ---- the advance loop ----------------------------------------------------- */
+
+int rwy_engine_advance(rwy_engine *e, double t)
+{
+    if (!isfinite(t) || t < e->now)
+        return RWY_EINVAL;
+    double limit = fmin(t, e->p.horizon);
+    int rc;
+    if ((rc = dw_ensure(e, t)) != RWY_OK ||
+        (rc = rwy_engine_si_ensure(e, t + e->vis)) != RWY_OK)
+        return rc;
+    while (e->cur < e->dw.ac.n) {
+        rwy_aircraft *a = &e->dw.ac.v[e->cur];
+        if (!e->cur_started) {
+            /* [choice] first come, first served: wait for the one ahead. */
+            double start = fmax(a->t_entry, e->prev_turn);
+            if (start > limit)
+                break;
+            e->base = start;
+            e->n = 0;
+            e->cur_at_entry = start == a->t_entry;
+            e->cur_started = true;
+        }
+        rc = e->kind == RWY_ENGINE_STEP ? rwy_search_step(e, limit)
+                                        : rwy_search_event(e, limit);
+        if (rc < 0)
+            return rc;
+        if (rc == 0)
+            break;
+        e->prev_turn = a->t_turn;
+        e->cur++;
+        e->cur_started = false;
+        rwy_link_forget(&e->link, e->prev_turn - LINK_RETAIN);
+    }
+    rwy_link_forget(&e->link, fmin(t, e->cur_started ? e->base : t) - LINK_RETAIN);
+    e->now = t;
+    return RWY_OK;
+}
+
+double rwy_engine_now(const rwy_engine *e)
+{
+    return e->now;
+}
+
+/* ---- parameter changes ---------------------------------------------------- */
+
+/* S again from the records: straight-in slots and downwind merges, both
+ * ascending (merges are, because aircraft turn in order). */
+static int sched_rebuild(rwy_engine *e)
+{
+    rwy_sched_clear(&e->sched);
+    const acvec *si = &e->si.ac, *dw = &e->dw.ac;
+    size_t i = 0, j = 0;
+    while (j < dw->n && dw->v[j].merged)
+        j++;
+    size_t nm = j;
+    if (dvec_reserve(&e->sched.s, si->n + nm) != 0)
+        return RWY_ENOMEM;
+    j = 0;
+    while (i < si->n || j < nm) {
+        double x;
+        if (j == nm || (i < si->n && si->v[i].t_merge <= dw->v[j].t_merge))
+            x = si->v[i++].t_merge;
+        else
+            x = dw->v[j++].t_merge;
+        e->sched.s.v[e->sched.s.n++] = x;
+    }
+    return RWY_OK;
+}
+
+static bool same(double a, double b)
+{
+    return a == b || (isnan(a) && isnan(b));
+}
+
+int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
+                          size_t errlen)
+{
+    if (check_params(np, err, errlen) != RWY_OK)
+        return RWY_EINVAL;
+    static const struct { const char *name; size_t off; } fixed[] = {
+        { "horizon", offsetof(rwy_params, horizon) },
+        { "dt", offsetof(rwy_params, dt) },
+        { "tsep", offsetof(rwy_params, tsep) },
+        { "tbase", offsetof(rwy_params, tbase) },
+    };
+    for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) {
+        double a = *(const double *)((const char *)&e->p + fixed[i].off);
+        double b = *(const double *)((const char *)np + fixed[i].off);
+        if (!same(a, b)) {
+            snprintf(err, errlen, "%s cannot change during a run; reset instead",
+                     fixed[i].name);
+            return RWY_EINVAL;
+        }
+    }
+    int rc;
+    bool si_change = np->lambda_si != e->p.lambda_si && !e->si.scripted;
+    bool dw_change = np->lambda_dw != e->p.lambda_dw && !e->dw.scripted;
+    bool link_change = (np->pa != e->p.pa || np->mu_on != e->p.mu_on) &&
+                       !(e->script && e->script->link_scripted);
+    double fixed_until = e->now + e->vis;
+    if (si_change) {
+        /* Straight-in aircraft already on the visible part of final keep
+         * their slots; the rest are redrawn at the new rate. */
+        if ((rc = rwy_engine_si_ensure(e, fixed_until)) != RWY_OK)
+            return rc;
+        acvec *v = &e->si.ac;
+        while (v->n > 0 && v->v[v->n - 1].t_entry > fixed_until)
+            v->n--;
+        e->si.last = v->n ? v->v[v->n - 1].t_entry : 0;
+        e->si.floor = fixed_until;
+        e->si.done = false;
+    }
+    if (dw_change) {
+        acvec *v = &e->dw.ac;
+        while (v->n > 0 && v->v[v->n - 1].t_entry > e->now)
+            v->n--;
+        if (e->cur >= v->n)
+            e->cur_started = false;
+        e->dw.last = v->n ? v->v[v->n - 1].t_entry : 0;
+        e->dw.floor = e->now;
+        e->dw.done = false;
+    }
+    e->p = *np;
+    derive(e);
+    if (si_change && ((rc = sched_rebuild(e)) != RWY_OK ||
+                      (rc = rwy_engine_si_ensure(e, fixed_until)) != RWY_OK))
+        return rc;
+    if (dw_change && (rc = dw_ensure(e, e->now)) != RWY_OK)
+        return rc;
+    if (link_change &&
+        rwy_link_set_rates(&e->link, e->now, np->pa, np->mu_on) != 0)
+        return RWY_ENOMEM;
+    return RWY_OK;
+}
+
+const rwy_params *rwy_engine_params(const rwy_engine *e)
+{
+    return &e->p;
+}
+
+rwy_engine_kind rwy_engine_kind_of(const rwy_engine *e)
+{
+    return e->kind;
+}
+
+/* ---- reading ---------------------------------------------------------------- */
+
+size_t rwy_engine_count(const rwy_engine *e, rwy_stream s)
+{
+    return s == RWY_SI ? e->si.ac.n : e->dw.ac.n;
+}
+
+const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
+                                        size_t i)
+{
+    const acvec *v = s == RWY_SI ? &e->si.ac : &e->dw.ac;
+    return i < v->n ? &v->v[i] : NULL;
+}
+
+int rwy_engine_link_up(rwy_engine *e, double t)
+{
+    bool up;
+    double end;
+    int rc = rwy_link_code(rwy_link_period(&e->link, t, &up, &end));
+    return rc != RWY_OK ? rc : up ? 1 : 0;
+}
+
+static bool in(double x, double lo, double hi)
+{
+    return x > lo && x <= hi;
+}
+
+void rwy_engine_metrics(const rwy_engine *e, double t_from, double t_to,
+                        rwy_metrics *m)
+{
+    *m = (rwy_metrics){ .t_from = t_from, .t_to = t_to };
+    for (size_t i = 0; i < e->si.ac.n; i++)
+        m->n_si += in(e->si.ac.v[i].t_merge, t_from, t_to);
+    for (size_t i = 0; i < e->dw.ac.n; i++) {
+        const rwy_aircraft *a = &e->dw.ac.v[i];
+        if (in(a->t_entry, t_from, t_to)) {
+            m->n_downwind++;
+            m->n_immediate += a->immediate;
+        }
+        if (a->merged && in(a->t_merge, t_from, t_to)) {
+            m->n_merged++;
+            m->sum_hold += a->t_hold;
+        }
+    }
+    m->throughput = (double)(m->n_si + m->n_merged) * 3600.0 / (t_to - t_from);
+    m->immediate_fraction =
+        m->n_downwind ? (double)m->n_immediate / (double)m->n_downwind : NAN;
+    m->mean_hold = m->n_merged ? m->sum_hold / (double)m->n_merged : NAN;
+}

@@ -1,0 +1,156 @@
+/* engine.h: the merging simulation, advanced in steps.
+ *
+ * One engine is one replication.  Create it from parameters and a seed,
+ * advance it to a time, read its aircraft and metrics, change parameters
+ * between advances, advance again.  A batch run advances once to the
+ * horizon; the live view advances in small chunks with an open horizon.
+ * Arrivals and link changes are generated as time advances.
+ *
+ * Two evaluation strategies share everything but the search for a
+ * holding aircraft's next clearance:
+ *   RWY_ENGINE_STEP   the dt-stepped definition of model.md, literally
+ *                     (the oracle);
+ *   RWY_ENGINE_EVENT  skips evaluations that provably fail (link down,
+ *                     message surely cut by an outage, proposal in no open
+ *                     window); equal to STEP in distribution, and equal
+ *                     draw for draw whenever no message time is random.
+ *
+ * Ownership: the engine owns a copy of its parameters, its random streams
+ * and every record.  Pointers from rwy_engine_aircraft() stay valid until
+ * the next advance, reset, parameter change or free.  A script given to
+ * rwy_engine_new_script() is not copied and must outlive the engine.
+ *
+ * Return values: functions returning int give 0 (RWY_OK) on success or a
+ * negative RWY_E* code; rwy_strerror() names it.
+ */
+#ifndef RWY_ENGINE_H
+#define RWY_ENGINE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "params.h"
+
+enum {
+    RWY_OK = 0,
+    RWY_ENOMEM = -1,  /* out of memory */
+    RWY_EINVAL = -2,  /* bad parameters or call */
+    RWY_ESCRIPT = -3, /* a script ran out of pilot delays */
+    RWY_EGSL = -4     /* GSL could not allocate a generator */
+};
+const char *rwy_strerror(int code);
+
+typedef enum rwy_engine_kind {
+    RWY_ENGINE_EVENT = 0,
+    RWY_ENGINE_STEP = 1
+} rwy_engine_kind;
+const char *rwy_engine_kind_name(rwy_engine_kind k);
+
+typedef enum rwy_stream {
+    RWY_SI = 0, /* straight-in: already on final, slots never move */
+    RWY_DW = 1  /* downwind: holds, turns 180 degrees, merges */
+} rwy_stream;
+
+typedef enum rwy_phase {
+    RWY_PH_ENTERING, /* downwind, not yet abeam the merge point */
+    RWY_PH_HOLDING,  /* downwind, abeam and not yet turning */
+    RWY_PH_TURNING,  /* downwind, in the 180 degree turn */
+    RWY_PH_FINAL,    /* straight-in, on final short of its slot */
+    RWY_PH_LANDED    /* past its slot at the merge point (counted) */
+} rwy_phase;
+const char *rwy_phase_name(rwy_phase ph);
+
+typedef struct rwy_aircraft {
+    uint32_t id;        /* per stream, from 1, in entry order */
+    rwy_stream stream;
+    double t_entry;     /* downwind: abeam entry; straight-in: its slot */
+    double t_clear;     /* evaluation that issued the final clearance; NAN until cleared */
+    double t_turn;      /* start of the turn that merged: t_clear + eps + eta */
+    double t_merge;     /* its slot at the merge point; NAN until cleared */
+    double t_hold;      /* t_turn - t_entry; NAN until cleared */
+    uint32_t attempts;  /* clearances issued (steps 1-2 passed), 0 for SI */
+    bool immediate;     /* first evaluation at entry passed steps 1-4 */
+    bool merged;        /* cleared: passed the final check; straight-in: always */
+} rwy_aircraft;
+
+/* The phase of a at time t (as far as the engine has advanced). */
+rwy_phase rwy_aircraft_phase(const rwy_aircraft *a, double t);
+
+/* Hand-built inputs for tests and replays: arrivals, link and pilot delays
+ * given instead of drawn.  Message times are drawn as usual (use datalink,
+ * or voice with tau-sd 0, for a fully determined run). */
+typedef struct rwy_script {
+    const double *si;      /* straight-in slot times, ascending */
+    size_t n_si;
+    const double *dw;      /* downwind entry times, ascending */
+    size_t n_dw;
+    const double *eta;     /* pilot delays of successive clearances, or NULL
+                              to draw them */
+    size_t n_eta;
+    bool link_scripted;    /* false: link drawn from P_A as usual */
+    bool link_up0;         /* state at 0 */
+    const double *link_sw; /* switch times, ascending */
+    size_t n_link_sw;
+} rwy_script;
+
+typedef struct rwy_engine rwy_engine;
+
+/* NULL on failure, with a one-line reason in err. */
+rwy_engine *rwy_engine_new(const rwy_params *p, rwy_engine_kind kind,
+                           uint64_t seed, uint64_t rep, char *err,
+                           size_t errlen);
+rwy_engine *rwy_engine_new_script(const rwy_params *p, rwy_engine_kind kind,
+                                  const rwy_script *script, char *err,
+                                  size_t errlen);
+void rwy_engine_free(rwy_engine *e);
+
+/* Back to time 0 with the streams of (seed, rep); keeps parameters and
+ * memory.  A scripted engine replays its script. */
+int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep);
+
+/* Advances to time t (finite, >= now).  Evaluations after the horizon are
+ * never made: an aircraft still holding then stays unmerged. */
+int rwy_engine_advance(rwy_engine *e, double t);
+double rwy_engine_now(const rwy_engine *e);
+
+/* New parameters from now on.  What has happened stays; what is drawn from
+ * now on follows p: the next downwind entry, straight-in slots beyond the
+ * visible part of final (T_base + 2 T_sep ahead), the rest of the current
+ * link period (memoryless, so exact), message times and pilot delays.
+ * Horizon, dt, T_sep and T_base cannot change mid-run (RWY_EINVAL, with the
+ * reason in err); reset for those. */
+int rwy_engine_set_params(rwy_engine *e, const rwy_params *p, char *err,
+                          size_t errlen);
+const rwy_params *rwy_engine_params(const rwy_engine *e);
+rwy_engine_kind rwy_engine_kind_of(const rwy_engine *e);
+
+/* Aircraft known so far, per stream, in entry order (i from 0). */
+size_t rwy_engine_count(const rwy_engine *e, rwy_stream s);
+const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
+                                        size_t i);
+
+/* Link state at t, for t within the last 600 s before now or later
+ * (generating as needed).  1 up, 0 down, negative on error. */
+int rwy_engine_link_up(rwy_engine *e, double t);
+
+/* Metrics of model.md over (t_from, t_to]: throughput counts straight-in
+ * slots and downwind merges in the interval, the immediate-turn fraction
+ * and mean holding time take downwind aircraft that entered, or merged, in
+ * it.  A batch replication is (0, T]. */
+typedef struct rwy_metrics {
+    double t_from, t_to;
+    uint64_t n_si;         /* straight-in slots in the interval */
+    uint64_t n_downwind;   /* downwind entries in the interval */
+    uint64_t n_merged;     /* downwind merges in the interval */
+    uint64_t n_immediate;  /* immediate turns among those entries */
+    double sum_hold;       /* of the merged */
+    double throughput;     /* (n_si + n_merged) per hour */
+    double immediate_fraction; /* NAN when no downwind aircraft entered */
+    double mean_hold;          /* NAN when none merged */
+} rwy_metrics;
+
+void rwy_engine_metrics(const rwy_engine *e, double t_from, double t_to,
+                        rwy_metrics *m);
+
+#endif

@@ -1,0 +1,94 @@
+/* engine_impl.h: the engine's state, shared by engine.c (arrivals, records,
+ * the clearance of steps 3-4) and the two searches engine_step.c and
+ * engine_event.c (steps 1-2).  Private to the model library. */
+#ifndef RWY_ENGINE_IMPL_H
+#define RWY_ENGINE_IMPL_H
+
+#include <gsl/gsl_rng.h>
+
+#include "engine.h"
+#include "link.h"
+#include "rng.h"
+#include "sched.h"
+
+typedef struct acvec {
+    rwy_aircraft *v;
+    size_t n, cap;
+} acvec;
+
+/* One arrival stream: a shifted Poisson process H = T_sep + Exp(Lambda),
+ * or a script.  The next arrival is max(last + T_sep, floor) + Exp(Lambda):
+ * floor is where a rate change took effect (memorylessness makes that the
+ * process continued with the new rate), -INF otherwise. */
+typedef struct arrivals {
+    acvec ac;
+    double rate;        /* [1/s] */
+    double last;        /* last arrival (0 before the first) */
+    double floor;
+    double cap;         /* no arrival after this */
+    bool done;
+    bool scripted;      /* arrivals come from script[], not the rate */
+    const double *script;
+    size_t nscript, script_pos;
+} arrivals;
+
+struct rwy_engine {
+    rwy_params p;
+    rwy_engine_kind kind;
+    const rwy_script *script;
+    size_t eta_pos;
+    gsl_rng *rng[RWY_RNG_NSTREAMS];
+
+    /* derived from p */
+    rwy_truncnorm tau;
+    double tau_lo, tau_hi; /* support of tau_msg */
+    double c_nom;          /* E[eps] + E[eta] + T_base */
+    double vis;            /* visible part of final: T_base + 2 T_sep */
+
+    double now;
+    rwy_sched sched;
+    rwy_link link;
+    arrivals si, dw;
+
+    /* the downwind aircraft being evaluated: dw.ac.v[cur] */
+    size_t cur;
+    bool cur_started;
+    bool cur_at_entry;     /* its first evaluation was at its entry */
+    double base;           /* evaluation times are base + n dt */
+    uint64_t n;
+    double prev_turn;      /* turn of aircraft cur - 1; -INF for the first */
+};
+
+/* Evaluation time n of the current grid: the one expression both searches
+ * use, so they agree to the last bit. */
+static inline double rwy_grid_time(const rwy_engine *e, uint64_t n)
+{
+    return e->base + (double)n * e->p.dt;
+}
+
+/* A link status as an engine code: -2 is a query into forgotten history,
+ * a bug in the caller; -1 is out of memory. */
+static inline int rwy_link_code(int rc)
+{
+    return rc == 0 ? RWY_OK : rc == -2 ? RWY_EINVAL : RWY_ENOMEM;
+}
+
+/* Straight-in slots generated until one lies beyond x (or none will).
+ * 0 or RWY_ENOMEM. */
+int rwy_engine_si_ensure(rwy_engine *e, double x);
+
+/* Message time of one evaluation (0 for datalink). */
+double rwy_engine_draw_tau(rwy_engine *e);
+
+/* Steps 3-4 for the current aircraft at evaluation time t: draws the pilot
+ * delay, turns, checks the merge.  1 merged; 0 final check failed (the
+ * grid restarts at the turn time); negative on error. */
+int rwy_engine_clear(rwy_engine *e, double t);
+
+/* The searches: evaluate the current aircraft up to time limit.
+ * 1 cleared and merged, 0 next evaluation lies after limit, negative on
+ * error. */
+int rwy_search_step(rwy_engine *e, double limit);
+int rwy_search_event(rwy_engine *e, double limit);
+
+#endif

@@ -1,0 +1,314 @@
+/* params.c: defaults, the key table and checks of the model's parameters. */
+#include "params.h"
+
+#include "rng.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#define FIELD(f) offsetof(rwy_params, f)
+
+/* Order is the order of help text and reports: traffic, geometry,
+ * communication, human, simulation. */
+const rwy_param_key rwy_param_keys[] = {
+    { .name = "lambda-si", .kind = RWY_KEY_REAL, .offset = FIELD(lambda_si),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "/h", .symbol = "Lambda_SI",
+      .help = "straight-in rate of the exponential part of inter-arrival times" },
+    { .name = "lambda-dw", .kind = RWY_KEY_REAL, .offset = FIELD(lambda_dw),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "/h", .symbol = "Lambda_DW",
+      .help = "downwind rate of the exponential part of inter-arrival times" },
+    { .name = "tsep", .kind = RWY_KEY_REAL, .offset = FIELD(tsep),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "s", .symbol = "T_sep",
+      .help = "minimum separation between slots, max(T_mu, T_nu)" },
+    { .name = "tbase", .kind = RWY_KEY_REAL, .offset = FIELD(tbase),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "T_base",
+      .help = "duration of the 180 degree turn onto final" },
+    { .name = "mode", .kind = RWY_KEY_MODE, .offset = FIELD(mode),
+      .unit = "", .symbol = "mode",
+      .help = "voice (tau_msg truncated normal) or datalink (tau_msg = 0)" },
+    { .name = "pa", .kind = RWY_KEY_REAL, .offset = FIELD(pa),
+      .lo = 0, .hi = 1, .lo_open = true, .hi_open = false,
+      .unit = "", .symbol = "P_A",
+      .help = "link availability (stationary up fraction)" },
+    { .name = "mu-on", .kind = RWY_KEY_REAL, .offset = FIELD(mu_on),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "/s", .symbol = "mu_on",
+      .help = "rate at which a down link comes back (mean outage 1/mu_on)" },
+    { .name = "latency", .kind = RWY_KEY_REAL, .offset = FIELD(latency),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "eps",
+      .help = "one-way link latency (constant)" },
+    { .name = "tau-mean", .kind = RWY_KEY_REAL, .offset = FIELD(tau_mean),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "tau_msg mean",
+      .help = "voice message time: mean of the untruncated normal" },
+    { .name = "tau-sd", .kind = RWY_KEY_REAL, .offset = FIELD(tau_sd),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "tau_msg sd",
+      .help = "voice message time: standard deviation (0: constant tau-mean)" },
+    { .name = "tau-min", .kind = RWY_KEY_REAL, .offset = FIELD(tau_min),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "tau_msg a",
+      .help = "voice message time: lower truncation bound" },
+    { .name = "tau-max", .kind = RWY_KEY_REAL, .offset = FIELD(tau_max),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "tau_msg b",
+      .help = "voice message time: upper truncation bound (>= tau-min)" },
+    { .name = "pilot-mean", .kind = RWY_KEY_REAL, .offset = FIELD(pilot_mean),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "E[eta]",
+      .help = "mean pilot response delay eta (Gamma; 0: none)" },
+    { .name = "pilot-shape", .kind = RWY_KEY_REAL, .offset = FIELD(pilot_shape),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "", .symbol = "k_eta",
+      .help = "Gamma shape of the pilot response delay" },
+    { .name = "dt", .kind = RWY_KEY_REAL, .offset = FIELD(dt),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "s", .symbol = "dt",
+      .help = "evaluation step of a holding aircraft" },
+    { .name = "horizon", .kind = RWY_KEY_REAL, .offset = FIELD(horizon),
+      .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
+      .unit = "s", .symbol = "T",
+      .help = "simulated time of one replication" },
+};
+const size_t rwy_n_param_keys = sizeof rwy_param_keys / sizeof rwy_param_keys[0];
+
+void rwy_params_default(rwy_params *p)
+{
+    *p = (rwy_params){
+        .horizon = 3600.0,
+        .dt = 0.1,
+        .tsep = 64.0,
+        .tbase = 60.0,
+        /* [choice] a busy operating point below saturation:
+         * beta_SI = 29.0 /h, beta_DW = 11.8 /h, beta_max = 44.3 /h */
+        .lambda_si = 60.0,
+        .lambda_dw = 15.0,
+        .pa = 1.0,
+        .mu_on = 1.0,
+        .mode = RWY_MODE_VOICE,
+        .latency = 0.5,
+        .pilot_mean = 5.0,
+        .pilot_shape = 4.0,
+        .tau_mean = 4.0,
+        .tau_sd = 1.0,
+        .tau_min = 2.0,
+        .tau_max = 7.0,
+        .ideal = false,
+    };
+}
+
+void rwy_params_make_ideal(rwy_params *p)
+{
+    p->pa = 1.0;
+    p->latency = 0.0;
+    p->pilot_mean = 0.0;
+    p->mode = RWY_MODE_DATALINK;
+    p->ideal = true;
+}
+
+double rwy_beta_from_lambda(double lambda_per_h, double tsep)
+{
+    return 3600.0 / (tsep + 3600.0 / lambda_per_h);
+}
+
+double rwy_lambda_from_beta(double beta_per_h, double tsep)
+{
+    if (!(beta_per_h > 0) || !(beta_per_h < 3600.0 / tsep))
+        return NAN;
+    return 3600.0 / (3600.0 / beta_per_h - tsep);
+}
+
+const char *rwy_mode_name(rwy_mode m)
+{
+    return m == RWY_MODE_DATALINK ? "datalink" : "voice";
+}
+
+static double *field(rwy_params *p, int key)
+{
+    return (double *)((char *)p + rwy_param_keys[key].offset);
+}
+
+static double field_get(const rwy_params *p, int key)
+{
+    return *(const double *)((const char *)p + rwy_param_keys[key].offset);
+}
+
+int rwy_param_key_find(const char *name)
+{
+    for (size_t i = 0; i < rwy_n_param_keys; i++) {
+        const char *a = rwy_param_keys[i].name, *b = name;
+        while (*a && (*a == *b || (*a == '-' && *b == '_'))) {
+            a++;
+            b++;
+        }
+        if (*a == '\0' && *b == '\0')
+            return (int)i;
+    }
+    return -1;
+}
+
+int rwy_parse_double(const char *text, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+void rwy_format_double(double x, char *buf, size_t n)
+{
+    if (isnan(x)) {
+        snprintf(buf, n, "nan");
+        return;
+    }
+    if (isinf(x)) {
+        snprintf(buf, n, x > 0 ? "inf" : "-inf");
+        return;
+    }
+    for (int prec = 6; prec <= 17; prec++) {
+        snprintf(buf, n, "%.*g", prec, x);
+        if (strtod(buf, NULL) == x)
+            return;
+    }
+}
+
+void rwy_param_key_range(int key, char *buf, size_t n)
+{
+    const rwy_param_key *k = &rwy_param_keys[key];
+    if (k->kind == RWY_KEY_MODE) {
+        snprintf(buf, n, "voice|datalink");
+        return;
+    }
+    char lo[32], hi[32];
+    rwy_format_double(k->lo, lo, sizeof lo);
+    rwy_format_double(k->hi, hi, sizeof hi);
+    snprintf(buf, n, "%c%s, %s%c", k->lo_open ? '(' : '[', lo, hi,
+             k->hi_open ? ')' : ']');
+}
+
+static bool in_range(const rwy_param_key *k, double v)
+{
+    if (k->lo_open ? !(v > k->lo) : !(v >= k->lo))
+        return false;
+    if (k->hi_open ? !(v < k->hi) : !(v <= k->hi))
+        return false;
+    return true;
+}
+
+int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
+                      size_t errlen)
+{
+    const rwy_param_key *k = &rwy_param_keys[key];
+    char range[64];
+    rwy_param_key_range(key, range, sizeof range);
+    if (k->kind == RWY_KEY_MODE) {
+        if (strcasecmp(text, "voice") == 0)
+            p->mode = RWY_MODE_VOICE;
+        else if (strcasecmp(text, "datalink") == 0)
+            p->mode = RWY_MODE_DATALINK;
+        else {
+            snprintf(err, errlen, "'%s' is not a mode; allowed %s", text, range);
+            return -1;
+        }
+        return 0;
+    }
+    double v;
+    if (rwy_parse_double(text, &v) != 0) {
+        snprintf(err, errlen, "'%s' is not a finite number; allowed %s%s%s",
+                 text, range, *k->unit ? " " : "", k->unit);
+        return -1;
+    }
+    if (!in_range(k, v)) {
+        snprintf(err, errlen, "%s is out of range; allowed %s%s%s", text, range,
+                 *k->unit ? " " : "", k->unit);
+        return -1;
+    }
+    *field(p, key) = v;
+    return 0;
+}
+
+void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n)
+{
+    if (rwy_param_keys[key].kind == RWY_KEY_MODE)
+        snprintf(buf, n, "%s", rwy_mode_name(p->mode));
+    else
+        rwy_format_double(field_get(p, key), buf, n);
+}
+
+static int blame(int *bad, const char *name, const char *other)
+{
+    if (bad) {
+        bad[0] = rwy_param_key_find(name);
+        bad[1] = other ? rwy_param_key_find(other) : -1;
+    }
+    return -1;
+}
+
+int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
+{
+    char range[64], val[32];
+    for (size_t i = 0; i < rwy_n_param_keys; i++) {
+        const rwy_param_key *k = &rwy_param_keys[i];
+        if (k->kind == RWY_KEY_MODE) {
+            if (p->mode != RWY_MODE_VOICE && p->mode != RWY_MODE_DATALINK) {
+                snprintf(err, errlen, "mode: not voice or datalink");
+                return blame(bad, k->name, NULL);
+            }
+            continue;
+        }
+        double v = field_get(p, (int)i);
+        /* An open horizon is the live view's; every batch caller checks a
+         * finite one itself. */
+        if (strcmp(k->name, "horizon") == 0 && isinf(v) && v > 0)
+            continue;
+        if (!in_range(k, v)) {
+            rwy_param_key_range((int)i, range, sizeof range);
+            rwy_format_double(v, val, sizeof val);
+            snprintf(err, errlen, "%s: %s is out of range; allowed %s%s%s",
+                     k->name, val, range, *k->unit ? " " : "", k->unit);
+            return blame(bad, k->name, NULL);
+        }
+    }
+    if (p->tau_max < p->tau_min) {
+        snprintf(err, errlen,
+                 "tau-max: tau-max %g is below tau-min %g; need tau-min <= "
+                 "tau-max",
+                 p->tau_max, p->tau_min);
+        return blame(bad, "tau-max", "tau-min");
+    }
+    if (p->mode == RWY_MODE_VOICE && p->tau_sd == 0 &&
+        (p->tau_mean < p->tau_min || p->tau_mean > p->tau_max)) {
+        snprintf(err, errlen,
+                 "tau-mean: tau-mean %g with tau-sd 0 lies outside [tau-min, "
+                 "tau-max] = [%g, %g] s", p->tau_mean, p->tau_min, p->tau_max);
+        return blame(bad, "tau-mean", "tau-min");
+    }
+    rwy_truncnorm tn;
+    if (p->mode == RWY_MODE_VOICE &&
+        rwy_truncnorm_init(&tn, p->tau_mean, p->tau_sd, p->tau_min,
+                           p->tau_max) != 0) {
+        snprintf(err, errlen,
+                 "tau-min: [tau-min, tau-max] = [%g, %g] s holds no "
+                 "probability of N(%g, %g^2); move it towards tau-mean", p->tau_min, p->tau_max,
+                 p->tau_mean, p->tau_sd);
+        return blame(bad, "tau-min", "tau-max");
+    }
+    if (p->dt > p->horizon) {
+        snprintf(err, errlen, "dt: dt %g is longer than the horizon %g; need "
+                 "dt <= horizon", p->dt, p->horizon);
+        return blame(bad, "dt", "horizon");
+    }
+    return 0;
+}

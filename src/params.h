@@ -1,0 +1,104 @@
+/* params.h: the parameters of the merging model (shared/design/model.md).
+ *
+ * A rwy_params is a plain value: copy it freely.  Every field is in the unit
+ * its comment gives; arrival rates are per hour because every interface
+ * (options, scenario files, reports) speaks per hour, and the engine converts
+ * once.  The table rwy_param_keys[] describes every field for the option
+ * parser, the scenario reader, the help text and the report writers, so a new
+ * parameter is added in one place.
+ */
+#ifndef RWY_PARAMS_H
+#define RWY_PARAMS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+typedef enum rwy_mode {
+    RWY_MODE_VOICE = 0,   /* VHF voice: tau_msg ~ TN(mean, sd; [min, max]) */
+    RWY_MODE_DATALINK = 1 /* RPAS/CPDLC datalink: tau_msg = 0 */
+} rwy_mode;
+
+typedef struct rwy_params {
+    double horizon;     /* T [s]; INFINITY = open horizon (live view only) */
+    double dt;          /* evaluation step [s] */
+    double tsep;        /* minimum separation between slots [s] */
+    double tbase;       /* 180 degree turn duration [s] */
+    double lambda_si;   /* rate of the exponential part, straight-in [1/h] */
+    double lambda_dw;   /* rate of the exponential part, downwind [1/h] */
+    double pa;          /* link availability P_A in (0, 1] */
+    double mu_on;       /* rate at which a down link comes back [1/s] */
+    rwy_mode mode;
+    double latency;     /* one-way latency eps, constant [s] */
+    double pilot_mean;  /* mean pilot response eta [s]; 0 = none */
+    double pilot_shape; /* Gamma shape of eta */
+    double tau_mean;    /* voice message time: normal mean [s] */
+    double tau_sd;      /* ... standard deviation [s]; 0 = constant tau_mean */
+    double tau_min;     /* ... truncation bounds [s] */
+    double tau_max;
+    bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
+} rwy_params;
+
+/* The model's defaults (model.md, "Parameters and defaults"). */
+void rwy_params_default(rwy_params *p);
+
+/* The appendix's setting: P_A = 1, no latency, no pilot delay, no message
+ * time (datalink).  Leaves traffic and geometry as they are. */
+void rwy_params_make_ideal(rwy_params *p);
+
+/* Effective rate beta = 1 / (T_sep + 1/Lambda), both per hour. */
+double rwy_beta_from_lambda(double lambda_per_h, double tsep);
+/* Inverse of the above; NAN unless 0 < beta < 3600 / tsep. */
+double rwy_lambda_from_beta(double beta_per_h, double tsep);
+
+/* Checks the whole set, including relations between fields.  Returns 0, or
+ * -1 with a one-line message in err that starts with the offending key's
+ * name and a colon and says what is allowed.  bad, when not NULL, gets the
+ * index in rwy_param_keys of the key to blame and, for a relation between
+ * two keys, of the other one (else -1). */
+int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2]);
+
+/* ---- the key table ---------------------------------------------------- */
+
+typedef enum rwy_key_kind {
+    RWY_KEY_REAL, /* a double field with a range */
+    RWY_KEY_MODE  /* the rwy_mode field */
+} rwy_key_kind;
+
+typedef struct rwy_param_key {
+    const char *name;   /* option and scenario key: "lambda-si" (a scenario
+                           file may also write lambda_si) */
+    rwy_key_kind kind;
+    size_t offset;      /* of the field in rwy_params */
+    double lo, hi;      /* allowed range */
+    bool lo_open, hi_open;
+    const char *unit;   /* "s", "/h", "/s" or "" */
+    const char *symbol; /* the model's symbol, for help and reports */
+    const char *help;
+} rwy_param_key;
+
+extern const rwy_param_key rwy_param_keys[];
+extern const size_t rwy_n_param_keys;
+
+/* Index of a key by name ('-' and '_' are the same), or -1. */
+int rwy_param_key_find(const char *name);
+
+/* Sets one field from text.  Returns 0, or -1 with "VALUE is ...; allowed
+ * ..." in err (the caller adds which option or file line it came from). */
+int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
+                      size_t errlen);
+
+/* Formats the field's value (shortest text that reads back exactly). */
+void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n);
+
+/* "(0, 1]", "[0, inf)", "voice|datalink" */
+void rwy_param_key_range(int key, char *buf, size_t n);
+
+/* Parses a finite double that fills the whole string; 0 or -1. */
+int rwy_parse_double(const char *text, double *out);
+
+/* Shortest %g form of x that strtod reads back as x ("inf", "nan" too). */
+void rwy_format_double(double x, char *buf, size_t n);
+
+const char *rwy_mode_name(rwy_mode m);
+
+#endif

@@ -1,0 +1,19 @@
+/* stats.h: summaries of replications (mean, standard deviation, 95%
+ * confidence half-width from Student's t). */
+#ifndef RWY_STATS_H
+#define RWY_STATS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct rwy_stat {
+    uint64_t n;   /* values that were defined (NaNs are left out) */
+    double mean;  /* NAN when n == 0 */
+    double sd;    /* sample standard deviation; NAN when n < 2 */
+    double ci95;  /* t_{0.975, n-1} sd / sqrt(n); NAN when n < 2 */
+} rwy_stat;
+
+/* Summarises x[0..n).  0, or -1 when GSL fails on the t quantile. */
+int rwy_stat_compute(const double *x, size_t n, rwy_stat *s);
+
+#endif

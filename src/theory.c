@@ -1,0 +1,24 @@
+/* theory.c: closed forms of the appendix. */
+#include "theory.h"
+
+#include <math.h>
+
+double rwy_theory_beta_max(double beta_si, double tsep)
+{
+    double b = beta_si / 3600.0;
+    if (!(b > 0) || !(b * tsep < 1))
+        return NAN;
+    /* -expm1 keeps precision when the gaps are long (sparse traffic). */
+    return beta_si / -expm1(-tsep / (1.0 / b - tsep));
+}
+
+double rwy_theory_throughput(double beta_si, double beta_dw, double tsep)
+{
+    return fmin(rwy_theory_beta_max(beta_si, tsep), beta_si + beta_dw);
+}
+
+double rwy_theory_immediate_sparse(double lambda_si, double tsep)
+{
+    double lt = lambda_si / 3600.0 * tsep;
+    return exp(-lt) / (1 + lt);
+}

@@ -1,0 +1,20 @@
+/* theory.h: the closed forms the simulation is validated against
+ * (model.md, "Closed forms"; the paper's appendix A).  Rates per hour,
+ * times in seconds. */
+#ifndef RWY_THEORY_H
+#define RWY_THEORY_H
+
+/* Saturation throughput with no delays and P_A = 1:
+ * beta_max = beta_SI / (1 - exp(-T_sep / (1/beta_SI - T_sep))).
+ * NAN unless 0 < beta_SI < 3600 / T_sep. */
+double rwy_theory_beta_max(double beta_si, double tsep);
+
+/* Throughput bound min(beta_max, beta_SI + beta_DW). */
+double rwy_theory_throughput(double beta_si, double beta_dw, double tsep);
+
+/* Immediate-turn fraction for sparse downwind traffic, no delays, P_A = 1:
+ * the fraction of time a slot is open, exp(-L T_sep) / (1 + L T_sep) with
+ * L = Lambda_SI. */
+double rwy_theory_immediate_sparse(double lambda_si, double tsep);
+
+#endif

@@ -1,0 +1,169 @@
+#!/bin/sh
+# test_cli.sh: `rwycap run` from the outside: formats, reproducibility, the
+# trace, scenario files, and every kind of bad input (one line on stderr
+# naming the option or file:line, exit status 2, no output file left).
+# Needs jq (Debian: jq) to read the JSON reports.
+set -u
+RWYCAP=${RWYCAP:-./rwycap}
+fails=0
+checks=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT INT TERM
+
+fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+ok() { checks=$((checks + 1)); }
+check() { # check DESCRIPTION COMMAND...
+    what=$1; shift
+    if "$@"; then ok; else fail "$what"; fi
+}
+
+command -v jq >/dev/null 2>&1 || { echo "test_cli.sh needs jq (apt-get install jq)" >&2; exit 1; }
+
+run() { "$RWYCAP" run "$@"; }
+
+# ---- formats --------------------------------------------------------------
+check "text report" sh -c "'$RWYCAP' run --reps 5 > '$tmp/t.txt'"
+check "text has the metrics" grep -q 'throughput \[ac/h\]' "$tmp/t.txt"
+check "text has holding" grep -q 'mean holding \[s\]' "$tmp/t.txt"
+
+run --reps 20 --format json -o "$tmp/a.json" || fail "json run"
+check "json parses" jq -e . "$tmp/a.json" >/dev/null
+check "json reps" jq -e '.reps == 20' "$tmp/a.json" >/dev/null
+check "json params" jq -e '.params.pa == 1 and .params.mode == "voice" and .params.lambda_si == 60 and .params.tsep == 64 and .params.seed == 1 and .params.engine == "event"' "$tmp/a.json" >/dev/null
+check "json metric objects" jq -e '[.throughput, .immediate_fraction, .mean_hold_s] | all(has("mean") and has("sd") and has("ci95"))' "$tmp/a.json" >/dev/null
+check "json counts add up" jq -e '.n_downwind == .n_merged + .n_unmerged and .n_downwind > 0' "$tmp/a.json" >/dev/null
+check "json throughput plausible" jq -e '.throughput.mean > 20 and .throughput.mean < 56.25' "$tmp/a.json" >/dev/null
+check "json ci95 below sd" jq -e '.throughput.ci95 < .throughput.sd' "$tmp/a.json" >/dev/null
+
+run --reps 7 --format csv -o "$tmp/a.csv" || fail "csv run"
+check "csv has 2 lines" test "$(wc -l < "$tmp/a.csv")" -eq 2
+h=$(head -1 "$tmp/a.csv" | awk -F, '{print NF}')
+r=$(tail -1 "$tmp/a.csv" | awk -F, '{print NF}')
+check "csv header and row have the same fields ($h, $r)" test "$h" -eq "$r"
+check "csv reps column" sh -c "awk -F, 'NR==1{for(i=1;i<=NF;i++) if(\$i==\"reps\") c=i} NR==2{exit !(\$c==7)}' '$tmp/a.csv'"
+
+# ---- reproducibility -------------------------------------------------------------
+run --reps 30 --pa 0.7 --format json --threads 1 -o "$tmp/r1.json" || fail "r1"
+run --reps 30 --pa 0.7 --format json --threads 2 -o "$tmp/r2.json" || fail "r2"
+run --reps 30 --pa 0.7 --format json --threads 2 -o "$tmp/r3.json" || fail "r3"
+check "same seed, same output" cmp -s "$tmp/r2.json" "$tmp/r3.json"
+check "thread count does not matter" cmp -s "$tmp/r1.json" "$tmp/r2.json"
+run --reps 30 --pa 0.7 --format json --seed 2 -o "$tmp/r4.json" || fail "r4"
+check "the seed matters" sh -c "! cmp -s '$tmp/r1.json' '$tmp/r4.json'"
+# the step oracle agrees exactly where nothing random differs (datalink)
+run --reps 10 --mode datalink --pa 0.6 --format csv --engine step | tail -1 | cut -d, -f22- > "$tmp/s.csv"
+run --reps 10 --mode datalink --pa 0.6 --format csv --engine event | tail -1 | cut -d, -f22- > "$tmp/e.csv"
+check "step and event agree draw for draw in datalink mode" cmp -s "$tmp/s.csv" "$tmp/e.csv"
+
+# ---- effective rates, ideal, precedence ---------------------------------------
+run --reps 2 --beta-si 30 --beta-dw 10 --format json -o "$tmp/b.json" || fail "beta run"
+check "beta-si converts to lambda-si" jq -e '(.params.beta_si - 30 | fabs) < 1e-9 and (.params.lambda_si - 3600/(120 - 64) | fabs) < 1e-9' "$tmp/b.json" >/dev/null
+run --reps 2 --ideal --format json -o "$tmp/i.json" || fail "ideal run"
+check "ideal settings" jq -e '.params.ideal and .params.pa == 1 and .params.latency == 0 and .params.pilot_mean == 0 and .params.mode == "datalink"' "$tmp/i.json" >/dev/null
+cat > "$tmp/s.ini" <<'EOF'
+# a scenario
+[scenario]
+pa = 0.5
+lambda_dw = 40   ; inline comment
+mode = datalink
+EOF
+run --reps 2 --pa 0.7 --config "$tmp/s.ini" --format json -o "$tmp/c.json" || fail "config run"
+check "config read, options override it wherever they stand" jq -e '.params.pa == 0.7 and .params.lambda_dw == 40 and .params.mode == "datalink"' "$tmp/c.json" >/dev/null
+
+# ---- the trace -----------------------------------------------------------------------
+run --reps 3 --pa 0.8 --trace "$tmp/tr.csv" --format json -o "$tmp/tr.json" || fail "trace run"
+check "trace header" test "$(head -1 "$tmp/tr.csv")" = "id,stream,entry,turn,merge,hold,immediate,attempts,status"
+run --reps 1 --pa 0.8 --format json -o "$tmp/tr1.json" || fail "rep 0 alone"
+ndw=$(jq .n_downwind "$tmp/tr1.json")
+nm=$(jq .n_merged "$tmp/tr1.json")
+check "trace has rep 0's downwind aircraft ($ndw)" test "$(grep -c ',DW,' "$tmp/tr.csv")" -eq "$ndw"
+check "trace has rep 0's merges ($nm)" test "$(grep -c ',merged$' "$tmp/tr.csv")" -eq "$nm"
+check "trace: hold = turn - entry, merge = turn + 60" awk -F, 'NR > 1 && $2 == "DW" && $9 == "merged" { if (($4 - $3 - $6)^2 > 1e-10 || ($5 - $4 - 60)^2 > 1e-10) bad = 1 } END { exit bad }' "$tmp/tr.csv"
+check "trace: entries in order" awk -F, 'NR > 2 && $3 < prev { bad = 1 } NR > 1 { prev = $3 } END { exit bad }' "$tmp/tr.csv"
+
+# ---- bad input ----------------------------------------------------------------------
+# expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
+# and neither the -o file nor a temporary left behind.
+expect_bad() {
+    pat=$1; shift
+    rm -f "$tmp/out.json" "$tmp"/.out.json.*
+    "$RWYCAP" run --reps 2 -o "$tmp/out.json" "$@" 2> "$tmp/err" > /dev/null
+    st=$?
+    lines=$(wc -l < "$tmp/err")
+    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2"; return; fi
+    if [ "$lines" -ne 1 ]; then fail "$* : $lines lines on stderr"; return; fi
+    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
+    if [ -e "$tmp/out.json" ] || ls "$tmp"/.out.json.* >/dev/null 2>&1; then
+        fail "$* : output file left behind"; return
+    fi
+    ok
+}
+expect_bad '\-\-pa: 0 is out of range; allowed (0, 1]' --pa 0
+expect_bad '\-\-pa: 1.5 is out of range' --pa 1.5
+expect_bad "\-\-pa: 'abc' is not a finite number" --pa abc
+expect_bad '\-\-pa: needs an argument' --pa
+expect_bad '\-\-lambda-si: 0 is out of range; allowed (0, inf) /h' --lambda-si 0
+expect_bad '\-\-lambda-dw: -3 is out of range' --lambda-dw -3
+expect_bad '\-\-mu-on: 0 is out of range' --mu-on 0
+expect_bad '\-\-horizon: 0 is out of range' --horizon 0
+expect_bad "\-\-horizon: 'inf' is not a finite number" --horizon inf
+expect_bad '\-\-dt: 0 is out of range' --dt 0
+expect_bad '\-\-dt: -1 is out of range' --dt -1
+expect_bad '\-\-dt: dt 5000 is longer than the horizon 3600' --dt 5000
+expect_bad '\-\-tsep: 0 is out of range' --tsep 0
+expect_bad '\-\-tau-max: tau-max 3 is below tau-min 5' --tau-min 5 --tau-max 3
+expect_bad '\-\-tau-min: tau-max 7 is below tau-min 8' --tau-min 8
+expect_bad '\-\-tau-min: \[tau-min, tau-max\] = \[60, 70\] s holds no probability' --tau-min 60 --tau-max 70
+expect_bad '\-\-pilot-shape: 0 is out of range' --pilot-shape 0
+expect_bad '\-\-beta-si: 60 is out of range; allowed (0, 56.25) /h' --beta-si 60
+expect_bad '\-\-beta-si: conflicts with \-\-lambda-si' --lambda-si 10 --beta-si 10
+expect_bad "\-\-mode: 'radio' is not a mode; allowed voice|datalink" --mode radio
+expect_bad "\-\-engine: 'fast' is not an engine; allowed step|event" --engine fast
+expect_bad "\-\-reps: '0' is not an integer in \[1," --reps 0
+expect_bad "\-\-seed: '-1' is not an integer" --seed -1
+expect_bad "\-\-format: 'xml' is not a format; allowed text|json|csv" --format xml
+expect_bad "\-\-threads: '0' is not an integer" --threads 0
+expect_bad '\-\-bogus: unknown option' --bogus
+expect_bad "'extra': unexpected argument" extra
+expect_bad '\-\-pa: conflicts with \-\-ideal' --ideal --pa 0.5
+expect_bad '\-\-mode: voice conflicts with \-\-ideal' --ideal --mode voice
+expect_bad "\-\-config $tmp/missing.ini: No such file or directory" --config "$tmp/missing.ini"
+printf '[scenario]\npa = 0.5\nfoo = 3\n' > "$tmp/k.ini"
+expect_bad "$tmp/k.ini:3: foo: unknown key" --config "$tmp/k.ini"
+printf '[scenario]\npa = 0.5\n\nlambda-si = -2\n' > "$tmp/v.ini"
+expect_bad "$tmp/v.ini:4: lambda-si: -2 is out of range" --config "$tmp/v.ini"
+printf '# ok\npa = 0.5\nthis line has no equals sign\n' > "$tmp/m.ini"
+expect_bad "$tmp/m.ini:3: malformed line" --config "$tmp/m.ini"
+printf '[traffic]\npa = 0.5\n' > "$tmp/s2.ini"
+expect_bad "$tmp/s2.ini:2: \[traffic\]: unknown section" --config "$tmp/s2.ini"
+printf 'tau_min = 6\ntau_max = 5\n' > "$tmp/r.ini"
+expect_bad "$tmp/r.ini:2: tau_max: tau-max 5 is below tau-min 6" --config "$tmp/r.ini"
+expect_bad "\-o $tmp/nodir/x.json: No such file or directory" -o "$tmp/nodir/x.json"
+expect_bad "\-\-trace $tmp/nodir/t.csv: No such file or directory" --trace "$tmp/nodir/t.csv"
+
+# ---- nothing half-written when interrupted ----------------------------------------------
+# A background job of a script starts with SIGINT ignored; env gives it
+# back its default so the program sees a Ctrl-C as from a terminal.
+for sig in INT TERM; do
+    env --default-signal=$sig "$RWYCAP" run --engine step --reps 100000000 \
+        --threads 1 -o "$tmp/int.json" 2>/dev/null &
+    pid=$!
+    sleep 0.5
+    kill -$sig "$pid"
+    wait "$pid"
+    st=$?
+    check "SIG$sig ends the run by the signal ($st)" test "$st" -gt 128
+    check "SIG$sig leaves no output file" test ! -e "$tmp/int.json"
+    check "SIG$sig leaves no temporary" sh -c "! ls '$tmp'/.int.json.* >/dev/null 2>&1"
+done
+
+# ---- the program ---------------------------------------------------------------------------
+check "run --help" sh -c "'$RWYCAP' run --help | grep -q -- '--lambda-si'"
+"$RWYCAP" > /dev/null 2>&1; st=$?
+check "no command: exit 2 ($st)" test "$st" -eq 2
+"$RWYCAP" frobnicate > /dev/null 2>&1; st=$?
+check "unknown command: exit 2 ($st)" test "$st" -eq 2
+check "--version" sh -c "'$RWYCAP' --version | grep -q '^rwycap '"
+
+echo "$checks checks passed, $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,462 @@
+/* test_engine.c: the merge procedure on hand-worked schedules, and the
+ * engine's guarantees.
+ *
+ * Hand-worked cases use scripted arrivals, T_sep 64 s, T_base 60 s, dt 1 s
+ * so every time is exact; each is run through both engines.  Then:
+ *  - with no random message time (datalink; voice with tau-sd 0) the two
+ *    engines agree draw for draw, aircraft by aircraft;
+ *  - advancing in chunks equals advancing at once (finite and open horizon);
+ *  - a parameter changed mid-run leaves what happened before alone and
+ *    governs what is drawn after;
+ *  - same seed, same run; results do not depend on thread count.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/engine.h"
+#include "../src/replicate.h"
+#include "../src/rng.h"
+#include "testlib.h"
+
+static const rwy_engine_kind kinds[] = { RWY_ENGINE_STEP, RWY_ENGINE_EVENT };
+
+static rwy_params hand_params(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    p.dt = 1;
+    p.horizon = 3600;
+    return p;
+}
+
+typedef struct expect {
+    double turn, merge, hold;
+    int immediate;
+    unsigned attempts;
+} expect;
+
+static void run_case(const char *name, const rwy_params *p, const rwy_script *sc,
+                     const expect *want, size_t n)
+{
+    for (int k = 0; k < 2; k++) {
+        char err[200];
+        rwy_engine *e = rwy_engine_new_script(p, kinds[k], sc, err, sizeof err);
+        CHECK(e != NULL, "%s: %s", name, err);
+        if (!e)
+            continue;
+        CHECK(rwy_engine_advance(e, p->horizon) == RWY_OK, "%s: advance", name);
+        CHECK(rwy_engine_count(e, RWY_DW) == n, "%s/%s: %zu downwind, want %zu",
+              name, rwy_engine_kind_name(kinds[k]), rwy_engine_count(e, RWY_DW), n);
+        for (size_t i = 0; i < n && i < rwy_engine_count(e, RWY_DW); i++) {
+            const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
+            const expect *w = &want[i];
+            bool same = isnan(w->turn)
+                            ? !a->merged
+                            : a->merged && a->t_turn == w->turn &&
+                                  a->t_merge == w->merge && a->t_hold == w->hold;
+            CHECK(same && a->immediate == w->immediate &&
+                      a->attempts == w->attempts,
+                  "%s/%s aircraft %zu: turn %g merge %g hold %g imm %d att %u; "
+                  "want %g %g %g %d %u", name, rwy_engine_kind_name(kinds[k]),
+                  i + 1, a->t_turn, a->t_merge, a->t_hold, a->immediate,
+                  a->attempts, w->turn, w->merge, w->hold, w->immediate,
+                  w->attempts);
+        }
+        rwy_engine_free(e);
+    }
+}
+
+static void test_hand_worked(void)
+{
+    rwy_params p = hand_params();
+
+    /* 1. SI {200, 400}; DW {50, 100, 150, 390}.
+     * DW1 at 50: proposal 110 <= 200 - 64 = 136: immediate, hold 0.
+     * DW2 at 100: 160 is within 64 of 110; 110..200 is 90 < 128, no room;
+     *   window [264, 336] after 200: turn 204, hold 104.
+     * DW3 waits for DW2's turn at 204: first look 264 is on DW2; 328 <= 336:
+     *   turn 268, hold 118, not immediate (its predecessor had not turned).
+     * DW4 at 390: 450 < 464: tail window [464, inf): turn 404, hold 14. */
+    static const double si1[] = { 200, 400 }, dw1[] = { 50, 100, 150, 390 };
+    rwy_script s1 = { .si = si1, .n_si = 2, .dw = dw1, .n_dw = 4 };
+    expect e1[] = { { 50, 110, 0, 1, 1 }, { 204, 264, 104, 0, 1 },
+                    { 268, 328, 118, 0, 1 }, { 404, 464, 14, 0, 1 } };
+    run_case("gaps", &p, &s1, e1, 4);
+
+    /* 2. Exactly T_sep: SI {200}; DW at 76 proposes 136 = 200 - 64: open,
+     * immediate.  DW at 205 proposes 265, 65 s after the slot at 200 and
+     * far from the merge at 136: open, immediate. */
+    static const double si2[] = { 200 }, dw2[] = { 76, 205 };
+    rwy_script s2 = { .si = si2, .n_si = 1, .dw = dw2, .n_dw = 2 };
+    expect e2[] = { { 76, 136, 0, 1, 1 }, { 205, 265, 0, 1, 1 } };
+    run_case("exactly T_sep", &p, &s2, e2, 2);
+    /* one second later and the first misses: 137 > 136, next window 264 */
+    static const double dw2b[] = { 77 };
+    rwy_script s2b = { .si = si2, .n_si = 1, .dw = dw2b, .n_dw = 1 };
+    expect e2b[] = { { 204, 264, 127, 0, 1 } };
+    run_case("T_sep + 1", &p, &s2b, e2b, 1);
+
+    /* 3. A failed final check.  Nominal E[eta] = 5, scripted eta 30 then 5;
+     * latency 0.  DW at 50: proposal 50 + 5 + 60 = 115 <= 136: cleared; eta
+     * 30 turns at 80, merges at 140 > 136: fails, evaluation restarts at 80.
+     * From 80, proposals need >= 264: t = 199; eta 5: turn 204, merge 264. */
+    rwy_params p3 = p;
+    p3.pilot_mean = 5;
+    p3.pilot_shape = 4;
+    static const double eta3[] = { 30, 5 };
+    rwy_script s3 = { .si = si2, .n_si = 1, .dw = (const double[]){ 50 },
+                      .n_dw = 1, .eta = eta3, .n_eta = 2 };
+    expect e3[] = { { 204, 264, 154, 0, 2 } };
+    run_case("failed final check", &p3, &s3, e3, 1);
+
+    /* 4. Voice with a constant 4 s message through scripted outages:
+     * up [0,100), down [100,103), up [103,104), down [104,110), up after.
+     * DW at 98: 98+4 and 99+4 reach 100 (cut); down till 103; 103+4 > 104
+     * (cut); down till 110; passes at 110.  No straight-in traffic. */
+    rwy_params p4 = p;
+    p4.mode = RWY_MODE_VOICE;
+    p4.tau_mean = 4;
+    p4.tau_sd = 0;
+    p4.pa = 0.5;
+    static const double sw4[] = { 100, 103, 104, 110 };
+    rwy_script s4 = { .dw = (const double[]){ 98 }, .n_dw = 1,
+                      .link_scripted = true, .link_up0 = true, .link_sw = sw4,
+                      .n_link_sw = 4 };
+    expect e4[] = { { 110, 170, 12, 0, 1 } };
+    run_case("outages", &p4, &s4, e4, 1);
+    /* the message fits exactly before the outage: sent at 95, ends 99 < 100 */
+    rwy_script s4b = s4;
+    s4b.dw = (const double[]){ 95 };
+    expect e4b[] = { { 95, 155, 0, 1, 1 } };
+    run_case("message just fits", &p4, &s4b, e4b, 1);
+
+    /* 5. The horizon.  Horizon 300; SI every 64 s from 100 to 420 leaves
+     * only (-inf, 36] and [484, inf).  DW1 at 10 would turn at 424 > 300:
+     * unmerged; DW2 never gets its turn: unmerged. */
+    rwy_params p5 = p;
+    p5.horizon = 300;
+    static const double si5[] = { 100, 164, 228, 292, 356, 420 };
+    rwy_script s5 = { .si = si5, .n_si = 6, .dw = (const double[]){ 10, 20 },
+                      .n_dw = 2 };
+    expect e5[] = { { NAN, 0, 0, 0, 0 }, { NAN, 0, 0, 0, 0 } };
+    run_case("horizon", &p5, &s5, e5, 2);
+    for (int k = 0; k < 2; k++) {
+        char err[200];
+        rwy_engine *e = rwy_engine_new_script(&p5, kinds[k], &s5, err, sizeof err);
+        rwy_engine_advance(e, 300);
+        rwy_metrics m;
+        rwy_engine_metrics(e, 0, 300, &m);
+        CHECK(m.n_si == 4 && m.n_downwind == 2 && m.n_merged == 0 &&
+                  m.throughput == 48 && m.immediate_fraction == 0 &&
+                  isnan(m.mean_hold),
+              "horizon metrics: si %llu dw %llu merged %llu thr %g imm %g hold %g",
+              (unsigned long long)m.n_si, (unsigned long long)m.n_downwind,
+              (unsigned long long)m.n_merged, m.throughput, m.immediate_fraction,
+              m.mean_hold);
+        rwy_engine_free(e);
+    }
+
+    /* 6. Cleared before the horizon, merging after it: immediate, but
+     * neither a merge nor a holding time within (0, T]. */
+    rwy_script s6 = { .dw = (const double[]){ 250 }, .n_dw = 1 };
+    rwy_engine *e = rwy_engine_new_script(&p5, RWY_ENGINE_EVENT, &s6, NULL, 0);
+    rwy_engine_advance(e, 300);
+    rwy_metrics m;
+    rwy_engine_metrics(e, 0, 300, &m);
+    CHECK(m.n_downwind == 1 && m.n_immediate == 1 && m.n_merged == 0 &&
+              m.immediate_fraction == 1 && isnan(m.mean_hold) && m.throughput == 0,
+          "merge after the horizon counted wrongly");
+    CHECK(rwy_aircraft_phase(rwy_engine_aircraft(e, RWY_DW, 0), 300) ==
+              RWY_PH_TURNING, "phase at 300 should be turning");
+    rwy_engine_free(e);
+}
+
+/* ---- the two engines, draw for draw -------------------------------------- */
+
+static bool same_records(rwy_engine *a, rwy_engine *b, const char *what)
+{
+    for (int s = 0; s < 2; s++) {
+        size_t n = rwy_engine_count(a, (rwy_stream)s);
+        if (n != rwy_engine_count(b, (rwy_stream)s)) {
+            CHECK(0, "%s: %zu vs %zu aircraft in stream %d", what, n,
+                  rwy_engine_count(b, (rwy_stream)s), s);
+            return false;
+        }
+        for (size_t i = 0; i < n; i++) {
+            const rwy_aircraft *x = rwy_engine_aircraft(a, (rwy_stream)s, i);
+            const rwy_aircraft *y = rwy_engine_aircraft(b, (rwy_stream)s, i);
+            bool eq = x->t_entry == y->t_entry && x->merged == y->merged &&
+                      x->immediate == y->immediate && x->attempts == y->attempts &&
+                      (!x->merged || x->t_merge == y->t_merge) &&
+                      (s == RWY_SI || !x->merged || x->t_turn == y->t_turn);
+            if (!eq) {
+                CHECK(0, "%s: stream %d aircraft %zu differs: entry %.6f/%.6f "
+                      "turn %.6f/%.6f att %u/%u", what, s, i + 1, x->t_entry,
+                      y->t_entry, x->t_turn, y->t_turn, x->attempts, y->attempts);
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
+static void test_draw_for_draw(void)
+{
+    struct { rwy_mode mode; double pa, lsi, ldw, tau_sd, mu; } pts[] = {
+        { RWY_MODE_DATALINK, 0.5, 60, 30, 1, 1 },
+        { RWY_MODE_DATALINK, 0.8, 200, 100, 1, 0.2 },
+        { RWY_MODE_DATALINK, 1.0, 30, 3000, 1, 1 },
+        { RWY_MODE_VOICE, 0.6, 60, 30, 0, 1 },
+        { RWY_MODE_VOICE, 0.9, 20, 200, 0, 0.5 },
+    };
+    int equal = 0, total = 0;
+    for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
+        rwy_params p;
+        rwy_params_default(&p);
+        p.mode = pts[k].mode;
+        p.pa = pts[k].pa;
+        p.lambda_si = pts[k].lsi;
+        p.lambda_dw = pts[k].ldw;
+        p.tau_sd = pts[k].tau_sd;
+        p.mu_on = pts[k].mu;
+        for (uint64_t rep = 0; rep < 40; rep++) {
+            rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_STEP, 77, rep, NULL, 0);
+            rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 77, rep, NULL, 0);
+            rwy_engine_advance(a, p.horizon);
+            rwy_engine_advance(b, p.horizon);
+            char what[96];
+            snprintf(what, sizeof what, "point %zu rep %llu", k,
+                     (unsigned long long)rep);
+            equal += same_records(a, b, what);
+            total++;
+            rwy_engine_free(a);
+            rwy_engine_free(b);
+        }
+    }
+    printf("draw for draw: %d of %d replications identical\n", equal, total);
+}
+
+/* ---- chunked advances ------------------------------------------------------- */
+
+static void test_chunks(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.pa = 0.7;
+    p.lambda_dw = 40;
+    for (int open = 0; open < 2; open++) {
+        rwy_params q = p;
+        if (open)
+            q.horizon = INFINITY;
+        double end = open ? 7200 : p.horizon;
+        for (int k = 0; k < 2; k++) {
+            rwy_engine *a = rwy_engine_new(&q, kinds[k], 5, 3, NULL, 0);
+            rwy_engine *b = rwy_engine_new(&q, kinds[k], 5, 3, NULL, 0);
+            rwy_engine_advance(a, end);
+            /* uneven chunks, some shorter than dt */
+            double t = 0;
+            for (int i = 0; t < end; i++) {
+                t = fmin(end, t + (i % 7 == 0 ? 0.03 : 0.7 + (i % 13)));
+                rwy_engine_advance(b, t);
+            }
+            char what[64];
+            snprintf(what, sizeof what, "chunks %s %s", open ? "open" : "finite",
+                     rwy_engine_kind_name(kinds[k]));
+            same_records(a, b, what);
+            rwy_metrics ma, mb;
+            rwy_engine_metrics(a, 0, end, &ma);
+            rwy_engine_metrics(b, 0, end, &mb);
+            CHECK(ma.n_merged == mb.n_merged && ma.n_merged > 0,
+                  "%s: merged %llu vs %llu", what,
+                  (unsigned long long)ma.n_merged, (unsigned long long)mb.n_merged);
+            rwy_engine_free(a);
+            rwy_engine_free(b);
+        }
+    }
+    /* an open horizon runs past an hour and keeps merging */
+    rwy_params q = p;
+    q.horizon = INFINITY;
+    rwy_engine *e = rwy_engine_new(&q, RWY_ENGINE_EVENT, 5, 0, NULL, 0);
+    rwy_engine_advance(e, 10 * 3600.0);
+    rwy_metrics m;
+    rwy_engine_metrics(e, 9 * 3600.0, 10 * 3600.0, &m);
+    CHECK(m.n_merged > 0 && m.n_si > 10, "open horizon: hour 10 has %llu merges",
+          (unsigned long long)m.n_merged);
+    CHECK(rwy_engine_advance(e, 5.0) == RWY_EINVAL, "advancing backwards accepted");
+    rwy_engine_free(e);
+}
+
+/* ---- parameters changed mid-run ------------------------------------------- */
+
+static void test_param_change(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.horizon = 7200;
+    const double t0 = 3600;
+    const int reps = 200;
+    double n_after = 0, eta_sum = 0, up_sum = 0;
+    long eta_n = 0, up_n = 0;
+    int past_kept = 0, si_kept = 0;
+    for (int r = 0; r < reps; r++) {
+        rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_EVENT, 9, (uint64_t)r, NULL, 0);
+        rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 9, (uint64_t)r, NULL, 0);
+        rwy_engine_advance(a, p.horizon);
+        rwy_engine_advance(b, t0);
+        rwy_params q = p;
+        q.lambda_dw = 120;   /* beta_DW 11.8 -> 38.3 /h */
+        q.pa = 0.5;
+        char err[200];
+        CHECK(rwy_engine_set_params(b, &q, err, sizeof err) == RWY_OK, "%s", err);
+        for (double t = t0 + 0.5; t < p.horizon; t += 9.7) {
+            up_sum += rwy_engine_link_up(b, t);
+            up_n++;
+        }
+        rwy_engine_advance(b, p.horizon);
+        /* before t0: every entry and every clearance before t0 unchanged */
+        bool kept = true;
+        for (size_t i = 0; i < rwy_engine_count(b, RWY_DW); i++) {
+            const rwy_aircraft *y = rwy_engine_aircraft(b, RWY_DW, i);
+            if (y->t_entry > t0)
+                break;
+            const rwy_aircraft *x = rwy_engine_aircraft(a, RWY_DW, i);
+            kept &= x->t_entry == y->t_entry;
+            if (x->merged && x->t_clear <= t0)
+                kept &= y->merged && y->t_turn == x->t_turn;
+        }
+        past_kept += kept;
+        /* straight-in traffic has its own stream: untouched */
+        bool si = rwy_engine_count(a, RWY_SI) == rwy_engine_count(b, RWY_SI);
+        for (size_t i = 0; si && i < rwy_engine_count(a, RWY_SI); i++)
+            si = rwy_engine_aircraft(a, RWY_SI, i)->t_entry ==
+                 rwy_engine_aircraft(b, RWY_SI, i)->t_entry;
+        si_kept += si;
+        rwy_metrics m;
+        rwy_engine_metrics(b, t0, p.horizon, &m);
+        n_after += (double)m.n_downwind;
+        rwy_engine_free(a);
+        rwy_engine_free(b);
+
+        /* Pilot delays drawn after a change follow it.  Sparse traffic, so
+         * hardly a final check fails and the clearances that merged show
+         * the law of eta unselected. */
+        rwy_params s = p;
+        s.lambda_si = 2;
+        s.lambda_dw = 10;
+        rwy_engine *c = rwy_engine_new(&s, RWY_ENGINE_EVENT, 10, (uint64_t)r, NULL, 0);
+        rwy_engine_advance(c, t0);
+        s.pilot_mean = 12;
+        rwy_engine_set_params(c, &s, NULL, 0);
+        rwy_engine_advance(c, s.horizon);
+        for (size_t i = 0; i < rwy_engine_count(c, RWY_DW); i++) {
+            const rwy_aircraft *y = rwy_engine_aircraft(c, RWY_DW, i);
+            if (y->merged && y->t_clear > t0) {
+                eta_sum += y->t_turn - y->t_clear - s.latency;
+                eta_n++;
+            }
+        }
+        rwy_engine_free(c);
+    }
+    CHECK(past_kept == reps, "a change rewrote the past in %d of %d runs",
+          reps - past_kept, reps);
+    CHECK(si_kept == reps, "a downwind change moved straight-in slots (%d of %d)",
+          reps - si_kept, reps);
+    /* Entries after t0 follow the new rate: renewal count over 3600 s with
+     * beta = 38.3 /h, about one arrival lost at the change. */
+    double beta = rwy_beta_from_lambda(120, p.tsep);
+    double mean_after = n_after / reps;
+    CHECK(fabs(mean_after - beta) < 1.5, "entries after the change: %.2f per hour, "
+          "new beta %.2f", mean_after, beta);
+    /* pilot delays after t0: Gamma(mean 12, shape 4), sd 6 */
+    double eta_mean = eta_sum / (double)eta_n;
+    CHECK(fabs(eta_mean - 12) < 5 * 6 / sqrt((double)eta_n),
+          "pilot delay after the change %.3f (n %ld), want 12", eta_mean, eta_n);
+    /* up fraction of P_A 0.5 at instants 9.7 s apart: close to binomial */
+    double up = up_sum / (double)up_n;
+    printf("after a change at %g s: downwind %.2f per hour (beta %.2f), pilot "
+           "delay %.3f s (n %ld, want 12), link up %.4f (want 0.5)\n", t0,
+           mean_after, beta, eta_mean, eta_n, up);
+    CHECK(fabs(up - 0.5) < 5 * sqrt(0.25 / (double)up_n),
+          "link up fraction after the change %.4f (n %ld)", up, up_n);
+
+    /* straight-in rate change: the visible part of final stays */
+    rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_EVENT, 4, 0, NULL, 0);
+    rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 4, 0, NULL, 0);
+    rwy_engine_advance(a, p.horizon);
+    rwy_engine_advance(b, t0);
+    rwy_params q = p;
+    q.lambda_si = 600;
+    rwy_engine_set_params(b, &q, NULL, 0);
+    rwy_engine_advance(b, p.horizon);
+    double vis = p.tbase + 2 * p.tsep;
+    bool kept = true;
+    size_t i = 0;
+    for (; i < rwy_engine_count(a, RWY_SI); i++) {
+        const rwy_aircraft *x = rwy_engine_aircraft(a, RWY_SI, i);
+        if (x->t_entry > t0 + vis)
+            break;
+        kept &= x->t_entry == rwy_engine_aircraft(b, RWY_SI, i)->t_entry;
+    }
+    CHECK(kept, "straight-in slots within T_base + 2 T_sep of the change moved");
+    rwy_metrics ma, mb;
+    rwy_engine_metrics(a, t0 + vis, p.horizon, &ma);
+    rwy_engine_metrics(b, t0 + vis, p.horizon, &mb);
+    CHECK(mb.n_si > ma.n_si + 10, "straight-in rate change had no effect (%llu vs %llu)",
+          (unsigned long long)mb.n_si, (unsigned long long)ma.n_si);
+    /* structural parameters are refused */
+    q.tsep = 70;
+    char err[200] = "";
+    CHECK(rwy_engine_set_params(b, &q, err, sizeof err) == RWY_EINVAL &&
+              strstr(err, "tsep"), "changing tsep mid-run: '%s'", err);
+    q = p;
+    q.pa = 2;
+    CHECK(rwy_engine_set_params(b, &q, err, sizeof err) == RWY_EINVAL,
+          "P_A 2 accepted mid-run");
+    rwy_engine_free(a);
+    rwy_engine_free(b);
+}
+
+/* ---- reproducibility ----------------------------------------------------------- */
+
+static void test_reproducible(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.pa = 0.6;
+    rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_EVENT, 123, 7, NULL, 0);
+    rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 99, 0, NULL, 0);
+    rwy_engine_advance(a, p.horizon);
+    rwy_engine_advance(b, 1000);
+    rwy_engine_reset(b, 123, 7);  /* reuse after another run */
+    rwy_engine_advance(b, p.horizon);
+    CHECK(same_records(a, b, "reset"), "reset does not reproduce the run");
+    rwy_engine_free(a);
+    rwy_engine_free(b);
+
+    /* threads: replication r is the same whoever runs it */
+    enum { R = 64 };
+    rwy_metrics m1[R], m2[R], m3[R - 10];
+    CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 8, 0, R, 1, m1, NULL, 0) == 0, "1 thread");
+    CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 8, 0, R, 3, m2, NULL, 0) == 0, "3 threads");
+    CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 8, 10, R - 10, 2, m3, NULL, 0) == 0,
+          "offset");
+    CHECK(memcmp(m1, m2, sizeof m1) == 0, "results depend on the thread count");
+    CHECK(memcmp(m1 + 10, m3, sizeof m3) == 0, "replication 10 depends on its neighbours");
+    rwy_metrics m4[R];
+    rwy_replicate(&p, RWY_ENGINE_EVENT, 9, 0, R, 2, m4, NULL, 0);
+    CHECK(memcmp(m1, m4, sizeof m1) != 0, "the seed does not matter");
+}
+
+int main(void)
+{
+    rwy_lib_init();
+    test_hand_worked();
+    test_draw_for_draw();
+    test_chunks();
+    test_param_change();
+    test_reproducible();
+    return tl_done();
+}

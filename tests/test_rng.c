@@ -1,0 +1,271 @@
+/* test_rng.c: the model's distributions against GSL's CDFs, and stream
+ * seeding.
+ *
+ * Every sample is drawn from a fixed seed (given below), so the outcome is
+ * the same on every run.  Moments are checked within 5 standard errors,
+ * goodness of fit (Kolmogorov-Smirnov against the CDF, chi-squared in 50
+ * equiprobable bins) at p > 1e-3.  Each law also gets a negative control: the
+ * same sample against a slightly wrong law must be rejected (p < 1e-6), so
+ * the tests have the power they claim.
+ */
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/rng.h"
+#include "testlib.h"
+
+#define N 200000
+#define BINS 50
+
+static double x[N];
+
+/* ---- reference laws, computed from GSL's CDFs only ------------------------ */
+
+typedef struct shexp { double shift, mean; } shexp;
+static double shexp_cdf(double v, const void *c)
+{
+    const shexp *s = c;
+    return v < s->shift ? 0 : gsl_cdf_exponential_P(v - s->shift, s->mean);
+}
+static double shexp_q(double p, const void *c)
+{
+    const shexp *s = c;
+    return s->shift + gsl_cdf_exponential_Pinv(p, s->mean);
+}
+
+typedef struct gam { double shape, scale; } gam;
+static double gam_cdf(double v, const void *c)
+{
+    const gam *g = c;
+    return gsl_cdf_gamma_P(v, g->shape, g->scale);
+}
+static double gam_q(double p, const void *c)
+{
+    const gam *g = c;
+    return gsl_cdf_gamma_Pinv(p, g->shape, g->scale);
+}
+
+/* Truncated normal from the normal CDF directly, not rwy_truncnorm_cdf(). */
+typedef struct tn { double mu, sigma, a, b; } tn;
+static double tn_cdf(double v, const void *c)
+{
+    const tn *t = c;
+    if (v <= t->a)
+        return 0;
+    if (v >= t->b)
+        return 1;
+    double pa = gsl_cdf_gaussian_P(t->a - t->mu, t->sigma);
+    double pb = gsl_cdf_gaussian_P(t->b - t->mu, t->sigma);
+    return (gsl_cdf_gaussian_P(v - t->mu, t->sigma) - pa) / (pb - pa);
+}
+static double tn_q(double p, const void *c)
+{
+    /* bisection on tn_cdf: independent of the sampler's inversion */
+    const tn *t = c;
+    double lo = t->a, hi = t->b;
+    for (int i = 0; i < 200; i++) {
+        double mid = 0.5 * (lo + hi);
+        if (tn_cdf(mid, c) < p)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+static void tn_moments(const tn *t, double *mean, double *var)
+{
+    double al = (t->a - t->mu) / t->sigma, be = (t->b - t->mu) / t->sigma;
+    double z = gsl_cdf_ugaussian_P(be) - gsl_cdf_ugaussian_P(al);
+    double pa = gsl_ran_ugaussian_pdf(al), pb = gsl_ran_ugaussian_pdf(be);
+    *mean = t->mu + t->sigma * (pa - pb) / z;
+    *var = t->sigma * t->sigma *
+           (1 + (al * pa - be * pb) / z - ((pa - pb) / z) * ((pa - pb) / z));
+}
+
+/* ---- helpers -------------------------------------------------------------------- */
+
+static void check_fit(const char *what, double (*cdf)(double, const void *),
+                      double (*q)(double, const void *), const void *ctx)
+{
+    double stat, d;
+    double pc = tl_chisq(x, N, q, ctx, BINS, &stat);
+    CHECK(pc > 1e-3, "%s: chi-squared %.1f on %d dof, p = %.2g", what, stat,
+          BINS - 1, pc);
+    double *copy = malloc(N * sizeof *copy);
+    memcpy(copy, x, N * sizeof *copy);
+    double pk = tl_ks1(copy, N, cdf, ctx, &d);
+    CHECK(pk > 1e-3, "%s: KS D = %.5f, p = %.2g", what, d, pk);
+    free(copy);
+}
+
+static void check_rejects(const char *what, double (*cdf)(double, const void *),
+                          const void *ctx)
+{
+    double *copy = malloc(N * sizeof *copy);
+    memcpy(copy, x, N * sizeof *copy);
+    double d, p = tl_ks1(copy, N, cdf, ctx, &d);
+    CHECK(p < 1e-6, "%s: a wrong law was not rejected (KS D = %.5f, p = %.2g)",
+          what, d, p);
+    free(copy);
+}
+
+static void check_moments(const char *what, double mean, double var,
+                          double mu4_over_var2)
+{
+    double m = tl_mean(x, N), v = tl_var(x, N);
+    double se_m = sqrt(var / N), se_v = var * sqrt((mu4_over_var2 - 1) / N);
+    CHECK(fabs(m - mean) < 5 * se_m, "%s: mean %.5f, expected %.5f (se %.2g)",
+          what, m, mean, se_m);
+    CHECK(fabs(v - var) < 5 * se_v, "%s: variance %.5f, expected %.5f (se %.2g)",
+          what, v, var, se_v);
+}
+
+static gsl_rng *seeded(unsigned long s)
+{
+    gsl_rng *r = rwy_rng_new();
+    gsl_rng_set(r, s);
+    return r;
+}
+
+/* ---- the laws ------------------------------------------------------------------- */
+
+static void test_shifted_exponential(void)
+{
+    /* H = T_sep + Exp(Lambda), T_sep 64 s, Lambda 60 /h: seed 11 */
+    gsl_rng *r = seeded(11);
+    const double rate = 60.0 / 3600.0;
+    double mn = INFINITY;
+    for (size_t i = 0; i < N; i++) {
+        x[i] = rwy_rand_shifted_exp(r, 64, rate);
+        mn = fmin(mn, x[i]);
+    }
+    CHECK(mn >= 64, "shifted exponential below its shift: %g", mn);
+    /* Exp: variance m^2, fourth central moment 9 m^4 */
+    check_moments("shifted exp", 64 + 1 / rate, 1 / (rate * rate), 9);
+    shexp ok = { 64, 1 / rate }, bad = { 64, 1.02 / rate };
+    check_fit("shifted exp", shexp_cdf, shexp_q, &ok);
+    check_rejects("shifted exp vs mean +2%", shexp_cdf, &bad);
+    gsl_rng_free(r);
+}
+
+static void test_gamma(void)
+{
+    /* eta ~ Gamma(shape 4, mean 5 s): seed 12 */
+    gsl_rng *r = seeded(12);
+    for (size_t i = 0; i < N; i++)
+        x[i] = rwy_rand_gamma_mean(r, 5, 4);
+    double k = 4, th = 5.0 / 4;
+    /* Gamma: mu4 / var^2 = 3 + 6 / k */
+    check_moments("gamma", k * th, k * th * th, 3 + 6 / k);
+    gam ok = { k, th }, bad = { 4.2, 5.0 / 4.2 };
+    check_fit("gamma", gam_cdf, gam_q, &ok);
+    check_rejects("gamma vs shape 4.2 (same mean)", gam_cdf, &bad);
+    /* mean 0: no delay at all */
+    CHECK(rwy_rand_gamma_mean(r, 0, 4) == 0, "gamma with mean 0 is not 0");
+    gsl_rng_free(r);
+}
+
+static void test_truncnorm_case(const char *what, tn t, unsigned long seed,
+                                int want_reject)
+{
+    gsl_rng *r = seeded(seed);
+    rwy_truncnorm s;
+    CHECK(rwy_truncnorm_init(&s, t.mu, t.sigma, t.a, t.b) == 0, "%s: init", what);
+    CHECK(s.reject == want_reject, "%s: method %d, expected %d", what, s.reject,
+          want_reject);
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < N; i++) {
+        x[i] = rwy_truncnorm_draw(&s, r);
+        lo = fmin(lo, x[i]);
+        hi = fmax(hi, x[i]);
+    }
+    CHECK(lo >= t.a && hi <= t.b, "%s: draws outside [%g, %g]: [%g, %g]", what,
+          t.a, t.b, lo, hi);
+    double mean, var;
+    tn_moments(&t, &mean, &var);
+    CHECK(fabs(rwy_truncnorm_mean(&s) - mean) < 1e-9 * (1 + fabs(mean)),
+          "%s: rwy_truncnorm_mean %.12g, expected %.12g", what,
+          rwy_truncnorm_mean(&s), mean);
+    /* Bounded law: mu4/var^2 is at most that of two points, about 1/p(1-p);
+     * 6 is a safe bound for these shapes. */
+    check_moments(what, mean, var, 6);
+    check_fit(what, tn_cdf, tn_q, &t);
+    /* wrong by a location shift of 2% of its standard deviation */
+    double shift = 0.02 * sqrt(var);
+    tn bad = { t.mu + shift, t.sigma, t.a + shift, t.b + shift };
+    check_rejects(what, tn_cdf, &bad);
+    for (double v = t.a; v <= t.b; v += (t.b - t.a) / 37)
+        CHECK(fabs(rwy_truncnorm_cdf(&s, v) - tn_cdf(v, &t)) < 1e-9,
+              "%s: cdf at %g: %.12g vs %.12g", what, v, rwy_truncnorm_cdf(&s, v),
+              tn_cdf(v, &t));
+    gsl_rng_free(r);
+}
+
+static void test_truncnorm(void)
+{
+    /* the voice default: rejection; seed 13 */
+    test_truncnorm_case("TN(4,1;[2,7])", (tn){ 4, 1, 2, 7 }, 13, 1);
+    /* low mass, by inversion: upper tail, lower tail, two-sided; seeds 14-16 */
+    test_truncnorm_case("TN(4,1;[6,9])", (tn){ 4, 1, 6, 9 }, 14, 0);
+    test_truncnorm_case("TN(0,1;[-5,-2.5])", (tn){ 0, 1, -5, -2.5 }, 15, 0);
+    test_truncnorm_case("TN(4,3;[3.5,4.2])", (tn){ 4, 3, 3.5, 4.2 }, 16, 0);
+
+    rwy_truncnorm s;
+    gsl_rng *r = seeded(17);
+    CHECK(rwy_truncnorm_init(&s, 4, 0, 2, 7) == 0 && rwy_truncnorm_draw(&s, r) == 4,
+          "sd 0 is the constant mean");
+    CHECK(rwy_truncnorm_init(&s, 4, 1, 3, 3) == 0 && rwy_truncnorm_draw(&s, r) == 3,
+          "a == b is the constant bound");
+    CHECK(rwy_truncnorm_init(&s, 4, 1, 7, 2) != 0, "a > b accepted");
+    CHECK(rwy_truncnorm_init(&s, 4, 0, 5, 7) != 0, "constant outside bounds accepted");
+    CHECK(rwy_truncnorm_init(&s, 0, 1, 100, 101) != 0, "massless interval accepted");
+    gsl_rng_free(r);
+}
+
+static int cmp_ul(const void *a, const void *b)
+{
+    unsigned long u = *(const unsigned long *)a, v = *(const unsigned long *)b;
+    return (u > v) - (u < v);
+}
+
+static void test_seeds(void)
+{
+    /* distinct 32-bit seeds for every (rep, source) of a run */
+    const size_t reps = 200000, n = reps * RWY_RNG_NSTREAMS;
+    unsigned long *s = malloc(n * sizeof *s);
+    for (size_t r = 0; r < reps; r++)
+        for (int k = 0; k < RWY_RNG_NSTREAMS; k++)
+            s[r * RWY_RNG_NSTREAMS + k] = rwy_rng_seed32(42, r, (rwy_rng_source)k);
+    qsort(s, n, sizeof *s, cmp_ul);
+    size_t dup = 0;
+    for (size_t i = 1; i < n; i++)
+        dup += s[i] == s[i - 1];
+    CHECK(dup == 0, "%zu repeated stream seeds among %zu", dup, n);
+    CHECK(s[n - 1] <= 0xffffffffUL, "seed wider than 32 bits");
+    CHECK(rwy_rng_seed32(7, 3, RWY_RNG_TAU) == rwy_rng_seed32(7, 3, RWY_RNG_TAU),
+          "seeding is not a function");
+    CHECK(rwy_rng_seed32(7, 3, RWY_RNG_TAU) != rwy_rng_seed32(8, 3, RWY_RNG_TAU),
+          "the user seed does not matter");
+    free(s);
+}
+
+static void test_ks_reference(void)
+{
+    /* the Kolmogorov law's 5% point is 1.3581 / sqrt(n) */
+    double p = tl_ks_p(1.3581 / sqrt(1e6), 1e6);
+    CHECK(fabs(p - 0.05) < 0.002, "KS p at the 5%% point: %g", p);
+}
+
+int main(void)
+{
+    rwy_lib_init();
+    test_ks_reference();
+    test_shifted_exponential();
+    test_gamma();
+    test_truncnorm();
+    test_seeds();
+    return tl_done();
+}

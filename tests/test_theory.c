@@ -1,0 +1,140 @@
+/* test_theory.c: the simulation against the appendix's closed forms.
+ *
+ * All runs use the ideal setting (P_A 1, no latency, no pilot delay, no
+ * message time) and the event engine (equal in law to the oracle, see
+ * test_equiv.c).
+ *
+ * 1. Saturation throughput: downwind traffic at Lambda_DW 1e6 /h keeps the
+ *    queue full; over 20 replications of 25 h (500 h) the throughput must be
+ *    within 2% of beta_max at beta_SI 10, 20, 30, 40 /h; below saturation it
+ *    must be within 2% of beta_SI + beta_DW.
+ * 2. Immediate turns at sparse downwind traffic (Lambda_DW 0.05 /h): the
+ *    pooled fraction over 400 replications of 2000 h (about 40,000 downwind
+ *    aircraft) must be within 4 binomial standard errors plus the bias
+ *    bound of the interaction between downwind aircraft,
+ *    beta_DW * 2 T_sep * f, of exp(-L T_sep) / (1 + L T_sep).
+ * Sensitivity: the same data must fail against the closed forms at
+ * T_sep 67 s instead of 64 s, so the tolerances are tight enough to matter.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "../src/replicate.h"
+#include "../src/rng.h"
+#include "../src/theory.h"
+#include "testlib.h"
+
+static rwy_params ideal(double beta_si, double lambda_dw, double horizon)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    p.lambda_si = rwy_lambda_from_beta(beta_si, p.tsep);
+    p.lambda_dw = lambda_dw;
+    p.horizon = horizon;
+    return p;
+}
+
+static void batch(const rwy_params *p, uint64_t seed, uint64_t reps, rwy_batch *b)
+{
+    rwy_metrics *m = calloc(reps, sizeof *m);
+    char err[200];
+    CHECK(rwy_replicate(p, RWY_ENGINE_EVENT, seed, 0, reps, 2, m, err, sizeof err)
+              == 0, "replicate: %s", err);
+    rwy_batch_summarise(m, reps, b);
+    free(m);
+}
+
+static void test_closed_forms(void)
+{
+    /* beta_max two ways: the appendix's Lambda form and its beta form */
+    for (double beta = 2; beta < 56; beta += 3.7) {
+        double L = rwy_lambda_from_beta(beta, 64) / 3600.0;
+        double lam_form = 3600.0 / ((1 - exp(-L * 64)) * (64 + 1 / L));
+        double got = rwy_theory_beta_max(beta, 64);
+        CHECK(fabs(got - lam_form) < 1e-9 * lam_form, "beta_max(%g) %.12g vs %.12g",
+              beta, got, lam_form);
+        CHECK(got > beta && got < 3600.0 / 64, "beta_max(%g) = %g out of bounds",
+              beta, got);
+    }
+    /* by hand: beta_SI 28 /h, 1/Lambda = 3600/28 - 64 = 64.571 s,
+     * 28 / (1 - exp(-64 / 64.571)) = 44.5257 /h */
+    CHECK(fabs(rwy_theory_beta_max(28, 64) - 44.5257) < 1e-4, "beta_max(28) = %.4f",
+          rwy_theory_beta_max(28, 64));
+    CHECK(isnan(rwy_theory_beta_max(56.25, 64)), "beta at 1/T_sep accepted");
+    CHECK(fabs(rwy_theory_immediate_sparse(60, 64) - exp(-64.0 / 60) / (1 + 64.0 / 60))
+              < 1e-15, "immediate closed form");
+    CHECK(fabs(rwy_lambda_from_beta(rwy_beta_from_lambda(123, 64), 64) - 123) < 1e-9,
+          "lambda <-> beta");
+}
+
+static void test_saturation(void)
+{
+    static const double betas[] = { 10, 20, 30, 40 };
+    for (size_t i = 0; i < 4; i++) {
+        rwy_params p = ideal(betas[i], 1e6, 25 * 3600.0);
+        rwy_batch b;
+        batch(&p, 500 + i, 20, &b);
+        double want = rwy_theory_beta_max(betas[i], 64);
+        double rel = b.throughput.mean / want - 1;
+        printf("saturation beta_SI %4.1f: throughput %.3f /h, beta_max %.3f /h "
+               "(%+.2f%%)\n", betas[i], b.throughput.mean, want, 100 * rel);
+        CHECK(fabs(rel) < 0.02, "beta_SI %g: throughput %.3f vs beta_max %.3f",
+              betas[i], b.throughput.mean, want);
+        double wrong = rwy_theory_beta_max(rwy_beta_from_lambda(p.lambda_si, 67), 67);
+        CHECK(fabs(b.throughput.mean / wrong - 1) > 0.02,
+              "beta_SI %g: T_sep 67 s passes too (%.3f vs %.3f)", betas[i],
+              b.throughput.mean, wrong);
+    }
+    /* unsaturated: throughput is the demand */
+    static const double pts[][2] = { { 20, 10 }, { 10, 25 }, { 30, 8 } };
+    for (size_t i = 0; i < 3; i++) {
+        double bdw = pts[i][1];
+        rwy_params p = ideal(pts[i][0], rwy_lambda_from_beta(bdw, 64), 25 * 3600.0);
+        rwy_batch b;
+        batch(&p, 600 + i, 20, &b);
+        double want = rwy_theory_throughput(pts[i][0], bdw, 64);
+        CHECK(want < rwy_theory_beta_max(pts[i][0], 64), "point %zu saturated", i);
+        double rel = b.throughput.mean / want - 1;
+        printf("below saturation %4.1f + %4.1f: throughput %.3f /h (%+.2f%%)\n",
+               pts[i][0], bdw, b.throughput.mean, 100 * rel);
+        CHECK(fabs(rel) < 0.02, "beta %g + %g: throughput %.3f vs %.3f", pts[i][0],
+              bdw, b.throughput.mean, want);
+    }
+}
+
+static void test_immediate(void)
+{
+    static const double lsi[] = { 20, 60, 200 };
+    const double ldw = 0.05, tsep = 64;
+    for (size_t i = 0; i < 3; i++) {
+        rwy_params p = ideal(1, ldw, 2000 * 3600.0);
+        p.lambda_si = lsi[i];
+        rwy_batch b;
+        batch(&p, 700 + i, 400, &b);
+        double f = (double)b.n_immediate / (double)b.n_downwind;
+        double want = rwy_theory_immediate_sparse(lsi[i], tsep);
+        double se = sqrt(want * (1 - want) / (double)b.n_downwind);
+        double bias = rwy_beta_from_lambda(ldw, tsep) / 3600.0 * 2 * tsep * want;
+        printf("immediate Lambda_SI %5.1f: %.4f of %llu, closed form %.4f "
+               "(se %.4f, bias bound %.4f)\n", lsi[i], f,
+               (unsigned long long)b.n_downwind, want, se, bias);
+        CHECK(fabs(f - want) < 4 * se + bias, "Lambda_SI %g: immediate %.4f vs %.4f",
+              lsi[i], f, want);
+        double wrong = rwy_theory_immediate_sparse(lsi[i], 67);
+        if (i < 2)  /* at 200 /h both are near 0 */
+            CHECK(fabs(f - wrong) > 4 * se + bias,
+                  "Lambda_SI %g: T_sep 67 s passes too (%.4f vs %.4f)", lsi[i], f,
+                  wrong);
+    }
+}
+
+int main(void)
+{
+    rwy_lib_init();
+    test_closed_forms();
+    test_saturation();
+    test_immediate();
+    return tl_done();
+}

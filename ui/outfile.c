@@ -1,0 +1,147 @@
+/* outfile.c: write to a temporary name, rename when complete. */
+#include "outfile.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Temporary names to remove on a fatal signal.  Written before the signal
+ * handler can see them, read only by it. */
+#define MAX_TMP 8
+static char *volatile tmp_table[MAX_TMP];
+static volatile sig_atomic_t handlers_installed;
+
+static void on_fatal_signal(int sig)
+{
+    for (int i = 0; i < MAX_TMP; i++)
+        if (tmp_table[i])
+            unlink(tmp_table[i]);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void install_handlers(void)
+{
+    if (handlers_installed)
+        return;
+    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        struct sigaction sa = { .sa_handler = on_fatal_signal };
+        sigemptyset(&sa.sa_mask);
+        struct sigaction old;
+        /* Leave a signal alone if the program handles it itself. */
+        if (sigaction(sigs[i], NULL, &old) == 0 && old.sa_handler == SIG_DFL)
+            sigaction(sigs[i], &sa, NULL);
+    }
+    handlers_installed = 1;
+}
+
+static int table_add(char *tmp)
+{
+    for (int i = 0; i < MAX_TMP; i++)
+        if (!tmp_table[i]) {
+            tmp_table[i] = tmp;
+            return i;
+        }
+    return -1;
+}
+
+static void table_remove(int slot)
+{
+    if (slot >= 0)
+        tmp_table[slot] = NULL;
+}
+
+int rwy_outfile_open(rwy_outfile *o, const char *path, char *err, size_t errlen)
+{
+    *o = (rwy_outfile){ .slot = -1 };
+    if (!path || strcmp(path, "-") == 0) {
+        o->f = stdout;
+        return 0;
+    }
+    install_handlers();
+    const char *slash = strrchr(path, '/');
+    size_t dirlen = slash ? (size_t)(slash - path + 1) : 0;
+    const char *base = path + dirlen;
+    if (!*base) {
+        snprintf(err, errlen, "%s: is a directory", path);
+        return -1;
+    }
+    o->path = strdup(path);
+    o->tmp = malloc(strlen(path) + 16);
+    if (!o->path || !o->tmp) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        goto fail;
+    }
+    sprintf(o->tmp, "%.*s.%s.XXXXXX", (int)dirlen, path, base);
+    int fd = mkstemp(o->tmp);
+    if (fd < 0) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        goto fail;
+    }
+    o->slot = table_add(o->tmp);
+    /* mkstemp makes 0600; a finished file gets the usual umask mode. */
+    mode_t um = umask(0);
+    umask(um);
+    if (fchmod(fd, 0666 & ~um) != 0 || !(o->f = fdopen(fd, "w"))) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        close(fd);
+        unlink(o->tmp);
+        table_remove(o->slot);
+        goto fail;
+    }
+    return 0;
+fail:
+    free(o->path);
+    free(o->tmp);
+    *o = (rwy_outfile){ .slot = -1 };
+    return -1;
+}
+
+int rwy_outfile_commit(rwy_outfile *o, char *err, size_t errlen)
+{
+    if (!o->path) {
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            snprintf(err, errlen, "standard output: %s", strerror(errno));
+            return -1;
+        }
+        return 0;
+    }
+    int rc = 0;
+    if (ferror(o->f) || fflush(o->f) != 0 || fsync(fileno(o->f)) != 0) {
+        snprintf(err, errlen, "%s: %s", o->path, strerror(errno ? errno : EIO));
+        rc = -1;
+    }
+    if (fclose(o->f) != 0 && rc == 0) {
+        snprintf(err, errlen, "%s: %s", o->path, strerror(errno));
+        rc = -1;
+    }
+    o->f = NULL;
+    if (rc == 0 && rename(o->tmp, o->path) != 0) {
+        snprintf(err, errlen, "%s: %s", o->path, strerror(errno));
+        rc = -1;
+    }
+    if (rc != 0)
+        unlink(o->tmp);
+    table_remove(o->slot);
+    free(o->path);
+    free(o->tmp);
+    *o = (rwy_outfile){ .slot = -1 };
+    return rc;
+}
+
+void rwy_outfile_abort(rwy_outfile *o)
+{
+    if (o->path) {
+        if (o->f)
+            fclose(o->f);
+        unlink(o->tmp);
+        table_remove(o->slot);
+        free(o->path);
+        free(o->tmp);
+    }
+    *o = (rwy_outfile){ .slot = -1 };
+}
