@@ -60,7 +60,7 @@ TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
 	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE;
-EXTRA_DIST = tests/data README.md .ci/run
+EXTRA_DIST = README.md .ci/run render/README.md
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench
