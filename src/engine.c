@@ -351,7 +351,9 @@ int rwy_engine_advance(rwy_engine *e, double t)
         e->cur_started = false;
         rwy_link_forget(&e->link, e->prev_turn - LINK_RETAIN);
     }
-    rwy_link_forget(&e->link, fmin(t, e->cur_started ? e->base : t) - LINK_RETAIN);
+    /* Evaluations resume at the current grid point, never before it. */
+    double next_eval = e->cur_started ? rwy_grid_time(e, e->n) : t;
+    rwy_link_forget(&e->link, fmin(t, next_eval) - LINK_RETAIN);
     e->now = t;
     return RWY_OK;
 }

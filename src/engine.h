@@ -21,7 +21,8 @@
  * rwy_engine_new_script() is not copied and must outlive the engine.
  *
  * Return values: functions returning int give 0 (RWY_OK) on success or a
- * negative RWY_E* code; rwy_strerror() names it.
+ * negative RWY_E* code; rwy_strerror() names it.  After RWY_ENOMEM an engine
+ * may be half-way through a step: reset or free it.
  */
 #ifndef RWY_ENGINE_H
 #define RWY_ENGINE_H

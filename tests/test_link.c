@@ -136,35 +136,33 @@ static void test_closed_interval(void)
     gsl_rng_free(r);
 }
 
+/* Instants in [0, t_end] where two links disagree on the state. */
+static int state_differences(rwy_link *a, rwy_link *b, double t_end)
+{
+    int differ = 0;
+    for (double t = 0; t <= t_end; t += 0.05) {
+        bool ua, ub;
+        double ea, eb;
+        rwy_link_period(a, t, &ua, &ea);
+        rwy_link_period(b, t, &ub, &eb);
+        differ += ua != ub;
+    }
+    return differ;
+}
+
 static void test_rate_change(void)
 {
-    /* Same seed twice; one changes P_A 0.9 -> 0.5 at t = 1000. */
+    /* Same seed twice; one changes P_A 0.9 -> 0.5 at t = 1000, after its
+     * realisation has been generated that far. */
     gsl_rng *ra = seeded(21), *rb = seeded(21);
     rwy_link a = { 0 }, b = { 0 };
     rwy_link_init(&a, 0.9, 1.0, ra);
     rwy_link_init(&b, 0.9, 1.0, rb);
-    int differ = 0;
-    for (double t = 0; t < 1000; t += 0.05) {
-        bool ua, ub;
-        double ea, eb;
-        rwy_link_period(&a, t, &ua, &ea);
-        rwy_link_period(&b, t, &ub, &eb);
-        differ += ua != ub;
-    }
-    CHECK(differ == 0, "identical links differ before the change");
-    bool u_before;
-    double e;
-    rwy_link_period(&b, 1000, &u_before, &e);
+    bool up;
+    double end;
+    rwy_link_period(&b, 1010, &up, &end);
     CHECK(rwy_link_set_rates(&b, 1000, 0.5, 1.0) == 0, "set_rates");
-    /* the past is unchanged */
-    differ = 0;
-    for (double t = 0; t <= 1000; t += 0.05) {
-        bool ua, ub;
-        double ea, eb;
-        rwy_link_period(&a, t, &ua, &ea);
-        rwy_link_period(&b, t, &ub, &eb);
-        differ += ua != ub;
-    }
+    int differ = state_differences(&a, &b, 1000);
     CHECK(differ == 0, "a rate change rewrote the past (%d instants)", differ);
     const double T = 1000 + 2e5;
     double f = up_fraction(&b, 1000, T);
