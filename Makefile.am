@@ -17,7 +17,10 @@ src_librwymodel_a_SOURCES = \
 	src/engine_step.c src/engine_event.c \
 	src/stats.c src/stats.h \
 	src/replicate.c src/replicate.h \
-	src/theory.c src/theory.h
+	src/theory.c src/theory.h \
+	src/sweep.c src/sweep.h \
+	src/sweep_csv.c src/sweep_csv.h \
+	src/analyze.c src/analyze.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the program: a thin main and one file per subcommand ------------------
@@ -25,11 +28,23 @@ bin_PROGRAMS = rwycap
 rwycap_SOURCES = \
 	ui/main.c ui/commands.h \
 	ui/cmd_run.c \
+	ui/cmd_sweep.c \
+	ui/cmd_theory.c \
+	ui/cmd_analyze.c \
+	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
 	ui/report.c ui/report.h
 rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
 rwycap_LDADD = $(MODEL_LIBS) $(INIH_LIBS)
+if HAVE_MPI
+rwycap_SOURCES += ui/mpi.c
+rwycap_CFLAGS += $(MPI_CFLAGS)
+rwycap_LDADD += $(MPI_LIBS)
+else
+rwycap_SOURCES += ui/mpi_none.c
+endif
+EXTRA_rwycap_SOURCES = ui/mpi.c ui/mpi_none.c
 
 dist_man_MANS = man/rwycap.1
 
@@ -41,7 +56,8 @@ check_PROGRAMS = \
 	tests/test_sched \
 	tests/test_engine \
 	tests/test_equiv \
-	tests/test_theory
+	tests/test_theory \
+	tests/test_sweep
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -54,12 +70,16 @@ tests_test_equiv_SOURCES = tests/test_equiv.c $(TEST_LIB)
 tests_test_equiv_LDADD = $(MODEL_LIBS)
 tests_test_theory_SOURCES = tests/test_theory.c $(TEST_LIB)
 tests_test_theory_LDADD = $(MODEL_LIBS)
+tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_LIB)
+tests_test_sweep_LDADD = $(MODEL_LIBS)
 
-dist_check_SCRIPTS = tests/test_cli.sh tests/test_man.sh
+dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_man.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
-	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE;
+	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE; \
+	RWYCAP_MPI='$(with_mpi)'; export RWYCAP_MPI; \
+	MPIRUN='$(MPIRUN)'; export MPIRUN;
 EXTRA_DIST = README.md .ci/run render/README.md
 
 # ---- benchmark (figures, not a test) -----------------------------------------------

@@ -38,6 +38,20 @@ PKG_CHECK_MODULES([PNG], [libpng >= 1.6], [],
   [AC_MSG_ERROR([libpng not found (Debian: libpng-dev)])])
 
 dnl ---- options ----------------------------------------------------------------
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--with-mpi],
+    [build `rwycap sweep` for mpirun with Open MPI (Debian: libopenmpi-dev) @<:@default=no@:>@])],
+  [with_mpi=$withval], [with_mpi=no])
+AS_IF([test "x$with_mpi" != xno], [
+  PKG_CHECK_MODULES([MPI], [ompi-c], [],
+    [AC_MSG_ERROR([--with-mpi: Open MPI not found (Debian: libopenmpi-dev openmpi-bin)])])
+  AC_DEFINE([HAVE_MPI], [1], [Define to build the sweep for mpirun.])
+  with_mpi=yes
+])
+AM_CONDITIONAL([HAVE_MPI], [test "x$with_mpi" = xyes])
+AC_SUBST([with_mpi])
+AC_PATH_PROG([MPIRUN], [mpirun], [])
+
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers],
     [build with AddressSanitizer and UndefinedBehaviorSanitizer @<:@default=no@:>@])],
@@ -71,6 +85,7 @@ AC_MSG_NOTICE([
   compiler:        $CC $CFLAGS
   warnings:        $WARN_CFLAGS
   sanitizers:      $enable_sanitizers
+  MPI sweeps:      $with_mpi${MPIRUN:+ ($MPIRUN)}
   GSL:             $($PKG_CONFIG --modversion gsl)
   inih:            $($PKG_CONFIG --modversion inih)
   ncursesw:        $($PKG_CONFIG --modversion ncursesw)

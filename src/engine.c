@@ -273,6 +273,16 @@ int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
     return rwy_engine_si_ensure(e, e->vis);
 }
 
+int rwy_engine_reset_params(rwy_engine *e, const rwy_params *p, uint64_t seed,
+                            uint64_t rep, char *err, size_t errlen)
+{
+    if (check_params(p, err, errlen) != RWY_OK)
+        return RWY_EINVAL;
+    e->p = *p;
+    e->sched.tsep = p->tsep;
+    return rwy_engine_reset(e, seed, rep);
+}
+
 /* ---- steps 3 and 4 -------------------------------------------------------- */
 
 static int draw_eta(rwy_engine *e, double *eta)
@@ -324,9 +334,11 @@ int rwy_engine_advance(rwy_engine *e, double t)
     if (!isfinite(t) || t < e->now)
         return RWY_EINVAL;
     double limit = fmin(t, e->p.horizon);
+    /* Straight-in slots are drawn as the evaluations reach them, so a merge
+     * lands near the end of S; drawing them all first would make every
+     * insertion move most of S (quadratic in the horizon). */
     int rc;
-    if ((rc = dw_ensure(e, t)) != RWY_OK ||
-        (rc = rwy_engine_si_ensure(e, t + e->vis)) != RWY_OK)
+    if ((rc = dw_ensure(e, t)) != RWY_OK)
         return rc;
     while (e->cur < e->dw.ac.n) {
         rwy_aircraft *a = &e->dw.ac.v[e->cur];
@@ -355,7 +367,8 @@ int rwy_engine_advance(rwy_engine *e, double t)
     double next_eval = e->cur_started ? rwy_grid_time(e, e->n) : t;
     rwy_link_forget(&e->link, fmin(t, next_eval) - LINK_RETAIN);
     e->now = t;
-    return RWY_OK;
+    /* what is on the visible part of final by now */
+    return rwy_engine_si_ensure(e, t + e->vis);
 }
 
 double rwy_engine_now(const rwy_engine *e)

@@ -110,6 +110,12 @@ void rwy_engine_free(rwy_engine *e);
  * memory.  A scripted engine replays its script. */
 int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep);
 
+/* The same with new parameters (any of them), e.g. the next point of a
+ * sweep on the same memory.  RWY_EINVAL with the reason in err when p is
+ * not valid; the engine keeps its old parameters then. */
+int rwy_engine_reset_params(rwy_engine *e, const rwy_params *p, uint64_t seed,
+                            uint64_t rep, char *err, size_t errlen);
+
 /* Advances to time t (finite, >= now).  Evaluations after the horizon are
  * never made: an aircraft still holding then stays unmerged. */
 int rwy_engine_advance(rwy_engine *e, double t);

@@ -177,7 +177,8 @@ void rwy_format_double(double x, char *buf, size_t n)
         snprintf(buf, n, x > 0 ? "inf" : "-inf");
         return;
     }
-    for (int prec = 6; prec <= 17; prec++) {
+    /* Most values read back at 15 digits; 17 always do. */
+    for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, n, "%.*g", prec, x);
         if (strtod(buf, NULL) == x)
             return;

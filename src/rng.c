@@ -38,6 +38,11 @@ unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src)
     return fmix32(base + k);
 }
 
+unsigned long rwy_rng_seed32_design(uint64_t seed)
+{
+    return fmix32((uint32_t)splitmix64(seed) + 0xffffffffU);
+}
+
 gsl_rng *rwy_rng_new(void)
 {
     return gsl_rng_alloc(gsl_rng_mt19937);

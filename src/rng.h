@@ -34,6 +34,11 @@ void rwy_lib_init(void);
 
 unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src);
 
+/* The seed of a sweep's design stream (its log-uniform samples): distinct
+ * from every replication stream of the first 2^32 / RWY_RNG_NSTREAMS - 1
+ * replications of the same seed. */
+unsigned long rwy_rng_seed32_design(uint64_t seed);
+
 /* Allocates one MT19937 generator; NULL when out of memory. */
 gsl_rng *rwy_rng_new(void);
 

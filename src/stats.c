@@ -4,31 +4,37 @@
 #include <gsl/gsl_cdf.h>
 #include <math.h>
 
-int rwy_stat_compute(const double *x, size_t n, rwy_stat *s)
+/* Welford: one pass, no cancellation for long runs. */
+void rwy_acc_add(rwy_acc *a, double x)
 {
-    *s = (rwy_stat){ .mean = NAN, .sd = NAN, .ci95 = NAN };
-    /* Welford: one pass, no cancellation for long runs. */
-    double mean = 0, m2 = 0;
-    uint64_t k = 0;
-    for (size_t i = 0; i < n; i++) {
-        double v = x[i];
-        if (isnan(v))
-            continue;
-        k++;
-        double d = v - mean;
-        mean += d / (double)k;
-        m2 += d * (v - mean);
-    }
-    s->n = k;
-    if (k == 0)
+    if (isnan(x))
+        return;
+    a->n++;
+    double d = x - a->mean;
+    a->mean += d / (double)a->n;
+    a->m2 += d * (x - a->mean);
+}
+
+int rwy_acc_stat(const rwy_acc *a, rwy_stat *s)
+{
+    *s = (rwy_stat){ .n = a->n, .mean = NAN, .sd = NAN, .ci95 = NAN };
+    if (a->n == 0)
         return 0;
-    s->mean = mean;
-    if (k < 2)
+    s->mean = a->mean;
+    if (a->n < 2)
         return 0;
-    s->sd = sqrt(m2 / (double)(k - 1));
-    double q = gsl_cdf_tdist_Pinv(0.975, (double)(k - 1));
+    s->sd = sqrt(a->m2 / (double)(a->n - 1));
+    double q = gsl_cdf_tdist_Pinv(0.975, (double)(a->n - 1));
     if (!isfinite(q))
         return -1;
-    s->ci95 = q * s->sd / sqrt((double)k);
+    s->ci95 = q * s->sd / sqrt((double)a->n);
     return 0;
+}
+
+int rwy_stat_compute(const double *x, size_t n, rwy_stat *s)
+{
+    rwy_acc a = { 0 };
+    for (size_t i = 0; i < n; i++)
+        rwy_acc_add(&a, x[i]);
+    return rwy_acc_stat(&a, s);
 }

@@ -16,4 +16,15 @@ typedef struct rwy_stat {
 /* Summarises x[0..n).  0, or -1 when GSL fails on the t quantile. */
 int rwy_stat_compute(const double *x, size_t n, rwy_stat *s);
 
+/* A running summary (Welford), for values that arrive one at a time. */
+typedef struct rwy_acc {
+    uint64_t n;
+    double mean, m2;
+} rwy_acc;
+
+/* Adds x unless it is NaN. */
+void rwy_acc_add(rwy_acc *a, double x);
+/* As rwy_stat_compute() over the values added. */
+int rwy_acc_stat(const rwy_acc *a, rwy_stat *s);
+
 #endif

@@ -1,17 +1,24 @@
-/* bench.c: `make bench`, the engines' speed (figures, not a test).
+/* bench.c: `make bench`, speed figures (not a test).
  *
- * Single thread.  For each operating point and engine, one-hour
- * replications run back to back on one engine (reset between them) until
- * at least 0.5 s of wall time has passed; the figures are simulated hours
- * per second of wall time, nanoseconds per aircraft (straight-in slots and
- * downwind entries within the hour) and the event engine's speed-up over
- * the stepped oracle.
+ * 1. The engines, single thread: for each operating point and engine,
+ *    one-hour replications back to back on one engine (reset between them)
+ *    until at least 0.5 s has passed; simulated hours per second,
+ *    nanoseconds per aircraft (straight-in slots and downwind entries) and
+ *    the event engine's speed-up over the stepped oracle.
+ * 2. Cost per simulated hour against the horizon (1 to 1000 h): it must
+ *    stay flat.
+ * 3. The paper-size sweep, 2 modes x 6 P_A x 20,000 samples (240,000
+ *    simulated hours), rows formatted as the CSV writer does (to
+ *    /dev/null), on 1 thread and on every online processor.
  */
 #include <stdio.h>
 #include <time.h>
 
 #include "../src/engine.h"
+#include "../src/replicate.h"
 #include "../src/rng.h"
+#include "../src/sweep.h"
+#include "../src/sweep_csv.h"
 
 typedef struct point {
     const char *name;
@@ -60,6 +67,88 @@ static int measure(const rwy_params *p, rwy_engine_kind k, figure *f)
     return 0;
 }
 
+/* Microseconds per simulated hour at one horizon. */
+static double cost_per_hour(double hours)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.pa = 0.8;
+    p.horizon = hours * 3600;
+    rwy_engine *e = rwy_engine_new(&p, RWY_ENGINE_EVENT, 1, 0, NULL, 0);
+    double t0 = now_s(), t = t0, simulated = 0;
+    for (uint64_t r = 0; t - t0 < 1.0; r++) {
+        rwy_engine_reset(e, 1, r);
+        rwy_engine_advance(e, p.horizon);
+        simulated += hours;
+        t = now_s();
+    }
+    rwy_engine_free(e);
+    return (t - t0) * 1e6 / simulated;
+}
+
+typedef struct sink {
+    FILE *f;
+    const rwy_sweep *s;
+} sink;
+
+static int to_sink(void *ctx, uint64_t unit, const rwy_sweep_row *rows)
+{
+    sink *k = ctx;
+    for (size_t r = 0; r < k->s->rows_per_unit; r++)
+        rwy_sweep_row_write(k->f, k->s, &rows[r]);
+    return 0;
+}
+
+static double paper_sweep(unsigned threads, const rwy_sweep *s)
+{
+    sink k = { fopen("/dev/null", "w"), s };
+    rwy_sweep_exec x = { .s = s, .threads = threads, .emit = to_sink, .ctx = &k };
+    double t0 = now_s();
+    char err[200];
+    if (rwy_sweep_execute(&x, err, sizeof err) != 0)
+        fprintf(stderr, "bench: %s\n", err);
+    double t = now_s() - t0;
+    fclose(k.f);
+    return t;
+}
+
+static void bench_sweeps(void)
+{
+    printf("\ncost per simulated hour against the horizon (busy point, voice, "
+           "P_A 0.8, event engine)\n");
+    static const double hours[] = { 1, 10, 100, 1000 };
+    double c1 = 0;
+    for (size_t i = 0; i < 4; i++) {
+        double c = cost_per_hour(hours[i]);
+        if (i == 0)
+            c1 = c;
+        printf("  horizon %5.0f h: %7.1f us per simulated hour (%.2fx the 1-h cost)\n",
+               hours[i], c, c / c1);
+    }
+    rwy_design d;
+    rwy_design_default(&d);
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_sweep s;
+    char err[200];
+    if (rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 1, err, sizeof err) != 0) {
+        fprintf(stderr, "bench: %s\n", err);
+        return;
+    }
+    double sim_h = (double)(s.n_units * s.rows_per_unit) * p.horizon / 3600;
+    unsigned n = rwy_online_cpus();
+    printf("\npaper-size sweep: 2 modes x 6 P_A x 20000 samples = %.0f "
+           "simulated hours, CSV rows to /dev/null\n", sim_h);
+    double t1 = paper_sweep(1, &s);
+    printf("  1 thread:  %6.2f s wall, %8.0f simulated hours/s\n", t1, sim_h / t1);
+    if (n > 1) {
+        double tn = paper_sweep(n, &s);
+        printf("  %u threads: %6.2f s wall, %8.0f simulated hours/s, speed-up %.2fx\n",
+               n, tn, sim_h / tn, t1 / tn);
+    }
+    rwy_sweep_free(&s);
+}
+
 int main(void)
 {
     rwy_lib_init();
@@ -93,5 +182,6 @@ int main(void)
                    e.hours_per_s / s.hours_per_s);
             fflush(stdout);
         }
+    bench_sweeps();
     return 0;
 }

@@ -1,7 +1,9 @@
 #!/bin/sh
-# test_man.sh: man/rwycap.1 agrees with `rwycap run --help`: the same
-# options, and for every model parameter the same default and range.
-# With groff present, the page also renders without warnings.
+# test_man.sh: man/rwycap.1 agrees with the program's help: every command
+# is described; every option of each command's own --help has an entry in
+# that command's OPTIONS section and every entry there is a real option; for
+# every model parameter the default and range agree.  With groff present,
+# the page renders without warnings.  Help lines fit 79 columns.
 set -u
 RWYCAP=${RWYCAP:-./rwycap}
 MANPAGE=${MANPAGE:-man/rwycap.1}
@@ -10,38 +12,59 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
 fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
 
-# the help with wrapped lines joined back (continuations start at column 29)
-"$RWYCAP" run --help | awk '/^                            [^ ]/ { sub(/^ +/, ""); cur = cur " " $0; next }
-    { if (NR > 1) print cur; cur = $0 } END { print cur }' > "$tmp/help" || fail "run --help"
-"$RWYCAP" run --help | awk 'length > 79 { print "help line over 79 columns: " $0; bad = 1 } END { exit bad }' >&2 || fail "help lines too long"
 # the page with roff escapes for dashes undone
 sed 's/\\-/-/g' "$MANPAGE" > "$tmp/man"
 
-# options the help lists, and options the page describes in a .TP heading
-grep -o -- '--[a-z][a-z0-9-]*' "$tmp/help" | sort -u > "$tmp/help.opts"
-awk 'prev == ".TP" { while (match($0, /--[a-z][a-z0-9-]*/)) {
-         print substr($0, RSTART, RLENGTH); $0 = substr($0, RSTART + RLENGTH) } }
-     { prev = $0 }' "$tmp/man" | sort -u > "$tmp/man.opts"
-for o in $(comm -23 "$tmp/help.opts" "$tmp/man.opts"); do
-    fail "option $o is in --help but has no entry in the man page"
+# help text with wrapped lines joined back (continuations start at column 29)
+help_of() {
+    "$RWYCAP" "$1" --help | awk 'length > 79 { print "LONG " $0 > "/dev/stderr" }
+        /^                            [^ ]/ { sub(/^ +/, ""); cur = cur " " $0; next }
+        { if (NR > 1) print cur; cur = $0 } END { print cur }'
+}
+
+# options named in .TP headings of one section
+tp_options() { # SECTION-TITLE
+    awk -v sec="$1" '/^\.SH/ { inside = ($0 ~ sec) } inside && prev == ".TP" {
+         while (match($0, /--[a-z][a-z0-9-]*/)) {
+             print substr($0, RSTART, RLENGTH); $0 = substr($0, RSTART + RLENGTH) } }
+         { prev = $0 }' "$tmp/man" | sort -u
+}
+
+"$RWYCAP" --help | awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' > "$tmp/commands"
+[ -s "$tmp/commands" ] || fail "no commands in rwycap --help"
+for cmd in $(cat "$tmp/commands"); do
+    grep -q "^\.B $cmd\$" "$tmp/man" || fail "command $cmd has no entry under COMMANDS"
+    help_of "$cmd" > "$tmp/help.$cmd" 2> "$tmp/long.$cmd" || fail "$cmd --help"
+    [ -s "$tmp/long.$cmd" ] && fail "$cmd --help: lines over 79 columns: $(head -1 "$tmp/long.$cmd")"
+    sec=$(echo "$cmd" | tr a-z A-Z)" OPTIONS"
+    grep -q "^\.SH $sec\$" "$tmp/man" || { fail "no section $sec"; continue; }
+    # the command's own options (its Options: block), help and config aside
+    sed -n '/^Options:/,/^$/p' "$tmp/help.$cmd" | cut -c1-28 |
+        grep -o -- '--[a-z][a-z0-9-]*' | grep -v -e '^--help$' -e '^--config$' | sort -u > "$tmp/own.$cmd"
+    grep -o -- '--[a-z][a-z0-9-]*' "$tmp/help.$cmd" | sort -u > "$tmp/all.$cmd"
+    tp_options "^\.SH $sec" > "$tmp/man.$cmd"
+    for o in $(comm -23 "$tmp/own.$cmd" "$tmp/man.$cmd"); do
+        fail "$cmd $o is in --help but has no entry in $sec"
+    done
+    for o in $(comm -13 "$tmp/all.$cmd" "$tmp/man.$cmd"); do
+        fail "$sec describes $o, which '$cmd --help' does not list"
+    done
 done
-for o in $(comm -13 "$tmp/help.opts" "$tmp/man.opts"); do
-    fail "the man page describes $o, which --help does not list"
-done
-[ -s "$tmp/help.opts" ] || fail "no options read from --help"
 
 # model parameters: help says "[DEFAULT UNIT; RANGE]", the page
 # "Default: DEFAULT; allowed RANGE" in the option's entry
-sed -n '/^Model parameters/,/^$/p' "$tmp/help" | grep -- '^  --' > "$tmp/params"
-[ "$(wc -l < "$tmp/params")" -ge 16 ] || fail "fewer than 16 model parameters in --help"
+sed -n '/^Model parameters/,/^$/p' "$tmp/help.run" | grep -- '^  --' > "$tmp/params"
+[ "$(wc -l < "$tmp/params")" -ge 16 ] || fail "fewer than 16 model parameters in run --help"
+entry_of() { # OPTION
+    awk -v o="$1" '/^\.(TP|SS|SH)/ { inside = 0 }
+        prev == ".TP" && (index($0, o " ") || substr($0, length($0) - length(o) + 1) == o) { inside = 1 }
+        inside { print } { prev = $0 }' "$tmp/man" | tr '\n' ' '
+}
 while IFS= read -r line; do
     opt=$(printf '%s\n' "$line" | sed 's/^  \(--[a-z0-9-]*\).*/\1/')
     def=$(printf '%s\n' "$line" | sed 's/^[^[]*\[\([^] ;]*\).*/\1/')
     range=$(printf '%s\n' "$line" | sed -n 's/.*; \(.*\)\]$/\1/p')
-    entry=$(awk -v o="$opt" '
-        /^\.(TP|SS|SH)/ { inside = 0 }
-        prev == ".TP" && index($0, o " ") { inside = 1 }
-        inside { print } { prev = $0 }' "$tmp/man" | tr '\n' ' ')
+    entry=$(entry_of "$opt")
     case "$entry" in
         *"Default: $def;"*|*"Default: $def."*) ;;
         *) fail "$opt: help says default $def, the man page does not" ;;
@@ -56,14 +79,11 @@ while IFS= read -r line; do
 done < "$tmp/params"
 
 # scenario keys: help "[DEFAULT]", page "Default: DEFAULT"
-sed -n '/^Scenario/,/^$/p' "$tmp/help" | grep -- '^  --' > "$tmp/scen"
+sed -n '/^Scenario/,/^$/p' "$tmp/help.run" | grep -- '^  --' > "$tmp/scen"
 while IFS= read -r line; do
     opt=$(printf '%s\n' "$line" | sed 's/^  \(--[a-z0-9-]*\).*/\1/')
     def=$(printf '%s\n' "$line" | sed 's/.*\[\([^]]*\)\]$/\1/')
-    entry=$(awk -v o="$opt" '
-        /^\.(TP|SS|SH)/ { inside = 0 }
-        prev == ".TP" && index($0, o) { inside = 1 }
-        inside { print } { prev = $0 }' "$tmp/man" | tr '\n' ' ')
+    entry=$(entry_of "$opt")
     case "$def" in "(from lambda)") def="none (from lambda)" ;; esac
     case "$entry" in
         *"Default: $def."*) ;;
@@ -78,5 +98,5 @@ else
     echo "groff not installed: rendering not checked"
 fi
 
-[ "$fails" -eq 0 ] && echo "man page agrees with --help"
+[ "$fails" -eq 0 ] && echo "man page agrees with --help of: $(tr '\n' ' ' < "$tmp/commands")"
 [ "$fails" -eq 0 ]

@@ -98,8 +98,11 @@ int cmd_run(int argc, char **argv)
     rwy_setup s;
     rwy_setup_default(&s);
     run_opts o = { .format = RWY_FMT_TEXT, .threads = rwy_online_cpus() };
-    int rc = rwy_setup_parse(&s, argc, argv, synopsis, run_options,
-                             sizeof run_options / sizeof run_options[0], &o);
+    static const rwy_cmd_spec spec = {
+        .synopsis = synopsis, .opts = run_options,
+        .n_opts = sizeof run_options / sizeof run_options[0],
+    };
+    int rc = rwy_cmd_parse(argc, argv, &spec, &o, &s, NULL);
     if (rc < 0)
         return RWY_EXIT_OK;
     if (rc != RWY_EXIT_OK)

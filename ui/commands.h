@@ -11,5 +11,8 @@ typedef struct rwy_command {
 } rwy_command;
 
 int cmd_run(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_theory(int argc, char **argv);
+int cmd_analyze(int argc, char **argv);
 
 #endif

@@ -11,6 +11,12 @@ static const rwy_command commands[] = {
     { .name = "run", .run = cmd_run,
       .summary = "replications at one operating point: throughput, "
                  "immediate turns, holding" },
+    { .name = "sweep", .run = cmd_sweep,
+      .summary = "Monte Carlo sweep over arrival rates, modes and P_A, to CSV" },
+    { .name = "theory", .run = cmd_theory,
+      .summary = "the appendix's closed forms over a (beta_SI, beta_DW) grid" },
+    { .name = "analyze", .run = cmd_analyze,
+      .summary = "tables from sweeps: surfaces, curves, slopes, validation" },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 

@@ -10,8 +10,17 @@
 #include <string.h>
 #include <strings.h>
 
+static bool errors_silenced;
+
+void rwy_error_silence(bool quiet)
+{
+    errors_silenced = quiet;
+}
+
 void rwy_error(const char *cmd, const char *fmt, ...)
 {
+    if (errors_silenced)
+        return;
     va_list ap;
     va_start(ap, fmt);
     fprintf(stderr, "rwycap %s: ", cmd);
@@ -33,6 +42,43 @@ int rwy_parse_uint(const char *text, uint64_t lo, uint64_t hi, uint64_t *out,
         return -1;
     }
     *out = v;
+    return 0;
+}
+
+int rwy_parse_list(const char *text, double *v, size_t max, size_t *n,
+                   char *err, size_t errlen)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", text);
+    *n = 0;
+    for (char *save, *tok = strtok_r(buf, ",", &save); tok;
+         tok = strtok_r(NULL, ",", &save)) {
+        if (*n == max) {
+            snprintf(err, errlen, "'%s' has more than %zu values", text, max);
+            return -1;
+        }
+        if (rwy_parse_double(tok, &v[*n]) != 0) {
+            snprintf(err, errlen, "'%s' is not a number", tok);
+            return -1;
+        }
+        (*n)++;
+    }
+    if (*n == 0) {
+        snprintf(err, errlen, "'%s' is an empty list", text);
+        return -1;
+    }
+    return 0;
+}
+
+int rwy_parse_grid(const char *text, double g[3], char *err, size_t errlen)
+{
+    size_t k;
+    if (rwy_parse_list(text, g, 3, &k, err, errlen) != 0 || k != 3 ||
+        !(g[0] > 0) || !(g[1] >= g[0]) || !(g[2] > 0)) {
+        snprintf(err, errlen, "'%s' is not a grid LO,HI,STEP with 0 < LO <= HI "
+                 "and STEP > 0 (per hour)", text);
+        return -1;
+    }
     return 0;
 }
 
@@ -201,6 +247,11 @@ static int key_find(const char *name)
     return -1;
 }
 
+int rwy_setup_key(const char *name)
+{
+    return key_find(name);
+}
+
 static int key_set(rwy_setup *s, size_t k, const char *arg, char *err,
                    size_t errlen)
 {
@@ -233,6 +284,7 @@ void rwy_setup_default(rwy_setup *s)
 
 typedef struct ini_ctx {
     rwy_setup *s;
+    const char *cmd;
     const char *path;
     FILE *f;
     int line;          /* lines read so far: the handler's line */
@@ -264,8 +316,8 @@ static int scenario_line(void *user, const char *section, const char *name,
     }
     int k = key_find(name);
     if (k < 0) {
-        snprintf(c->err, sizeof c->err, "%s: unknown key; see 'rwycap run "
-                 "--help' for the keys", name);
+        snprintf(c->err, sizeof c->err, "%s: unknown key; see 'rwycap %s "
+                 "--help' for the keys", name, c->cmd);
         c->err_line = c->line;
         return 0;
     }
@@ -283,7 +335,7 @@ static int scenario_line(void *user, const char *section, const char *name,
  * RWY_EXIT_USAGE on failure. */
 static int read_ini(rwy_setup *s, const char *cmd, const char *path)
 {
-    ini_ctx c = { .s = s, .path = path };
+    ini_ctx c = { .s = s, .cmd = cmd, .path = path };
     c.f = fopen(path, "r");
     if (!c.f) {
         rwy_error(cmd, "--config %s: %s", path, strerror(errno));
@@ -406,40 +458,51 @@ static int finish(rwy_setup *s, const char *cmd)
 /* getopt_long values: scenario keys from 1000, the command's from 2000. */
 enum { VAL_KEY = 1000, VAL_EXTRA = 2000, VAL_CONFIG = 3000, VAL_HELP = 3001 };
 
-int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
-                    const rwy_opt *extra, size_t n_extra, void *ctx)
+static bool excluded(const rwy_cmd_spec *spec, size_t k)
+{
+    if (!spec->excluded)
+        return false;
+    for (const char *const *e = spec->excluded; *e; e++)
+        if (key_find(*e) == (int)k)
+            return true;
+    return false;
+}
+
+int rwy_cmd_parse(int argc, char **argv, const rwy_cmd_spec *spec, void *ctx,
+                  rwy_setup *s, int *first_operand)
 {
     const char *cmd = argv[0];
-    size_t nk = n_keys();
-    size_t nopt = nk + n_extra + 3;
-    struct option *lo = calloc(nopt, sizeof *lo);
-    char shorts[64] = "+:";   /* '+': stop at the first non-option */
+    size_t nk = s ? n_keys() : 0;
+    struct option *lo = calloc(nk + spec->n_opts + 3, sizeof *lo);
+    char shorts[64] = ":";    /* operands may come between options */
     if (!lo) {
         rwy_error(cmd, "out of memory");
         return RWY_EXIT_FAIL;
     }
     size_t i = 0;
-    for (size_t k = 0; k < nk; k++, i++) {
+    for (size_t k = 0; k < nk; k++) {
+        if (excluded(spec, k))
+            continue;
         bool flag = k >= rwy_n_param_keys && !extra_keys[k - rwy_n_param_keys].arg;
-        lo[i] = (struct option){ key_name(k), flag ? no_argument : required_argument,
-                                 NULL, VAL_KEY + (int)k };
+        lo[i++] = (struct option){ key_name(k), flag ? no_argument : required_argument,
+                                   NULL, VAL_KEY + (int)k };
     }
-    for (size_t k = 0; k < n_extra; k++, i++) {
-        lo[i] = (struct option){ extra[k].name,
-                                 extra[k].arg ? required_argument : no_argument,
-                                 NULL, VAL_EXTRA + (int)k };
-        if (extra[k].short_name && strlen(shorts) + 3 < sizeof shorts) {
+    for (size_t k = 0; k < spec->n_opts; k++) {
+        const rwy_opt *o = &spec->opts[k];
+        lo[i++] = (struct option){ o->name, o->arg ? required_argument : no_argument,
+                                   NULL, VAL_EXTRA + (int)k };
+        if (o->short_name && strlen(shorts) + 3 < sizeof shorts) {
             size_t l = strlen(shorts);
-            shorts[l] = (char)extra[k].short_name;
-            shorts[l + 1] = extra[k].arg ? ':' : '\0';
+            shorts[l] = (char)o->short_name;
+            shorts[l + 1] = o->arg ? ':' : '\0';
             shorts[l + 2] = '\0';
         }
     }
-    lo[i++] = (struct option){ "config", required_argument, NULL, VAL_CONFIG };
+    if (s)
+        lo[i++] = (struct option){ "config", required_argument, NULL, VAL_CONFIG };
     lo[i++] = (struct option){ "help", no_argument, NULL, VAL_HELP };
     lo[i] = (struct option){ 0 };
-    if (strlen(shorts) + 1 < sizeof shorts)
-        strcat(shorts, "h");
+    strcat(shorts, "h");
 
     int rc = RWY_EXIT_OK;
     /* Pass 1: help and the scenario file, which the other options override
@@ -449,7 +512,7 @@ int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
     int c;
     while ((c = getopt_long(argc, argv, shorts, lo, NULL)) != -1) {
         if (c == VAL_HELP || c == 'h') {
-            rwy_setup_help(stdout, cmd, synopsis, extra, n_extra);
+            rwy_cmd_help(stdout, cmd, spec, s);
             free(lo);
             return -1;
         }
@@ -462,11 +525,14 @@ int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
         char why[256];
         const char *bad = argv[optind - 1];
         if (c == '?' || c == ':') {
-            if (c == '?')
-                rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'",
-                          optopt ? (char[]){ '-', (char)optopt, 0 } : bad, cmd);
-            else
+            if (c == ':')
                 rwy_error(cmd, "%s: needs an argument", bad);
+            else if (optopt)
+                rwy_error(cmd, "-%c: unknown option; see 'rwycap %s --help'",
+                          optopt, cmd);
+            else
+                rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'",
+                          bad, cmd);
             rc = RWY_EXIT_USAGE;
             goto out;
         }
@@ -484,10 +550,10 @@ int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
         }
         const rwy_opt *o = NULL;
         if (c >= VAL_EXTRA && c < VAL_CONFIG)
-            o = &extra[c - VAL_EXTRA];
-        for (size_t k = 0; !o && k < n_extra; k++)
-            if (extra[k].short_name == c)
-                o = &extra[k];
+            o = &spec->opts[c - VAL_EXTRA];
+        for (size_t k = 0; !o && k < spec->n_opts; k++)
+            if (spec->opts[k].short_name == c)
+                o = &spec->opts[k];
         if (!o) {
             rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'", bad, cmd);
             rc = RWY_EXIT_USAGE;
@@ -499,13 +565,17 @@ int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
             goto out;
         }
     }
-    if (optind < argc) {
+    if (spec->operands) {
+        if (first_operand)
+            *first_operand = optind;
+    } else if (optind < argc) {
         rwy_error(cmd, "'%s': unexpected argument; see 'rwycap %s --help'",
                   argv[optind], cmd);
         rc = RWY_EXIT_USAGE;
         goto out;
     }
-    rc = finish(s, cmd);
+    if (s)
+        rc = finish(s, cmd);
 out:
     free(lo);
     return rc;
@@ -543,48 +613,53 @@ static void help_line(FILE *f, const char *opt, const char *help)
     }
 }
 
-void rwy_setup_help(FILE *f, const char *cmd, const char *synopsis,
-                    const rwy_opt *extra, size_t n_extra)
+void rwy_cmd_help(FILE *f, const char *cmd, const rwy_cmd_spec *spec,
+                  const rwy_setup *s)
 {
-    rwy_setup d;
-    rwy_setup_default(&d);
     char opt[96], text[320], val[48], range[64];
-    fprintf(f, "usage: rwycap %s [OPTION]...\n%s\n", cmd, synopsis);
-    if (n_extra) {
-        fprintf(f, "\nOptions:\n");
-        for (size_t k = 0; k < n_extra; k++) {
-            if (extra[k].short_name)
-                snprintf(opt, sizeof opt, "-%c, --%s%s%s", extra[k].short_name,
-                         extra[k].name, extra[k].arg ? " " : "",
-                         extra[k].arg ? extra[k].arg : "");
-            else
-                snprintf(opt, sizeof opt, "--%s%s%s", extra[k].name,
-                         extra[k].arg ? " " : "", extra[k].arg ? extra[k].arg : "");
-            help_line(f, opt, extra[k].help);
-        }
+    fprintf(f, "usage: rwycap %s [OPTION]...%s%s\n%s\n", cmd,
+            spec->operands ? " " : "", spec->operands ? spec->operands : "",
+            spec->synopsis);
+    fprintf(f, "\nOptions:\n");
+    for (size_t k = 0; k < spec->n_opts; k++) {
+        const rwy_opt *o = &spec->opts[k];
+        if (o->short_name)
+            snprintf(opt, sizeof opt, "-%c, --%s%s%s", o->short_name, o->name,
+                     o->arg ? " " : "", o->arg ? o->arg : "");
+        else
+            snprintf(opt, sizeof opt, "--%s%s%s", o->name, o->arg ? " " : "",
+                     o->arg ? o->arg : "");
+        help_line(f, opt, o->help);
     }
-    help_line(f, "--config FILE", "read scenario keys from an INI file; "
-              "options override it");
+    if (s)
+        help_line(f, "--config FILE", "read scenario keys from an INI file; "
+                  "options override it");
     help_line(f, "-h, --help", "show this help");
-    fprintf(f, "\nModel parameters (scenario keys; default, range):\n");
-    for (size_t k = 0; k < rwy_n_param_keys; k++) {
-        const rwy_param_key *pk = &rwy_param_keys[k];
-        rwy_param_key_format(&d.p, (int)k, val, sizeof val);
-        rwy_param_key_range((int)k, range, sizeof range);
-        snprintf(opt, sizeof opt, "--%s %s", pk->name,
-                 pk->kind == RWY_KEY_MODE ? "MODE" : "X");
-        snprintf(text, sizeof text, "%s [%s%s%s; %s]", pk->help, val,
-                 *pk->unit ? " " : "", pk->unit, range);
-        help_line(f, opt, text);
-    }
-    fprintf(f, "\nScenario (also scenario keys; default):\n");
-    for (size_t k = 0; k < N_EXTRA; k++) {
-        extra_keys[k].format(&d, val, sizeof val);
-        snprintf(opt, sizeof opt, "--%s%s%s", extra_keys[k].name,
-                 extra_keys[k].arg ? " " : "",
-                 extra_keys[k].arg ? extra_keys[k].arg : "");
-        snprintf(text, sizeof text, "%s [%s]", extra_keys[k].help, val);
-        help_line(f, opt, text);
+    if (s) {
+        fprintf(f, "\nModel parameters (scenario keys; default, range):\n");
+        for (size_t k = 0; k < rwy_n_param_keys; k++) {
+            if (excluded(spec, k))
+                continue;
+            const rwy_param_key *pk = &rwy_param_keys[k];
+            rwy_param_key_format(&s->p, (int)k, val, sizeof val);
+            rwy_param_key_range((int)k, range, sizeof range);
+            snprintf(opt, sizeof opt, "--%s %s", pk->name,
+                     pk->kind == RWY_KEY_MODE ? "MODE" : "X");
+            snprintf(text, sizeof text, "%s [%s%s%s; %s]", pk->help, val,
+                     *pk->unit ? " " : "", pk->unit, range);
+            help_line(f, opt, text);
+        }
+        fprintf(f, "\nScenario (also scenario keys; default):\n");
+        for (size_t k = 0; k < N_EXTRA; k++) {
+            if (excluded(spec, rwy_n_param_keys + k))
+                continue;
+            extra_keys[k].format(s, val, sizeof val);
+            snprintf(opt, sizeof opt, "--%s%s%s", extra_keys[k].name,
+                     extra_keys[k].arg ? " " : "",
+                     extra_keys[k].arg ? extra_keys[k].arg : "");
+            snprintf(text, sizeof text, "%s [%s]", extra_keys[k].help, val);
+            help_line(f, opt, text);
+        }
     }
     fprintf(f, "\nExit status: 0 success, 1 failure while running, 2 bad "
                "input.\nSee rwycap(1).\n");

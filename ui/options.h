@@ -46,17 +46,36 @@ typedef struct rwy_setup {
 
 void rwy_setup_default(rwy_setup *s);
 
-/* Parses argv (argv[0] is the command's name).  Returns RWY_EXIT_OK with s
- * complete and checked, RWY_EXIT_USAGE after printing one line to stderr,
- * or -1 after printing help to stdout (the caller exits 0).  `synopsis`
- * heads the help text. */
-int rwy_setup_parse(rwy_setup *s, int argc, char **argv, const char *synopsis,
-                    const rwy_opt *extra, size_t n_extra, void *ctx);
+/* What a command takes besides the scenario keys. */
+typedef struct rwy_cmd_spec {
+    const char *synopsis;       /* heads the help text */
+    const rwy_opt *opts;        /* the command's own options */
+    size_t n_opts;
+    const char *const *excluded; /* scenario keys that are not options of
+                                    this command (a scenario file may still
+                                    set them), NULL-terminated; or NULL */
+    const char *operands;       /* "FILE..." when it takes operands, else NULL */
+} rwy_cmd_spec;
 
-/* The help text: synopsis, the command's options, the scenario keys with
- * their defaults, units and ranges. */
-void rwy_setup_help(FILE *f, const char *cmd, const char *synopsis,
-                    const rwy_opt *extra, size_t n_extra);
+/* Parses argv (argv[0] is the command's name).  With s, the scenario keys
+ * and --config are options too, and s ends complete and checked; without,
+ * only the command's own options.  *first_operand (when the spec takes
+ * operands) gets the index of the first operand.  Returns RWY_EXIT_OK,
+ * RWY_EXIT_USAGE after printing one line to stderr, or -1 after printing
+ * help to stdout (the caller exits 0). */
+int rwy_cmd_parse(int argc, char **argv, const rwy_cmd_spec *spec, void *ctx,
+                  rwy_setup *s, int *first_operand);
+
+/* The help text; s gives the defaults shown, NULL for a command without
+ * scenario keys. */
+void rwy_cmd_help(FILE *f, const char *cmd, const rwy_cmd_spec *spec,
+                  const rwy_setup *s);
+
+/* The scenario key index of a name, or -1 (for origin[]). */
+int rwy_setup_key(const char *name);
+
+/* Silences rwy_error() (the other ranks of an MPI run). */
+void rwy_error_silence(bool quiet);
 
 /* Writes s as a scenario file that --config reads back exactly. */
 int rwy_setup_write_ini(FILE *f, const rwy_setup *s);
@@ -64,6 +83,13 @@ int rwy_setup_write_ini(FILE *f, const rwy_setup *s);
 /* Parses an unsigned integer in [lo, hi]; 0 or -1 with err. */
 int rwy_parse_uint(const char *text, uint64_t lo, uint64_t hi, uint64_t *out,
                    char *err, size_t errlen);
+
+/* Parses "a,b,c" into at most max finite numbers; 0, or -1 with err. */
+int rwy_parse_list(const char *text, double *v, size_t max, size_t *n,
+                   char *err, size_t errlen);
+
+/* Parses a grid "LO,HI,STEP" with 0 < LO <= HI and STEP > 0 (per hour). */
+int rwy_parse_grid(const char *text, double g[3], char *err, size_t errlen);
 
 /* Prints "rwycap CMD: MESSAGE" to stderr. */
 void rwy_error(const char *cmd, const char *fmt, ...)

@@ -1,0 +1,310 @@
+/* analyze.c: binning, exponential fits and validation of sweep samples. */
+#include "analyze.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit_nlinear.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "theory.h"
+
+typedef struct group {
+    rwy_mode mode;
+    double pa;
+} group;
+
+static int group_cmp(const void *a, const void *b)
+{
+    const group *x = a, *y = b;
+    if (x->mode != y->mode)
+        return x->mode < y->mode ? -1 : 1;
+    return (x->pa < y->pa) - (x->pa > y->pa);   /* P_A descending */
+}
+
+typedef struct acc_cell {
+    rwy_acc thr, imm, hold;
+    double si_sum, dw_sum, theory_sum;
+    uint64_t n;
+} acc_cell;
+
+/* Index of the bin [e[i], e[i+1]) holding x, or -1. */
+static long edge_bin(const double *e, size_t n_edges, double x)
+{
+    if (!(x >= e[0]) || !(x < e[n_edges - 1]))
+        return -1;
+    size_t lo = 0, hi = n_edges - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (e[mid] <= x)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return (long)lo;
+}
+
+int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
+                      size_t n_edges, double dw_width, uint64_t min_count,
+                      rwy_cells *out, char *err, size_t errlen)
+{
+    *out = (rwy_cells){ 0 };
+    if (n_edges < 2 || !(dw_width > 0)) {
+        snprintf(err, errlen, "analyze: need two edges and a positive bin width");
+        return -1;
+    }
+    /* distinct (mode, P_A), sorted */
+    group *g = NULL;
+    size_t ng = 0;
+    double dw_max = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        const rwy_sample *x = &s->v[i];
+        dw_max = fmax(dw_max, x->beta_dw);
+        size_t k = 0;
+        while (k < ng && !(g[k].mode == x->mode && g[k].pa == x->pa))
+            k++;
+        if (k == ng) {
+            group *ngp = realloc(g, (ng + 1) * sizeof *g);
+            if (!ngp) {
+                free(g);
+                snprintf(err, errlen, "analyze: out of memory");
+                return -1;
+            }
+            g = ngp;
+            g[ng++] = (group){ x->mode, x->pa };
+        }
+    }
+    qsort(g, ng, sizeof *g, group_cmp);
+    size_t nsi = n_edges - 1, ndw = (size_t)floor(dw_max / dw_width) + 1;
+    acc_cell *acc = calloc(ng * nsi * ndw + 1, sizeof *acc);
+    if (!acc) {
+        free(g);
+        snprintf(err, errlen, "analyze: out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < s->n; i++) {
+        const rwy_sample *x = &s->v[i];
+        long bs = edge_bin(si_edges, n_edges, x->beta_si);
+        if (bs < 0)
+            continue;
+        size_t bd = (size_t)floor(x->beta_dw / dw_width);
+        size_t k = 0;
+        while (!(g[k].mode == x->mode && g[k].pa == x->pa))
+            k++;
+        acc_cell *c = &acc[(k * nsi + (size_t)bs) * ndw + bd];
+        c->n++;
+        c->si_sum += x->beta_si;
+        c->dw_sum += x->beta_dw;
+        c->theory_sum += rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
+        rwy_acc_add(&c->thr, x->throughput);
+        rwy_acc_add(&c->imm, x->immediate);
+        rwy_acc_add(&c->hold, x->hold);
+    }
+    size_t total = 0;
+    for (size_t i = 0; i < ng * nsi * ndw; i++)
+        total += acc[i].n >= min_count && acc[i].n > 0;
+    out->v = calloc(total ? total : 1, sizeof *out->v);
+    int rc = 0;
+    if (!out->v) {
+        snprintf(err, errlen, "analyze: out of memory");
+        rc = -1;
+    }
+    for (size_t k = 0; rc == 0 && k < ng; k++)
+        for (size_t a = 0; rc == 0 && a < nsi; a++)
+            for (size_t b = 0; b < ndw; b++) {
+                const acc_cell *c = &acc[(k * nsi + a) * ndw + b];
+                if (c->n == 0 || c->n < min_count)
+                    continue;
+                rwy_cell *o = &out->v[out->n++];
+                *o = (rwy_cell){
+                    .mode = g[k].mode, .pa = g[k].pa,
+                    .si_lo = si_edges[a], .si_hi = si_edges[a + 1],
+                    .dw_lo = (double)b * dw_width, .dw_hi = (double)(b + 1) * dw_width,
+                    .si_mean = c->si_sum / (double)c->n,
+                    .dw_mean = c->dw_sum / (double)c->n,
+                    .theory = c->theory_sum / (double)c->n,
+                };
+                if (rwy_acc_stat(&c->thr, &o->thr) || rwy_acc_stat(&c->imm, &o->imm) ||
+                    rwy_acc_stat(&c->hold, &o->hold)) {
+                    snprintf(err, errlen, "analyze: GSL failed on a t quantile");
+                    rc = -1;
+                    break;
+                }
+            }
+    free(acc);
+    free(g);
+    if (rc != 0)
+        rwy_cells_free(out);
+    return rc;
+}
+
+void rwy_cells_free(rwy_cells *c)
+{
+    free(c->v);
+    *c = (rwy_cells){ 0 };
+}
+
+/* ---- the exponential fit ------------------------------------------------- */
+
+typedef struct pts {
+    const double *x, *y;
+} pts;
+
+static int expo_f(const gsl_vector *p, void *data, gsl_vector *f)
+{
+    const pts *d = data;
+    double a = gsl_vector_get(p, 0), k = gsl_vector_get(p, 1);
+    for (size_t i = 0; i < f->size; i++)
+        gsl_vector_set(f, i, a * exp(k * d->x[i]) - d->y[i]);
+    return GSL_SUCCESS;
+}
+
+static int expo_df(const gsl_vector *p, void *data, gsl_matrix *J)
+{
+    const pts *d = data;
+    double a = gsl_vector_get(p, 0), k = gsl_vector_get(p, 1);
+    for (size_t i = 0; i < J->size1; i++) {
+        double e = exp(k * d->x[i]);
+        gsl_matrix_set(J, i, 0, e);
+        gsl_matrix_set(J, i, 1, a * d->x[i] * e);
+    }
+    return GSL_SUCCESS;
+}
+
+static double r_squared(const double *x, const double *y, size_t n, double a,
+                        double k)
+{
+    double mean = 0, ss_tot = 0, ss_res = 0;
+    for (size_t i = 0; i < n; i++)
+        mean += y[i] / (double)n;
+    for (size_t i = 0; i < n; i++) {
+        double r = y[i] - a * exp(k * x[i]);
+        ss_res += r * r;
+        ss_tot += (y[i] - mean) * (y[i] - mean);
+    }
+    if (ss_tot == 0)
+        return ss_res == 0 ? 1 : NAN;
+    return 1 - ss_res / ss_tot;
+}
+
+/* Levenberg-Marquardt from (a, k); 0 with the result, -1 if GSL fails. */
+static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
+                          double *k)
+{
+    pts d = { x, y };
+    gsl_multifit_nlinear_fdf fdf = { .f = expo_f, .df = expo_df, .n = n, .p = 2,
+                                     .params = &d };
+    gsl_multifit_nlinear_parameters par = gsl_multifit_nlinear_default_parameters();
+    gsl_multifit_nlinear_workspace *w =
+        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, 2);
+    if (!w)
+        return -1;
+    double p0[2] = { *a, *k };
+    gsl_vector_view v = gsl_vector_view_array(p0, 2);
+    int info, rc = gsl_multifit_nlinear_init(&v.vector, &fdf, w);
+    if (rc == GSL_SUCCESS)
+        rc = gsl_multifit_nlinear_driver(200, 1e-12, 1e-12, 0, NULL, NULL, &info, w);
+    if (rc == GSL_SUCCESS) {
+        const gsl_vector *r = gsl_multifit_nlinear_position(w);
+        double na = gsl_vector_get(r, 0), nk = gsl_vector_get(r, 1);
+        if (isfinite(na) && isfinite(nk)) {
+            *a = na;
+            *k = nk;
+        } else {
+            rc = GSL_FAILURE;
+        }
+    }
+    gsl_multifit_nlinear_free(w);
+    return rc == GSL_SUCCESS ? 0 : -1;
+}
+
+int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f)
+{
+    *f = (rwy_fit){ .a = NAN, .rate = NAN, .r2 = NAN };
+    double *ly = malloc((n ? n : 1) * sizeof *ly);
+    double *xx = malloc((n ? n : 1) * sizeof *xx);
+    double *yy = malloc((n ? n : 1) * sizeof *yy);
+    size_t m = 0;
+    for (size_t i = 0; ly && xx && yy && i < n; i++)
+        if (y[i] > 0 && isfinite(y[i]) && isfinite(x[i])) {
+            xx[m] = x[i];
+            yy[m] = y[i];
+            ly[m++] = log(y[i]);
+        }
+    int rc = -1;
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    if (m >= 2 && gsl_fit_linear(xx, 1, ly, 1, m, &c0, &c1, &cov00, &cov01, &cov11,
+                                 &sumsq) == GSL_SUCCESS) {
+        double a = exp(c0), k = c1;
+        f->method = "log-linear";
+        /* two points are fitted exactly by the log-linear line */
+        if (m > 2 && expo_nonlinear(xx, yy, m, &a, &k) == 0)
+            f->method = "nonlinear";
+        f->points = m;
+        f->a = a;
+        f->rate = k;
+        f->r2 = r_squared(xx, yy, m, a, k);
+        rc = 0;
+    }
+    free(ly);
+    free(xx);
+    free(yy);
+    return rc;
+}
+
+int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
+                       size_t errlen)
+{
+    *out = (rwy_slopes){ 0 };
+    double *x = malloc((c->n ? c->n : 1) * sizeof *x);
+    double *y = malloc((c->n ? c->n : 1) * sizeof *y);
+    out->v = calloc(c->n ? c->n : 1, sizeof *out->v);
+    if (!x || !y || !out->v) {
+        free(x);
+        free(y);
+        rwy_slopes_free(out);
+        snprintf(err, errlen, "analyze: out of memory");
+        return -1;
+    }
+    /* cells of one (mode, P_A, band) are adjacent */
+    for (size_t i = 0; i < c->n;) {
+        const rwy_cell *h = &c->v[i];
+        size_t j = i, m = 0;
+        for (; j < c->n && c->v[j].mode == h->mode && c->v[j].pa == h->pa &&
+               c->v[j].si_lo == h->si_lo;
+             j++)
+            if (c->v[j].hold.n > 0) {
+                x[m] = c->v[j].dw_mean;
+                y[m++] = c->v[j].hold.mean;
+            }
+        rwy_fit f;
+        if (rwy_fit_exponential(x, y, m, &f) == 0)
+            out->v[out->n++] = (rwy_slope){ .mode = h->mode, .pa = h->pa,
+                                            .si_lo = h->si_lo, .si_hi = h->si_hi,
+                                            .fit = f };
+        i = j;
+    }
+    free(x);
+    free(y);
+    return 0;
+}
+
+void rwy_slopes_free(rwy_slopes *s)
+{
+    free(s->v);
+    *s = (rwy_slopes){ 0 };
+}
+
+void rwy_analyze_validation(const rwy_cells *c, double *rms, double *max)
+{
+    double ss = 0, mx = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        double d = c->v[i].thr.mean - c->v[i].theory;
+        ss += d * d;
+        mx = fmax(mx, fabs(d));
+    }
+    *rms = c->n ? sqrt(ss / (double)c->n) : NAN;
+    *max = c->n ? mx : NAN;
+}

@@ -1,0 +1,83 @@
+/* analyze.h: the tables the figures are drawn from, computed from sweep
+ * samples (sweep_csv.h).
+ *
+ * Cells: samples grouped by (mode, P_A), then binned by beta_SI (at given
+ * edges: regular bins for surfaces, bands for curves) and by beta_DW
+ * (regular bins of a given width).  Each cell has the count, mean,
+ * standard deviation and 95% confidence half-width of each metric over the
+ * samples where it is defined, and the mean of the appendix's closed-form
+ * throughput over its samples (for validation).
+ *
+ * Slopes: per (mode, P_A, beta_SI band), an exponential fit
+ * hold = a exp(k beta_DW) to the cells' mean holding times, by least squares
+ * with GSL (a log-linear fit started, a nonlinear one refined), with R^2.
+ *
+ * Ownership: rwy_cells and rwy_slopes own their arrays; the _free functions
+ * release them.
+ */
+#ifndef RWY_ANALYZE_H
+#define RWY_ANALYZE_H
+
+#include <stddef.h>
+
+#include "stats.h"
+#include "sweep_csv.h"
+
+typedef struct rwy_cell {
+    rwy_mode mode;
+    double pa;
+    double si_lo, si_hi, dw_lo, dw_hi;    /* bin edges [1/h] */
+    double si_mean, dw_mean;              /* mean beta of its samples */
+    rwy_stat thr, imm, hold;
+    double theory;                        /* mean closed-form throughput */
+} rwy_cell;
+
+typedef struct rwy_cells {
+    rwy_cell *v;
+    size_t n;
+} rwy_cells;
+
+/* Bins s.  si_edges (ascending, n_edges >= 2) cut beta_SI; samples outside
+ * [si_edges[0], si_edges[n_edges-1]) are left out.  Cells with fewer than
+ * min_count samples are dropped.  Ordered by mode (voice first), P_A
+ * (descending), beta_SI, beta_DW.  0, or -1 (out of memory, GSL failure)
+ * with a reason in err. */
+int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
+                      size_t n_edges, double dw_width, uint64_t min_count,
+                      rwy_cells *out, char *err, size_t errlen);
+void rwy_cells_free(rwy_cells *c);
+
+typedef struct rwy_fit {
+    size_t points;
+    double a, rate;     /* hold = a exp(rate beta_DW): s and per (ac/h) */
+    double r2;          /* 1 - SS_res / SS_tot, in seconds */
+    const char *method; /* "nonlinear" or, when that fails, "log-linear" */
+} rwy_fit;
+
+/* Fits y = a exp(k x) to n points (x, y > 0).  0, or -1 with fewer than 2
+ * usable points. */
+int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f);
+
+typedef struct rwy_slope {
+    rwy_mode mode;
+    double pa, si_lo, si_hi;
+    rwy_fit fit;
+} rwy_slope;
+
+typedef struct rwy_slopes {
+    rwy_slope *v;
+    size_t n;
+} rwy_slopes;
+
+/* One fit per (mode, P_A, band) of curve cells (from rwy_analyze_cells
+ * with band edges) with at least 2 cells of defined mean holding. */
+int rwy_analyze_slopes(const rwy_cells *curves, rwy_slopes *out, char *err,
+                       size_t errlen);
+void rwy_slopes_free(rwy_slopes *s);
+
+/* Validation of an ideal sweep: over the cells, the RMS and the largest
+ * absolute difference between simulated and closed-form mean throughput
+ * [1/h]; NAN when there are no cells. */
+void rwy_analyze_validation(const rwy_cells *cells, double *rms, double *max);
+
+#endif

@@ -1,0 +1,252 @@
+/* sweep_csv.c: writing and reading sweep rows. */
+#include "sweep_csv.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void put_num(FILE *f, double x)
+{
+    char buf[40];
+    if (isfinite(x)) {
+        rwy_format_double(x, buf, sizeof buf);
+        fputs(buf, f);
+    }
+}
+
+void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
+{
+    fprintf(f, "%llu,%llu,", (unsigned long long)r->point,
+            (unsigned long long)r->rep);
+    put_num(f, r->lambda_si);
+    fputc(',', f);
+    put_num(f, r->lambda_dw);
+    fputc(',', f);
+    put_num(f, r->beta_si);
+    fputc(',', f);
+    put_num(f, r->beta_dw);
+    fprintf(f, ",%s,", rwy_mode_name(r->mode));
+    put_num(f, r->pa);
+    fputc(',', f);
+    put_num(f, r->m.throughput);
+    fputc(',', f);
+    put_num(f, r->m.immediate_fraction);
+    fputc(',', f);
+    put_num(f, r->m.mean_hold);
+    fprintf(f, ",%llu,%llu,%llu,%llu,%llu\n", (unsigned long long)r->m.n_si,
+            (unsigned long long)r->m.n_downwind, (unsigned long long)r->m.n_merged,
+            (unsigned long long)(r->m.n_downwind - r->m.n_merged),
+            (unsigned long long)r->m.n_immediate);
+}
+
+/* Splits a line at commas in place; returns the number of fields. */
+static size_t split(char *line, char **field, size_t max)
+{
+    size_t n = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    char *p = line;
+    for (;;) {
+        if (n < max)
+            field[n] = p;
+        n++;
+        char *c = strchr(p, ',');
+        if (!c)
+            break;
+        *c = '\0';
+        p = c + 1;
+    }
+    return n;
+}
+
+int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
+{
+    char buf[1024], *f[16];
+    snprintf(buf, sizeof buf, "%s", line);
+    if (split(buf, f, 16) != 16)
+        return -1;
+    uint64_t unit = index / sw->rows_per_unit;
+    size_t r = index % sw->rows_per_unit;
+    rwy_params p;
+    rwy_sweep_row_params(sw, unit, r, &p);
+    char want[40];
+    snprintf(want, sizeof want, "%llu", (unsigned long long)(unit / sw->d.reps));
+    if (strcmp(f[0], want) != 0)
+        return -1;
+    snprintf(want, sizeof want, "%llu", (unsigned long long)(unit % sw->d.reps));
+    if (strcmp(f[1], want) != 0 || strcmp(f[6], rwy_mode_name(p.mode)) != 0)
+        return -1;
+    rwy_format_double(p.pa, want, sizeof want);
+    return strcmp(f[7], want) == 0 ? 0 : -1;
+}
+
+/* ---- reading ------------------------------------------------------------- */
+
+enum { C_BSI, C_BDW, C_MODE, C_PA, C_THR, C_IMM, C_HOLD, N_REQUIRED };
+static const char *const required[N_REQUIRED] = {
+    [C_BSI] = "beta_si", [C_BDW] = "beta_dw", [C_MODE] = "mode", [C_PA] = "pa",
+    [C_THR] = "throughput", [C_IMM] = "immediate_fraction",
+    [C_HOLD] = "mean_hold_s",
+};
+
+/* A number field; empty means undefined where allowed. */
+static int num_field(const char *text, bool empty_ok, double *out)
+{
+    if (!*text) {
+        *out = NAN;
+        return empty_ok ? 0 : -1;
+    }
+    return rwy_parse_double(text, out);
+}
+
+/* "# params: ... tsep=64 ... ideal=true" */
+static void read_params_line(const char *line, double *tsep, bool *ideal)
+{
+    const char *t = strstr(line, " tsep=");
+    if (t) {
+        char *end;
+        double v = strtod(t + 6, &end);
+        if (end != t + 6 && v > 0)
+            *tsep = v;
+    }
+    const char *i = strstr(line, " ideal=");
+    if (i)
+        *ideal = strncmp(i + 7, "true", 4) == 0;
+}
+
+int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    size_t keep = s->n;
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
+    long lineno = 0;
+    int col[N_REQUIRED];
+    bool have_header = false, ideal = false;
+    double tsep = 64;
+    size_t nfields = 0;
+    int rc = 0;
+    while ((len = getline(&line, &cap, f)) >= 0) {
+        lineno++;
+        if (line[0] == '#') {
+            if (strncmp(line, "# params:", 9) == 0)
+                read_params_line(line, &tsep, &ideal);
+            continue;
+        }
+        if (line[strspn(line, " \t\r\n")] == '\0')
+            continue;
+        char *fld[64];
+        size_t n = split(line, fld, 64);
+        if (!have_header) {
+            if (n > 64) {
+                snprintf(err, errlen, "%s:%ld: more than 64 columns", path, lineno);
+                rc = -1;
+                break;
+            }
+            for (int c = 0; c < N_REQUIRED; c++) {
+                col[c] = -1;
+                for (size_t i = 0; i < n; i++)
+                    if (strcmp(fld[i], required[c]) == 0)
+                        col[c] = (int)i;
+                if (col[c] < 0) {
+                    snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV "
+                             "has %s", path, lineno, required[c], RWY_SWEEP_COLUMNS);
+                    rc = -1;
+                    break;
+                }
+            }
+            if (rc)
+                break;
+            nfields = n;
+            have_header = true;
+            continue;
+        }
+        if (n != nfields) {
+            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
+                     lineno, n, nfields);
+            rc = -1;
+            break;
+        }
+        rwy_sample x;
+        int bad = -1;
+        if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 || !(x.beta_si > 0))
+            bad = C_BSI;
+        else if (num_field(fld[col[C_BDW]], false, &x.beta_dw) != 0 ||
+                 !(x.beta_dw > 0))
+            bad = C_BDW;
+        else if (num_field(fld[col[C_PA]], false, &x.pa) != 0 || !(x.pa > 0) ||
+                 x.pa > 1)
+            bad = C_PA;
+        else if (num_field(fld[col[C_THR]], false, &x.throughput) != 0 ||
+                 x.throughput < 0)
+            bad = C_THR;
+        else if (num_field(fld[col[C_IMM]], true, &x.immediate) != 0 ||
+                 x.immediate < 0 || x.immediate > 1)
+            bad = C_IMM;
+        else if (num_field(fld[col[C_HOLD]], true, &x.hold) != 0 || x.hold < 0)
+            bad = C_HOLD;
+        if (bad >= 0) {
+            snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value",
+                     path, lineno, required[bad], fld[col[bad]]);
+            rc = -1;
+            break;
+        }
+        const char *m = fld[col[C_MODE]];
+        if (strcmp(m, "voice") == 0)
+            x.mode = RWY_MODE_VOICE;
+        else if (strcmp(m, "datalink") == 0)
+            x.mode = RWY_MODE_DATALINK;
+        else {
+            snprintf(err, errlen, "%s:%ld: column 'mode': '%s' is not voice or "
+                     "datalink", path, lineno, m);
+            rc = -1;
+            break;
+        }
+        if (s->n == s->cap) {
+            size_t nc = s->cap ? 2 * s->cap : 1024;
+            rwy_sample *nv = realloc(s->v, nc * sizeof *nv);
+            if (!nv) {
+                snprintf(err, errlen, "%s: out of memory", path);
+                rc = -1;
+                break;
+            }
+            s->v = nv;
+            s->cap = nc;
+        }
+        s->v[s->n++] = x;
+    }
+    if (rc == 0 && ferror(f)) {
+        snprintf(err, errlen, "%s: read error", path);
+        rc = -1;
+    }
+    if (rc == 0 && !have_header) {
+        snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
+        rc = -1;
+    }
+    if (rc == 0 && s->files > 0 && tsep != s->tsep) {
+        snprintf(err, errlen, "%s: tsep %g differs from the other files' %g",
+                 path, tsep, s->tsep);
+        rc = -1;
+    }
+    free(line);
+    fclose(f);
+    if (rc != 0) {
+        s->n = keep;
+        return -1;
+    }
+    s->ideal = s->files == 0 ? ideal : s->ideal && ideal;
+    s->tsep = tsep;
+    s->files++;
+    return 0;
+}
+
+void rwy_samples_free(rwy_samples *s)
+{
+    free(s->v);
+    *s = (rwy_samples){ 0 };
+}

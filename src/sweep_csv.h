@@ -1,0 +1,56 @@
+/* sweep_csv.h: the sweep CSV format, written by `rwycap sweep` and read by
+ * `rwycap analyze` and the renderer.
+ *
+ * A file is comment lines ("# ..."; the sweep writes its settings there,
+ * among them "# params: ... tsep=64 ... ideal=false"), one header line of
+ * column names, then one row per sample x replication x mode x P_A.
+ * Undefined metrics are empty fields.  Readers find columns by name, so
+ * extra columns are allowed.
+ *
+ * Ownership: a rwy_samples owns its array; rwy_samples_free() releases it.
+ */
+#ifndef RWY_SWEEP_CSV_H
+#define RWY_SWEEP_CSV_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "sweep.h"
+
+#define RWY_SWEEP_COLUMNS                                                    \
+    "sample,rep,lambda_si,lambda_dw,beta_si,beta_dw,mode,pa,throughput,"     \
+    "immediate_fraction,mean_hold_s,n_straight_in,n_downwind,n_merged,"      \
+    "n_unmerged,n_immediate"
+
+/* Writes one row (with its newline). */
+void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
+
+/* Whether a written line is row `index` of sw (its sample, replication,
+ * mode and P_A): 0 if so, -1 if not. */
+int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line);
+
+/* ---- reading ------------------------------------------------------------- */
+
+typedef struct rwy_sample {
+    double beta_si, beta_dw;   /* [1/h] */
+    rwy_mode mode;
+    double pa;
+    double throughput;         /* [1/h] */
+    double immediate;          /* NAN when undefined */
+    double hold;               /* [s]; NAN when undefined */
+} rwy_sample;
+
+typedef struct rwy_samples {
+    rwy_sample *v;
+    size_t n, cap;
+    double tsep;               /* from "# params:", else 64 */
+    bool ideal;                /* "# params: ... ideal=true" in every file */
+    int files;
+} rwy_samples;
+
+/* Appends the rows of one file.  0, or -1 with "PATH:LINE: what" in err
+ * (nothing of that file is kept then). */
+int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen);
+void rwy_samples_free(rwy_samples *s);
+
+#endif

@@ -1,0 +1,444 @@
+/* test_sweep.c: sweep designs and execution, and the analysis on
+ * synthetic data with known answers.
+ *
+ *  - log-uniform design: ln Lambda uniform on [ln 1, ln 3000] (KS, 20000
+ *    samples, p > 1e-3), the two rates uncorrelated (|r| < 4/sqrt(n));
+ *  - grid design: exactly the asked values, in order;
+ *  - common random numbers: every row of a unit sees the same arrivals;
+ *  - execution: the same rows in the same order for 1 and 3 threads, for
+ *    two interleaved "ranks", and a stop emits exactly a prefix;
+ *  - binning: counts, means, standard deviations and t-based confidence
+ *    half-widths computed by hand; edges, ordering, min-count;
+ *  - exponential fits: exact data recovered to 1e-8, R^2 = 1; noisy data
+ *    within 2%; the slope table from synthetic cells;
+ *  - validation RMS and maximum on cells with known differences;
+ *  - the CSV reader on good and bad files.
+ */
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_fit.h>
+#include <gsl/gsl_randist.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../src/analyze.h"
+#include "../src/rng.h"
+#include "../src/sweep.h"
+#include "../src/sweep_csv.h"
+#include "../src/theory.h"
+#include "testlib.h"
+
+/* ---- designs ---------------------------------------------------------------- */
+
+static double uniform_cdf(double x, const void *c)
+{
+    const double *ab = c;
+    return x <= ab[0] ? 0 : x >= ab[1] ? 1 : (x - ab[0]) / (ab[1] - ab[0]);
+}
+
+static void test_loguniform(void)
+{
+    rwy_design d;
+    rwy_design_default(&d);
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_sweep s;
+    char err[256];
+    CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) == 0,
+          "%s", err);
+    CHECK(s.n_points == 20000 && s.n_units == 20000 && s.rows_per_unit == 12,
+          "paper design: %llu points, %zu rows per unit",
+          (unsigned long long)s.n_points, s.rows_per_unit);
+    size_t n = s.n_points;
+    double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
+    for (size_t i = 0; i < n; i++) {
+        x[i] = log(s.lambda_si[i]);
+        y[i] = log(s.lambda_dw[i]);
+    }
+    double mx = tl_mean(x, n), my = tl_mean(y, n), sxy = 0;
+    for (size_t i = 0; i < n; i++)
+        sxy += (x[i] - mx) * (y[i] - my);
+    double r = sxy / (double)(n - 1) / sqrt(tl_var(x, n) * tl_var(y, n));
+    CHECK(fabs(r) < 4 / sqrt((double)n), "Lambda_SI and Lambda_DW correlated: %g", r);
+    double ab[2] = { 0, log(3000) }, dks;
+    double p1 = tl_ks1(x, n, uniform_cdf, ab, &dks);
+    CHECK(p1 > 1e-3, "ln Lambda_SI not uniform: D %.4f p %.2g", dks, p1);
+    double p2 = tl_ks1(y, n, uniform_cdf, ab, &dks);
+    CHECK(p2 > 1e-3, "ln Lambda_DW not uniform: D %.4f p %.2g", dks, p2);
+    /* negative control: not uniform on [ln 1, ln 2500] */
+    double ab2[2] = { 0, log(2500) };
+    CHECK(tl_ks1(x, n, uniform_cdf, ab2, &dks) < 1e-6, "KS cannot tell the range");
+    for (size_t i = 0; i < n; i++)
+        CHECK(fabs(s.beta_si[i] - rwy_beta_from_lambda(s.lambda_si[i], 64)) < 1e-12,
+              "beta of sample %zu", i);
+    free(x);
+    free(y);
+    rwy_sweep_free(&s);
+}
+
+static void test_grid(void)
+{
+    rwy_design d;
+    rwy_design_default(&d);
+    d.kind = RWY_DESIGN_GRID;
+    d.si_lo = 10, d.si_hi = 30, d.si_step = 10;
+    d.dw_lo = 5, d.dw_hi = 7, d.dw_step = 1;
+    d.reps = 2;
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_sweep s;
+    char err[256];
+    CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) == 0,
+          "%s", err);
+    CHECK(s.n_points == 9 && s.n_units == 18, "grid: %llu points",
+          (unsigned long long)s.n_points);
+    for (size_t i = 0; i < 9; i++) {
+        double bsi = 10 + 10 * (double)(i / 3), bdw = 5 + (double)(i % 3);
+        CHECK(s.beta_si[i] == bsi && s.beta_dw[i] == bdw,
+              "node %zu: (%g, %g), want (%g, %g)", i, s.beta_si[i], s.beta_dw[i],
+              bsi, bdw);
+        CHECK(fabs(rwy_beta_from_lambda(s.lambda_si[i], 64) - bsi) < 1e-9,
+              "node %zu: lambda does not give beta", i);
+    }
+    rwy_sweep_free(&s);
+    d.si_hi = 60;
+    CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) ==
+              RWY_EINVAL && strstr(err, "grid-si"), "beta above 3600/tsep: '%s'", err);
+}
+
+/* ---- common random numbers and execution -------------------------------------- */
+
+static rwy_sweep small_sweep(uint64_t samples)
+{
+    rwy_design d;
+    rwy_design_default(&d);
+    d.samples = samples;
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_sweep s;
+    rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 11, NULL, 0);
+    return s;
+}
+
+static void test_crn(void)
+{
+    rwy_sweep s = small_sweep(30);
+    rwy_sweep_row rows[12];
+    rwy_engine *e = NULL;
+    int same = 0;
+    for (uint64_t u = 0; u < s.n_units; u++) {
+        CHECK(rwy_sweep_unit(&s, u, &e, rows) == 0, "unit %llu", (unsigned long long)u);
+        bool eq = true;
+        for (int r = 1; r < 12; r++)
+            eq &= rows[r].m.n_si == rows[0].m.n_si &&
+                  rows[r].m.n_downwind == rows[0].m.n_downwind;
+        same += eq;
+    }
+    CHECK(same == 30, "arrivals differ between modes or P_A in %d of 30 units",
+          30 - same);
+    rwy_engine_free(e);
+    rwy_sweep_free(&s);
+}
+
+typedef struct collect {
+    rwy_sweep_row *rows;
+    uint64_t *units;
+    size_t n, per;
+    size_t stop_after;
+    volatile sig_atomic_t *stop;
+} collect;
+
+static int collect_emit(void *ctx, uint64_t unit, const rwy_sweep_row *rows)
+{
+    collect *c = ctx;
+    memcpy(c->rows + c->n * c->per, rows, c->per * sizeof *rows);
+    c->units[c->n++] = unit;
+    if (c->stop && c->n == c->stop_after)
+        *c->stop = 1;
+    return 0;
+}
+
+static void run_exec(const rwy_sweep *s, unsigned threads, uint64_t stride,
+                     uint64_t offset, collect *c, volatile sig_atomic_t *stop,
+                     int *rc)
+{
+    c->n = 0;
+    rwy_sweep_exec x = { .s = s, .first = 0, .stride = stride, .offset = offset,
+                         .threads = threads, .stop = stop, .emit = collect_emit,
+                         .ctx = c };
+    char err[256];
+    *rc = rwy_sweep_execute(&x, err, sizeof err);
+}
+
+static void test_execute(void)
+{
+    rwy_sweep s = small_sweep(40);
+    size_t per = s.rows_per_unit, total = s.n_units * per;
+    collect a = { .rows = calloc(total, sizeof(rwy_sweep_row)),
+                  .units = calloc(s.n_units, sizeof(uint64_t)), .per = per };
+    collect b = { .rows = calloc(total, sizeof(rwy_sweep_row)),
+                  .units = calloc(s.n_units, sizeof(uint64_t)), .per = per };
+    int rc;
+    run_exec(&s, 1, 1, 0, &a, NULL, &rc);
+    CHECK(rc == 0 && a.n == 40, "one thread: rc %d, %zu units", rc, a.n);
+    run_exec(&s, 3, 1, 0, &b, NULL, &rc);
+    CHECK(rc == 0 && b.n == 40 && memcmp(a.rows, b.rows, total * sizeof *a.rows) == 0,
+          "three threads give other rows");
+    bool ordered = true;
+    for (size_t i = 0; i < b.n; i++)
+        ordered &= b.units[i] == i;
+    CHECK(ordered, "units not emitted in order");
+    /* two ranks: interleaved subsets that together make the whole */
+    for (uint64_t r = 0; r < 2; r++) {
+        run_exec(&s, 2, 2, r, &b, NULL, &rc);
+        bool ok = rc == 0 && b.n == 20;
+        for (size_t i = 0; ok && i < b.n; i++)
+            ok = b.units[i] == 2 * i + r &&
+                 memcmp(b.rows + i * per, a.rows + b.units[i] * per,
+                        per * sizeof *a.rows) == 0;
+        CHECK(ok, "rank %llu of 2 differs", (unsigned long long)r);
+    }
+    /* a stop after 7 units: exactly units 0..k-1 for some k >= 7 */
+    volatile sig_atomic_t stop = 0;
+    b.stop = &stop;
+    b.stop_after = 7;
+    run_exec(&s, 3, 1, 0, &b, &stop, &rc);
+    bool prefix = rc == 1 && b.n >= 7 && b.n < 40;
+    for (size_t i = 0; prefix && i < b.n; i++)
+        prefix = b.units[i] == i &&
+                 memcmp(b.rows + i * per, a.rows + i * per, per * sizeof *a.rows) == 0;
+    CHECK(prefix, "stop: rc %d after %zu units", rc, b.n);
+    free(a.rows);
+    free(a.units);
+    free(b.rows);
+    free(b.units);
+    rwy_sweep_free(&s);
+}
+
+/* ---- analysis ------------------------------------------------------------------ */
+
+static void add(rwy_samples *s, rwy_mode m, double pa, double bsi, double bdw,
+                double thr, double imm, double hold)
+{
+    if (s->n == s->cap) {
+        s->cap = s->cap ? 2 * s->cap : 64;
+        s->v = realloc(s->v, s->cap * sizeof *s->v);
+    }
+    s->v[s->n++] = (rwy_sample){ bsi, bdw, m, pa, thr, imm, hold };
+}
+
+static const rwy_cell *find_cell(const rwy_cells *c, rwy_mode m, double pa,
+                                 double si_lo, double dw_lo)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->v[i].mode == m && c->v[i].pa == pa && c->v[i].si_lo == si_lo &&
+            c->v[i].dw_lo == dw_lo)
+            return &c->v[i];
+    return NULL;
+}
+
+static void test_binning(void)
+{
+    rwy_samples s = { .tsep = 64 };
+    /* cell voice/1/[10,12)x[20,22): thr 30 and 34, hold 100 and NaN */
+    add(&s, RWY_MODE_VOICE, 1, 10, 20, 30, 0.5, 100);
+    add(&s, RWY_MODE_VOICE, 1, 11.9, 21.9, 34, NAN, NAN);
+    /* on an edge: 12 belongs to [12, 14) */
+    add(&s, RWY_MODE_VOICE, 1, 12, 20, 40, 0.25, 50);
+    /* another group, listed first in the file but sorted after */
+    add(&s, RWY_MODE_DATALINK, 0.5, 10, 20, 31, 0.1, 10);
+    add(&s, RWY_MODE_VOICE, 0.5, 10, 20, 29, 0.2, 20);
+    /* outside the edges: left out */
+    add(&s, RWY_MODE_VOICE, 1, 57, 20, 1, 1, 1);
+    double edges[29];   /* 0, 2, ..., 56 */
+    for (int i = 0; i < 29; i++)
+        edges[i] = 2.0 * i;
+    rwy_cells c;
+    char err[256];
+    CHECK(rwy_analyze_cells(&s, edges, 29, 2, 1, &c, err, sizeof err) == 0, "%s", err);
+    CHECK(c.n == 4, "%zu cells, want 4", c.n);
+    const rwy_cell *x = find_cell(&c, RWY_MODE_VOICE, 1, 10, 20);
+    CHECK(x && x->thr.n == 2 && x->thr.mean == 32, "cell throughput mean");
+    if (x) {
+        /* sd of {30, 34} = 2 sqrt(2); ci95 = t_{0.975,1} sd / sqrt 2 = 12.7062 * 2 */
+        CHECK(fabs(x->thr.sd - 2 * sqrt(2)) < 1e-12, "sd %.15g", x->thr.sd);
+        CHECK(fabs(x->thr.ci95 - 12.706204736174707 * 2) < 1e-9, "ci95 %.15g",
+              x->thr.ci95);
+        CHECK(x->hold.n == 1 && x->hold.mean == 100 && isnan(x->hold.sd),
+              "undefined holding must be left out");
+        CHECK(fabs(x->si_mean - 10.95) < 1e-12 && fabs(x->dw_mean - 20.95) < 1e-12,
+              "mean betas %g %g", x->si_mean, x->dw_mean);
+        double th = (rwy_theory_throughput(10, 20, 64) +
+                     rwy_theory_throughput(11.9, 21.9, 64)) / 2;
+        CHECK(fabs(x->theory - th) < 1e-12, "theory mean %g vs %g", x->theory, th);
+    }
+    CHECK(find_cell(&c, RWY_MODE_VOICE, 1, 12, 20) != NULL, "edge sample misplaced");
+    /* order: voice 1, voice 1, voice 0.5, datalink 0.5 */
+    CHECK(c.v[0].mode == RWY_MODE_VOICE && c.v[0].pa == 1 && c.v[2].pa == 0.5 &&
+              c.v[3].mode == RWY_MODE_DATALINK, "cell order");
+    rwy_cells_free(&c);
+    rwy_analyze_cells(&s, edges, 29, 2, 2, &c, err, sizeof err);
+    CHECK(c.n == 1, "min-count 2 keeps %zu cells, want 1", c.n);
+    rwy_cells_free(&c);
+
+    /* validation: differences 1, -2, 2 -> rms sqrt(3), max 2 */
+    rwy_cell cells[3] = { { .theory = 10 }, { .theory = 20 }, { .theory = 30 } };
+    cells[0].thr.mean = 11;
+    cells[1].thr.mean = 18;
+    cells[2].thr.mean = 32;
+    rwy_cells vc = { cells, 3 };
+    double rms, max;
+    rwy_analyze_validation(&vc, &rms, &max);
+    CHECK(fabs(rms - sqrt(3)) < 1e-12 && max == 2, "validation rms %g max %g", rms, max);
+    free(s.v);
+}
+
+static void test_fits(void)
+{
+    double x[20], y[20];
+    for (int i = 0; i < 20; i++) {
+        x[i] = 2.0 * i + 1;
+        y[i] = 30 * exp(0.08 * x[i]);
+    }
+    rwy_fit f;
+    CHECK(rwy_fit_exponential(x, y, 20, &f) == 0, "fit");
+    CHECK(fabs(f.a - 30) < 1e-8 * 30 && fabs(f.rate - 0.08) < 1e-10 &&
+              fabs(f.r2 - 1) < 1e-12 && strcmp(f.method, "nonlinear") == 0,
+          "exact: a %.12g rate %.12g r2 %.15g (%s)", f.a, f.rate, f.r2, f.method);
+    /* additive noise of sd 2 s (what least squares assumes); seed 5 */
+    gsl_rng *r = rwy_rng_new();
+    gsl_rng_set(r, 5);
+    double xn[200], yn[200];
+    for (int i = 0; i < 200; i++) {
+        xn[i] = 0.25 * i;
+        yn[i] = 12 * exp(0.1 * xn[i]) + gsl_ran_gaussian(r, 2);
+    }
+    int fit_rc = rwy_fit_exponential(xn, yn, 200, &f);
+    CHECK(fit_rc == 0 && fabs(f.rate / 0.1 - 1) < 0.02 &&
+              fabs(f.a / 12 - 1) < 0.05 && f.r2 > 0.95 && f.r2 < 1,
+          "noisy: a %g rate %g r2 %g", f.a, f.rate, f.r2);
+    /* the nonlinear fit is least squares in seconds: its residual sum is
+     * no larger than the log-linear start's */
+    double c0 = 0, c1 = 0;
+    {
+        double lx[200];
+        for (int i = 0; i < 200; i++)
+            lx[i] = log(yn[i]);
+        double cov00, cov01, cov11, ss;
+        gsl_fit_linear(xn, 1, lx, 1, 200, &c0, &c1, &cov00, &cov01, &cov11, &ss);
+    }
+    double ss_nl = 0, ss_ll = 0;
+    for (int i = 0; i < 200; i++) {
+        ss_nl += pow(yn[i] - f.a * exp(f.rate * xn[i]), 2);
+        ss_ll += pow(yn[i] - exp(c0) * exp(c1 * xn[i]), 2);
+    }
+    CHECK(ss_nl <= ss_ll * (1 + 1e-12), "nonlinear fit worse than its start");
+    /* two points: exact; one point or non-positive values: no fit */
+    double x2[2] = { 1, 3 }, y2[2] = { 2, 8 };
+    CHECK(rwy_fit_exponential(x2, y2, 2, &f) == 0 && fabs(f.rate - log(2)) < 1e-12 &&
+              fabs(f.a - 1) < 1e-12 && strcmp(f.method, "log-linear") == 0,
+          "two points: a %g rate %g", f.a, f.rate);
+    double y0[2] = { 0, -1 };
+    CHECK(rwy_fit_exponential(x2, y0, 2, &f) == -1, "fit without positive values");
+    CHECK(rwy_fit_exponential(x2, y2, 1, &f) == -1, "fit of one point");
+    gsl_rng_free(r);
+
+    /* the slope table: two bands with known laws, one sample per cell */
+    rwy_samples s = { .tsep = 64 };
+    for (int i = 0; i < 25; i++) {
+        double bdw = 2.0 * i + 1;
+        add(&s, RWY_MODE_DATALINK, 0.8, 5, bdw, 20, 0.5, 3 * exp(0.1 * bdw));
+        add(&s, RWY_MODE_DATALINK, 0.8, 15, bdw, 20, 0.5, 40 * exp(0.05 * bdw));
+    }
+    double bands[] = { 0, 10, 20 };
+    rwy_cells c;
+    rwy_slopes sl;
+    char err[256];
+    rwy_analyze_cells(&s, bands, 3, 2, 1, &c, err, sizeof err);
+    CHECK(rwy_analyze_slopes(&c, &sl, err, sizeof err) == 0 && sl.n == 2, "slopes: %zu",
+          sl.n);
+    if (sl.n == 2) {
+        CHECK(sl.v[0].si_lo == 0 && fabs(sl.v[0].fit.rate - 0.1) < 1e-9 &&
+                  fabs(sl.v[0].fit.a - 3) < 1e-7 && sl.v[0].fit.points == 25,
+              "band 0-10: a %g rate %g", sl.v[0].fit.a, sl.v[0].fit.rate);
+        CHECK(sl.v[1].si_lo == 10 && fabs(sl.v[1].fit.rate - 0.05) < 1e-9 &&
+                  fabs(sl.v[1].fit.a - 40) < 1e-6,
+              "band 10-20: a %g rate %g", sl.v[1].fit.a, sl.v[1].fit.rate);
+    }
+    rwy_slopes_free(&sl);
+    rwy_cells_free(&c);
+    free(s.v);
+}
+
+/* ---- the reader ----------------------------------------------------------------- */
+
+static const char *write_tmp(const char *text)
+{
+    static char path[64];
+    snprintf(path, sizeof path, "/tmp/rwycap-test-%d.csv", (int)getpid());
+    FILE *f = fopen(path, "w");
+    fputs(text, f);
+    fclose(f);
+    return path;
+}
+
+static void expect_read_error(const char *text, const char *want)
+{
+    rwy_samples s = { .tsep = 64 };
+    char err[512] = "";
+    const char *p = write_tmp(text);
+    CHECK(rwy_samples_read(&s, p, err, sizeof err) == -1 && strstr(err, want) &&
+              s.n == 0, "reading should fail with '%s', got '%s'", want, err);
+    rwy_samples_free(&s);
+    unlink(p);
+}
+
+static void test_reader(void)
+{
+    const char *good =
+        "# rwycap 0.1.0 sweep\n"
+        "# params: tsep=70 tbase=60 ideal=true\n"
+        "sample,rep,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_s\n"
+        "0,0,10,20,voice,1,30,0.5,12.5\n"
+        "0,0,10,20,datalink,0.9,31,,\n";
+    rwy_samples s = { .tsep = 64 };
+    char err[512];
+    const char *p = write_tmp(good);
+    CHECK(rwy_samples_read(&s, p, err, sizeof err) == 0, "%s", err);
+    CHECK(s.n == 2 && s.tsep == 70 && s.ideal && s.v[0].hold == 12.5 &&
+              s.v[1].mode == RWY_MODE_DATALINK && s.v[1].pa == 0.9 &&
+              isnan(s.v[1].hold) && isnan(s.v[1].immediate),
+          "good file read wrongly");
+    rwy_samples_free(&s);
+    unlink(p);
+    expect_read_error("", "no header line");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,mean_hold_s\n",
+                      ":1: no column 'immediate_fraction'");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
+                      "mean_hold_s\n1,2,voice,1,3,0.5\n", ":2: 6 fields, the header has 7");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
+                      "mean_hold_s\n1,2,voice,1.5,3,0.5,1\n", ":2: column 'pa': '1.5'");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
+                      "mean_hold_s\n# c\n1,x,voice,1,3,0.5,1\n", ":3: column 'beta_dw': 'x'");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
+                      "mean_hold_s\n1,2,radio,1,3,0.5,1\n", "'radio' is not voice");
+    expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
+                      "mean_hold_s\n1,2,voice,1,,0.5,1\n", "column 'throughput'");
+    CHECK(rwy_samples_read(&s, "/nonexistent/x.csv", err, sizeof err) == -1 &&
+              strstr(err, "No such file"), "missing file: '%s'", err);
+}
+
+int main(void)
+{
+    rwy_lib_init();
+    test_loguniform();
+    test_grid();
+    test_crn();
+    test_execute();
+    test_binning();
+    test_fits();
+    test_reader();
+    return tl_done();
+}

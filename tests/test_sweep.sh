@@ -1,0 +1,179 @@
+#!/bin/sh
+# test_sweep.sh: `rwycap sweep`, `theory` and `analyze` from the outside.
+#  - the same file, byte for byte, for 1, 2 and 3 threads, and under
+#    `mpirun -np 2` when built with MPI;
+#  - interrupted by SIGINT, SIGTERM or SIGKILL mid-run, --resume ends with
+#    exactly the uninterrupted file; --resume refuses other settings;
+#  - an ideal grid sweep (10 h per replication) against the closed form:
+#    rms < 0.6 and max < 2.5 aircraft per hour over the cells (measured
+#    0.33 and 1.25);
+#  - theory's numbers, analyze's tables, and every bad input (exit 2).
+set -u
+RWYCAP=${RWYCAP:-./rwycap}
+case $RWYCAP in /*) ;; *) RWYCAP=$(pwd)/$RWYCAP ;; esac
+fails=0
+checks=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT INT TERM
+fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+ok() { checks=$((checks + 1)); }
+check() { what=$1; shift; if "$@"; then ok; else fail "$what"; fi; }
+
+# Runs in its own directory so that the -o name, which the header records,
+# is the same for every run compared.
+sweep_in() { d=$tmp/$1; shift; mkdir -p "$d" && (cd "$d" && "$RWYCAP" sweep "$@"); }
+
+# ---- determinism ------------------------------------------------------------
+sweep_in t1 --samples 400 --threads 1 -o s.csv || fail "sweep 1 thread"
+sweep_in t2 --samples 400 --threads 2 -o s.csv || fail "sweep 2 threads"
+sweep_in t3 --samples 400 -o s.csv --threads 3 || fail "sweep 3 threads"
+check "2 threads write the 1-thread file" cmp -s "$tmp/t1/s.csv" "$tmp/t2/s.csv"
+check "3 threads write the 1-thread file" cmp -s "$tmp/t1/s.csv" "$tmp/t3/s.csv"
+check "rows: 400 samples x 2 modes x 6 P_A" test "$(grep -vc '^#' "$tmp/t1/s.csv")" -eq 4801
+check "header records the command" grep -q '^# command: rwycap sweep --samples 400 -o s.csv$' "$tmp/t1/s.csv"
+check "header records the params" grep -q '^# params: tsep=64 .* horizon=3600 ideal=false$' "$tmp/t1/s.csv"
+check "columns" grep -q '^sample,rep,lambda_si,lambda_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_s,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate$' "$tmp/t1/s.csv"
+check "every row has 16 fields" awk -F, '!/^#/ && NF != 16 { bad = 1 } END { exit bad }' "$tmp/t1/s.csv"
+check "common random numbers: one arrival count per sample" awk -F, '
+    /^[0-9]/ { k = $1; if (k in si && (si[k] != $12 || dw[k] != $13)) bad = 1; si[k] = $12; dw[k] = $13 }
+    END { exit bad }' "$tmp/t1/s.csv"
+sweep_in seed2 --samples 400 --seed 2 -o s.csv || fail "seed 2"
+check "the seed matters" sh -c "! cmp -s '$tmp/t1/s.csv' '$tmp/seed2/s.csv'"
+"$RWYCAP" sweep --samples 50 --quiet > "$tmp/stdout.csv" || fail "sweep to stdout"
+check "standard output by default" test "$(grep -vc '^#' "$tmp/stdout.csv")" -eq 601
+
+if [ "${RWYCAP_MPI:-no}" = yes ] && command -v "${MPIRUN:-mpirun}" >/dev/null 2>&1; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    mkdir -p "$tmp/mpi"
+    (cd "$tmp/mpi" && "${MPIRUN:-mpirun}" -np 2 --oversubscribe "$RWYCAP" sweep \
+        --samples 400 --threads 1 -o s.csv) > "$tmp/mpi.log" 2>&1 || { fail "mpirun"; cat "$tmp/mpi.log" >&2; }
+    check "mpirun -np 2 writes the single-machine file" cmp -s "$tmp/t1/s.csv" "$tmp/mpi/s.csv"
+    mkdir -p "$tmp/mpi2"
+    head -n 2000 "$tmp/t1/s.csv" > "$tmp/mpi2/s.csv"
+    (cd "$tmp/mpi2" && "${MPIRUN:-mpirun}" -np 2 --oversubscribe "$RWYCAP" sweep \
+        --samples 400 --threads 1 -o s.csv --resume) > "$tmp/mpi.log" 2>&1 || fail "mpirun --resume"
+    check "mpirun --resume completes a partial file" cmp -s "$tmp/t1/s.csv" "$tmp/mpi2/s.csv"
+else
+    echo "MPI not built (configure --with-mpi) or mpirun missing: MPI run not compared"
+fi
+
+# ---- interruption and resume ----------------------------------------------------
+sweep_in full --samples 6000 --threads 2 -o s.csv || fail "full sweep"
+rows_full=$(grep -vc '^#' "$tmp/full/s.csv")
+for sig in INT TERM KILL; do
+    d=$tmp/r$sig
+    mkdir -p "$d"
+    (cd "$d" && exec env --default-signal=INT "$RWYCAP" sweep --samples 6000 --threads 2 -o s.csv) 2>/dev/null &
+    pid=$!
+    sleep 0.4
+    kill -$sig "$pid" 2>/dev/null
+    wait "$pid"
+    st=$?
+    rows=$(grep -vc '^#' "$d/s.csv")
+    if [ "$rows" -ge "$rows_full" ]; then
+        echo "SIG$sig came too late to interrupt (the machine is fast); resume still checked"
+    fi
+    check "SIG$sig: killed by the signal ($st)" test "$st" -gt 128
+    if [ "$sig" != KILL ]; then
+        check "SIG$sig: only whole rows" awk -F, '!/^#/ && NF != 16 { bad = 1 } END { exit bad }' "$d/s.csv"
+    fi
+    (cd "$d" && "$RWYCAP" sweep --samples 6000 --threads 1 -o s.csv --resume) || fail "resume after SIG$sig"
+    check "SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/full/s.csv" "$d/s.csv"
+done
+(cd "$tmp/rINT" && "$RWYCAP" sweep --samples 6000 -o s.csv --resume 2>"$tmp/err")
+check "resuming a complete file changes nothing" cmp -s "$tmp/full/s.csv" "$tmp/rINT/s.csv"
+(cd "$tmp/rINT" && "$RWYCAP" sweep --samples 6000 --pa 0.5 -o s.csv --resume 2>"$tmp/err"); st=$?
+check "resume with other settings: exit 2 ($st)" test "$st" -eq 2
+check "resume with other settings: says which line" grep -q "s.csv:5: written with other settings" "$tmp/err"
+check "resume with other settings leaves the file" cmp -s "$tmp/full/s.csv" "$tmp/rINT/s.csv"
+
+# ---- the ideal sweep against the closed form ---------------------------------------
+sweep_in ideal --ideal --design grid --grid-si 3,51,4 --grid-dw 3,51,4 --reps 10 \
+    --horizon 36000 -o g.csv || fail "ideal sweep"
+check "an ideal sweep is datalink at P_A 1 only" awk -F, '/^[0-9]/ && ($7 != "datalink" || $8 != 1) { bad = 1 } END { exit bad }' "$tmp/ideal/g.csv"
+"$RWYCAP" analyze --validation --bin 2 "$tmp/ideal/g.csv" -o "$tmp/val.csv" > "$tmp/val.txt" || fail "analyze --validation"
+cat "$tmp/val.txt"
+check "validation prints rms= and max=" grep -q '^rms=[0-9.]* max=[0-9.]* ' "$tmp/val.txt"
+check "validation: rms < 0.6 and max < 2.5 aircraft per hour" awk '{ split($1, a, "="); split($2, b, "="); exit !(a[2] < 0.6 && b[2] < 2.5) }' "$tmp/val.txt"
+check "validation table written with its summary" grep -q '^# rms=' "$tmp/val.csv"
+check "validation covers the 169 grid nodes" test "$(grep -vc '^#' "$tmp/val.csv")" -eq 170
+
+# ---- theory ---------------------------------------------------------------------------
+"$RWYCAP" theory --grid-si 28,28,1 --grid-dw 10,20,10 -o "$tmp/th.csv" || fail "theory"
+check "theory: beta_max(28) = 44.5257" awk -F, '$1 == 28 && $2 == 10 { exit !(($5 - 44.5257)^2 < 1e-8 && $6 == 38) }' "$tmp/th.csv"
+check "theory: min(beta_max, 28 + 20)" awk -F, '$1 == 28 && $2 == 20 { exit !(($6 - 44.5257)^2 < 1e-8) }' "$tmp/th.csv"
+check "theory: immediate closed form" awk -F, '$1 == 28 && $2 == 10 { L = 3600 / (3600/28 - 64) / 3600 * 64; exit !(($7 - exp(-L) / (1 + L))^2 < 1e-16) }' "$tmp/th.csv"
+check "theory: default grid is 28 x 28" test "$("$RWYCAP" theory | grep -vc '^#')" -eq 785
+
+# ---- analyze's tables ----------------------------------------------------------------------
+mkdir -p "$tmp/tables"
+"$RWYCAP" analyze --outdir "$tmp/tables" "$tmp/t1/s.csv" || fail "analyze --outdir"
+for t in surfaces curves slope; do
+    check "analyze wrote $t.csv" test -s "$tmp/tables/$t.csv"
+done
+check "surfaces: counts add up to the rows" awk -F, '/^(voice|datalink)/ { n += $9 } END { exit !(n == 4800) }' "$tmp/tables/surfaces.csv"
+check "slope table has 12 groups x 5 bands of fits at most" awk -F, '/^(voice|datalink)/ { n++ } END { exit !(n > 0 && n <= 60) }' "$tmp/tables/slope.csv"
+"$RWYCAP" analyze --table curves "$tmp/t1/s.csv" "$tmp/t2/s.csv" > "$tmp/c2.csv" || fail "two files"
+check "two files pool their rows" awk -F, '/^(voice|datalink)/ { n += $9 } END { exit !(n == 9600) }' "$tmp/c2.csv"
+
+# ---- scenario files with sweep ----------------------------------------------------------
+printf '[scenario]\npa = 0.7\nlambda_si = 60\nmode = datalink\n' > "$tmp/s.ini"
+"$RWYCAP" sweep --samples 5 --config "$tmp/s.ini" > "$tmp/ini.csv" 2> "$tmp/ini.err" || fail "sweep --config"
+check "scenario pa and mode make one-element lists" grep -q '^# pa: 0.7$' "$tmp/ini.csv"
+check "scenario mode" grep -q '^# modes: datalink$' "$tmp/ini.csv"
+check "scenario lambda_si is ignored, with a warning" grep -q "lambda_si: set by the sweep design; ignored" "$tmp/ini.err"
+
+# ---- bad input -------------------------------------------------------------------------------
+expect_bad() { # expect_bad PATTERN COMMAND ARGS...
+    pat=$1; shift
+    rm -f "$tmp/out.csv"
+    "$RWYCAP" "$@" 2> "$tmp/err" > /dev/null
+    st=$?
+    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2"; return; fi
+    if [ "$(wc -l < "$tmp/err")" -ne 1 ]; then fail "$* : $(wc -l < "$tmp/err") lines on stderr"; return; fi
+    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
+    if [ -e "$tmp/out.csv" ]; then fail "$* : output file created"; return; fi
+    ok
+}
+expect_bad "\-\-design: 'foo' is not a design" sweep --design foo -o "$tmp/out.csv"
+expect_bad "\-\-samples: '0' is not an integer" sweep --samples 0 -o "$tmp/out.csv"
+expect_bad "\-\-lambda-range: '5,1' is not a range" sweep --lambda-range 5,1 -o "$tmp/out.csv"
+expect_bad "\-\-grid-si: '0,10,1' is not a grid" sweep --design grid --grid-si 0,10,1 -o "$tmp/out.csv"
+expect_bad "grid-si: 2,60,2 is not a grid" sweep --design grid --grid-si 2,60,2 -o "$tmp/out.csv"
+expect_bad "\-\-pa: 0 is out of range; allowed (0, 1]" sweep --pa 0,1 -o "$tmp/out.csv"
+expect_bad "\-\-pa: 'x' is not a number" sweep --pa 1,x -o "$tmp/out.csv"
+expect_bad "\-\-modes: 'radio' is not a mode" sweep --modes radio -o "$tmp/out.csv"
+expect_bad "\-\-modes: 'voice,voice' names a mode twice" sweep --modes voice,voice -o "$tmp/out.csv"
+expect_bad "\-\-resume: needs -o FILE" sweep --resume
+expect_bad "\-\-lambda-si: unknown option" sweep --lambda-si 5 -o "$tmp/out.csv"
+expect_bad "\-\-pa: conflicts with \-\-ideal" sweep --ideal --pa 0.5 -o "$tmp/out.csv"
+expect_bad "\-\-horizon: 0 is out of range" sweep --horizon 0 -o "$tmp/out.csv"
+expect_bad "\-o $tmp/nodir/x.csv: No such file or directory" sweep --samples 3 -o "$tmp/nodir/x.csv"
+expect_bad "no sweep CSV given" analyze
+expect_bad "$tmp/missing.csv: No such file or directory" analyze "$tmp/missing.csv"
+printf 'beta_si,beta_dw,mode,pa,throughput,mean_hold_s\n' > "$tmp/bad1.csv"
+expect_bad "bad1.csv:1: no column 'immediate_fraction'" analyze "$tmp/bad1.csv"
+printf '# x\nbeta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_s\n1,2,voice,1,3,0.5,1\n1,2,voice,1,oops,0.5,1\n' > "$tmp/bad2.csv"
+expect_bad "bad2.csv:4: column 'throughput': 'oops'" analyze "$tmp/bad2.csv"
+printf 'beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_s\n' > "$tmp/empty.csv"
+expect_bad "empty.csv: no rows" analyze "$tmp/empty.csv"
+expect_bad "\-\-validation: .* is not an \-\-ideal sweep" analyze --validation "$tmp/t1/s.csv"
+expect_bad "\-\-bin: '0' is out of range" analyze --bin 0 "$tmp/t1/s.csv"
+expect_bad "\-\-bands: '5': need at least two band edges" analyze --bands 5 "$tmp/t1/s.csv"
+expect_bad "\-\-table: 'foo' is not a table" analyze --table foo "$tmp/t1/s.csv"
+expect_bad "\-\-outdir $tmp/nodir: No such file or directory" analyze --outdir "$tmp/nodir" "$tmp/t1/s.csv"
+expect_bad "\-\-grid-si: rates must stay below 3600 / tsep" theory --grid-si 2,60,2 -o "$tmp/out.csv"
+expect_bad "\-\-tsep: '-1' is not a positive number" theory --tsep -1
+
+# ---- the progress bar ---------------------------------------------------------------------------
+if command -v script >/dev/null 2>&1; then
+    script -qec "'$RWYCAP' sweep --samples 300 -o '$tmp/p.csv'" /dev/null > "$tmp/tty.txt" 2>&1
+    check "a progress bar on a terminal" grep -q '100% \[##############################\] 3600/3600 rows' "$tmp/tty.txt"
+    script -qec "'$RWYCAP' sweep --samples 300 --quiet -o '$tmp/p.csv'" /dev/null > "$tmp/tty2.txt" 2>&1
+    check "--quiet silences it" test ! -s "$tmp/tty2.txt"
+fi
+"$RWYCAP" sweep --samples 300 -o "$tmp/p.csv" 2> "$tmp/pipe.txt"
+check "silent when standard error is not a terminal" test ! -s "$tmp/pipe.txt"
+
+echo "$checks checks passed, $fails failed"
+[ "$fails" -eq 0 ]
