@@ -20,7 +20,8 @@ src_librwymodel_a_SOURCES = \
 	src/theory.c src/theory.h \
 	src/sweep.c src/sweep.h \
 	src/sweep_csv.c src/sweep_csv.h \
-	src/analyze.c src/analyze.h
+	src/analyze.c src/analyze.h \
+	src/tables.c src/tables.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the program: a thin main and one file per subcommand ------------------

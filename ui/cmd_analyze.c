@@ -7,6 +7,7 @@
 
 #include "../src/analyze.h"
 #include "../src/sweep_csv.h"
+#include "../src/tables.h"
 #include "commands.h"
 #include "options.h"
 #include "outfile.h"
@@ -117,72 +118,7 @@ static const char synopsis[] =
     "drawn from, as CSV: per mode and P_A, each cell's sample count, mean,\n"
     "standard deviation and 95% confidence half-width of every metric.";
 
-/* ---- writers ------------------------------------------------------------------ */
-
-static void num(FILE *f, double x)
-{
-    char b[40];
-    if (isfinite(x)) {
-        rwy_format_double(x, b, sizeof b);
-        fputs(b, f);
-    }
-}
-
-static void stat_cols(FILE *f, const rwy_stat *s)
-{
-    fprintf(f, ",%llu,", (unsigned long long)s->n);
-    num(f, s->mean);
-    fputc(',', f);
-    num(f, s->sd);
-    fputc(',', f);
-    num(f, s->ci95);
-}
-
-static void write_cells(FILE *f, const rwy_cells *c)
-{
-    fputs("mode,pa,beta_si_lo,beta_si_hi,beta_dw_lo,beta_dw_hi,beta_si_mean,"
-          "beta_dw_mean,throughput_n,throughput_mean,throughput_sd,"
-          "throughput_ci95,immediate_n,immediate_mean,immediate_sd,"
-          "immediate_ci95,hold_n,hold_mean,hold_sd,hold_ci95,theory_throughput\n",
-          f);
-    for (size_t i = 0; i < c->n; i++) {
-        const rwy_cell *x = &c->v[i];
-        double v[] = { x->pa, x->si_lo, x->si_hi, x->dw_lo, x->dw_hi, x->si_mean,
-                       x->dw_mean };
-        fputs(rwy_mode_name(x->mode), f);
-        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
-            fputc(',', f);
-            num(f, v[k]);
-        }
-        stat_cols(f, &x->thr);
-        stat_cols(f, &x->imm);
-        stat_cols(f, &x->hold);
-        fputc(',', f);
-        num(f, x->theory);
-        fputc('\n', f);
-    }
-}
-
-static void write_slopes(FILE *f, const rwy_slopes *s)
-{
-    fputs("mode,pa,beta_si_lo,beta_si_hi,points,a_s,rate_per_ac_h,r2,method\n", f);
-    for (size_t i = 0; i < s->n; i++) {
-        const rwy_slope *x = &s->v[i];
-        fprintf(f, "%s,", rwy_mode_name(x->mode));
-        num(f, x->pa);
-        fputc(',', f);
-        num(f, x->si_lo);
-        fputc(',', f);
-        num(f, x->si_hi);
-        fprintf(f, ",%zu,", x->fit.points);
-        num(f, x->fit.a);
-        fputc(',', f);
-        num(f, x->fit.rate);
-        fputc(',', f);
-        num(f, x->fit.r2);
-        fprintf(f, ",%s\n", x->fit.method);
-    }
-}
+/* ---- writing ------------------------------------------------------------------ */
 
 /* Writes one table to path (or standard output) whole or not at all. */
 static int write_table(const char *cmd, const char *path, const char *what,
@@ -199,9 +135,9 @@ static int write_table(const char *cmd, const char *path, const char *what,
     if (extra)
         fprintf(out.f, "# %s\n", extra);
     if (slopes)
-        write_slopes(out.f, slopes);
+        rwy_slopes_write(out.f, slopes);
     else
-        write_cells(out.f, cells);
+        rwy_cells_write(out.f, cells);
     if (ferror(out.f) || rwy_outfile_commit(&out, err, sizeof err) != 0) {
         rwy_error(cmd, "%s", ferror(out.f) ? "write error" : err);
         rwy_outfile_abort(&out);

@@ -1,0 +1,370 @@
+/* plot.c: axes, ticks, lines, bands, bars, legends and colour bars. */
+#include "plot.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "text.h"
+
+static const rwy_rgb INK = { 0.15, 0.15, 0.15 };
+
+double rwy_px(const rwy_axes *a, double x)
+{
+    return a->x + (x - a->x0) / (a->x1 - a->x0) * a->w;
+}
+
+double rwy_py(const rwy_axes *a, double y)
+{
+    return a->y + a->h - (y - a->y0) / (a->y1 - a->y0) * a->h;
+}
+
+/* ---- ticks ---------------------------------------------------------------- */
+
+/* The nice number nearest x (round) or not below it: 1, 2, 5 x 10^k. */
+static double nice_num(double x, bool round_it)
+{
+    double e = floor(log10(x)), f = x / pow(10, e), n;
+    if (round_it)
+        n = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+    else
+        n = f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10;
+    return n * pow(10, e);
+}
+
+int rwy_nice_ticks(double lo, double hi, int target, double *t, int max,
+                   double *step)
+{
+    if (!(hi > lo) || target < 2) {
+        *step = 1;
+        if (max > 0)
+            t[0] = lo;
+        return max > 0 ? 1 : 0;
+    }
+    double d = nice_num((hi - lo) / (target - 1), true);
+    double first = ceil(lo / d - 1e-9) * d;
+    int n = 0;
+    for (double v = first; v <= hi + d * 1e-9 && n < max; v = first + n * d) {
+        /* exact zero rather than -1e-17 */
+        t[n++] = fabs(v) < d * 1e-9 ? 0 : v;
+    }
+    *step = d;
+    return n;
+}
+
+void rwy_tick_label(double v, double step, char *buf, size_t n)
+{
+    int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+    snprintf(buf, n, "%.*f", dec, v);
+    /* a proper minus sign */
+    if (buf[0] == '-') {
+        char tmp[64];
+        snprintf(tmp, sizeof tmp, "\xe2\x88\x92%s", buf + 1);
+        snprintf(buf, n, "%s", tmp);
+    }
+}
+
+void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
+{
+    double font = o->font > 0 ? o->font : 9;
+    double xt[32], yt[32], xs, ys;
+    int nx = rwy_nice_ticks(a->x0, a->x1, o->xticks ? o->xticks : 6, xt, 32, &xs);
+    int ny = rwy_nice_ticks(a->y0, a->y1, o->yticks ? o->yticks : 6, yt, 32, &ys);
+    char lab[64];
+    cairo_save(cr);
+    if (o->grid) {
+        cairo_set_line_width(cr, 0.5);
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.12);
+        for (int i = 0; i < nx; i++) {
+            double px = rwy_px(a, xt[i]);
+            cairo_move_to(cr, px, a->y);
+            cairo_line_to(cr, px, a->y + a->h);
+        }
+        for (int i = 0; i < ny; i++) {
+            double py = rwy_py(a, yt[i]);
+            cairo_move_to(cr, a->x, py);
+            cairo_line_to(cr, a->x + a->w, py);
+        }
+        cairo_stroke(cr);
+    }
+    /* frame and outward ticks */
+    rwy_set_color(cr, INK, 1);
+    cairo_set_line_width(cr, 0.8);
+    cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+    cairo_stroke(cr);
+    double tl = 3.5;
+    for (int i = 0; i < nx; i++) {
+        double px = rwy_px(a, xt[i]);
+        cairo_move_to(cr, px, a->y + a->h);
+        cairo_line_to(cr, px, a->y + a->h + tl);
+        if (!o->hide_xticklabels) {
+            rwy_tick_label(xt[i], xs, lab, sizeof lab);
+            rwy_text(cr, lab, font, px, a->y + a->h + tl + 1.5, 0.5, 0, 0);
+        }
+    }
+    double ylab_w = 0;
+    for (int i = 0; i < ny; i++) {
+        double py = rwy_py(a, yt[i]);
+        cairo_move_to(cr, a->x, py);
+        cairo_line_to(cr, a->x - tl, py);
+        if (!o->hide_yticklabels) {
+            rwy_tick_label(yt[i], ys, lab, sizeof lab);
+            double w, h;
+            rwy_text_extent(cr, lab, font, &w, &h);
+            ylab_w = fmax(ylab_w, w);
+            rwy_text(cr, lab, font, a->x - tl - 2, py, 1, 0.5, 0);
+        }
+    }
+    cairo_stroke(cr);
+    double lf = font * 1.1;
+    if (o->xlabel && !o->hide_xticklabels)
+        rwy_text(cr, o->xlabel, lf, a->x + a->w / 2, a->y + a->h + tl + font * 1.5 + 3,
+                 0.5, 0, 0);
+    if (o->ylabel && !o->hide_yticklabels)
+        rwy_text(cr, o->ylabel, lf, a->x - tl - ylab_w - 6, a->y + a->h / 2, 0.5, 1,
+                 90);
+    if (o->title)
+        rwy_text(cr, o->title, lf, a->x + a->w / 2, a->y - 5, 0.5, 1, 0);
+    cairo_restore(cr);
+}
+
+/* ---- plots ---------------------------------------------------------------- */
+
+static void clip_to(cairo_t *cr, const rwy_axes *a)
+{
+    cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+    cairo_clip(cr);
+}
+
+static void apply_style(cairo_t *cr, const rwy_style *s)
+{
+    rwy_set_color(cr, s->color, s->alpha > 0 ? s->alpha : 1);
+    cairo_set_line_width(cr, s->width);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    static const double dashed[] = { 5, 3 }, dotted[] = { 1.2, 2.2 };
+    if (s->dash == RWY_DASHED)
+        cairo_set_dash(cr, dashed, 2, 0);
+    else if (s->dash == RWY_DOTTED) {
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+        cairo_set_dash(cr, dotted, 2, 0);
+    } else
+        cairo_set_dash(cr, NULL, 0, 0);
+}
+
+void rwy_plot_line(cairo_t *cr, const rwy_axes *a, const double *x,
+                   const double *y, size_t n, const rwy_style *s)
+{
+    if (s->width > 0) {
+        cairo_save(cr);
+        clip_to(cr, a);
+        apply_style(cr, s);
+        bool pen = false;
+        for (size_t i = 0; i < n; i++) {
+            if (!isfinite(x[i]) || !isfinite(y[i])) {
+                pen = false;
+                continue;
+            }
+            if (pen)
+                cairo_line_to(cr, rwy_px(a, x[i]), rwy_py(a, y[i]));
+            else
+                cairo_move_to(cr, rwy_px(a, x[i]), rwy_py(a, y[i]));
+            pen = true;
+        }
+        cairo_stroke(cr);
+        cairo_restore(cr);
+    }
+    if (s->marker != RWY_NONE)
+        rwy_plot_markers(cr, a, x, y, n, s);
+}
+
+static void marker_path(cairo_t *cr, rwy_marker m, double px, double py, double r)
+{
+    switch (m) {
+    case RWY_SQUARE:
+        cairo_rectangle(cr, px - r * 0.89, py - r * 0.89, 1.78 * r, 1.78 * r);
+        break;
+    case RWY_TRIANGLE:
+        cairo_move_to(cr, px, py - 1.2 * r);
+        cairo_line_to(cr, px + 1.05 * r, py + 0.6 * r);
+        cairo_line_to(cr, px - 1.05 * r, py + 0.6 * r);
+        cairo_close_path(cr);
+        break;
+    default:
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, px, py, r, 0, 2 * M_PI);
+        break;
+    }
+}
+
+void rwy_plot_markers(cairo_t *cr, const rwy_axes *a, const double *x,
+                      const double *y, size_t n, const rwy_style *s)
+{
+    cairo_save(cr);
+    clip_to(cr, a);
+    double r = (s->marker_size > 0 ? s->marker_size : 4) / 2;
+    rwy_marker m = s->marker == RWY_NONE ? RWY_CIRCLE : s->marker;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(x[i]) && isfinite(y[i]))
+            marker_path(cr, m, rwy_px(a, x[i]), rwy_py(a, y[i]), r);
+    rwy_set_color(cr, s->color, s->alpha > 0 ? s->alpha : 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_set_line_width(cr, 0.6);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+void rwy_plot_band(cairo_t *cr, const rwy_axes *a, const double *x,
+                   const double *lo, const double *hi, size_t n, rwy_rgb c,
+                   double alpha)
+{
+    cairo_save(cr);
+    clip_to(cr, a);
+    rwy_set_color(cr, c, alpha);
+    for (size_t i = 0; i < n;) {
+        /* one polygon per run of defined points */
+        while (i < n && !(isfinite(x[i]) && isfinite(lo[i]) && isfinite(hi[i])))
+            i++;
+        size_t j = i;
+        while (j < n && isfinite(x[j]) && isfinite(lo[j]) && isfinite(hi[j]))
+            j++;
+        if (j - i >= 2) {
+            cairo_move_to(cr, rwy_px(a, x[i]), rwy_py(a, hi[i]));
+            for (size_t k = i + 1; k < j; k++)
+                cairo_line_to(cr, rwy_px(a, x[k]), rwy_py(a, hi[k]));
+            for (size_t k = j; k-- > i;)
+                cairo_line_to(cr, rwy_px(a, x[k]), rwy_py(a, lo[k]));
+            cairo_close_path(cr);
+            cairo_fill(cr);
+        }
+        i = j;
+    }
+    cairo_restore(cr);
+}
+
+void rwy_plot_bars(cairo_t *cr, const rwy_axes *a, const double *edges,
+                   const double *h, size_t n, rwy_rgb fill, double alpha,
+                   rwy_rgb edge)
+{
+    cairo_save(cr);
+    clip_to(cr, a);
+    for (size_t i = 0; i < n; i++) {
+        double x0 = rwy_px(a, edges[i]), x1 = rwy_px(a, edges[i + 1]);
+        double y0 = rwy_py(a, 0), y1 = rwy_py(a, h[i]);
+        cairo_rectangle(cr, x0, y1, x1 - x0, y0 - y1);
+    }
+    rwy_set_color(cr, fill, alpha);
+    cairo_fill_preserve(cr);
+    rwy_set_color(cr, edge, 1);
+    cairo_set_line_width(cr, 0.4);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+/* ---- legends and colour bars ------------------------------------------------ */
+
+void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
+                size_t n, int corner, double font)
+{
+    if (n == 0)
+        return;
+    double pad = 5, key = 18, gap = 5, line_h = font * 1.45, wmax = 0;
+    for (size_t i = 0; i < n; i++) {
+        double w, h;
+        rwy_text_extent(cr, e[i].label, font, &w, &h);
+        wmax = fmax(wmax, w);
+    }
+    double bw = pad * 2 + key + gap + wmax, bh = pad * 2 + line_h * (double)n;
+    double bx = corner == 0 || corner == 2 ? a->x + a->w - bw - 6 : a->x + 6;
+    double by = corner <= 1 ? a->y + 6 : a->y + a->h - bh - 6;
+    cairo_save(cr);
+    cairo_rectangle(cr, bx, by, bw, bh);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.25);
+    cairo_set_line_width(cr, 0.5);
+    cairo_stroke(cr);
+    for (size_t i = 0; i < n; i++) {
+        double cy = by + pad + line_h * ((double)i + 0.5);
+        double kx = bx + pad;
+        if (e[i].patch) {
+            rwy_set_color(cr, e[i].style.color,
+                          e[i].style.alpha > 0 ? e[i].style.alpha : 1);
+            cairo_rectangle(cr, kx + 3, cy - font * 0.35, key - 6, font * 0.7);
+            cairo_fill(cr);
+        } else {
+            if (e[i].style.width > 0) {
+                apply_style(cr, &e[i].style);
+                cairo_move_to(cr, kx, cy);
+                cairo_line_to(cr, kx + key, cy);
+                cairo_stroke(cr);
+                cairo_set_dash(cr, NULL, 0, 0);
+            }
+            if (e[i].style.marker != RWY_NONE) {
+                marker_path(cr, e[i].style.marker, kx + key / 2, cy,
+                            (e[i].style.marker_size > 0 ? e[i].style.marker_size : 4) / 2);
+                rwy_set_color(cr, e[i].style.color, 1);
+                cairo_fill(cr);
+            }
+        }
+        rwy_set_color(cr, INK, 1);
+        rwy_text(cr, e[i].label, font, kx + key + gap, cy, 0, 0.5, 0);
+    }
+    cairo_restore(cr);
+}
+
+rwy_rgb rwy_level_color(size_t i, size_t n)
+{
+    return rwy_viridis(n > 2 ? (double)i / (double)(n - 2) : 0.5);
+}
+
+void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
+                  const double *levels, size_t n, const char *label, double font)
+{
+    if (n < 2)
+        return;
+    cairo_save(cr);
+    double span = levels[n - 1] - levels[0];
+    for (size_t i = 0; i + 1 < n; i++) {
+        double y0 = y + h - (levels[i] - levels[0]) / span * h;
+        double y1 = y + h - (levels[i + 1] - levels[0]) / span * h;
+        rwy_set_color(cr, rwy_level_color(i, n), 1);
+        /* overlap by a hair so no seam shows between bands */
+        cairo_rectangle(cr, x, y1 - 0.2, w, y0 - y1 + 0.4);
+        cairo_fill(cr);
+    }
+    rwy_set_color(cr, INK, 1);
+    cairo_set_line_width(cr, 0.6);
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_stroke(cr);
+    /* label every level when they fit, else every other */
+    size_t every = (double)n * font * 1.3 > h ? 2 : 1;
+    double step = n > 1 ? levels[1] - levels[0] : 1;
+    char lab[64];
+    for (size_t i = 0; i < n; i += every) {
+        double py = y + h - (levels[i] - levels[0]) / span * h;
+        cairo_move_to(cr, x + w, py);
+        cairo_line_to(cr, x + w + 3, py);
+        cairo_stroke(cr);
+        rwy_tick_label(levels[i], step, lab, sizeof lab);
+        rwy_text(cr, lab, font, x + w + 5, py, 0, 0.5, 0);
+    }
+    if (label)
+        rwy_text(cr, label, font * 1.1, x + w + font * 3.8, y + h / 2, 0.5, 0, 90);
+    cairo_restore(cr);
+}
+
+void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
+                    double hgap, double vgap, rwy_axes *out)
+{
+    double pw = (w - hgap * (cols - 1)) / cols, ph = (h - vgap * (rows - 1)) / rows;
+    for (int r = 0; r < rows; r++)
+        for (int c = 0; c < cols; c++) {
+            rwy_axes *a = &out[r * cols + c];
+            a->x = x + c * (pw + hgap);
+            a->y = y + r * (ph + vgap);
+            a->w = pw;
+            a->h = ph;
+        }
+}

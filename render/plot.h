@@ -1,0 +1,93 @@
+/* plot.h: axes and the plots drawn in them.
+ *
+ * An rwy_axes maps a data rectangle onto a rectangle of the page [pt].
+ * Everything here draws with the context's state saved and restored, and
+ * clips plots to the axes.  Ticks are "nice" numbers (1, 2 or 5 times a
+ * power of ten); labels are Pango markup.
+ */
+#ifndef RWY_PLOT_H
+#define RWY_PLOT_H
+
+#include <cairo.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "colormap.h"
+
+typedef struct rwy_axes {
+    double x, y, w, h;        /* plot area on the page [pt], y down */
+    double x0, x1, y0, y1;    /* data shown */
+} rwy_axes;
+
+double rwy_px(const rwy_axes *a, double x);
+double rwy_py(const rwy_axes *a, double y);
+
+/* Up to max nice ticks within [lo, hi], about `target` of them; returns the
+ * count and the step in *step. */
+int rwy_nice_ticks(double lo, double hi, int target, double *t, int max,
+                   double *step);
+/* A tick label with as many decimals as the step needs ("0.25", "40"). */
+void rwy_tick_label(double v, double step, char *buf, size_t n);
+
+typedef struct rwy_axis_opts {
+    const char *xlabel, *ylabel, *title;   /* markup, or NULL */
+    bool hide_xticklabels, hide_yticklabels;
+    bool grid;
+    double font;                           /* tick labels [pt]; labels 1.1x */
+    int xticks, yticks;                    /* targets, 0 for 6 */
+} rwy_axis_opts;
+
+/* Grid, frame, ticks and labels. */
+void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o);
+
+typedef enum rwy_dash { RWY_SOLID, RWY_DASHED, RWY_DOTTED } rwy_dash;
+typedef enum rwy_marker { RWY_NONE, RWY_CIRCLE, RWY_SQUARE, RWY_TRIANGLE } rwy_marker;
+
+typedef struct rwy_style {
+    rwy_rgb color;
+    double alpha;     /* 0 means 1 */
+    double width;     /* line width [pt]; 0 for no line */
+    rwy_dash dash;
+    rwy_marker marker;
+    double marker_size;
+} rwy_style;
+
+/* A polyline; NaN points break it. */
+void rwy_plot_line(cairo_t *cr, const rwy_axes *a, const double *x,
+                   const double *y, size_t n, const rwy_style *s);
+void rwy_plot_markers(cairo_t *cr, const rwy_axes *a, const double *x,
+                      const double *y, size_t n, const rwy_style *s);
+/* The region between lo and hi (a confidence band); NaN points break it. */
+void rwy_plot_band(cairo_t *cr, const rwy_axes *a, const double *x,
+                   const double *lo, const double *hi, size_t n, rwy_rgb c,
+                   double alpha);
+/* Bars on [edges[i], edges[i+1]) of height h[i] (a histogram). */
+void rwy_plot_bars(cairo_t *cr, const rwy_axes *a, const double *edges,
+                   const double *h, size_t n, rwy_rgb fill, double alpha,
+                   rwy_rgb edge);
+
+typedef struct rwy_legend_entry {
+    const char *label;    /* markup */
+    rwy_style style;      /* line and/or marker */
+    bool patch;           /* a filled square instead */
+} rwy_legend_entry;
+
+/* A framed legend inside the axes: corner 0 upper right, 1 upper left,
+ * 2 lower right, 3 lower left. */
+void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
+                size_t n, int corner, double font);
+
+/* A vertical colour bar with one band per level interval, coloured as
+ * rwy_level_color() colours filled contours. */
+void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
+                  const double *levels, size_t n, const char *label,
+                  double font);
+/* The colour of band i of n - 1 between n levels. */
+rwy_rgb rwy_level_color(size_t i, size_t n);
+
+/* Panels of a page: rows x cols axes in the rectangle (x, y, w, h) with
+ * gaps between them [pt]; out[r * cols + c]. */
+void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
+                    double hgap, double vgap, rwy_axes *out);
+
+#endif

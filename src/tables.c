@@ -1,0 +1,332 @@
+/* tables.c: analysis tables as CSV. */
+#include "tables.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void num(FILE *f, double x)
+{
+    char b[40];
+    if (isfinite(x)) {
+        rwy_format_double(x, b, sizeof b);
+        fputs(b, f);
+    }
+}
+
+static void stat_cols(FILE *f, const rwy_stat *s)
+{
+    fprintf(f, ",%llu,", (unsigned long long)s->n);
+    num(f, s->mean);
+    fputc(',', f);
+    num(f, s->sd);
+    fputc(',', f);
+    num(f, s->ci95);
+}
+
+void rwy_cells_write(FILE *f, const rwy_cells *c)
+{
+    fputs(RWY_CELLS_COLUMNS "\n", f);
+    for (size_t i = 0; i < c->n; i++) {
+        const rwy_cell *x = &c->v[i];
+        double v[] = { x->pa, x->si_lo, x->si_hi, x->dw_lo, x->dw_hi, x->si_mean,
+                       x->dw_mean };
+        fputs(rwy_mode_name(x->mode), f);
+        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
+            fputc(',', f);
+            num(f, v[k]);
+        }
+        stat_cols(f, &x->thr);
+        stat_cols(f, &x->imm);
+        stat_cols(f, &x->hold);
+        fputc(',', f);
+        num(f, x->theory);
+        fputc('\n', f);
+    }
+}
+
+void rwy_slopes_write(FILE *f, const rwy_slopes *s)
+{
+    fputs(RWY_SLOPES_COLUMNS "\n", f);
+    for (size_t i = 0; i < s->n; i++) {
+        const rwy_slope *x = &s->v[i];
+        fprintf(f, "%s,", rwy_mode_name(x->mode));
+        num(f, x->pa);
+        fputc(',', f);
+        num(f, x->si_lo);
+        fputc(',', f);
+        num(f, x->si_hi);
+        fprintf(f, ",%zu,", x->fit.points);
+        num(f, x->fit.a);
+        fputc(',', f);
+        num(f, x->fit.rate);
+        fputc(',', f);
+        num(f, x->fit.r2);
+        fprintf(f, ",%s\n", x->fit.method);
+    }
+}
+
+/* ---- reading ------------------------------------------------------------------ */
+
+typedef struct reader {
+    FILE *f;
+    const char *path;
+    char *line;
+    size_t cap;
+    long lineno;
+    char *fld[64];
+    size_t n;
+} reader;
+
+/* The next non-comment, non-blank line split at commas; 1, 0 at the end,
+ * -1 on a read error. */
+static int next_row(reader *r)
+{
+    ssize_t len;
+    while ((len = getline(&r->line, &r->cap, r->f)) >= 0) {
+        r->lineno++;
+        if (r->line[0] == '#' || r->line[strspn(r->line, " \t\r\n")] == '\0')
+            continue;
+        r->line[strcspn(r->line, "\r\n")] = '\0';
+        r->n = 0;
+        for (char *p = r->line;; ) {
+            if (r->n < 64)
+                r->fld[r->n] = p;
+            r->n++;
+            char *c = strchr(p, ',');
+            if (!c)
+                break;
+            *c = '\0';
+            p = c + 1;
+        }
+        return 1;
+    }
+    return ferror(r->f) ? -1 : 0;
+}
+
+static int reader_open(reader *r, const char *path, char *err, size_t errlen)
+{
+    *r = (reader){ .path = path };
+    r->f = fopen(path, "r");
+    if (!r->f) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    int rc = next_row(r);
+    if (rc <= 0) {
+        snprintf(err, errlen, "%s: %s", path, rc < 0 ? "read error" : "empty file");
+        fclose(r->f);
+        free(r->line);
+        return -1;
+    }
+    return 0;
+}
+
+static void reader_close(reader *r)
+{
+    fclose(r->f);
+    free(r->line);
+}
+
+static int column(const reader *r, const char *name)
+{
+    for (size_t i = 0; i < r->n && i < 64; i++)
+        if (strcmp(r->fld[i], name) == 0)
+            return (int)i;
+    return -1;
+}
+
+int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
+                      size_t errlen)
+{
+    reader r;
+    if (reader_open(&r, path, err, errlen) != 0)
+        return -1;
+    int rc = 0;
+    if (column(&r, "throughput_mean") >= 0)
+        *kind = RWY_TABLE_CELLS;
+    else if (column(&r, "rate_per_ac_h") >= 0)
+        *kind = RWY_TABLE_SLOPES;
+    else if (column(&r, "throughput") >= 0 && column(&r, "mean_hold_s") >= 0)
+        *kind = RWY_TABLE_SWEEP;
+    else {
+        snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
+                 "analyze (no throughput, throughput_mean or rate_per_ac_h "
+                 "column)", path, r.lineno);
+        rc = -1;
+    }
+    reader_close(&r);
+    return rc;
+}
+
+/* Reads the columns named in `names` (comma-separated) of every row into
+ * row callbacks.  Numbers may be empty (NAN) where allow_empty says so. */
+typedef struct colspec {
+    const char *name;
+    bool text;        /* the mode column */
+    bool allow_empty;
+} colspec;
+
+static int read_table(const char *path, const colspec *cols, size_t ncols,
+                      int (*row)(void *ctx, const double *v, const char *mode),
+                      void *ctx, char *err, size_t errlen)
+{
+    reader r;
+    if (reader_open(&r, path, err, errlen) != 0)
+        return -1;
+    int idx[32], rc = 0;
+    size_t nfields = r.n;
+    for (size_t c = 0; c < ncols; c++)
+        if ((idx[c] = column(&r, cols[c].name)) < 0) {
+            snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
+                     cols[c].name);
+            reader_close(&r);
+            return -1;
+        }
+    double v[32];
+    int got;
+    while ((got = next_row(&r)) == 1) {
+        if (r.n != nfields) {
+            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
+                     r.lineno, r.n, nfields);
+            rc = -1;
+            break;
+        }
+        const char *mode = NULL;
+        for (size_t c = 0; c < ncols && rc == 0; c++) {
+            const char *t = r.fld[idx[c]];
+            if (cols[c].text) {
+                mode = t;
+                if (strcmp(t, "voice") != 0 && strcmp(t, "datalink") != 0) {
+                    snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not voice "
+                             "or datalink", path, r.lineno, cols[c].name, t);
+                    rc = -1;
+                }
+                v[c] = NAN;
+                continue;
+            }
+            if (!*t && cols[c].allow_empty) {
+                v[c] = NAN;
+                continue;
+            }
+            if (rwy_parse_double(t, &v[c]) != 0) {
+                snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a number",
+                         path, r.lineno, cols[c].name, t);
+                rc = -1;
+            }
+        }
+        if (rc == 0 && row(ctx, v, mode) != 0) {
+            snprintf(err, errlen, "%s: out of memory", path);
+            rc = -1;
+        }
+        if (rc)
+            break;
+    }
+    if (rc == 0 && got < 0) {
+        snprintf(err, errlen, "%s: read error", path);
+        rc = -1;
+    }
+    reader_close(&r);
+    return rc;
+}
+
+static const colspec cell_cols[] = {
+    { "mode", true, false },         { "pa", false, false },
+    { "beta_si_lo", false, false },  { "beta_si_hi", false, false },
+    { "beta_dw_lo", false, false },  { "beta_dw_hi", false, false },
+    { "beta_si_mean", false, false }, { "beta_dw_mean", false, false },
+    { "throughput_n", false, false }, { "throughput_mean", false, true },
+    { "throughput_sd", false, true }, { "throughput_ci95", false, true },
+    { "immediate_n", false, false }, { "immediate_mean", false, true },
+    { "immediate_sd", false, true }, { "immediate_ci95", false, true },
+    { "hold_n", false, false },      { "hold_mean", false, true },
+    { "hold_sd", false, true },      { "hold_ci95", false, true },
+    { "theory_throughput", false, true },
+};
+
+typedef struct cells_ctx {
+    rwy_cells *c;
+    size_t cap;
+} cells_ctx;
+
+static rwy_stat stat_of(const double *v)
+{
+    return (rwy_stat){ .n = (uint64_t)v[0], .mean = v[1], .sd = v[2], .ci95 = v[3] };
+}
+
+static int cell_row(void *ctx, const double *v, const char *mode)
+{
+    cells_ctx *k = ctx;
+    if (k->c->n == k->cap) {
+        size_t nc = k->cap ? 2 * k->cap : 256;
+        rwy_cell *nv = realloc(k->c->v, nc * sizeof *nv);
+        if (!nv)
+            return -1;
+        k->c->v = nv;
+        k->cap = nc;
+    }
+    k->c->v[k->c->n++] = (rwy_cell){
+        .mode = strcmp(mode, "voice") == 0 ? RWY_MODE_VOICE : RWY_MODE_DATALINK,
+        .pa = v[1], .si_lo = v[2], .si_hi = v[3], .dw_lo = v[4], .dw_hi = v[5],
+        .si_mean = v[6], .dw_mean = v[7], .thr = stat_of(v + 8),
+        .imm = stat_of(v + 12), .hold = stat_of(v + 16), .theory = v[20],
+    };
+    return 0;
+}
+
+int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
+{
+    *c = (rwy_cells){ 0 };
+    cells_ctx k = { c, 0 };
+    if (read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
+                   cell_row, &k, err, errlen) != 0) {
+        rwy_cells_free(c);
+        return -1;
+    }
+    return 0;
+}
+
+static const colspec slope_cols[] = {
+    { "mode", true, false },       { "pa", false, false },
+    { "beta_si_lo", false, false }, { "beta_si_hi", false, false },
+    { "points", false, false },    { "a_s", false, true },
+    { "rate_per_ac_h", false, true }, { "r2", false, true },
+};
+
+typedef struct slopes_ctx {
+    rwy_slopes *s;
+    size_t cap;
+} slopes_ctx;
+
+static int slope_row(void *ctx, const double *v, const char *mode)
+{
+    slopes_ctx *k = ctx;
+    if (k->s->n == k->cap) {
+        size_t nc = k->cap ? 2 * k->cap : 64;
+        rwy_slope *nv = realloc(k->s->v, nc * sizeof *nv);
+        if (!nv)
+            return -1;
+        k->s->v = nv;
+        k->cap = nc;
+    }
+    k->s->v[k->s->n++] = (rwy_slope){
+        .mode = strcmp(mode, "voice") == 0 ? RWY_MODE_VOICE : RWY_MODE_DATALINK,
+        .pa = v[1], .si_lo = v[2], .si_hi = v[3],
+        .fit = { .points = (size_t)v[4], .a = v[5], .rate = v[6], .r2 = v[7],
+                 .method = "read" },
+    };
+    return 0;
+}
+
+int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen)
+{
+    *s = (rwy_slopes){ 0 };
+    slopes_ctx k = { s, 0 };
+    if (read_table(path, slope_cols, sizeof slope_cols / sizeof slope_cols[0],
+                   slope_row, &k, err, errlen) != 0) {
+        rwy_slopes_free(s);
+        return -1;
+    }
+    return 0;
+}
