@@ -21,8 +21,26 @@ src_librwymodel_a_SOURCES = \
 	src/sweep.c src/sweep.h \
 	src/sweep_csv.c src/sweep_csv.h \
 	src/analyze.c src/analyze.h \
-	src/tables.c src/tables.h
+	src/tables.c src/tables.h \
+	src/trace.c src/trace.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
+
+# ---- the renderer: Cairo, Pango and libpng on top of the model ------------
+noinst_LIBRARIES += render/librwyrender.a
+render_librwyrender_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PANGOCAIRO_CFLAGS) \
+	$(PNG_CFLAGS)
+render_librwyrender_a_SOURCES = \
+	render/canvas.c render/canvas.h \
+	render/text.c render/text.h \
+	render/colormap.c render/colormap.h render/viridis.inc \
+	render/plot.c render/plot.h \
+	render/contour.c render/contour.h \
+	render/figure.c render/figure.h render/figdata.c \
+	render/fig_schematic.c render/fig_link.c render/fig_uncertainty.c \
+	render/fig_contours.c render/fig_curves.c render/fig_slope.c \
+	render/fig_validation.c
+RENDER_LIBS = render/librwyrender.a $(MODEL_LIBS) $(PANGOCAIRO_LIBS) \
+	$(CAIRO_LIBS) $(PNG_LIBS)
 
 # ---- the program: a thin main and one file per subcommand ------------------
 bin_PROGRAMS = rwycap
@@ -32,12 +50,13 @@ rwycap_SOURCES = \
 	ui/cmd_sweep.c \
 	ui/cmd_theory.c \
 	ui/cmd_analyze.c \
+	ui/cmd_render.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
 	ui/report.c ui/report.h
-rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
-rwycap_LDADD = $(MODEL_LIBS) $(INIH_LIBS)
+rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS)
+rwycap_LDADD = $(RENDER_LIBS) $(INIH_LIBS)
 if HAVE_MPI
 rwycap_SOURCES += ui/mpi.c
 rwycap_CFLAGS += $(MPI_CFLAGS)
@@ -58,7 +77,8 @@ check_PROGRAMS = \
 	tests/test_engine \
 	tests/test_equiv \
 	tests/test_theory \
-	tests/test_sweep
+	tests/test_sweep \
+	tests/test_render
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -73,15 +93,19 @@ tests_test_theory_SOURCES = tests/test_theory.c $(TEST_LIB)
 tests_test_theory_LDADD = $(MODEL_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_LIB)
 tests_test_sweep_LDADD = $(MODEL_LIBS)
+tests_test_render_SOURCES = tests/test_render.c $(TEST_LIB)
+tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS)
+tests_test_render_LDADD = $(RENDER_LIBS)
 
-dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_man.sh
+dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
+	tests/test_man.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
 	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE; \
 	RWYCAP_MPI='$(with_mpi)'; export RWYCAP_MPI; \
 	MPIRUN='$(MPIRUN)'; export MPIRUN;
-EXTRA_DIST = README.md .ci/run render/README.md
+EXTRA_DIST = README.md .ci/run tests/data render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench
@@ -91,4 +115,8 @@ CLEANFILES = tests/bench
 
 bench: tests/bench$(EXEEXT)
 	./tests/bench$(EXEEXT)
-.PHONY: bench
+
+# Every figure of the paper into figures/ (see render/figures.sh).
+figures: rwycap$(EXEEXT)
+	$(SHELL) $(srcdir)/render/figures.sh ./rwycap$(EXEEXT) figures
+.PHONY: bench figures

@@ -307,9 +307,14 @@ static void point_at(const double *p, size_t n, double t, double *x, double *y,
     *angle = 0;
 }
 
+static double luminance(rwy_rgb c)
+{
+    return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b;
+}
+
 int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            const double *levels, size_t n, const rwy_style *s,
-                           bool labels, double font)
+                           bool labels, bool on_fill, double font)
 {
     double step = n > 1 ? levels[1] - levels[0] : 1;
     cairo_save(cr);
@@ -320,6 +325,17 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
         if (rwy_contour_lines(f, levels[k], &c) != 0) {
             cairo_restore(cr);
             return -1;
+        }
+        rwy_rgb ink = s->color;
+        double alpha = s->alpha > 0 ? s->alpha : 1;
+        if (on_fill) {
+            /* the bands on either side of this level */
+            rwy_rgb below = rwy_level_color(k > 0 ? k - 1 : 0, n);
+            rwy_rgb above = rwy_level_color(k + 1 < n ? k : n - 2, n);
+            if ((luminance(below) + luminance(above)) / 2 < 0.33) {
+                ink = (rwy_rgb){ 1, 1, 1 };
+                alpha = 0.8;
+            }
         }
         char lab[64];
         rwy_tick_label(levels[k], step, lab, sizeof lab);
@@ -339,7 +355,7 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                 if (q > 0)
                     len += hypot(p[2 * q] - p[2 * q - 2], p[2 * q + 1] - p[2 * q - 1]);
             }
-            rwy_set_color(cr, s->color, s->alpha > 0 ? s->alpha : 1);
+            rwy_set_color(cr, ink, alpha);
             cairo_set_line_width(cr, s->width);
             static const double dashed[] = { 4, 2.5 };
             cairo_set_dash(cr, s->dash == RWY_DASHED ? dashed : NULL,

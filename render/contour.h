@@ -59,10 +59,12 @@ void rwy_contour_fill(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                       const double *levels, size_t n);
 
 /* Contour lines of every level in style s, each labelled with its value
- * where the line is long enough, the line broken around the label.
- * 0, or -1 when out of memory. */
+ * where the line is long enough, the line broken around the label.  With
+ * on_fill (lines over rwy_contour_fill of the same levels), a level
+ * between dark bands is drawn in white so it stays readable.  0, or -1
+ * when out of memory. */
 int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            const double *levels, size_t n, const rwy_style *s,
-                           bool labels, double font);
+                           bool labels, bool on_fill, double font);
 
 #endif

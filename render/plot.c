@@ -69,7 +69,8 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
     double font = o->font > 0 ? o->font : 9;
     double xt[32], yt[32], xs, ys;
     int nx = rwy_nice_ticks(a->x0, a->x1, o->xticks ? o->xticks : 6, xt, 32, &xs);
-    int ny = rwy_nice_ticks(a->y0, a->y1, o->yticks ? o->yticks : 6, yt, 32, &ys);
+    int ny = o->yticks < 0 ? 0
+           : rwy_nice_ticks(a->y0, a->y1, o->yticks ? o->yticks : 6, yt, 32, &ys);
     char lab[64];
     cairo_save(cr);
     if (o->grid) {
@@ -117,6 +118,7 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
     }
     cairo_stroke(cr);
     double lf = font * 1.1;
+    rwy_set_color(cr, INK, 1);
     if (o->xlabel && !o->hide_xticklabels)
         rwy_text(cr, o->xlabel, lf, a->x + a->w / 2, a->y + a->h + tl + font * 1.5 + 3,
                  0.5, 0, 0);

@@ -34,7 +34,7 @@ typedef struct rwy_axis_opts {
     bool hide_xticklabels, hide_yticklabels;
     bool grid;
     double font;                           /* tick labels [pt]; labels 1.1x */
-    int xticks, yticks;                    /* targets, 0 for 6 */
+    int xticks, yticks;                    /* targets, 0 for 6, -1 for none */
 } rwy_axis_opts;
 
 /* Grid, frame, ticks and labels. */

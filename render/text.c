@@ -3,6 +3,50 @@
 
 #include <math.h>
 #include <pango/pangocairo.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* <sub> and <sup> as spans of explicit size and rise: Pango's own follow
+ * the font's subscript metrics, which vary between versions and fonts. */
+static char *expand_scripts(const char *markup, double size)
+{
+    char sub[96], sup[96];
+    int small = (int)lround(0.72 * size * PANGO_SCALE);
+    snprintf(sub, sizeof sub, "<span size=\"%d\" rise=\"%d\">", small,
+             (int)lround(-0.22 * size * PANGO_SCALE));
+    snprintf(sup, sizeof sup, "<span size=\"%d\" rise=\"%d\">", small,
+             (int)lround(0.42 * size * PANGO_SCALE));
+    size_t cap = strlen(markup) * 8 + 1;
+    char *out = malloc(cap);
+    if (!out)
+        return NULL;
+    size_t n = 0;
+    for (const char *p = markup; *p;) {
+        const char *rep = NULL;
+        size_t skip = 0;
+        if (strncmp(p, "<sub>", 5) == 0)
+            rep = sub, skip = 5;
+        else if (strncmp(p, "<sup>", 5) == 0)
+            rep = sup, skip = 5;
+        else if (strncmp(p, "</sub>", 6) == 0 || strncmp(p, "</sup>", 6) == 0)
+            rep = "</span>", skip = 6;
+        if (rep) {
+            size_t l = strlen(rep);
+            if (n + l + 1 > cap)
+                break;
+            memcpy(out + n, rep, l);
+            n += l;
+            p += skip;
+        } else {
+            if (n + 2 > cap)
+                break;
+            out[n++] = *p++;
+        }
+    }
+    out[n] = '\0';
+    return out;
+}
 
 static PangoLayout *layout_for(cairo_t *cr, const char *markup, double size)
 {
@@ -22,7 +66,9 @@ static PangoLayout *layout_for(cairo_t *cr, const char *markup, double size)
     pango_font_description_set_size(fd, (gint)lround(size * PANGO_SCALE));
     pango_layout_set_font_description(l, fd);
     pango_font_description_free(fd);
-    pango_layout_set_markup(l, markup, -1);
+    char *m = expand_scripts(markup, size);
+    pango_layout_set_markup(l, m ? m : markup, -1);
+    free(m);
     return l;
 }
 

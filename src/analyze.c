@@ -280,7 +280,8 @@ int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
                 y[m++] = c->v[j].hold.mean;
             }
         rwy_fit f;
-        if (rwy_fit_exponential(x, y, m, &f) == 0)
+        /* two points always fit exactly: no evidence for a law */
+        if (m >= 3 && rwy_fit_exponential(x, y, m, &f) == 0)
             out->v[out->n++] = (rwy_slope){ .mode = h->mode, .pa = h->pa,
                                             .si_lo = h->si_lo, .si_hi = h->si_hi,
                                             .fit = f };

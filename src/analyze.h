@@ -70,7 +70,7 @@ typedef struct rwy_slopes {
 } rwy_slopes;
 
 /* One fit per (mode, P_A, band) of curve cells (from rwy_analyze_cells
- * with band edges) with at least 2 cells of defined mean holding. */
+ * with band edges) with at least 3 cells of defined mean holding. */
 int rwy_analyze_slopes(const rwy_cells *curves, rwy_slopes *out, char *err,
                        size_t errlen);
 void rwy_slopes_free(rwy_slopes *s);

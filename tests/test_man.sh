@@ -51,6 +51,15 @@ for cmd in $(cat "$tmp/commands"); do
     done
 done
 
+# every figure of render --help has an entry under Figures
+"$RWYCAP" render --help | awk '/^Figures:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' > "$tmp/figures"
+[ "$(wc -l < "$tmp/figures")" -ge 7 ] || fail "fewer than 7 figures in render --help"
+for fg in $(cat "$tmp/figures"); do
+    awk -v f="$fg" '/^\.SS Figures/ { on = 1 } /^\.S[HS]/ && !/Figures/ { on = 0 }
+        on && prev == ".TP" && $0 == ".B " f { found = 1 } { prev = $0 } END { exit !found }' "$tmp/man" ||
+        fail "figure $fg has no entry under Figures"
+done
+
 # model parameters: help says "[DEFAULT UNIT; RANGE]", the page
 # "Default: DEFAULT; allowed RANGE" in the option's entry
 sed -n '/^Model parameters/,/^$/p' "$tmp/help.run" | grep -- '^  --' > "$tmp/params"

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "../src/replicate.h"
+#include "../src/trace.h"
 #include "commands.h"
 #include "options.h"
 #include "outfile.h"

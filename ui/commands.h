@@ -14,5 +14,6 @@ int cmd_run(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_theory(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
+int cmd_render(int argc, char **argv);
 
 #endif

@@ -17,6 +17,8 @@ static const rwy_command commands[] = {
       .summary = "the appendix's closed forms over a (beta_SI, beta_DW) grid" },
     { .name = "analyze", .run = cmd_analyze,
       .summary = "tables from sweeps: surfaces, curves, slopes, validation" },
+    { .name = "render", .run = cmd_render,
+      .summary = "the paper's figures as PNG, PDF or SVG (Cairo, Pango)" },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 

@@ -1,5 +1,5 @@
-/* report.h: the reports of `rwycap run` (text, JSON, CSV) and the trace of
- * one replication.  Writers return 0, or -1 when the stream has an error. */
+/* report.h: the reports of `rwycap run` (text, JSON, CSV).  Writers return
+ * 0, or -1 when the stream has an error. */
 #ifndef RWY_REPORT_H
 #define RWY_REPORT_H
 
@@ -13,9 +13,5 @@ typedef enum rwy_format { RWY_FMT_TEXT, RWY_FMT_JSON, RWY_FMT_CSV } rwy_format;
 
 int rwy_report_write(FILE *f, rwy_format fmt, const rwy_setup *s,
                      const rwy_batch *b);
-
-/* One CSV row per aircraft known to e, in entry order, with its fate at
- * the horizon. */
-int rwy_trace_write(FILE *f, const rwy_engine *e);
 
 #endif

@@ -1,0 +1,109 @@
+/* fig_contours.c: reliability contours of one metric over (beta_DW,
+ * beta_SI): voice and datalink side by side, one row per P_A, filled levels
+ * with labelled contour lines and one colour bar (the paper's figures 6-8
+ * and the appendix's). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "figure.h"
+#include "text.h"
+
+static const char *const mode_titles[2] = { "Voice (VHF)", "Datalink (RPAS/CPDLC)" };
+
+int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
+                     size_t errlen)
+{
+    rwy_cells cells;
+    double tsep;
+    bool ideal;
+    int rc = rwy_fig_cells(o, false, &cells, &tsep, &ideal, err, errlen);
+    if (rc != 0)
+        return rc;
+    size_t rows = o->n_pa, np = rows * 2;
+    rwy_grid *g = calloc(np, sizeof *g);
+    rwy_axes *ax = calloc(np, sizeof *ax);
+    if (!g || !ax) {
+        free(g);
+        free(ax);
+        rwy_cells_free(&cells);
+        snprintf(err, errlen, "render: out of memory");
+        return RWY_FIG_EFAIL;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    size_t with_data = 0;
+    for (size_t r = 0; r < rows; r++)
+        for (int m = 0; m < 2; m++) {
+            rwy_grid *q = &g[r * 2 + (size_t)m];
+            if (rwy_fig_grid(&cells, (rwy_mode)m, o->pa[r], o->metric, o->smooth,
+                             q) != 0) {
+                rc = RWY_FIG_EFAIL;
+                snprintf(err, errlen, "render: out of memory");
+                goto out;
+            }
+            for (size_t k = 0; k < q->f.nx * q->f.ny; k++)
+                if (isfinite(q->z[k])) {
+                    lo = fmin(lo, q->z[k]);
+                    hi = fmax(hi, q->z[k]);
+                }
+            with_data += q->cells > 0;
+        }
+    if (with_data == 0) {
+        snprintf(err, errlen, "%s: no cells at the P_A asked for (--pa)", o->input);
+        rc = RWY_FIG_EINPUT;
+        goto out;
+    }
+    if (o->metric == RWY_METRIC_IMMEDIATE) {
+        lo = fmax(lo, 0);
+        hi = fmin(hi, 1);
+    }
+    double lv[64];
+    size_t nl = rwy_fig_levels(o, lo, hi, lv, 64);
+    cairo_t *cr = cv->cr;
+    double f = o->font, top = 3600.0 / tsep;
+    double left = 4.8 * f, right = 8.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
+                   (int)rows, 2, 1.6 * f, 2.6 * f, ax);
+    rwy_style line = { .color = { 0.1, 0.1, 0.1 }, .alpha = 0.55, .width = 0.5 };
+    for (size_t r = 0; r < rows; r++)
+        for (int m = 0; m < 2; m++) {
+            rwy_axes *a = &ax[r * 2 + (size_t)m];
+            a->x0 = 0;
+            a->x1 = top;
+            a->y0 = 0;
+            a->y1 = top;
+            const rwy_grid *q = &g[r * 2 + (size_t)m];
+            char title[160];
+            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[m],
+                     o->pa[r]);
+            if (q->cells > 0) {
+                rwy_contour_fill(cr, a, &q->f, lv, nl);
+                if (rwy_contour_draw_lines(cr, a, &q->f, lv, nl, &line, true, true,
+                                           f * 0.78) != 0) {
+                    rc = RWY_FIG_EFAIL;
+                    snprintf(err, errlen, "render: out of memory");
+                    goto out;
+                }
+            } else {
+                rwy_text(cr, "no data", f, a->x + a->w / 2, a->y + a->h / 2, 0.5,
+                         0.5, 0);
+            }
+            rwy_axis_opts ao = {
+                .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                .ylabel = "β<sub>SI</sub> [aircraft/h]",
+                .title = title, .font = f,
+                .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
+            };
+            rwy_axes_draw(cr, a, &ao);
+        }
+    double bar_y = ax[0].y, bar_h = ax[np - 1].y + ax[np - 1].h - bar_y;
+    rwy_colorbar(cr, cv->width - right + 1.6 * f, bar_y, 1.1 * f, bar_h, lv, nl,
+                 rwy_metric_label(o->metric), f * 0.9);
+out:
+    for (size_t i = 0; i < np; i++)
+        rwy_grid_free(&g[i]);
+    free(g);
+    free(ax);
+    rwy_cells_free(&cells);
+    return rc;
+}

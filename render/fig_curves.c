@@ -1,0 +1,121 @@
+/* fig_curves.c: a metric against beta_DW, one curve per beta_SI band with
+ * its 95% confidence band; voice and datalink side by side, a row per P_A
+ * (the paper's figures of curves). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "figure.h"
+#include "text.h"
+
+static const char *const mode_titles[2] = { "Voice (VHF)", "Datalink (RPAS/CPDLC)" };
+
+/* The colour of band k of nb: sequential, as the bands are ordered. */
+static rwy_rgb band_color(size_t k, size_t nb)
+{
+    return rwy_viridis(nb > 1 ? 0.92 * (double)k / (double)(nb - 1) : 0.5);
+}
+
+int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    rwy_cells c;
+    double tsep;
+    bool ideal;
+    int rc = rwy_fig_cells(o, true, &c, &tsep, &ideal, err, errlen);
+    if (rc != 0)
+        return rc;
+    size_t rows = o->n_pa, nb = o->n_bands - 1;
+    rwy_axes ax[32];
+    cairo_t *cr = cv->cr;
+    double f = o->font, top = 3600.0 / tsep;
+    double left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
+                   (int)rows, 2, 1.6 * f, 2.6 * f, ax);
+    /* one y range for all panels */
+    double ymax = 0;
+    for (size_t i = 0; i < c.n; i++) {
+        uint64_t n;
+        double v = rwy_cell_value(&c.v[i], o->metric, &n);
+        if (n > 0 && isfinite(v))
+            ymax = fmax(ymax, v);
+    }
+    double t[32], step;
+    int nt = rwy_nice_ticks(0, ymax > 0 ? ymax : 1, 6, t, 32, &step);
+    double y1 = o->metric == RWY_METRIC_IMMEDIATE ? 1
+              : nt > 0 ? ceil(ymax / step - 1e-9) * step : 1;
+    double *x = malloc(c.n * sizeof *x), *y = malloc(c.n * sizeof *y);
+    double *lo = malloc(c.n * sizeof *lo), *hi = malloc(c.n * sizeof *hi);
+    if (!x || !y || !lo || !hi) {
+        rc = RWY_FIG_EFAIL;
+        snprintf(err, errlen, "render: out of memory");
+        goto out;
+    }
+    size_t drawn = 0;
+    for (size_t r = 0; r < rows; r++)
+        for (int m = 0; m < 2; m++) {
+            rwy_axes *a = &ax[r * 2 + (size_t)m];
+            *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, y1 };
+            rwy_legend_entry le[32];
+            size_t nle = 0;
+            for (size_t k = 0; k < nb; k++) {
+                size_t n = 0;
+                for (size_t i = 0; i < c.n; i++) {
+                    const rwy_cell *q = &c.v[i];
+                    if (q->mode != (rwy_mode)m || q->pa != o->pa[r] ||
+                        fabs(q->si_lo - o->bands[k]) > 1e-9)
+                        continue;
+                    uint64_t cnt;
+                    double v = rwy_cell_value(q, o->metric, &cnt);
+                    const rwy_stat *st = o->metric == RWY_METRIC_IMMEDIATE ? &q->imm
+                                       : o->metric == RWY_METRIC_HOLDING ? &q->hold
+                                                                         : &q->thr;
+                    if (cnt == 0)
+                        continue;
+                    x[n] = 0.5 * (q->dw_lo + q->dw_hi);
+                    y[n] = v;
+                    lo[n] = isfinite(st->ci95) ? v - st->ci95 : NAN;
+                    hi[n] = isfinite(st->ci95) ? v + st->ci95 : NAN;
+                    n++;
+                }
+                if (n == 0)
+                    continue;
+                rwy_rgb col = band_color(k, nb);
+                rwy_plot_band(cr, a, x, lo, hi, n, col, 0.18);
+                rwy_style s = { .color = col, .width = 1.3, .marker = RWY_CIRCLE,
+                                .marker_size = 3.2 };
+                rwy_plot_line(cr, a, x, y, n, &s);
+                static char labels[32][64];
+                snprintf(labels[k], sizeof labels[k], "β<sub>SI</sub> %g–%g",
+                         o->bands[k], o->bands[k + 1]);
+                le[nle++] = (rwy_legend_entry){ labels[k], s, false };
+                drawn++;
+            }
+            char title[160];
+            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[m],
+                     o->pa[r]);
+            rwy_axis_opts ao = {
+                .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                .ylabel = (char *)rwy_metric_label(o->metric), .title = title,
+                .font = f, .grid = true,
+                .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
+            };
+            rwy_axes_draw(cr, a, &ao);
+            /* where these curves leave room: throughput rises to the
+             * right, immediate turns fall, holding rises from zero */
+            int corner = o->metric == RWY_METRIC_THROUGHPUT ? 2
+                       : o->metric == RWY_METRIC_IMMEDIATE ? 0 : 1;
+            if (r == 0 && m == 0)
+                rwy_legend(cr, a, le, nle, corner, f * 0.85);
+        }
+    if (drawn == 0) {
+        snprintf(err, errlen, "%s: no cells in the bands and P_A asked for", o->input);
+        rc = RWY_FIG_EINPUT;
+    }
+out:
+    free(x);
+    free(y);
+    free(lo);
+    free(hi);
+    rwy_cells_free(&c);
+    return rc;
+}

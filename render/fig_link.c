@@ -1,0 +1,145 @@
+/* fig_link.c: an on/off realisation of the link over a window, message
+ * attempts of length tau_msg every few seconds marked as through or cut,
+ * and one message's tau_msg and latency eps dimensioned (the paper's
+ * figure of communication reliability). */
+#include <math.h>
+#include <stdio.h>
+
+#include "../src/link.h"
+#include "../src/rng.h"
+#include "figure.h"
+#include "text.h"
+
+int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    const rwy_params *p = &o->p;
+    gsl_rng *r = rwy_rng_new(), *rt = rwy_rng_new();
+    rwy_link l = { 0 };
+    rwy_truncnorm tn;
+    if (!r || !rt) {
+        snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
+        goto fail;
+    }
+    if (rwy_truncnorm_init(&tn, p->tau_mean, p->tau_sd, p->tau_min, p->tau_max) != 0) {
+        snprintf(err, errlen, "tau: the truncation interval has no mass");
+        goto fail;
+    }
+    gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_LINK));
+    gsl_rng_set(rt, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
+    if (rwy_link_init(&l, p->pa, p->mu_on, r) != 0) {
+        snprintf(err, errlen, "render: out of memory");
+        goto fail;
+    }
+    double T = o->window;
+    cairo_t *cr = cv->cr;
+    double f = o->font;
+    rwy_axes a = { 5.5 * f, 3.2 * f, cv->width - 7 * f, cv->height - 8 * f, 0, T,
+                   -0.35, 2.1 };
+    /* up periods shaded, the state as a step line */
+    double up_time = 0, t = 0;
+    cairo_save(cr);
+    cairo_rectangle(cr, a.x, a.y, a.w, a.h);
+    cairo_clip(cr);
+    rwy_set_color(cr, rwy_palette(2), 0.16);
+    while (t < T) {
+        bool up;
+        double end;
+        if (rwy_link_period(&l, t, &up, &end) != 0)
+            break;
+        double e = fmin(end, T);
+        if (up) {
+            up_time += e - t;
+            cairo_rectangle(cr, rwy_px(&a, t), rwy_py(&a, 1), rwy_px(&a, e) - rwy_px(&a, t),
+                            rwy_py(&a, 0) - rwy_py(&a, 1));
+            cairo_fill(cr);
+        }
+        t = e;
+    }
+    cairo_restore(cr);
+    double sx[4096], sy[4096];
+    size_t n = 0;
+    for (t = 0; t < T && n + 2 < 4096;) {
+        bool up;
+        double end;
+        rwy_link_period(&l, t, &up, &end);
+        double e = fmin(end, T);
+        sx[n] = t, sy[n++] = up;
+        sx[n] = e, sy[n++] = up;
+        t = e;
+    }
+    rwy_style state = { .color = rwy_palette(2), .width = 1.4 };
+    rwy_plot_line(cr, &a, sx, sy, n, &state);
+    /* message attempts: sent every 4 s, through (green) or cut (red) */
+    bool voice = p->mode == RWY_MODE_VOICE;
+    int through = 0, cut = 0;
+    bool annotated = false;
+    for (double ts = 1; ts < T - 1; ts += 4) {
+        double tau = voice ? rwy_truncnorm_draw(&tn, rt) : 0;
+        bool ok;
+        rwy_link_pass(&l, ts, tau, &ok);
+        through += ok;
+        cut += !ok;
+        rwy_rgb c = ok ? rwy_palette(2) : rwy_palette(3);
+        double y = 1.35 + 0.18 * ((int)(ts / 4) % 2);
+        cairo_save(cr);
+        rwy_set_color(cr, c, 0.85);
+        double x0 = rwy_px(&a, ts), x1 = rwy_px(&a, ts + fmax(tau, 0.25));
+        cairo_rectangle(cr, x0, rwy_py(&a, y) - 2.5, fmax(x1 - x0, 1.2), 5);
+        cairo_fill(cr);
+        cairo_restore(cr);
+        if (ok && !annotated && voice && ts > T * 0.15) {
+            /* dimension this message: tau_msg above, eps after it */
+            annotated = true;
+            double ya = rwy_py(&a, y) - 7;
+            cairo_save(cr);
+            rwy_set_color(cr, (rwy_rgb){ 0.1, 0.1, 0.1 }, 1);
+            cairo_set_line_width(cr, 0.7);
+            cairo_move_to(cr, x0, ya);
+            cairo_line_to(cr, x1, ya);
+            cairo_move_to(cr, x0, ya - 3);
+            cairo_line_to(cr, x0, ya + 3);
+            cairo_move_to(cr, x1, ya - 3);
+            cairo_line_to(cr, x1, ya + 3);
+            double xe = rwy_px(&a, ts + tau + p->latency);
+            cairo_move_to(cr, x1, ya + 9);
+            cairo_line_to(cr, xe, ya + 9);
+            cairo_stroke(cr);
+            cairo_move_to(cr, xe, ya + 9);
+            cairo_line_to(cr, xe - 3, ya + 7);
+            cairo_line_to(cr, xe - 3, ya + 11);
+            cairo_close_path(cr);
+            cairo_fill(cr);
+            cairo_restore(cr);
+            char lab[64];
+            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+            snprintf(lab, sizeof lab, "τ<sub>msg</sub> = %.1f s", tau);
+            rwy_text(cr, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
+            snprintf(lab, sizeof lab, "ε = %g s", p->latency);
+            rwy_text(cr, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
+        }
+    }
+    char title[256];
+    snprintf(title, sizeof title,
+             "Link: P<sub>A</sub> = %g, μ<sub>on</sub> = %g /s, λ<sub>off</sub> = %.3g /s "
+             "(up %.0f%% of this window); %s messages: %d through, %d cut",
+             p->pa, p->mu_on, rwy_link_lambda_off(p->pa, p->mu_on), 100 * up_time / T,
+             voice ? "voice" : "datalink", through, cut);
+    rwy_axis_opts ao = { .xlabel = "time [s]", .title = title, .font = f,
+                         .hide_yticklabels = true, .yticks = -1 };
+    rwy_axes_draw(cr, &a, &ao);
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    rwy_text(cr, "up", f, a.x - 5, rwy_py(&a, 1), 1, 0.5, 0);
+    rwy_text(cr, "down", f, a.x - 5, rwy_py(&a, 0), 1, 0.5, 0);
+    rwy_text(cr, "messages", f, a.x - 5, rwy_py(&a, 1.45), 1, 0.5, 0);
+    rwy_link_free(&l);
+    gsl_rng_free(r);
+    gsl_rng_free(rt);
+    return 0;
+fail:
+    rwy_link_free(&l);
+    if (r)
+        gsl_rng_free(r);
+    if (rt)
+        gsl_rng_free(rt);
+    return RWY_FIG_EFAIL;
+}

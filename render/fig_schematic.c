@@ -1,0 +1,322 @@
+/* fig_schematic.c: the merging scenario of the paper's first figure, drawn
+ * from the model's geometry with the aircraft of a run at one instant.
+ *
+ * Geometry (nautical miles, the final approach along x to the threshold at
+ * 0): every aircraft flies V = 140 kt; the merge point is 4 nm out; the
+ * downwind leg runs the other way 2 r above final, r = V T_base / pi, so
+ * the constant-bank 180 degree turn of T_base starting abeam the merge
+ * point ends on it; holding aircraft orbit a racetrack on the downwind leg
+ * short of the abeam point.  Straight-in aircraft are V (slot - t) out from
+ * the merge point.  The aircraft come from a trace (--trace) or from a run
+ * of the model with the given parameters and seed.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "../src/trace.h"
+#include "figure.h"
+#include "text.h"
+
+#define V_NM_S (140.0 / 3600.0)   /* 140 kt in nm per second */
+#define X_MERGE 4.0               /* merge point from the threshold [nm] */
+#define RUNWAY 1.6                /* runway length drawn [nm] */
+
+typedef struct scene {
+    rwy_axes a;         /* nm on both axes, equal scale */
+    double r;           /* turn radius [nm] */
+    double t;
+    double tbase, tsep;
+} scene;
+
+static const rwy_rgb INK = { 0.15, 0.15, 0.15 };
+
+static void to_page(const scene *s, double x, double y, double *px, double *py)
+{
+    *px = rwy_px(&s->a, x);
+    *py = rwy_py(&s->a, y);
+}
+
+/* A small aircraft pointing along heading (radians, 0 = +x) with its label. */
+static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg,
+                     rwy_rgb c, const char *label, double font)
+{
+    double px, py;
+    to_page(s, x, y, &px, &py);
+    double L = 5.5;
+    cairo_save(cr);
+    cairo_translate(cr, px, py);
+    cairo_rotate(cr, -hdg);
+    cairo_move_to(cr, L, 0);
+    cairo_line_to(cr, -L * 0.7, L * 0.55);
+    cairo_line_to(cr, -L * 0.35, 0);
+    cairo_line_to(cr, -L * 0.7, -L * 0.55);
+    cairo_close_path(cr);
+    rwy_set_color(cr, c, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_set_line_width(cr, 0.5);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    rwy_set_color(cr, INK, 1);
+    rwy_text(cr, label, font, px, py - 6, 0.5, 1, 0);
+}
+
+/* The racetrack: straights at y0 and y0 + 2 rr from x0 to x1, turns of
+ * radius rr at both ends; position at fraction u of its length. */
+static void racetrack_at(double x0, double x1, double y0, double rr, double u,
+                         double *x, double *y, double *hdg)
+{
+    double straight = x1 - x0, arc = M_PI * rr, len = 2 * straight + 2 * arc;
+    double d = fmod(u, 1) * len;
+    if (d < straight) {                 /* eastbound along the downwind leg */
+        *x = x0 + d, *y = y0, *hdg = 0;
+    } else if ((d -= straight) < arc) { /* turning north at the east end */
+        double phi = d / rr;
+        *x = x1 + rr * sin(phi), *y = y0 + rr - rr * cos(phi), *hdg = phi;
+    } else if ((d -= arc) < straight) { /* westbound */
+        *x = x1 - d, *y = y0 + 2 * rr, *hdg = M_PI;
+    } else {                            /* turning south at the west end */
+        double phi = (d - straight) / rr;
+        *x = x0 - rr * sin(phi), *y = y0 + rr + rr * cos(phi), *hdg = M_PI + phi;
+    }
+}
+
+static void path_line(cairo_t *cr, const scene *s, double x0, double y0, double x1,
+                      double y1)
+{
+    double a, b;
+    to_page(s, x0, y0, &a, &b);
+    cairo_move_to(cr, a, b);
+    to_page(s, x1, y1, &a, &b);
+    cairo_line_to(cr, a, b);
+}
+
+static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double y,
+                      const char *label, double font)
+{
+    double a0, b0, a1, b1;
+    to_page(s, x0, y, &a0, &b0);
+    to_page(s, x1, y, &a1, &b1);
+    cairo_save(cr);
+    rwy_set_color(cr, INK, 1);
+    cairo_set_line_width(cr, 0.6);
+    cairo_move_to(cr, a0, b0);
+    cairo_line_to(cr, a1, b1);
+    cairo_move_to(cr, a0, b0 - 3);
+    cairo_line_to(cr, a0, b0 + 3);
+    cairo_move_to(cr, a1, b1 - 3);
+    cairo_line_to(cr, a1, b1 + 3);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    rwy_text(cr, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0, 0);
+}
+
+/* Aircraft from a trace, or from a run of the model to o->at. */
+static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
+                         size_t errlen)
+{
+    if (o->trace)
+        return rwy_trace_read(o->trace, tr, err, errlen) == 0 ? 0 : RWY_FIG_EINPUT;
+    rwy_params p = o->p;
+    p.horizon = INFINITY;   /* the state at `at`, not a cut-off hour */
+    rwy_engine *e = rwy_engine_new(&p, o->engine, o->seed, 0, err, errlen);
+    if (!e)
+        return RWY_FIG_EINPUT;
+    int rc = rwy_engine_advance(e, o->at);
+    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
+    tr->v = malloc((nsi + ndw + 1) * sizeof *tr->v);
+    if (rc != RWY_OK || !tr->v) {
+        snprintf(err, errlen, "%s", rwy_strerror(rc != RWY_OK ? rc : RWY_ENOMEM));
+        rwy_engine_free(e);
+        return RWY_FIG_EFAIL;
+    }
+    tr->n = 0;
+    for (size_t i = 0; i < nsi; i++)
+        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_SI, i);
+    for (size_t i = 0; i < ndw; i++)
+        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_DW, i);
+    rwy_engine_free(e);
+    return 0;
+}
+
+int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
+                      size_t errlen)
+{
+    rwy_trace tr = { 0 };
+    int rc = load_aircraft(o, &tr, err, errlen);
+    if (rc != 0)
+        return rc;
+    cairo_t *cr = cv->cr;
+    double f = o->font;
+    scene s = { .t = o->at, .tbase = o->p.tbase, .tsep = o->p.tsep };
+    s.r = V_NM_S * s.tbase / M_PI;
+    double x_far = X_MERGE + V_NM_S * (s.tbase + 2 * s.tsep) + 0.6;
+    double x_lo = -RUNWAY - 0.4, x_hi = x_far + 0.3;
+    double y_lo = -1.25, y_hi = 2 * s.r + 1.5;
+    /* equal scale: fit the box into the page below the title */
+    double bw = cv->width - 2 * f, bh = cv->height - 7 * f;
+    double scale = fmin(bw / (x_hi - x_lo), bh / (y_hi - y_lo));
+    double w = scale * (x_hi - x_lo), h = scale * (y_hi - y_lo);
+    s.a = (rwy_axes){ (cv->width - w) / 2, 3.2 * f + (bh - h) / 2, w, h, x_lo, x_hi,
+                      y_lo, y_hi };
+    rwy_rgb c_final = rwy_palette(0), c_hold = rwy_palette(1),
+            c_turn = rwy_palette(2), c_landing = rwy_palette(7),
+            c_enter = rwy_palette(4);
+
+    /* runway, final, downwind leg, the turn, the racetrack */
+    double px, py, qx, qy;
+    to_page(&s, -RUNWAY, 0.07, &px, &py);
+    to_page(&s, 0, -0.07, &qx, &qy);
+    cairo_rectangle(cr, px, py, qx - px, qy - py);
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.38);
+    cairo_fill(cr);
+    cairo_save(cr);
+    rwy_set_color(cr, INK, 0.55);
+    cairo_set_line_width(cr, 0.9);
+    static const double dash[] = { 4, 3 };
+    path_line(cr, &s, 0, 0, x_far, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, dash, 2, 0);
+    double hold_x0 = X_MERGE - 2.2, hold_r = 0.28;
+    path_line(cr, &s, x_lo + 0.2, 2 * s.r, X_MERGE, 2 * s.r);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, NULL, 0, 0);
+    /* the turn: centre (x_m, r), from the top (abeam) round the east side */
+    for (int i = 0; i <= 64; i++) {
+        double phi = M_PI * i / 64;
+        to_page(&s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), &px, &py);
+        if (i == 0)
+            cairo_move_to(cr, px, py);
+        else
+            cairo_line_to(cr, px, py);
+    }
+    rwy_set_color(cr, c_turn, 0.9);
+    cairo_set_line_width(cr, 1.3);
+    cairo_stroke(cr);
+    for (int i = 0; i <= 128; i++) {
+        double x, y, hdg;
+        racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r, i / 128.0, &x, &y, &hdg);
+        to_page(&s, x, y, &px, &py);
+        if (i == 0)
+            cairo_move_to(cr, px, py);
+        else
+            cairo_line_to(cr, px, py);
+    }
+    rwy_set_color(cr, c_hold, 0.7);
+    cairo_set_line_width(cr, 0.9);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    /* merge point */
+    to_page(&s, X_MERGE, 0, &px, &py);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, px, py, 3.2, 0, 2 * M_PI);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    rwy_set_color(cr, INK, 1);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+
+    /* the aircraft at t */
+    int on_final = 0, holding = 0, turning = 0, landed = 0;
+    double t = s.t;
+    char lab[32];
+    size_t queue = 0;
+    for (size_t i = 0; i < tr.n; i++) {
+        const rwy_aircraft *ac = &tr.v[i];
+        if (ac->stream == RWY_SI) {
+            double x = X_MERGE + V_NM_S * (ac->t_merge - t);
+            if (x <= 0) {
+                landed++;
+                continue;
+            }
+            if (x > x_far)
+                continue;
+            snprintf(lab, sizeof lab, "S%u", ac->id);
+            aircraft(cr, &s, x, 0, M_PI, ac->t_merge > t ? c_final : c_landing, lab,
+                     f * 0.7);
+            on_final++;
+            continue;
+        }
+        snprintf(lab, sizeof lab, "D%u", ac->id);
+        if (t < ac->t_entry) {
+            double x = X_MERGE - 2.4 - V_NM_S * (ac->t_entry - t);
+            if (x > x_lo + 0.3)
+                aircraft(cr, &s, x, 2 * s.r, 0, c_enter, lab, f * 0.7);
+            continue;
+        }
+        if (!ac->merged || t < ac->t_turn) {
+            /* holding aircraft spread round the racetrack in queue order */
+            double x, y, hdg;
+            racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r,
+                         0.98 - 0.11 * (double)queue, &x, &y, &hdg);
+            if (queue < 9)
+                aircraft(cr, &s, x, y, hdg, c_hold, lab, f * 0.7);
+            queue++;
+            holding++;
+            continue;
+        }
+        if (t < ac->t_merge) {
+            double phi = M_PI * (t - ac->t_turn) / s.tbase;
+            aircraft(cr, &s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), -phi, c_turn,
+                     lab, f * 0.7);
+            turning++;
+            continue;
+        }
+        double x = X_MERGE - V_NM_S * (t - ac->t_merge);
+        if (x > 0) {
+            aircraft(cr, &s, x, 0, M_PI, c_landing, lab, f * 0.7);
+            on_final++;
+        } else {
+            landed++;
+        }
+    }
+    if (queue > 9) {
+        char more[48];
+        snprintf(more, sizeof more, "+%zu more holding", queue - 9);
+        to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
+        cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+        rwy_text(cr, more, f * 0.75, px, py - f * 0.9, 1, 1, 0);
+    }
+
+    /* labels and dimensions */
+    rwy_set_color(cr, INK, 1);
+    to_page(&s, -RUNWAY / 2, -0.12, &px, &py);
+    rwy_text(cr, "runway", f * 0.85, px, py, 0.5, 0, 0);
+    to_page(&s, X_MERGE, -0.1, &px, &py);
+    rwy_text(cr, "merge point", f * 0.85, px, py, 0.5, 0, 0);
+    to_page(&s, (X_MERGE + x_far) / 2, 0.28, &px, &py);
+    rwy_text(cr, "final approach: straight-in stream", f * 0.85, px, py, 0.5, 1, 0);
+    to_page(&s, hold_x0 - 0.2, 2 * s.r - 0.12, &px, &py);
+    rwy_text(cr, "downwind leg →", f * 0.85, px, py, 1, 0, 0);
+    to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
+    rwy_text(cr, "holding", f * 0.85, px, py, 1, 0.5, 0);
+    char tb[96];
+    snprintf(tb, sizeof tb, "180° turn, T<sub>base</sub> = %g s", s.tbase);
+    to_page(&s, X_MERGE + s.r + 0.12, s.r, &px, &py);
+    rwy_text(cr, tb, f * 0.85, px, py, 0, 0.5, 0);
+    char ts[96];
+    snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s.tsep, V_NM_S * s.tsep);
+    dimension(cr, &s, X_MERGE, X_MERGE + V_NM_S * s.tsep, -0.62, ts, f * 0.8);
+    dimension(cr, &s, x_hi - 1.3, x_hi - 0.3, y_lo + 0.25, "1 nm", f * 0.75);
+
+    rwy_legend_entry le[5] = {
+        { "straight-in, on final", { .color = c_final, .marker = RWY_TRIANGLE,
+                                     .marker_size = 6 }, false },
+        { "entering downwind", { .color = c_enter, .marker = RWY_TRIANGLE,
+                                 .marker_size = 6 }, false },
+        { "holding", { .color = c_hold, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
+        { "turning", { .color = c_turn, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
+        { "past the merge point", { .color = c_landing, .marker = RWY_TRIANGLE,
+                                    .marker_size = 6 }, false },
+    };
+    rwy_axes corner = s.a;
+    rwy_legend(cr, &corner, le, 5, 3, f * 0.8);
+    char title[256];
+    snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
+             "%d holding, %d turning, %d landed; V = 140 kt", t,
+             o->trace ? "trace" : "model run", on_final, holding, turning, landed);
+    rwy_text(cr, title, f * 1.05, cv->width / 2, 1.2 * f, 0.5, 0, 0);
+    rwy_trace_free(&tr);
+    return 0;
+}

@@ -1,0 +1,152 @@
+/* fig_slope.c: the slope study of mean holding time.  Per mode (rows):
+ * the curve cells' mean holding time against beta_DW with the fitted
+ * hold = a exp(k beta_DW) per beta_SI band, and the fitted rate k per band
+ * with its R-squared (the paper's figure of rates of increase). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "../src/tables.h"
+#include "figure.h"
+#include "text.h"
+
+static const char *const mode_titles[2] = { "Voice (VHF)", "Datalink (RPAS/CPDLC)" };
+
+static rwy_rgb band_color(size_t k, size_t nb)
+{
+    return rwy_viridis(nb > 1 ? 0.92 * (double)k / (double)(nb - 1) : 0.5);
+}
+
+int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    rwy_cells c = { 0 };
+    rwy_slopes sl = { 0 };
+    rwy_table_kind kind;
+    if (!o->input) {
+        snprintf(err, errlen, "--input: give a sweep CSV or a curves or slope table");
+        return RWY_FIG_EINPUT;
+    }
+    if (rwy_table_kind_of(o->input, &kind, err, errlen) != 0)
+        return RWY_FIG_EINPUT;
+    double tsep = 64;
+    int rc = 0;
+    if (kind == RWY_TABLE_SLOPES) {
+        if (rwy_slopes_read(o->input, &sl, err, errlen) != 0)
+            return RWY_FIG_EINPUT;
+    } else {
+        bool ideal;
+        if ((rc = rwy_fig_cells(o, true, &c, &tsep, &ideal, err, errlen)) != 0)
+            return rc;
+        if (rwy_analyze_slopes(&c, &sl, err, errlen) != 0) {
+            rwy_cells_free(&c);
+            return RWY_FIG_EFAIL;
+        }
+    }
+    double pa = o->pa[0];
+    cairo_t *cr = cv->cr;
+    double f = o->font, top = 3600.0 / tsep;
+    double left = 5.6 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    double W = cv->width - left - right, H = cv->height - head - foot;
+    rwy_axes ax[4];
+    rwy_panel_grid(left, head, W * 0.62, H, 2, 1, 0, 2.8 * f, ax);
+    rwy_panel_grid(left + W * 0.62 + 5 * f, head, W * 0.38 - 5 * f, H, 2, 1, 0,
+                   2.8 * f, ax + 2);
+    size_t nb = o->n_bands - 1, found = 0;
+    double hmax = 0;
+    for (size_t i = 0; i < c.n; i++)
+        if (c.v[i].pa == pa && c.v[i].hold.n > 0)
+            hmax = fmax(hmax, c.v[i].hold.mean);
+    for (size_t i = 0; i < sl.n; i++)
+        if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.a))
+            hmax = fmax(hmax, sl.v[i].fit.a * exp(sl.v[i].fit.rate * top));
+    double t[32], step;
+    rwy_nice_ticks(0, hmax > 0 ? hmax : 1, 6, t, 32, &step);
+    double ytop = hmax > 0 ? ceil(hmax / step - 1e-9) * step : 1;
+    double kmax = 0;
+    for (size_t i = 0; i < sl.n; i++)
+        if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.rate))
+            kmax = fmax(kmax, sl.v[i].fit.rate);
+    rwy_nice_ticks(0, kmax > 0 ? kmax : 0.1, 5, t, 32, &step);
+    double ktop = kmax > 0 ? ceil(kmax * 1.15 / step - 1e-9) * step : 0.1;
+    for (int m = 0; m < 2; m++) {
+        rwy_axes *a = &ax[m], *b = &ax[2 + m];
+        *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, ytop };
+        *b = (rwy_axes){ b->x, b->y, b->w, b->h, 0, o->bands[nb], 0, ktop };
+        rwy_legend_entry le[32];
+        static char labels[2][32][96];
+        size_t nle = 0;
+        double bx[32], by[32];
+        size_t nbx = 0;
+        for (size_t k = 0; k < nb; k++) {
+            rwy_rgb col = band_color(k, nb);
+            double x[128], y[128];
+            size_t n = 0;
+            for (size_t i = 0; i < c.n && n < 128; i++) {
+                const rwy_cell *q = &c.v[i];
+                if (q->mode == (rwy_mode)m && q->pa == pa && q->hold.n > 0 &&
+                    fabs(q->si_lo - o->bands[k]) < 1e-9) {
+                    x[n] = q->dw_mean;
+                    y[n++] = q->hold.mean;
+                }
+            }
+            rwy_style pts = { .color = col, .marker = RWY_CIRCLE, .marker_size = 3.4,
+                              .alpha = 0.85 };
+            rwy_plot_markers(cr, a, x, y, n, &pts);
+            const rwy_slope *s = NULL;
+            for (size_t i = 0; i < sl.n; i++)
+                if (sl.v[i].mode == (rwy_mode)m && sl.v[i].pa == pa &&
+                    fabs(sl.v[i].si_lo - o->bands[k]) < 1e-9)
+                    s = &sl.v[i];
+            if (!s)
+                continue;
+            found++;
+            double fx[101], fy[101];
+            for (int i = 0; i <= 100; i++) {
+                fx[i] = top * i / 100.0;
+                fy[i] = s->fit.a * exp(s->fit.rate * fx[i]);
+            }
+            rwy_style fit = { .color = col, .width = 1.3 };
+            rwy_plot_line(cr, a, fx, fy, 101, &fit);
+            snprintf(labels[m][k], sizeof labels[m][k], "β<sub>SI</sub> %g–%g",
+                     o->bands[k], o->bands[k + 1]);
+            le[nle++] = (rwy_legend_entry){ labels[m][k], fit, false };
+            bx[nbx] = 0.5 * (o->bands[k] + o->bands[k + 1]);
+            by[nbx++] = s->fit.rate;
+        }
+        char title[160];
+        snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g: fits", mode_titles[m], pa);
+        rwy_axis_opts ao = { .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                             .ylabel = "Mean holding time [s]", .title = title,
+                             .font = f, .grid = true, .hide_xticklabels = m == 0 };
+        rwy_axes_draw(cr, a, &ao);
+        rwy_legend(cr, a, le, nle, 1, f * 0.75);
+        rwy_style rate = { .color = rwy_palette(0), .width = 1.2, .marker = RWY_SQUARE,
+                           .marker_size = 4 };
+        rwy_plot_line(cr, b, bx, by, nbx, &rate);
+        for (size_t i = 0; i < nbx; i++) {
+            for (size_t j = 0; j < sl.n; j++) {
+                const rwy_slope *s = &sl.v[j];
+                if (s->mode == (rwy_mode)m && s->pa == pa && s->fit.rate == by[i]) {
+                    char lab[32];
+                    snprintf(lab, sizeof lab, "R² %.2f", s->fit.r2);
+                    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+                    rwy_text(cr, lab, f * 0.75, rwy_px(b, bx[i]),
+                             rwy_py(b, by[i]) - 4, 0.5, 1, 0);
+                    break;
+                }
+            }
+        }
+        snprintf(title, sizeof title, "hold = a e<sup>k β<sub>DW</sub></sup>: rate k, R²");
+        rwy_axis_opts bo = { .xlabel = "β<sub>SI</sub> band [aircraft/h]",
+                             .ylabel = "k [per aircraft/h]", .title = title,
+                             .font = f, .grid = true, .hide_xticklabels = m == 0 };
+        rwy_axes_draw(cr, b, &bo);
+    }
+    if (found == 0) {
+        snprintf(err, errlen, "%s: no fits at P_A %g", o->input, pa);
+        rc = RWY_FIG_EINPUT;
+    }
+    rwy_slopes_free(&sl);
+    rwy_cells_free(&c);
+    return rc;
+}

@@ -1,0 +1,109 @@
+/* fig_validation.c: the appendix's validation: closed-form throughput
+ * contours (solid) against those of an ideal sweep (dashed). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/tables.h"
+#include "../src/theory.h"
+#include "figure.h"
+#include "text.h"
+
+int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
+                       size_t errlen)
+{
+    rwy_cells c;
+    double tsep;
+    bool ideal;
+    int rc = rwy_fig_cells(o, false, &c, &tsep, &ideal, err, errlen);
+    if (rc != 0)
+        return rc;
+    /* the closed form holds without delays at P_A = 1: only an ideal
+     * sweep, or the table `analyze --validation` made of one, compares */
+    rwy_table_kind kind;
+    bool table_ok = false;
+    if (rwy_table_kind_of(o->input, &kind, err, errlen) == 0 && kind == RWY_TABLE_CELLS) {
+        FILE *fp = fopen(o->input, "r");
+        char first[256] = "";
+        if (fp) {
+            if (!fgets(first, sizeof first, fp))
+                first[0] = '\0';
+            fclose(fp);
+        }
+        table_ok = strstr(first, "# rwycap analyze validation") != NULL;
+    }
+    if (!ideal && !table_ok) {
+        snprintf(err, errlen, "%s: not an --ideal sweep nor a table of analyze "
+                 "--validation; the closed form holds without delays at P_A = 1",
+                 o->input);
+        rwy_cells_free(&c);
+        return RWY_FIG_EINPUT;
+    }
+    /* the ideal cells are datalink at P_A 1 */
+    rwy_grid g;
+    if (rwy_fig_grid(&c, RWY_MODE_DATALINK, 1.0, RWY_METRIC_THROUGHPUT, o->smooth,
+                     &g) != 0) {
+        rwy_cells_free(&c);
+        snprintf(err, errlen, "render: out of memory");
+        return RWY_FIG_EFAIL;
+    }
+    if (g.cells == 0) {
+        snprintf(err, errlen, "%s: no datalink cells at P_A 1; validation draws an "
+                 "--ideal sweep", o->input);
+        rwy_grid_free(&g);
+        rwy_cells_free(&c);
+        return RWY_FIG_EINPUT;
+    }
+    double top = 3600.0 / tsep;
+    enum { N = 225 };
+    static double tx[N], ty[N], tz[N * N];
+    for (int i = 0; i < N; i++)
+        tx[i] = ty[i] = top * (i + 0.5) / N;
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++)
+            tz[j * N + i] = rwy_theory_throughput(ty[j], tx[i], tsep);
+    rwy_field theory = { N, N, tx, ty, tz };
+    double lv[64];
+    size_t nl;
+    if (o->levels_given) {
+        nl = rwy_fig_levels(o, 0, top, lv, 64);
+    } else {
+        nl = 0;
+        for (double v = 5; v < top && nl < 64; v += 5)
+            lv[nl++] = v;
+    }
+    /* rms and max over cells whose samples all were ideal ones */
+    rwy_cells ideal_cells = { c.v, 0 };
+    for (size_t i = 0; i < c.n; i++)
+        if (c.v[i].mode == RWY_MODE_DATALINK && c.v[i].pa == 1 && c.v[i].thr.n >= 5)
+            c.v[ideal_cells.n++] = c.v[i];
+    double rms, max;
+    rwy_analyze_validation(&ideal_cells, &rms, &max);
+    cairo_t *cr = cv->cr;
+    double f = o->font;
+    rwy_axes a = { 5 * f, 3 * f, cv->width - 6.5 * f, cv->height - 7.6 * f, 0, top, 0,
+                   top };
+    rwy_style th = { .color = rwy_palette(3), .width = 1.2 };
+    rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
+    if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
+        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0) {
+        rc = RWY_FIG_EFAIL;
+        snprintf(err, errlen, "render: out of memory");
+    }
+    char title[200];
+    snprintf(title, sizeof title, "Throughput [aircraft/h], no delays, P<sub>A</sub> = 1: "
+             "rms %.2f, max %.2f over %zu cells", rms, max, ideal_cells.n);
+    rwy_axis_opts ao = { .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                         .ylabel = "β<sub>SI</sub> [aircraft/h]", .title = title,
+                         .font = f, .grid = true };
+    rwy_axes_draw(cr, &a, &ao);
+    rwy_legend_entry le[2] = {
+        { "closed form (appendix A)", th, false },
+        { ideal ? "simulation (ideal sweep)" : "simulation", sim, false },
+    };
+    rwy_legend(cr, &a, le, 2, 0, f * 0.9);
+    rwy_grid_free(&g);
+    rwy_cells_free(&c);
+    return rc;
+}

@@ -1,0 +1,213 @@
+/* figdata.c: loading and gridding the data the figures draw. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/sweep_csv.h"
+#include "../src/tables.h"
+#include "figure.h"
+
+void rwy_fig_opts_default(rwy_fig_opts *o)
+{
+    *o = (rwy_fig_opts){
+        .seed = 1, .engine = RWY_ENGINE_EVENT, .at = 1800, .window = 90,
+        .metric = RWY_METRIC_THROUGHPUT,
+        .pa = { 1.0, 0.8, 0.6 }, .n_pa = 3,
+        .bin = 2,
+        .bands = { 0, 10, 20, 30, 40, 50, 56.25 }, .n_bands = 7,
+        .smooth = 2, .font = 8.5,
+    };
+    rwy_params_default(&o->p);
+}
+
+const char *rwy_metric_name(rwy_metric m)
+{
+    return m == RWY_METRIC_IMMEDIATE ? "immediate"
+         : m == RWY_METRIC_HOLDING   ? "holding"
+                                     : "throughput";
+}
+
+const char *rwy_metric_label(rwy_metric m)
+{
+    return m == RWY_METRIC_IMMEDIATE ? "Immediate-turn fraction"
+         : m == RWY_METRIC_HOLDING   ? "Mean holding time [s]"
+                                     : "Throughput [aircraft/h]";
+}
+
+double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n)
+{
+    const rwy_stat *s = m == RWY_METRIC_IMMEDIATE ? &c->imm
+                      : m == RWY_METRIC_HOLDING   ? &c->hold
+                                                  : &c->thr;
+    *n = s->n;
+    return s->mean;
+}
+
+int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
+                  bool *ideal, char *err, size_t errlen)
+{
+    *c = (rwy_cells){ 0 };
+    *tsep = 64;
+    *ideal = false;
+    if (!o->input) {
+        snprintf(err, errlen, "--input: this figure draws data; give a sweep CSV "
+                 "or a table of rwycap analyze");
+        return RWY_FIG_EINPUT;
+    }
+    rwy_table_kind kind;
+    if (rwy_table_kind_of(o->input, &kind, err, errlen) != 0)
+        return RWY_FIG_EINPUT;
+    if (kind == RWY_TABLE_SLOPES) {
+        snprintf(err, errlen, "%s: a slope table has no cells; give the sweep or "
+                 "its surfaces or curves table", o->input);
+        return RWY_FIG_EINPUT;
+    }
+    if (kind == RWY_TABLE_CELLS) {
+        if (rwy_cells_read(o->input, c, err, errlen) != 0)
+            return RWY_FIG_EINPUT;
+    } else {
+        rwy_samples s = { .tsep = 64 };
+        if (rwy_samples_read(&s, o->input, err, errlen) != 0)
+            return RWY_FIG_EINPUT;
+        *tsep = s.tsep;
+        *ideal = s.ideal;
+        double edges[64];
+        size_t ne;
+        if (bands) {
+            ne = o->n_bands;
+            memcpy(edges, o->bands, ne * sizeof *edges);
+        } else {
+            ne = (size_t)ceil(3600.0 / s.tsep / o->bin) + 1;
+            if (ne > 64)
+                ne = 64;
+            for (size_t i = 0; i < ne; i++)
+                edges[i] = (double)i * o->bin;
+        }
+        int rc = rwy_analyze_cells(&s, edges, ne, o->bin, 1, c, err, errlen);
+        rwy_samples_free(&s);
+        if (rc != 0)
+            return RWY_FIG_EFAIL;
+    }
+    if (c->n == 0) {
+        snprintf(err, errlen, "%s: no data", o->input);
+        rwy_cells_free(c);
+        return RWY_FIG_EINPUT;
+    }
+    return 0;
+}
+
+void rwy_grid_free(rwy_grid *g)
+{
+    free(g->x);
+    free(g->y);
+    free(g->z);
+    *g = (rwy_grid){ 0 };
+}
+
+int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
+                 double smooth, rwy_grid *g)
+{
+    *g = (rwy_grid){ 0 };
+    double wsi = 0, wdw = 0, si_max = 0, dw_max = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        const rwy_cell *x = &c->v[i];
+        if (x->mode != mode || x->pa != pa)
+            continue;
+        wsi = x->si_hi - x->si_lo;
+        wdw = x->dw_hi - x->dw_lo;
+        si_max = fmax(si_max, x->si_hi);
+        dw_max = fmax(dw_max, x->dw_hi);
+    }
+    if (!(wsi > 0) || !(wdw > 0))
+        return 0;   /* nothing for this panel */
+    size_t nx = (size_t)lround(dw_max / wdw), ny = (size_t)lround(si_max / wsi);
+    g->x = malloc(nx * sizeof *g->x);
+    g->y = malloc(ny * sizeof *g->y);
+    g->z = malloc(nx * ny * sizeof *g->z);
+    double *sum = calloc(nx * ny, sizeof *sum), *cnt = calloc(nx * ny, sizeof *cnt);
+    if (!g->x || !g->y || !g->z || !sum || !cnt) {
+        free(sum);
+        free(cnt);
+        rwy_grid_free(g);
+        return -1;
+    }
+    for (size_t i = 0; i < nx; i++)
+        g->x[i] = (i + 0.5) * wdw;
+    for (size_t j = 0; j < ny; j++)
+        g->y[j] = (j + 0.5) * wsi;
+    for (size_t i = 0; i < c->n; i++) {
+        const rwy_cell *x = &c->v[i];
+        if (x->mode != mode || x->pa != pa)
+            continue;
+        uint64_t n;
+        double v = rwy_cell_value(x, m, &n);
+        if (n == 0 || !isfinite(v))
+            continue;
+        long a = lround(x->dw_lo / wdw), b = lround(x->si_lo / wsi);
+        if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
+            continue;
+        sum[(size_t)b * nx + (size_t)a] = v * (double)n;
+        cnt[(size_t)b * nx + (size_t)a] = (double)n;
+    }
+    /* Nadaraya-Watson over the cells: weights are the samples behind each
+     * cell times a Gaussian of its distance, so sparse cells count little.
+     * A node without data of its own is filled when data lie within about
+     * the kernel's width (half a sample's weight); farther out it stays
+     * empty: holes inside the data are bridged, nothing is extrapolated. */
+    long rx = smooth > 0 ? (long)ceil(3 * smooth / wdw) : 0;
+    long ry = smooth > 0 ? (long)ceil(3 * smooth / wsi) : 0;
+    for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+            size_t k = j * nx + i;
+            if (smooth <= 0) {
+                g->z[k] = cnt[k] > 0 ? sum[k] / cnt[k] : NAN;
+                g->cells += cnt[k] > 0;
+                continue;
+            }
+            double ws = 0, vs = 0;
+            for (long b = (long)j - ry; b <= (long)j + ry; b++)
+                for (long a = (long)i - rx; a <= (long)i + rx; a++) {
+                    if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
+                        continue;
+                    size_t q = (size_t)b * nx + (size_t)a;
+                    if (cnt[q] == 0)
+                        continue;
+                    double dx = (a - (long)i) * wdw, dy = (b - (long)j) * wsi;
+                    double w = exp(-(dx * dx + dy * dy) / (2 * smooth * smooth));
+                    ws += w * cnt[q];
+                    vs += w * sum[q];
+                }
+            bool keep = cnt[k] > 0 || ws >= 0.5;
+            g->z[k] = keep ? vs / ws : NAN;
+            g->cells += keep;
+        }
+    free(sum);
+    free(cnt);
+    g->f = (rwy_field){ nx, ny, g->x, g->y, g->z };
+    return 0;
+}
+
+size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,
+                      size_t max)
+{
+    double first, last, step;
+    if (o->levels_given) {
+        first = o->levels[0];
+        last = o->levels[1];
+        step = o->levels[2];
+    } else {
+        double t[64];
+        rwy_nice_ticks(lo, hi, 12, t, 64, &step);
+        /* whole steps around the data, so every value has a band */
+        first = floor(lo / step + 1e-9) * step;
+        last = ceil(hi / step - 1e-9) * step;
+        if (last <= first)
+            last = first + step;
+    }
+    size_t n = 0;
+    for (double v = first; v <= last + step * 1e-9 && n < max;
+         v = first + (double)n * step)
+        lv[n++] = fabs(v) < step * 1e-9 ? 0 : v;
+    return n;
+}

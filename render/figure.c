@@ -1,0 +1,42 @@
+/* figure.c: the table of figures. */
+#include <string.h>
+
+#include "figure.h"
+
+const rwy_figure rwy_figures[] = {
+    { .name = "schematic", .draw = rwy_fig_schematic, .width = 1800, .height = 820,
+      .summary = "the merging scenario: runway, final, merge point, downwind "
+                 "leg and holding, the 180 degree turn, aircraft of a run" },
+    { .name = "link", .draw = rwy_fig_link, .width = 1600, .height = 700,
+      .summary = "an on/off realisation of the link with message windows "
+                 "tau_msg and latency eps" },
+    { .name = "uncertainty", .draw = rwy_fig_uncertainty, .width = 1600,
+      .height = 650,
+      .summary = "the pilot-response Gamma density and the message-time "
+                 "truncated normal, with histograms of draws" },
+    { .name = "contours", .draw = rwy_fig_contours, .needs_input = true,
+      .width = 1500, .height = 1900,
+      .summary = "a metric over (beta_DW, beta_SI), voice and datalink, one "
+                 "row per P_A, filled and labelled contours" },
+    { .name = "curves", .draw = rwy_fig_curves, .needs_input = true,
+      .width = 1500, .height = 1900,
+      .summary = "a metric against beta_DW, one curve per beta_SI band, with "
+                 "95% confidence bands" },
+    { .name = "slope", .draw = rwy_fig_slope, .needs_input = true, .width = 1700,
+      .height = 1300,
+      .summary = "exponential fits of mean holding time against beta_DW per "
+                 "beta_SI band: curves, rates and R-squared" },
+    { .name = "validation", .draw = rwy_fig_validation, .needs_input = true,
+      .width = 1300, .height = 1150,
+      .summary = "closed-form throughput contours (solid) against an ideal "
+                 "sweep's (dashed)" },
+};
+const size_t rwy_n_figures = sizeof rwy_figures / sizeof rwy_figures[0];
+
+const rwy_figure *rwy_figure_find(const char *name)
+{
+    for (size_t i = 0; i < rwy_n_figures; i++)
+        if (strcmp(rwy_figures[i].name, name) == 0)
+            return &rwy_figures[i];
+    return NULL;
+}

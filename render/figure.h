@@ -1,0 +1,106 @@
+/* figure.h: the figures of the paper, one draw function each, listed in
+ * rwy_figures[] (the table `rwycap render` dispatches from).
+ *
+ * Model figures (schematic, link, uncertainty) draw from the parameters and
+ * a seed; data figures (contours, curves, slope, validation) from --input,
+ * a sweep CSV (analysed on the fly) or a table of `rwycap analyze`.
+ *
+ * Draw functions return 0, RWY_FIG_EINPUT for bad input (the caller exits
+ * 2) or RWY_FIG_EFAIL for a failure while drawing, with a reason in err.
+ */
+#ifndef RWY_FIGURE_H
+#define RWY_FIGURE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "../src/analyze.h"
+#include "../src/engine.h"
+#include "canvas.h"
+#include "contour.h"
+
+enum { RWY_FIG_EFAIL = -1, RWY_FIG_EINPUT = -2 };
+
+typedef enum rwy_metric {
+    RWY_METRIC_THROUGHPUT,
+    RWY_METRIC_IMMEDIATE,
+    RWY_METRIC_HOLDING
+} rwy_metric;
+
+typedef struct rwy_fig_opts {
+    rwy_params p;            /* model parameters */
+    uint64_t seed;
+    rwy_engine_kind engine;
+    const char *input;       /* data figures */
+    const char *trace;       /* schematic: a trace of rwycap run */
+    double at;               /* schematic: the instant shown [s] */
+    double window;           /* link: seconds shown */
+    rwy_metric metric;
+    double pa[16];           /* panels' P_A, in order */
+    size_t n_pa;
+    double bin;              /* bin width analysing a sweep [1/h] */
+    double bands[32];        /* beta_SI band edges [1/h] */
+    size_t n_bands;
+    double smooth;           /* kernel width for contours [1/h]; 0 none */
+    double levels[3];        /* LO, HI, STEP of contour levels */
+    bool levels_given;
+    double font;             /* base font size [pt] */
+} rwy_fig_opts;
+
+void rwy_fig_opts_default(rwy_fig_opts *o);
+
+typedef struct rwy_figure {
+    const char *name;
+    const char *summary;
+    bool needs_input;
+    int width, height;       /* default size [px] */
+    int (*draw)(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen);
+} rwy_figure;
+
+extern const rwy_figure rwy_figures[];
+extern const size_t rwy_n_figures;
+const rwy_figure *rwy_figure_find(const char *name);
+
+const char *rwy_metric_name(rwy_metric m);   /* "throughput", ... */
+const char *rwy_metric_label(rwy_metric m);  /* markup with unit */
+
+/* The figures (one file each). */
+int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_uncertainty(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+
+/* ---- shared by the data figures (figdata.c) ------------------------------ */
+
+/* Cells of o->input: a sweep binned by o->bin (or by o->bands when bands),
+ * or a cells table as it is.  *tsep and *ideal from the sweep's header (64
+ * and false for a table). */
+int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
+                  bool *ideal, char *err, size_t errlen);
+
+/* A field over (beta_DW, beta_SI) bin centres of one mode and P_A: the
+ * metric's cell means, kernel-smoothed by `smooth` [1/h] (weights n times a
+ * Gaussian), NaN where no data lie within about that width (0: where the
+ * cell has none). */
+typedef struct rwy_grid {
+    rwy_field f;
+    double *x, *y, *z;
+    size_t cells;            /* cells with data */
+} rwy_grid;
+
+int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
+                 double smooth, rwy_grid *g);
+void rwy_grid_free(rwy_grid *g);
+
+/* Nice contour levels spanning [lo, hi], or the user's LO,HI,STEP. */
+size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,
+                      size_t max);
+
+/* The value of metric m in a cell and the samples behind it. */
+double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n);
+
+#endif

@@ -1,0 +1,188 @@
+/* trace.c: writing and reading per-aircraft traces. */
+#include "trace.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
+                      double horizon)
+{
+    fprintf(f, "%lu,%s,%.6f,", id, a->stream == RWY_SI ? "SI" : "DW", a->t_entry);
+    const char *status;
+    if (a->stream == RWY_SI) {
+        fprintf(f, ",%.6f,,,0,", a->t_merge);
+        status = a->t_merge <= horizon ? "landed" : "after-horizon";
+    } else if (a->merged) {
+        fprintf(f, "%.6f,%.6f,%.6f,%d,%u,", a->t_turn, a->t_merge, a->t_hold,
+                a->immediate ? 1 : 0, a->attempts);
+        status = a->t_merge <= horizon ? "merged" : "turning-at-horizon";
+    } else {
+        fprintf(f, ",,,0,%u,", a->attempts);
+        status = "unmerged";
+    }
+    fprintf(f, "%s\n", status);
+}
+
+int rwy_trace_write(FILE *f, const rwy_engine *e)
+{
+    double horizon = rwy_engine_params(e)->horizon;
+    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
+    fputs(RWY_TRACE_COLUMNS "\n", f);
+    size_t i = 0, j = 0;
+    unsigned long id = 1;
+    while (i < nsi || j < ndw) {
+        const rwy_aircraft *s = i < nsi ? rwy_engine_aircraft(e, RWY_SI, i) : NULL;
+        const rwy_aircraft *d = j < ndw ? rwy_engine_aircraft(e, RWY_DW, j) : NULL;
+        if (s && (!d || s->t_entry <= d->t_entry)) {
+            trace_row(f, id++, s, horizon);
+            i++;
+        } else {
+            trace_row(f, id++, d, horizon);
+            j++;
+        }
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+/* ---- reading ---------------------------------------------------------------- */
+
+static int field_index(char **f, size_t n, const char *name)
+{
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(f[i], name) == 0)
+            return (int)i;
+    return -1;
+}
+
+static size_t split_line(char *line, char **f, size_t max)
+{
+    size_t n = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line;;) {
+        if (n < max)
+            f[n] = p;
+        n++;
+        char *c = strchr(p, ',');
+        if (!c)
+            break;
+        *c = '\0';
+        p = c + 1;
+    }
+    return n;
+}
+
+static int time_field(const char *s, double *v)
+{
+    if (!*s) {
+        *v = NAN;
+        return 0;
+    }
+    return rwy_parse_double(s, v);
+}
+
+int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
+{
+    *t = (rwy_trace){ 0 };
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    static const char *const want[] = { "stream", "entry", "turn", "merge", "hold",
+                                        "immediate", "attempts", "status" };
+    int col[8];
+    char *line = NULL, *f[32];
+    size_t cap = 0, alloc = 0, nf = 0;
+    long lineno = 0;
+    int rc = 0;
+    bool header = false;
+    while (getline(&line, &cap, fp) >= 0) {
+        lineno++;
+        if (line[0] == '#' || line[strspn(line, " \t\r\n")] == '\0')
+            continue;
+        size_t n = split_line(line, f, 32);
+        if (!header) {
+            for (int k = 0; k < 8; k++)
+                if ((col[k] = field_index(f, n, want[k])) < 0) {
+                    snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
+                             RWY_TRACE_COLUMNS, path, lineno, want[k]);
+                    rc = -1;
+                    break;
+                }
+            if (rc)
+                break;
+            header = true;
+            nf = n;
+            continue;
+        }
+        if (n != nf) {
+            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
+                     lineno, n, nf);
+            rc = -1;
+            break;
+        }
+        rwy_aircraft a = { 0 };
+        const char *st = f[col[0]];
+        if (strcmp(st, "SI") == 0)
+            a.stream = RWY_SI;
+        else if (strcmp(st, "DW") == 0)
+            a.stream = RWY_DW;
+        else {
+            snprintf(err, errlen, "%s:%ld: stream '%s' is not SI or DW", path,
+                     lineno, st);
+            rc = -1;
+            break;
+        }
+        double att = 0;
+        if (time_field(f[col[1]], &a.t_entry) != 0 || isnan(a.t_entry) ||
+            time_field(f[col[2]], &a.t_turn) != 0 ||
+            time_field(f[col[3]], &a.t_merge) != 0 ||
+            time_field(f[col[4]], &a.t_hold) != 0 ||
+            rwy_parse_double(f[col[6]], &att) != 0) {
+            snprintf(err, errlen, "%s:%ld: a time or count is not a number", path,
+                     lineno);
+            rc = -1;
+            break;
+        }
+        a.immediate = strcmp(f[col[5]], "1") == 0;
+        a.attempts = (uint32_t)att;
+        a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
+        a.t_clear = NAN;
+        if (t->n == alloc) {
+            size_t nc = alloc ? 2 * alloc : 256;
+            rwy_aircraft *nv = realloc(t->v, nc * sizeof *nv);
+            if (!nv) {
+                snprintf(err, errlen, "%s: out of memory", path);
+                rc = -1;
+                break;
+            }
+            t->v = nv;
+            alloc = nc;
+        }
+        uint32_t id = 1;
+        for (size_t i = t->n; i-- > 0;)
+            if (t->v[i].stream == a.stream) {
+                id = t->v[i].id + 1;
+                break;
+            }
+        a.id = id;
+        t->v[t->n++] = a;
+    }
+    if (rc == 0 && !header) {
+        snprintf(err, errlen, "%s: empty; not a trace", path);
+        rc = -1;
+    }
+    free(line);
+    fclose(fp);
+    if (rc)
+        rwy_trace_free(t);
+    return rc;
+}
+
+void rwy_trace_free(rwy_trace *t)
+{
+    free(t->v);
+    *t = (rwy_trace){ 0 };
+}

@@ -1,0 +1,107 @@
+#!/bin/sh
+# test_render.sh: `rwycap render` from the outside: every figure in every
+# format decodes (PNG signature and asked size, PDF header, trailer and one
+# page, SVG well-formed by xmllint when present), a data figure redraws
+# from a table of rwycap analyze, and bad input gets exit 2 with one line
+# and no output file.
+set -u
+RWYCAP=${RWYCAP:-./rwycap}
+case $RWYCAP in /*) ;; *) RWYCAP=$(pwd)/$RWYCAP ;; esac
+fails=0
+checks=0
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT INT TERM
+fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
+ok() { checks=$((checks + 1)); }
+check() { what=$1; shift; if "$@"; then ok; else fail "$what"; fi; }
+
+# PNG width and height from the IHDR chunk
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8 }'; }
+is_png() { [ "$(od -An -tx1 -N8 "$1" | tr -d ' ')" = "89504e470d0a1a0a" ]; }
+is_pdf() { head -c 7 "$1" | grep -q '^%PDF-1\.' && tail -c 8 "$1" | grep -q '%%EOF' &&
+           [ "$(grep -a -c '/Type /Page$\|/Type /Page ' "$1")" -eq 1 ]; }
+is_svg() {
+    head -c 5 "$1" | grep -q '<?xml' || return 1
+    if command -v xmllint >/dev/null 2>&1; then xmllint --noout "$1" 2>/dev/null; else grep -q '</svg>' "$1"; fi
+}
+
+"$RWYCAP" sweep --samples 1500 --quiet -o "$tmp/s.csv" || fail "sweep"
+"$RWYCAP" sweep --ideal --samples 1500 --quiet -o "$tmp/i.csv" || fail "ideal sweep"
+"$RWYCAP" run --reps 1 --lambda-dw 40 --trace "$tmp/tr.csv" > /dev/null || fail "trace"
+
+for fig in schematic link uncertainty contours curves slope validation; do
+    case $fig in
+        contours|curves|slope) in="--input $tmp/s.csv" ;;
+        validation) in="--input $tmp/i.csv" ;;
+        *) in="" ;;
+    esac
+    for fmt in png pdf svg; do
+        out=$tmp/$fig.$fmt
+        "$RWYCAP" render $fig $in --width 600 -o "$out" 2> "$tmp/err" || { fail "$fig $fmt: $(cat "$tmp/err")"; continue; }
+        case $fmt in
+            png) check "$fig.png decodes" is_png "$out"
+                 s=$(png_size "$out")
+                 case $s in 600x*) ok ;; *) fail "$fig.png is $s, want 600 wide" ;; esac ;;
+            pdf) check "$fig.pdf decodes" is_pdf "$out" ;;
+            svg) check "$fig.svg is well-formed" is_svg "$out" ;;
+        esac
+    done
+done
+s=$(png_size "$tmp/uncertainty.png")
+check "height follows the width (1600x650 -> 600x244): $s" test "$s" = "600x244"
+"$RWYCAP" render link --width 333 --height 222 -o "$tmp/wh.png" || fail "width and height"
+check "--width --height give the size" test "$(png_size "$tmp/wh.png")" = "333x222"
+"$RWYCAP" render link --format svg -o - > "$tmp/stdout.svg" || fail "to stdout"
+check "-o - writes to standard output" is_svg "$tmp/stdout.svg"
+(cd "$tmp" && "$RWYCAP" render uncertainty --format pdf) || fail "default name"
+check "default file name FIGURE.FORMAT" is_pdf "$tmp/uncertainty.pdf"
+"$RWYCAP" render schematic --trace "$tmp/tr.csv" --at 2000 -o "$tmp/st.png" || fail "schematic --trace"
+check "schematic from a trace" is_png "$tmp/st.png"
+# a data figure redrawn from analyze's tables, without the sweep
+"$RWYCAP" analyze --outdir "$tmp" "$tmp/s.csv" || fail "analyze"
+"$RWYCAP" render contours --input "$tmp/surfaces.csv" --metric holding -o "$tmp/t1.png" || fail "contours from a table"
+check "contours from a surfaces table" is_png "$tmp/t1.png"
+"$RWYCAP" render curves --input "$tmp/curves.csv" --pa 1 -o "$tmp/t2.pdf" || fail "curves from a table"
+check "curves from a curves table" is_pdf "$tmp/t2.pdf"
+"$RWYCAP" render slope --input "$tmp/slope.csv" -o "$tmp/t3.svg" || fail "slope from a slope table"
+check "slope from a slope table" is_svg "$tmp/t3.svg"
+"$RWYCAP" render link -o "$tmp/r1.pdf" && "$RWYCAP" render link -o "$tmp/r2.pdf"
+check "the same figure twice: the same PDF" cmp -s "$tmp/r1.pdf" "$tmp/r2.pdf"
+
+# ---- bad input ----------------------------------------------------------------------
+expect_bad() { # PATTERN ARGS...
+    pat=$1; shift
+    rm -f "$tmp/out.png" "$tmp"/.out.png.*
+    "$RWYCAP" render "$@" -o "$tmp/out.png" 2> "$tmp/err" > /dev/null
+    st=$?
+    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2 ($(cat "$tmp/err"))"; return; fi
+    if [ "$(wc -l < "$tmp/err")" -ne 1 ]; then fail "$* : $(wc -l < "$tmp/err") lines on stderr"; return; fi
+    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
+    if [ -e "$tmp/out.png" ] || ls "$tmp"/.out.png.* >/dev/null 2>&1; then fail "$* : output left behind"; return; fi
+    ok
+}
+printf 'beta_si,beta_dw,mode,pa\n1,2,voice,1\n' > "$tmp/nocols.csv"
+printf '# nothing\nmode,pa,beta_si_lo,beta_si_hi,beta_dw_lo,beta_dw_hi,beta_si_mean,beta_dw_mean,throughput_n,throughput_mean,throughput_sd,throughput_ci95,immediate_n,immediate_mean,immediate_sd,immediate_ci95,hold_n,hold_mean,hold_sd,hold_ci95,theory_throughput\n' > "$tmp/empty.csv"
+expect_bad "'frobnicate' is not a figure" frobnicate
+expect_bad "no figure given" --width 300
+expect_bad "contours: needs \-\-input FILE" contours
+expect_bad "nocols.csv:1: not a sweep CSV nor a table" contours --input "$tmp/nocols.csv"
+expect_bad "empty.csv: no data" contours --input "$tmp/empty.csv"
+expect_bad "missing.csv: No such file or directory" curves --input "$tmp/missing.csv"
+expect_bad "no cells at the P_A asked for" contours --input "$tmp/s.csv" --pa 0.55
+expect_bad "\-\-metric: 'speed' is not a metric" contours --input "$tmp/s.csv" --metric speed
+expect_bad "\-\-format: 'gif' is not a format" link --format gif
+expect_bad "\-\-format pdf: \-o .*out.png says png" link --format pdf
+expect_bad "\-\-width: '5' is not an integer" link --width 5
+expect_bad "\-\-levels: '5,1,1' is not LO,HI,STEP" contours --input "$tmp/s.csv" --levels 5,1,1
+expect_bad "\-\-pa: 1.5 is out of range" contours --input "$tmp/s.csv" --pa 1.5
+expect_bad "slope.csv: a slope table has no cells" contours --input "$tmp/slope.csv"
+expect_bad "surfaces.csv: not an \-\-ideal sweep nor a table of analyze \-\-validation" validation --input "$tmp/surfaces.csv"
+expect_bad "s.csv: not an \-\-ideal sweep" validation --input "$tmp/s.csv"
+rm -f "$tmp/nodir"
+"$RWYCAP" render link -o "$tmp/nodir/x.png" 2> "$tmp/err"; st=$?
+check "unwritable path: exit 2 ($st)" test "$st" -eq 2
+check "unwritable path: says why" grep -q "nodir/x.png: No such file or directory" "$tmp/err"
+
+echo "$checks checks passed, $fails failed"
+[ "$fails" -eq 0 ]
