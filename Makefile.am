@@ -104,8 +104,10 @@ AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
 	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE; \
 	RWYCAP_MPI='$(with_mpi)'; export RWYCAP_MPI; \
-	MPIRUN='$(MPIRUN)'; export MPIRUN;
-EXTRA_DIST = README.md .ci/run tests/data render/figures.sh render/gallery
+	MPIRUN='$(MPIRUN)'; export MPIRUN; \
+	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; \
+	export LSAN_OPTIONS;
+EXTRA_DIST = README.md .ci/run tests/data tests/lsan.supp render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench
