@@ -9,6 +9,7 @@ AM_LDFLAGS = -pthread $(SAN_LDFLAGS)
 noinst_LIBRARIES = src/librwymodel.a
 src_librwymodel_a_SOURCES = \
 	src/dvec.c src/dvec.h \
+	src/csv.c src/csv.h \
 	src/params.c src/params.h \
 	src/rng.c src/rng.h \
 	src/link.c src/link.h \
@@ -107,7 +108,7 @@ AM_TESTS_ENVIRONMENT = \
 	MPIRUN='$(MPIRUN)'; export MPIRUN; \
 	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; \
 	export LSAN_OPTIONS;
-EXTRA_DIST = README.md .ci/run tests/data tests/lsan.supp render/figures.sh render/gallery
+EXTRA_DIST = README.md .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench

@@ -95,8 +95,10 @@ static int cell_polygons(const rwy_field *f, size_t i, size_t j, double level,
     return 1;
 }
 
-void rwy_contour_region_path(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
-                             double level)
+/* Calls fn for every polygon of {z >= level} over the grid; stops at the
+ * first non-zero return and gives it back. */
+static int each_polygon(const rwy_field *f, double level,
+                        int (*fn)(void *ctx, const vtx *p, int n), void *ctx)
 {
     vtx poly[2][6];
     int len[2];
@@ -104,28 +106,50 @@ void rwy_contour_region_path(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
         for (size_t i = 0; i + 1 < f->nx; i++) {
             int np = cell_polygons(f, i, j, level, poly, len);
             for (int p = 0; p < np; p++) {
-                cairo_move_to(cr, rwy_px(a, poly[p][0].x), rwy_py(a, poly[p][0].y));
-                for (int k = 1; k < len[p]; k++)
-                    cairo_line_to(cr, rwy_px(a, poly[p][k].x), rwy_py(a, poly[p][k].y));
-                cairo_close_path(cr);
+                int rc = fn(ctx, poly[p], len[p]);
+                if (rc)
+                    return rc;
             }
         }
+    return 0;
+}
+
+typedef struct path_ctx {
+    cairo_t *cr;
+    const rwy_axes *a;
+} path_ctx;
+
+static int add_to_path(void *ctx, const vtx *p, int n)
+{
+    path_ctx *c = ctx;
+    cairo_move_to(c->cr, rwy_px(c->a, p[0].x), rwy_py(c->a, p[0].y));
+    for (int k = 1; k < n; k++)
+        cairo_line_to(c->cr, rwy_px(c->a, p[k].x), rwy_py(c->a, p[k].y));
+    cairo_close_path(c->cr);
+    return 0;
+}
+
+void rwy_contour_region_path(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
+                             double level)
+{
+    path_ctx c = { cr, a };
+    each_polygon(f, level, add_to_path, &c);
+}
+
+static int add_area(void *ctx, const vtx *p, int n)
+{
+    double *area = ctx;
+    for (int k = 0; k < n; k++) {
+        const vtx *u = &p[k], *v = &p[(k + 1) % n];
+        *area += 0.5 * (u->x * v->y - v->x * u->y);
+    }
+    return 0;
 }
 
 double rwy_contour_region_area(const rwy_field *f, double level)
 {
-    vtx poly[2][6];
-    int len[2];
     double area = 0;
-    for (size_t j = 0; j + 1 < f->ny; j++)
-        for (size_t i = 0; i + 1 < f->nx; i++) {
-            int np = cell_polygons(f, i, j, level, poly, len);
-            for (int p = 0; p < np; p++)
-                for (int k = 0; k < len[p]; k++) {
-                    const vtx *u = &poly[p][k], *v = &poly[p][(k + 1) % len[p]];
-                    area += 0.5 * (u->x * v->y - v->x * u->y);
-                }
-        }
+    each_polygon(f, level, add_area, &area);
     return area;
 }
 
@@ -152,43 +176,56 @@ typedef struct seg {
     vtx a, b;
 } seg;
 
+typedef struct seg_ctx {
+    seg *s;
+    size_t n, cap;
+    long *from;
+    bool *is_end;
+} seg_ctx;
+
+/* The polygon's edges inside the cell (between two crossings) are the
+ * level's line segments. */
+static int add_segments(void *ctx, const vtx *p, int n)
+{
+    seg_ctx *c = ctx;
+    for (int k = 0; k < n; k++) {
+        const vtx *u = &p[k], *v = &p[(k + 1) % n];
+        if (u->edge < 0 || v->edge < 0 || u->edge == v->edge)
+            continue;
+        if (c->n == c->cap) {
+            seg *ns = realloc(c->s, 2 * c->cap * sizeof *c->s);
+            if (!ns)
+                return -1;
+            c->s = ns;
+            c->cap *= 2;
+        }
+        c->from[u->edge] = (long)c->n;
+        c->is_end[v->edge] = true;
+        c->s[c->n++] = (seg){ *u, *v };
+    }
+    return 0;
+}
+
 int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out)
 {
     *out = (rwy_contour){ 0 };
     if (f->nx < 2 || f->ny < 2)
         return 0;
     size_t nedges = f->ny * (f->nx - 1) + (f->ny - 1) * f->nx + f->nx;
-    long *from = malloc(nedges * sizeof *from);   /* segment starting at edge */
-    bool *is_end = calloc(nedges, sizeof *is_end);
-    size_t cap = 256, nseg = 0;
-    seg *s = malloc(cap * sizeof *s);
-    if (!from || !is_end || !s)
+    seg_ctx sc = { .cap = 256 };
+    sc.from = malloc(nedges * sizeof *sc.from);
+    sc.is_end = calloc(nedges, sizeof *sc.is_end);
+    sc.s = malloc(sc.cap * sizeof *sc.s);
+    long *from = sc.from;
+    bool *is_end = sc.is_end;
+    if (!from || !is_end || !sc.s)
         goto oom;
     for (size_t e = 0; e < nedges; e++)
         from[e] = -1;
-    vtx poly[2][6];
-    int len[2];
-    for (size_t j = 0; j + 1 < f->ny; j++)
-        for (size_t i = 0; i + 1 < f->nx; i++) {
-            int np = cell_polygons(f, i, j, level, poly, len);
-            for (int p = 0; p < np; p++)
-                for (int k = 0; k < len[p]; k++) {
-                    const vtx *u = &poly[p][k], *v = &poly[p][(k + 1) % len[p]];
-                    /* an edge of the polygon inside the cell is a line */
-                    if (u->edge < 0 || v->edge < 0 || u->edge == v->edge)
-                        continue;
-                    if (nseg == cap) {
-                        seg *ns = realloc(s, 2 * cap * sizeof *s);
-                        if (!ns)
-                            goto oom;
-                        s = ns;
-                        cap *= 2;
-                    }
-                    from[u->edge] = (long)nseg;
-                    is_end[v->edge] = true;
-                    s[nseg++] = (seg){ *u, *v };
-                }
-        }
+    if (each_polygon(f, level, add_segments, &sc) != 0)
+        goto oom;
+    seg *s = sc.s;
+    size_t nseg = sc.n;
     bool *used = calloc(nseg ? nseg : 1, sizeof *used);
     out->v = calloc(nseg ? nseg : 1, sizeof *out->v);
     if (!used || !out->v) {
@@ -242,9 +279,9 @@ int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out)
     free(s);
     return 0;
 oom:
-    free(from);
-    free(is_end);
-    free(s);
+    free(sc.from);
+    free(sc.is_end);
+    free(sc.s);
     rwy_contour_free(out);
     return -1;
 }

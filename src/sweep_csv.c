@@ -1,6 +1,8 @@
 /* sweep_csv.c: writing and reading sweep rows. */
 #include "sweep_csv.h"
 
+#include "csv.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -40,7 +42,7 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
             (unsigned long long)r->m.n_immediate);
 }
 
-/* Splits a line at commas in place; returns the number of fields. */
+/* Splits a copy of a written row at commas; returns the number of fields. */
 static size_t split(char *line, char **field, size_t max)
 {
     size_t n = 0;
@@ -100,78 +102,74 @@ static int num_field(const char *text, bool empty_ok, double *out)
 }
 
 /* "# params: ... tsep=64 ... ideal=true" */
-static void read_params_line(const char *line, double *tsep, bool *ideal)
+typedef struct header_info {
+    double tsep;
+    bool ideal;
+} header_info;
+
+static void read_params_line(void *ctx, const char *line)
 {
+    header_info *h = ctx;
+    if (strncmp(line, "# params:", 9) != 0)
+        return;
     const char *t = strstr(line, " tsep=");
     if (t) {
         char *end;
         double v = strtod(t + 6, &end);
         if (end != t + 6 && v > 0)
-            *tsep = v;
+            h->tsep = v;
     }
     const char *i = strstr(line, " ideal=");
     if (i)
-        *ideal = strncmp(i + 7, "true", 4) == 0;
+        h->ideal = strncmp(i + 7, "true", 4) == 0;
+}
+
+static int grow(rwy_samples *s)
+{
+    if (s->n < s->cap)
+        return 0;
+    size_t nc = s->cap ? 2 * s->cap : 1024;
+    rwy_sample *nv = realloc(s->v, nc * sizeof *nv);
+    if (!nv)
+        return -1;
+    s->v = nv;
+    s->cap = nc;
+    return 0;
 }
 
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
         return -1;
-    }
     size_t keep = s->n;
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t len;
-    long lineno = 0;
-    int col[N_REQUIRED];
-    bool have_header = false, ideal = false;
-    double tsep = 64;
-    size_t nfields = 0;
-    int rc = 0;
-    while ((len = getline(&line, &cap, f)) >= 0) {
-        lineno++;
-        if (line[0] == '#') {
-            if (strncmp(line, "# params:", 9) == 0)
-                read_params_line(line, &tsep, &ideal);
-            continue;
+    header_info h = { .tsep = 64 };
+    int col[N_REQUIRED], rc = 0;
+    if (rwy_csv_header(&r, read_params_line, &h, err, errlen) != 0) {
+        if (strstr(err, "no header"))
+            snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
+        rc = -1;
+    }
+    for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
+        if ((col[c] = rwy_csv_column(&r, required[c])) < 0) {
+            snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV has %s",
+                     path, r.lineno, required[c], RWY_SWEEP_COLUMNS);
+            rc = -1;
         }
-        if (line[strspn(line, " \t\r\n")] == '\0')
-            continue;
-        char *fld[64];
-        size_t n = split(line, fld, 64);
-        if (!have_header) {
-            if (n > 64) {
-                snprintf(err, errlen, "%s:%ld: more than 64 columns", path, lineno);
-                rc = -1;
-                break;
-            }
-            for (int c = 0; c < N_REQUIRED; c++) {
-                col[c] = -1;
-                for (size_t i = 0; i < n; i++)
-                    if (strcmp(fld[i], required[c]) == 0)
-                        col[c] = (int)i;
-                if (col[c] < 0) {
-                    snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV "
-                             "has %s", path, lineno, required[c], RWY_SWEEP_COLUMNS);
-                    rc = -1;
-                    break;
-                }
-            }
-            if (rc)
-                break;
-            nfields = n;
-            have_header = true;
-            continue;
-        }
-        if (n != nfields) {
-            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
-                     lineno, n, nfields);
+    int got;
+    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
+        if (got < 0) {
+            snprintf(err, errlen, "%s: read error", path);
             rc = -1;
             break;
         }
+        if (got == RWY_CSV_COMMENT)
+            continue;
+        if (rwy_csv_check_width(&r, err, errlen) != 0) {
+            rc = -1;
+            break;
+        }
+        char **fld = r.fld;
         rwy_sample x;
         int bad = -1;
         if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 || !(x.beta_si > 0))
@@ -192,7 +190,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             bad = C_HOLD;
         if (bad >= 0) {
             snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value",
-                     path, lineno, required[bad], fld[col[bad]]);
+                     path, r.lineno, required[bad], fld[col[bad]]);
             rc = -1;
             break;
         }
@@ -203,44 +201,29 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             x.mode = RWY_MODE_DATALINK;
         else {
             snprintf(err, errlen, "%s:%ld: column 'mode': '%s' is not voice or "
-                     "datalink", path, lineno, m);
+                     "datalink", path, r.lineno, m);
             rc = -1;
             break;
         }
-        if (s->n == s->cap) {
-            size_t nc = s->cap ? 2 * s->cap : 1024;
-            rwy_sample *nv = realloc(s->v, nc * sizeof *nv);
-            if (!nv) {
-                snprintf(err, errlen, "%s: out of memory", path);
-                rc = -1;
-                break;
-            }
-            s->v = nv;
-            s->cap = nc;
+        if (grow(s) != 0) {
+            snprintf(err, errlen, "%s: out of memory", path);
+            rc = -1;
+            break;
         }
         s->v[s->n++] = x;
     }
-    if (rc == 0 && ferror(f)) {
-        snprintf(err, errlen, "%s: read error", path);
-        rc = -1;
-    }
-    if (rc == 0 && !have_header) {
-        snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
-        rc = -1;
-    }
-    if (rc == 0 && s->files > 0 && tsep != s->tsep) {
+    rwy_csv_close(&r);
+    if (rc == 0 && s->files > 0 && h.tsep != s->tsep) {
         snprintf(err, errlen, "%s: tsep %g differs from the other files' %g",
-                 path, tsep, s->tsep);
+                 path, h.tsep, s->tsep);
         rc = -1;
     }
-    free(line);
-    fclose(f);
     if (rc != 0) {
         s->n = keep;
         return -1;
     }
-    s->ideal = s->files == 0 ? ideal : s->ideal && ideal;
-    s->tsep = tsep;
+    s->ideal = s->files == 0 ? h.ideal : s->ideal && h.ideal;
+    s->tsep = h.tsep;
     s->files++;
     return 0;
 }

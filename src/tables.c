@@ -1,6 +1,8 @@
 /* tables.c: analysis tables as CSV. */
 #include "tables.h"
 
+#include "csv.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -69,102 +71,39 @@ void rwy_slopes_write(FILE *f, const rwy_slopes *s)
 
 /* ---- reading ------------------------------------------------------------------ */
 
-typedef struct reader {
-    FILE *f;
-    const char *path;
-    char *line;
-    size_t cap;
-    long lineno;
-    char *fld[64];
-    size_t n;
-} reader;
-
-/* The next non-comment, non-blank line split at commas; 1, 0 at the end,
- * -1 on a read error. */
-static int next_row(reader *r)
-{
-    ssize_t len;
-    while ((len = getline(&r->line, &r->cap, r->f)) >= 0) {
-        r->lineno++;
-        if (r->line[0] == '#' || r->line[strspn(r->line, " \t\r\n")] == '\0')
-            continue;
-        r->line[strcspn(r->line, "\r\n")] = '\0';
-        r->n = 0;
-        for (char *p = r->line;; ) {
-            if (r->n < 64)
-                r->fld[r->n] = p;
-            r->n++;
-            char *c = strchr(p, ',');
-            if (!c)
-                break;
-            *c = '\0';
-            p = c + 1;
-        }
-        return 1;
-    }
-    return ferror(r->f) ? -1 : 0;
-}
-
-static int reader_open(reader *r, const char *path, char *err, size_t errlen)
-{
-    *r = (reader){ .path = path };
-    r->f = fopen(path, "r");
-    if (!r->f) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return -1;
-    }
-    int rc = next_row(r);
-    if (rc <= 0) {
-        snprintf(err, errlen, "%s: %s", path, rc < 0 ? "read error" : "empty file");
-        fclose(r->f);
-        free(r->line);
-        return -1;
-    }
-    return 0;
-}
-
-static void reader_close(reader *r)
-{
-    fclose(r->f);
-    free(r->line);
-}
-
-static int column(const reader *r, const char *name)
-{
-    for (size_t i = 0; i < r->n && i < 64; i++)
-        if (strcmp(r->fld[i], name) == 0)
-            return (int)i;
-    return -1;
-}
-
 int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
                       size_t errlen)
 {
-    reader r;
-    if (reader_open(&r, path, err, errlen) != 0)
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
         return -1;
-    int rc = 0;
-    if (column(&r, "throughput_mean") >= 0)
-        *kind = RWY_TABLE_CELLS;
-    else if (column(&r, "rate_per_ac_h") >= 0)
-        *kind = RWY_TABLE_SLOPES;
-    else if (column(&r, "throughput") >= 0 && column(&r, "mean_hold_s") >= 0)
-        *kind = RWY_TABLE_SWEEP;
-    else {
-        snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
-                 "analyze (no throughput, throughput_mean or rate_per_ac_h "
-                 "column)", path, r.lineno);
-        rc = -1;
+    int rc = rwy_csv_header(&r, NULL, NULL, err, errlen);
+    if (rc == 0) {
+        if (rwy_csv_column(&r, "throughput_mean") >= 0)
+            *kind = RWY_TABLE_CELLS;
+        else if (rwy_csv_column(&r, "rate_per_ac_h") >= 0)
+            *kind = RWY_TABLE_SLOPES;
+        else if (rwy_csv_column(&r, "throughput") >= 0 &&
+                 rwy_csv_column(&r, "mean_hold_s") >= 0)
+            *kind = RWY_TABLE_SWEEP;
+        else {
+            snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
+                     "analyze (no throughput, throughput_mean or rate_per_ac_h "
+                     "column)", path, r.lineno);
+            rc = -1;
+        }
+    } else if (strstr(err, "no header")) {
+        snprintf(err, errlen, "%s: empty file", path);
     }
-    reader_close(&r);
+    rwy_csv_close(&r);
     return rc;
 }
 
-/* Reads the columns named in `names` (comma-separated) of every row into
- * row callbacks.  Numbers may be empty (NAN) where allow_empty says so. */
+/* A column read into a row's values: numbers (empty allowed or not) or the
+ * mode column, whose text goes to the row callback. */
 typedef struct colspec {
     const char *name;
-    bool text;        /* the mode column */
+    bool text;
     bool allow_empty;
 } colspec;
 
@@ -172,30 +111,29 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
                       int (*row)(void *ctx, const double *v, const char *mode),
                       void *ctx, char *err, size_t errlen)
 {
-    reader r;
-    if (reader_open(&r, path, err, errlen) != 0)
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
         return -1;
-    int idx[32], rc = 0;
-    size_t nfields = r.n;
-    for (size_t c = 0; c < ncols; c++)
-        if ((idx[c] = column(&r, cols[c].name)) < 0) {
+    int idx[32], rc = rwy_csv_header(&r, NULL, NULL, err, errlen);
+    for (size_t c = 0; rc == 0 && c < ncols; c++)
+        if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
                      cols[c].name);
-            reader_close(&r);
-            return -1;
+            rc = -1;
         }
     double v[32];
-    int got;
-    while ((got = next_row(&r)) == 1) {
-        if (r.n != nfields) {
-            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
-                     r.lineno, r.n, nfields);
+    int got = 0;
+    while (rc == 0 && (got = rwy_csv_next(&r)) > 0) {
+        if (got == RWY_CSV_COMMENT)
+            continue;
+        if (rwy_csv_check_width(&r, err, errlen) != 0) {
             rc = -1;
             break;
         }
         const char *mode = NULL;
         for (size_t c = 0; c < ncols && rc == 0; c++) {
             const char *t = r.fld[idx[c]];
+            v[c] = NAN;
             if (cols[c].text) {
                 mode = t;
                 if (strcmp(t, "voice") != 0 && strcmp(t, "datalink") != 0) {
@@ -203,14 +141,7 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
                              "or datalink", path, r.lineno, cols[c].name, t);
                     rc = -1;
                 }
-                v[c] = NAN;
-                continue;
-            }
-            if (!*t && cols[c].allow_empty) {
-                v[c] = NAN;
-                continue;
-            }
-            if (rwy_parse_double(t, &v[c]) != 0) {
+            } else if ((*t || !cols[c].allow_empty) && rwy_parse_double(t, &v[c]) != 0) {
                 snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a number",
                          path, r.lineno, cols[c].name, t);
                 rc = -1;
@@ -220,14 +151,12 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
             snprintf(err, errlen, "%s: out of memory", path);
             rc = -1;
         }
-        if (rc)
-            break;
     }
     if (rc == 0 && got < 0) {
         snprintf(err, errlen, "%s: read error", path);
         rc = -1;
     }
-    reader_close(&r);
+    rwy_csv_close(&r);
     return rc;
 }
 

@@ -1,6 +1,8 @@
 /* trace.c: writing and reading per-aircraft traces. */
 #include "trace.h"
 
+#include "csv.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -48,31 +50,6 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
 
 /* ---- reading ---------------------------------------------------------------- */
 
-static int field_index(char **f, size_t n, const char *name)
-{
-    for (size_t i = 0; i < n; i++)
-        if (strcmp(f[i], name) == 0)
-            return (int)i;
-    return -1;
-}
-
-static size_t split_line(char *line, char **f, size_t max)
-{
-    size_t n = 0;
-    line[strcspn(line, "\r\n")] = '\0';
-    for (char *p = line;;) {
-        if (n < max)
-            f[n] = p;
-        n++;
-        char *c = strchr(p, ',');
-        if (!c)
-            break;
-        *c = '\0';
-        p = c + 1;
-    }
-    return n;
-}
-
 static int time_field(const char *s, double *v)
 {
     if (!*s) {
@@ -85,45 +62,36 @@ static int time_field(const char *s, double *v)
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
 {
     *t = (rwy_trace){ 0 };
-    FILE *fp = fopen(path, "r");
-    if (!fp) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
         return -1;
-    }
     static const char *const want[] = { "stream", "entry", "turn", "merge", "hold",
                                         "immediate", "attempts", "status" };
-    int col[8];
-    char *line = NULL, *f[32];
-    size_t cap = 0, alloc = 0, nf = 0;
-    long lineno = 0;
-    int rc = 0;
-    bool header = false;
-    while (getline(&line, &cap, fp) >= 0) {
-        lineno++;
-        if (line[0] == '#' || line[strspn(line, " \t\r\n")] == '\0')
-            continue;
-        size_t n = split_line(line, f, 32);
-        if (!header) {
-            for (int k = 0; k < 8; k++)
-                if ((col[k] = field_index(f, n, want[k])) < 0) {
-                    snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
-                             RWY_TRACE_COLUMNS, path, lineno, want[k]);
-                    rc = -1;
-                    break;
-                }
-            if (rc)
-                break;
-            header = true;
-            nf = n;
-            continue;
+    int col[8], rc = 0;
+    if (rwy_csv_header(&r, NULL, NULL, err, errlen) != 0) {
+        snprintf(err, errlen, "%s: empty; not a trace", path);
+        rc = -1;
+    }
+    for (int k = 0; rc == 0 && k < 8; k++)
+        if ((col[k] = rwy_csv_column(&r, want[k])) < 0) {
+            snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
+                     RWY_TRACE_COLUMNS, path, r.lineno, want[k]);
+            rc = -1;
         }
-        if (n != nf) {
-            snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", path,
-                     lineno, n, nf);
+    size_t alloc = 0;
+    uint32_t next_id[2] = { 1, 1 };
+    int got;
+    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
+        if (got == RWY_CSV_COMMENT)
+            continue;
+        if (got < 0 || rwy_csv_check_width(&r, err, errlen) != 0) {
+            if (got < 0)
+                snprintf(err, errlen, "%s: read error", path);
             rc = -1;
             break;
         }
-        rwy_aircraft a = { 0 };
+        char **f = r.fld;
+        rwy_aircraft a = { .t_clear = NAN };
         const char *st = f[col[0]];
         if (strcmp(st, "SI") == 0)
             a.stream = RWY_SI;
@@ -131,7 +99,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             a.stream = RWY_DW;
         else {
             snprintf(err, errlen, "%s:%ld: stream '%s' is not SI or DW", path,
-                     lineno, st);
+                     r.lineno, st);
             rc = -1;
             break;
         }
@@ -142,14 +110,14 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             time_field(f[col[4]], &a.t_hold) != 0 ||
             rwy_parse_double(f[col[6]], &att) != 0) {
             snprintf(err, errlen, "%s:%ld: a time or count is not a number", path,
-                     lineno);
+                     r.lineno);
             rc = -1;
             break;
         }
         a.immediate = strcmp(f[col[5]], "1") == 0;
         a.attempts = (uint32_t)att;
         a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
-        a.t_clear = NAN;
+        a.id = next_id[a.stream]++;
         if (t->n == alloc) {
             size_t nc = alloc ? 2 * alloc : 256;
             rwy_aircraft *nv = realloc(t->v, nc * sizeof *nv);
@@ -161,21 +129,9 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             t->v = nv;
             alloc = nc;
         }
-        uint32_t id = 1;
-        for (size_t i = t->n; i-- > 0;)
-            if (t->v[i].stream == a.stream) {
-                id = t->v[i].id + 1;
-                break;
-            }
-        a.id = id;
         t->v[t->n++] = a;
     }
-    if (rc == 0 && !header) {
-        snprintf(err, errlen, "%s: empty; not a trace", path);
-        rc = -1;
-    }
-    free(line);
-    fclose(fp);
+    rwy_csv_close(&r);
     if (rc)
         rwy_trace_free(t);
     return rc;

@@ -3,19 +3,7 @@
 # trace, scenario files, and every kind of bad input (one line on stderr
 # naming the option or file:line, exit status 2, no output file left).
 # Needs jq (Debian: jq) to read the JSON reports.
-set -u
-RWYCAP=${RWYCAP:-./rwycap}
-fails=0
-checks=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT INT TERM
-
-fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
-ok() { checks=$((checks + 1)); }
-check() { # check DESCRIPTION COMMAND...
-    what=$1; shift
-    if "$@"; then ok; else fail "$what"; fi
-}
+. "$(dirname "$0")/lib.sh"
 
 command -v jq >/dev/null 2>&1 || { echo "test_cli.sh needs jq (apt-get install jq)" >&2; exit 1; }
 
@@ -165,5 +153,4 @@ check "no command: exit 2 ($st)" test "$st" -eq 2
 check "unknown command: exit 2 ($st)" test "$st" -eq 2
 check "--version" sh -c "'$RWYCAP' --version | grep -q '^rwycap '"
 
-echo "$checks checks passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

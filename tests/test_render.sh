@@ -4,16 +4,7 @@
 # page, SVG well-formed by xmllint when present), a data figure redraws
 # from a table of rwycap analyze, and bad input gets exit 2 with one line
 # and no output file.
-set -u
-RWYCAP=${RWYCAP:-./rwycap}
-case $RWYCAP in /*) ;; *) RWYCAP=$(pwd)/$RWYCAP ;; esac
-fails=0
-checks=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT INT TERM
-fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
-ok() { checks=$((checks + 1)); }
-check() { what=$1; shift; if "$@"; then ok; else fail "$what"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 # PNG width and height from the IHDR chunk
 png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $1*16777216 + $2*65536 + $3*256 + $4, $5*16777216 + $6*65536 + $7*256 + $8 }'; }
@@ -103,5 +94,4 @@ rm -f "$tmp/nodir"
 check "unwritable path: exit 2 ($st)" test "$st" -eq 2
 check "unwritable path: says why" grep -q "nodir/x.png: No such file or directory" "$tmp/err"
 
-echo "$checks checks passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

@@ -8,16 +8,7 @@
 #    rms < 0.6 and max < 2.5 aircraft per hour over the cells (measured
 #    0.33 and 1.25);
 #  - theory's numbers, analyze's tables, and every bad input (exit 2).
-set -u
-RWYCAP=${RWYCAP:-./rwycap}
-case $RWYCAP in /*) ;; *) RWYCAP=$(pwd)/$RWYCAP ;; esac
-fails=0
-checks=0
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT INT TERM
-fail() { fails=$((fails + 1)); echo "FAIL: $*" >&2; }
-ok() { checks=$((checks + 1)); }
-check() { what=$1; shift; if "$@"; then ok; else fail "$what"; fi; }
+. "$(dirname "$0")/lib.sh"
 
 # Runs in its own directory so that the -o name, which the header records,
 # is the same for every run compared.
@@ -175,5 +166,4 @@ fi
 "$RWYCAP" sweep --samples 300 -o "$tmp/p.csv" 2> "$tmp/pipe.txt"
 check "silent when standard error is not a terminal" test ! -s "$tmp/pipe.txt"
 
-echo "$checks checks passed, $fails failed"
-[ "$fails" -eq 0 ]
+finish

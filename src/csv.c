@@ -1,0 +1,112 @@
+/* csv.c: reading the program's CSV files. */
+#include "csv.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen)
+{
+    *r = (rwy_csv){ .path = path };
+    r->f = fopen(path, "r");
+    if (!r->f) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+void rwy_csv_close(rwy_csv *r)
+{
+    if (r->f)
+        fclose(r->f);
+    free(r->line);
+    free(r->header_line);
+    *r = (rwy_csv){ 0 };
+}
+
+static size_t split(char *line, char **fld)
+{
+    size_t n = 0;
+    for (char *p = line;;) {
+        if (n < RWY_CSV_MAX_FIELDS)
+            fld[n] = p;
+        n++;
+        char *c = strchr(p, ',');
+        if (!c)
+            break;
+        *c = '\0';
+        p = c + 1;
+    }
+    return n;
+}
+
+int rwy_csv_next(rwy_csv *r)
+{
+    ssize_t len;
+    while ((len = getline(&r->line, &r->cap, r->f)) >= 0) {
+        r->lineno++;
+        r->line[strcspn(r->line, "\r\n")] = '\0';
+        if (r->line[0] == '#')
+            return RWY_CSV_COMMENT;
+        if (r->line[strspn(r->line, " \t")] == '\0')
+            continue;
+        r->n = split(r->line, r->fld);
+        return RWY_CSV_ROW;
+    }
+    return ferror(r->f) ? -1 : 0;
+}
+
+int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
+                   void *ctx, char *err, size_t errlen)
+{
+    int rc;
+    while ((rc = rwy_csv_next(r)) == RWY_CSV_COMMENT)
+        if (on_comment)
+            on_comment(ctx, r->line);
+    if (rc != RWY_CSV_ROW) {
+        snprintf(err, errlen, "%s: %s", r->path,
+                 rc < 0 ? "read error" : "no header line");
+        return -1;
+    }
+    if (r->n > RWY_CSV_MAX_FIELDS) {
+        snprintf(err, errlen, "%s:%ld: more than %d columns", r->path, r->lineno,
+                 RWY_CSV_MAX_FIELDS);
+        return -1;
+    }
+    /* keep the names: the line buffer is reused by the next row */
+    size_t total = 0;
+    for (size_t i = 0; i < r->n; i++)
+        total += strlen(r->fld[i]) + 1;
+    r->header_line = malloc(total ? total : 1);
+    if (!r->header_line) {
+        snprintf(err, errlen, "%s: out of memory", r->path);
+        return -1;
+    }
+    char *p = r->header_line;
+    for (size_t i = 0; i < r->n; i++) {
+        size_t l = strlen(r->fld[i]) + 1;
+        memcpy(p, r->fld[i], l);
+        r->header[i] = p;
+        p += l;
+    }
+    r->header_n = r->n;
+    return 0;
+}
+
+int rwy_csv_column(const rwy_csv *r, const char *name)
+{
+    for (size_t i = 0; i < r->header_n; i++)
+        if (strcmp(r->header[i], name) == 0)
+            return (int)i;
+    return -1;
+}
+
+int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen)
+{
+    if (r->n == r->header_n)
+        return 0;
+    snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", r->path,
+             r->lineno, r->n, r->header_n);
+    return -1;
+}

@@ -1,0 +1,52 @@
+/* csv.h: the line reader behind every CSV the program reads (sweeps,
+ * analysis tables, traces): comment lines starting with '#', blank lines
+ * skipped, fields split at commas (the files never quote), columns found
+ * by name in the header line.
+ *
+ * Ownership: a rwy_csv owns its line buffer; the fields point into it and
+ * stay valid until the next rwy_csv_next().  Return values are below.
+ */
+#ifndef RWY_CSV_H
+#define RWY_CSV_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#define RWY_CSV_MAX_FIELDS 64
+
+typedef struct rwy_csv {
+    FILE *f;
+    const char *path;
+    char *line;
+    size_t cap;
+    long lineno;
+    char *fld[RWY_CSV_MAX_FIELDS];
+    size_t n;                  /* fields of the current row (may exceed the max) */
+    size_t header_n;           /* fields of the header, once read */
+    char *header[RWY_CSV_MAX_FIELDS];
+    char *header_line;         /* owned copy the header fields point into */
+} rwy_csv;
+
+/* 0, or -1 with "PATH: reason" in err. */
+int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen);
+void rwy_csv_close(rwy_csv *r);
+
+/* The next line: RWY_CSV_ROW (fields in fld), RWY_CSV_COMMENT (the line,
+ * newline stripped, in line), 0 at the end, or -1 on a read error. */
+enum { RWY_CSV_ROW = 1, RWY_CSV_COMMENT = 2 };
+int rwy_csv_next(rwy_csv *r);
+
+/* Reads up to the header line and keeps it; comment lines before it go to
+ * on_comment when given.  0, or -1 with "PATH: ..." in err (no header). */
+int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
+                   void *ctx, char *err, size_t errlen);
+
+/* The header's column of that name, or -1. */
+int rwy_csv_column(const rwy_csv *r, const char *name);
+
+/* 0 when the current row has as many fields as the header, else -1 with
+ * "PATH:LINE: N fields, the header has M" in err. */
+int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen);
+
+#endif
