@@ -25,11 +25,11 @@ void rwy_csv_close(rwy_csv *r)
     *r = (rwy_csv){ 0 };
 }
 
-static size_t split(char *line, char **fld)
+size_t rwy_csv_split(char *line, char **fld, size_t max)
 {
     size_t n = 0;
     for (char *p = line;;) {
-        if (n < RWY_CSV_MAX_FIELDS)
+        if (n < max)
             fld[n] = p;
         n++;
         char *c = strchr(p, ',');
@@ -51,7 +51,7 @@ int rwy_csv_next(rwy_csv *r)
             return RWY_CSV_COMMENT;
         if (r->line[strspn(r->line, " \t")] == '\0')
             continue;
-        r->n = split(r->line, r->fld);
+        r->n = rwy_csv_split(r->line, r->fld, RWY_CSV_MAX_FIELDS);
         return RWY_CSV_ROW;
     }
     return ferror(r->f) ? -1 : 0;

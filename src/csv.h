@@ -28,6 +28,10 @@ typedef struct rwy_csv {
     char *header_line;         /* owned copy the header fields point into */
 } rwy_csv;
 
+/* Splits line at commas in place into up to max fields; returns how many
+ * fields there are (which may exceed max). */
+size_t rwy_csv_split(char *line, char **fld, size_t max);
+
 /* 0, or -1 with "PATH: reason" in err. */
 int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen);
 void rwy_csv_close(rwy_csv *r);

@@ -42,30 +42,12 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
             (unsigned long long)r->m.n_immediate);
 }
 
-/* Splits a copy of a written row at commas; returns the number of fields. */
-static size_t split(char *line, char **field, size_t max)
-{
-    size_t n = 0;
-    line[strcspn(line, "\r\n")] = '\0';
-    char *p = line;
-    for (;;) {
-        if (n < max)
-            field[n] = p;
-        n++;
-        char *c = strchr(p, ',');
-        if (!c)
-            break;
-        *c = '\0';
-        p = c + 1;
-    }
-    return n;
-}
-
 int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
 {
     char buf[1024], *f[16];
     snprintf(buf, sizeof buf, "%s", line);
-    if (split(buf, f, 16) != 16)
+    buf[strcspn(buf, "\r\n")] = '\0';
+    if (rwy_csv_split(buf, f, 16) != 16)
         return -1;
     uint64_t unit = index / sw->rows_per_unit;
     size_t r = index % sw->rows_per_unit;
