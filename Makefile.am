@@ -52,12 +52,13 @@ rwycap_SOURCES = \
 	ui/cmd_theory.c \
 	ui/cmd_analyze.c \
 	ui/cmd_render.c \
+	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
 	ui/report.c ui/report.h
-rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS)
-rwycap_LDADD = $(RENDER_LIBS) $(INIH_LIBS)
+rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS) $(NCURSES_CFLAGS)
+rwycap_LDADD = $(RENDER_LIBS) $(INIH_LIBS) $(NCURSES_LIBS)
 if HAVE_MPI
 rwycap_SOURCES += ui/mpi.c
 rwycap_CFLAGS += $(MPI_CFLAGS)
@@ -99,7 +100,7 @@ tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS)
 tests_test_render_LDADD = $(RENDER_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
-	tests/test_man.sh
+	tests/test_tui.sh tests/test_man.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \

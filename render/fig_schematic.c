@@ -13,6 +13,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../src/trace.h"
 #include "figure.h"
@@ -118,6 +119,16 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
 {
     if (o->trace)
         return rwy_trace_read(o->trace, tr, err, errlen) == 0 ? 0 : RWY_FIG_EINPUT;
+    if (o->aircraft) {
+        tr->v = malloc((o->n_aircraft + 1) * sizeof *tr->v);
+        if (!tr->v) {
+            snprintf(err, errlen, "render: out of memory");
+            return RWY_FIG_EFAIL;
+        }
+        memcpy(tr->v, o->aircraft, o->n_aircraft * sizeof *tr->v);
+        tr->n = o->n_aircraft;
+        return 0;
+    }
     rwy_params p = o->p;
     p.horizon = INFINITY;   /* the state at `at`, not a cut-off hour */
     rwy_engine *e = rwy_engine_new(&p, o->engine, o->seed, 0, err, errlen);
@@ -315,7 +326,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     char title[256];
     snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
              "%d holding, %d turning, %d landed; V = 140 kt", t,
-             o->trace ? "trace" : "model run", on_final, holding, turning, landed);
+             o->trace ? "trace" : o->aircraft ? "live view" : "model run", on_final, holding, turning, landed);
     rwy_text(cr, title, f * 1.05, cv->width / 2, 1.2 * f, 0.5, 0, 0);
     rwy_trace_free(&tr);
     return 0;

@@ -34,6 +34,8 @@ typedef struct rwy_fig_opts {
     rwy_engine_kind engine;
     const char *input;       /* data figures */
     const char *trace;       /* schematic: a trace of rwycap run */
+    const rwy_aircraft *aircraft; /* schematic: or these (a live view's) */
+    size_t n_aircraft;
     double at;               /* schematic: the instant shown [s] */
     double window;           /* link: seconds shown */
     rwy_metric metric;

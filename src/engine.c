@@ -311,7 +311,11 @@ int rwy_engine_clear(rwy_engine *e, double t)
     a->attempts++;
     if ((rc = rwy_engine_si_ensure(e, merge)) != RWY_OK)
         return rc;
+    rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_CLEARED, .t = t, .t_turn = turn,
+                                    .t_merge = merge });
     if (!rwy_sched_open(&e->sched, merge)) {
+        rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_FINAL_FAIL, .t = t,
+                                        .t_turn = turn, .t_merge = merge });
         e->base = turn;
         e->n = 0;
         return 0;
@@ -324,7 +328,15 @@ int rwy_engine_clear(rwy_engine *e, double t)
     a->t_hold = turn - a->t_entry;
     a->merged = true;
     a->immediate = e->cur_at_entry && e->n == 0 && a->attempts == 1;
+    rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_MERGED, .t = t, .t_turn = turn,
+                                    .t_merge = merge });
     return 1;
+}
+
+void rwy_engine_set_observer(rwy_engine *e, rwy_observer fn, void *ctx)
+{
+    e->observer = fn;
+    e->observer_ctx = ctx;
 }
 
 /* ---- the advance loop ----------------------------------------------------- */
@@ -490,6 +502,11 @@ const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
 {
     const acvec *v = s == RWY_SI ? &e->si.ac : &e->dw.ac;
     return i < v->n ? &v->v[i] : NULL;
+}
+
+int rwy_engine_link_period(rwy_engine *e, double t, bool *up, double *end)
+{
+    return rwy_link_code(rwy_link_period(&e->link, t, up, end));
 }
 
 int rwy_engine_link_up(rwy_engine *e, double t)

@@ -140,6 +140,36 @@ const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
 /* Link state at t, for t within the last 600 s before now or later
  * (generating as needed).  1 up, 0 down, negative on error. */
 int rwy_engine_link_up(rwy_engine *e, double t);
+/* The same with the end of the period holding t (INFINITY if none). */
+int rwy_engine_link_period(rwy_engine *e, double t, bool *up, double *end);
+
+/* What happens inside an advance, for a live view.  MESSAGE: a link check
+ * at t of a message of length tau (the step engine makes one per
+ * evaluation; the event engine only those whose outcome is not certain
+ * beforehand, so its stream is sparser); CLEARED: a clearance issued at t
+ * (the turn follows at t_turn); FINAL_FAIL: its final check failed;
+ * MERGED: it passed, merging at t_merge. */
+typedef enum rwy_event_kind {
+    RWY_EV_MESSAGE,
+    RWY_EV_CLEARED,
+    RWY_EV_FINAL_FAIL,
+    RWY_EV_MERGED
+} rwy_event_kind;
+
+typedef struct rwy_event {
+    rwy_event_kind kind;
+    double t;            /* evaluation time */
+    uint32_t dw_id;      /* the downwind aircraft */
+    double tau;          /* MESSAGE: its length */
+    bool ok;             /* MESSAGE: got through */
+    double t_turn, t_merge;
+} rwy_event;
+
+typedef void (*rwy_observer)(void *ctx, const rwy_event *ev);
+
+/* Calls fn for every event from now on (NULL: none); it must not call the
+ * engine back. */
+void rwy_engine_set_observer(rwy_engine *e, rwy_observer fn, void *ctx);
 
 /* Metrics of model.md over (t_from, t_to]: throughput counts straight-in
  * slots and downwind merges in the interval, the immediate-turn fraction

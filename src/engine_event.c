@@ -71,7 +71,15 @@ int rwy_search_event(rwy_engine *e, double limit)
             jump(e, e->c_nom, rwy_sched_next_open(&e->sched, x), cap);
             continue;
         }
-        if (!(t + e->tau_hi < end) && !(t + rwy_engine_draw_tau(e) < end)) {
+        double tau = e->tau_hi;
+        bool ok = t + tau < end;
+        if (!ok) {
+            tau = rwy_engine_draw_tau(e);
+            ok = t + tau < end;
+        }
+        rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_MESSAGE, .t = t, .tau = tau,
+                                        .ok = ok });
+        if (!ok) {
             e->n++;
             continue;
         }

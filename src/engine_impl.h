@@ -57,7 +57,19 @@ struct rwy_engine {
     double base;           /* evaluation times are base + n dt */
     uint64_t n;
     double prev_turn;      /* turn of aircraft cur - 1; -INF for the first */
+
+    rwy_observer observer;
+    void *observer_ctx;
 };
+
+/* Reports an event to the observer, if any. */
+static inline void rwy_engine_emit(rwy_engine *e, rwy_event ev)
+{
+    if (e->observer) {
+        ev.dw_id = e->dw.ac.v[e->cur].id;
+        e->observer(e->observer_ctx, &ev);
+    }
+}
 
 /* Evaluation time n of the current grid: the one expression both searches
  * use, so they agree to the last bit. */

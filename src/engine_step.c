@@ -14,6 +14,8 @@ int rwy_search_step(rwy_engine *e, double limit)
         int rc = rwy_link_code(rwy_link_pass(&e->link, t, tau, &ok));
         if (rc != RWY_OK)
             return rc;
+        rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_MESSAGE, .t = t, .tau = tau,
+                                        .ok = ok });
         if (ok) {
             /* [choice] the controller proposes with nominal delays. */
             double x = t + e->c_nom;

@@ -60,6 +60,16 @@ for fg in $(cat "$tmp/figures"); do
         fail "figure $fg has no entry under Figures"
 done
 
+# every key of tui --help has an entry under Keys
+"$RWYCAP" tui --help | sed -n '/^Keys:/,/^$/p' | grep '^  ' | cut -c3-12 | sed 's/ *$//' > "$tmp/keys"
+[ "$(wc -l < "$tmp/keys")" -ge 15 ] || fail "fewer than 15 keys in tui --help"
+awk '/^\.SS Keys/ { on = 1; next } /^\.S[HS]/ { on = 0 } on && prev == ".TP" { print } { prev = $0 }' "$tmp/man" |
+    sed 's/^\.BR* //; s/[" ]//g' > "$tmp/man.keys"
+while IFS= read -r k; do
+    grep -qxF -- "$(printf '%s' "$k" | tr -d ' ')" "$tmp/man.keys" ||
+        fail "key '$k' has no entry under Keys"
+done < "$tmp/keys"
+
 # model parameters: help says "[DEFAULT UNIT; RANGE]", the page
 # "Default: DEFAULT; allowed RANGE" in the option's entry
 sed -n '/^Model parameters/,/^$/p' "$tmp/help.run" | grep -- '^  --' > "$tmp/params"

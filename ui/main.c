@@ -1,6 +1,7 @@
 /* main.c: rwycap's entry point: dispatches to a subcommand. */
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "../src/rng.h"
 #include "commands.h"
@@ -19,6 +20,8 @@ static const rwy_command commands[] = {
       .summary = "tables from sweeps: surfaces, curves, slopes, validation" },
     { .name = "render", .run = cmd_render,
       .summary = "the paper's figures as PNG, PDF or SVG (Cairo, Pango)" },
+    { .name = "tui", .run = cmd_tui,
+      .summary = "the live view: turn the knobs while the simulation runs" },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 
@@ -37,6 +40,11 @@ int main(int argc, char **argv)
 {
     rwy_lib_init();
     if (argc < 2) {
+        /* on a terminal, the live view; elsewhere, how to call it */
+        if (isatty(STDIN_FILENO) && isatty(STDOUT_FILENO)) {
+            char *av[] = { (char *)"tui", NULL };
+            return cmd_tui(1, av);
+        }
         usage(stderr);
         return RWY_EXIT_USAGE;
     }
