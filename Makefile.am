@@ -23,7 +23,10 @@ src_librwymodel_a_SOURCES = \
 	src/sweep_csv.c src/sweep_csv.h \
 	src/analyze.c src/analyze.h \
 	src/tables.c src/tables.h \
-	src/trace.c src/trace.h
+	src/trace.c src/trace.h \
+	src/atc/geo.c src/atc/geo.h \
+	src/atc/track.c src/atc/track.h \
+	src/atc/demo.c src/atc/demo.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------
@@ -53,6 +56,7 @@ rwycap_SOURCES = \
 	ui/cmd_analyze.c \
 	ui/cmd_render.c \
 	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
+	ui/cmd_atc.c ui/atc.h ui/atc_demo.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
@@ -80,7 +84,8 @@ check_PROGRAMS = \
 	tests/test_equiv \
 	tests/test_theory \
 	tests/test_sweep \
-	tests/test_render
+	tests/test_render \
+	tests/test_atc
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -98,6 +103,8 @@ tests_test_sweep_LDADD = $(MODEL_LIBS)
 tests_test_render_SOURCES = tests/test_render.c $(TEST_LIB)
 tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS)
 tests_test_render_LDADD = $(RENDER_LIBS)
+tests_test_atc_SOURCES = tests/test_atc.c $(TEST_LIB)
+tests_test_atc_LDADD = $(MODEL_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh

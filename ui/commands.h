@@ -16,5 +16,6 @@ int cmd_theory(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_render(int argc, char **argv);
 int cmd_tui(int argc, char **argv);
+int cmd_atc(int argc, char **argv);
 
 #endif

@@ -22,6 +22,8 @@ static const rwy_command commands[] = {
       .summary = "the paper's figures as PNG, PDF or SVG (Cairo, Pango)" },
     { .name = "tui", .run = cmd_tui,
       .summary = "the live view: turn the knobs while the simulation runs" },
+    { .name = "atc", .run = cmd_atc,
+      .summary = "the automated vectoring planner of the second case study" },
 };
 #define N_COMMANDS (sizeof commands / sizeof commands[0])
 

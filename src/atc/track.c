@@ -1,0 +1,272 @@
+/* track.c: reading, cutting and resampling tracks. */
+#include "track.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "../csv.h"
+#include "../params.h"
+
+typedef struct row {
+    char id[32];
+    double t;
+    atc_geodetic g;
+} row;
+
+static void report_skip(atc_read_report *rep, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void report_skip(atc_read_report *rep, const char *fmt, ...)
+{
+    if (rep->skipped < 5) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(rep->first[rep->skipped], sizeof rep->first[0], fmt, ap);
+        va_end(ap);
+    }
+    rep->skipped++;
+}
+
+static int cmp_row(const void *a, const void *b)
+{
+    const row *x = a, *y = b;
+    int c = strcmp(x->id, y->id);
+    return c ? c : (x->t > y->t) - (x->t < y->t);
+}
+
+void atc_tracks_free(atc_tracks *t)
+{
+    for (size_t i = 0; i < t->n; i++)
+        free(t->v[i].p);
+    free(t->v);
+    *t = (atc_tracks){ 0 };
+}
+
+static atc_stream stream_of(const char *id)
+{
+    return strncmp(id, "SI", 2) == 0 ? ATC_SI : strncmp(id, "DW", 2) == 0 ? ATC_DW
+                                                                          : ATC_UNKNOWN;
+}
+
+void atc_track_headings(atc_track *t)
+{
+    for (size_t i = 0; i < t->n; i++) {
+        size_t a = i > 0 ? i - 1 : 0, b = i + 1 < t->n ? i + 1 : i;
+        if (a == b)
+            continue;
+        t->p[i].psi = atan2(t->p[b].y - t->p[a].y, t->p[b].x - t->p[a].x);
+    }
+}
+
+/* Groups sorted rows into tracks. */
+static int group(row *rows, size_t n, atc_geodetic airport, atc_tracks *out)
+{
+    qsort(rows, n, sizeof *rows, cmp_row);
+    size_t ntracks = 0;
+    for (size_t i = 0; i < n; i++)
+        ntracks += i == 0 || strcmp(rows[i].id, rows[i - 1].id) != 0;
+    out->v = calloc(ntracks ? ntracks : 1, sizeof *out->v);
+    if (!out->v)
+        return -1;
+    for (size_t i = 0; i < n;) {
+        size_t j = i;
+        while (j < n && strcmp(rows[j].id, rows[i].id) == 0)
+            j++;
+        atc_track *tr = &out->v[out->n++];
+        snprintf(tr->id, sizeof tr->id, "%s", rows[i].id);
+        tr->stream = stream_of(tr->id);
+        tr->p = malloc((j - i) * sizeof *tr->p);
+        if (!tr->p)
+            return -1;
+        for (size_t k = i; k < j; k++) {
+            /* a repeated time adds nothing */
+            if (tr->n > 0 && rows[k].t == tr->p[tr->n - 1].t)
+                continue;
+            atc_enu e = atc_to_enu(airport, rows[k].g);
+            tr->p[tr->n++] = (atc_point){ rows[k].t, e.e, e.n, e.u, 0 };
+        }
+        atc_track_headings(tr);
+        i = j;
+    }
+    return 0;
+}
+
+int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
+                    atc_tracks *out, atc_read_report *rep, char *err,
+                    size_t errlen)
+{
+    *out = (atc_tracks){ 0 };
+    *rep = (atc_read_report){ 0 };
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
+        return -1;
+    if (rwy_csv_header(&r, NULL, NULL, err, errlen) != 0) {
+        rwy_csv_close(&r);
+        return -1;
+    }
+    /* the OpenSky form, or the plain one */
+    int c_id = rwy_csv_column(&r, "icao24"), c_t = rwy_csv_column(&r, "time");
+    int c_lat = rwy_csv_column(&r, "lat"), c_lon = rwy_csv_column(&r, "lon");
+    int c_alt = rwy_csv_column(&r, "geoaltitude"), c_alt2 = rwy_csv_column(&r, "baroaltitude");
+    bool opensky = c_id >= 0;
+    if (!opensky) {
+        c_id = rwy_csv_column(&r, "id");
+        c_alt = rwy_csv_column(&r, "alt");
+        c_alt2 = -1;
+    }
+    if (c_id < 0 || c_t < 0 || c_lat < 0 || c_lon < 0 || (c_alt < 0 && c_alt2 < 0)) {
+        snprintf(err, errlen, "%s:%ld: not a track CSV: need id,time,lat,lon,alt or "
+                 "OpenSky's time,icao24,lat,lon,...,baroaltitude,geoaltitude", path,
+                 r.lineno);
+        rwy_csv_close(&r);
+        return -1;
+    }
+    size_t cap = 4096, n = 0;
+    row *rows = malloc(cap * sizeof *rows);
+    int rc = rows ? 0 : -1, got;
+    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
+        if (got < 0) {
+            snprintf(err, errlen, "%s: read error", path);
+            rc = -1;
+            break;
+        }
+        if (got == RWY_CSV_COMMENT)
+            continue;
+        rep->rows++;
+        const char *why = NULL;
+        row x = { 0 };
+        if (rwy_csv_check_width(&r, err, errlen) != 0)
+            why = "wrong number of fields";
+        else if (!*r.fld[c_id])
+            why = "no aircraft id";
+        else if (rwy_parse_double(r.fld[c_t], &x.t) != 0)
+            why = "time is not a number";
+        else if (rwy_parse_double(r.fld[c_lat], &x.g.lat) != 0 ||
+                 fabs(x.g.lat) > 90)
+            why = "no valid latitude";
+        else if (rwy_parse_double(r.fld[c_lon], &x.g.lon) != 0 ||
+                 fabs(x.g.lon) > 180)
+            why = "no valid longitude";
+        else if ((c_alt < 0 || rwy_parse_double(r.fld[c_alt], &x.g.h) != 0) &&
+                 (c_alt2 < 0 || rwy_parse_double(r.fld[c_alt2], &x.g.h) != 0))
+            why = "no altitude";
+        if (why) {
+            if (strict) {
+                snprintf(err, errlen, "%s:%ld: %s", path, r.lineno, why);
+                rc = -1;
+                break;
+            }
+            report_skip(rep, "%s:%ld: %s; skipped", path, r.lineno, why);
+            continue;
+        }
+        snprintf(x.id, sizeof x.id, "%s", r.fld[c_id]);
+        if (n == cap) {
+            row *nr = realloc(rows, 2 * cap * sizeof *rows);
+            if (!nr) {
+                rc = -1;
+                break;
+            }
+            rows = nr;
+            cap *= 2;
+        }
+        rows[n++] = x;
+        rep->used++;
+    }
+    rwy_csv_close(&r);
+    if (rc == 0 && group(rows, n, airport, out) != 0) {
+        snprintf(err, errlen, "%s: out of memory", path);
+        rc = -1;
+    }
+    free(rows);
+    if (rc != 0) {
+        if (!err[0])
+            snprintf(err, errlen, "%s: out of memory", path);
+        atc_tracks_free(out);
+    }
+    return rc;
+}
+
+int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport)
+{
+    fputs("id,time,lat,lon,alt\n", f);
+    for (size_t i = 0; i < t->n; i++)
+        for (size_t k = 0; k < t->v[i].n; k++) {
+            const atc_point *p = &t->v[i].p[k];
+            atc_geodetic g = atc_from_enu(airport, (atc_enu){ p->x, p->y, p->z });
+            fprintf(f, "%s,%.1f,%.7f,%.7f,%.1f\n", t->v[i].id, p->t, g.lat, g.lon, g.h);
+        }
+    return ferror(f) ? -1 : 0;
+}
+
+size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
+                      double last_s)
+{
+    size_t kept = 0, dropped = 0;
+    for (size_t i = 0; i < t->n; i++) {
+        atc_track *tr = &t->v[i];
+        /* an arrival ends low and near the field */
+        bool arrival = tr->n >= 2 && tr->p[tr->n - 1].z < 0.6 &&
+                       hypot(tr->p[tr->n - 1].x, tr->p[tr->n - 1].y) < 6;
+        /* the last run of points inside the terminal area */
+        size_t end = tr->n, start = end;
+        while (start > 0) {
+            const atc_point *p = &tr->p[start - 1];
+            if (hypot(p->x, p->y) > radius_km || p->z > ceiling_km)
+                break;
+            start--;
+        }
+        while (start < end && tr->p[end - 1].t - tr->p[start].t > last_s)
+            start++;
+        if (!arrival || end - start < 3) {
+            free(tr->p);
+            dropped++;
+            continue;
+        }
+        memmove(tr->p, tr->p + start, (end - start) * sizeof *tr->p);
+        tr->n = end - start;
+        t->v[kept++] = *tr;
+    }
+    t->n = kept;
+    return dropped;
+}
+
+int atc_track_resample(const atc_track *in, double dt, atc_track *out)
+{
+    *out = *in;
+    out->p = NULL;
+    out->n = 0;
+    if (in->n == 0)
+        return 0;
+    double t0 = in->p[0].t, t1 = in->p[in->n - 1].t;
+    size_t n = (size_t)floor((t1 - t0) / dt + 1e-9) + 1;
+    /* and the last point, when the steps do not land on it */
+    bool tail = t0 + (double)(n - 1) * dt < t1 - 1e-9;
+    out->p = malloc((n + tail) * sizeof *out->p);
+    if (!out->p)
+        return -1;
+    n += tail;
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        double t = i + 1 == n && tail ? t1 : t0 + (double)i * dt;
+        while (k + 2 < in->n && in->p[k + 1].t < t)
+            k++;
+        const atc_point *a = &in->p[k], *b = &in->p[k + 1 < in->n ? k + 1 : k];
+        double u = b->t > a->t ? (t - a->t) / (b->t - a->t) : 0;
+        u = u < 0 ? 0 : u > 1 ? 1 : u;
+        out->p[i] = (atc_point){ t, a->x + u * (b->x - a->x), a->y + u * (b->y - a->y),
+                                 a->z + u * (b->z - a->z), 0 };
+    }
+    out->n = n;
+    atc_track_headings(out);
+    return 0;
+}
+
+double atc_track_length(const atc_track *t)
+{
+    double l = 0;
+    for (size_t i = 1; i < t->n; i++)
+        l += hypot(t->p[i].x - t->p[i - 1].x, t->p[i].y - t->p[i - 1].y);
+    return l;
+}

@@ -1,0 +1,77 @@
+/* track.h: aircraft tracks in the airport's east-north-up frame.
+ *
+ * Read from the OpenSky Network's state-vector CSV (time, icao24, lat, lon,
+ * ..., baroaltitude, geoaltitude; geometric altitude preferred) or a plain
+ * id,time,lat,lon,alt CSV (alt in metres), converted to km east, north and
+ * up of the airport, grouped by aircraft and sorted by time.  A row that
+ * lacks a position or does not parse is reported with its line and skipped
+ * (or, when strict, refused): never used silently.
+ *
+ * Ownership: atc_tracks owns its tracks and their points;
+ * atc_tracks_free() releases them.  Functions return 0, or -1 with a reason
+ * in err.
+ */
+#ifndef ATC_TRACK_H
+#define ATC_TRACK_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "geo.h"
+
+typedef enum atc_stream {
+    ATC_UNKNOWN = 0,
+    ATC_SI,            /* straight-in */
+    ATC_DW             /* downwind */
+} atc_stream;
+
+typedef struct atc_point {
+    double t;          /* s */
+    double x, y, z;    /* km east, north, up of the airport */
+    double psi;        /* heading, rad counter-clockwise from east */
+} atc_point;
+
+typedef struct atc_track {
+    char id[32];
+    atc_stream stream; /* from an id starting "SI" or "DW" (the demos') */
+    atc_point *p;
+    size_t n;
+} atc_track;
+
+typedef struct atc_tracks {
+    atc_track *v;
+    size_t n;
+} atc_tracks;
+
+typedef struct atc_read_report {
+    size_t rows, used, skipped;
+    char first[5][160];   /* the first skipped rows, "FILE:LINE: why" */
+} atc_read_report;
+
+int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
+                    atc_tracks *out, atc_read_report *rep, char *err,
+                    size_t errlen);
+void atc_tracks_free(atc_tracks *t);
+
+/* Writes the plain form (id,time,lat,lon,alt), every point. */
+int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport);
+
+/* Keeps each arrival's terminal part: its last `last_s` seconds within
+ * radius_km of the airport and below ceiling_km, ending low and near (an
+ * arrival); drops tracks that are not arrivals or too short.  Returns the
+ * number dropped. */
+size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
+                      double last_s);
+
+/* The track at points every dt seconds (linear interpolation; headings
+ * from the direction of motion).  0 or -1 when out of memory. */
+int atc_track_resample(const atc_track *in, double dt, atc_track *out);
+
+/* Headings from the direction of motion between neighbouring points. */
+void atc_track_headings(atc_track *t);
+
+/* Path length [km] (horizontal). */
+double atc_track_length(const atc_track *t);
+
+#endif
