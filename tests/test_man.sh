@@ -38,8 +38,17 @@ for cmd in $(cat "$tmp/commands"); do
     [ -s "$tmp/long.$cmd" ] && fail "$cmd --help: lines over 79 columns: $(head -1 "$tmp/long.$cmd")"
     sec=$(echo "$cmd" | tr a-z A-Z)" OPTIONS"
     grep -q "^\.SH $sec\$" "$tmp/man" || { fail "no section $sec"; continue; }
-    # the command's own options (its Options: block), help and config aside
-    sed -n '/^Options:/,/^$/p' "$tmp/help.$cmd" | cut -c1-28 |
+    # a command with commands of its own (atc): theirs count as its
+    subs=$(awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' "$tmp/help.$cmd")
+    for sub in $subs; do
+        "$RWYCAP" "$cmd" "$sub" --help | awk 'length > 79 { print "LONG " $0 > "/dev/stderr" }
+            /^                            [^ ]/ { sub(/^ +/, ""); cur = cur " " $0; next }
+            { if (NR > 1) print cur; cur = $0 } END { print cur }' >> "$tmp/help.$cmd" 2>> "$tmp/long.$cmd"
+        grep -q "^\.B rwycap $cmd $sub\$" "$tmp/man" || fail "$cmd $sub is not described in $sec"
+    done
+    [ -s "$tmp/long.$cmd" ] && fail "$cmd: help lines over 79 columns: $(head -1 "$tmp/long.$cmd")"
+    # the command's own options (its Options: blocks), help and config aside
+    awk '/^Options:/ { on = 1; next } /^$/ { on = 0 } on' "$tmp/help.$cmd" | cut -c1-28 |
         grep -o -- '--[a-z][a-z0-9-]*' | grep -v -e '^--help$' -e '^--config$' | sort -u > "$tmp/own.$cmd"
     grep -o -- '--[a-z][a-z0-9-]*' "$tmp/help.$cmd" | sort -u > "$tmp/all.$cmd"
     tp_options "^\.SH $sec" > "$tmp/man.$cmd"
