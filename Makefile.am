@@ -26,7 +26,10 @@ src_librwymodel_a_SOURCES = \
 	src/trace.c src/trace.h \
 	src/atc/geo.c src/atc/geo.h \
 	src/atc/track.c src/atc/track.h \
-	src/atc/demo.c src/atc/demo.h
+	src/atc/demo.c src/atc/demo.h \
+	src/atc/dubins.c src/atc/dubins.h \
+	src/atc/lattice.c src/atc/lattice.h \
+	src/atc/plan.c src/atc/plan.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------
@@ -85,7 +88,8 @@ check_PROGRAMS = \
 	tests/test_theory \
 	tests/test_sweep \
 	tests/test_render \
-	tests/test_atc
+	tests/test_atc \
+	tests/test_plan
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -105,6 +109,8 @@ tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS)
 tests_test_render_LDADD = $(RENDER_LIBS)
 tests_test_atc_SOURCES = tests/test_atc.c $(TEST_LIB)
 tests_test_atc_LDADD = $(MODEL_LIBS)
+tests_test_plan_SOURCES = tests/test_plan.c $(TEST_LIB)
+tests_test_plan_LDADD = $(MODEL_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh

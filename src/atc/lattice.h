@@ -1,0 +1,78 @@
+/* lattice.h: the planner's state lattice and motion primitives.
+ *
+ * A search state is an integer cell (ix, iy, iz, ipsi) at 0.125 km,
+ * 0.125 km, 0.05 km and 2 pi / 126 rad (about 0.05 rad), plus time; a
+ * state stands for its cell's centre.  Aircraft fly at 0.1 km/s; a
+ * primitive lasts 30 s, integrated in 0.5 s Euler steps from the centre
+ * of its start cell, at one of 3 climb rates {0, -6, +6} m/s and one of
+ * 5 turn rates {0, -0.025, +0.025, -0.0025, +0.0025} rad/s (the fast turn
+ * is a 4 km radius): 15 successors a state.  The table holds, per start
+ * heading bin and primitive, the cell offsets and end heading bin, so an
+ * expansion is a look-up; since a primitive starts from a cell centre,
+ * its end rounds to the same offsets wherever it starts.
+ *
+ * The lattice is a value type: atc_lattice_init() fills one, nothing to
+ * free.  Functions here do not fail.
+ */
+#ifndef ATC_LATTICE_H
+#define ATC_LATTICE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "track.h"
+
+#define ATC_CELL_XY 0.125          /* km */
+#define ATC_CELL_Z 0.05            /* km */
+#define ATC_PSI_BINS 126
+#define ATC_PSI_BIN (2 * M_PI / ATC_PSI_BINS)
+#define ATC_SPEED 0.1              /* km/s */
+#define ATC_PRIM_S 30.0            /* s */
+#define ATC_EULER_S 0.5            /* s */
+#define ATC_TURN_MAX 0.025         /* rad/s */
+#define ATC_TURN_RADIUS (ATC_SPEED / ATC_TURN_MAX)
+#define ATC_NTURN 5
+#define ATC_NCLIMB 3
+#define ATC_NPRIM (ATC_NTURN * ATC_NCLIMB)
+
+typedef struct atc_cell {
+    int32_t ix, iy, iz, ipsi;  /* ipsi in [0, ATC_PSI_BINS) */
+} atc_cell;
+
+typedef struct atc_prim {
+    int16_t dx, dy, dz, dpsi;  /* cell and heading-bin offsets */
+    double length;             /* km flown (3-D) */
+} atc_prim;
+
+typedef struct atc_lattice {
+    atc_prim prim[ATC_PSI_BINS][ATC_NPRIM];
+    double turn[ATC_NPRIM], climb[ATC_NPRIM];  /* rad/s, km/s of each */
+    /* bounds over the table, for the planner's consistent heuristic */
+    double min_length;         /* km */
+    double max_step_xy;        /* km between cell centres */
+    int max_dz, max_dpsi;      /* cells, bins */
+} atc_lattice;
+
+void atc_lattice_init(atc_lattice *L);
+
+/* The cell holding a point, and a cell's centre (t and the heading are
+ * copied/derived; psi of the centre is the bin's centre). */
+atc_cell atc_cell_of(double x, double y, double z, double psi);
+void atc_cell_centre(atc_cell c, double *x, double *y, double *z, double *psi);
+
+/* The successor of c by primitive k. */
+atc_cell atc_lattice_next(const atc_lattice *L, atc_cell c, int k);
+
+/* Points of primitive k flown from c's centre at time t0, every dt
+ * seconds (rounded to whole 0.5 s Euler steps), after t0 and ending
+ * exactly at the successor's centre at t0 + 30 s: the rounding to the end
+ * cell is spread linearly along the primitive, so consecutive primitives
+ * join.  Writes at most ATC_FLY_MAX points to out; returns how many. */
+#define ATC_FLY_MAX 60
+size_t atc_lattice_fly(const atc_lattice *L, atc_cell c, int k, double t0, double dt,
+                       atc_point *out);
+
+/* Heading difference a - b wrapped to (-pi, pi]. */
+double atc_angle_diff(double a, double b);
+
+#endif

@@ -1,0 +1,508 @@
+/* plan.c: ARA* over the lattice.
+ *
+ * States live in one growing pool, found by an open-addressing hash of
+ * their packed (cell, depth) key; OPEN is a binary heap of pool indices
+ * with each state's heap position kept in the state, so an improved g is a
+ * sift-up.  Goal states are terminal: a path through one costs more than
+ * stopping there. */
+#include "plan.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "dubins.h"
+
+void atc_plan_default(atc_plan_opts *o)
+{
+    *o = (atc_plan_opts){ .tol_x = 0.5, .tol_y = 0.5, .tol_z = 0.25, .tol_psi = 0.125,
+                          .eps0 = 4.0, .eps_factor = 0.8, .time_budget_s = 30,
+                          .max_expansions = 200000, .deadline = INFINITY, .z_floor = NAN,
+                          .guide = ATC_GUIDE_DUBINS };
+}
+
+enum { CLOSED = 1, INCONS = 2, GOAL = 4 };
+
+typedef struct node {
+    atc_cell c;
+    uint32_t depth, parent, heap; /* heap: position + 1, 0 when not in OPEN */
+    double g;
+    float hb, hg;
+    int8_t prim;
+    uint8_t flags;
+} node;
+
+typedef struct search {
+    const atc_lattice *L;
+    const atc_plan_opts *o;
+    const atc_point *goal;
+    atc_cost_fn cost;
+    void *ctx;
+    double t0;
+    int32_t iz_floor;
+    node *pool;
+    size_t n, cap;
+    uint32_t *table;              /* pool index + 1, 0 empty */
+    size_t tcap;
+    uint32_t *heap;
+    double *key;
+    size_t hn, hcap;
+    uint32_t *incons;
+    size_t in, icap;
+    double eps;
+    bool use_guide;
+    uint32_t best;                /* goal state + 1, 0 none */
+    size_t expansions;
+    struct timespec began;
+} search;
+
+/* ---- keys and the hash table ------------------------------------------ */
+
+static bool pack(atc_cell c, uint32_t depth, uint64_t *k)
+{
+    int64_t x = (int64_t)c.ix + 32768, y = (int64_t)c.iy + 32768, z = (int64_t)c.iz + 512;
+    if (x < 0 || x > 65535 || y < 0 || y > 65535 || z < 0 || z > 1023 || depth > 32767)
+        return false;
+    *k = (uint64_t)x | (uint64_t)y << 16 | (uint64_t)z << 32 | (uint64_t)c.ipsi << 42 |
+         (uint64_t)depth << 49;
+    return true;
+}
+
+static uint64_t mix(uint64_t k)
+{
+    k ^= k >> 30;
+    k *= 0xbf58476d1ce4e5b9ULL;
+    k ^= k >> 27;
+    k *= 0x94d049bb133111ebULL;
+    return k ^ (k >> 31);
+}
+
+static uint64_t node_key(const node *n)
+{
+    uint64_t k = 0;
+    pack(n->c, n->depth, &k);
+    return k;
+}
+
+static int table_grow(search *s)
+{
+    size_t cap = s->tcap ? 2 * s->tcap : 1 << 16;
+    uint32_t *t = calloc(cap, sizeof *t);
+    if (!t)
+        return -1;
+    for (size_t i = 0; i < s->n; i++) {
+        size_t h = mix(node_key(&s->pool[i])) & (cap - 1);
+        while (t[h])
+            h = (h + 1) & (cap - 1);
+        t[h] = (uint32_t)i + 1;
+    }
+    free(s->table);
+    s->table = t;
+    s->tcap = cap;
+    return 0;
+}
+
+/* The state's pool index, inserting a fresh one (g = inf) when new;
+ * *fresh tells which.  -1 when out of memory. */
+static long state_get(search *s, atc_cell c, uint32_t depth, uint64_t k, bool *fresh)
+{
+    if (2 * (s->n + 1) > s->tcap && table_grow(s) != 0)
+        return -1;
+    size_t h = mix(k) & (s->tcap - 1);
+    while (s->table[h]) {
+        node *n = &s->pool[s->table[h] - 1];
+        if (n->depth == depth && n->c.ix == c.ix && n->c.iy == c.iy && n->c.iz == c.iz &&
+            n->c.ipsi == c.ipsi) {
+            *fresh = false;
+            return (long)s->table[h] - 1;
+        }
+        h = (h + 1) & (s->tcap - 1);
+    }
+    if (s->n == s->cap) {
+        size_t cap = s->cap ? 2 * s->cap : 1 << 14;
+        node *p = realloc(s->pool, cap * sizeof *p);
+        if (!p || cap > UINT32_MAX - 1)
+            return -1;
+        s->pool = p;
+        s->cap = cap;
+    }
+    s->pool[s->n] = (node){ .c = c, .depth = depth, .g = INFINITY, .prim = -1 };
+    s->table[h] = (uint32_t)s->n + 1;
+    *fresh = true;
+    return (long)s->n++;
+}
+
+/* ---- the heap ---------------------------------------------------------- */
+
+static void heap_set(search *s, size_t i, uint32_t id, double k)
+{
+    s->heap[i] = id;
+    s->key[i] = k;
+    s->pool[id].heap = (uint32_t)i + 1;
+}
+
+static void heap_up(search *s, size_t i)
+{
+    uint32_t id = s->heap[i];
+    double k = s->key[i];
+    while (i > 0) {
+        size_t p = (i - 1) / 2;
+        if (s->key[p] <= k)
+            break;
+        heap_set(s, i, s->heap[p], s->key[p]);
+        i = p;
+    }
+    heap_set(s, i, id, k);
+}
+
+static void heap_down(search *s, size_t i)
+{
+    uint32_t id = s->heap[i];
+    double k = s->key[i];
+    for (;;) {
+        size_t c = 2 * i + 1;
+        if (c >= s->hn)
+            break;
+        if (c + 1 < s->hn && s->key[c + 1] < s->key[c])
+            c++;
+        if (s->key[c] >= k)
+            break;
+        heap_set(s, i, s->heap[c], s->key[c]);
+        i = c;
+    }
+    heap_set(s, i, id, k);
+}
+
+static double priority(const search *s, const node *n)
+{
+    return n->g + s->eps * (s->use_guide ? n->hg : n->hb);
+}
+
+static int heap_push(search *s, uint32_t id)
+{
+    node *n = &s->pool[id];
+    if (n->heap) {
+        s->key[n->heap - 1] = priority(s, n);
+        heap_up(s, n->heap - 1);
+        return 0;
+    }
+    if (s->hn == s->hcap) {
+        size_t cap = s->hcap ? 2 * s->hcap : 1 << 14;
+        uint32_t *h = realloc(s->heap, cap * sizeof *h);
+        if (!h)
+            return -1;
+        s->heap = h;
+        double *k = realloc(s->key, cap * sizeof *k);
+        if (!k)
+            return -1;
+        s->key = k;
+        s->hcap = cap;
+    }
+    s->heap[s->hn] = id;
+    s->key[s->hn] = priority(s, n);
+    n->heap = (uint32_t)++s->hn;
+    heap_up(s, s->hn - 1);
+    return 0;
+}
+
+static uint32_t heap_pop(search *s)
+{
+    uint32_t top = s->heap[0];
+    s->pool[top].heap = 0;
+    if (--s->hn > 0) {
+        heap_set(s, 0, s->heap[s->hn], s->key[s->hn]);
+        heap_down(s, 0);
+    }
+    return top;
+}
+
+/* ---- heuristics -------------------------------------------------------- */
+
+static double excess(double d, double tol)
+{
+    return fmax(fabs(d) - tol, 0);
+}
+
+/* Primitives needed to cover `need` at `per` a primitive. */
+static double steps_for(double need, double per)
+{
+    return need > 0 ? ceil(need / per - 1e-9) : 0;
+}
+
+static double bound_steps(const atc_lattice *L, atc_cell c, const atc_point *g,
+                          const atc_plan_opts *o)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    double e = hypot(excess(x - g->x, o->tol_x), excess(y - g->y, o->tol_y));
+    double nz = steps_for(excess(z - g->z, o->tol_z), L->max_dz * ATC_CELL_Z);
+    double npsi = steps_for(excess(atc_angle_diff(psi, g->psi), o->tol_psi),
+                            L->max_dpsi * ATC_PSI_BIN);
+    return fmax(steps_for(e, L->max_step_xy), fmax(nz, npsi));
+}
+
+double atc_plan_h_bound(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
+                        const atc_plan_opts *o)
+{
+    double n = bound_steps(L, c, goal, o);
+    if (t + n * ATC_PRIM_S > o->deadline + 1e-9)
+        return INFINITY;
+    return n * L->min_length;
+}
+
+double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
+                         const atc_plan_opts *o)
+{
+    double hb = atc_plan_h_bound(L, c, t, goal, o);
+    if (isinf(hb))
+        return hb;
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    double q0[3] = { x, y, psi }, q1[3] = { goal->x, goal->y, goal->psi };
+    double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
+    double climb = fabs(z - goal->z) * ATC_SPEED / 0.006;
+    return fmax(hb, fmax(d, climb));
+}
+
+bool atc_plan_in_goal(atc_cell c, const atc_point *g, const atc_plan_opts *o)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    return fabs(x - g->x) <= o->tol_x && fabs(y - g->y) <= o->tol_y &&
+           fabs(z - g->z) <= o->tol_z && fabs(atc_angle_diff(psi, g->psi)) <= o->tol_psi;
+}
+
+/* ---- the search -------------------------------------------------------- */
+
+static double seconds_since(const struct timespec *t0)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
+}
+
+enum { PASS_DONE = 0, PASS_LIMIT = 1, PASS_ENOMEM = -1, PASS_ECOST = -2 };
+
+static bool limits_hit(search *s)
+{
+    if (s->o->max_expansions && s->expansions >= s->o->max_expansions)
+        return true;
+    return s->o->time_budget_s > 0 && (s->expansions & 1023) == 0 &&
+           seconds_since(&s->began) > s->o->time_budget_s;
+}
+
+static int expand(search *s, uint32_t id)
+{
+    for (int k = 0; k < ATC_NPRIM; k++) {
+        const node *p = &s->pool[id];
+        atc_cell c = atc_lattice_next(s->L, p->c, k);
+        uint32_t depth = p->depth + 1;
+        double t = s->t0 + depth * ATC_PRIM_S;
+        uint64_t key;
+        if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
+            continue;
+        double x, y, z, psi;
+        atc_cell_centre(c, &x, &y, &z, &psi);
+        double j = s->cost ? s->cost(s->ctx, x, y, z, psi, t) : 0;
+        if (!(j >= 0))
+            return PASS_ECOST;
+        double g = p->g + s->L->prim[p->c.ipsi][k].length * (1 + j);
+        bool fresh;
+        long ci = state_get(s, c, depth, key, &fresh);
+        if (ci < 0)
+            return PASS_ENOMEM;
+        node *n = &s->pool[ci];
+        p = &s->pool[id];            /* the pool may have moved */
+        if (fresh) {
+            double hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
+            n->hb = (float)hb;
+            n->hg = s->o->guide == ATC_GUIDE_DUBINS
+                        ? (float)atc_plan_h_dubins(s->L, c, t, s->goal, s->o)
+                        : (float)hb;
+            if (atc_plan_in_goal(c, s->goal, s->o))
+                n->flags |= GOAL;
+        }
+        if (isinf(n->hb) || !(g < n->g))
+            continue;
+        n->g = g;
+        n->parent = id;
+        n->prim = (int8_t)k;
+        if (n->flags & GOAL) {
+            if (!s->best || g < s->pool[s->best - 1].g)
+                s->best = (uint32_t)ci + 1;
+        } else if (!(n->flags & CLOSED)) {
+            if (heap_push(s, (uint32_t)ci) != 0)
+                return PASS_ENOMEM;
+        } else if (!(n->flags & INCONS)) {
+            if (s->in == s->icap) {
+                size_t cap = s->icap ? 2 * s->icap : 1024;
+                uint32_t *v = realloc(s->incons, cap * sizeof *v);
+                if (!v)
+                    return PASS_ENOMEM;
+                s->incons = v;
+                s->icap = cap;
+            }
+            s->incons[s->in++] = (uint32_t)ci;
+            n->flags |= INCONS;
+        }
+    }
+    return PASS_DONE;
+}
+
+static int improve(search *s)
+{
+    while (s->hn > 0) {
+        double best = s->best ? s->pool[s->best - 1].g : INFINITY;
+        if (best <= s->key[0])
+            return PASS_DONE;
+        if (limits_hit(s))
+            return PASS_LIMIT;
+        uint32_t id = heap_pop(s);
+        s->pool[id].flags |= CLOSED;
+        s->expansions++;
+        int r = expand(s, id);
+        if (r != PASS_DONE)
+            return r;
+    }
+    return PASS_DONE;
+}
+
+/* OPEN := OPEN + INCONS with the new inflation; CLOSED := {}. */
+static int reopen(search *s)
+{
+    for (size_t i = 0; i < s->in; i++) {
+        node *n = &s->pool[s->incons[i]];
+        n->flags &= (uint8_t)~INCONS;
+        if (!n->heap && heap_push(s, s->incons[i]) != 0)
+            return -1;
+    }
+    s->in = 0;
+    for (size_t i = 0; i < s->n; i++)
+        s->pool[i].flags &= (uint8_t)~CLOSED;
+    for (size_t i = 0; i < s->hn; i++)
+        s->key[i] = priority(s, &s->pool[s->heap[i]]);
+    for (size_t i = s->hn / 2; i-- > 0;)
+        heap_down(s, i);
+    return 0;
+}
+
+static int path_take(search *s, atc_plan *out)
+{
+    const node *g = &s->pool[s->best - 1];
+    size_t n = g->depth + 1;
+    out->cell = malloc(n * sizeof *out->cell);
+    out->prim = malloc(n * sizeof *out->prim);
+    if (!out->cell || !out->prim)
+        return -1;
+    uint32_t id = s->best - 1;
+    for (size_t i = n; i-- > 0;) {
+        const node *v = &s->pool[id];
+        out->cell[i] = v->c;
+        out->prim[i] = v->prim;
+        id = v->parent;
+    }
+    out->prim[0] = -1;
+    out->n = n;
+    out->cost = g->g;
+    return 0;
+}
+
+int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
+                  const atc_plan_opts *o, atc_cost_fn cost, void *ctx, atc_plan *out)
+{
+    *out = (atc_plan){ .t0 = start->t };
+    search s = { .L = L, .o = o, .goal = goal, .cost = cost, .ctx = ctx, .t0 = start->t };
+    clock_gettime(CLOCK_MONOTONIC, &s.began);
+    double floor_km = isnan(o->z_floor) ? fmin(0, goal->z - o->tol_z) : o->z_floor;
+    s.iz_floor = (int32_t)ceil(floor_km / ATC_CELL_Z - 1e-9);
+    atc_cell c0 = atc_cell_of(start->x, start->y, start->z, start->psi);
+    uint64_t key;
+    int rc = ATC_PLAN_NONE;
+    bool fresh;
+    if (!pack(c0, 0, &key))
+        goto done;
+    long id = state_get(&s, c0, 0, key, &fresh);
+    if (id < 0) {
+        rc = ATC_PLAN_ENOMEM;
+        goto done;
+    }
+    node *n0 = &s.pool[id];
+    n0->g = 0;
+    n0->hb = (float)atc_plan_h_bound(L, c0, start->t, goal, o);
+    n0->hg = o->guide == ATC_GUIDE_DUBINS ? (float)atc_plan_h_dubins(L, c0, start->t, goal, o)
+                                          : n0->hb;
+    if (atc_plan_in_goal(c0, goal, o)) {
+        s.best = 1;
+        out->optimal = true;
+        out->eps = 1;
+    } else if (!isinf(n0->hb)) {
+        s.eps = o->eps0 > 1 ? o->eps0 : 1;
+        s.use_guide = s.eps > 1;
+        if (heap_push(&s, 0) != 0) {
+            rc = ATC_PLAN_ENOMEM;
+            goto done;
+        }
+        for (;;) {
+            int r = improve(&s);
+            out->passes++;
+            if (r == PASS_ENOMEM || r == PASS_ECOST) {
+                rc = r == PASS_ENOMEM ? ATC_PLAN_ENOMEM : ATC_PLAN_ECOST;
+                goto done;
+            }
+            if (r == PASS_LIMIT || !s.best)
+                break;           /* spent, or nothing reachable */
+            out->eps = s.eps;
+            if (s.eps <= 1) {
+                out->optimal = true;
+                break;
+            }
+            s.eps = fmax(1, s.eps * o->eps_factor);
+            s.use_guide = s.eps > 1 && o->guide == ATC_GUIDE_DUBINS;
+            if (reopen(&s) != 0) {
+                rc = ATC_PLAN_ENOMEM;
+                goto done;
+            }
+        }
+    }
+    if (s.best)
+        rc = path_take(&s, out) == 0 ? ATC_PLAN_FOUND : ATC_PLAN_ENOMEM;
+done:
+    out->expansions = s.expansions;
+    out->states = s.n;
+    free(s.pool);
+    free(s.table);
+    free(s.heap);
+    free(s.key);
+    free(s.incons);
+    return rc;
+}
+
+void atc_plan_free(atc_plan *p)
+{
+    free(p->cell);
+    free(p->prim);
+    *p = (atc_plan){ 0 };
+}
+
+int atc_plan_track(const atc_lattice *L, const atc_plan *p, double dt, const char *id,
+                   atc_track *out)
+{
+    *out = (atc_track){ .stream = ATC_UNKNOWN };
+    snprintf(out->id, sizeof out->id, "%s", id);
+    size_t cap = 1 + (p->n > 0 ? p->n - 1 : 0) * ATC_FLY_MAX;
+    out->p = malloc(cap * sizeof *out->p);
+    if (!out->p)
+        return -1;
+    if (p->n == 0)
+        return 0;
+    double x, y, z, psi;
+    atc_cell_centre(p->cell[0], &x, &y, &z, &psi);
+    out->p[out->n++] = (atc_point){ .t = p->t0, .x = x, .y = y, .z = z, .psi = psi };
+    for (size_t i = 1; i < p->n; i++)
+        out->n += atc_lattice_fly(L, p->cell[i - 1], p->prim[i], p->t0 + (double)(i - 1) * ATC_PRIM_S,
+                                  dt, out->p + out->n);
+    return 0;
+}
