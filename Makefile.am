@@ -29,7 +29,11 @@ src_librwymodel_a_SOURCES = \
 	src/atc/demo.c src/atc/demo.h \
 	src/atc/dubins.c src/atc/dubins.h \
 	src/atc/lattice.c src/atc/lattice.h \
-	src/atc/plan.c src/atc/plan.h
+	src/atc/plan.c src/atc/plan.h \
+	src/atc/model.c src/atc/model.h \
+	src/atc/field.c src/atc/field.h \
+	src/atc/fleet.c src/atc/fleet.h \
+	src/atc/irl.c src/atc/irl.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------
@@ -59,7 +63,7 @@ rwycap_SOURCES = \
 	ui/cmd_analyze.c \
 	ui/cmd_render.c \
 	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
-	ui/cmd_atc.c ui/atc.h ui/atc_demo.c \
+	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
@@ -89,7 +93,8 @@ check_PROGRAMS = \
 	tests/test_sweep \
 	tests/test_render \
 	tests/test_atc \
-	tests/test_plan
+	tests/test_plan \
+	tests/test_irl
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -111,9 +116,11 @@ tests_test_atc_SOURCES = tests/test_atc.c $(TEST_LIB)
 tests_test_atc_LDADD = $(MODEL_LIBS)
 tests_test_plan_SOURCES = tests/test_plan.c $(TEST_LIB)
 tests_test_plan_LDADD = $(MODEL_LIBS)
+tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)
+tests_test_irl_LDADD = $(MODEL_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
-	tests/test_tui.sh tests/test_man.sh
+	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \

@@ -10,10 +10,20 @@
  * 3. The paper-size sweep, 2 modes x 6 P_A x 20,000 samples (240,000
  *    simulated hours), rows formatted as the CSV writer does (to
  *    /dev/null), on 1 thread and on every online processor.
+ * 4. The Auto-ATC planner: one downwind U-turn onto final (J = 0) to the
+ *    first path, to the last pass and to the lattice optimum; planning the
+ *    40 synthetic flights against a trained model; one training epoch.
  */
+#include <math.h>
 #include <stdio.h>
 #include <time.h>
 
+#include <stdlib.h>
+
+#include "../src/atc/demo.h"
+#include "../src/atc/fleet.h"
+#include "../src/atc/irl.h"
+#include "../src/atc/plan.h"
 #include "../src/engine.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
@@ -149,6 +159,71 @@ static void bench_sweeps(void)
     rwy_sweep_free(&s);
 }
 
+static int bench_atc(void)
+{
+    atc_lattice *L = malloc(sizeof *L);
+    if (!L)
+        return -1;
+    atc_lattice_init(L);
+    printf("\nAuto-ATC planner (lattice %d headings, %d primitives)\n", ATC_PSI_BINS,
+           ATC_NPRIM);
+    atc_point s = { .t = 0, .x = 8, .y = -14, .z = 0.9, .psi = M_PI / 2 };
+    atc_point g = { .x = 0, .y = 6, .z = 0.3, .psi = -M_PI / 2 };
+    static const size_t bounds[] = { 1000, 20000, 1000000 };
+    for (size_t i = 0; i < sizeof bounds / sizeof bounds[0]; i++) {
+        atc_plan_opts o;
+        atc_plan_default(&o);
+        o.time_budget_s = 0;
+        o.max_expansions = bounds[i];
+        atc_plan p;
+        double t0 = now_s();
+        int rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
+        double dt = now_s() - t0;
+        printf("  U-turn, bound %7zu: %s cost %.3f km, last pass eps %.3f%s, %zu expansions, "
+               "%zu states, %.1f ms (%.2f us an expansion)\n",
+               bounds[i], rc == ATC_PLAN_FOUND ? "found" : "none", p.cost, p.eps,
+               p.optimal ? " (optimal)" : "", p.expansions, p.states, 1e3 * dt,
+               1e6 * dt / (double)(p.expansions ? p.expansions : 1));
+        atc_plan_free(&p);
+    }
+    atc_demo_opts d;
+    atc_demo_default(&d);
+    atc_tracks demos;
+    if (atc_demo_generate(&d, &demos, NULL) != 0)
+        return -1;
+    atc_train_opts t;
+    atc_train_default(&t);
+    t.epochs = 1;
+    atc_model m;
+    atc_model_init(&m);
+    char err[256];
+    double t0 = now_s();
+    if (atc_train(&m, &demos, &t, NULL, NULL, err, sizeof err) != 0)
+        return -1;
+    double train_s = now_s() - t0;
+    size_t found = 0, exps = 0;
+    t0 = now_s();
+    for (size_t i = 0; i < demos.n; i++) {
+        atc_track ex, out;
+        atc_plan info;
+        if (atc_track_densify(&demos.v[i], 1, &ex) != 0)
+            return -1;
+        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 1, &out, &info) == ATC_PLAN_FOUND;
+        exps += info.expansions;
+        free(ex.p);
+        free(out.p);
+    }
+    double plan_s = now_s() - t0;
+    printf("  %zu synthetic flights against the trained model: %zu found, %.1f ms a "
+           "flight, %.0f expansions a flight\n",
+           demos.n, found, 1e3 * plan_s / (double)demos.n, (double)exps / (double)demos.n);
+    printf("  training, one epoch over %zu flights: %.2f s\n", demos.n, train_s);
+    atc_model_free(&m);
+    atc_tracks_free(&demos);
+    free(L);
+    return 0;
+}
+
 int main(void)
 {
     rwy_lib_init();
@@ -183,5 +258,5 @@ int main(void)
             fflush(stdout);
         }
     bench_sweeps();
-    return 0;
+    return bench_atc() == 0 ? 0 : 1;
 }

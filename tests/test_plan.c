@@ -10,9 +10,11 @@
  *    0.019 km Euler error bound v w T h / 2) of the exact circular arc,
  *    its heading within half a bin; flown points end on the successor's
  *    centre;
- *  - heuristic: consistent, h(c) <= cost(c -> c') + h(c'), over 20000
+ *  - heuristic: consistent, h(c) <= cost(c -> c') + h(c'), and h(c) <=
+ *    the cost of a primitive's part that meets the goal, over 20000
  *    random cells and all 15 primitives, so admissible;
- *  - search: a straight 30 km costs 30.0 and is found optimal; on 40 small
+ *  - search: a straight 30 km ends on entering the box, 29.5 km at 295 s,
+ *    and is found optimal; on 40 small
  *    random instances with a non-uniform J, ARA*'s result (both guides)
  *    equals an exhaustive layer-by-layer Dijkstra written here, to 1e-9;
  *    plans chain by their primitives, end in the goal box, recompute to
@@ -157,7 +159,7 @@ static void test_lattice(const atc_lattice *L)
     double worst_join = 0, worst_gap = 0;
     for (int k = 0; k < ATC_NPRIM; k++) {
         atc_point pts[ATC_FLY_MAX];
-        size_t n = atc_lattice_fly(L, c, k, 100, 1.0, pts);
+        size_t n = atc_lattice_fly(L, c, k, 100, 1.0, 30, pts);
         atc_cell e = atc_lattice_next(L, c, k);
         double x, y, z, psi;
         atc_cell_centre(e, &x, &y, &z, &psi);
@@ -181,7 +183,7 @@ static void test_consistency(const atc_lattice *L)
     atc_point goal = { .x = 1.3, .y = -2.2, .z = 0.4, .psi = 4.0 };
     gsl_rng *r = rwy_rng_new();
     gsl_rng_set(r, 11);
-    int bad = 0;
+    int bad = 0, partial = 0;
     double worst = -INFINITY;
     for (int i = 0; i < 20000; i++) {
         atc_cell c = { (int32_t)gsl_rng_uniform_int(r, 800) - 400,
@@ -195,14 +197,25 @@ static void test_consistency(const atc_lattice *L)
         }
         double h = atc_plan_h_bound(L, c, 0, &goal, &o);
         for (int k = 0; k < ATC_NPRIM; k++) {
-            atc_cell n = atc_lattice_next(L, c, k);
-            double gap = h - (L->prim[c.ipsi][k].length + atc_plan_h_bound(L, n, 30, &goal, &o));
+            /* a path that meets the goal on the way ends there */
+            int hit = atc_plan_goal_sample(L, c, k, 0, &goal, &o, -INFINITY);
+            double gap;
+            if (hit >= 0) {
+                double part;
+                atc_plan_edge(L, NULL, c, k, 0, hit + 1, &part);
+                gap = h - part;
+                partial++;
+            } else {
+                atc_cell n = atc_lattice_next(L, c, k);
+                gap = h - (L->prim[c.ipsi][k].length + atc_plan_h_bound(L, n, 30, &goal, &o));
+            }
             worst = fmax(worst, gap);
             bad += gap > 1e-9;
         }
     }
     gsl_rng_free(r);
     CHECK(bad == 0, "%d inconsistent edges (worst %g)", bad, worst);
+    CHECK(partial > 100, "only %d edges meet the goal on the way", partial);
 }
 
 /* ---- exhaustive Dijkstra by layers -------------------------------------- */
@@ -241,7 +254,7 @@ static double bumpy(void *ctx, double x, double y, double z, double psi, double 
 }
 
 static double dp_optimum(const atc_lattice *L, atc_cell start, const atc_point *goal,
-                         const atc_plan_opts *o, void *ctx, int max_depth)
+                         const atc_plan_opts *o, const atc_cost *cost, int max_depth)
 {
     entry *layer = malloc(sizeof *layer);
     size_t n = 1;
@@ -254,19 +267,20 @@ static double dp_optimum(const atc_lattice *L, atc_cell start, const atc_point *
         double least = INFINITY;
         for (size_t i = 0; i < n; i++)
             for (int k = 0; k < ATC_NPRIM; k++) {
+                double t = 30.0 * (d - 1), g;
+                int hit = atc_plan_goal_sample(L, layer[i].c, k, t, goal, o,
+                                               fmin(0, goal->z - o->tol_z));
+                if (hit >= 0) {    /* meeting the goal ends a path */
+                    atc_plan_edge(L, cost, layer[i].c, k, t, hit + 1, &g);
+                    best = fmin(best, layer[i].g + g);
+                    continue;
+                }
                 atc_cell c = atc_lattice_next(L, layer[i].c, k);
                 if (c.iz < floor_iz)
                     continue;
-                double x, y, z, psi;
-                atc_cell_centre(c, &x, &y, &z, &psi);
-                double g = layer[i].g +
-                           L->prim[layer[i].c.ipsi][k].length * (1 + bumpy(ctx, x, y, z, psi, 0));
-                if (atc_plan_in_goal(c, goal, o)) {
-                    best = fmin(best, g);
-                    continue;      /* goal states end a path */
-                }
-                next[m++] = (entry){ c, g };
-                least = fmin(least, g);
+                atc_plan_edge(L, cost, layer[i].c, k, t, ATC_COST_SAMPLES, &g);
+                next[m++] = (entry){ c, layer[i].g + g };
+                least = fmin(least, layer[i].g + g);
             }
         qsort(next, m, sizeof *next, entry_cmp);
         size_t u = 0;
@@ -284,22 +298,28 @@ static double dp_optimum(const atc_lattice *L, atc_cell start, const atc_point *
     return best;
 }
 
-/* The plan chains, ends in the box and recomputes to its cost. */
+/* The plan chains, ends in the box where it first meets it and
+ * recomputes to its cost. */
 static bool plan_valid(const atc_lattice *L, const atc_plan *p, const atc_point *goal,
-                       const atc_plan_opts *o, atc_cost_fn cost, void *ctx, double *recomputed)
+                       const atc_plan_opts *o, const atc_cost *cost, double *recomputed)
 {
     double g = 0;
-    for (size_t i = 1; i < p->n; i++) {
-        atc_cell c = atc_lattice_next(L, p->cell[i - 1], p->prim[i]);
-        if (memcmp(&c, &p->cell[i], sizeof c) != 0)
-            return false;
-        double x, y, z, psi;
-        atc_cell_centre(c, &x, &y, &z, &psi);
-        g += L->prim[p->cell[i - 1].ipsi][p->prim[i]].length *
-             (1 + (cost ? cost(ctx, x, y, z, psi, p->t0 + 30.0 * (double)i) : 0));
+    bool ok = p->n > 0;
+    for (size_t i = 1; i < p->n && ok; i++) {
+        double t = p->t0 + 30.0 * (double)(i - 1), e;
+        int hit = atc_plan_goal_sample(L, p->cell[i - 1], p->prim[i], t, goal, o, -INFINITY);
+        if (i + 1 < p->n) {
+            atc_cell c = atc_lattice_next(L, p->cell[i - 1], p->prim[i]);
+            ok = hit < 0 && memcmp(&c, &p->cell[i], sizeof c) == 0;
+            atc_plan_edge(L, cost, p->cell[i - 1], p->prim[i], t, ATC_COST_SAMPLES, &e);
+        } else {
+            ok = hit >= 0 && fabs(p->frac - (hit + 1.0) / ATC_COST_SAMPLES) < 1e-12;
+            atc_plan_edge(L, cost, p->cell[i - 1], p->prim[i], t, hit + 1, &e);
+        }
+        g += e;
     }
     *recomputed = g;
-    return p->n > 0 && atc_plan_in_goal(p->cell[p->n - 1], goal, o);
+    return ok;
 }
 
 static void test_search(const atc_lattice *L)
@@ -311,14 +331,17 @@ static void test_search(const atc_lattice *L)
     atc_point s = { .t = 0, .x = 0, .y = 0, .z = 1, .psi = 0 };
     atc_point g = { .x = 30, .y = 0, .z = 1, .psi = 0 };
     atc_plan p;
-    int rc = atc_plan_find(L, &s, &g, &o, NULL, NULL, &p);
-    CHECK(rc == ATC_PLAN_FOUND && p.optimal && fabs(p.cost - 30) < 1e-9 && p.n == 11,
-          "straight 30 km: rc %d cost %.6f n %zu optimal %d", rc, p.cost, p.n, p.optimal);
+    /* nine primitives, then 2.5 km of the tenth into the box at 29.5 km */
+    int rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
+    CHECK(rc == ATC_PLAN_FOUND && p.optimal && fabs(p.cost - 29.5) < 1e-9 && p.n == 11 &&
+              fabs(p.frac - 5.0 / 6) < 1e-12 && fabs(p.t1 - 295) < 1e-9,
+          "straight 30 km: rc %d cost %.6f n %zu frac %g t1 %g optimal %d", rc, p.cost, p.n,
+          p.frac, p.t1, p.optimal);
     atc_plan_free(&p);
 
-    o.deadline = 270;      /* nine primitives reach 27 km */
-    rc = atc_plan_find(L, &s, &g, &o, NULL, NULL, &p);
-    CHECK(rc == ATC_PLAN_NONE && p.n == 0, "deadline 270 s: rc %d n %zu", rc, p.n);
+    o.deadline = 280;      /* 29.5 km takes 295 s */
+    rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
+    CHECK(rc == ATC_PLAN_NONE && p.n == 0, "deadline 280 s: rc %d n %zu", rc, p.n);
     atc_plan_free(&p);
     o.deadline = INFINITY;
 
@@ -340,13 +363,14 @@ static void test_search(const atc_lattice *L)
         gl.x += 0.6 * gsl_rng_uniform(r) - 0.3;
         gl.y += 0.6 * gsl_rng_uniform(r) - 0.3;
         field f = { gsl_rng_uniform(r), gsl_rng_uniform(r) };
-        double truth = dp_optimum(L, atc_cell_of(st.x, st.y, st.z, st.psi), &gl, &o, &f, 6);
+        atc_cost cost = { .j = bumpy, .ctx = &f };
+        double truth = dp_optimum(L, atc_cell_of(st.x, st.y, st.z, st.psi), &gl, &o, &cost, 6);
         for (int guide = 0; guide < 2; guide++) {
             o.guide = guide ? ATC_GUIDE_BOUND : ATC_GUIDE_DUBINS;
             tried++;
-            rc = atc_plan_find(L, &st, &gl, &o, bumpy, &f, &p);
+            rc = atc_plan_find(L, &st, &gl, &o, &cost, &p);
             double re = NAN;
-            if (rc == ATC_PLAN_FOUND && plan_valid(L, &p, &gl, &o, bumpy, &f, &re) &&
+            if (rc == ATC_PLAN_FOUND && plan_valid(L, &p, &gl, &o, &cost, &re) &&
                 fabs(re - p.cost) < 1e-9)
                 valid++;
             if (rc == ATC_PLAN_FOUND && p.optimal && fabs(p.cost - truth) < 1e-9)
@@ -377,13 +401,14 @@ static void test_uturn(const atc_lattice *L)
     atc_point s = { .t = 0, .x = 8, .y = -14, .z = 0.9, .psi = M_PI / 2 };
     atc_point g = { .x = 0, .y = 6, .z = 0.3, .psi = -M_PI / 2 };
     atc_plan p;
-    int rc = atc_plan_find(L, &s, &g, &o, failing, NULL, &p);
+    atc_cost fail = { .j = failing };
+    int rc = atc_plan_find(L, &s, &g, &o, &fail, &p);
     CHECK(rc == ATC_PLAN_ECOST, "failing cost: rc %d", rc);
     atc_plan_free(&p);
-    rc = atc_plan_find(L, &s, &g, &o, NULL, NULL, &p);
+    rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
     double q0[3] = { s.x, s.y, s.psi }, q1[3] = { g.x, g.y, g.psi };
     double dub = atc_dubins_length(q0, q1, ATC_TURN_RADIUS), re;
-    bool ok = rc == ATC_PLAN_FOUND && plan_valid(L, &p, &g, &o, NULL, NULL, &re);
+    bool ok = rc == ATC_PLAN_FOUND && plan_valid(L, &p, &g, &o, NULL, &re);
     CHECK(ok && p.cost >= dub - 1.0 && p.cost <= 1.15 * dub,
           "U-turn: rc %d cost %.3f (Dubins %.3f), %zu expansions, eps %.3f", rc, p.cost, dub,
           p.expansions, p.eps);
@@ -391,8 +416,14 @@ static void test_uturn(const atc_lattice *L)
            "%zu passes, eps %.3f%s\n",
            p.cost, dub, p.expansions, p.states, p.passes, p.eps, p.optimal ? " (optimal)" : "");
     atc_track t;
-    CHECK(atc_plan_track(L, &p, 1.0, "DW-0001", &t) == 0 && t.n == 1 + 30 * (p.n - 1),
-          "densified to %zu points", t.n);
+    size_t expect = p.n > 1 ? 1 + 30 * (p.n - 2) + (size_t)lround(p.frac * 30) : 1;
+    int trc = atc_plan_track(L, &p, 1.0, "DW-0001", &t);
+    CHECK(trc == 0 && t.n == expect && t.n > 0 &&
+              atc_plan_in_goal_at(t.p[t.n - 1].x, t.p[t.n - 1].y, t.p[t.n - 1].z,
+                                  t.p[t.n - 1].psi, &g, &o) &&
+              fabs(t.p[t.n - 1].t - p.t1) < 1e-9,
+          "densified to %zu points (%zu expected), ending in the box at %g", t.n, expect,
+          t.n ? t.p[t.n - 1].t : NAN);
     free(t.p);
     atc_plan_free(&p);
 }

@@ -3,9 +3,38 @@
 #ifndef RWY_ATC_H
 #define RWY_ATC_H
 
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
 #include "../src/atc/geo.h"
+#include "../src/atc/track.h"
 
 int atc_cmd_demo(int argc, char **argv);
+int atc_cmd_train(int argc, char **argv);
+
+/* Where a subcommand's tracks come from: a file (OpenSky or plain CSV,
+ * cut to the arrivals' terminal part) or, without one, synthetic
+ * demonstrations. */
+typedef struct atc_track_source {
+    const char *tracks;        /* NULL: synthetic */
+    atc_geodetic airport;
+    double cut[3];             /* radius km, ceiling km, last seconds */
+    bool strict;
+    size_t flights;            /* synthetic */
+    uint64_t seed;             /* synthetic; the caller sets it */
+} atc_track_source;
+
+void atc_source_default(atc_track_source *s);
+/* Sets the source's option key ("tracks", "airport", "cut", "strict",
+ * "flights"); 0, or -1 with what is allowed in err. */
+int atc_source_option(atc_track_source *s, const char *key, const char *arg, char *err,
+                      size_t n);
+/* Loads the tracks into *out and says what they are in what; skipped
+ * rows are reported on stderr.  Returns RWY_EXIT_OK, RWY_EXIT_USAGE (a
+ * bad file, reported) or RWY_EXIT_FAIL. */
+int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out, char *what,
+                    size_t n);
 
 /* Parses "LAT,LON,ELEV" (degrees, degrees, metres). */
 int atc_parse_airport(const char *text, atc_geodetic *g, char *err, size_t errlen);

@@ -27,31 +27,24 @@ static int set_seed(void *ctx, const char *a, char *err, size_t n)
     return rwy_parse_uint(a, 0, UINT64_MAX, &((demo_opts *)ctx)->d.seed, err, n);
 }
 
-static int set_pos(double *dst, const char *a, double lo, double hi, char *err,
-                   size_t n)
-{
-    double v;
-    if (rwy_parse_double(a, &v) != 0 || v < lo || v > hi) {
-        snprintf(err, n, "'%s' is out of range; allowed [%g, %g]", a, lo, hi);
-        return -1;
-    }
-    *dst = v;
-    return 0;
-}
-
 static int set_dt(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_pos(&((demo_opts *)ctx)->d.dt, a, 0.5, 120, err, n);
+    return rwy_parse_range(a, 0.5, 120, &((demo_opts *)ctx)->d.dt, err, n);
 }
 
 static int set_noise(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_pos(&((demo_opts *)ctx)->d.noise_km, a, 0, 1, err, n);
+    return rwy_parse_range(a, 0, 1, &((demo_opts *)ctx)->d.noise_km, err, n);
 }
 
 static int set_sep(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_pos(&((demo_opts *)ctx)->d.sep_s, a, 0, 600, err, n);
+    return rwy_parse_range(a, 0, 600, &((demo_opts *)ctx)->d.sep_s, err, n);
+}
+
+static int set_turn(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 3, 15, &((demo_opts *)ctx)->d.turn_km, err, n);
 }
 
 static int set_airport(void *ctx, const char *a, char *err, size_t n)
@@ -77,6 +70,10 @@ static const rwy_opt demo_options[] = {
       .help = "standard deviation of the lateral noise (default: 0.04 km)" },
     { .name = "sep", .arg = "S", .set = set_sep,
       .help = "landing separation the synthetic controller keeps (default: 75 s)" },
+    { .name = "turn", .arg = "KM", .set = set_turn,
+      .help = "every downwind flight turns KM north of the threshold (3 to 15), "
+              "whatever the traffic (default: the controller extends each to keep "
+              "the separation)" },
     { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
       .help = "where the runway's threshold is (default: KSEA "
               "47.4502,-122.3088,131)" },

@@ -16,6 +16,8 @@ typedef struct atc_command {
 static const atc_command atc_commands[] = {
     { .name = "demo", .run = atc_cmd_demo,
       .summary = "labelled synthetic arrival tracks of human vectoring (CSV)" },
+    { .name = "train", .run = atc_cmd_train,
+      .summary = "learn the planner's cost from demonstrations (model file)" },
 };
 #define N_ATC (sizeof atc_commands / sizeof atc_commands[0])
 

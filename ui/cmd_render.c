@@ -54,22 +54,9 @@ static int set_height(void *ctx, const char *a, char *err, size_t n)
     return set_px(&((render_opts *)ctx)->height, a, err, n);
 }
 
-/* A positive number within [lo, hi]. */
-static int set_real(double *dst, const char *a, double lo, double hi, char *err,
-                    size_t n)
-{
-    double v;
-    if (rwy_parse_double(a, &v) != 0 || v < lo || v > hi) {
-        snprintf(err, n, "'%s' is out of range; allowed [%g, %g]", a, lo, hi);
-        return -1;
-    }
-    *dst = v;
-    return 0;
-}
-
 static int set_dpi(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->dpi, a, 10, 2400, err, n);
+    return rwy_parse_range(a, 10, 2400, &((render_opts *)ctx)->dpi, err, n);
 }
 
 static int set_input(void *ctx, const char *a, char *err, size_t n)
@@ -86,12 +73,12 @@ static int set_trace(void *ctx, const char *a, char *err, size_t n)
 
 static int set_at(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->f.at, a, 0, 1e9, err, n);
+    return rwy_parse_range(a, 0, 1e9, &((render_opts *)ctx)->f.at, err, n);
 }
 
 static int set_window(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->f.window, a, 5, 3600, err, n);
+    return rwy_parse_range(a, 5, 3600, &((render_opts *)ctx)->f.window, err, n);
 }
 
 static int set_metric(void *ctx, const char *a, char *err, size_t n)
@@ -122,7 +109,7 @@ static int set_pa(void *ctx, const char *a, char *err, size_t n)
 
 static int set_bin(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->f.bin, a, 0.25, 28, err, n);
+    return rwy_parse_range(a, 0.25, 28, &((render_opts *)ctx)->f.bin, err, n);
 }
 
 static int set_bands(void *ctx, const char *a, char *err, size_t n)
@@ -144,7 +131,7 @@ static int set_bands(void *ctx, const char *a, char *err, size_t n)
 
 static int set_smooth(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->f.smooth, a, 0, 20, err, n);
+    return rwy_parse_range(a, 0, 20, &((render_opts *)ctx)->f.smooth, err, n);
 }
 
 static int set_levels(void *ctx, const char *a, char *err, size_t n)
@@ -164,7 +151,7 @@ static int set_levels(void *ctx, const char *a, char *err, size_t n)
 
 static int set_font(void *ctx, const char *a, char *err, size_t n)
 {
-    return set_real(&((render_opts *)ctx)->f.font, a, 4, 30, err, n);
+    return rwy_parse_range(a, 4, 30, &((render_opts *)ctx)->f.font, err, n);
 }
 
 static const rwy_opt render_options[] = {

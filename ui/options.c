@@ -45,6 +45,18 @@ int rwy_parse_uint(const char *text, uint64_t lo, uint64_t hi, uint64_t *out,
     return 0;
 }
 
+int rwy_parse_range(const char *text, double lo, double hi, double *out, char *err,
+                    size_t errlen)
+{
+    double v;
+    if (rwy_parse_double(text, &v) != 0 || v < lo || v > hi) {
+        snprintf(err, errlen, "'%s' is out of range; allowed [%g, %g]", text, lo, hi);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
 int rwy_parse_list(const char *text, double *v, size_t max, size_t *n,
                    char *err, size_t errlen)
 {

@@ -84,6 +84,11 @@ int rwy_setup_write_ini(FILE *f, const rwy_setup *s);
 int rwy_parse_uint(const char *text, uint64_t lo, uint64_t hi, uint64_t *out,
                    char *err, size_t errlen);
 
+/* Parses a number in [lo, hi]; 0, or -1 with "'TEXT' is out of range;
+ * allowed [LO, HI]" in err. */
+int rwy_parse_range(const char *text, double lo, double hi, double *out, char *err,
+                    size_t errlen);
+
 /* Parses "a,b,c" into at most max finite numbers; 0, or -1 with err. */
 int rwy_parse_list(const char *text, double *v, size_t max, size_t *n,
                    char *err, size_t errlen);

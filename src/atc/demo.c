@@ -18,7 +18,8 @@
 void atc_demo_default(atc_demo_opts *o)
 {
     *o = (atc_demo_opts){ .flights = 40, .seed = 1, .gap_s = 90, .mean_gap_s = 150,
-                          .sep_s = 75, .dt = 10, .noise_km = 0.04 };
+                          .sep_s = 75, .dt = 10, .noise_km = 0.04,
+                          .turn_km = NAN };
 }
 
 /* The nominal path of a flight as a function of distance flown s [km]. */
@@ -87,7 +88,9 @@ int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn)
     for (size_t i = 0; i < o->flights; i++) {
         flight *f = &fl[i];
         f->y_turn = NAN;
-        if (f->stream == ATC_DW) {
+        if (f->stream == ATC_DW && !isnan(o->turn_km)) {
+            f->y_turn = o->turn_km;
+        } else if (f->stream == ATC_DW) {
             for (double yt = 3; yt <= 15.0001; yt += 0.25) {
                 f->y_turn = yt;
                 double land = f->t0 + path_length(f) / f->v;
@@ -121,6 +124,10 @@ int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn)
         double noise = 0, rho = exp(-o->dt / 60);
         for (size_t k = 0; k < n; k++) {
             double t = fmin((double)k * o->dt, dur);
+            /* a last point hard on the one before would turn the noise
+             * into a heading: land there instead */
+            if (t < dur && t > dur - o->dt / 2)
+                t = dur;
             double x, y, z;
             path_at(f, f->v * t, &x, &y, &z);
             noise = rho * noise + sqrt(1 - rho * rho) * gsl_ran_gaussian(r, o->noise_km);

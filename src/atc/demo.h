@@ -27,6 +27,9 @@ typedef struct atc_demo_opts {
     double sep_s;        /* landing separation the controller keeps */
     double dt;           /* point spacing of the tracks [s] */
     double noise_km;     /* standard deviation of the lateral noise */
+    double turn_km;      /* every downwind flight turns here (3 to 15 km
+                            north), ignoring the traffic; NAN: the
+                            controller decides */
 } atc_demo_opts;
 
 void atc_demo_default(atc_demo_opts *o);

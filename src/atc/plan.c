@@ -24,13 +24,12 @@ void atc_plan_default(atc_plan_opts *o)
                           .guide = ATC_GUIDE_DUBINS };
 }
 
-enum { CLOSED = 1, INCONS = 2, GOAL = 4 };
+enum { CLOSED = 1, INCONS = 2 };
 
 typedef struct node {
     atc_cell c;
     uint32_t depth, parent, heap; /* heap: position + 1, 0 when not in OPEN */
-    double g;
-    float hb, hg;
+    double g, hb, hg;
     int8_t prim;
     uint8_t flags;
 } node;
@@ -39,8 +38,7 @@ typedef struct search {
     const atc_lattice *L;
     const atc_plan_opts *o;
     const atc_point *goal;
-    atc_cost_fn cost;
-    void *ctx;
+    const atc_cost *cost;
     double t0;
     int32_t iz_floor;
     node *pool;
@@ -54,7 +52,12 @@ typedef struct search {
     size_t in, icap;
     double eps;
     bool use_guide;
-    uint32_t best;                /* goal state + 1, 0 none */
+    /* the best path found: its last whole state + 1 (0 none), the
+     * primitive from there and the cost samples flown of it */
+    uint32_t best;
+    int best_prim, best_upto;
+    double best_g;
+    double z_floor;
     size_t expansions;
     struct timespec began;
 } search;
@@ -226,35 +229,32 @@ static double excess(double d, double tol)
     return fmax(fabs(d) - tol, 0);
 }
 
-/* Primitives needed to cover `need` at `per` a primitive. */
-static double steps_for(double need, double per)
-{
-    return need > 0 ? ceil(need / per - 1e-9) : 0;
-}
-
-static double bound_steps(const atc_lattice *L, atc_cell c, const atc_point *g,
-                          const atc_plan_opts *o)
+/* The least length still to fly: what the distance to the box, the
+ * height and the heading still to change take at the lattice's fastest
+ * rates (any part of a primitive moves at most a fraction of them) times
+ * the shortest primitive.  J >= 0 makes a path cost at least its length. */
+static double bound_length(const atc_lattice *L, atc_cell c, const atc_point *g,
+                           const atc_plan_opts *o)
 {
     double x, y, z, psi;
     atc_cell_centre(c, &x, &y, &z, &psi);
-    double e = hypot(excess(x - g->x, o->tol_x), excess(y - g->y, o->tol_y));
-    double nz = steps_for(excess(z - g->z, o->tol_z), L->max_dz * ATC_CELL_Z);
-    double npsi = steps_for(excess(atc_angle_diff(psi, g->psi), o->tol_psi),
-                            L->max_dpsi * ATC_PSI_BIN);
-    return fmax(steps_for(e, L->max_step_xy), fmax(nz, npsi));
+    double e = hypot(excess(x - g->x, o->tol_x), excess(y - g->y, o->tol_y)) / L->rate_xy;
+    double ez = excess(z - g->z, o->tol_z) / L->rate_z;
+    double epsi = excess(atc_angle_diff(psi, g->psi), o->tol_psi) / L->rate_psi;
+    return L->min_length * fmax(e, fmax(ez, epsi));
 }
 
 double atc_plan_h_bound(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
                         const atc_plan_opts *o)
 {
-    double n = bound_steps(L, c, goal, o);
-    if (t + n * ATC_PRIM_S > o->deadline + 1e-9)
+    double h = bound_length(L, c, goal, o);
+    if (t + h / L->min_length * ATC_PRIM_S > o->deadline + 1e-9)
         return INFINITY;
-    return n * L->min_length;
+    return h;
 }
 
 double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
-                         const atc_plan_opts *o)
+                         const atc_plan_opts *o, const atc_cost *cost)
 {
     double hb = atc_plan_h_bound(L, c, t, goal, o);
     if (isinf(hb))
@@ -264,15 +264,43 @@ double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_p
     double q0[3] = { x, y, psi }, q1[3] = { goal->x, goal->y, goal->psi };
     double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
     double climb = fabs(z - goal->z) * ATC_SPEED / 0.006;
-    return fmax(hb, fmax(d, climb));
+    double h = fmax(hb, fmax(d, climb));
+    if (cost && cost->guide) {
+        double gd = cost->guide(cost->ctx, x, y);
+        if (gd > h)
+            h = gd;
+    }
+    return h;
+}
+
+bool atc_plan_in_goal_at(double x, double y, double z, double psi, const atc_point *g,
+                         const atc_plan_opts *o)
+{
+    return fabs(x - g->x) <= o->tol_x && fabs(y - g->y) <= o->tol_y &&
+           fabs(z - g->z) <= o->tol_z && fabs(atc_angle_diff(psi, g->psi)) <= o->tol_psi;
 }
 
 bool atc_plan_in_goal(atc_cell c, const atc_point *g, const atc_plan_opts *o)
 {
     double x, y, z, psi;
     atc_cell_centre(c, &x, &y, &z, &psi);
-    return fabs(x - g->x) <= o->tol_x && fabs(y - g->y) <= o->tol_y &&
-           fabs(z - g->z) <= o->tol_z && fabs(atc_angle_diff(psi, g->psi)) <= o->tol_psi;
+    return atc_plan_in_goal_at(x, y, z, psi, g, o);
+}
+
+int atc_plan_goal_sample(const atc_lattice *L, atc_cell c, int k, double t,
+                         const atc_point *g, const atc_plan_opts *o, double z_floor)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    for (int i = 0; i < ATC_COST_SAMPLES; i++) {
+        const atc_offset *d = &L->sample[c.ipsi][k][i];
+        if (t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES > o->deadline + 1e-9)
+            return -1;
+        if (z + d->dz >= z_floor - 1e-9 &&
+            atc_plan_in_goal_at(x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi, g, o))
+            return i;
+    }
+    return -1;
 }
 
 /* ---- the search -------------------------------------------------------- */
@@ -294,59 +322,72 @@ static bool limits_hit(search *s)
            seconds_since(&s->began) > s->o->time_budget_s;
 }
 
+static int incons_add(search *s, uint32_t ci)
+{
+    if (s->in == s->icap) {
+        size_t cap = s->icap ? 2 * s->icap : 1024;
+        uint32_t *v = realloc(s->incons, cap * sizeof *v);
+        if (!v)
+            return -1;
+        s->incons = v;
+        s->icap = cap;
+    }
+    s->incons[s->in++] = ci;
+    s->pool[ci].flags |= INCONS;
+    return 0;
+}
+
 static int expand(search *s, uint32_t id)
 {
     for (int k = 0; k < ATC_NPRIM; k++) {
         const node *p = &s->pool[id];
+        double t0 = s->t0 + p->depth * ATC_PRIM_S;
+        /* reaching the goal on the way ends the path there */
+        int hit = atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor);
+        if (hit >= 0) {
+            double g;
+            if (atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g) != 0)
+                return PASS_ECOST;
+            g += p->g;
+            if (!s->best || g < s->best_g) {
+                s->best = id + 1;
+                s->best_prim = k;
+                s->best_upto = hit + 1;
+                s->best_g = g;
+            }
+            continue;
+        }
         atc_cell c = atc_lattice_next(s->L, p->c, k);
         uint32_t depth = p->depth + 1;
-        double t = s->t0 + depth * ATC_PRIM_S;
+        double t = t0 + ATC_PRIM_S;
         uint64_t key;
         if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
             continue;
-        double x, y, z, psi;
-        atc_cell_centre(c, &x, &y, &z, &psi);
-        double j = s->cost ? s->cost(s->ctx, x, y, z, psi, t) : 0;
-        if (!(j >= 0))
+        double edge;
+        if (atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge) != 0)
             return PASS_ECOST;
-        double g = p->g + s->L->prim[p->c.ipsi][k].length * (1 + j);
+        double g = p->g + edge;
         bool fresh;
         long ci = state_get(s, c, depth, key, &fresh);
         if (ci < 0)
             return PASS_ENOMEM;
         node *n = &s->pool[ci];
-        p = &s->pool[id];            /* the pool may have moved */
         if (fresh) {
-            double hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
-            n->hb = (float)hb;
+            n->hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
             n->hg = s->o->guide == ATC_GUIDE_DUBINS
-                        ? (float)atc_plan_h_dubins(s->L, c, t, s->goal, s->o)
-                        : (float)hb;
-            if (atc_plan_in_goal(c, s->goal, s->o))
-                n->flags |= GOAL;
+                        ? atc_plan_h_dubins(s->L, c, t, s->goal, s->o, s->cost)
+                        : n->hb;
         }
         if (isinf(n->hb) || !(g < n->g))
             continue;
         n->g = g;
         n->parent = id;
         n->prim = (int8_t)k;
-        if (n->flags & GOAL) {
-            if (!s->best || g < s->pool[s->best - 1].g)
-                s->best = (uint32_t)ci + 1;
-        } else if (!(n->flags & CLOSED)) {
+        if (!(n->flags & CLOSED)) {
             if (heap_push(s, (uint32_t)ci) != 0)
                 return PASS_ENOMEM;
-        } else if (!(n->flags & INCONS)) {
-            if (s->in == s->icap) {
-                size_t cap = s->icap ? 2 * s->icap : 1024;
-                uint32_t *v = realloc(s->incons, cap * sizeof *v);
-                if (!v)
-                    return PASS_ENOMEM;
-                s->incons = v;
-                s->icap = cap;
-            }
-            s->incons[s->in++] = (uint32_t)ci;
-            n->flags |= INCONS;
+        } else if (!(n->flags & INCONS) && incons_add(s, (uint32_t)ci) != 0) {
+            return PASS_ENOMEM;
         }
     }
     return PASS_DONE;
@@ -355,7 +396,7 @@ static int expand(search *s, uint32_t id)
 static int improve(search *s)
 {
     while (s->hn > 0) {
-        double best = s->best ? s->pool[s->best - 1].g : INFINITY;
+        double best = s->best ? s->best_g : INFINITY;
         if (best <= s->key[0])
             return PASS_DONE;
         if (limits_hit(s))
@@ -389,35 +430,70 @@ static int reopen(search *s)
     return 0;
 }
 
-static int path_take(search *s, atc_plan *out)
+static int path_take(search *s, const atc_point *start, atc_plan *out)
 {
-    const node *g = &s->pool[s->best - 1];
-    size_t n = g->depth + 1;
+    bool at_start = s->best_prim < 0;
+    const node *last = &s->pool[s->best - 1];
+    size_t n = last->depth + 1 + !at_start;
     out->cell = malloc(n * sizeof *out->cell);
     out->prim = malloc(n * sizeof *out->prim);
     if (!out->cell || !out->prim)
         return -1;
     uint32_t id = s->best - 1;
-    for (size_t i = n; i-- > 0;) {
+    for (size_t i = last->depth + 1; i-- > 0;) {
         const node *v = &s->pool[id];
         out->cell[i] = v->c;
         out->prim[i] = v->prim;
         id = v->parent;
     }
     out->prim[0] = -1;
+    out->frac = 1;
+    if (!at_start) {
+        /* the cell where the path meets the goal */
+        double x, y, z, psi;
+        atc_cell_centre(last->c, &x, &y, &z, &psi);
+        const atc_offset *d = &s->L->sample[last->c.ipsi][s->best_prim][s->best_upto - 1];
+        out->cell[n - 1] = atc_cell_of(x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi);
+        out->prim[n - 1] = s->best_prim;
+        out->frac = (double)s->best_upto / ATC_COST_SAMPLES;
+    }
     out->n = n;
-    out->cost = g->g;
+    out->cost = s->best_g;
+    out->t1 = start->t + ATC_PRIM_S * ((double)last->depth + (at_start ? 0 : out->frac));
+    return 0;
+}
+
+int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
+                  int upto, double *g)
+{
+    double len = L->prim[c.ipsi][k].length * upto / ATC_COST_SAMPLES;
+    if (!cost || !cost->j) {
+        *g = len;
+        return 0;
+    }
+    double x, y, z, psi, sum = 0;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    for (int i = 0; i < upto; i++) {
+        const atc_offset *d = &L->sample[c.ipsi][k][i];
+        double j = cost->j(cost->ctx, x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi,
+                           t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES);
+        if (!(j >= 0))
+            return ATC_PLAN_ECOST;
+        sum += j;
+    }
+    *g = len * (1 + sum / upto);
     return 0;
 }
 
 int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
-                  const atc_plan_opts *o, atc_cost_fn cost, void *ctx, atc_plan *out)
+                  const atc_plan_opts *o, const atc_cost *cost, atc_plan *out)
 {
     *out = (atc_plan){ .t0 = start->t };
-    search s = { .L = L, .o = o, .goal = goal, .cost = cost, .ctx = ctx, .t0 = start->t };
+    search s = { .L = L, .o = o, .goal = goal, .cost = cost, .t0 = start->t };
     clock_gettime(CLOCK_MONOTONIC, &s.began);
     double floor_km = isnan(o->z_floor) ? fmin(0, goal->z - o->tol_z) : o->z_floor;
     s.iz_floor = (int32_t)ceil(floor_km / ATC_CELL_Z - 1e-9);
+    s.z_floor = floor_km;
     atc_cell c0 = atc_cell_of(start->x, start->y, start->z, start->psi);
     uint64_t key;
     int rc = ATC_PLAN_NONE;
@@ -431,11 +507,13 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
     }
     node *n0 = &s.pool[id];
     n0->g = 0;
-    n0->hb = (float)atc_plan_h_bound(L, c0, start->t, goal, o);
-    n0->hg = o->guide == ATC_GUIDE_DUBINS ? (float)atc_plan_h_dubins(L, c0, start->t, goal, o)
+    n0->hb = atc_plan_h_bound(L, c0, start->t, goal, o);
+    n0->hg = o->guide == ATC_GUIDE_DUBINS ? atc_plan_h_dubins(L, c0, start->t, goal, o, cost)
                                           : n0->hb;
     if (atc_plan_in_goal(c0, goal, o)) {
         s.best = 1;
+        s.best_prim = -1;
+        s.best_g = 0;
         out->optimal = true;
         out->eps = 1;
     } else if (!isinf(n0->hb)) {
@@ -468,7 +546,7 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
         }
     }
     if (s.best)
-        rc = path_take(&s, out) == 0 ? ATC_PLAN_FOUND : ATC_PLAN_ENOMEM;
+        rc = path_take(&s, start, out) == 0 ? ATC_PLAN_FOUND : ATC_PLAN_ENOMEM;
 done:
     out->expansions = s.expansions;
     out->states = s.n;
@@ -501,8 +579,10 @@ int atc_plan_track(const atc_lattice *L, const atc_plan *p, double dt, const cha
     double x, y, z, psi;
     atc_cell_centre(p->cell[0], &x, &y, &z, &psi);
     out->p[out->n++] = (atc_point){ .t = p->t0, .x = x, .y = y, .z = z, .psi = psi };
-    for (size_t i = 1; i < p->n; i++)
-        out->n += atc_lattice_fly(L, p->cell[i - 1], p->prim[i], p->t0 + (double)(i - 1) * ATC_PRIM_S,
-                                  dt, out->p + out->n);
+    for (size_t i = 1; i < p->n; i++) {
+        double until = i + 1 == p->n ? p->frac * ATC_PRIM_S : ATC_PRIM_S;
+        out->n += atc_lattice_fly(L, p->cell[i - 1], p->prim[i],
+                                  p->t0 + (double)(i - 1) * ATC_PRIM_S, dt, until, out->p + out->n);
+    }
     return 0;
 }

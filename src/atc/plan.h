@@ -3,22 +3,33 @@
  *
  * From a start state (snapped to its cell) to a goal box around a final
  * state: |x - gx| <= tol_x, |y - gy| <= tol_y, |z - gz| <= tol_z,
- * |psi - gpsi| <= tol_psi, time not tested.  Time is part of a state's
+ * |psi - gpsi| <= tol_psi, time not tested.  The box is tested at every
+ * cost sample (every 5 s) along a primitive, and a path ends at the
+ * first inside: with 3 km primitives and a 1 km box, testing only their
+ * ends would make the path's length a multiple of 3 km, so a straight-in
+ * flight would have to weave to fit.  Time is part of a state's
  * identity (every primitive lasts 30 s), so a path may hold or loop to
  * meet a deadline or to keep clear of traffic.
  *
- * Edge cost = primitive length x (1 + J(child)), J >= 0 from the caller's
- * cost function at the child's cell centre and time (the learned route
- * and spacing costs; 0 gives shortest paths).
+ * Edge cost = primitive length x (1 + mean J), J >= 0 from the caller's
+ * cost function at ATC_COST_SAMPLES points along the primitive, the last
+ * the child's cell centre, each at its own time (the learned route and
+ * spacing costs; J = 0 gives shortest paths).  Sampling along, not only
+ * at the child as the reference does, makes the cost the line integral of
+ * J that training's visit counts are the gradient of, and stops a 3 km
+ * primitive from hopping over a costly cell.
  *
- * Heuristics.  `bound`: primitives still needed to bring position, height
- * and heading into the goal box, each at most the table's largest step,
- * times the shortest primitive; consistent because J >= 0.  `dubins`
+ * Heuristics.  `bound`: the length still needed to bring position,
+ * height and heading into the goal box at the lattice's fastest rates, in
+ * units of the shortest primitive; consistent because J >= 0.  `dubins`
  * (the default guide): the larger of that and the Dubins length at the
  * 4 km turn radius to the goal pose, or the horizontal distance the
  * height change needs at 6 m/s; it steers the inflated passes well but
  * ignores the goal's tolerance, so the last pass (inflation 1) always
- * uses `bound` and its path is the lattice optimum.  Both are infinite
+ * uses `bound` and its path is the lattice optimum.  The cost may add a
+ * guide of its own (an estimate of the cost to go from x, y, such as a
+ * cost-weighted distance over J's map), which the inflated passes take
+ * when larger.  Both are infinite
  * where the deadline cannot be met.
  *
  * Passes inflate the heuristic by eps0, then by eps_factor times the
@@ -52,15 +63,23 @@ typedef struct atc_plan_opts {
  * deadline; ground floor; Dubins guide. */
 void atc_plan_default(atc_plan_opts *o);
 
-/* J at a cell centre and time: >= 0, or negative / NaN for an error
- * (the search stops and returns ATC_PLAN_ECOST). */
-typedef double (*atc_cost_fn)(void *ctx, double x, double y, double z, double psi, double t);
+/* The caller's cost.  j: J at a point and time, >= 0, or negative / NaN
+ * for an error (the search stops and returns ATC_PLAN_ECOST).  guide (may
+ * be NULL): an estimated cost to go from (x, y), NAN where it has none. */
+typedef struct atc_cost {
+    double (*j)(void *ctx, double x, double y, double z, double psi, double t);
+    double (*guide)(void *ctx, double x, double y);
+    void *ctx;
+} atc_cost;
 
 typedef struct atc_plan {
-    atc_cell *cell;        /* n cells: the start's, then one per primitive */
+    atc_cell *cell;        /* n cells: the start's, then one per primitive;
+                              the last is where the goal is met */
     int *prim;             /* prim[i] leads from cell[i-1] to cell[i]; prim[0] = -1 */
     size_t n;
-    double t0;             /* the start's time; cell i is at t0 + 30 i */
+    double frac;           /* of the last primitive flown (a path ends where
+                              it meets the goal, at a cost sample) */
+    double t0, t1;         /* start and arrival; cell i < n-1 is at t0 + 30 i */
     double cost;
     double eps;            /* inflation of the last pass completed (1 = optimal) */
     bool optimal;
@@ -72,16 +91,29 @@ enum { ATC_PLAN_FOUND = 0, ATC_PLAN_NONE = 1, ATC_PLAN_ENOMEM = -1, ATC_PLAN_ECO
 /* Fills *out (free with atc_plan_free, also after ATC_PLAN_NONE, which
  * leaves n = 0).  cost may be NULL (J = 0). */
 int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
-                  const atc_plan_opts *o, atc_cost_fn cost, void *ctx, atc_plan *out);
+                  const atc_plan_opts *o, const atc_cost *cost, atc_plan *out);
+
+/* The cost of the first `upto` cost samples (ATC_COST_SAMPLES: all) of
+ * primitive k from cell c starting at time t: upto/ATC_COST_SAMPLES of its
+ * length x (1 + mean J over them).  0 and *g, or ATC_PLAN_ECOST. */
+int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
+                  int upto, double *g);
+
+/* The first cost sample of primitive k from c (started at t) inside the
+ * goal box, at or above z_floor and by the deadline; -1 when none. */
+int atc_plan_goal_sample(const atc_lattice *L, atc_cell c, int k, double t,
+                         const atc_point *g, const atc_plan_opts *o, double z_floor);
 void atc_plan_free(atc_plan *p);
 
 /* The heuristics at a cell and time, for the tests. */
 double atc_plan_h_bound(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
                         const atc_plan_opts *o);
 double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
-                         const atc_plan_opts *o);
+                         const atc_plan_opts *o, const atc_cost *cost);
 
-/* Whether a cell's centre lies in the goal box. */
+/* Whether a point, or a cell's centre, lies in the goal box. */
+bool atc_plan_in_goal_at(double x, double y, double z, double psi, const atc_point *g,
+                         const atc_plan_opts *o);
 bool atc_plan_in_goal(atc_cell c, const atc_point *goal, const atc_plan_opts *o);
 
 /* The plan flown every dt seconds (from the start's centre), as a track

@@ -1,6 +1,9 @@
 /* track.c: reading, cutting and resampling tracks. */
 #include "track.h"
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_spline.h>
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -269,4 +272,112 @@ double atc_track_length(const atc_track *t)
     for (size_t i = 1; i < t->n; i++)
         l += hypot(t->p[i].x - t->p[i - 1].x, t->p[i].y - t->p[i - 1].y);
     return l;
+}
+
+int atc_track_densify(const atc_track *in, double dt, atc_track *out)
+{
+    if (in->n < 3)
+        return atc_track_resample(in, dt, out);
+    *out = *in;
+    out->p = NULL;
+    out->n = 0;
+    size_t m = in->n;
+    double *t = malloc(m * sizeof *t), *c = malloc(m * sizeof *c);
+    gsl_spline *sp[3] = { gsl_spline_alloc(gsl_interp_cspline, m),
+                          gsl_spline_alloc(gsl_interp_cspline, m),
+                          gsl_spline_alloc(gsl_interp_cspline, m) };
+    gsl_interp_accel *acc = gsl_interp_accel_alloc();
+    int rc = -1;
+    if (!t || !c || !sp[0] || !sp[1] || !sp[2] || !acc)
+        goto done;
+    for (size_t i = 0; i < m; i++)
+        t[i] = in->p[i].t;
+    for (int k = 0; k < 3; k++) {
+        for (size_t i = 0; i < m; i++)
+            c[i] = k == 0 ? in->p[i].x : k == 1 ? in->p[i].y : in->p[i].z;
+        if (gsl_spline_init(sp[k], t, c, m) != GSL_SUCCESS)
+            goto done;
+    }
+    double t0 = t[0], t1 = t[m - 1];
+    size_t n = (size_t)floor((t1 - t0) / dt + 1e-9) + 1;
+    bool tail = t0 + (double)(n - 1) * dt < t1 - 1e-9;
+    n += tail;
+    out->p = malloc(n * sizeof *out->p);
+    if (!out->p)
+        goto done;
+    for (size_t i = 0; i < n; i++) {
+        double ti = i + 1 == n && tail ? t1 : fmin(t0 + (double)i * dt, t1);
+        double v[3], d[3];
+        for (int k = 0; k < 3; k++)
+            if (gsl_spline_eval_e(sp[k], ti, acc, &v[k]) != GSL_SUCCESS ||
+                gsl_spline_eval_deriv_e(sp[k], ti, acc, &d[k]) != GSL_SUCCESS)
+                goto done;
+        double psi = atan2(d[1], d[0]);
+        out->p[i] = (atc_point){ ti, v[0], v[1], v[2], psi < 0 ? psi + 2 * M_PI : psi };
+    }
+    out->n = n;
+    rc = 0;
+done:
+    if (rc != 0) {
+        free(out->p);
+        out->p = NULL;
+        out->n = 0;
+    }
+    for (int k = 0; k < 3; k++)
+        if (sp[k])
+            gsl_spline_free(sp[k]);
+    if (acc)
+        gsl_interp_accel_free(acc);
+    free(t);
+    free(c);
+    return rc;
+}
+
+bool atc_track_at(const atc_track *t, double time, double *x, double *y, double *z)
+{
+    if (t->n == 0 || time < t->p[0].t || time > t->p[t->n - 1].t)
+        return false;
+    size_t lo = 0, hi = t->n - 1;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (t->p[mid].t <= time)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const atc_point *a = &t->p[lo], *b = &t->p[hi];
+    double u = b->t > a->t ? (time - a->t) / (b->t - a->t) : 0;
+    *x = a->x + u * (b->x - a->x);
+    *y = a->y + u * (b->y - a->y);
+    *z = a->z + u * (b->z - a->z);
+    return true;
+}
+
+static double point_segment(double px, double py, const atc_point *a, const atc_point *b)
+{
+    double dx = b->x - a->x, dy = b->y - a->y, l2 = dx * dx + dy * dy;
+    double u = l2 > 0 ? ((px - a->x) * dx + (py - a->y) * dy) / l2 : 0;
+    u = u < 0 ? 0 : u > 1 ? 1 : u;
+    return hypot(px - (a->x + u * dx), py - (a->y + u * dy));
+}
+
+static double mean_to_polyline(const atc_track *a, const atc_track *b)
+{
+    double sum = 0;
+    for (size_t i = 0; i < a->n; i++) {
+        double best = INFINITY;
+        if (b->n == 1)
+            best = hypot(a->p[i].x - b->p[0].x, a->p[i].y - b->p[0].y);
+        for (size_t j = 1; j < b->n; j++)
+            best = fmin(best, point_segment(a->p[i].x, a->p[i].y, &b->p[j - 1], &b->p[j]));
+        sum += best;
+    }
+    return sum / (double)a->n;
+}
+
+double atc_track_gap(const atc_track *a, const atc_track *b)
+{
+    if (a->n == 0 || b->n == 0)
+        return NAN;
+    return (mean_to_polyline(a, b) + mean_to_polyline(b, a)) / 2;
 }

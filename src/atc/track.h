@@ -68,6 +68,20 @@ size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
  * from the direction of motion).  0 or -1 when out of memory. */
 int atc_track_resample(const atc_track *in, double dt, atc_track *out);
 
+/* The track at points every dt seconds along a natural cubic spline
+ * through its points (per coordinate, in time), headings from the
+ * spline's velocity; linear for fewer than 3 points.  Keeps the first
+ * and last points.  0, or -1 when out of memory or GSL fails. */
+int atc_track_densify(const atc_track *in, double dt, atc_track *out);
+
+/* The position at time t, interpolated linearly; false outside the
+ * track's time span. */
+bool atc_track_at(const atc_track *t, double time, double *x, double *y, double *z);
+
+/* Mean horizontal distance [km] from the points of a to the polyline b,
+ * and back, averaged: 0 for the same path, whatever the timing. */
+double atc_track_gap(const atc_track *a, const atc_track *b);
+
 /* Headings from the direction of motion between neighbouring points. */
 void atc_track_headings(atc_track *t);
 

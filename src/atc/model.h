@@ -1,0 +1,83 @@
+/* model.h: the learned cost the planner pays, J = J_route + J_space.
+ *
+ * J_route: one weight per cell of a coarse grid over (x, y, z, psi) at
+ * 0.25 km, 0.25 km, 0.125 km and 2 pi / 50 rad (about 0.125 rad), looked
+ * up at the nearest cell; a sparse map, and `unseen` (100) for cells it
+ * does not hold, so that the planner stays where traffic flies.
+ * J_space: for each other aircraft present at the same time,
+ * u max(L_xy - d_xy, 0) max(L_z - |dz|, 0), thresholds learned.
+ *
+ * The model file is a CSV with a versioned preamble:
+ *     # rwycap atc model 1
+ *     # grid 0.25 0.25 0.125 50
+ *     # unseen 100
+ *     # spacing 7.5 3 1            (L_xy [km], L_z [km], u)
+ *     # trained ...                (free text: what it learned from)
+ *     ix,iy,iz,ipsi,weight
+ * and one row per cell held.  Another grid or version is refused.
+ *
+ * Ownership: atc_model owns its map; atc_model_free() releases it.  The
+ * lookups only read, so threads may plan against one model at once.
+ */
+#ifndef ATC_MODEL_H
+#define ATC_MODEL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "track.h"
+
+#define ATC_MODEL_VERSION 1
+#define ATC_GRID_XY 0.25
+#define ATC_GRID_Z 0.125
+#define ATC_GRID_PSI_BINS 50
+
+typedef struct atc_model {
+    uint64_t *key;        /* packed cell + 1; 0 marks an empty slot */
+    double *w;
+    size_t n, cap;
+    double unseen;
+    double l_xy, l_z, u;
+    char trained[400];
+} atc_model;
+
+/* An empty model: unseen 100, L_xy 7.5 km, L_z 3 km, u 1. */
+void atc_model_init(atc_model *m);
+void atc_model_free(atc_model *m);
+
+/* The grid cell of a state, packed; false when outside the grid's range
+ * (+-8000 km, -64 to 64 km high). */
+bool atc_model_cell(double x, double y, double z, double psi, uint64_t *cell);
+
+/* The weight of a cell (unseen when not held). */
+double atc_model_weight(const atc_model *m, uint64_t cell);
+/* Sets a cell's weight; 0, or -1 when out of memory. */
+int atc_model_set(atc_model *m, uint64_t cell, double w);
+
+double atc_model_route(const atc_model *m, double x, double y, double z, double psi);
+
+/* J_space at (x, y, z, t) against the tracks others[0..n) (those present
+ * at t), and its derivatives by L_xy and L_z in grad (may be NULL). */
+double atc_model_space(const atc_model *m, const atc_track *const *others, size_t n,
+                       double x, double y, double z, double t, double grad[2]);
+
+/* The planner's cost (atc_cost.j) with this context; and the guide from
+ * a field of the model (atc_cost.guide, field.h), NAN without one. */
+struct atc_field;
+typedef struct atc_cost_ctx {
+    const atc_model *m;
+    const atc_track *const *others;
+    size_t n_others;
+    const struct atc_field *field;
+} atc_cost_ctx;
+double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t);
+double atc_model_guide(void *ctx, double x, double y);
+
+/* 0, or -1 on a stream error; cells in key order. */
+int atc_model_write(FILE *f, const atc_model *m);
+/* 0, or -1 with "PATH:LINE: what" in err (*m then empty). */
+int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,70 @@
+#!/bin/sh
+# test_atc.sh: the atc subcommands from the command line: demo writes
+# tracks that train reads; train writes a model file, the same for the
+# same seed, quietly with -q; a bad row is reported with its line and
+# skipped, or refused with --strict; every bad option or file exits 2
+# with one line naming it and leaves no output file.
+. "${srcdir:-.}/tests/lib.sh"
+
+"$RWYCAP" atc demo --flights 6 --seed 3 -o "$tmp/demo.csv" || fail "atc demo"
+check "demo: header and 6 flights" test "$(head -2 "$tmp/demo.csv" | tail -1)" = "id,time,lat,lon,alt" -a \
+    "$(awk -F, 'NR > 2 { print $1 }' "$tmp/demo.csv" | sort -u | wc -l)" -eq 6
+
+"$RWYCAP" atc train --tracks "$tmp/demo.csv" --epochs 2 --expansions 20000 -o "$tmp/m1.csv" \
+    2> "$tmp/err1" > "$tmp/out1" || fail "atc train"
+check "train: one progress line an epoch" test "$(grep -c '^rwycap atc train: epoch [12]/2: 6/6 planned' "$tmp/err1")" -eq 2
+check "train: nothing on stdout with -o" test ! -s "$tmp/out1"
+check "train: the model's preamble" sh -c "head -5 '$tmp/m1.csv' | grep -q '^# rwycap atc model 1$' &&
+    grep -q '^# trained $tmp/demo.csv: 6 arrivals' '$tmp/m1.csv' && grep -q '^ix,iy,iz,ipsi,weight$' '$tmp/m1.csv'"
+check "train: thousands of cells" test "$(wc -l < "$tmp/m1.csv")" -gt 1000
+"$RWYCAP" atc train --tracks "$tmp/demo.csv" --epochs 2 --expansions 20000 -q > "$tmp/m2.csv" 2> "$tmp/err2" ||
+    fail "atc train -q to stdout"
+check "train -q: silent" test ! -s "$tmp/err2"
+check "train: the same seed, the same model" cmp -s "$tmp/m1.csv" "$tmp/m2.csv"
+
+# a bad row: reported and skipped, or refused
+awk 'NR == 10 { print "DW-0001,oops,47.4,-122.3,900" } { print }' "$tmp/demo.csv" > "$tmp/bad.csv"
+"$RWYCAP" atc train --tracks "$tmp/bad.csv" --epochs 1 --expansions 20000 -q -o "$tmp/m3.csv" 2> "$tmp/err3"
+st=$?
+check "bad row skipped ($st)" test "$st" -eq 0 -a -s "$tmp/m3.csv"
+check "bad row reported with its line" grep -q "skipped $tmp/bad.csv:10: " "$tmp/err3"
+
+# expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
+# no model file or temporary left behind.
+expect_bad() {
+    pat=$1; shift
+    rm -f "$tmp/out.csv" "$tmp"/.out.csv.*
+    "$RWYCAP" atc "$@" -o "$tmp/out.csv" 2> "$tmp/err" > /dev/null
+    st=$?
+    lines=$(wc -l < "$tmp/err")
+    if [ "$st" -ne 2 ]; then fail "atc $* : exit $st, want 2"; return; fi
+    if [ "$lines" -ne 1 ]; then fail "atc $* : $lines lines on stderr"; return; fi
+    if ! grep -q -- "$pat" "$tmp/err"; then fail "atc $* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
+    if [ -e "$tmp/out.csv" ] || ls "$tmp"/.out.csv.* >/dev/null 2>&1; then
+        fail "atc $* : output file left behind"; return
+    fi
+    ok
+}
+expect_bad "train: \-\-strict.*\|train: \-\-tracks $tmp/bad.csv:10: " train --tracks "$tmp/bad.csv" --strict
+expect_bad "\-\-tracks $tmp/none.csv: No such file or directory" train --tracks "$tmp/none.csv"
+printf 'id,time,lat,lon,alt\nX,0,10,10,100\nX,10,10.01,10,100\n' > "$tmp/far.csv"
+expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival" train --tracks "$tmp/far.csv"
+printf 'a,b\n1,2\n' > "$tmp/notracks.csv"
+expect_bad "\-\-tracks $tmp/notracks.csv:1: not a track CSV" train --tracks "$tmp/notracks.csv"
+expect_bad "\-\-epochs: '0' is not an integer in \[1, 1000\]" train --epochs 0
+expect_bad "\-\-seen: '1,2' is not XY,Z,PSI" train --seen 1,2
+expect_bad "\-\-seen: '1.5,1,1' is not XY,Z,PSI" train --seen 1.5,1,1
+expect_bad "\-\-spacing: '7' is not L_XY,L_Z" train --spacing 7
+expect_bad "\-\-jitter: '1,1,5' is not XY,Z,PSI" train --jitter 1,1,5
+expect_bad "\-\-alpha: '-1' is out of range" train --alpha -1
+expect_bad "\-\-cut: '25,3' is not RADIUS,CEILING,SECONDS" train --cut 25,3
+expect_bad "\-\-airport: '100,0,0' is not LAT,LON,ELEV" train --airport 100,0,0
+expect_bad "\-\-expansions: '5' is not an integer in \[100," train --expansions 5
+expect_bad "\-\-turn: '20' is out of range; allowed \[3, 15\]" demo --turn 20
+"$RWYCAP" atc train --flights 2 --epochs 1 -o "$tmp/nodir/m.csv" > /dev/null 2> "$tmp/err"; st=$?
+check "train: -o into a missing directory exits 2 ($st), before training" test "$st" -eq 2 -a \
+    "$(cat "$tmp/err")" = "rwycap atc train: -o $tmp/nodir/m.csv: No such file or directory"
+"$RWYCAP" atc frobnicate > /dev/null 2> "$tmp/err"; st=$?
+check "atc: unknown command exits 2 ($st)" test "$st" -eq 2 -a "$(wc -l < "$tmp/err")" -eq 1
+
+finish

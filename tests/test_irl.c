@@ -1,0 +1,371 @@
+/* test_irl.c: the learned cost, its file, the guide, and training.
+ *
+ *  - spline densification: a 4 km circle sampled every 30 s comes back
+ *    through its knots, within 0.03 km of the circle and 0.02 rad of its
+ *    tangent five knots in from either end, where the natural ends' error
+ *    has faded (linear interpolation strays by the 0.28 km sagitta); position lookup and the path gap are exact on lines;
+ *  - J_space: u (L_xy - d)(L_z - |dz|) by hand at one separation, 0 beyond
+ *    either threshold, derivatives equal to central differences (1e-6);
+ *    the path gradient training uses equals the difference quotient of
+ *    the path's spacing cost (1e-6 relative);
+ *  - the route step, by hand: J += alpha (plan visits - demo visits),
+ *    clamped at 0, unseen cells starting from `unseen`;
+ *  - the model file: written and read back exactly; a file without the
+ *    preamble, another version, another grid, a duplicate or negative or
+ *    fractional cell each refused with its line;
+ *  - the guide: with every weight 0, between the distance to the goal box
+ *    and 8.3% more (plus a cell), 0 in the box, NAN off the grid;
+ *  - training on 12 demonstrations, 3 epochs: every flight planned in
+ *    every epoch, mean gap under 0.5 km, the same model byte for byte
+ *    from the same seed, and a model read back plans the same path.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../src/atc/demo.h"
+#include "../src/atc/field.h"
+#include "../src/atc/fleet.h"
+#include "../src/atc/irl.h"
+#include "../src/atc/lattice.h"
+#include "../src/atc/model.h"
+#include "../src/rng.h"
+#include "testlib.h"
+
+static atc_track line_track(double x0, double y0, double x1, double y1, size_t n, double t0)
+{
+    atc_track t = { .n = n };
+    t.p = malloc(n * sizeof *t.p);
+    for (size_t i = 0; i < n; i++) {
+        double u = (double)i / (double)(n - 1);
+        t.p[i] = (atc_point){ t0 + 10.0 * (double)i, x0 + u * (x1 - x0), y0 + u * (y1 - y0), 1, 0 };
+    }
+    atc_track_headings(&t);
+    return t;
+}
+
+static void test_tracks(void)
+{
+    /* 4 km circle at 0.1 km/s: 0.75 rad between 30 s samples */
+    atc_track c = { .n = 21 };
+    c.p = malloc(c.n * sizeof *c.p);
+    for (size_t i = 0; i < c.n; i++) {
+        double th = 0.025 * 30.0 * (double)i;
+        c.p[i] = (atc_point){ 30.0 * (double)i, 4 * cos(th), 4 * sin(th), 0.5, 0 };
+    }
+    atc_track d, lin;
+    int rc = atc_track_densify(&c, 1, &d);
+    CHECK(rc == 0 && d.n == 601, "densified to %zu", d.n);
+    rc = atc_track_resample(&c, 1, &lin);
+    CHECK(rc == 0, "resampled");
+    double worst = 0, worst_psi = 0, worst_lin = 0;
+    for (size_t i = 150; i + 150 < d.n; i++) {
+        double th = 0.025 * d.p[i].t;
+        worst = fmax(worst, fabs(hypot(d.p[i].x, d.p[i].y) - 4));
+        worst_psi = fmax(worst_psi, fabs(atc_angle_diff(d.p[i].psi, th + M_PI / 2)));
+        worst_lin = fmax(worst_lin, fabs(hypot(lin.p[i].x, lin.p[i].y) - 4));
+    }
+    CHECK(worst < 0.03 && worst_psi < 0.02 && worst_lin > 0.2,
+          "spline off the circle by %.4f km, %.4f rad (linear %.3f km)", worst, worst_psi,
+          worst_lin);
+    CHECK(fabs(d.p[30].x - c.p[1].x) < 1e-12 && fabs(d.p[30].y - c.p[1].y) < 1e-12,
+          "through the knots");
+    free(c.p);
+    free(d.p);
+    free(lin.p);
+
+    atc_track a = line_track(0, 0, 10, 0, 11, 0), b = line_track(0, 1, 10, 1, 6, 0);
+    double x, y, z;
+    CHECK(atc_track_at(&a, 25, &x, &y, &z) && fabs(x - 2.5) < 1e-12 && !atc_track_at(&a, 101, &x, &y, &z) &&
+              !atc_track_at(&a, -1, &x, &y, &z),
+          "position at a time");
+    CHECK(fabs(atc_track_gap(&a, &b) - 1) < 1e-12 && atc_track_gap(&a, &a) == 0, "gap %g",
+          atc_track_gap(&a, &b));
+    free(a.p);
+    free(b.p);
+}
+
+static double path_space_cost(const atc_model *m, const atc_track *t,
+                              const atc_track *const *o, size_t n)
+{
+    double c = 0;
+    for (size_t i = 1; i < t->n; i++) {
+        const atc_point *a = &t->p[i - 1], *b = &t->p[i];
+        double ds = sqrt((b->x - a->x) * (b->x - a->x) + (b->y - a->y) * (b->y - a->y) +
+                         (b->z - a->z) * (b->z - a->z));
+        c += ds * atc_model_space(m, o, n, b->x, b->y, b->z, b->t, NULL);
+    }
+    return c;
+}
+
+static void test_space(void)
+{
+    atc_model m;
+    atc_model_init(&m);
+    atc_track other = line_track(0, 0, 10, 0, 11, 0);
+    const atc_track *o[1] = { &other };
+    double g[2];
+    double j = atc_model_space(&m, o, 1, 5, 2.5, 2, 50, g);   /* d 2.5, dz 1 */
+    CHECK(fabs(j - 5 * 2) < 1e-12 && fabs(g[0] - 2) < 1e-12 && fabs(g[1] - 5) < 1e-12,
+          "J_space %g, grad %g %g", j, g[0], g[1]);
+    CHECK(atc_model_space(&m, o, 1, 5, 7.6, 1, 50, NULL) == 0 &&
+              atc_model_space(&m, o, 1, 5, 1, 4.1, 50, NULL) == 0 &&
+              atc_model_space(&m, o, 1, 5, 1, 1, 150, NULL) == 0,
+          "zero beyond the thresholds and outside the other's time");
+    double h = 1e-6, worst = 0;
+    for (int k = 0; k < 2; k++) {
+        double *l = k ? &m.l_z : &m.l_xy, keep = *l;
+        atc_model_space(&m, o, 1, 4, 3, 2.2, 40, g);
+        *l = keep + h;
+        double up = atc_model_space(&m, o, 1, 4, 3, 2.2, 40, NULL);
+        *l = keep - h;
+        double dn = atc_model_space(&m, o, 1, 4, 3, 2.2, 40, NULL);
+        *l = keep;
+        worst = fmax(worst, fabs((up - dn) / (2 * h) - g[k]));
+    }
+    CHECK(worst < 1e-6, "dJ/dL off by %g", worst);
+    /* a crossing path's gradient */
+    atc_track p = line_track(5, -6, 5, 6, 25, 0);
+    for (size_t i = 0; i < p.n; i++)
+        p.p[i].z = 1 + 0.05 * (double)i;
+    atc_irl_space_grad(&m, &p, o, 1, g);
+    double worst_rel = 0;
+    for (int k = 0; k < 2; k++) {
+        double *l = k ? &m.l_z : &m.l_xy, keep = *l;
+        *l = keep + h;
+        double up = path_space_cost(&m, &p, o, 1);
+        *l = keep - h;
+        double dn = path_space_cost(&m, &p, o, 1);
+        *l = keep;
+        worst_rel = fmax(worst_rel, fabs((up - dn) / (2 * h) - g[k]) / fabs(g[k]));
+    }
+    CHECK(g[0] > 0 && g[1] > 0 && worst_rel < 1e-6, "path gradient %g %g, off by %g", g[0],
+          g[1], worst_rel);
+    free(p.p);
+    free(other.p);
+    atc_model_free(&m);
+}
+
+static uint64_t cell_at(double x, double y, double z, double psi)
+{
+    uint64_t c = 0;
+    atc_model_cell(x, y, z, psi, &c);
+    return c;
+}
+
+static void test_route_step(void)
+{
+    atc_model m;
+    atc_model_init(&m);
+    /* cells A (0,0), B (1,0), C (2,0), D (3,0) at z 1, heading 0 */
+    uint64_t A = cell_at(0, 0, 1, 0), B = cell_at(1, 0, 1, 0), C = cell_at(2, 0, 1, 0),
+             D = cell_at(3, 0, 1, 0);
+    atc_model_set(&m, A, 0);
+    atc_model_set(&m, B, 5);
+    atc_model_set(&m, C, 0);
+    atc_point pp[] = { { 0, 0, 0, 1, 0 }, { 1, 0.05, 0, 1, 0 }, { 2, -0.05, 0.05, 1, 0 },
+                       { 3, 1, 0, 1, 0 }, { 4, 3, 0, 1, 0 } };
+    atc_point dp[] = { { 0, 1, 0, 1, 0 }, { 1, 1.1, 0, 1, 0 }, { 2, 2, 0, 1, 0 },
+                       { 3, 2, 0.1, 1, 0 } };
+    atc_track plan = { .p = pp, .n = 5 }, demo = { .p = dp, .n = 4 };
+    atc_train_opts o;
+    atc_train_default(&o);
+    CHECK(atc_irl_route_step(&m, &plan, &demo, 10, &o, NULL) == 0, "step");
+    double a = atc_model_weight(&m, A), b = atc_model_weight(&m, B), c = atc_model_weight(&m, C),
+           d = atc_model_weight(&m, D);
+    CHECK(a == 30 && b == 0 && c == 0 && d == 110, "A %g (30) B %g (0) C %g (0) D %g (110)", a, b,
+          c, d);
+    CHECK(m.n == 4 && atc_model_route(&m, 0.1, 0.1, 1.05, 0.05) == 30 &&
+              atc_model_route(&m, 50, 50, 1, 0) == 100,
+          "nearest cell; unseen elsewhere");
+    atc_model_free(&m);
+}
+
+static const char *write_tmp(const char *name, const char *text)
+{
+    static char path[96];
+    snprintf(path, sizeof path, "/tmp/rwycap-irl-%d-%s", (int)getpid(), name);
+    FILE *f = fopen(path, "w");
+    fputs(text, f);
+    fclose(f);
+    return path;
+}
+
+static void test_file(void)
+{
+    atc_model m, back;
+    atc_model_init(&m);
+    m.l_xy = 6.25;
+    m.l_z = 1.0 / 3;
+    m.unseen = 80;
+    snprintf(m.trained, sizeof m.trained, "a test");
+    for (int i = 0; i < 500; i++)
+        atc_model_set(&m, cell_at(0.25 * (i % 37) - 3, 0.25 * (i / 37), 0.125 * (i % 5),
+                                  0.3 * (i % 11)),
+                      M_PI * i / 7);
+    char path[96], err[256];
+    snprintf(path, sizeof path, "/tmp/rwycap-irl-%d-model.csv", (int)getpid());
+    FILE *f = fopen(path, "w");
+    CHECK(atc_model_write(f, &m) == 0, "written");
+    fclose(f);
+    CHECK(atc_model_read(path, &back, err, sizeof err) == 0, "read: %s", err);
+    int diff = back.n != m.n || back.l_xy != m.l_xy || back.l_z != m.l_z ||
+               back.unseen != m.unseen || strcmp(back.trained, m.trained) != 0;
+    for (size_t i = 0; i < m.cap; i++)
+        if (m.key[i])
+            diff += atc_model_weight(&back, m.key[i] - 1) != m.w[i];
+    CHECK(diff == 0, "%d differences after the round trip", diff);
+    atc_model_free(&back);
+    atc_model_free(&m);
+    unlink(path);
+
+    static const struct {
+        const char *name, *text, *want;
+    } bad[] = {
+        { "plain", "ix,iy,iz,ipsi,weight\n1,2,3,4,5\n", ":1: not an rwycap atc model" },
+        { "version", "# rwycap atc model 2\n# grid 0.25 0.25 0.125 50\n", ":1: model version 2" },
+        { "grid", "# rwycap atc model 1\n# grid 0.5 0.5 0.125 50\n# unseen 100\n",
+          ":2: grid '0.5 0.5 0.125 50'" },
+        { "lacks", "# rwycap atc model 1\n# grid 0.25 0.25 0.125 50\nix,iy,iz,ipsi,weight\n",
+          "lacks its unseen line" },
+        { "twice",
+          "# rwycap atc model 1\n# grid 0.25 0.25 0.125 50\n# unseen 100\n# spacing 7.5 3 1\n"
+          "ix,iy,iz,ipsi,weight\n1,2,3,4,5\n1,2,3,4,6\n",
+          ":7: cell 1,2,3,4 given twice" },
+        { "negative",
+          "# rwycap atc model 1\n# grid 0.25 0.25 0.125 50\n# unseen 100\n# spacing 7.5 3 1\n"
+          "ix,iy,iz,ipsi,weight\n1,2,3,4,-5\n",
+          ":6: weight below 0" },
+        { "fraction",
+          "# rwycap atc model 1\n# grid 0.25 0.25 0.125 50\n# unseen 100\n# spacing 7.5 3 1\n"
+          "ix,iy,iz,ipsi,weight\n1.5,2,3,4,5\n",
+          ":6: ix '1.5' is not an integer" },
+        { "header",
+          "# rwycap atc model 1\n# grid 0.25 0.25 0.125 50\n# unseen 100\n# spacing 7.5 3 1\n"
+          "x,y,z,psi,w\n",
+          ":5: the header must be ix,iy,iz,ipsi,weight" },
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        const char *p = write_tmp(bad[i].name, bad[i].text);
+        int rc = atc_model_read(p, &back, err, sizeof err);
+        CHECK(rc == -1 && strstr(err, bad[i].want) && strstr(err, p) && back.n == 0,
+              "%s: rc %d '%s'", bad[i].name, rc, err);
+        unlink(p);
+    }
+}
+
+static void test_field(void)
+{
+    atc_model m;
+    atc_model_init(&m);
+    m.unseen = 0;
+    atc_plan_opts o;
+    atc_plan_default(&o);
+    atc_point s = { .x = 10, .y = -5 }, g = { .x = 0, .y = 0 };
+    atc_field f;
+    int rc = atc_field_build(&f, &m, &s, &g, &o, 5);
+    CHECK(rc == 0, "built");
+    int bad = 0;
+    for (int i = 0; i < 400; i++) {
+        double x = -4 + 0.037 * i, y = -9 + 0.031 * i;
+        double e = hypot(fmax(fabs(x) - 0.5, 0), fmax(fabs(y) - 0.5, 0));
+        double h = atc_field_at(&f, x, y);
+        bad += !(h >= e - ATC_GRID_XY && h <= 1.083 * e + ATC_GRID_XY);
+    }
+    CHECK(bad == 0, "%d guides off the distance", bad);
+    CHECK(atc_field_at(&f, 0.2, -0.3) == 0 && isnan(atc_field_at(&f, 40, 0)), "box and outside");
+    atc_field_free(&f);
+    atc_model_free(&m);
+}
+
+static void on_epoch(void *ctx, const atc_epoch_report *r)
+{
+    int *ok = ctx;
+    *ok &= r->planned == r->flights && r->mean_gap_km < 0.5 && r->l_xy >= 0 && r->l_z >= 0;
+    printf("# epoch %zu: %zu/%zu planned, gap %.3f km, L_xy %.3f L_z %.3f, %zu expansions, "
+           "%.2f s\n",
+           r->epoch, r->planned, r->flights, r->mean_gap_km, r->l_xy, r->l_z, r->expansions,
+           r->seconds);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *s = calloc((size_t)n + 1, 1);
+    if (fread(s, 1, (size_t)n, f) != (size_t)n)
+        s[0] = 0;
+    fclose(f);
+    return s;
+}
+
+static void test_train(void)
+{
+    atc_demo_opts d;
+    atc_demo_default(&d);
+    d.flights = 12;
+    atc_tracks demos;
+    CHECK(atc_demo_generate(&d, &demos, NULL) == 0, "demos");
+    atc_train_opts o;
+    atc_train_default(&o);
+    o.epochs = 3;
+    o.plan.max_expansions = 20000;
+    char path[2][96], err[256];
+    for (int run = 0; run < 2; run++) {
+        atc_model m;
+        atc_model_init(&m);
+        int ok = 1;
+        CHECK(atc_train(&m, &demos, &o, on_epoch, &ok, err, sizeof err) == 0, "%s", err);
+        CHECK(ok, "run %d: an epoch left flights unplanned or the gap over 0.5 km", run);
+        snprintf(path[run], sizeof path[run], "/tmp/rwycap-irl-%d-trained%d.csv", (int)getpid(),
+                 run);
+        FILE *f = fopen(path[run], "w");
+        atc_model_write(f, &m);
+        fclose(f);
+        atc_model_free(&m);
+    }
+    char *a = slurp(path[0]), *b = slurp(path[1]);
+    CHECK(a && b && strcmp(a, b) == 0, "the same seed trains the same model");
+    free(a);
+    free(b);
+    /* a model read back plans what the trained one did */
+    atc_model m;
+    CHECK(atc_model_read(path[0], &m, err, sizeof err) == 0, "%s", err);
+    atc_lattice *L = malloc(sizeof *L);
+    atc_lattice_init(L);
+    atc_track ex, p1, p2;
+    atc_track_densify(&demos.v[0], 1, &ex);
+    atc_plan i1, i2;
+    int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p1, &i1);
+    int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p2, &i2);
+    CHECK(r1 == 0 && r2 == 0 && i1.cost == i2.cost && p1.n == p2.n &&
+              atc_track_gap(&p1, &ex) < 0.5,
+          "plans from the read model: %d %d, cost %g %g, gap %g", r1, r2, i1.cost, i2.cost,
+          r1 == 0 ? atc_track_gap(&p1, &ex) : NAN);
+    free(p1.p);
+    free(p2.p);
+    free(ex.p);
+    free(L);
+    atc_model_free(&m);
+    atc_tracks_free(&demos);
+    unlink(path[0]);
+    unlink(path[1]);
+}
+
+int main(void)
+{
+    rwy_lib_init();
+    test_tracks();
+    test_space();
+    test_route_step();
+    test_file();
+    test_field();
+    test_train();
+    return tl_done();
+}
