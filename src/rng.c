@@ -11,7 +11,7 @@ void rwy_lib_init(void)
     gsl_set_error_handler_off();
 }
 
-static uint64_t splitmix64(uint64_t x)
+uint64_t rwy_splitmix64(uint64_t x)
 {
     x += 0x9e3779b97f4a7c15ULL;
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -33,14 +33,14 @@ static uint32_t fmix32(uint32_t h)
 
 unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src)
 {
-    uint32_t base = (uint32_t)splitmix64(seed);
+    uint32_t base = (uint32_t)rwy_splitmix64(seed);
     uint32_t k = (uint32_t)(rep * RWY_RNG_NSTREAMS + (uint64_t)src);
     return fmix32(base + k);
 }
 
 unsigned long rwy_rng_seed32_design(uint64_t seed)
 {
-    return fmix32((uint32_t)splitmix64(seed) + 0xffffffffU);
+    return fmix32((uint32_t)rwy_splitmix64(seed) + 0xffffffffU);
 }
 
 gsl_rng *rwy_rng_new(void)

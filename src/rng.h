@@ -39,6 +39,10 @@ unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src);
  * replications of the same seed. */
 unsigned long rwy_rng_seed32_design(uint64_t seed);
 
+/* SplitMix64's finaliser: a well-mixed 64-bit hash of x (seeds, and the
+ * hash tables of the planner and the route map). */
+uint64_t rwy_splitmix64(uint64_t x);
+
 /* Allocates one MT19937 generator; NULL when out of memory. */
 gsl_rng *rwy_rng_new(void);
 

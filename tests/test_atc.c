@@ -52,22 +52,12 @@ static void test_geo(void)
           "curvature drop %.9f for %.6f km north", surf.u, surf.n);
 }
 
-static const char *write_tmp(const char *name, const char *text)
-{
-    static char path[96];
-    snprintf(path, sizeof path, "/tmp/rwycap-atc-%d-%s", (int)getpid(), name);
-    FILE *f = fopen(path, "w");
-    fputs(text, f);
-    fclose(f);
-    return path;
-}
-
 static void test_read(void)
 {
     char err[256];
     atc_tracks t;
     atc_read_report rep;
-    const char *plain = write_tmp("plain.csv",
+    const char *plain = tl_write_tmp("plain.csv",
         "id,time,lat,lon,alt\n"
         "A1,10,47.5,-122.3,1000\n"
         "A1,0,47.51,-122.3,1100\n"
@@ -88,7 +78,7 @@ static void test_read(void)
     atc_tracks_free(&t);
     CHECK(atc_tracks_read(plain, ksea, true, &t, &rep, err, sizeof err) == -1 &&
               strstr(err, ":5: no valid latitude"), "strict: '%s'", err);
-    const char *sky = write_tmp("sky.csv",
+    const char *sky = tl_write_tmp("sky.csv",
         "time,icao24,lat,lon,velocity,heading,vertrate,callsign,onground,alert,spi,"
         "squawk,baroaltitude,geoaltitude,lastposupdate,lastcontact\n"
         "100,abc123,47.5,-122.3,80,180,-5,XYZ1,False,False,False,1200,1500,,100,100\n"
@@ -100,7 +90,7 @@ static void test_read(void)
           "OpenSky: baro when geo is missing, geo preferred (%g %g)",
           t.n ? t.v[0].p[0].z : NAN, t.n ? t.v[0].p[1].z : NAN);
     atc_tracks_free(&t);
-    const char *bad = write_tmp("bad.csv", "a,b,c\n1,2,3\n");
+    const char *bad = tl_write_tmp("bad.csv", "a,b,c\n1,2,3\n");
     CHECK(atc_tracks_read(bad, ksea, false, &t, &rep, err, sizeof err) == -1 &&
               strstr(err, ":1: not a track CSV"), "bad header: '%s'", err);
     unlink(plain);

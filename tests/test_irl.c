@@ -183,16 +183,6 @@ static void test_route_step(void)
     atc_model_free(&m);
 }
 
-static const char *write_tmp(const char *name, const char *text)
-{
-    static char path[96];
-    snprintf(path, sizeof path, "/tmp/rwycap-irl-%d-%s", (int)getpid(), name);
-    FILE *f = fopen(path, "w");
-    fputs(text, f);
-    fclose(f);
-    return path;
-}
-
 static void test_file(void)
 {
     atc_model m, back;
@@ -248,7 +238,7 @@ static void test_file(void)
           ":5: the header must be ix,iy,iz,ipsi,weight" },
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        const char *p = write_tmp(bad[i].name, bad[i].text);
+        const char *p = tl_write_tmp(bad[i].name, bad[i].text);
         int rc = atc_model_read(p, &back, err, sizeof err);
         CHECK(rc == -1 && strstr(err, bad[i].want) && strstr(err, p) && back.n == 0,
               "%s: rc %d '%s'", bad[i].name, rc, err);

@@ -374,21 +374,11 @@ static void test_fits(void)
 
 /* ---- the reader ----------------------------------------------------------------- */
 
-static const char *write_tmp(const char *text)
-{
-    static char path[64];
-    snprintf(path, sizeof path, "/tmp/rwycap-test-%d.csv", (int)getpid());
-    FILE *f = fopen(path, "w");
-    fputs(text, f);
-    fclose(f);
-    return path;
-}
-
 static void expect_read_error(const char *text, const char *want)
 {
     rwy_samples s = { .tsep = 64 };
     char err[512] = "";
-    const char *p = write_tmp(text);
+    const char *p = tl_write_tmp("samples.csv", text);
     CHECK(rwy_samples_read(&s, p, err, sizeof err) == -1 && strstr(err, want) &&
               s.n == 0, "reading should fail with '%s', got '%s'", want, err);
     rwy_samples_free(&s);
@@ -405,7 +395,7 @@ static void test_reader(void)
         "0,0,10,20,datalink,0.9,31,,\n";
     rwy_samples s = { .tsep = 64 };
     char err[512];
-    const char *p = write_tmp(good);
+    const char *p = tl_write_tmp("samples.csv", good);
     CHECK(rwy_samples_read(&s, p, err, sizeof err) == 0, "%s", err);
     CHECK(s.n == 2 && s.tsep == 70 && s.ideal && s.v[0].hold == 12.5 &&
               s.v[1].mode == RWY_MODE_DATALINK && s.v[1].pa == 0.9 &&

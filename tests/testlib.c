@@ -6,6 +6,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 static int n_checks, n_failed;
 
@@ -156,4 +157,16 @@ size_t tl_finite(const double *x, size_t n, double *out)
         if (isfinite(x[i]))
             out[k++] = x[i];
     return k;
+}
+
+const char *tl_write_tmp(const char *name, const char *text)
+{
+    static char path[128];
+    snprintf(path, sizeof path, "/tmp/rwycap-test-%d-%s", (int)getpid(), name);
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+    return path;
 }

@@ -28,6 +28,9 @@ double tl_chisq(const double *x, size_t n,
 /* Welch's two-sample t test of equal means: two-sided p-value. */
 double tl_welch(const double *a, size_t na, const double *b, size_t nb,
                 double *t);
+/* Writes text to /tmp/rwycap-test-PID-NAME and returns that path (a
+ * static buffer, overwritten by the next call). */
+const char *tl_write_tmp(const char *name, const char *text);
 double tl_mean(const double *x, size_t n);
 double tl_var(const double *x, size_t n);
 /* Copies the finite values of x into out; returns how many. */

@@ -6,8 +6,9 @@
  * heading; unseen where it holds none lower); Dijkstra over the eight
  * neighbours from the cells of the goal's horizontal box gives each cell
  * the cheapest weighted distance to the goal.  Heading and height are
- * ignored and the grid's 8 directions overstate diagonal-free distances
- * by up to 8%, so it is a guide for the inflated passes, not a bound.
+ * ignored and steps in the grid's 8 directions overstate straight
+ * distances by up to 8%, so it is a guide for the inflated passes, not a
+ * bound.
  *
  * Ownership: atc_field owns its grid; atc_field_free() releases it.
  */

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../csv.h"
+#include "../rng.h"
 #include "../params.h"
 #include "field.h"
 
@@ -53,19 +54,10 @@ bool atc_model_cell(double x, double y, double z, double psi, uint64_t *cell)
                 b < 0 ? b + ATC_GRID_PSI_BINS : b, cell);
 }
 
-static uint64_t mix(uint64_t k)
-{
-    k ^= k >> 31;
-    k *= 0x7fb5d329728ea185ULL;
-    k ^= k >> 27;
-    k *= 0x81dadef4bc2dd44dULL;
-    return k ^ (k >> 33);
-}
-
 /* The slot of a cell: where it is, or the empty one it would go to. */
 static size_t slot(const atc_model *m, uint64_t cell)
 {
-    size_t h = mix(cell) & (m->cap - 1);
+    size_t h = rwy_splitmix64(cell) & (m->cap - 1);
     while (m->key[h] && m->key[h] != cell + 1)
         h = (h + 1) & (m->cap - 1);
     return h;

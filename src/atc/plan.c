@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../rng.h"
 #include "dubins.h"
 
 void atc_plan_default(atc_plan_opts *o)
@@ -74,15 +75,6 @@ static bool pack(atc_cell c, uint32_t depth, uint64_t *k)
     return true;
 }
 
-static uint64_t mix(uint64_t k)
-{
-    k ^= k >> 30;
-    k *= 0xbf58476d1ce4e5b9ULL;
-    k ^= k >> 27;
-    k *= 0x94d049bb133111ebULL;
-    return k ^ (k >> 31);
-}
-
 static uint64_t node_key(const node *n)
 {
     uint64_t k = 0;
@@ -97,7 +89,7 @@ static int table_grow(search *s)
     if (!t)
         return -1;
     for (size_t i = 0; i < s->n; i++) {
-        size_t h = mix(node_key(&s->pool[i])) & (cap - 1);
+        size_t h = rwy_splitmix64(node_key(&s->pool[i])) & (cap - 1);
         while (t[h])
             h = (h + 1) & (cap - 1);
         t[h] = (uint32_t)i + 1;
@@ -114,7 +106,7 @@ static long state_get(search *s, atc_cell c, uint32_t depth, uint64_t k, bool *f
 {
     if (2 * (s->n + 1) > s->tcap && table_grow(s) != 0)
         return -1;
-    size_t h = mix(k) & (s->tcap - 1);
+    size_t h = rwy_splitmix64(k) & (s->tcap - 1);
     while (s->table[h]) {
         node *n = &s->pool[s->table[h] - 1];
         if (n->depth == depth && n->c.ix == c.ix && n->c.iy == c.iy && n->c.iz == c.iz &&
