@@ -141,10 +141,10 @@ typedef struct trainer {
 
 static void trainer_free(trainer *t)
 {
-    atc_tracks_free(&t->expert);
     if (t->plan)
         for (size_t i = 0; i < t->expert.n; i++)
             free(t->plan[i].p);
+    atc_tracks_free(&t->expert);
     free(t->plan);
     free(t->order);
     free(t->group);
