@@ -17,9 +17,18 @@
  *    and 8.3% more (plus a cell), 0 in the box, NAN off the grid;
  *  - training on 12 demonstrations, 3 epochs: every flight planned in
  *    every epoch, mean gap under 0.5 km, the same model byte for byte
- *    from the same seed, and a model read back plans the same path.
+ *    from the same seed, and a model read back plans the same path;
+ *  - learning a known cost (seed 1): eight flights planned on a cost that
+ *    makes a 4 km disc 21 times dearer are the demonstrations; the mean
+ *    excess known cost of the learner's plans falls from the untrained
+ *    model's to under half of it after 8 epochs, and is lower over epochs
+ *    5-8 than over 1-4 (measured 57.7 km untrained, 10.2 after 8; seeds
+ *    2-4 end at 5.9, 18.5, 18.1): with 20 a km inside the disc, where no
+ *    demonstration flies, that is 2.9 km of each plan inside it before
+ *    and 0.5 km after.
  */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -348,6 +357,114 @@ static void test_train(void)
     unlink(path[1]);
 }
 
+/* ---- learning a known cost ------------------------------------------------- */
+
+/* The truth: a 4 km disc centred 15 km along the way costs 20 a km. */
+static double known(void *ctx, double x, double y, double z, double psi, double t)
+{
+    (void)ctx, (void)z, (void)psi, (void)t;
+    return hypot(x - 15, y) < 4 ? 20 : 0;
+}
+
+static double cost_known(const atc_track *t)
+{
+    double c = 0;
+    for (size_t i = 1; i < t->n; i++)
+        c += hypot(t->p[i].x - t->p[i - 1].x, t->p[i].y - t->p[i - 1].y) *
+             (1 + known(NULL, t->p[i].x, t->p[i].y, t->p[i].z, t->p[i].psi, t->p[i].t));
+    return c;
+}
+
+typedef struct learning {
+    const atc_lattice *L;
+    const atc_tracks *demos;
+    const atc_train_opts *o;
+    double gap[16];            /* per epoch: mean known-cost gap, plan - demo */
+    int failed;
+} learning;
+
+static double known_gap(learning *k, const atc_model *m)
+{
+    double sum = 0;
+    for (size_t i = 0; i < k->demos->n; i++) {
+        atc_track ex, out;
+        atc_plan info;
+        atc_track_densify(&k->demos->v[i], 1, &ex);
+        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 1, &out, &info) == ATC_PLAN_FOUND)
+            sum += cost_known(&out) - cost_known(&ex);
+        else
+            k->failed++;
+        free(ex.p);
+        free(out.p);
+    }
+    return sum / (double)k->demos->n;
+}
+
+static void on_learning(void *ctx, const atc_epoch_report *r)
+{
+    learning *k = ctx;
+    if (r->epoch < 16)
+        k->gap[r->epoch] = known_gap(k, r->model);
+}
+
+static void test_known_cost(void)
+{
+    atc_lattice *L = malloc(sizeof *L);
+    atc_lattice_init(L);
+    atc_plan_opts po;
+    atc_plan_default(&po);
+    po.time_budget_s = 0;
+    po.max_expansions = 200000;
+    atc_cost truth = { .j = known };
+    /* eight demonstrations from y = -2 .. 2 eastwards, planned on the
+     * truth, in separate time windows */
+    atc_tracks demos = { calloc(8, sizeof(atc_track)), 0 };
+    int made = 0;
+    for (int i = 0; i < 8; i++) {
+        double y = -2 + 4.0 * i / 7;
+        atc_point s = { .t = 1000.0 * i, .x = 0, .y = y, .z = 1, .psi = 0 };
+        atc_point g = { .x = 30, .y = y, .z = 1, .psi = 0 };
+        atc_plan p;
+        char id[16];
+        snprintf(id, sizeof id, "X-%d", i);
+        made += atc_plan_find(L, &s, &g, &po, &truth, &p) == ATC_PLAN_FOUND &&
+                atc_plan_track(L, &p, 1, id, &demos.v[demos.n++]) == 0;
+        atc_plan_free(&p);
+    }
+    CHECK(made == 8, "%d of 8 demonstrations planned on the known cost", made);
+    atc_train_opts o;
+    atc_train_default(&o);
+    o.rate = 0;               /* no traffic: the route weights alone */
+    o.epochs = 8;
+    o.plan.max_expansions = 30000;
+    learning k = { .L = L, .demos = &demos, .o = &o };
+    atc_model m;
+    char err[256];
+    /* the seeded, untrained model */
+    atc_train_opts o0 = o;
+    o0.epochs = 0;
+    atc_model_init(&m);
+    atc_train(&m, &demos, &o0, NULL, NULL, err, sizeof err);
+    k.gap[0] = known_gap(&k, &m);
+    atc_model_free(&m);
+    atc_model_init(&m);
+    CHECK(atc_train(&m, &demos, &o, on_learning, &k, err, sizeof err) == 0, "%s", err);
+    double early = (k.gap[1] + k.gap[2] + k.gap[3] + k.gap[4]) / 4;
+    double late = (k.gap[5] + k.gap[6] + k.gap[7] + k.gap[8]) / 4;
+    printf("# known cost: gap untrained %.2f, epochs 1-8:", k.gap[0]);
+    for (int e = 1; e <= 8; e++)
+        printf(" %.2f", k.gap[e]);
+    printf(" (means %.2f, %.2f)\n", early, late);
+    CHECK(k.failed == 0, "%d plans failed", k.failed);
+    CHECK(k.gap[0] > 20 && k.gap[8] < 0.5 * k.gap[0] && late < early,
+          "learning lowers the known-cost gap: %.2f untrained, %.2f after 8 epochs, "
+          "epochs 1-4 %.2f, 5-8 %.2f",
+          k.gap[0], k.gap[8], early, late);
+    atc_model_free(&m);
+    atc_tracks_free(&demos);
+    free(L);
+}
+
 int main(void)
 {
     rwy_lib_init();
@@ -357,5 +474,6 @@ int main(void)
     test_file();
     test_field();
     test_train();
+    test_known_cost();
     return tl_done();
 }

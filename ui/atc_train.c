@@ -173,7 +173,7 @@ static const rwy_opt train_options[] = {
     { .name = "alpha", .arg = "A", .set = set_alpha,
       .help = "route weight step a visit (default: 10)" },
     { .name = "decay", .arg = "D", .set = set_decay,
-      .help = "epoch e steps by alpha e^-D (default: 0.5)" },
+      .help = "epoch e steps by alpha e^-D (default: 0, every epoch alike)" },
     { .name = "rate", .arg = "R", .set = set_rate,
       .help = "spacing threshold step (default: 0.01)" },
     { .name = "spacing", .arg = "L_XY,L_Z", .set = set_spacing,

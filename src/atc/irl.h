@@ -42,7 +42,7 @@
 typedef struct atc_train_opts {
     size_t epochs;              /* 5 */
     double alpha;               /* 10 */
-    double decay;               /* epoch e steps by alpha e^-decay: 0.5 */
+    double decay;               /* epoch e steps by alpha e^-decay: 0 */
     double jitter_xy, jitter_z, jitter_psi; /* 0.1 km, 0.05 km, 0.05 rad */
     double rate, clip;          /* 0.01, 100 */
     double dt;                  /* 1 s */
