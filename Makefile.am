@@ -33,7 +33,8 @@ src_librwymodel_a_SOURCES = \
 	src/atc/model.c src/atc/model.h \
 	src/atc/field.c src/atc/field.h \
 	src/atc/fleet.c src/atc/fleet.h \
-	src/atc/irl.c src/atc/irl.h
+	src/atc/irl.c src/atc/irl.h \
+	src/atc/eval.c src/atc/eval.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------
@@ -63,7 +64,7 @@ rwycap_SOURCES = \
 	ui/cmd_analyze.c \
 	ui/cmd_render.c \
 	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
-	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c \
+	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c ui/atc_eval.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \

@@ -22,6 +22,18 @@ check "train: thousands of cells" test "$(wc -l < "$tmp/m1.csv")" -gt 1000
 check "train -q: silent" test ! -s "$tmp/err2"
 check "train: the same seed, the same model" cmp -s "$tmp/m1.csv" "$tmp/m2.csv"
 
+# eval: the report, its CSV, the flights and the plans
+"$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 > "$tmp/ev.txt" ||
+    fail "atc eval"
+check "eval: a table ending in the all row" sh -c "grep -q '^planner ($tmp/m1.csv) against $tmp/demo.csv: 6 arrivals' '$tmp/ev.txt' &&
+    tail -1 '$tmp/ev.txt' | grep -q '^ *all  *6  *6 '"
+"$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 --format csv \
+    --per-flight "$tmp/pf.csv" --plans "$tmp/plans.csv" -o "$tmp/ev.csv" || fail "atc eval --format csv"
+check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,immediate_plan,holding_demo,holding_plan,gap$' &&
+    tail -1 '$tmp/ev.csv' | grep -q '^all,6,6,3,'"
+check "eval: a row per flight" test "$(tail -n +2 "$tmp/pf.csv" | wc -l)" -eq 6
+check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks '$tmp/plans.csv' --epochs 1 --expansions 5000 -q > /dev/null"
+
 # a bad row: reported and skipped, or refused
 awk 'NR == 10 { print "DW-0001,oops,47.4,-122.3,900" } { print }' "$tmp/demo.csv" > "$tmp/bad.csv"
 "$RWYCAP" atc train --tracks "$tmp/bad.csv" --epochs 1 --expansions 20000 -q -o "$tmp/m3.csv" 2> "$tmp/err3"
@@ -61,6 +73,10 @@ expect_bad "\-\-cut: '25,3' is not RADIUS,CEILING,SECONDS" train --cut 25,3
 expect_bad "\-\-airport: '100,0,0' is not LAT,LON,ELEV" train --airport 100,0,0
 expect_bad "\-\-expansions: '5' is not an integer in \[100," train --expansions 5
 expect_bad "\-\-turn: '20' is out of range; allowed \[3, 15\]" demo --turn 20
+expect_bad "eval: \-\-model: required" eval
+expect_bad "\-\-model $tmp/demo.csv:1: not an rwycap atc model" eval -m "$tmp/demo.csv"
+expect_bad "\-\-model $tmp/none.csv: No such file or directory" eval -m "$tmp/none.csv"
+expect_bad "\-\-format: 'json' is not a format; allowed text|csv" eval -m "$tmp/m1.csv" --format json
 "$RWYCAP" atc train --flights 2 --epochs 1 -o "$tmp/nodir/m.csv" > /dev/null 2> "$tmp/err"; st=$?
 check "train: -o into a missing directory exits 2 ($st), before training" test "$st" -eq 2 -a \
     "$(cat "$tmp/err")" = "rwycap atc train: -o $tmp/nodir/m.csv: No such file or directory"

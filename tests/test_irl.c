@@ -25,7 +25,11 @@
  *    5-8 than over 1-4 (measured 57.7 km untrained, 10.2 after 8; seeds
  *    2-4 end at 5.9, 18.5, 18.1): with 20 a km inside the disc, where no
  *    demonstration flies, that is 2.9 km of each plan inside it before
- *    and 0.5 km after.
+ *    and 0.5 km after;
+ *  - evaluation: on noise-free demonstrations a downwind flight turning
+ *    y km north holds 2 (y - 3) km beyond the shortest path to a 3 km
+ *    final (0.05 km); streams told by geometry match the labels; the
+ *    groups' figures add up to the all-flights row.
  */
 #include <math.h>
 #include <stdbool.h>
@@ -35,6 +39,7 @@
 #include <unistd.h>
 
 #include "../src/atc/demo.h"
+#include "../src/atc/eval.h"
 #include "../src/atc/field.h"
 #include "../src/atc/fleet.h"
 #include "../src/atc/irl.h"
@@ -465,6 +470,79 @@ static void test_known_cost(void)
     free(L);
 }
 
+/* ---- evaluation ------------------------------------------------------------ */
+
+static void test_eval(void)
+{
+    /* noise-free demonstrations: a downwind flight turning at y flies
+     * 2 (y - 3) km beyond the shortest path that joins a 3 km final */
+    atc_demo_opts d;
+    atc_demo_default(&d);
+    d.flights = 12;
+    d.noise_km = 0;
+    d.dt = 5;
+    atc_tracks demos;
+    double *yt = NULL;
+    int rc = atc_demo_generate(&d, &demos, &yt);
+    CHECK(rc == 0, "demos");
+    double worst = 0;
+    int dw = 0, streams = 0;
+    for (size_t i = 0; i < demos.n; i++) {
+        atc_track t = demos.v[i];
+        t.stream = ATC_UNKNOWN;        /* by geometry, not by the label */
+        streams += atc_eval_stream(&t) == demos.v[i].stream;
+        if (demos.v[i].stream != ATC_DW)
+            continue;
+        dw++;
+        double hold = atc_track_length(&demos.v[i]) - atc_eval_shortest(&demos.v[i], 3);
+        worst = fmax(worst, fabs(hold - 2 * (yt[i] - 3)));
+    }
+    CHECK(dw == 6 && worst < 0.05, "holding off 2 (y_turn - 3) by %.4f km over %d flights",
+          worst, dw);
+    CHECK(streams == 12, "%d of 12 streams told by geometry", streams);
+    /* the pipeline, against a model trained on them */
+    atc_train_opts o;
+    atc_train_default(&o);
+    o.epochs = 1;
+    o.plan.max_expansions = 20000;
+    atc_model m;
+    atc_model_init(&m);
+    char err[256];
+    rc = atc_train(&m, &demos, &o, NULL, NULL, err, sizeof err);
+    CHECK(rc == 0, "%s", err);
+    atc_eval_opts eo;
+    atc_eval_default(&eo);
+    eo.plan.max_expansions = 20000;
+    atc_eval e;
+    rc = atc_eval_run(&m, &demos, &eo, &e, err, sizeof err);
+    CHECK(rc == 0 && e.n == 12 && e.ngroups >= 1, "eval: %s", rc ? err : "");
+    if (rc == 0) {
+        const atc_eval_group *all = &e.group[e.ngroups];
+        size_t flights = 0, imm = 0, ndw = 0;
+        double hold = 0;
+        for (size_t g = 0; g < e.ngroups; g++)
+            flights += e.group[g].flights;
+        for (size_t i = 0; i < e.n; i++)
+            if (e.flight[i].stream == ATC_DW) {
+                ndw++;
+                hold += e.flight[i].holding[0];
+                imm += e.flight[i].holding[0] < 1;
+            }
+        CHECK(flights == 12 && all->flights == 12 && all->planned == 12 && all->downwind == ndw &&
+                  fabs(all->holding[0] - hold / (double)ndw) < 1e-9 &&
+                  fabs(all->immediate[0] - (double)imm / (double)ndw) < 1e-12 &&
+                  all->gap < 0.5 && all->throughput[0] > 10 && all->throughput[1] > 10,
+              "groups add up: %zu flights, %zu planned, holding %.3f, immediate %.3f, gap %.3f, "
+              "throughput %.1f / %.1f",
+              all->flights, all->planned, all->holding[0], all->immediate[0], all->gap,
+              all->throughput[0], all->throughput[1]);
+        atc_eval_free(&e);
+    }
+    atc_model_free(&m);
+    atc_tracks_free(&demos);
+    free(yt);
+}
+
 int main(void)
 {
     rwy_lib_init();
@@ -475,5 +553,6 @@ int main(void)
     test_field();
     test_train();
     test_known_cost();
+    test_eval();
     return tl_done();
 }

@@ -18,6 +18,8 @@ static const atc_command atc_commands[] = {
       .summary = "labelled synthetic arrival tracks of human vectoring (CSV)" },
     { .name = "train", .run = atc_cmd_train,
       .summary = "learn the planner's cost from demonstrations (model file)" },
+    { .name = "eval", .run = atc_cmd_eval,
+      .summary = "the planner against the demonstrations, group by group" },
 };
 #define N_ATC (sizeof atc_commands / sizeof atc_commands[0])
 
