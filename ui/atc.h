@@ -8,6 +8,7 @@
 #include <stdint.h>
 
 #include "../src/atc/geo.h"
+#include "../src/atc/plan.h"
 #include "../src/atc/track.h"
 
 int atc_cmd_demo(int argc, char **argv);
@@ -36,6 +37,10 @@ int atc_source_option(atc_track_source *s, const char *key, const char *arg, cha
  * bad file, reported) or RWY_EXIT_FAIL. */
 int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out, char *what,
                     size_t n);
+
+/* Sets a plan's search bound: "expansions" (100 to 1e8) or
+ * "plan-seconds" (0 to 3600, 0 for none); 0, or -1 with err. */
+int atc_plan_option(atc_plan_opts *o, const char *key, const char *arg, char *err, size_t n);
 
 /* Parses "LAT,LON,ELEV" (degrees, degrees, metres). */
 int atc_parse_airport(const char *text, atc_geodetic *g, char *err, size_t errlen);

@@ -1,4 +1,5 @@
-/* atc_source.c: where the atc subcommands get their tracks. */
+/* atc_source.c: what the atc subcommands share: where their tracks come
+ * from, and the search bounds of their plans. */
 #include <stdio.h>
 #include <string.h>
 
@@ -82,4 +83,15 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
     snprintf(what, n, "%s: %zu arrivals (%zu other tracks dropped)", s->tracks, out->n,
              dropped);
     return RWY_EXIT_OK;
+}
+
+int atc_plan_option(atc_plan_opts *o, const char *key, const char *arg, char *err, size_t n)
+{
+    if (strcmp(key, "plan-seconds") == 0)
+        return rwy_parse_range(arg, 0, 3600, &o->time_budget_s, err, n);
+    uint64_t v;
+    if (rwy_parse_uint(arg, 100, 100000000, &v, err, n) != 0)
+        return -1;
+    o->max_expansions = (size_t)v;
+    return 0;
 }

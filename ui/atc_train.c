@@ -113,16 +113,12 @@ static int set_seen(void *ctx, const char *a, char *err, size_t n)
 
 static int set_expansions(void *ctx, const char *a, char *err, size_t n)
 {
-    uint64_t v;
-    if (rwy_parse_uint(a, 100, 100000000, &v, err, n) != 0)
-        return -1;
-    T(ctx)->plan.max_expansions = (size_t)v;
-    return 0;
+    return atc_plan_option(&T(ctx)->plan, "expansions", a, err, n);
 }
 
 static int set_plan_seconds(void *ctx, const char *a, char *err, size_t n)
 {
-    return rwy_parse_range(a, 0, 3600, &T(ctx)->plan.time_budget_s, err, n);
+    return atc_plan_option(&T(ctx)->plan, "plan-seconds", a, err, n);
 }
 
 static int set_seed(void *ctx, const char *a, char *err, size_t n)
