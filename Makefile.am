@@ -34,7 +34,8 @@ src_librwymodel_a_SOURCES = \
 	src/atc/field.c src/atc/field.h \
 	src/atc/fleet.c src/atc/fleet.h \
 	src/atc/irl.c src/atc/irl.h \
-	src/atc/eval.c src/atc/eval.h
+	src/atc/eval.c src/atc/eval.h \
+	src/atc/augment.c src/atc/augment.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------
@@ -64,7 +65,7 @@ rwycap_SOURCES = \
 	ui/cmd_analyze.c \
 	ui/cmd_render.c \
 	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
-	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c ui/atc_eval.c \
+	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c ui/atc_eval.c ui/atc_sweep.c \
 	ui/mpi.h \
 	ui/options.c ui/options.h \
 	ui/outfile.c ui/outfile.h \
@@ -94,6 +95,7 @@ check_PROGRAMS = \
 	tests/test_sweep \
 	tests/test_render \
 	tests/test_atc \
+	tests/test_augment \
 	tests/test_plan \
 	tests/test_irl
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
@@ -115,6 +117,8 @@ tests_test_render_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PNG_CFLAGS)
 tests_test_render_LDADD = $(RENDER_LIBS)
 tests_test_atc_SOURCES = tests/test_atc.c $(TEST_LIB)
 tests_test_atc_LDADD = $(MODEL_LIBS)
+tests_test_augment_SOURCES = tests/test_augment.c $(TEST_LIB)
+tests_test_augment_LDADD = $(MODEL_LIBS)
 tests_test_plan_SOURCES = tests/test_plan.c $(TEST_LIB)
 tests_test_plan_LDADD = $(MODEL_LIBS)
 tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)

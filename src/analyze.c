@@ -46,6 +46,26 @@ static long edge_bin(const double *e, size_t n_edges, double x)
     return (long)lo;
 }
 
+int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n)
+{
+    double top = 3600.0 / s->tsep, off = 0;
+    if (s->counts) {
+        top = 0;
+        for (size_t i = 0; i < s->n; i++)
+            top = fmax(top, s->v[i].beta_si);
+        off = bin / 2;
+    }
+    *n = (size_t)ceil((top + off) / bin - 1e-9) + 1;
+    if (s->counts && (double)(*n - 1) * bin - off <= top)
+        (*n)++;
+    *edges = malloc(*n * sizeof **edges);
+    if (!*edges)
+        return -1;
+    for (size_t i = 0; i < *n; i++)
+        (*edges)[i] = (double)i * bin - off;
+    return 0;
+}
+
 int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                       size_t n_edges, double dw_width, uint64_t min_count,
                       rwy_cells *out, char *err, size_t errlen)
@@ -77,7 +97,9 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         }
     }
     qsort(g, ng, sizeof *g, group_cmp);
-    size_t nsi = n_edges - 1, ndw = (size_t)floor(dw_max / dw_width) + 1;
+    /* counts sit at bin centres, rates at edges from 0 */
+    double off = s->counts ? dw_width / 2 : 0;
+    size_t nsi = n_edges - 1, ndw = (size_t)floor((dw_max + off) / dw_width) + 1;
     acc_cell *acc = calloc(ng * nsi * ndw + 1, sizeof *acc);
     if (!acc) {
         free(g);
@@ -89,7 +111,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         long bs = edge_bin(si_edges, n_edges, x->beta_si);
         if (bs < 0)
             continue;
-        size_t bd = (size_t)floor(x->beta_dw / dw_width);
+        size_t bd = (size_t)floor((x->beta_dw + off) / dw_width);
         size_t k = 0;
         while (!(g[k].mode == x->mode && g[k].pa == x->pa))
             k++;
@@ -97,7 +119,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         c->n++;
         c->si_sum += x->beta_si;
         c->dw_sum += x->beta_dw;
-        c->theory_sum += rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
+        c->theory_sum += s->counts ? NAN
+                                   : rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
         rwy_acc_add(&c->thr, x->throughput);
         rwy_acc_add(&c->imm, x->immediate);
         rwy_acc_add(&c->hold, x->hold);
@@ -121,7 +144,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                 *o = (rwy_cell){
                     .mode = g[k].mode, .pa = g[k].pa,
                     .si_lo = si_edges[a], .si_hi = si_edges[a + 1],
-                    .dw_lo = (double)b * dw_width, .dw_hi = (double)(b + 1) * dw_width,
+                    .dw_lo = (double)b * dw_width - off,
+                    .dw_hi = (double)(b + 1) * dw_width - off,
                     .si_mean = c->si_sum / (double)c->n,
                     .dw_mean = c->dw_sum / (double)c->n,
                     .theory = c->theory_sum / (double)c->n,
@@ -135,6 +159,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
             }
     free(acc);
     free(g);
+    out->counts = s->counts;
     if (rc != 0)
         rwy_cells_free(out);
     return rc;

@@ -18,6 +18,7 @@
 #ifndef RWY_ANALYZE_H
 #define RWY_ANALYZE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "stats.h"
@@ -35,7 +36,15 @@ typedef struct rwy_cell {
 typedef struct rwy_cells {
     rwy_cell *v;
     size_t n;
+    bool counts;    /* from an atc sweep: the betas are aircraft counts and
+                       holding is in km; bins are centred on multiples of
+                       the width, theory is NAN */
 } rwy_cells;
+
+/* The regular beta_SI edges of surfaces, bin apart: from 0 to 1/T_sep
+ * for rates; for counts, centred on 0, bin, 2 bin, ... up to the
+ * largest count.  *edges is malloc'd.  0, or -1 when out of memory. */
+int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n);
 
 /* Bins s.  si_edges (ascending, n_edges >= 2) cut beta_SI; samples outside
  * [si_edges[0], si_edges[n_edges-1]) are left out.  Cells with fewer than

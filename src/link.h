@@ -33,7 +33,9 @@ typedef struct rwy_link {
     size_t nscript, script_pos;
 } rwy_link;
 
-/* Random link: draws the state at 0.  0, or -1 when out of memory. */
+/* Random link: draws the state at 0.  *l must be zeroed, or a link
+ * initialised before (its storage is reused).  0, or -1 when out of
+ * memory. */
 int rwy_link_init(rwy_link *l, double pa, double mu_on, const gsl_rng *r);
 /* Scripted link: state up0 at 0, flipping at the given ascending times
  * (the array is not copied and must outlive the link); constant after. */

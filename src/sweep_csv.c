@@ -67,10 +67,16 @@ int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
 /* ---- reading ------------------------------------------------------------- */
 
 enum { C_BSI, C_BDW, C_MODE, C_PA, C_THR, C_IMM, C_HOLD, N_REQUIRED };
-static const char *const required[N_REQUIRED] = {
+static const char *const rate_columns[N_REQUIRED] = {
     [C_BSI] = "beta_si", [C_BDW] = "beta_dw", [C_MODE] = "mode", [C_PA] = "pa",
     [C_THR] = "throughput", [C_IMM] = "immediate_fraction",
     [C_HOLD] = "mean_hold_s",
+};
+/* atc sweep files: aircraft counts on the axes, holding in km */
+static const char *const count_columns[N_REQUIRED] = {
+    [C_BSI] = "count_si", [C_BDW] = "count_dw", [C_MODE] = "mode", [C_PA] = "pa",
+    [C_THR] = "throughput", [C_IMM] = "immediate_fraction",
+    [C_HOLD] = "mean_hold_km",
 };
 
 /* A number field; empty means undefined where allowed. */
@@ -132,12 +138,21 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
         rc = -1;
     }
+    bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
+    const char *const *required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
         if ((col[c] = rwy_csv_column(&r, required[c])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV has %s",
-                     path, r.lineno, required[c], RWY_SWEEP_COLUMNS);
+                     path, r.lineno, required[c],
+                     counts ? ATC_SWEEP_COLUMNS : RWY_SWEEP_COLUMNS);
             rc = -1;
         }
+    if (rc == 0 && s->files > 0 && counts != s->counts) {
+        snprintf(err, errlen, "%s: %s, the other files %s; analyse them apart", path,
+                 counts ? "aircraft counts (atc sweep)" : "arrival rates (sweep)",
+                 s->counts ? "counts" : "rates");
+        rc = -1;
+    }
     int got;
     while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
         if (got < 0) {
@@ -154,10 +169,12 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         char **fld = r.fld;
         rwy_sample x;
         int bad = -1;
-        if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 || !(x.beta_si > 0))
+        /* a count may be 0 (no aircraft of that stream), a rate may not */
+        if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 ||
+            !(counts ? x.beta_si >= 0 : x.beta_si > 0))
             bad = C_BSI;
         else if (num_field(fld[col[C_BDW]], false, &x.beta_dw) != 0 ||
-                 !(x.beta_dw > 0))
+                 !(counts ? x.beta_dw >= 0 : x.beta_dw > 0))
             bad = C_BDW;
         else if (num_field(fld[col[C_PA]], false, &x.pa) != 0 || !(x.pa > 0) ||
                  x.pa > 1)
@@ -204,7 +221,8 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         s->n = keep;
         return -1;
     }
-    s->ideal = s->files == 0 ? h.ideal : s->ideal && h.ideal;
+    s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
+    s->counts = counts;
     s->tsep = h.tsep;
     s->files++;
     return 0;

@@ -22,6 +22,16 @@
     "immediate_fraction,mean_hold_s,n_straight_in,n_downwind,n_merged,"      \
     "n_unmerged,n_immediate"
 
+/* The rows of `rwycap atc sweep` (the planner's case study): the axes
+ * are aircraft counts, not rates, and holding is a distance.  beta_si
+ * and beta_dw are the counts over the window, per hour; mean_delivery_s
+ * is the mean wait of an advisory.  A reader that finds count_si takes
+ * the file as counts (rwy_samples.counts). */
+#define ATC_SWEEP_COLUMNS                                                    \
+    "sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,"       \
+    "immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,"     \
+    "n_unmerged,n_immediate,mean_delivery_s"
+
 /* Writes one row (with its newline). */
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
 
@@ -32,12 +42,12 @@ int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line);
 /* ---- reading ------------------------------------------------------------- */
 
 typedef struct rwy_sample {
-    double beta_si, beta_dw;   /* [1/h] */
+    double beta_si, beta_dw;   /* [1/h]; in a counts file, N_SI and N_DW */
     rwy_mode mode;
     double pa;
     double throughput;         /* [1/h] */
     double immediate;          /* NAN when undefined */
-    double hold;               /* [s]; NAN when undefined */
+    double hold;               /* [s], in a counts file [km]; NAN when undefined */
 } rwy_sample;
 
 typedef struct rwy_samples {
@@ -45,6 +55,8 @@ typedef struct rwy_samples {
     size_t n, cap;
     double tsep;               /* from "# params:", else 64 */
     bool ideal;                /* "# params: ... ideal=true" in every file */
+    bool counts;               /* atc sweep files (ATC_SWEEP_COLUMNS); all
+                                  files of one set must agree */
     int files;
 } rwy_samples;
 

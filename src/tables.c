@@ -84,7 +84,8 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
         else if (rwy_csv_column(&r, "rate_per_ac_h") >= 0)
             *kind = RWY_TABLE_SLOPES;
         else if (rwy_csv_column(&r, "throughput") >= 0 &&
-                 rwy_csv_column(&r, "mean_hold_s") >= 0)
+                 (rwy_csv_column(&r, "mean_hold_s") >= 0 ||
+                  rwy_csv_column(&r, "mean_hold_km") >= 0))
             *kind = RWY_TABLE_SWEEP;
         else {
             snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
@@ -107,14 +108,22 @@ typedef struct colspec {
     bool allow_empty;
 } colspec;
 
+/* analyze's provenance line says "axes=counts" for an atc sweep's */
+static void note_counts(void *ctx, const char *line)
+{
+    if (strstr(line, " axes=counts"))
+        *(bool *)ctx = true;
+}
+
 static int read_table(const char *path, const colspec *cols, size_t ncols,
                       int (*row)(void *ctx, const double *v, const char *mode),
-                      void *ctx, char *err, size_t errlen)
+                      void *ctx, bool *counts, char *err, size_t errlen)
 {
     rwy_csv r;
     if (rwy_csv_open(&r, path, err, errlen) != 0)
         return -1;
-    int idx[32], rc = rwy_csv_header(&r, NULL, NULL, err, errlen);
+    bool dummy = false;
+    int idx[32], rc = rwy_csv_header(&r, note_counts, counts ? counts : &dummy, err, errlen);
     for (size_t c = 0; rc == 0 && c < ncols; c++)
         if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
@@ -209,7 +218,7 @@ int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
     *c = (rwy_cells){ 0 };
     cells_ctx k = { c, 0 };
     if (read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
-                   cell_row, &k, err, errlen) != 0) {
+                   cell_row, &k, &c->counts, err, errlen) != 0) {
         rwy_cells_free(c);
         return -1;
     }
@@ -253,7 +262,7 @@ int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen)
     *s = (rwy_slopes){ 0 };
     slopes_ctx k = { s, 0 };
     if (read_table(path, slope_cols, sizeof slope_cols / sizeof slope_cols[0],
-                   slope_row, &k, err, errlen) != 0) {
+                   slope_row, &k, NULL, err, errlen) != 0) {
         rwy_slopes_free(s);
         return -1;
     }

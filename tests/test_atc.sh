@@ -1,7 +1,10 @@
 #!/bin/sh
 # test_atc.sh: the atc subcommands from the command line: demo writes
 # tracks that train reads; train writes a model file, the same for the
-# same seed, quietly with -q; a bad row is reported with its line and
+# same seed, quietly with -q; sweep writes the case study's CSV (its
+# columns, a row per count pair, replication and P_A, the same file on
+# 1 and 2 threads, another for another seed) that analyze bins at the
+# counts and render draws; a bad row is reported with its line and
 # skipped, or refused with --strict; every bad option or file exits 2
 # with one line naming it and leaves no output file.
 . "${srcdir:-.}/tests/lib.sh"
@@ -33,6 +36,35 @@ check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^gr
     tail -1 '$tmp/ev.csv' | grep -q '^all,6,6,3,'"
 check "eval: a row per flight" test "$(tail -n +2 "$tmp/pf.csv" | wc -l)" -eq 6
 check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks '$tmp/plans.csv' --epochs 1 --expansions 5000 -q > /dev/null"
+
+# sweep: the case study's CSV, read by analyze and render; the same file
+# for a seed whatever the threads
+"$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
+    --reps 2 --window 900 --expansions 20000 --threads 1 -o "$tmp/sw1.csv" \
+    --per-flight "$tmp/swf.csv" || fail "atc sweep"
+check "sweep: header and columns" sh -c "grep -q '^# params: seed=1 window=900 ' '$tmp/sw1.csv' &&
+    grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s'"
+check "sweep: 2 pairs x 2 reps x 2 P_A rows, datalink, every flight landed" test \
+    "$(awk -F, '!/^#/ && NR > 3 && $7 == "datalink" && $14 == $4 && $12 == $3 { n++ } END { print n }' "$tmp/sw1.csv")" -eq 8
+check "sweep: effective rates are counts per hour of window" test \
+    "$(awk -F, '!/^#/ && NR > 3 && ($5 != $3 * 4 || $6 != $4 * 4) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
+check "sweep: a row per flight" test "$(tail -n +2 "$tmp/swf.csv" | wc -l)" -eq $(( (1 + 2) * 4 + (3 + 2) * 4 ))
+check "sweep: waits at P_A 1 are the latency and under a tick more" test \
+    "$(awk -F, 'NR > 1 && $3 == 1 && ($7 - $6 < 0.5 - 1e-9 || $7 - $6 > 0.6 + 1e-9) { n++ } END { print n + 0 }' "$tmp/swf.csv")" -eq 0
+"$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
+    --reps 2 --window 900 --expansions 20000 --threads 2 -q -o "$tmp/sw2.csv" || fail "atc sweep, 2 threads"
+check "sweep: the same file on 2 threads" cmp -s "$tmp/sw1.csv" "$tmp/sw2.csv"
+"$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
+    --reps 2 --window 900 --expansions 20000 --seed 2 -q -o "$tmp/sw3.csv" || fail "atc sweep --seed 2"
+check "sweep: another seed, other entries" test "$(grep -v '^#' "$tmp/sw1.csv" | md5sum)" != "$(grep -v '^#' "$tmp/sw3.csv" | md5sum)"
+"$RWYCAP" analyze "$tmp/sw1.csv" -o "$tmp/swa.csv" || fail "analyze an atc sweep"
+check "analyze: counts at bin centres, holding in km" sh -c "grep -q 'axes=counts hold=km' '$tmp/swa.csv' &&
+    grep -q '^datalink,1,0.5,1.5,1.5,2.5,1,2,2,' '$tmp/swa.csv' && grep -q '^datalink,0.5,2.5,3.5,1.5,2.5,3,2,2,' '$tmp/swa.csv'"
+"$RWYCAP" render contours --input "$tmp/sw1.csv" --pa 1,0.5 --metric holding -o "$tmp/swc.png" ||
+    fail "render contours of an atc sweep"
+check "render: contours of an atc sweep, and of its table" sh -c "test -s '$tmp/swc.png' &&
+    '$RWYCAP' render contours --input '$tmp/swa.csv' --pa 1,0.5 -o '$tmp/swc.pdf'"
+"$RWYCAP" analyze "$tmp/sw1.csv" "$tmp/../$(basename "$tmp")/sw3.csv" > /dev/null || fail "analyze two atc sweeps"
 
 # a bad row: reported and skipped, or refused
 awk 'NR == 10 { print "DW-0001,oops,47.4,-122.3,900" } { print }' "$tmp/demo.csv" > "$tmp/bad.csv"
@@ -77,6 +109,19 @@ expect_bad "eval: \-\-model: required" eval
 expect_bad "\-\-model $tmp/demo.csv:1: not an rwycap atc model" eval -m "$tmp/demo.csv"
 expect_bad "\-\-model $tmp/none.csv: No such file or directory" eval -m "$tmp/none.csv"
 expect_bad "\-\-format: 'json' is not a format; allowed text|csv" eval -m "$tmp/m1.csv" --format json
+expect_bad "sweep: \-\-model: required" sweep
+expect_bad "\-\-si: '4:2:1' is not a grid LO:HI:STEP" sweep -m "$tmp/m1.csv" --si 4:2:1
+expect_bad "\-\-dw: '2.5': counts are whole numbers" sweep -m "$tmp/m1.csv" --dw 2.5
+expect_bad "\-\-pa: 0 is out of range; allowed (0, 1\]" sweep -m "$tmp/m1.csv" --pa 1,0
+expect_bad "\-\-link: 'radio' is not a link; allowed bernoulli|markov" sweep -m "$tmp/m1.csv" --link radio
+expect_bad "\-\-tau-msg: needs \-\-link markov" sweep -m "$tmp/m1.csv" --tau-msg 4
+expect_bad "\-\-window: 20 aircraft of a stream 64 s apart need more than 600 s" sweep -m "$tmp/m1.csv" --window 600 --si 20 --dw 2
+expect_bad "\-\-ref-dw NOPE: no track has that id" sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --ref-dw NOPE
+expect_bad "\-\-model $tmp/demo.csv:1: not an rwycap atc model" sweep -m "$tmp/demo.csv"
+"$RWYCAP" sweep --samples 2 --reps 1 -o "$tmp/des.csv" 2>/dev/null
+"$RWYCAP" analyze "$tmp/sw1.csv" "$tmp/des.csv" > /dev/null 2> "$tmp/err"; st=$?
+check "analyze: counts and rates together exit 2 ($st) with one line" test "$st" -eq 2 -a \
+    "$(wc -l < "$tmp/err")" -eq 1 -a -n "$(grep 'analyse them apart' "$tmp/err")"
 "$RWYCAP" atc train --flights 2 --epochs 1 -o "$tmp/nodir/m.csv" > /dev/null 2> "$tmp/err"; st=$?
 check "train: -o into a missing directory exits 2 ($st), before training" test "$st" -eq 2 -a \
     "$(cat "$tmp/err")" = "rwycap atc train: -o $tmp/nodir/m.csv: No such file or directory"

@@ -288,7 +288,7 @@ static void test_binning(void)
     cells[0].thr.mean = 11;
     cells[1].thr.mean = 18;
     cells[2].thr.mean = 32;
-    rwy_cells vc = { cells, 3 };
+    rwy_cells vc = { .v = cells, .n = 3 };
     double rms, max;
     rwy_analyze_validation(&vc, &rms, &max);
     CHECK(fabs(rms - sqrt(3)) < 1e-12 && max == 2, "validation rms %g max %g", rms, max);

@@ -13,12 +13,13 @@ static int n_checks, n_failed;
 void tl_check(int ok, const char *file, int line, const char *fmt, ...)
 {
     n_checks++;
-    if (ok)
+    /* TL_VERBOSE=1 shows the figures of passing checks too */
+    if (ok && !getenv("TL_VERBOSE"))
         return;
-    n_failed++;
+    n_failed += !ok;
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "FAIL %s:%d: ", file, line);
+    fprintf(stderr, "%s %s:%d: ", ok ? "ok" : "FAIL", file, line);
     vfprintf(stderr, fmt, ap);
     fputc('\n', stderr);
     va_end(ap);

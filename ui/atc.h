@@ -14,6 +14,7 @@
 int atc_cmd_demo(int argc, char **argv);
 int atc_cmd_train(int argc, char **argv);
 int atc_cmd_eval(int argc, char **argv);
+int atc_cmd_sweep(int argc, char **argv);
 
 /* Where a subcommand's tracks come from: a file (OpenSky or plain CSV,
  * cut to the arrivals' terminal part) or, without one, synthetic

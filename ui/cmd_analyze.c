@@ -20,6 +20,7 @@ typedef struct analyze_opts {
     bool validation;
     const char *output, *outdir;
     double bin;
+    bool bin_given;
     double bands[64];
     size_t n_bands;
     uint64_t min_count;
@@ -58,11 +59,13 @@ static int set_outdir(void *ctx, const char *a, char *err, size_t n)
 static int set_bin(void *ctx, const char *a, char *err, size_t n)
 {
     double v;
-    if (rwy_parse_double(a, &v) != 0 || !(v > 0) || v > 56.25) {
-        snprintf(err, n, "'%s' is out of range; allowed (0, 56.25] /h", a);
+    if (rwy_parse_double(a, &v) != 0 || !(v > 0) || v > 1000) {
+        snprintf(err, n, "'%s' is out of range; allowed (0, 1000] (per hour, or "
+                 "aircraft for an atc sweep)", a);
         return -1;
     }
     ((analyze_opts *)ctx)->bin = v;
+    ((analyze_opts *)ctx)->bin_given = true;
     return 0;
 }
 
@@ -104,7 +107,8 @@ static const rwy_opt analyze_options[] = {
       .help = "write every table into DIR (surfaces.csv, curves.csv, "
               "slope.csv, and validation.csv with --validation)" },
     { .name = "bin", .arg = "W", .set = set_bin,
-      .help = "bin width in beta, per hour (default: 2)" },
+      .help = "bin width in beta, per hour, or in aircraft for an atc sweep "
+              "(default: 2 /h, 1 aircraft)" },
     { .name = "bands", .arg = "LIST", .set = set_bands,
       .help = "beta_SI band edges for curves and slope (default: "
               "0,10,20,30,40,50,56.25)" },
@@ -211,20 +215,25 @@ int cmd_analyze(int argc, char **argv)
         return RWY_EXIT_USAGE;
     }
 
-    /* regular bins for surfaces */
-    size_t ne = (size_t)ceil(3600.0 / s.tsep / o.bin) + 1;
-    double *edges = malloc(ne * sizeof *edges);
+    /* regular bins for surfaces; counts by default each its own */
+    if (s.counts && !o.bin_given)
+        o.bin = 1;
+    size_t ne;
+    double *edges = NULL;
     rwy_cells surf = { 0 }, curves = { 0 };
     rwy_slopes slopes = { 0 };
     int status = RWY_EXIT_FAIL;
     char prov[256];
-    if (!edges)
+    if (rwy_analyze_edges(&s, o.bin, &edges, &ne) != 0)
         goto out;
-    for (size_t i = 0; i < ne; i++)
-        edges[i] = (double)i * o.bin;
-    snprintf(prov, sizeof prov, "%zu rows from %d file%s, bin %g /h, at least "
-             "%llu per cell, tsep %g", s.n, s.files, s.files == 1 ? "" : "s",
-             o.bin, (unsigned long long)o.min_count, s.tsep);
+    if (s.counts)
+        snprintf(prov, sizeof prov, "%zu rows from %d file%s, bin %g aircraft, at least "
+                 "%llu per cell, axes=counts hold=km", s.n, s.files,
+                 s.files == 1 ? "" : "s", o.bin, (unsigned long long)o.min_count);
+    else
+        snprintf(prov, sizeof prov, "%zu rows from %d file%s, bin %g /h, at least "
+                 "%llu per cell, tsep %g", s.n, s.files, s.files == 1 ? "" : "s",
+                 o.bin, (unsigned long long)o.min_count, s.tsep);
     bool need_surf = o.outdir || o.validation || o.table == T_SURFACES;
     bool need_curves = o.outdir || o.table != T_SURFACES;
     if ((need_surf && rwy_analyze_cells(&s, edges, ne, o.bin, o.min_count, &surf,

@@ -20,6 +20,8 @@ static const atc_command atc_commands[] = {
       .summary = "learn the planner's cost from demonstrations (model file)" },
     { .name = "eval", .run = atc_cmd_eval,
       .summary = "the planner against the demonstrations, group by group" },
+    { .name = "sweep", .run = atc_cmd_sweep,
+      .summary = "the case study: augmented traffic over counts and P_A (sweep CSV)" },
 };
 #define N_ATC (sizeof atc_commands / sizeof atc_commands[0])
 

@@ -109,6 +109,7 @@ static int set_pa(void *ctx, const char *a, char *err, size_t n)
 
 static int set_bin(void *ctx, const char *a, char *err, size_t n)
 {
+    ((render_opts *)ctx)->f.bin_given = true;
     return rwy_parse_range(a, 0.25, 28, &((render_opts *)ctx)->f.bin, err, n);
 }
 
@@ -174,7 +175,8 @@ static const rwy_opt render_options[] = {
       .help = "data figures: P_A of the panels' rows (default: 1,0.8,0.6); "
               "link: its first value (default: 0.8)" },
     { .name = "bin", .arg = "W", .set = set_bin,
-      .help = "bin width in beta when analysing a sweep, per hour (default: 2)" },
+      .help = "bin width in beta when analysing a sweep, per hour, or in aircraft for "
+              "an atc sweep (default: 2 /h, 1 aircraft)" },
     { .name = "bands", .arg = "LIST", .set = set_bands,
       .help = "curves and slope: beta_SI band edges (default: "
               "0,10,20,30,40,50,56.25)" },

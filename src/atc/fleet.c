@@ -5,8 +5,6 @@
 
 #include <math.h>
 #include <stdbool.h>
-
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -67,32 +65,24 @@ static double chord_heading(const atc_track *t, bool first)
     return psi < 0 ? psi + 2 * M_PI : psi;
 }
 
-int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
-                  const atc_track *const *others, size_t n, const atc_plan_opts *o,
-                  double dt, atc_track *out, atc_plan *info)
+int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
+                   const atc_point *b, const atc_track *const *others, size_t n,
+                   const atc_plan_opts *o, double dt, atc_track *out, atc_plan *info)
 {
-    *out = (atc_track){ .stream = track->stream };
-    snprintf(out->id, sizeof out->id, "%s", track->id);
-    if (track->n == 0)
-        return ATC_PLAN_NONE;
-    /* start and goal headings from the first and last kilometre: a
-     * single point's heading carries the track's noise */
-    atc_point a = track->p[0], b = track->p[track->n - 1];
-    a.psi = chord_heading(track, true);
-    b.psi = chord_heading(track, false);
     atc_field field;
-    if (atc_field_build(&field, m, &a, &b, o, ATC_FIELD_MARGIN) != 0)
+    if (atc_field_build(&field, m, a, b, o, ATC_FIELD_MARGIN) != 0)
         return ATC_PLAN_ENOMEM;
     atc_cost_ctx ctx = { .m = m, .others = others, .n_others = n, .field = &field };
     atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx };
     atc_plan p;
-    int rc = atc_plan_find(L, &a, &b, o, &cost, &p);
+    int rc = atc_plan_find(L, a, b, o, &cost, &p);
     atc_field_free(&field);
-    if (rc == ATC_PLAN_FOUND) {
-        if (atc_plan_track(L, &p, dt, track->id, out) != 0)
-            rc = ATC_PLAN_ENOMEM;
-        out->stream = track->stream;
-    }
+    atc_stream stream = out->stream;
+    char id[sizeof out->id];
+    memcpy(id, out->id, sizeof id);
+    if (rc == ATC_PLAN_FOUND && atc_plan_track(L, &p, dt, id, out) != 0)
+        rc = ATC_PLAN_ENOMEM;
+    out->stream = stream;
     if (info) {
         *info = p;
         info->cell = NULL;
@@ -100,4 +90,30 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
     }
     atc_plan_free(&p);
     return rc;
+}
+
+int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
+                  const atc_track *const *others, size_t n, const atc_plan_opts *o,
+                  double dt, atc_track *out, atc_plan *info)
+{
+    *out = (atc_track){ .stream = track->stream };
+    snprintf(out->id, sizeof out->id, "%s", track->id);
+    if (track->n == 0) {
+        if (info)
+            *info = (atc_plan){ 0 };
+        return ATC_PLAN_NONE;
+    }
+    atc_point a, b;
+    atc_fleet_ends(track, &a, &b);
+    return atc_fleet_plan(L, m, &a, &b, others, n, o, dt, out, info);
+}
+
+void atc_fleet_ends(const atc_track *track, atc_point *a, atc_point *b)
+{
+    /* headings from the first and last kilometre: a single point's
+     * heading carries the track's noise */
+    *a = track->p[0];
+    *b = track->p[track->n - 1];
+    a->psi = chord_heading(track, true);
+    b->psi = chord_heading(track, false);
 }

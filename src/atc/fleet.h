@@ -37,4 +37,15 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
                   const atc_track *const *others, size_t n, const atc_plan_opts *o,
                   double dt, atc_track *out, atc_plan *info);
 
+/* Plans from pose a (at its time) to the goal box around b, as
+ * atc_fleet_fly does; out->id and out->stream are kept from the caller
+ * (set them first), the rest is the plan flown.  Same returns. */
+int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
+                   const atc_point *b, const atc_track *const *others, size_t n,
+                   const atc_plan_opts *o, double dt, atc_track *out, atc_plan *info);
+
+/* A track's start and goal poses as the planner takes them: its first
+ * and last points, headed along the chords of ATC_CHORD_KM.  n >= 1. */
+void atc_fleet_ends(const atc_track *track, atc_point *a, atc_point *b);
+
 #endif

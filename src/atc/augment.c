@@ -1,0 +1,279 @@
+/* augment.c: augmented scenarios planned through the link. */
+#include "augment.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../link.h"
+#include "../rng.h"
+#include "fleet.h"
+
+/* A Bernoulli link that never comes up within this many ticks leaves
+ * the advisory undelivered (P_A of 1e-6 would take 1e6 on average). */
+#define MAX_TICKS 100000000ULL
+
+void atc_aug_default(atc_aug_opts *o)
+{
+    *o = (atc_aug_opts){ .n_si = 8, .n_dw = 8, .window = 3600, .min_gap = 64, .pa = 1,
+                         .link = ATC_LINK_BERNOULLI, .tick = 0.1, .mu_on = 1,
+                         .tau_msg = 0, .latency = 0.5 };
+    atc_eval_default(&o->eval);
+}
+
+static int by_value(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+bool atc_aug_entries(double *u, size_t n, double window, double min_gap)
+{
+    double free_span = window - (n > 0 ? (double)(n - 1) : 0) * min_gap;
+    if (!(free_span > 0))
+        return false;
+    qsort(u, n, sizeof *u, by_value);
+    for (size_t k = 0; k < n; k++)
+        u[k] = u[k] * free_span + (double)k * min_gap;
+    return true;
+}
+
+bool atc_aug_tick_up(uint64_t seed, uint64_t rep, uint64_t k, double pa)
+{
+    uint64_t h = rwy_splitmix64(seed ^ rwy_splitmix64(rep + 0x9e3779b97f4a7c15ULL));
+    double u = (double)(rwy_splitmix64(h + k) >> 11) * 0x1p-53;
+    return u < pa;
+}
+
+void atc_aug_free(atc_aug_result *r)
+{
+    free(r->flight);
+    atc_tracks_free(&r->flown);
+    *r = (atc_aug_result){ 0 };
+}
+
+double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t seed,
+                       uint64_t rep, double t, int *rc)
+{
+    uint64_t k = (uint64_t)ceil(t / o->tick - 1e-9);
+    for (uint64_t tries = 0; tries < MAX_TICKS; tries++, k++) {
+        double at = (double)k * o->tick;
+        bool up;
+        if (o->pa >= 1)
+            up = true;
+        else if (o->link == ATC_LINK_BERNOULLI)
+            up = atc_aug_tick_up(seed, rep, k, o->pa);
+        else if (rwy_link_pass(link, at, o->tau_msg, &up) != 0) {
+            *rc = -1;
+            return INFINITY;
+        }
+        if (up)
+            return at + o->tau_msg + o->latency;
+    }
+    return INFINITY;
+}
+
+typedef struct pending {
+    double delivered, entry;
+    size_t i;
+} pending;
+
+static int by_delivery(const void *a, const void *b)
+{
+    const pending *x = a, *y = b;
+    if (x->delivered != y->delivered)
+        return x->delivered < y->delivered ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+/* The entry course from t_e up to (not including) t_d, every dt, then
+ * the plan's points: one track. */
+static int join_course(const atc_point *entry, double t_d, double dt, atc_track *plan)
+{
+    size_t k = 0;
+    while (entry->t + (double)k * dt < t_d - 1e-9)
+        k++;
+    if (k == 0)
+        return 0;
+    atc_point *p = realloc(plan->p, (plan->n + k) * sizeof *p);
+    if (!p)
+        return -1;
+    memmove(p + k, p, plan->n * sizeof *p);
+    for (size_t j = 0; j < k; j++) {
+        double s = (double)j * dt * ATC_SPEED;
+        p[j] = (atc_point){ entry->t + (double)j * dt, entry->x + s * cos(entry->psi),
+                            entry->y + s * sin(entry->psi), entry->z, entry->psi };
+    }
+    plan->p = p;
+    plan->n += k;
+    return 0;
+}
+
+static int draw_entries(uint64_t seed, uint64_t rep, rwy_rng_source src, size_t n,
+                        const atc_aug_opts *o, double *t, char *err, size_t errlen)
+{
+    gsl_rng *r = rwy_rng_new();
+    if (!r) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    gsl_rng_set(r, rwy_rng_seed32(seed, rep, src));
+    for (size_t k = 0; k < n; k++)
+        t[k] = gsl_rng_uniform(r);
+    gsl_rng_free(r);
+    if (!atc_aug_entries(t, n, o->window, o->min_gap)) {
+        snprintf(err, errlen, "%zu aircraft %g s apart do not fit in a %g s window", n,
+                 o->min_gap, o->window);
+        return -1;
+    }
+    return 0;
+}
+
+static void summarise(atc_aug_result *out, const atc_aug_opts *o)
+{
+    double first = INFINITY, last = -INFINITY, hold = 0, delay = 0;
+    size_t dw = 0;
+    for (size_t i = 0; i < out->n; i++) {
+        const atc_aug_flight *f = &out->flight[i];
+        first = fmin(first, f->entry);
+        delay += f->delivered - f->entry;
+        if (f->stream == ATC_DW)
+            dw++;
+        if (!f->landed)
+            continue;
+        last = fmax(last, f->landing);
+        if (f->stream == ATC_SI) {
+            out->landed_si++;
+            continue;
+        }
+        out->landed_dw++;
+        hold += f->holding;
+        out->immediate += f->holding < o->eval.immediate_km;
+    }
+    size_t landed = out->landed_si + out->landed_dw;
+    out->throughput = landed > 0 && last > first ? 3600.0 * (double)landed / (last - first)
+                                                 : NAN;
+    out->immediate_fraction = dw > 0 ? (double)out->immediate / (double)dw : NAN;
+    out->holding = out->landed_dw > 0 ? hold / (double)out->landed_dw : NAN;
+    out->delay = out->n > 0 ? delay / (double)out->n : NAN;
+}
+
+int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_si,
+                const atc_track *ref_dw, const atc_aug_opts *o, uint64_t seed, uint64_t rep,
+                atc_aug_result *out, char *err, size_t errlen)
+{
+    *out = (atc_aug_result){ 0 };
+    size_t n = o->n_si + o->n_dw;
+    if ((o->n_si && (!ref_si || ref_si->n < 2)) || (o->n_dw && (!ref_dw || ref_dw->n < 2))) {
+        snprintf(err, errlen, "a reference trajectory is missing or has fewer than 2 points");
+        return -1;
+    }
+    double *t = malloc((n ? n : 1) * sizeof *t);
+    pending *q = malloc((n ? n : 1) * sizeof *q);
+    const atc_track **prev = malloc((n ? n : 1) * sizeof *prev);
+    out->flight = calloc(n ? n : 1, sizeof *out->flight);
+    out->flown.v = calloc(n ? n : 1, sizeof(atc_track));
+    gsl_rng *lr = NULL;
+    rwy_link link = { 0 };
+    bool have_link = false;
+    int rc = -1;
+    if (!t || !q || !prev || !out->flight || !out->flown.v) {
+        snprintf(err, errlen, "out of memory");
+        goto done;
+    }
+    if (draw_entries(seed, rep, RWY_RNG_SI, o->n_si, o, t, err, errlen) != 0 ||
+        draw_entries(seed, rep, RWY_RNG_DW, o->n_dw, o, t + o->n_si, err, errlen) != 0)
+        goto done;
+    if (o->link == ATC_LINK_MARKOV && o->pa < 1) {
+        if (!(lr = rwy_rng_new())) {
+            snprintf(err, errlen, "out of memory");
+            goto done;
+        }
+        gsl_rng_set(lr, rwy_rng_seed32(seed, rep, RWY_RNG_LINK));
+        if (rwy_link_init(&link, o->pa, o->mu_on, lr) != 0) {
+            snprintf(err, errlen, "out of memory");
+            goto done;
+        }
+        have_link = true;
+    }
+    /* flights in entry order (straight-in first at a tie), then their
+     * advisories in delivery order */
+    for (size_t i = 0; i < n; i++)
+        q[i] = (pending){ .entry = t[i], .i = i };
+    for (size_t a = 1; a < n; a++)
+        for (size_t b = a; b > 0 && q[b].entry < q[b - 1].entry; b--) {
+            pending s = q[b];
+            q[b] = q[b - 1];
+            q[b - 1] = s;
+        }
+    for (size_t k = 0; k < n; k++) {
+        size_t src = q[k].i;
+        atc_aug_flight *f = &out->flight[k];
+        f->stream = src < o->n_si ? ATC_SI : ATC_DW;
+        snprintf(f->id, sizeof f->id, "%s-%03zu", f->stream == ATC_SI ? "SI" : "DW",
+                 src < o->n_si ? src + 1 : src - o->n_si + 1);
+        f->entry = q[k].entry;
+        f->holding = NAN;
+        f->landing = f->length = NAN;
+        int lrc = 0;
+        f->delivered = atc_aug_deliver(o, &link, seed, rep, f->entry, &lrc);
+        if (lrc != 0) {
+            snprintf(err, errlen, "out of memory");
+            goto done;
+        }
+        q[k] = (pending){ .delivered = f->delivered, .entry = f->entry, .i = k };
+    }
+    out->n = out->flown.n = n;
+    qsort(q, n, sizeof *q, by_delivery);
+    size_t np = 0;
+    for (size_t k = 0; k < n; k++) {
+        atc_aug_flight *f = &out->flight[q[k].i];
+        atc_track *tr = &out->flown.v[q[k].i];
+        *tr = (atc_track){ .stream = f->stream };
+        snprintf(tr->id, sizeof tr->id, "%s", f->id);
+        if (!isfinite(f->delivered))
+            continue;
+        const atc_track *ref = f->stream == ATC_SI ? ref_si : ref_dw;
+        atc_point entry, goal;
+        atc_fleet_ends(ref, &entry, &goal);
+        entry.t = f->entry;
+        double held = (f->delivered - f->entry) * ATC_SPEED;
+        atc_point start = { f->delivered, entry.x + held * cos(entry.psi),
+                            entry.y + held * sin(entry.psi), entry.z, entry.psi };
+        atc_plan info;
+        int r = atc_fleet_plan(L, m, &start, &goal, prev, np, &o->eval.plan, o->eval.dt, tr,
+                               &info);
+        f->expansions = info.expansions;
+        if (r == ATC_PLAN_ENOMEM || r == ATC_PLAN_ECOST) {
+            snprintf(err, errlen, "%s: %s", f->id,
+                     r == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
+            goto done;
+        }
+        if (r != ATC_PLAN_FOUND || tr->n == 0)
+            continue;
+        if (join_course(&entry, f->delivered, o->eval.dt, tr) != 0) {
+            snprintf(err, errlen, "out of memory");
+            goto done;
+        }
+        f->landed = true;
+        f->landing = tr->p[tr->n - 1].t;
+        f->length = atc_track_length(tr);
+        if (f->stream == ATC_DW)
+            f->holding = fmax(0, f->length - atc_eval_shortest(tr, o->eval.final_km));
+        prev[np++] = tr;
+    }
+    summarise(out, o);
+    rc = 0;
+done:
+    if (have_link)
+        rwy_link_free(&link);
+    if (lr)
+        gsl_rng_free(lr);
+    free(t);
+    free(q);
+    free(prev);
+    if (rc != 0)
+        atc_aug_free(out);
+    return rc;
+}

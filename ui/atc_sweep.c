@@ -1,0 +1,644 @@
+/* atc_sweep.c: `rwycap atc sweep`, the paper's second case study: the
+ * planner over aircraft counts and P_A, written as a sweep CSV.
+ *
+ * A unit is one (count pair, replication); its rows are one per P_A,
+ * all on the same entries and link uniforms (common random numbers).
+ * Workers take units in turn; rows are written in unit order, so the
+ * file is the same for any thread count.  The file appears whole or
+ * not at all.
+ */
+#include <math.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../src/atc/augment.h"
+#include "../src/atc/lattice.h"
+#include "../src/replicate.h"
+#include "../src/sweep.h"
+#include "../src/sweep_csv.h"
+#include "atc.h"
+#include "options.h"
+#include "outfile.h"
+
+#define MAX_COUNTS 256
+
+#define FLIGHT_COLUMNS                                                                 \
+    "sample,rep,pa,id,stream,entry,delivered,landed,landing,length_km,holding_km,"      \
+    "expansions"
+
+typedef struct sweep_opts {
+    atc_aug_opts a;
+    atc_track_source src;
+    const char *model, *output, *ref_si, *ref_dw, *per_flight;
+    size_t si[MAX_COUNTS], dw[MAX_COUNTS], n_si, n_dw;
+    double pa[RWY_SWEEP_MAX_PA];
+    size_t n_pa;
+    uint64_t reps, seed;
+    unsigned threads;
+    bool quiet, voice;
+} sweep_opts;
+
+#define A(ctx) (&((sweep_opts *)(ctx))->a)
+
+/* ---- options ------------------------------------------------------------------ */
+
+static int set_counts(size_t *v, size_t *n, const char *a, char *err, size_t len)
+{
+    /* LO:HI:STEP is a grid, a plain list is taken as it is */
+    if (strchr(a, ':')) {
+        double lo, hi, step;
+        char tail;
+        if (sscanf(a, "%lf:%lf:%lf%c", &lo, &hi, &step, &tail) != 3 || !(lo >= 0) ||
+            !(hi >= lo) || !(step >= 1) || hi > 1000 || lo != floor(lo) ||
+            step != floor(step)) {
+            snprintf(err, len, "'%s' is not a grid LO:HI:STEP of whole counts (0 <= LO "
+                     "<= HI <= 1000, STEP >= 1)", a);
+            return -1;
+        }
+        *n = 0;
+        for (double c = lo; c <= hi + 1e-9 && *n < MAX_COUNTS; c += step)
+            v[(*n)++] = (size_t)llround(c);
+        return 0;
+    }
+    double g[MAX_COUNTS];
+    size_t k;
+    if (rwy_parse_list(a, g, MAX_COUNTS, &k, err, len) != 0)
+        return -1;
+    for (size_t i = 0; i < k; i++)
+        if (!(g[i] >= 0 && g[i] <= 1000 && g[i] == floor(g[i]))) {
+            snprintf(err, len, "'%s': counts are whole numbers 0 to 1000", a);
+            return -1;
+        }
+    for (size_t i = 0; i < k; i++)
+        v[i] = (size_t)g[i];
+    *n = k;
+    return 0;
+}
+
+static int set_si(void *ctx, const char *a, char *err, size_t n)
+{
+    sweep_opts *o = ctx;
+    return set_counts(o->si, &o->n_si, a, err, n);
+}
+
+static int set_dw(void *ctx, const char *a, char *err, size_t n)
+{
+    sweep_opts *o = ctx;
+    return set_counts(o->dw, &o->n_dw, a, err, n);
+}
+
+static int set_pa(void *ctx, const char *a, char *err, size_t n)
+{
+    sweep_opts *o = ctx;
+    if (rwy_parse_list(a, o->pa, RWY_SWEEP_MAX_PA, &o->n_pa, err, n) != 0)
+        return -1;
+    for (size_t i = 0; i < o->n_pa; i++)
+        if (!(o->pa[i] > 0 && o->pa[i] <= 1)) {
+            snprintf(err, n, "%g is out of range; allowed (0, 1]", o->pa[i]);
+            return -1;
+        }
+    return 0;
+}
+
+static int set_reps(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_uint(a, 1, 100000, &((sweep_opts *)ctx)->reps, err, n);
+}
+
+static int set_seed(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_uint(a, 0, UINT64_MAX, &((sweep_opts *)ctx)->seed, err, n);
+}
+
+static int set_threads(void *ctx, const char *a, char *err, size_t n)
+{
+    uint64_t v;
+    if (rwy_parse_uint(a, 1, 256, &v, err, n) != 0)
+        return -1;
+    ((sweep_opts *)ctx)->threads = (unsigned)v;
+    return 0;
+}
+
+static int set_string(const char **dst, const char *a)
+{
+    *dst = a;
+    return 0;
+}
+
+static int set_model(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->model, a);
+}
+
+static int set_output(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->output, a);
+}
+
+static int set_ref_si(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->ref_si, a);
+}
+
+static int set_ref_dw(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->ref_dw, a);
+}
+
+static int set_per_flight(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->per_flight, a);
+}
+
+static int set_quiet(void *ctx, const char *a, char *err, size_t n)
+{
+    ((sweep_opts *)ctx)->quiet = true;
+    return 0;
+}
+
+static int set_window(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 60, 86400, &A(ctx)->window, err, n);
+}
+
+static int set_min_gap(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 0, 3600, &A(ctx)->min_gap, err, n);
+}
+
+static int set_link(void *ctx, const char *a, char *err, size_t n)
+{
+    if (strcmp(a, "bernoulli") == 0)
+        A(ctx)->link = ATC_LINK_BERNOULLI;
+    else if (strcmp(a, "markov") == 0)
+        A(ctx)->link = ATC_LINK_MARKOV;
+    else {
+        snprintf(err, n, "'%s' is not a link; allowed bernoulli|markov", a);
+        return -1;
+    }
+    return 0;
+}
+
+static int set_tick(void *ctx, const char *a, char *err, size_t n)
+{
+    if (rwy_parse_range(a, 0.001, 600, &A(ctx)->tick, err, n) != 0)
+        return -1;
+    return 0;
+}
+
+static int set_mu_on(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 1e-4, 1e4, &A(ctx)->mu_on, err, n);
+}
+
+static int set_latency(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 0, 600, &A(ctx)->latency, err, n);
+}
+
+static int set_tau_msg(void *ctx, const char *a, char *err, size_t n)
+{
+    if (rwy_parse_range(a, 0, 600, &A(ctx)->tau_msg, err, n) != 0)
+        return -1;
+    ((sweep_opts *)ctx)->voice = A(ctx)->tau_msg > 0;
+    return 0;
+}
+
+static int set_final(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 0, 30, &A(ctx)->eval.final_km, err, n);
+}
+
+static int set_immediate(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 0, 50, &A(ctx)->eval.immediate_km, err, n);
+}
+
+static int set_expansions(void *ctx, const char *a, char *err, size_t n)
+{
+    return atc_plan_option(&A(ctx)->eval.plan, "expansions", a, err, n);
+}
+
+static int set_plan_seconds(void *ctx, const char *a, char *err, size_t n)
+{
+    return atc_plan_option(&A(ctx)->eval.plan, "plan-seconds", a, err, n);
+}
+
+#define SOURCE_SETTER(fn, key)                                                   \
+    static int fn(void *ctx, const char *a, char *err, size_t n)                 \
+    {                                                                            \
+        return atc_source_option(&((sweep_opts *)ctx)->src, key, a, err, n);    \
+    }
+SOURCE_SETTER(set_tracks, "tracks")
+SOURCE_SETTER(set_airport, "airport")
+SOURCE_SETTER(set_cut, "cut")
+SOURCE_SETTER(set_strict, "strict")
+
+static const rwy_opt sweep_options[] = {
+    { .name = "model", .short_name = 'm', .arg = "FILE", .set = set_model,
+      .help = "the learned cost, from atc train (required)" },
+    { .name = "output", .short_name = 'o', .arg = "FILE", .set = set_output,
+      .help = "write the CSV to FILE (default: standard output)" },
+    { .name = "per-flight", .arg = "FILE", .set = set_per_flight,
+      .help = "also write one CSV row per flight of every row" },
+    { .name = "si", .arg = "LIST", .set = set_si,
+      .help = "straight-in aircraft counts, a list or LO:HI:STEP (default: 4:24:4)" },
+    { .name = "dw", .arg = "LIST", .set = set_dw,
+      .help = "downwind aircraft counts, a list or LO:HI:STEP (default: 4:24:4)" },
+    { .name = "pa", .arg = "LIST", .set = set_pa,
+      .help = "link availabilities, each in (0, 1] (default: 1,0.8,0.6)" },
+    { .name = "reps", .arg = "N", .set = set_reps,
+      .help = "replications per count pair (default: 2)" },
+    { .name = "seed", .arg = "N", .set = set_seed,
+      .help = "seed of the entries and the link (default: 1)" },
+    { .name = "threads", .arg = "N", .set = set_threads,
+      .help = "worker threads (default: the online processors)" },
+    { .name = "window", .arg = "S", .set = set_window,
+      .help = "the entries' window, 60 to 86400 s (default: 3600)" },
+    { .name = "min-gap", .arg = "S", .set = set_min_gap,
+      .help = "least time between entries of one stream (default: 64)" },
+    { .name = "link", .arg = "KIND", .set = set_link,
+      .help = "bernoulli (up with P_A at each tick, the paper's) or markov (the "
+              "on/off chain of rwycap run) (default: bernoulli)" },
+    { .name = "tick", .arg = "S", .set = set_tick,
+      .help = "how often the link is tried, 0.001 to 600 s (default: 0.1)" },
+    { .name = "mu-on", .arg = "R", .set = set_mu_on,
+      .help = "markov link: rate a down link comes back, per s (default: 1)" },
+    { .name = "latency", .arg = "S", .set = set_latency,
+      .help = "one-way latency eps of an advisory (default: 0.5)" },
+    { .name = "tau-msg", .arg = "S", .set = set_tau_msg,
+      .help = "message time the link must stay up for, markov link only; "
+              "rows say voice when above 0 (default: 0, datalink)" },
+    { .name = "ref-si", .arg = "ID", .set = set_ref_si,
+      .help = "the straight-in reference trajectory (default: the first "
+              "straight-in flight)" },
+    { .name = "ref-dw", .arg = "ID", .set = set_ref_dw,
+      .help = "the downwind reference trajectory (default: the first downwind "
+              "flight)" },
+    { .name = "tracks", .arg = "FILE", .set = set_tracks,
+      .help = "where the references come from, as for atc train (default: "
+              "synthetic demonstrations, seed 1)" },
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
+      .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },
+    { .name = "cut", .arg = "KM,KM,S", .set = set_cut,
+      .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" },
+    { .name = "strict", .set = set_strict, .help = "refuse a track file with a bad row" },
+    { .name = "final", .arg = "KM", .set = set_final,
+      .help = "straight final of the shortest downwind path (default: 3)" },
+    { .name = "immediate", .arg = "KM", .set = set_immediate,
+      .help = "holding below which a downwind turn is immediate (default: 1)" },
+    { .name = "expansions", .arg = "N", .set = set_expansions,
+      .help = "bound on a plan's search (default: 50000)" },
+    { .name = "plan-seconds", .arg = "S", .set = set_plan_seconds,
+      .help = "wall-clock bound on a plan's search, 0 for none; not "
+              "reproducible (default: 0)" },
+    { .name = "quiet", .short_name = 'q', .set = set_quiet,
+      .help = "no progress (there is none unless standard error is a terminal)" },
+};
+
+static const char synopsis[] =
+    "The paper's second case study: copies of one straight-in and one downwind\n"
+    "reference trajectory enter over a window, N_SI and N_DW of them, and are\n"
+    "planned one advisory each through a link up with probability P_A.  Writes\n"
+    "a sweep CSV over (N_SI, N_DW, P_A) that rwycap analyze and rwycap render\n"
+    "contours read: throughput, immediate-turn fraction and mean downwind\n"
+    "holding distance [km].";
+
+/* ---- the work ----------------------------------------------------------------- */
+
+typedef struct job {
+    const sweep_opts *o;
+    const atc_lattice *L;
+    const atc_model *m;
+    const atc_track *ref_si, *ref_dw;
+    size_t units;
+    char **rows;            /* per unit, the CSV text of its rows */
+    char **flights;         /* and of its flights, when asked for */
+    char *err;              /* the first failure */
+    size_t next, done;
+    pthread_mutex_t lock;
+    pthread_cond_t more;
+} job;
+
+static void csv_num(FILE *f, double v)
+{
+    fputc(',', f);
+    if (!isnan(v))
+        fprintf(f, "%.10g", v);
+}
+
+static void flight_rows(FILE *f, size_t point, size_t rep, double pa,
+                        const atc_aug_result *r)
+{
+    for (size_t i = 0; i < r->n; i++) {
+        const atc_aug_flight *x = &r->flight[i];
+        fprintf(f, "%zu,%zu,%g,%s,%s", point, rep, pa, x->id, x->stream == ATC_SI ? "SI" : "DW");
+        csv_num(f, x->entry);
+        csv_num(f, x->delivered);
+        fprintf(f, ",%d", x->landed);
+        csv_num(f, x->landing);
+        csv_num(f, x->length);
+        csv_num(f, x->holding);
+        fprintf(f, ",%zu\n", x->expansions);
+    }
+}
+
+/* The rows of one unit as text (and its flights' in *flights when not
+ * NULL); NULL with err on failure. */
+static char *unit_rows(const job *j, size_t u, char **flights, char *err, size_t errlen)
+{
+    const sweep_opts *o = j->o;
+    size_t point = u / o->reps, rep = u % o->reps;
+    size_t nsi = o->si[point / o->n_dw], ndw = o->dw[point % o->n_dw];
+    char *text = NULL;
+    size_t len = 0;
+    char *ftext = NULL;
+    size_t flen = 0;
+    FILE *f = open_memstream(&text, &len);
+    FILE *ff = flights ? open_memstream(&ftext, &flen) : NULL;
+    if (!f || (flights && !ff)) {
+        if (f)
+            fclose(f);
+        free(text);
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    for (size_t k = 0; k < o->n_pa; k++) {
+        atc_aug_opts a = o->a;
+        a.n_si = nsi;
+        a.n_dw = ndw;
+        a.pa = o->pa[k];
+        atc_aug_result r;
+        if (atc_aug_run(j->L, j->m, j->ref_si, j->ref_dw, &a, o->seed, point * o->reps + rep,
+                        &r, err, errlen) != 0) {
+            fclose(f);
+            free(text);
+            if (ff)
+                fclose(ff);
+            free(ftext);
+            return NULL;
+        }
+        if (ff)
+            flight_rows(ff, point, rep, a.pa, &r);
+        fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
+        csv_num(f, 3600.0 * (double)nsi / a.window);
+        csv_num(f, 3600.0 * (double)ndw / a.window);
+        fprintf(f, ",%s,%g", o->voice ? "voice" : "datalink", a.pa);
+        csv_num(f, r.throughput);
+        csv_num(f, r.immediate_fraction);
+        csv_num(f, r.holding);
+        fprintf(f, ",%zu,%zu,%zu,%zu,%zu", r.landed_si, ndw, r.landed_dw, ndw - r.landed_dw,
+                r.immediate);
+        csv_num(f, r.delay);
+        fputc('\n', f);
+        atc_aug_free(&r);
+    }
+    int bad = fclose(f) != 0;
+    if (ff) {
+        bad |= fclose(ff) != 0;
+        *flights = ftext;
+    }
+    if (bad) {
+        free(text);
+        free(ftext);
+        if (flights)
+            *flights = NULL;
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    return text;
+}
+
+static void *worker(void *arg)
+{
+    job *j = arg;
+    char err[512];
+    for (;;) {
+        pthread_mutex_lock(&j->lock);
+        if (j->next >= j->units || j->err) {
+            pthread_mutex_unlock(&j->lock);
+            return NULL;
+        }
+        size_t u = j->next++;
+        pthread_mutex_unlock(&j->lock);
+        char *ftext = NULL;
+        char *text = unit_rows(j, u, j->flights ? &ftext : NULL, err, sizeof err);
+        pthread_mutex_lock(&j->lock);
+        if (!text && !j->err)
+            j->err = strdup(err);
+        j->rows[u] = text;
+        if (j->flights)
+            j->flights[u] = ftext;
+        j->done++;
+        pthread_cond_signal(&j->more);
+        pthread_mutex_unlock(&j->lock);
+        if (!text)
+            return NULL;
+    }
+}
+
+/* Runs every unit, writing rows to f in unit order as they come.  0, or
+ * -1 with the failure in err. */
+static int run_units(job *j, FILE *f, FILE *ff, bool show, char *err, size_t errlen)
+{
+    unsigned nt = j->o->threads ? j->o->threads : rwy_online_cpus();
+    if (nt > j->units)
+        nt = (unsigned)(j->units ? j->units : 1);
+    pthread_t *tid = calloc(nt, sizeof *tid);
+    if (!tid) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    unsigned started = 0;
+    while (started < nt && pthread_create(&tid[started], NULL, worker, j) == 0)
+        started++;
+    if (started == 0)
+        worker(j);
+    size_t written = 0;
+    pthread_mutex_lock(&j->lock);
+    while (written < j->units && !j->err) {
+        while (!j->rows[written] && !j->err && started > 0)
+            pthread_cond_wait(&j->more, &j->lock);
+        while (written < j->units && j->rows[written]) {
+            fputs(j->rows[written], f);
+            free(j->rows[written]);
+            j->rows[written] = NULL;
+            if (ff) {
+                fputs(j->flights[written], ff);
+                free(j->flights[written]);
+                j->flights[written] = NULL;
+            }
+            written++;
+            if (show)
+                fprintf(stderr, "\ratc sweep: %zu/%zu units", written, j->units);
+        }
+        if (started == 0)
+            break;
+    }
+    pthread_mutex_unlock(&j->lock);
+    for (unsigned t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    free(tid);
+    if (show)
+        fputc('\n', stderr);
+    if (j->err) {
+        snprintf(err, errlen, "%s", j->err);
+        return -1;
+    }
+    return 0;
+}
+
+/* The reference of a stream: by id, or its earliest flight. */
+static const atc_track *pick_ref(const atc_tracks *t, const char *id, atc_stream s,
+                                 const char *cmd, const char *opt)
+{
+    const atc_track *best = NULL;
+    for (size_t i = 0; i < t->n && !(id && best); i++) {
+        const atc_track *c = &t->v[i];
+        if (id ? strcmp(c->id, id) == 0
+               : c->n >= 2 && atc_eval_stream(c) == s && (!best || c->p[0].t < best->p[0].t))
+            best = c;
+    }
+    if (!best && id)
+        rwy_error(cmd, "%s %s: no track has that id", opt, id);
+    else if (!best)
+        rwy_error(cmd, "%s: no %s flight among the tracks", opt,
+                  s == ATC_SI ? "straight-in" : "downwind");
+    else if (best->n < 2) {
+        rwy_error(cmd, "%s %s: the track has fewer than 2 points", opt, best->id);
+        best = NULL;
+    }
+    return best;
+}
+
+int atc_cmd_sweep(int argc, char **argv)
+{
+    const char *cmd = argv[0];
+    sweep_opts o = { .n_pa = 3, .pa = { 1, 0.8, 0.6 }, .reps = 2, .seed = 1 };
+    atc_aug_default(&o.a);
+    atc_source_default(&o.src);
+    set_counts(o.si, &o.n_si, "4:24:4", NULL, 0);
+    set_counts(o.dw, &o.n_dw, "4:24:4", NULL, 0);
+    static const rwy_cmd_spec spec = {
+        .synopsis = synopsis, .opts = sweep_options,
+        .n_opts = sizeof sweep_options / sizeof sweep_options[0],
+    };
+    int rc = rwy_cmd_parse(argc, argv, &spec, &o, NULL, NULL);
+    if (rc < 0)
+        return RWY_EXIT_OK;
+    if (rc != RWY_EXIT_OK)
+        return rc;
+    if (!o.model) {
+        rwy_error(cmd, "--model: required (a model file from atc train)");
+        return RWY_EXIT_USAGE;
+    }
+    if (o.a.tau_msg > 0 && o.a.link != ATC_LINK_MARKOV) {
+        rwy_error(cmd, "--tau-msg: needs --link markov (a message that must find %g s of "
+                  "independent ticks up would almost never pass)", o.a.tau_msg);
+        return RWY_EXIT_USAGE;
+    }
+    size_t most_si = 0, most_dw = 0;
+    for (size_t i = 0; i < o.n_si; i++)
+        most_si = o.si[i] > most_si ? o.si[i] : most_si;
+    for (size_t i = 0; i < o.n_dw; i++)
+        most_dw = o.dw[i] > most_dw ? o.dw[i] : most_dw;
+    size_t most = most_si > most_dw ? most_si : most_dw;
+    if (most > 1 && (double)(most - 1) * o.a.min_gap >= o.a.window) {
+        rwy_error(cmd, "--window: %zu aircraft of a stream %g s apart need more than "
+                  "%g s; allowed (N - 1) x min-gap < window", most, o.a.min_gap, o.a.window);
+        return RWY_EXIT_USAGE;
+    }
+    char err[512], what[200];
+    atc_model m;
+    if (atc_model_read(o.model, &m, err, sizeof err) != 0) {
+        rwy_error(cmd, "--model %s", err);
+        return RWY_EXIT_USAGE;
+    }
+    atc_tracks tracks = { 0 };
+    atc_lattice *L = malloc(sizeof *L);
+    job j = { .o = &o, .m = &m, .L = L, .units = o.n_si * o.n_dw * o.reps };
+    j.rows = calloc(j.units ? j.units : 1, sizeof *j.rows);
+    rwy_outfile out = { 0 }, fout = { 0 };
+    bool open = false, fopen_ = false;
+    if (o.per_flight)
+        j.flights = calloc(j.units ? j.units : 1, sizeof *j.flights);
+    int status = RWY_EXIT_FAIL;
+    if (!L || !j.rows || (o.per_flight && !j.flights)) {
+        rwy_error(cmd, "out of memory");
+        goto done;
+    }
+    atc_lattice_init(L);
+    if ((status = atc_source_load(&o.src, cmd, &tracks, what, sizeof what)) != RWY_EXIT_OK)
+        goto done;
+    status = RWY_EXIT_USAGE;
+    if ((most_si && !(j.ref_si = pick_ref(&tracks, o.ref_si, ATC_SI, cmd, "--ref-si"))) ||
+        (most_dw && !(j.ref_dw = pick_ref(&tracks, o.ref_dw, ATC_DW, cmd, "--ref-dw"))))
+        goto done;
+    if (rwy_outfile_open(&out, o.output, err, sizeof err) != 0) {
+        rwy_error(cmd, "-o %s", err);
+        goto done;
+    }
+    open = true;
+    if (o.per_flight) {
+        if (rwy_outfile_open(&fout, o.per_flight, err, sizeof err) != 0) {
+            rwy_error(cmd, "--per-flight %s", err);
+            goto done;
+        }
+        fopen_ = true;
+        fputs(FLIGHT_COLUMNS "\n", fout.f);
+    }
+    status = RWY_EXIT_FAIL;
+    fprintf(out.f, "# rwycap atc sweep: %zu count pairs x %llu reps x %zu P_A, model %s, "
+            "references %s and %s of %s\n", o.n_si * o.n_dw, (unsigned long long)o.reps,
+            o.n_pa, o.model, j.ref_si ? j.ref_si->id : "-", j.ref_dw ? j.ref_dw->id : "-",
+            what);
+    fprintf(out.f, "# params: seed=%llu window=%g min_gap=%g link=%s tick=%g mu_on=%g "
+            "latency=%g tau_msg=%g final=%g immediate=%g expansions=%zu\n",
+            (unsigned long long)o.seed, o.a.window, o.a.min_gap,
+            o.a.link == ATC_LINK_MARKOV ? "markov" : "bernoulli", o.a.tick, o.a.mu_on,
+            o.a.latency, o.a.tau_msg, o.a.eval.final_km, o.a.eval.immediate_km,
+            o.a.eval.plan.max_expansions);
+    fputs(ATC_SWEEP_COLUMNS "\n", out.f);
+    pthread_mutex_init(&j.lock, NULL);
+    pthread_cond_init(&j.more, NULL);
+    rc = run_units(&j, out.f, fopen_ ? fout.f : NULL, !o.quiet && isatty(STDERR_FILENO), err, sizeof err);
+    pthread_mutex_destroy(&j.lock);
+    pthread_cond_destroy(&j.more);
+    if (rc != 0) {
+        rwy_error(cmd, "%s", err);
+        goto done;
+    }
+    err[0] = '\0';
+    if (fopen_ && (ferror(fout.f) || rwy_outfile_commit(&fout, err, sizeof err) != 0)) {
+        rwy_error(cmd, "--per-flight %s", err[0] ? err : "write error");
+        fopen_ = false;
+        goto done;
+    }
+    fopen_ = false;
+    if (ferror(out.f) || rwy_outfile_commit(&out, err, sizeof err) != 0) {
+        rwy_error(cmd, "-o %s", err[0] ? err : "write error");
+        open = false;
+        goto done;
+    }
+    open = false;
+    status = RWY_EXIT_OK;
+done:
+    if (open)
+        rwy_outfile_abort(&out);
+    if (fopen_)
+        rwy_outfile_abort(&fout);
+    for (size_t u = 0; j.rows && u < j.units; u++) {
+        free(j.rows[u]);
+        if (j.flights)
+            free(j.flights[u]);
+    }
+    free(j.rows);
+    free(j.flights);
+    free(j.err);
+    free(L);
+    atc_tracks_free(&tracks);
+    atc_model_free(&m);
+    return status;
+}
