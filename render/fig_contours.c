@@ -1,7 +1,8 @@
 /* fig_contours.c: reliability contours of one metric over (beta_DW,
- * beta_SI): voice and datalink side by side, one row per P_A, filled levels
- * with labelled contour lines and one colour bar (the paper's figures 6-8
- * and the appendix's). */
+ * beta_SI), or over aircraft counts for an atc sweep: the modes in the
+ * data side by side (voice, datalink), one row per P_A, filled levels
+ * with labelled contour lines and one colour bar (the paper's figures 6-8,
+ * 12-14 and the appendix's). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +21,15 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     int rc = rwy_fig_cells(o, false, &cells, &tsep, &ideal, err, errlen);
     if (rc != 0)
         return rc;
-    size_t rows = o->n_pa, np = rows * 2;
+    /* a column per mode in the data (an atc sweep has datalink only) */
+    int modes[2], nm = 0;
+    for (int m = 0; m < 2; m++)
+        for (size_t i = 0; i < cells.n; i++)
+            if (cells.v[i].mode == (rwy_mode)m) {
+                modes[nm++] = m;
+                break;
+            }
+    size_t rows = o->n_pa, cols = nm ? (size_t)nm : 1, np = rows * cols;
     rwy_grid *g = calloc(np, sizeof *g);
     rwy_axes *ax = calloc(np, sizeof *ax);
     if (!g || !ax) {
@@ -31,11 +40,23 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         return RWY_FIG_EFAIL;
     }
     double lo = INFINITY, hi = -INFINITY;
+    /* the axes' extent: rates from 0 to 1/T_sep, counts over the grids */
+    double xr[2] = { 0, 3600.0 / tsep }, yr[2] = { 0, 3600.0 / tsep };
+    if (cells.counts) {
+        xr[0] = yr[0] = INFINITY;
+        xr[1] = yr[1] = -INFINITY;
+        for (size_t i = 0; i < cells.n; i++) {
+            xr[0] = fmin(xr[0], cells.v[i].dw_lo);
+            xr[1] = fmax(xr[1], cells.v[i].dw_hi);
+            yr[0] = fmin(yr[0], cells.v[i].si_lo);
+            yr[1] = fmax(yr[1], cells.v[i].si_hi);
+        }
+    }
     size_t with_data = 0;
     for (size_t r = 0; r < rows; r++)
-        for (int m = 0; m < 2; m++) {
-            rwy_grid *q = &g[r * 2 + (size_t)m];
-            if (rwy_fig_grid(&cells, (rwy_mode)m, o->pa[r], o->metric, o->smooth,
+        for (size_t m = 0; m < cols; m++) {
+            rwy_grid *q = &g[r * cols + m];
+            if (rwy_fig_grid(&cells, (rwy_mode)modes[m], o->pa[r], o->metric, o->smooth,
                              q) != 0) {
                 rc = RWY_FIG_EFAIL;
                 snprintf(err, errlen, "render: out of memory");
@@ -60,21 +81,21 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     double lv[64];
     size_t nl = rwy_fig_levels(o, lo, hi, lv, 64);
     cairo_t *cr = cv->cr;
-    double f = o->font, top = 3600.0 / tsep;
+    double f = o->font;
     double left = 4.8 * f, right = 8.5 * f, head = 2.6 * f, foot = 4.4 * f;
     rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
-                   (int)rows, 2, 1.6 * f, 2.6 * f, ax);
+                   (int)rows, (int)cols, 1.6 * f, 2.6 * f, ax);
     rwy_style line = { .color = { 0.1, 0.1, 0.1 }, .alpha = 0.55, .width = 0.5 };
     for (size_t r = 0; r < rows; r++)
-        for (int m = 0; m < 2; m++) {
-            rwy_axes *a = &ax[r * 2 + (size_t)m];
-            a->x0 = 0;
-            a->x1 = top;
-            a->y0 = 0;
-            a->y1 = top;
-            const rwy_grid *q = &g[r * 2 + (size_t)m];
+        for (size_t m = 0; m < cols; m++) {
+            rwy_axes *a = &ax[r * cols + m];
+            a->x0 = xr[0];
+            a->x1 = xr[1];
+            a->y0 = yr[0];
+            a->y1 = yr[1];
+            const rwy_grid *q = &g[r * cols + m];
             char title[160];
-            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[m],
+            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[modes[m]],
                      o->pa[r]);
             if (q->cells > 0) {
                 rwy_contour_fill(cr, a, &q->f, lv, nl);
@@ -89,8 +110,10 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                          0.5, 0);
             }
             rwy_axis_opts ao = {
-                .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                .ylabel = "β<sub>SI</sub> [aircraft/h]",
+                .xlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"
+                                       : "β<sub>DW</sub> [aircraft/h]",
+                .ylabel = cells.counts ? "N<sub>SI</sub> [aircraft]"
+                                       : "β<sub>SI</sub> [aircraft/h]",
                 .title = title, .font = f,
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
@@ -98,7 +121,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         }
     double bar_y = ax[0].y, bar_h = ax[np - 1].y + ax[np - 1].h - bar_y;
     rwy_colorbar(cr, cv->width - right + 1.6 * f, bar_y, 1.1 * f, bar_h, lv, nl,
-                 rwy_metric_label(o->metric), f * 0.9);
+                 rwy_metric_label(o->metric, cells.counts), f * 0.9);
 out:
     for (size_t i = 0; i < np; i++)
         rwy_grid_free(&g[i]);

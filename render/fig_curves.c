@@ -28,6 +28,11 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     rwy_axes ax[32];
     cairo_t *cr = cv->cr;
     double f = o->font, top = 3600.0 / tsep;
+    if (c.counts) {
+        top = 0;
+        for (size_t i = 0; i < c.n; i++)
+            top = fmax(top, c.v[i].dw_hi);
+    }
     double left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
     rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
                    (int)rows, 2, 1.6 * f, 2.6 * f, ax);
@@ -85,8 +90,9 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                                 .marker_size = 3.2 };
                 rwy_plot_line(cr, a, x, y, n, &s);
                 static char labels[32][64];
-                snprintf(labels[k], sizeof labels[k], "β<sub>SI</sub> %g–%g",
-                         o->bands[k], o->bands[k + 1]);
+                snprintf(labels[k], sizeof labels[k], "%s %g–%g",
+                         c.counts ? "N<sub>SI</sub>" : "β<sub>SI</sub>", o->bands[k],
+                         o->bands[k + 1]);
                 le[nle++] = (rwy_legend_entry){ labels[k], s, false };
                 drawn++;
             }
@@ -94,8 +100,8 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
             snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[m],
                      o->pa[r]);
             rwy_axis_opts ao = {
-                .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                .ylabel = (char *)rwy_metric_label(o->metric), .title = title,
+                .xlabel = c.counts ? "N<sub>DW</sub> [aircraft]" : "β<sub>DW</sub> [aircraft/h]",
+                .ylabel = (char *)rwy_metric_label(o->metric, c.counts), .title = title,
                 .font = f, .grid = true,
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };

@@ -74,7 +74,7 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             lv[nl++] = v;
     }
     /* rms and max over cells whose samples all were ideal ones */
-    rwy_cells ideal_cells = { c.v, 0 };
+    rwy_cells ideal_cells = { .v = c.v, .n = 0 };
     for (size_t i = 0; i < c.n; i++)
         if (c.v[i].mode == RWY_MODE_DATALINK && c.v[i].pa == 1 && c.v[i].thr.n >= 5)
             c.v[ideal_cells.n++] = c.v[i];

@@ -28,10 +28,11 @@ const char *rwy_metric_name(rwy_metric m)
                                      : "throughput";
 }
 
-const char *rwy_metric_label(rwy_metric m)
+const char *rwy_metric_label(rwy_metric m, bool counts)
 {
     return m == RWY_METRIC_IMMEDIATE ? "Immediate-turn fraction"
-         : m == RWY_METRIC_HOLDING   ? "Mean holding time [s]"
+         : m == RWY_METRIC_HOLDING   ? (counts ? "Mean holding distance [km]"
+                                               : "Mean holding time [s]")
                                      : "Throughput [aircraft/h]";
 }
 
@@ -72,19 +73,18 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
             return RWY_FIG_EINPUT;
         *tsep = s.tsep;
         *ideal = s.ideal;
-        double edges[64];
-        size_t ne;
-        if (bands) {
-            ne = o->n_bands;
-            memcpy(edges, o->bands, ne * sizeof *edges);
-        } else {
-            ne = (size_t)ceil(3600.0 / s.tsep / o->bin) + 1;
-            if (ne > 64)
-                ne = 64;
-            for (size_t i = 0; i < ne; i++)
-                edges[i] = (double)i * o->bin;
+        double *edges = NULL, bin = s.counts && !o->bin_given ? 1 : o->bin;
+        size_t ne = o->n_bands;
+        if (bands ? !(edges = malloc(ne * sizeof *edges))
+                  : rwy_analyze_edges(&s, bin, &edges, &ne) != 0) {
+            rwy_samples_free(&s);
+            snprintf(err, errlen, "render: out of memory");
+            return RWY_FIG_EFAIL;
         }
-        int rc = rwy_analyze_cells(&s, edges, ne, o->bin, 1, c, err, errlen);
+        if (bands)
+            memcpy(edges, o->bands, ne * sizeof *edges);
+        int rc = rwy_analyze_cells(&s, edges, ne, bin, 1, c, err, errlen);
+        free(edges);
         rwy_samples_free(&s);
         if (rc != 0)
             return RWY_FIG_EFAIL;
@@ -121,7 +121,9 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     }
     if (!(wsi > 0) || !(wdw > 0))
         return 0;   /* nothing for this panel */
-    size_t nx = (size_t)lround(dw_max / wdw), ny = (size_t)lround(si_max / wsi);
+    /* rate bins start at 0, count bins half a bin below (centred on counts) */
+    double x0 = c->counts ? -wdw / 2 : 0, y0 = c->counts ? -wsi / 2 : 0;
+    size_t nx = (size_t)lround((dw_max - x0) / wdw), ny = (size_t)lround((si_max - y0) / wsi);
     g->x = malloc(nx * sizeof *g->x);
     g->y = malloc(ny * sizeof *g->y);
     g->z = malloc(nx * ny * sizeof *g->z);
@@ -133,9 +135,9 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         return -1;
     }
     for (size_t i = 0; i < nx; i++)
-        g->x[i] = (i + 0.5) * wdw;
+        g->x[i] = x0 + (i + 0.5) * wdw;
     for (size_t j = 0; j < ny; j++)
-        g->y[j] = (j + 0.5) * wsi;
+        g->y[j] = y0 + (j + 0.5) * wsi;
     for (size_t i = 0; i < c->n; i++) {
         const rwy_cell *x = &c->v[i];
         if (x->mode != mode || x->pa != pa)
@@ -144,7 +146,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         double v = rwy_cell_value(x, m, &n);
         if (n == 0 || !isfinite(v))
             continue;
-        long a = lround(x->dw_lo / wdw), b = lround(x->si_lo / wsi);
+        long a = lround((x->dw_lo - x0) / wdw), b = lround((x->si_lo - y0) / wsi);
         if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
             continue;
         sum[(size_t)b * nx + (size_t)a] = v * (double)n;

@@ -42,6 +42,7 @@ typedef struct rwy_fig_opts {
     double pa[16];           /* panels' P_A, in order */
     size_t n_pa;
     double bin;              /* bin width analysing a sweep [1/h] */
+    bool bin_given;          /* else 1 aircraft for an atc sweep's counts */
     double bands[32];        /* beta_SI band edges [1/h] */
     size_t n_bands;
     double smooth;           /* kernel width for contours [1/h]; 0 none */
@@ -65,7 +66,8 @@ extern const size_t rwy_n_figures;
 const rwy_figure *rwy_figure_find(const char *name);
 
 const char *rwy_metric_name(rwy_metric m);   /* "throughput", ... */
-const char *rwy_metric_label(rwy_metric m);  /* markup with unit */
+/* Markup with unit; holding is a distance for counts (atc sweep) data. */
+const char *rwy_metric_label(rwy_metric m, bool counts);
 
 /* The figures (one file each). */
 int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
