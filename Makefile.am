@@ -51,7 +51,7 @@ render_librwyrender_a_SOURCES = \
 	render/figure.c render/figure.h render/figdata.c \
 	render/fig_schematic.c render/fig_link.c render/fig_uncertainty.c \
 	render/fig_contours.c render/fig_curves.c render/fig_slope.c \
-	render/fig_validation.c
+	render/fig_validation.c render/fig_atc.c
 RENDER_LIBS = render/librwyrender.a $(MODEL_LIBS) $(PANGOCAIRO_LIBS) \
 	$(CAIRO_LIBS) $(PNG_LIBS)
 

@@ -30,6 +30,16 @@ const rwy_figure rwy_figures[] = {
       .width = 1300, .height = 1150,
       .summary = "closed-form throughput contours (solid) against an ideal "
                  "sweep's (dashed)" },
+    { .name = "atc-tracks", .draw = rwy_fig_atc_tracks, .needs_input = true,
+      .input = "planned tracks: atc eval --plans or atc sweep --flown",
+      .width = 1500, .height = 1500,
+      .summary = "planned tracks (solid) against demonstrated ones (--tracks, "
+                 "dashed) over the airport frame, a panel per --instants" },
+    { .name = "atc-entry", .draw = rwy_fig_atc_entry, .needs_input = true,
+      .input = "augmented tracks: atc sweep --flown",
+      .width = 1500, .height = 1100,
+      .summary = "entry times by stream: the original tracks (--tracks) and the "
+                 "augmented ones (atc sweep --flown)" },
 };
 const size_t rwy_n_figures = sizeof rwy_figures / sizeof rwy_figures[0];
 

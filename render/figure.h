@@ -16,6 +16,7 @@
 #include <stdint.h>
 
 #include "../src/analyze.h"
+#include "../src/atc/geo.h"
 #include "../src/engine.h"
 #include "canvas.h"
 #include "contour.h"
@@ -49,6 +50,10 @@ typedef struct rwy_fig_opts {
     double levels[3];        /* LO, HI, STEP of contour levels */
     bool levels_given;
     double font;             /* base font size [pt] */
+    const char *tracks;      /* atc figures: demonstrated / original tracks */
+    atc_geodetic airport;    /* atc figures: the frame's origin */
+    double instants[16];     /* atc-tracks: one panel per instant [s] */
+    size_t n_instants;       /* 0: one panel, whole tracks */
 } rwy_fig_opts;
 
 void rwy_fig_opts_default(rwy_fig_opts *o);
@@ -57,6 +62,7 @@ typedef struct rwy_figure {
     const char *name;
     const char *summary;
     bool needs_input;
+    const char *input;       /* what --input is; NULL: a sweep or a table */
     int width, height;       /* default size [px] */
     int (*draw)(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen);
 } rwy_figure;
@@ -77,6 +83,8 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n)
 int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 
 /* ---- shared by the data figures (figdata.c) ------------------------------ */
 

@@ -10,6 +10,9 @@
 . "${srcdir:-.}/tests/lib.sh"
 
 "$RWYCAP" atc demo --flights 6 --seed 3 -o "$tmp/demo.csv" || fail "atc demo"
+# the committed set (tests/data) is what the generator writes today
+"$RWYCAP" atc demo --flights 8 --seed 5 -o "$tmp/demo8.csv" || fail "atc demo 8"
+check "demo: tests/data/atc_demo.csv regenerates byte for byte" cmp -s "$tmp/demo8.csv" "${srcdir:-.}/tests/data/atc_demo.csv"
 check "demo: header and 6 flights" test "$(head -2 "$tmp/demo.csv" | tail -1)" = "id,time,lat,lon,alt" -a \
     "$(awk -F, 'NR > 2 { print $1 }' "$tmp/demo.csv" | sort -u | wc -l)" -eq 6
 

@@ -2,8 +2,9 @@
 # test_render.sh: `rwycap render` from the outside: every figure in every
 # format decodes (PNG signature and asked size, PDF header, trailer and one
 # page, SVG well-formed by xmllint when present), a data figure redraws
-# from a table of rwycap analyze, and bad input gets exit 2 with one line
-# and no output file.
+# from a table of rwycap analyze, the planner's figures draw from the
+# committed demonstrations (tests/data/atc_demo.csv) and their plans, and
+# bad input gets exit 2 with one line and no output file.
 . "$(dirname "$0")/lib.sh"
 
 # PNG width and height from the IHDR chunk
@@ -89,6 +90,29 @@ expect_bad "\-\-pa: 1.5 is out of range" contours --input "$tmp/s.csv" --pa 1.5
 expect_bad "slope.csv: a slope table has no cells" contours --input "$tmp/slope.csv"
 expect_bad "surfaces.csv: not an \-\-ideal sweep nor a table of analyze \-\-validation" validation --input "$tmp/surfaces.csv"
 expect_bad "s.csv: not an \-\-ideal sweep" validation --input "$tmp/s.csv"
+# the planner's figures, from the committed demonstrations
+demo=$(dirname "$0")/data/atc_demo.csv
+"$RWYCAP" atc train --tracks "$demo" --epochs 1 --expansions 20000 -q -o "$tmp/am.csv" &&
+"$RWYCAP" atc eval -m "$tmp/am.csv" --tracks "$demo" --expansions 20000 --plans "$tmp/ap.csv" > /dev/null &&
+"$RWYCAP" atc sweep -m "$tmp/am.csv" --tracks "$demo" --si 3 --dw 4 --pa 1 --reps 1 --window 900 \
+    --expansions 20000 -q --flown "$tmp/af.csv" -o "$tmp/as.csv" || fail "atc train, eval, sweep"
+check "atc sweep --flown: 7 tracks" test "$(awk -F, 'NR > 2 { print $1 }' "$tmp/af.csv" | sort -u | wc -l)" -eq 7
+for fmt in png pdf svg; do
+    "$RWYCAP" render atc-tracks --input "$tmp/ap.csv" --tracks "$demo" --instants 300,600,900,1200 \
+        --width 600 -o "$tmp/at.$fmt" 2> "$tmp/err" || fail "atc-tracks $fmt: $(cat "$tmp/err")"
+    "$RWYCAP" render atc-entry --input "$tmp/af.csv" --tracks "$demo" --width 600 -o "$tmp/ae.$fmt" \
+        2> "$tmp/err" || fail "atc-entry $fmt: $(cat "$tmp/err")"
+done
+check "atc-tracks.png 600x600, atc-entry.png 600x440" test "$(png_size "$tmp/at.png") $(png_size "$tmp/ae.png")" = "600x600 600x440"
+check "atc figures as PDF and SVG" sh -c "
+    head -c 7 '$tmp/at.pdf' | grep -q '^%PDF-1' && head -c 5 '$tmp/ae.svg' | grep -q '<?xml'"
+"$RWYCAP" render atc-tracks --input "$tmp/af.csv" -o "$tmp/at1.png" || fail "atc-tracks, one panel"
+check "atc-tracks of whole tracks" is_png "$tmp/at1.png"
+expect_bad "atc-tracks: needs \-\-input FILE (planned tracks" atc-tracks
+expect_bad "atc-entry: needs \-\-input FILE (augmented tracks" atc-entry
+expect_bad "\-\-instants: -5 is out of range" atc-tracks --input "$tmp/ap.csv" --instants 100,-5
+expect_bad "\-\-tracks $tmp/missing.csv: No such file or directory" atc-entry --input "$tmp/af.csv" --tracks "$tmp/missing.csv"
+expect_bad "\-\-input $tmp/s.csv:[0-9]*: not a track CSV" atc-tracks --input "$tmp/s.csv"
 rm -f "$tmp/nodir"
 "$RWYCAP" render link -o "$tmp/nodir/x.png" 2> "$tmp/err"; st=$?
 check "unwritable path: exit 2 ($st)" test "$st" -eq 2

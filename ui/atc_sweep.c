@@ -31,7 +31,7 @@
 typedef struct sweep_opts {
     atc_aug_opts a;
     atc_track_source src;
-    const char *model, *output, *ref_si, *ref_dw, *per_flight;
+    const char *model, *output, *ref_si, *ref_dw, *per_flight, *flown;
     size_t si[MAX_COUNTS], dw[MAX_COUNTS], n_si, n_dw;
     double pa[RWY_SWEEP_MAX_PA];
     size_t n_pa;
@@ -152,6 +152,11 @@ static int set_per_flight(void *ctx, const char *a, char *err, size_t n)
     return set_string(&((sweep_opts *)ctx)->per_flight, a);
 }
 
+static int set_flown(void *ctx, const char *a, char *err, size_t n)
+{
+    return set_string(&((sweep_opts *)ctx)->flown, a);
+}
+
 static int set_quiet(void *ctx, const char *a, char *err, size_t n)
 {
     ((sweep_opts *)ctx)->quiet = true;
@@ -243,6 +248,9 @@ static const rwy_opt sweep_options[] = {
       .help = "write the CSV to FILE (default: standard output)" },
     { .name = "per-flight", .arg = "FILE", .set = set_per_flight,
       .help = "also write one CSV row per flight of every row" },
+    { .name = "flown", .arg = "FILE", .set = set_flown,
+      .help = "also write the flown tracks (plain track form) of a sweep of one "
+              "row: one --si, --dw and --pa, --reps 1" },
     { .name = "si", .arg = "LIST", .set = set_si,
       .help = "straight-in aircraft counts, a list or LO:HI:STEP (default: 4:24:4)" },
     { .name = "dw", .arg = "LIST", .set = set_dw,
@@ -316,6 +324,7 @@ typedef struct job {
     size_t units;
     char **rows;            /* per unit, the CSV text of its rows */
     char **flights;         /* and of its flights, when asked for */
+    atc_tracks *flown;      /* a one-row sweep's tracks, when asked for */
     char *err;              /* the first failure */
     size_t next, done;
     pthread_mutex_t lock;
@@ -382,6 +391,10 @@ static char *unit_rows(const job *j, size_t u, char **flights, char *err, size_t
         }
         if (ff)
             flight_rows(ff, point, rep, a.pa, &r);
+        if (j->flown) {
+            *j->flown = r.flown;        /* one unit, one row: no race */
+            r.flown = (atc_tracks){ 0 };
+        }
         fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
         csv_num(f, 3600.0 * (double)nsi / a.window);
         csv_num(f, 3600.0 * (double)ndw / a.window);
@@ -550,18 +563,24 @@ int atc_cmd_sweep(int argc, char **argv)
                   "%g s; allowed (N - 1) x min-gap < window", most, o.a.min_gap, o.a.window);
         return RWY_EXIT_USAGE;
     }
+    if (o.flown && (o.n_si != 1 || o.n_dw != 1 || o.n_pa != 1 || o.reps != 1)) {
+        rwy_error(cmd, "--flown: writes the tracks of a sweep of one row; give one --si, "
+                  "one --dw, one --pa and --reps 1");
+        return RWY_EXIT_USAGE;
+    }
     char err[512], what[200];
     atc_model m;
     if (atc_model_read(o.model, &m, err, sizeof err) != 0) {
         rwy_error(cmd, "--model %s", err);
         return RWY_EXIT_USAGE;
     }
-    atc_tracks tracks = { 0 };
+    atc_tracks tracks = { 0 }, flown = { 0 };
     atc_lattice *L = malloc(sizeof *L);
-    job j = { .o = &o, .m = &m, .L = L, .units = o.n_si * o.n_dw * o.reps };
+    job j = { .o = &o, .m = &m, .L = L, .units = o.n_si * o.n_dw * o.reps,
+              .flown = o.flown ? &flown : NULL };
     j.rows = calloc(j.units ? j.units : 1, sizeof *j.rows);
-    rwy_outfile out = { 0 }, fout = { 0 };
-    bool open = false, fopen_ = false;
+    rwy_outfile out = { 0 }, fout = { 0 }, tout = { 0 };
+    bool open = false, fopen_ = false, topen = false;
     if (o.per_flight)
         j.flights = calloc(j.units ? j.units : 1, sizeof *j.flights);
     int status = RWY_EXIT_FAIL;
@@ -589,6 +608,13 @@ int atc_cmd_sweep(int argc, char **argv)
         fopen_ = true;
         fputs(FLIGHT_COLUMNS "\n", fout.f);
     }
+    if (o.flown) {
+        if (rwy_outfile_open(&tout, o.flown, err, sizeof err) != 0) {
+            rwy_error(cmd, "--flown %s", err);
+            goto done;
+        }
+        topen = true;
+    }
     status = RWY_EXIT_FAIL;
     fprintf(out.f, "# rwycap atc sweep: %zu count pairs x %llu reps x %zu P_A, model %s, "
             "references %s and %s of %s\n", o.n_si * o.n_dw, (unsigned long long)o.reps,
@@ -611,6 +637,29 @@ int atc_cmd_sweep(int argc, char **argv)
         goto done;
     }
     err[0] = '\0';
+    if (topen) {
+        /* flights without a plan are left out */
+        atc_tracks found = { malloc((flown.n ? flown.n : 1) * sizeof(atc_track)), 0 };
+        if (!found.v) {
+            rwy_error(cmd, "out of memory");
+            goto done;
+        }
+        for (size_t i = 0; i < flown.n; i++)
+            if (flown.v[i].n)
+                found.v[found.n++] = flown.v[i];
+        fprintf(tout.f, "# rwycap atc sweep: the flown tracks of %zu straight-in and %zu "
+                "downwind aircraft at P_A %g, seed %llu\n", o.si[0], o.dw[0], o.pa[0],
+                (unsigned long long)o.seed);
+        int wrc = atc_tracks_write(tout.f, &found, o.src.airport);
+        free(found.v);
+        topen = false;
+        if (wrc != 0 || ferror(tout.f) || rwy_outfile_commit(&tout, err, sizeof err) != 0) {
+            rwy_error(cmd, "--flown %s", err[0] ? err : "write error");
+            if (wrc != 0 || err[0] == '\0')
+                rwy_outfile_abort(&tout);
+            goto done;
+        }
+    }
     if (fopen_ && (ferror(fout.f) || rwy_outfile_commit(&fout, err, sizeof err) != 0)) {
         rwy_error(cmd, "--per-flight %s", err[0] ? err : "write error");
         fopen_ = false;
@@ -629,6 +678,9 @@ done:
         rwy_outfile_abort(&out);
     if (fopen_)
         rwy_outfile_abort(&fout);
+    if (topen)
+        rwy_outfile_abort(&tout);
+    atc_tracks_free(&flown);
     for (size_t u = 0; j.rows && u < j.units; u++) {
         free(j.rows[u]);
         if (j.flights)

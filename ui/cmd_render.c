@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "../render/figure.h"
+#include "atc.h"
 #include "commands.h"
 #include "options.h"
 #include "outfile.h"
@@ -68,6 +69,30 @@ static int set_input(void *ctx, const char *a, char *err, size_t n)
 static int set_trace(void *ctx, const char *a, char *err, size_t n)
 {
     ((render_opts *)ctx)->f.trace = a;
+    return 0;
+}
+
+static int set_tracks(void *ctx, const char *a, char *err, size_t n)
+{
+    ((render_opts *)ctx)->f.tracks = a;
+    return 0;
+}
+
+static int set_airport(void *ctx, const char *a, char *err, size_t n)
+{
+    return atc_parse_airport(a, &((render_opts *)ctx)->f.airport, err, n);
+}
+
+static int set_instants(void *ctx, const char *a, char *err, size_t n)
+{
+    rwy_fig_opts *f = &((render_opts *)ctx)->f;
+    if (rwy_parse_list(a, f->instants, 16, &f->n_instants, err, n) != 0)
+        return -1;
+    for (size_t i = 0; i < f->n_instants; i++)
+        if (!(f->instants[i] >= 0 && f->instants[i] <= 1e7)) {
+            snprintf(err, n, "%g is out of range; allowed 0 to 1e7 s", f->instants[i]);
+            return -1;
+        }
     return 0;
 }
 
@@ -192,6 +217,13 @@ static const rwy_opt render_options[] = {
       .help = "schematic: the instant shown, seconds (default: 1800)" },
     { .name = "window", .arg = "S", .set = set_window,
       .help = "link: seconds shown (default: 90)" },
+    { .name = "tracks", .arg = "FILE", .set = set_tracks,
+      .help = "atc-tracks: the demonstrations; atc-entry: the original tracks" },
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
+      .help = "atc figures: the tracks' frame (default: KSEA 47.4502,-122.3088,131)" },
+    { .name = "instants", .arg = "LIST", .set = set_instants,
+      .help = "atc-tracks: a panel per instant, seconds, up to 16 (default: one "
+              "panel, whole tracks)" },
     { .name = "font", .arg = "PT", .set = set_font,
       .help = "base font size in points (default: 8.5)" },
 };
@@ -293,8 +325,8 @@ int cmd_render(int argc, char **argv)
         h = o.width ? (int)lround((double)fig->height * o.width / fig->width)
                     : fig->height;
     if (fig->needs_input && !o.f.input) {
-        rwy_error(cmd, "%s: needs --input FILE (a sweep CSV or a table of rwycap "
-                  "analyze)", fig->name);
+        rwy_error(cmd, "%s: needs --input FILE (%s)", fig->name,
+                  fig->input ? fig->input : "a sweep CSV or a table of rwycap analyze");
         return RWY_EXIT_USAGE;
     }
 

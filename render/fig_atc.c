@@ -1,0 +1,264 @@
+/* fig_atc.c: the planner's figures: planned against demonstrated tracks
+ * over the airport frame at chosen instants (the paper's trajectory
+ * panels), and entry times, original and augmented (its entry bars).
+ * Both read tracks in either form atc reads (track.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../src/atc/eval.h"
+#include "../src/atc/track.h"
+#include "figure.h"
+#include "text.h"
+
+/* Tableau's ten: neighbours apart, one per flight, cycled. */
+static const rwy_rgb flight_colors[10] = {
+    { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 }, { 0.173, 0.627, 0.173 },
+    { 0.839, 0.153, 0.157 }, { 0.580, 0.404, 0.741 }, { 0.549, 0.337, 0.294 },
+    { 0.890, 0.467, 0.761 }, { 0.498, 0.498, 0.498 }, { 0.737, 0.741, 0.133 },
+    { 0.090, 0.745, 0.812 },
+};
+static const rwy_rgb stream_colors[2] = { { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 } };
+
+static int load(const char *path, const char *opt, atc_geodetic airport, atc_tracks *t,
+                char *err, size_t errlen)
+{
+    atc_read_report rep;
+    char why[400];
+    if (atc_tracks_read(path, airport, false, t, &rep, why, sizeof why) != 0) {
+        snprintf(err, errlen, "%s %s", opt, why);
+        return RWY_FIG_EINPUT;
+    }
+    if (t->n == 0) {
+        snprintf(err, errlen, "%s %s: no tracks", opt, path);
+        atc_tracks_free(t);
+        return RWY_FIG_EINPUT;
+    }
+    return 0;
+}
+
+/* The colour of a flight: by its rank among the ids of `ref`, so that a
+ * plan and its demonstration match. */
+static rwy_rgb color_of(const atc_tracks *ref, const char *id)
+{
+    for (size_t i = 0; i < ref->n; i++)
+        if (strcmp(ref->v[i].id, id) == 0)
+            return flight_colors[i % 10];
+    return flight_colors[7];
+}
+
+/* Draws the part of t up to `upto` (all when INFINITY); x, y are scratch
+ * of t->n points. */
+static void draw_track(cairo_t *cr, const rwy_axes *a, const atc_track *t, double upto,
+                       const rwy_style *s, double *x, double *y)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < t->n && t->p[i].t <= upto; i++) {
+        x[n] = t->p[i].x;
+        y[n] = t->p[i].y;
+        n++;
+    }
+    if (n > 1)
+        rwy_plot_line(cr, a, x, y, n, s);
+}
+
+static void extend_box(const atc_tracks *t, double box[4])
+{
+    for (size_t i = 0; i < t->n; i++)
+        for (size_t k = 0; k < t->v[i].n; k++) {
+            const atc_point *p = &t->v[i].p[k];
+            box[0] = fmin(box[0], p->x);
+            box[1] = fmax(box[1], p->x);
+            box[2] = fmin(box[2], p->y);
+            box[3] = fmax(box[3], p->y);
+        }
+}
+
+/* Equal scales: widens the data range of a to the panel's aspect. */
+static void equal_aspect(rwy_axes *a, const double box[4])
+{
+    double cx = 0.5 * (box[0] + box[1]), cy = 0.5 * (box[2] + box[3]);
+    double w = (box[1] - box[0]) * 1.08 + 1, h = (box[3] - box[2]) * 1.08 + 1;
+    if (w / h < a->w / a->h)
+        w = h * a->w / a->h;
+    else
+        h = w * a->h / a->w;
+    a->x0 = cx - w / 2;
+    a->x1 = cx + w / 2;
+    a->y0 = cy - h / 2;
+    a->y1 = cy + h / 2;
+}
+
+int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    if (!o->input) {
+        snprintf(err, errlen, "--input: give planned tracks (atc eval --plans or atc "
+                 "sweep --flown)");
+        return RWY_FIG_EINPUT;
+    }
+    atc_tracks plans = { 0 }, demos = { 0 };
+    int rc = load(o->input, "--input", o->airport, &plans, err, errlen);
+    if (rc == 0 && o->tracks)
+        rc = load(o->tracks, "--tracks", o->airport, &demos, err, errlen);
+    if (rc != 0) {
+        atc_tracks_free(&plans);
+        return rc;
+    }
+    size_t most = 0;
+    for (size_t i = 0; i < plans.n; i++)
+        most = plans.v[i].n > most ? plans.v[i].n : most;
+    for (size_t i = 0; i < demos.n; i++)
+        most = demos.v[i].n > most ? demos.v[i].n : most;
+    double *x = malloc((most ? most : 1) * sizeof *x), *y = malloc((most ? most : 1) * sizeof *y);
+    if (!x || !y) {
+        free(x);
+        free(y);
+        atc_tracks_free(&plans);
+        atc_tracks_free(&demos);
+        snprintf(err, errlen, "render: out of memory");
+        return RWY_FIG_EFAIL;
+    }
+    double box[4] = { 0, 0, 0, 0 };   /* the threshold is in every panel */
+    extend_box(&plans, box);
+    extend_box(&demos, box);
+    size_t np = o->n_instants ? o->n_instants : 1;
+    int cols = np > 1 ? 2 : 1, rows = (int)((np + 1) / (size_t)cols);
+    cairo_t *cr = cv->cr;
+    double f = o->font, left = 4.8 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    rwy_axes ax[16];
+    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, rows, cols,
+                   4.2 * f, 6.0 * f, ax);
+    const atc_tracks *key = demos.n ? &demos : &plans;
+    for (size_t k = 0; k < np; k++) {
+        rwy_axes *a = &ax[k];
+        equal_aspect(a, box);
+        double T = o->n_instants ? o->instants[k] : INFINITY;
+        size_t airborne = 0;
+        for (size_t i = 0; i < demos.n; i++) {
+            rwy_style s = { .color = color_of(key, demos.v[i].id), .alpha = 0.55, .width = 0.9,
+                            .dash = RWY_DASHED };
+            draw_track(cr, a, &demos.v[i], T, &s, x, y);
+        }
+        for (size_t i = 0; i < plans.n; i++) {
+            const atc_track *t = &plans.v[i];
+            rwy_style s = { .color = color_of(key, t->id), .width = 1.4 };
+            draw_track(cr, a, t, T, &s, x, y);
+            double px, py, pz;
+            if (isfinite(T) && atc_track_at(t, T, &px, &py, &pz)) {
+                rwy_style m = { .color = s.color, .marker = RWY_CIRCLE, .marker_size = 4.5 };
+                rwy_plot_markers(cr, a, &px, &py, 1, &m);
+                airborne++;
+            }
+        }
+        double zx = 0, zy = 0;
+        rwy_style thr = { .color = { 0, 0, 0 }, .marker = RWY_TRIANGLE, .marker_size = 6 };
+        rwy_plot_markers(cr, a, &zx, &zy, 1, &thr);
+        char title[160];
+        if (isfinite(T))
+            snprintf(title, sizeof title, "t = %g s: %zu airborne", T, airborne);
+        else
+            snprintf(title, sizeof title, "%zu planned%s", plans.n,
+                     demos.n ? " against demonstrated" : "");
+        rwy_axis_opts ao = { .xlabel = "x (east) [km]", .ylabel = "y (north) [km]",
+                             .title = title, .font = f, .grid = true };
+        rwy_axes_draw(cr, a, &ao);
+        if (k == 0) {
+            rwy_legend_entry le[3] = {
+                { "planned", { .color = { 0.2, 0.2, 0.2 }, .width = 1.4 }, false },
+                { "demonstrated", { .color = { 0.2, 0.2, 0.2 }, .width = 0.9, .alpha = 0.55,
+                                    .dash = RWY_DASHED }, false },
+                { "threshold", thr, false },
+            };
+            rwy_legend_entry only[2] = { le[0], le[2] };
+            if (demos.n)
+                rwy_legend(cr, a, le, 3, 1, f * 0.85);
+            else
+                rwy_legend(cr, a, only, 2, 1, f * 0.85);
+        }
+    }
+    free(x);
+    free(y);
+    atc_tracks_free(&plans);
+    atc_tracks_free(&demos);
+    return 0;
+}
+
+typedef struct entry {
+    double t;
+    atc_stream s;
+} entry;
+
+static int by_time(const void *a, const void *b)
+{
+    const entry *x = a, *y = b;
+    return (x->t > y->t) - (x->t < y->t);
+}
+
+/* One panel of entry bars: aircraft by entry, height its entry time
+ * [min], coloured by stream, lighter for `light`. */
+static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light,
+                       const char *title, double f)
+{
+    entry *e = malloc(t->n * sizeof *e);
+    if (!e)
+        return -1;
+    size_t nsi = 0;
+    for (size_t i = 0; i < t->n; i++) {
+        e[i] = (entry){ t->v[i].n ? t->v[i].p[0].t : 0, atc_eval_stream(&t->v[i]) };
+        nsi += e[i].s == ATC_SI;
+    }
+    qsort(e, t->n, sizeof *e, by_time);
+    double origin = e[0].t, top = fmax((e[t->n - 1].t - origin) / 60, 1);
+    double tk[32], step;
+    rwy_nice_ticks(0, top, 6, tk, 32, &step);
+    *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, (double)t->n + 1, 0,
+                     ceil(top / step - 1e-9) * step };
+    for (size_t i = 0; i < t->n; i++) {
+        double ed[2] = { (double)i + 0.6, (double)i + 1.4 }, h = (e[i].t - origin) / 60;
+        rwy_rgb c = stream_colors[e[i].s == ATC_DW];
+        rwy_plot_bars(cr, a, ed, &h, 1, c, light ? 0.45 : 0.95, c);
+    }
+    char full[200];
+    snprintf(full, sizeof full, "%s: %zu straight-in, %zu downwind", title, nsi, t->n - nsi);
+    rwy_axis_opts ao = { .xlabel = "aircraft, by entry", .ylabel = "entry [min from first]",
+                         .title = full, .font = f, .grid = true };
+    rwy_axes_draw(cr, a, &ao);
+    rwy_legend_entry le[2] = {
+        { "straight-in", { .color = stream_colors[0], .alpha = light ? 0.45 : 0.95 }, true },
+        { "downwind", { .color = stream_colors[1], .alpha = light ? 0.45 : 0.95 }, true },
+    };
+    rwy_legend(cr, a, le, 2, 1, f * 0.85);
+    free(e);
+    return 0;
+}
+
+int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    if (!o->input) {
+        snprintf(err, errlen, "--input: give the augmented tracks (atc sweep --flown)");
+        return RWY_FIG_EINPUT;
+    }
+    atc_tracks aug = { 0 }, orig = { 0 };
+    int rc = load(o->input, "--input", o->airport, &aug, err, errlen);
+    if (rc == 0 && o->tracks)
+        rc = load(o->tracks, "--tracks", o->airport, &orig, err, errlen);
+    if (rc != 0) {
+        atc_tracks_free(&aug);
+        return rc;
+    }
+    cairo_t *cr = cv->cr;
+    double f = o->font, left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    rwy_axes ax[2];
+    int rows = orig.n ? 2 : 1;
+    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, rows, 1,
+                   0, 6.5 * f, ax);
+    if ((orig.n && entry_panel(cr, &ax[0], &orig, false, "Original", f) != 0) ||
+        entry_panel(cr, &ax[rows - 1], &aug, true, "Augmented", f) != 0) {
+        snprintf(err, errlen, "render: out of memory");
+        rc = RWY_FIG_EFAIL;
+    }
+    atc_tracks_free(&aug);
+    atc_tracks_free(&orig);
+    return rc;
+}
