@@ -123,7 +123,7 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     extend_box(&plans, box);
     extend_box(&demos, box);
     size_t np = o->n_instants ? o->n_instants : 1;
-    int cols = np > 1 ? 2 : 1, rows = (int)((np + 1) / (size_t)cols);
+    int cols = np > 1 ? 2 : 1, rows = (int)((np + (size_t)cols - 1) / (size_t)cols);
     cairo_t *cr = cv->cr;
     double f = o->font, left = 4.8 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
     rwy_axes ax[16];

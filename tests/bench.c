@@ -12,7 +12,9 @@
  *    /dev/null), on 1 thread and on every online processor.
  * 4. The Auto-ATC planner: one downwind U-turn onto final (J = 0) to the
  *    first path, to the last pass and to the lattice optimum; planning the
- *    40 synthetic flights against a trained model; one training epoch.
+ *    40 synthetic flights against a trained model; one training epoch;
+ *    one augmented scenario of the case study (atc sweep) at 8 + 8,
+ *    16 + 16 and 24 + 24 aircraft in an hour, P_A 1: ms a flight.
  */
 #include <math.h>
 #include <stdio.h>
@@ -20,6 +22,7 @@
 
 #include <stdlib.h>
 
+#include "../src/atc/augment.h"
 #include "../src/atc/demo.h"
 #include "../src/atc/fleet.h"
 #include "../src/atc/irl.h"
@@ -218,6 +221,28 @@ static int bench_atc(void)
            "flight, %.0f expansions a flight\n",
            demos.n, found, 1e3 * plan_s / (double)demos.n, (double)exps / (double)demos.n);
     printf("  training, one epoch over %zu flights: %.2f s\n", demos.n, train_s);
+    /* the case study: costlier per flight as the others crowd in */
+    const atc_track *si = NULL, *dw = NULL;
+    for (size_t i = 0; i < demos.n; i++) {
+        if (!si && demos.v[i].stream == ATC_SI)
+            si = &demos.v[i];
+        if (!dw && demos.v[i].stream == ATC_DW)
+            dw = &demos.v[i];
+    }
+    for (size_t n = 8; n <= 24; n += 8) {
+        atc_aug_opts a;
+        atc_aug_default(&a);
+        a.n_si = a.n_dw = n;
+        atc_aug_result r;
+        t0 = now_s();
+        if (atc_aug_run(L, &m, si, dw, &a, 1, 0, &r, err, sizeof err) != 0)
+            return -1;
+        double s_ = now_s() - t0;
+        printf("  augmented scenario, %zu + %zu aircraft in an hour: %.2f s, %.1f ms a "
+               "flight, %zu landed\n", n, n, s_, 1e3 * s_ / (double)(2 * n),
+               r.landed_si + r.landed_dw);
+        atc_aug_free(&r);
+    }
     atc_model_free(&m);
     atc_tracks_free(&demos);
     free(L);

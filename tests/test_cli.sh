@@ -153,4 +153,12 @@ check "no command: exit 2 ($st)" test "$st" -eq 2
 check "unknown command: exit 2 ($st)" test "$st" -eq 2
 check "--version" sh -c "'$RWYCAP' --version | grep -q '^rwycap '"
 
+# a FIFO (or /dev/null) is written in place, not replaced by a file
+mkfifo "$tmp/fifo"
+cat "$tmp/fifo" > "$tmp/fromfifo" &
+"$RWYCAP" run --reps 1 --format csv -o "$tmp/fifo" || fail "run -o FIFO"
+wait
+check "-o FIFO: still a FIFO, the rows came through it" sh -c "test -p '$tmp/fifo' && grep -q '^throughput' '$tmp/fromfifo' || grep -q ',' '$tmp/fromfifo'"
+check "-o /dev/null: still a device" sh -c "'$RWYCAP' run --reps 1 -o /dev/null && test -c /dev/null"
+
 finish

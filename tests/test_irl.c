@@ -17,15 +17,16 @@
  *    and 8.3% more (plus a cell), 0 in the box, NAN off the grid;
  *  - training on 12 demonstrations, 3 epochs: every flight planned in
  *    every epoch, mean gap under 0.5 km, the same model byte for byte
- *    from the same seed, and a model read back plans the same path;
+ *    from the same seed, and a model read back plans the same path, a
+ *    straight-in flight's within 0.5 km of its demonstration;
  *  - learning a known cost (seed 1): eight flights planned on a cost that
  *    makes a 4 km disc 21 times dearer are the demonstrations; the mean
  *    excess known cost of the learner's plans falls from the untrained
  *    model's to under half of it after 8 epochs, and is lower over epochs
- *    5-8 than over 1-4 (measured 57.7 km untrained, 10.2 after 8; seeds
- *    2-4 end at 5.9, 18.5, 18.1): with 20 a km inside the disc, where no
- *    demonstration flies, that is 2.9 km of each plan inside it before
- *    and 0.5 km after;
+ *    5-8 than over 1-4 (measured 110.2 km untrained, 18.7 after 8; seeds
+ *    2-4, RWY_TEST_SEED=N, end at 40.0, 7.8, 34.4): with 20 a km inside
+ *    the disc, where no demonstration flies, that is 5.5 km of each plan
+ *    inside it before and 0.9 km after;
  *  - evaluation: on noise-free demonstrations a downwind flight turning
  *    y km north holds 2 (y - 3) km beyond the shortest path to a 3 km
  *    final (0.05 km); streams told by geometry match the labels; the
@@ -344,7 +345,12 @@ static void test_train(void)
     atc_lattice *L = malloc(sizeof *L);
     atc_lattice_init(L);
     atc_track ex, p1, p2;
-    atc_track_densify(&demos.v[0], 1, &ex);
+    /* a straight-in flight: alone, a downwind one may turn sooner than
+     * its demonstration, which extended for traffic */
+    size_t si = 0;
+    while (si + 1 < demos.n && demos.v[si].stream != ATC_SI)
+        si++;
+    atc_track_densify(&demos.v[si], 1, &ex);
     atc_plan i1, i2;
     int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p1, &i1);
     int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p2, &i2);
@@ -441,6 +447,8 @@ static void test_known_cost(void)
     atc_train_default(&o);
     o.rate = 0;               /* no traffic: the route weights alone */
     o.epochs = 8;
+    if (getenv("RWY_TEST_SEED"))   /* other seeds, to measure by hand */
+        o.seed = strtoull(getenv("RWY_TEST_SEED"), NULL, 10);
     o.plan.max_expansions = 30000;
     learning k = { .L = L, .demos = &demos, .o = &o };
     atc_model m;

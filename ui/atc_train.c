@@ -179,7 +179,7 @@ static const rwy_opt train_options[] = {
     { .name = "init", .arg = "J", .set = set_init,
       .help = "starting route weight of the cells they do (default: 0)" },
     { .name = "seen", .arg = "XY,Z,PSI", .set = set_seen,
-      .help = "cells beside a demonstration that count as seen (default: 2,1,1)" },
+      .help = "cells beside a demonstration that count as seen (default: 4,2,2)" },
     { .name = "jitter", .arg = "XY,Z,PSI", .set = set_jitter,
       .help = "deviations of the Gaussian jitter of visits in km, km, rad "
               "(default: 0.2,0.1,0.1)" },

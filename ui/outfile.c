@@ -70,6 +70,18 @@ int rwy_outfile_open(rwy_outfile *o, const char *path, char *err, size_t errlen)
         snprintf(err, errlen, "%s: is a directory", path);
         return -1;
     }
+    /* a device or a pipe (/dev/null, a FIFO) is written as it is: a
+     * rename would replace it with a file */
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+        if (!(o->path = strdup(path)) || !(o->f = fopen(path, "w"))) {
+            snprintf(err, errlen, "%s: %s", path, o->path ? strerror(errno) : "out of memory");
+            free(o->path);
+            *o = (rwy_outfile){ .slot = -1 };
+            return -1;
+        }
+        return 0;
+    }
     o->path = strdup(path);
     o->tmp = malloc(strlen(path) + 16);
     if (!o->path || !o->tmp) {
@@ -111,6 +123,15 @@ int rwy_outfile_commit(rwy_outfile *o, char *err, size_t errlen)
         return 0;
     }
     int rc = 0;
+    if (!o->tmp) {      /* written in place */
+        if (ferror(o->f) | (fclose(o->f) != 0)) {
+            snprintf(err, errlen, "%s: %s", o->path, strerror(errno ? errno : EIO));
+            rc = -1;
+        }
+        free(o->path);
+        *o = (rwy_outfile){ .slot = -1 };
+        return rc;
+    }
     if (ferror(o->f) || fflush(o->f) != 0 || fsync(fileno(o->f)) != 0) {
         snprintf(err, errlen, "%s: %s", o->path, strerror(errno ? errno : EIO));
         rc = -1;
@@ -135,7 +156,11 @@ int rwy_outfile_commit(rwy_outfile *o, char *err, size_t errlen)
 
 void rwy_outfile_abort(rwy_outfile *o)
 {
-    if (o->path) {
+    if (o->path && !o->tmp) {
+        if (o->f)
+            fclose(o->f);
+        free(o->path);
+    } else if (o->path) {
         if (o->f)
             fclose(o->f);
         unlink(o->tmp);

@@ -3,7 +3,9 @@
  * rwy_outfile_open() creates a temporary file beside the target (or takes
  * standard output for "-" or NULL); rwy_outfile_commit() flushes, closes and
  * renames it into place; rwy_outfile_abort() removes it.  Temporary files
- * are also removed if SIGINT, SIGTERM or SIGHUP ends the program.
+ * are also removed if SIGINT, SIGTERM or SIGHUP ends the program.  A
+ * target that exists and is not a regular file (/dev/null, a FIFO) is
+ * written in place: renaming over it would replace the device.
  */
 #ifndef RWY_OUTFILE_H
 #define RWY_OUTFILE_H
@@ -15,7 +17,7 @@
 typedef struct rwy_outfile {
     FILE *f;          /* write here */
     char *path;       /* target; NULL for standard output */
-    char *tmp;        /* temporary name */
+    char *tmp;        /* temporary name; NULL when written in place */
     int slot;         /* in the signal cleanup table, or -1 */
 } rwy_outfile;
 

@@ -16,7 +16,7 @@ void atc_train_default(atc_train_opts *o)
 {
     *o = (atc_train_opts){ .epochs = 5, .alpha = 10, .jitter_xy = 0.2, .jitter_z = 0.1,
                            .jitter_psi = 0.1, .rate = 0.01, .clip = 100, .dt = 1, .decay = 0,
-                           .seen_xy = 2, .seen_z = 1, .seen_psi = 1,
+                           .seen_xy = 4, .seen_z = 2, .seen_psi = 2,
                            .init = 0, .seed = 1 };
     atc_plan_default(&o->plan);
     o->plan.time_budget_s = 0;

@@ -47,7 +47,7 @@ typedef struct atc_train_opts {
     double rate, clip;          /* 0.01, 100 */
     double dt;                  /* 1 s */
     double init;                /* 0 */
-    unsigned seen_xy, seen_z, seen_psi; /* 2, 1, 1 cells */
+    unsigned seen_xy, seen_z, seen_psi; /* 4, 2, 2 cells */
     uint64_t seed;              /* 1 */
     atc_plan_opts plan;         /* defaults, time budget 0, 50000 expansions */
 } atc_train_opts;
