@@ -1,10 +1,13 @@
 #!/bin/sh
 # figures.sh: every figure of the paper, main text and appendix, into a
 # directory, from one paper-size sweep (20,000 log-uniform samples x 2
-# modes x 6 P_A, seed 1; about 8 s on 2 cores) and one ideal sweep.
+# modes x 6 P_A, seed 1; about 8 s on 2 cores) and one ideal sweep; and
+# the second case study's from a planner trained on the synthetic
+# demonstrations and its atc sweep (about 3 minutes on 2 cores).
 #   render/figures.sh RWYCAP OUTDIR
 # The sweeps are kept (OUTDIR/paper.csv, OUTDIR/ideal.csv) and reused when
-# present; the analysis tables go to OUTDIR/tables.
+# present, as are the planner's model and sweep (OUTDIR/atc-*.csv); the
+# analysis tables go to OUTDIR/tables.
 set -eu
 rwycap=$1
 out=$2
@@ -31,3 +34,22 @@ for m in throughput immediate holding; do
 done
 fig slope slope --pa 0.8 --input "$out/paper.csv"
 fig validation validation --input "$out/ideal.csv"
+
+# the second case study: the planner against its demonstrations, the
+# augmented scenarios of the paper (8 + 7 and 24 + 27) and the sweep
+[ -s "$out/atc-model.csv" ] || "$rwycap" atc train -q -o "$out/atc-model.csv"
+[ -s "$out/atc-sweep.csv" ] || "$rwycap" atc sweep -m "$out/atc-model.csv" -o "$out/atc-sweep.csv"
+"$rwycap" atc demo -o "$out/atc-demo.csv"
+"$rwycap" atc eval -m "$out/atc-model.csv" --plans "$out/atc-plans.csv" -o "$out/tables/atc-eval.txt"
+"$rwycap" analyze "$out/atc-sweep.csv" -o "$out/tables/atc-surfaces.csv"
+for n in "8 7" "24 27"; do
+    set -- $n
+    "$rwycap" atc sweep -m "$out/atc-model.csv" --dw "$1" --si "$2" --pa 1 --reps 1 -q \
+        --flown "$out/atc-d$1s$2.csv" -o "$out/tables/atc-d$1s$2.csv"
+    fig "atc-entry-d$1s$2" atc-entry --input "$out/atc-d$1s$2.csv" --tracks "$out/atc-demo.csv"
+    fig "atc-tracks-d$1s$2" atc-tracks --input "$out/atc-d$1s$2.csv" --instants 900,1800,2700,3600
+done
+fig atc-tracks atc-tracks --input "$out/atc-plans.csv" --tracks "$out/atc-demo.csv" --instants 600,1200,1800,2400
+for m in throughput immediate holding; do
+    fig "contours-atc-$m" contours --metric $m --pa 1,0.8,0.6 --input "$out/atc-sweep.csv"
+done

@@ -39,9 +39,38 @@ int atc_source_option(atc_track_source *s, const char *key, const char *arg, cha
 int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out, char *what,
                     size_t n);
 
+/* Option setters (rwy_opt.set) for a command whose options struct has
+ * its atc_track_source first. */
+int atc_source_set_tracks(void *ctx, const char *a, char *err, size_t n);
+int atc_source_set_airport(void *ctx, const char *a, char *err, size_t n);
+int atc_source_set_cut(void *ctx, const char *a, char *err, size_t n);
+int atc_source_set_strict(void *ctx, const char *a, char *err, size_t n);
+int atc_source_set_flights(void *ctx, const char *a, char *err, size_t n);
+
 /* Sets a plan's search bound: "expansions" (100 to 1e8) or
  * "plan-seconds" (0 to 3600, 0 for none); 0, or -1 with err. */
 int atc_plan_option(atc_plan_opts *o, const char *key, const char *arg, char *err, size_t n);
+
+/* The setters of the options eval and sweep share (--final, --immediate,
+ * --expansions, --plan-seconds), on the atc_eval_opts that EVAL(ctx)
+ * points to. */
+#define ATC_EVAL_SETTERS(EVAL)                                                       \
+    static int set_final(void *ctx, const char *a, char *err, size_t n)              \
+    {                                                                                \
+        return rwy_parse_range(a, 0, 30, &EVAL(ctx)->final_km, err, n);              \
+    }                                                                                \
+    static int set_immediate(void *ctx, const char *a, char *err, size_t n)          \
+    {                                                                                \
+        return rwy_parse_range(a, 0, 50, &EVAL(ctx)->immediate_km, err, n);          \
+    }                                                                                \
+    static int set_expansions(void *ctx, const char *a, char *err, size_t n)         \
+    {                                                                                \
+        return atc_plan_option(&EVAL(ctx)->plan, "expansions", a, err, n);           \
+    }                                                                                \
+    static int set_plan_seconds(void *ctx, const char *a, char *err, size_t n)       \
+    {                                                                                \
+        return atc_plan_option(&EVAL(ctx)->plan, "plan-seconds", a, err, n);         \
+    }
 
 /* Parses "LAT,LON,ELEV" (degrees, degrees, metres). */
 int atc_parse_airport(const char *text, atc_geodetic *g, char *err, size_t errlen);

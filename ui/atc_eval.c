@@ -10,13 +10,14 @@
 #include "outfile.h"
 
 typedef struct eval_opts {
+    atc_track_source src;   /* first: the shared setters take it */
     atc_eval_opts e;
-    atc_track_source src;
     const char *model, *output, *plans, *per_flight;
     bool csv;
 } eval_opts;
 
 #define E(ctx) (&((eval_opts *)(ctx))->e)
+ATC_EVAL_SETTERS(E)
 
 static int set_model(void *ctx, const char *a, char *err, size_t n)
 {
@@ -56,41 +57,11 @@ static int set_format(void *ctx, const char *a, char *err, size_t n)
     return 0;
 }
 
-static int set_final(void *ctx, const char *a, char *err, size_t n)
-{
-    return rwy_parse_range(a, 0, 30, &E(ctx)->final_km, err, n);
-}
-
-static int set_immediate(void *ctx, const char *a, char *err, size_t n)
-{
-    return rwy_parse_range(a, 0, 50, &E(ctx)->immediate_km, err, n);
-}
-
-static int set_expansions(void *ctx, const char *a, char *err, size_t n)
-{
-    return atc_plan_option(&E(ctx)->plan, "expansions", a, err, n);
-}
-
-static int set_plan_seconds(void *ctx, const char *a, char *err, size_t n)
-{
-    return atc_plan_option(&E(ctx)->plan, "plan-seconds", a, err, n);
-}
-
 static int set_seed(void *ctx, const char *a, char *err, size_t n)
 {
     return rwy_parse_uint(a, 0, UINT64_MAX, &((eval_opts *)ctx)->src.seed, err, n);
 }
 
-#define SOURCE_SETTER(fn, key)                                                   \
-    static int fn(void *ctx, const char *a, char *err, size_t n)                 \
-    {                                                                            \
-        return atc_source_option(&((eval_opts *)ctx)->src, key, a, err, n);     \
-    }
-SOURCE_SETTER(set_tracks, "tracks")
-SOURCE_SETTER(set_airport, "airport")
-SOURCE_SETTER(set_cut, "cut")
-SOURCE_SETTER(set_strict, "strict")
-SOURCE_SETTER(set_flights, "flights")
 
 static const rwy_opt eval_options[] = {
     { .name = "model", .short_name = 'm', .arg = "FILE", .set = set_model,
@@ -103,14 +74,14 @@ static const rwy_opt eval_options[] = {
       .help = "also write the planned tracks, in the plain track form" },
     { .name = "per-flight", .arg = "FILE", .set = set_per_flight,
       .help = "also write one CSV row per flight" },
-    { .name = "tracks", .arg = "FILE", .set = set_tracks,
+    { .name = "tracks", .arg = "FILE", .set = atc_source_set_tracks,
       .help = "the demonstrations, as for atc train (default: synthetic ones)" },
-    { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,
       .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },
-    { .name = "cut", .arg = "KM,KM,S", .set = set_cut,
+    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,
       .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" },
-    { .name = "strict", .set = set_strict, .help = "refuse a track file with a bad row" },
-    { .name = "flights", .arg = "N", .set = set_flights,
+    { .name = "strict", .set = atc_source_set_strict, .help = "refuse a track file with a bad row" },
+    { .name = "flights", .arg = "N", .set = atc_source_set_flights,
       .help = "synthetic demonstrations when no --tracks (default: 40)" },
     { .name = "seed", .arg = "N", .set = set_seed,
       .help = "seed of the synthetic demonstrations (default: 1)" },

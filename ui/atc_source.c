@@ -95,3 +95,16 @@ int atc_plan_option(atc_plan_opts *o, const char *key, const char *arg, char *er
     o->max_expansions = (size_t)v;
     return 0;
 }
+
+/* The option setters: ctx is a command's options, whose first member is
+ * its atc_track_source. */
+#define SOURCE_SETTER(fn, key)                                                   \
+    int fn(void *ctx, const char *a, char *err, size_t n)                        \
+    {                                                                            \
+        return atc_source_option(ctx, key, a, err, n);                           \
+    }
+SOURCE_SETTER(atc_source_set_tracks, "tracks")
+SOURCE_SETTER(atc_source_set_airport, "airport")
+SOURCE_SETTER(atc_source_set_cut, "cut")
+SOURCE_SETTER(atc_source_set_strict, "strict")
+SOURCE_SETTER(atc_source_set_flights, "flights")

@@ -29,8 +29,8 @@
     "expansions"
 
 typedef struct sweep_opts {
+    atc_track_source src;   /* first: the shared setters take it */
     atc_aug_opts a;
-    atc_track_source src;
     const char *model, *output, *ref_si, *ref_dw, *per_flight, *flown;
     size_t si[MAX_COUNTS], dw[MAX_COUNTS], n_si, n_dw;
     double pa[RWY_SWEEP_MAX_PA];
@@ -41,6 +41,8 @@ typedef struct sweep_opts {
 } sweep_opts;
 
 #define A(ctx) (&((sweep_opts *)(ctx))->a)
+#define EV(ctx) (&A(ctx)->eval)
+ATC_EVAL_SETTERS(EV)
 
 /* ---- options ------------------------------------------------------------------ */
 
@@ -211,35 +213,6 @@ static int set_tau_msg(void *ctx, const char *a, char *err, size_t n)
     return 0;
 }
 
-static int set_final(void *ctx, const char *a, char *err, size_t n)
-{
-    return rwy_parse_range(a, 0, 30, &A(ctx)->eval.final_km, err, n);
-}
-
-static int set_immediate(void *ctx, const char *a, char *err, size_t n)
-{
-    return rwy_parse_range(a, 0, 50, &A(ctx)->eval.immediate_km, err, n);
-}
-
-static int set_expansions(void *ctx, const char *a, char *err, size_t n)
-{
-    return atc_plan_option(&A(ctx)->eval.plan, "expansions", a, err, n);
-}
-
-static int set_plan_seconds(void *ctx, const char *a, char *err, size_t n)
-{
-    return atc_plan_option(&A(ctx)->eval.plan, "plan-seconds", a, err, n);
-}
-
-#define SOURCE_SETTER(fn, key)                                                   \
-    static int fn(void *ctx, const char *a, char *err, size_t n)                 \
-    {                                                                            \
-        return atc_source_option(&((sweep_opts *)ctx)->src, key, a, err, n);    \
-    }
-SOURCE_SETTER(set_tracks, "tracks")
-SOURCE_SETTER(set_airport, "airport")
-SOURCE_SETTER(set_cut, "cut")
-SOURCE_SETTER(set_strict, "strict")
 
 static const rwy_opt sweep_options[] = {
     { .name = "model", .short_name = 'm', .arg = "FILE", .set = set_model,
@@ -285,14 +258,14 @@ static const rwy_opt sweep_options[] = {
     { .name = "ref-dw", .arg = "ID", .set = set_ref_dw,
       .help = "the downwind reference trajectory (default: the first downwind "
               "flight)" },
-    { .name = "tracks", .arg = "FILE", .set = set_tracks,
+    { .name = "tracks", .arg = "FILE", .set = atc_source_set_tracks,
       .help = "where the references come from, as for atc train (default: "
               "synthetic demonstrations, seed 1)" },
-    { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,
       .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },
-    { .name = "cut", .arg = "KM,KM,S", .set = set_cut,
+    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,
       .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" },
-    { .name = "strict", .set = set_strict, .help = "refuse a track file with a bad row" },
+    { .name = "strict", .set = atc_source_set_strict, .help = "refuse a track file with a bad row" },
     { .name = "final", .arg = "KM", .set = set_final,
       .help = "straight final of the shortest downwind path (default: 3)" },
     { .name = "immediate", .arg = "KM", .set = set_immediate,

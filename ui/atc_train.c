@@ -13,8 +13,8 @@
 #include "outfile.h"
 
 typedef struct train_opts {
+    atc_track_source src;   /* first: the shared setters take it */
     atc_train_opts t;
-    atc_track_source src;
     double unseen, l_xy, l_z;
     const char *output;
     bool quiet;
@@ -133,37 +133,21 @@ static int set_quiet(void *ctx, const char *a, char *err, size_t n)
     return 0;
 }
 
-static int set_source(void *ctx, const char *a, char *err, size_t n, const char *key)
-{
-    return atc_source_option(&((train_opts *)ctx)->src, key, a, err, n);
-}
-
-#define SOURCE_SETTER(fn, key)                                                  \
-    static int fn(void *ctx, const char *a, char *err, size_t n)                \
-    {                                                                           \
-        return set_source(ctx, a, err, n, key);                                 \
-    }
-SOURCE_SETTER(set_tracks, "tracks")
-SOURCE_SETTER(set_airport, "airport")
-SOURCE_SETTER(set_cut, "cut")
-SOURCE_SETTER(set_strict, "strict")
-SOURCE_SETTER(set_flights, "flights")
-
 static const rwy_opt train_options[] = {
     { .name = "output", .short_name = 'o', .arg = "FILE", .set = set_output,
       .help = "write the model to FILE (default: standard output)" },
-    { .name = "tracks", .arg = "FILE", .set = set_tracks,
+    { .name = "tracks", .arg = "FILE", .set = atc_source_set_tracks,
       .help = "demonstrations: arrival tracks, OpenSky state vectors or plain "
               "id,time,lat,lon,alt CSV (default: synthetic ones, see atc demo)" },
-    { .name = "airport", .arg = "LAT,LON,ELEV", .set = set_airport,
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,
       .help = "the runway threshold the tracks are seen from (default: KSEA "
               "47.4502,-122.3088,131)" },
-    { .name = "cut", .arg = "KM,KM,S", .set = set_cut,
+    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,
       .help = "keep each arrival's last S seconds within KM of the airport and "
               "below KM high (default: 25,3,1500, the reference's)" },
-    { .name = "strict", .set = set_strict,
+    { .name = "strict", .set = atc_source_set_strict,
       .help = "refuse a track file with a bad row (default: report and skip it)" },
-    { .name = "flights", .arg = "N", .set = set_flights,
+    { .name = "flights", .arg = "N", .set = atc_source_set_flights,
       .help = "synthetic demonstrations when no --tracks (default: 40)" },
     { .name = "epochs", .arg = "N", .set = set_epochs, .help = "passes over the flights (default: 5)" },
     { .name = "alpha", .arg = "A", .set = set_alpha,
