@@ -39,6 +39,11 @@ int atc_source_option(atc_track_source *s, const char *key, const char *arg, cha
 int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out, char *what,
                     size_t n);
 
+/* Reads the -m model (required), reporting a missing or bad one:
+ * RWY_EXIT_OK or RWY_EXIT_USAGE. */
+struct atc_model;
+int atc_model_load(const char *cmd, const char *path, struct atc_model *m);
+
 /* Option setters (rwy_opt.set) for a command whose options struct has
  * its atc_track_source first. */
 int atc_source_set_tracks(void *ctx, const char *a, char *err, size_t n);
@@ -71,6 +76,24 @@ int atc_plan_option(atc_plan_opts *o, const char *key, const char *arg, char *er
     {                                                                                \
         return atc_plan_option(&EVAL(ctx)->plan, "plan-seconds", a, err, n);         \
     }
+
+/* Their option entries, as eval and sweep list them after --tracks. */
+#define ATC_SOURCE_OPTIONS                                                           \
+    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,       \
+      .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },        \
+    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,                    \
+      .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" }, \
+    { .name = "strict", .set = atc_source_set_strict,                                \
+      .help = "refuse a track file with a bad row" }
+#define ATC_EVAL_OPTIONS(PLAN_SECONDS_HELP)                                          \
+    { .name = "final", .arg = "KM", .set = set_final,                                \
+      .help = "straight final of the shortest downwind path (default: 3)" },         \
+    { .name = "immediate", .arg = "KM", .set = set_immediate,                        \
+      .help = "holding below which a downwind turn is immediate (default: 1)" },     \
+    { .name = "expansions", .arg = "N", .set = set_expansions,                       \
+      .help = "bound on a plan's search (default: 50000)" },                         \
+    { .name = "plan-seconds", .arg = "S", .set = set_plan_seconds,                   \
+      .help = PLAN_SECONDS_HELP }
 
 /* Parses "LAT,LON,ELEV" (degrees, degrees, metres). */
 int atc_parse_airport(const char *text, atc_geodetic *g, char *err, size_t errlen);

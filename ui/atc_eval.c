@@ -76,23 +76,12 @@ static const rwy_opt eval_options[] = {
       .help = "also write one CSV row per flight" },
     { .name = "tracks", .arg = "FILE", .set = atc_source_set_tracks,
       .help = "the demonstrations, as for atc train (default: synthetic ones)" },
-    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,
-      .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },
-    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,
-      .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" },
-    { .name = "strict", .set = atc_source_set_strict, .help = "refuse a track file with a bad row" },
+    ATC_SOURCE_OPTIONS,
     { .name = "flights", .arg = "N", .set = atc_source_set_flights,
       .help = "synthetic demonstrations when no --tracks (default: 40)" },
     { .name = "seed", .arg = "N", .set = set_seed,
       .help = "seed of the synthetic demonstrations (default: 1)" },
-    { .name = "final", .arg = "KM", .set = set_final,
-      .help = "straight final of the shortest downwind path (default: 3)" },
-    { .name = "immediate", .arg = "KM", .set = set_immediate,
-      .help = "holding below which a downwind turn is immediate (default: 1)" },
-    { .name = "expansions", .arg = "N", .set = set_expansions,
-      .help = "bound on a plan's search (default: 50000)" },
-    { .name = "plan-seconds", .arg = "S", .set = set_plan_seconds,
-      .help = "wall-clock bound on a plan's search, 0 for none (default: 0)" },
+    ATC_EVAL_OPTIONS("wall-clock bound on a plan's search, 0 for none (default: 0)"),
 };
 
 static const char synopsis[] =
@@ -264,16 +253,10 @@ int atc_cmd_eval(int argc, char **argv)
         return RWY_EXIT_OK;
     if (rc != RWY_EXIT_OK)
         return rc;
-    if (!o.model) {
-        rwy_error(argv[0], "--model: required (a model file from atc train)");
-        return RWY_EXIT_USAGE;
-    }
     char err[512], what[200];
     atc_model m;
-    if (atc_model_read(o.model, &m, err, sizeof err) != 0) {
-        rwy_error(argv[0], "--model %s", err);
-        return RWY_EXIT_USAGE;
-    }
+    if ((rc = atc_model_load(argv[0], o.model, &m)) != RWY_EXIT_OK)
+        return rc;
     atc_tracks demos;
     rc = atc_source_load(&o.src, argv[0], &demos, what, sizeof what);
     if (rc != RWY_EXIT_OK) {

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "../src/atc/demo.h"
+#include "../src/atc/model.h"
 #include "atc.h"
 #include "options.h"
 
@@ -108,3 +109,17 @@ SOURCE_SETTER(atc_source_set_airport, "airport")
 SOURCE_SETTER(atc_source_set_cut, "cut")
 SOURCE_SETTER(atc_source_set_strict, "strict")
 SOURCE_SETTER(atc_source_set_flights, "flights")
+
+int atc_model_load(const char *cmd, const char *path, atc_model *m)
+{
+    if (!path) {
+        rwy_error(cmd, "--model: required (a model file from atc train)");
+        return RWY_EXIT_USAGE;
+    }
+    char err[512];
+    if (atc_model_read(path, m, err, sizeof err) != 0) {
+        rwy_error(cmd, "--model %s", err);
+        return RWY_EXIT_USAGE;
+    }
+    return RWY_EXIT_OK;
+}

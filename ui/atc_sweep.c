@@ -261,20 +261,9 @@ static const rwy_opt sweep_options[] = {
     { .name = "tracks", .arg = "FILE", .set = atc_source_set_tracks,
       .help = "where the references come from, as for atc train (default: "
               "synthetic demonstrations, seed 1)" },
-    { .name = "airport", .arg = "LAT,LON,ELEV", .set = atc_source_set_airport,
-      .help = "the runway threshold (default: KSEA 47.4502,-122.3088,131)" },
-    { .name = "cut", .arg = "KM,KM,S", .set = atc_source_set_cut,
-      .help = "the arrivals' terminal part, as for atc train (default: 25,3,1500)" },
-    { .name = "strict", .set = atc_source_set_strict, .help = "refuse a track file with a bad row" },
-    { .name = "final", .arg = "KM", .set = set_final,
-      .help = "straight final of the shortest downwind path (default: 3)" },
-    { .name = "immediate", .arg = "KM", .set = set_immediate,
-      .help = "holding below which a downwind turn is immediate (default: 1)" },
-    { .name = "expansions", .arg = "N", .set = set_expansions,
-      .help = "bound on a plan's search (default: 50000)" },
-    { .name = "plan-seconds", .arg = "S", .set = set_plan_seconds,
-      .help = "wall-clock bound on a plan's search, 0 for none; not "
-              "reproducible (default: 0)" },
+    ATC_SOURCE_OPTIONS,
+    ATC_EVAL_OPTIONS("wall-clock bound on a plan's search, 0 for none; not "
+              "reproducible (default: 0)"),
     { .name = "quiet", .short_name = 'q', .set = set_quiet,
       .help = "no progress (there is none unless standard error is a terminal)" },
 };
@@ -516,10 +505,6 @@ int atc_cmd_sweep(int argc, char **argv)
         return RWY_EXIT_OK;
     if (rc != RWY_EXIT_OK)
         return rc;
-    if (!o.model) {
-        rwy_error(cmd, "--model: required (a model file from atc train)");
-        return RWY_EXIT_USAGE;
-    }
     if (o.a.tau_msg > 0 && o.a.link != ATC_LINK_MARKOV) {
         rwy_error(cmd, "--tau-msg: needs --link markov (a message that must find %g s of "
                   "independent ticks up would almost never pass)", o.a.tau_msg);
@@ -543,10 +528,8 @@ int atc_cmd_sweep(int argc, char **argv)
     }
     char err[512], what[200];
     atc_model m;
-    if (atc_model_read(o.model, &m, err, sizeof err) != 0) {
-        rwy_error(cmd, "--model %s", err);
-        return RWY_EXIT_USAGE;
-    }
+    if ((rc = atc_model_load(cmd, o.model, &m)) != RWY_EXIT_OK)
+        return rc;
     atc_tracks tracks = { 0 }, flown = { 0 };
     atc_lattice *L = malloc(sizeof *L);
     job j = { .o = &o, .m = &m, .L = L, .units = o.n_si * o.n_dw * o.reps,
