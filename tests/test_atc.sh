@@ -46,11 +46,16 @@ check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks 
     --reps 2 --window 900 --expansions 20000 --threads 1 -o "$tmp/sw1.csv" \
     --per-flight "$tmp/swf.csv" || fail "atc sweep"
 check "sweep: header and columns" sh -c "grep -q '^# params: seed=1 window=900 ' '$tmp/sw1.csv' &&
-    grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s'"
+    grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s'"
 check "sweep: 2 pairs x 2 reps x 2 P_A rows, datalink, every flight landed" test \
     "$(awk -F, '!/^#/ && NR > 3 && $7 == "datalink" && $14 == $4 && $12 == $3 { n++ } END { print n }' "$tmp/sw1.csv")" -eq 8
 check "sweep: effective rates are counts per hour of window" test \
     "$(awk -F, '!/^#/ && NR > 3 && ($5 != $3 * 4 || $6 != $4 * 4) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
+"$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1 --dw 2 --pa 1 --reps 1 \
+    --window 900 --expansions 20000 --replan 60 -q -o "$tmp/swr.csv" --per-flight "$tmp/swrf.csv" ||
+    fail "atc sweep --replan"
+check "sweep --replan 60: params say so, flights get several advisories" sh -c "grep -q ' replan=60 ' '$tmp/swr.csv' &&
+    test \$(awk -F, 'NR > 1 && \$12 >= 2 { n++ } END { print n + 0 }' '$tmp/swrf.csv') -eq 3"
 check "sweep: a row per flight" test "$(tail -n +2 "$tmp/swf.csv" | wc -l)" -eq $(( (1 + 2) * 4 + (3 + 2) * 4 ))
 check "sweep: waits at P_A 1 are the latency and under a tick more" test \
     "$(awk -F, 'NR > 1 && $3 == 1 && ($7 - $6 < 0.5 - 1e-9 || $7 - $6 > 0.6 + 1e-9) { n++ } END { print n + 0 }' "$tmp/swf.csv")" -eq 0
@@ -118,6 +123,7 @@ expect_bad "\-\-dw: '2.5': counts are whole numbers" sweep -m "$tmp/m1.csv" --dw
 expect_bad "\-\-pa: 0 is out of range; allowed (0, 1\]" sweep -m "$tmp/m1.csv" --pa 1,0
 expect_bad "\-\-link: 'radio' is not a link; allowed bernoulli|markov" sweep -m "$tmp/m1.csv" --link radio
 expect_bad "\-\-tau-msg: needs \-\-link markov" sweep -m "$tmp/m1.csv" --tau-msg 4
+expect_bad "\-\-replan: '2' is out of range; allowed 0 (one advisory) or 5 to 3600 s" sweep -m "$tmp/m1.csv" --replan 2
 expect_bad "\-\-window: 20 aircraft of a stream 64 s apart need more than 600 s" sweep -m "$tmp/m1.csv" --window 600 --si 20 --dw 2
 expect_bad "\-\-ref-dw NOPE: no track has that id" sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --ref-dw NOPE
 expect_bad "\-\-model $tmp/demo.csv:1: not an rwycap atc model" sweep -m "$tmp/demo.csv"

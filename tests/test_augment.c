@@ -19,8 +19,11 @@
  *    tick plus latency, every flown track starting at the reference's
  *    entry pose at its entry time and holding the entry course until
  *    delivery, throughput = landed / (last landing - first entry), the
- *    immediate fraction and mean holding from the flights; the same
- *    numbers again from the same seed;
+ *    immediate fraction and mean holding from the flights, landings
+ *    closer than the separation counted; the same numbers again from the
+ *    same seed; closed loop (an advisory a minute): every flight gets two
+ *    or more, tracks stay continuous, the first flight flies its first
+ *    plan until its second advisory;
  *  - spacing: two downwind flights 40 s apart on one route, on a zero
  *    route cost: without spacing (u = 0) the second flies the first's
  *    path 4 km behind and lands 40 s after it; with the spacing on
@@ -235,6 +238,25 @@ static void test_scenario(atc_lattice *L)
               fabs(r.holding - hold / (double)ndw) < 1e-9,
           "measures from the flights: throughput %.3f (%.3f), immediate %.2f, holding %.3f km",
           r.throughput, thr, r.immediate_fraction, r.holding);
+    /* landings closer than the separation, by hand */
+    double land[4];
+    size_t nl = 0, close = 0;
+    for (size_t i = 0; i < r.n; i++)
+        land[nl++] = r.flight[i].landing;
+    for (size_t a = 1; a < nl; a++)
+        for (size_t b = a; b > 0 && land[b] < land[b - 1]; b--) {
+            double x = land[b];
+            land[b] = land[b - 1];
+            land[b - 1] = x;
+        }
+    double least = INFINITY;
+    for (size_t i = 1; i < nl; i++) {
+        close += land[i] - land[i - 1] < o.sep;
+        least = fmin(least, land[i] - land[i - 1]);
+    }
+    CHECK(r.close == close && r.min_interval == least,
+          "landings under %g s apart: %zu (%zu by hand), least interval %.1f s (%.1f)", o.sep,
+          r.close, close, r.min_interval, least);
     rc = atc_aug_run(L, &m, si, dw, &o, 3, 0, &again, err, sizeof err);
     bool same = rc == 0 && again.n == r.n;
     for (size_t i = 0; same && i < r.n; i++)
@@ -242,6 +264,39 @@ static void test_scenario(atc_lattice *L)
                memcmp(again.flown.v[i].p, r.flown.v[i].p, r.flown.v[i].n * sizeof(atc_point)) == 0;
     CHECK(same, "the same flights from the same seed");
     atc_aug_free(&again);
+    /* closed loop: an advisory a minute, each flight's track continuous,
+     * the first flight's first plan what one advisory gives it */
+    atc_aug_opts c = o;
+    c.replan = 60;
+    atc_aug_result cl;
+    rc = atc_aug_run(L, &m, si, dw, &c, 3, 0, &cl, err, sizeof err);
+    CHECK(rc == 0 && cl.n == 4, "closed loop: %s", rc ? err : "");
+    if (rc == 0) {
+        bool cont = true, several = true;
+        for (size_t i = 0; i < cl.n; i++) {
+            const atc_track *tr = &cl.flown.v[i];
+            several &= cl.flight[i].landed && cl.flight[i].advisories >= 2;
+            for (size_t k = 1; k < tr->n; k++) {
+                double dt = tr->p[k].t - tr->p[k - 1].t;
+                double ds = hypot(tr->p[k].x - tr->p[k - 1].x, tr->p[k].y - tr->p[k - 1].y);
+                /* a new plan starts at its cell's centre: a jump of up to
+                 * half a cell's diagonal */
+                cont &= dt > 0 && ds <= ATC_SPEED * dt + 0.09 + 1e-9;
+            }
+        }
+        CHECK(several, "closed loop: every flight landed, after two or more advisories");
+        CHECK(cont, "closed loop: tracks continuous (steps within v dt + 0.09 km)");
+        const atc_track *a = &cl.flown.v[0], *b = &r.flown.v[0];
+        double second = cl.flight[0].entry + c.replan;
+        size_t k = 0;
+        while (k < a->n && k < b->n && a->p[k].t < second &&
+               memcmp(&a->p[k], &b->p[k], sizeof a->p[k]) == 0)
+            k++;
+        CHECK(k < a->n && a->p[k].t >= second, "closed loop: the first flight flies its first "
+              "plan until its second advisory (%zu points agree, up to t = %.1f s)", k,
+              k ? a->p[k - 1].t : NAN);
+        atc_aug_free(&cl);
+    }
     atc_aug_free(&r);
     atc_model_free(&m);
     atc_tracks_free(&demos);

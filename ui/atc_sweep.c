@@ -26,7 +26,7 @@
 
 #define FLIGHT_COLUMNS                                                                 \
     "sample,rep,pa,id,stream,entry,delivered,landed,landing,length_km,holding_km,"      \
-    "expansions"
+    "advisories,expansions"
 
 typedef struct sweep_opts {
     atc_track_source src;   /* first: the shared setters take it */
@@ -205,6 +205,22 @@ static int set_latency(void *ctx, const char *a, char *err, size_t n)
     return rwy_parse_range(a, 0, 600, &A(ctx)->latency, err, n);
 }
 
+static int set_replan(void *ctx, const char *a, char *err, size_t n)
+{
+    if (rwy_parse_range(a, 0, 3600, &A(ctx)->replan, err, n) != 0)
+        return -1;
+    if (A(ctx)->replan > 0 && A(ctx)->replan < 5) {
+        snprintf(err, n, "'%s' is out of range; allowed 0 (one advisory) or 5 to 3600 s", a);
+        return -1;
+    }
+    return 0;
+}
+
+static int set_sep(void *ctx, const char *a, char *err, size_t n)
+{
+    return rwy_parse_range(a, 0, 3600, &A(ctx)->sep, err, n);
+}
+
 static int set_tau_msg(void *ctx, const char *a, char *err, size_t n)
 {
     if (rwy_parse_range(a, 0, 600, &A(ctx)->tau_msg, err, n) != 0)
@@ -249,6 +265,11 @@ static const rwy_opt sweep_options[] = {
       .help = "markov link: rate a down link comes back, per s (default: 1)" },
     { .name = "latency", .arg = "S", .set = set_latency,
       .help = "one-way latency eps of an advisory (default: 0.5)" },
+    { .name = "replan", .arg = "S", .set = set_replan,
+      .help = "a new advisory every S seconds while a flight flies (closed loop), "
+              "0 for one at entry (default: 0)" },
+    { .name = "sep", .arg = "S", .set = set_sep,
+      .help = "landings closer than S seconds are counted in n_close (default: 64)" },
     { .name = "tau-msg", .arg = "S", .set = set_tau_msg,
       .help = "message time the link must stay up for, markov link only; "
               "rows say voice when above 0 (default: 0, datalink)" },
@@ -312,7 +333,7 @@ static void flight_rows(FILE *f, size_t point, size_t rep, double pa,
         csv_num(f, x->landing);
         csv_num(f, x->length);
         csv_num(f, x->holding);
-        fprintf(f, ",%zu\n", x->expansions);
+        fprintf(f, ",%zu,%zu\n", x->advisories, x->expansions);
     }
 }
 
@@ -367,6 +388,8 @@ static char *unit_rows(const job *j, size_t u, char **flights, char *err, size_t
         fprintf(f, ",%zu,%zu,%zu,%zu,%zu", r.landed_si, ndw, r.landed_dw, ndw - r.landed_dw,
                 r.immediate);
         csv_num(f, r.delay);
+        fprintf(f, ",%zu", r.close);
+        csv_num(f, r.min_interval);
         fputc('\n', f);
         atc_aug_free(&r);
     }
@@ -577,10 +600,10 @@ int atc_cmd_sweep(int argc, char **argv)
             o.n_pa, o.model, j.ref_si ? j.ref_si->id : "-", j.ref_dw ? j.ref_dw->id : "-",
             what);
     fprintf(out.f, "# params: seed=%llu window=%g min_gap=%g link=%s tick=%g mu_on=%g "
-            "latency=%g tau_msg=%g final=%g immediate=%g expansions=%zu\n",
+            "latency=%g tau_msg=%g replan=%g sep=%g final=%g immediate=%g expansions=%zu\n",
             (unsigned long long)o.seed, o.a.window, o.a.min_gap,
             o.a.link == ATC_LINK_MARKOV ? "markov" : "bernoulli", o.a.tick, o.a.mu_on,
-            o.a.latency, o.a.tau_msg, o.a.eval.final_km, o.a.eval.immediate_km,
+            o.a.latency, o.a.tau_msg, o.a.replan, o.a.sep, o.a.eval.final_km, o.a.eval.immediate_km,
             o.a.eval.plan.max_expansions);
     fputs(ATC_SWEEP_COLUMNS "\n", out.f);
     pthread_mutex_init(&j.lock, NULL);

@@ -18,7 +18,7 @@ void atc_aug_default(atc_aug_opts *o)
 {
     *o = (atc_aug_opts){ .n_si = 8, .n_dw = 8, .window = 3600, .min_gap = 64, .pa = 1,
                          .link = ATC_LINK_BERNOULLI, .tick = 0.1, .mu_on = 1,
-                         .tau_msg = 0, .latency = 0.5 };
+                         .tau_msg = 0, .latency = 0.5, .replan = 0, .sep = 64 };
     atc_eval_default(&o->eval);
 }
 
@@ -79,14 +79,6 @@ typedef struct pending {
     size_t i;
 } pending;
 
-static int by_delivery(const void *a, const void *b)
-{
-    const pending *x = a, *y = b;
-    if (x->delivered != y->delivered)
-        return x->delivered < y->delivered ? -1 : 1;
-    return (x->i > y->i) - (x->i < y->i);
-}
-
 /* The entry course from t_e up to (not including) t_d, every dt, then
  * the plan's points: one track. */
 static int join_course(const atc_point *entry, double t_d, double dt, atc_track *plan)
@@ -130,14 +122,37 @@ static int draw_entries(uint64_t seed, uint64_t rep, rwy_rng_source src, size_t 
     return 0;
 }
 
+/* Landings closer than o->sep to the one before, and the least interval. */
+static int landing_intervals(atc_aug_result *out, const atc_aug_opts *o)
+{
+    double *t = malloc((out->n ? out->n : 1) * sizeof *t);
+    if (!t)
+        return -1;
+    size_t n = 0;
+    for (size_t i = 0; i < out->n; i++)
+        if (out->flight[i].landed)
+            t[n++] = out->flight[i].landing;
+    qsort(t, n, sizeof *t, by_value);
+    out->min_interval = NAN;
+    for (size_t i = 1; i < n; i++) {
+        double d = t[i] - t[i - 1];
+        out->close += d < o->sep;
+        out->min_interval = i == 1 ? d : fmin(out->min_interval, d);
+    }
+    free(t);
+    return 0;
+}
+
 static void summarise(atc_aug_result *out, const atc_aug_opts *o)
 {
     double first = INFINITY, last = -INFINITY, hold = 0, delay = 0;
+    size_t advisories = 0;
     size_t dw = 0;
     for (size_t i = 0; i < out->n; i++) {
         const atc_aug_flight *f = &out->flight[i];
         first = fmin(first, f->entry);
-        delay += f->delivered - f->entry;
+        delay += f->delivered - f->entry + f->waited;
+        advisories += f->advisories;
         if (f->stream == ATC_DW)
             dw++;
         if (!f->landed)
@@ -156,7 +171,83 @@ static void summarise(atc_aug_result *out, const atc_aug_opts *o)
                                                  : NAN;
     out->immediate_fraction = dw > 0 ? (double)out->immediate / (double)dw : NAN;
     out->holding = out->landed_dw > 0 ? hold / (double)out->landed_dw : NAN;
-    out->delay = out->n > 0 ? delay / (double)out->n : NAN;
+    out->delay = advisories > 0 ? delay / (double)advisories : NAN;
+}
+
+/* The pose on a track at time t (heading from the segment there). */
+static atc_point pose_at(const atc_track *t, double time)
+{
+    size_t i = 0;
+    while (i + 2 < t->n && t->p[i + 1].t <= time)
+        i++;
+    const atc_point *a = &t->p[i], *b = &t->p[i + 1 < t->n ? i + 1 : i];
+    double u = b->t > a->t ? (time - a->t) / (b->t - a->t) : 0;
+    double psi = b != a ? atan2(b->y - a->y, b->x - a->x) : a->psi;
+    return (atc_point){ time, a->x + u * (b->x - a->x), a->y + u * (b->y - a->y),
+                        a->z + u * (b->z - a->z), psi < 0 ? psi + 2 * M_PI : psi };
+}
+
+/* One advisory delivered to flight f at `at`: planned from where the
+ * aircraft is then (on its entry course before the first, on its track
+ * after) to the reference's goal against the others' tracks; the track
+ * from `at` on becomes the plan.  0 (also when no path is found: the
+ * flight keeps what it had), or -1 with err. */
+static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref,
+                  const atc_aug_opts *o, atc_aug_flight *f, atc_track *tr, double at,
+                  const atc_track *const *others, size_t n, char *err, size_t errlen)
+{
+    atc_point entry, goal, start;
+    atc_fleet_ends(ref, &entry, &goal);
+    entry.t = f->entry;
+    if (tr->n == 0) {
+        double held = (at - f->entry) * ATC_SPEED;
+        start = (atc_point){ at, entry.x + held * cos(entry.psi), entry.y + held * sin(entry.psi),
+                             entry.z, entry.psi };
+    } else {
+        start = pose_at(tr, at);
+    }
+    atc_track plan = { .stream = tr->stream };
+    memcpy(plan.id, tr->id, sizeof plan.id);
+    atc_plan info;
+    int r = atc_fleet_plan(L, m, &start, &goal, others, n, &o->eval.plan, o->eval.dt, &plan,
+                           &info);
+    f->expansions += info.expansions;
+    f->advisories++;
+    if (r == ATC_PLAN_ENOMEM || r == ATC_PLAN_ECOST) {
+        free(plan.p);
+        snprintf(err, errlen, "%s: %s", f->id,
+                 r == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
+        return -1;
+    }
+    if (r != ATC_PLAN_FOUND || plan.n == 0) {
+        free(plan.p);
+        return 0;
+    }
+    /* keep what was flown before `at`: the entry course, or the track */
+    int rc;
+    if (tr->n == 0) {
+        rc = join_course(&entry, at, o->eval.dt, &plan);
+    } else {
+        size_t keep = 0;
+        while (keep < tr->n && tr->p[keep].t < at - 1e-9)
+            keep++;
+        atc_point *p = realloc(plan.p, (plan.n + keep) * sizeof *p);
+        rc = p ? 0 : -1;
+        if (p) {
+            memmove(p + keep, p, plan.n * sizeof *p);
+            memcpy(p, tr->p, keep * sizeof *p);
+            plan.p = p;
+            plan.n += keep;
+        }
+    }
+    if (rc != 0) {
+        free(plan.p);
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    free(tr->p);
+    *tr = plan;
+    return 0;
 }
 
 int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_si,
@@ -225,45 +316,65 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         q[k] = (pending){ .delivered = f->delivered, .entry = f->entry, .i = k };
     }
     out->n = out->flown.n = n;
-    qsort(q, n, sizeof *q, by_delivery);
-    size_t np = 0;
     for (size_t k = 0; k < n; k++) {
-        atc_aug_flight *f = &out->flight[q[k].i];
-        atc_track *tr = &out->flown.v[q[k].i];
-        *tr = (atc_track){ .stream = f->stream };
-        snprintf(tr->id, sizeof tr->id, "%s", f->id);
-        if (!isfinite(f->delivered))
-            continue;
-        const atc_track *ref = f->stream == ATC_SI ? ref_si : ref_dw;
-        atc_point entry, goal;
-        atc_fleet_ends(ref, &entry, &goal);
-        entry.t = f->entry;
-        double held = (f->delivered - f->entry) * ATC_SPEED;
-        atc_point start = { f->delivered, entry.x + held * cos(entry.psi),
-                            entry.y + held * sin(entry.psi), entry.z, entry.psi };
-        atc_plan info;
-        int r = atc_fleet_plan(L, m, &start, &goal, prev, np, &o->eval.plan, o->eval.dt, tr,
-                               &info);
-        f->expansions = info.expansions;
-        if (r == ATC_PLAN_ENOMEM || r == ATC_PLAN_ECOST) {
-            snprintf(err, errlen, "%s: %s", f->id,
-                     r == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
+        atc_track *tr = &out->flown.v[k];
+        *tr = (atc_track){ .stream = out->flight[k].stream };
+        snprintf(tr->id, sizeof tr->id, "%s", out->flight[k].id);
+        q[k] = (pending){ .delivered = out->flight[k].delivered, .entry = out->flight[k].entry,
+                          .i = k };
+    }
+    /* advisories in delivery order (entry order at a tie); q[k] is flight
+     * k's next one, .entry its issue time, INFINITY when none is left */
+    for (;;) {
+        size_t k = n;
+        for (size_t j = 0; j < n; j++)
+            if (isfinite(q[j].delivered) && (k == n || q[j].delivered < q[k].delivered))
+                k = j;
+        if (k == n)
+            break;
+        atc_aug_flight *f = &out->flight[k];
+        atc_track *tr = &out->flown.v[k];
+        double at = q[k].delivered;
+        q[k].delivered = INFINITY;
+        size_t np = 0;
+        for (size_t j = 0; j < n; j++)
+            if (j != k && out->flown.v[j].n > 0)
+                prev[np++] = &out->flown.v[j];
+        int r = advise(L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev, np,
+                       err, errlen);
+        if (r < 0)
             goto done;
+        double issue = q[k].entry + o->replan;
+        if (o->replan > 0 && tr->n > 0 && issue < tr->p[tr->n - 1].t) {
+            int lrc = 0;
+            q[k].entry = issue;
+            q[k].delivered = atc_aug_deliver(o, &link, seed, rep, issue, &lrc);
+            if (lrc != 0) {
+                snprintf(err, errlen, "out of memory");
+                goto done;
+            }
+            /* an advisory that would arrive after landing is not sent */
+            if (q[k].delivered >= tr->p[tr->n - 1].t)
+                q[k].delivered = INFINITY;
+            else
+                f->waited += q[k].delivered - issue;
         }
-        if (r != ATC_PLAN_FOUND || tr->n == 0)
+    }
+    for (size_t k = 0; k < n; k++) {
+        atc_aug_flight *f = &out->flight[k];
+        const atc_track *tr = &out->flown.v[k];
+        if (!(f->landed = tr->n > 0))
             continue;
-        if (join_course(&entry, f->delivered, o->eval.dt, tr) != 0) {
-            snprintf(err, errlen, "out of memory");
-            goto done;
-        }
-        f->landed = true;
         f->landing = tr->p[tr->n - 1].t;
         f->length = atc_track_length(tr);
         if (f->stream == ATC_DW)
             f->holding = fmax(0, f->length - atc_eval_shortest(tr, o->eval.final_km));
-        prev[np++] = tr;
     }
     summarise(out, o);
+    if (landing_intervals(out, o) != 0) {
+        snprintf(err, errlen, "out of memory");
+        goto done;
+    }
     rc = 0;
 done:
     if (have_link)

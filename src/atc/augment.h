@@ -9,8 +9,12 @@
  * given its count).  A copy enters at the reference's first pose and
  * is bound for the reference's last (headings from their chords).
  *
- * Communication.  Each flight gets one advisory, its plan, issued at
- * entry.  The link is tested at ticks k * tick (the first at or after
+ * Communication.  Each flight gets an advisory, its plan, issued at
+ * entry, and with `replan` > 0 another every `replan` seconds after
+ * that while it flies (closed loop: each planned from where the
+ * aircraft is when it arrives, against every other flight's current
+ * track, the track from then on replaced; one that would arrive after
+ * landing is not sent).  The link is tested at ticks k * tick (the first at or after
  * the issue): Bernoulli, up with probability P_A at each tick,
  * independently, one shared realisation for all flights (a hash of
  * seed, replication and tick, so every P_A sees the same uniforms);
@@ -18,15 +22,17 @@
  * must then be up for the message time tau_msg as well.  Delivered at
  * the first good tick + tau_msg + latency.  Until then the aircraft
  * holds its entry course at ATC_SPEED; it is planned from that state,
- * at the delivery time, against the flights delivered before it (the
- * planner knows only plans it has sent), in delivery order.
+ * at the delivery time, against the tracks of the flights that have
+ * one (the planner knows only plans it has sent), advisories taken in
+ * delivery order.
  *
  * Measures, per flight as atc_eval (holding from the entry pose):
  * throughput = flights landed / (last landing - first entry) per hour;
  * immediate = downwind flights with holding < immediate_km over all
  * downwind flights; holding = mean over landed downwind flights [km].
  * A flight the search finds no path for within its bounds has not
- * landed.
+ * landed.  The spacing the planner keeps is a learned cost, not a rule,
+ * so landings closer than `sep` are counted, not prevented.
  *
  * Ownership: atc_aug_result owns its flights and tracks;
  * atc_aug_free() releases them.
@@ -55,6 +61,8 @@ typedef struct atc_aug_opts {
     double mu_on;           /* Markov: 1 /s */
     double tau_msg;         /* s: 0 (datalink) */
     double latency;         /* s: 0.5 */
+    double replan;          /* s between a flight's advisories; 0: one */
+    double sep;             /* s: landings closer than this are counted: 64 */
     atc_eval_opts eval;     /* search bounds, dt, final_km, immediate_km */
 } atc_aug_opts;
 
@@ -63,7 +71,9 @@ void atc_aug_default(atc_aug_opts *o);
 typedef struct atc_aug_flight {
     char id[32];
     atc_stream stream;
-    double entry, delivered;    /* s */
+    double entry, delivered;    /* s: entry, first advisory delivered */
+    double waited;              /* s: the later advisories' waits, summed */
+    size_t advisories;          /* plans it was sent */
     bool landed;
     double landing, length, holding;   /* s, km, km (NAN for straight-in) */
     size_t expansions;
@@ -77,7 +87,9 @@ typedef struct atc_aug_result {
     double throughput;          /* /h; NAN when nothing landed */
     double immediate_fraction;  /* NAN without downwind flights */
     double holding;             /* km; NAN when no downwind flight landed */
-    double delay;               /* mean delivery - entry [s] */
+    double delay;               /* mean wait of an advisory [s] */
+    size_t close;               /* landings less than sep after the one before */
+    double min_interval;        /* s between landings; NAN with fewer than 2 */
 } atc_aug_result;
 
 /* Entry times: n sorted times in [0, window) at least min_gap apart, from
