@@ -1,13 +1,15 @@
 /* fig_atc.c: the planner's figures: planned against demonstrated tracks
  * over the airport frame at chosen instants (the paper's trajectory
- * panels), and entry times, original and augmented (its entry bars).
- * Both read tracks in either form atc reads (track.h). */
+ * panels), entry times, original and augmented (its entry bars), both
+ * from tracks in either form atc reads (track.h); and the per-group
+ * comparison of atc eval (its group figure), from eval's CSV. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "../src/atc/eval.h"
+#include "../src/csv.h"
 #include "../src/atc/track.h"
 #include "figure.h"
 #include "text.h"
@@ -261,4 +263,181 @@ int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t e
     atc_tracks_free(&aug);
     atc_tracks_free(&orig);
     return rc;
+}
+
+/* ---- atc-groups: the planner against the demonstrations, group by group */
+
+enum { G_FLIGHTS, G_THR0, G_THR1, G_IMM0, G_IMM1, G_HOLD0, G_HOLD1, G_N };
+static const char *const group_cols[G_N] = {
+    "flights", "throughput_demo", "throughput_plan", "immediate_demo", "immediate_plan",
+    "holding_demo", "holding_plan",
+};
+
+typedef struct group_row {
+    double v[G_N];   /* NAN where empty */
+    char name[16];
+} group_row;
+
+static int by_flights(const void *a, const void *b)
+{
+    const group_row *x = a, *y = b;
+    if (x->v[G_FLIGHTS] != y->v[G_FLIGHTS])
+        return x->v[G_FLIGHTS] < y->v[G_FLIGHTS] ? -1 : 1;
+    return strcmp(x->name, y->name);
+}
+
+/* The groups of an `atc eval --format csv` report (its "all" row left
+ * out), by number of flights.  0, or RWY_FIG_EINPUT with "PATH:LINE:". */
+static int read_groups(const char *path, group_row **out, size_t *n, char *err, size_t errlen)
+{
+    *out = NULL;
+    *n = 0;
+    rwy_csv r;
+    if (rwy_csv_open(&r, path, err, errlen) != 0)
+        return RWY_FIG_EINPUT;
+    int col[G_N], gcol = -1, rc = rwy_csv_header(&r, NULL, NULL, err, errlen) ? RWY_FIG_EINPUT : 0;
+    if (rc == 0 && (gcol = rwy_csv_column(&r, "group")) < 0) {
+        snprintf(err, errlen, "%s:%ld: no column 'group'; give the CSV of atc eval --format "
+                 "csv", path, r.lineno);
+        rc = RWY_FIG_EINPUT;
+    }
+    for (int c = 0; rc == 0 && c < G_N; c++)
+        if ((col[c] = rwy_csv_column(&r, group_cols[c])) < 0) {
+            snprintf(err, errlen, "%s:%ld: no column '%s'; give the CSV of atc eval --format "
+                     "csv", path, r.lineno, group_cols[c]);
+            rc = RWY_FIG_EINPUT;
+        }
+    size_t cap = 0;
+    int got;
+    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
+        if (got < 0) {
+            snprintf(err, errlen, "%s: read error", path);
+            rc = RWY_FIG_EINPUT;
+            break;
+        }
+        if (got == RWY_CSV_COMMENT)
+            continue;
+        if (rwy_csv_check_width(&r, err, errlen) != 0) {
+            rc = RWY_FIG_EINPUT;
+            break;
+        }
+        if (strcmp(r.fld[gcol], "all") == 0)
+            continue;
+        group_row g = { 0 };
+        snprintf(g.name, sizeof g.name, "%s", r.fld[gcol]);
+        for (int c = 0; rc == 0 && c < G_N; c++) {
+            const char *f = r.fld[col[c]];
+            char *end;
+            g.v[c] = *f ? strtod(f, &end) : NAN;
+            if (*f && (*end || !isfinite(g.v[c]) || g.v[c] < 0)) {
+                snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value", path,
+                         r.lineno, group_cols[c], f);
+                rc = RWY_FIG_EINPUT;
+            }
+        }
+        if (rc != 0)
+            break;
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 64;
+            group_row *nv = realloc(*out, cap * sizeof *nv);
+            if (!nv) {
+                snprintf(err, errlen, "render: out of memory");
+                rc = RWY_FIG_EFAIL;
+                break;
+            }
+            *out = nv;
+        }
+        (*out)[(*n)++] = g;
+    }
+    rwy_csv_close(&r);
+    if (rc == 0 && *n == 0) {
+        snprintf(err, errlen, "%s: no groups", path);
+        rc = RWY_FIG_EINPUT;
+    }
+    if (rc != 0) {
+        free(*out);
+        *out = NULL;
+        return rc;
+    }
+    qsort(*out, *n, sizeof **out, by_flights);
+    return 0;
+}
+
+int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
+{
+    if (!o->input) {
+        snprintf(err, errlen, "--input: give the CSV of atc eval --format csv");
+        return RWY_FIG_EINPUT;
+    }
+    group_row *g;
+    size_t n;
+    int rc = read_groups(o->input, &g, &n, err, errlen);
+    if (rc != 0)
+        return rc;
+    static const struct { int demo; bool higher_better; const char *label; } panels[3] = {
+        { G_THR0, true, "Throughput [aircraft/h]" },
+        { G_IMM0, true, "Immediate-turn fraction" },
+        { G_HOLD0, false, "Mean holding distance [km]" },
+    };
+    /* red where the plan does better, blue where worse (the paper's) */
+    const rwy_rgb better = { 0.84, 0.15, 0.16 }, worse = { 0.12, 0.47, 0.71 };
+    const rwy_rgb grey = { 0.25, 0.25, 0.25 };
+    cairo_t *cr = cv->cr;
+    double f = o->font, left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    rwy_axes ax[3];
+    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, 3, 1, 0,
+                   2.2 * f, ax);
+    for (int p = 0; p < 3; p++) {
+        int d = panels[p].demo;
+        double top = 0;
+        for (size_t i = 0; i < n; i++)
+            top = fmax(top, fmax(isfinite(g[i].v[d]) ? g[i].v[d] : 0,
+                                 isfinite(g[i].v[d + 1]) ? g[i].v[d + 1] : 0));
+        double tk[32], step;
+        rwy_nice_ticks(0, top > 0 ? top : 1, 5, tk, 32, &step);
+        rwy_axes *a = &ax[p];
+        a->x0 = 0;
+        a->x1 = (double)n + 1;
+        a->y0 = 0;
+        a->y1 = d == G_IMM0 ? 1.05 : ceil((top > 0 ? top : 1) / step - 1e-9) * step * 1.05;
+        for (size_t i = 0; i < n; i++) {
+            double x[2] = { (double)i + 1, (double)i + 1 }, y[2] = { g[i].v[d], g[i].v[d + 1] };
+            if (!isfinite(y[0]) || !isfinite(y[1]))
+                continue;
+            bool up = y[1] > y[0], same = fabs(y[1] - y[0]) < 1e-12;
+            rwy_style seg = { .color = same ? grey : (up == panels[p].higher_better ? better : worse),
+                              .width = 1.6 };
+            rwy_plot_line(cr, a, x, y, 2, &seg);
+        }
+        for (int k = 0; k < 2; k++) {
+            double xs[1], ys[1];
+            rwy_style m = { .color = grey, .marker = k ? RWY_CIRCLE : RWY_SQUARE,
+                            .marker_size = 3.4, .alpha = k ? 1 : 0.8 };
+            for (size_t i = 0; i < n; i++) {
+                xs[0] = (double)i + 1;
+                ys[0] = g[i].v[d + k];
+                if (isfinite(ys[0]))
+                    rwy_plot_markers(cr, a, xs, ys, 1, &m);
+            }
+        }
+        char title[160];
+        snprintf(title, sizeof title, "%s: %zu groups by number of arrivals (%g to %g)",
+                 panels[p].label, n, g[0].v[G_FLIGHTS], g[n - 1].v[G_FLIGHTS]);
+        rwy_axis_opts ao = { .xlabel = p == 2 ? "group, by number of arrivals" : NULL,
+                             .ylabel = panels[p].label, .title = title, .font = f, .grid = true,
+                             .hide_xticklabels = p < 2 };
+        rwy_axes_draw(cr, a, &ao);
+        if (p == 0) {
+            rwy_legend_entry le[4] = {
+                { "plan", { .color = grey, .marker = RWY_CIRCLE, .marker_size = 3.4 }, false },
+                { "demonstration", { .color = grey, .marker = RWY_SQUARE, .marker_size = 3.4 },
+                  false },
+                { "plan better", { .color = better, .width = 1.6 }, false },
+                { "plan worse", { .color = worse, .width = 1.6 }, false },
+            };
+            rwy_legend(cr, a, le, 4, 2, f * 0.85);
+        }
+    }
+    free(g);
+    return 0;
 }

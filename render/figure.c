@@ -40,6 +40,11 @@ const rwy_figure rwy_figures[] = {
       .width = 1500, .height = 1100,
       .summary = "entry times by stream: the original tracks (--tracks) and the "
                  "augmented ones (atc sweep --flown)" },
+    { .name = "atc-groups", .draw = rwy_fig_atc_groups, .needs_input = true,
+      .input = "the CSV of atc eval --format csv",
+      .width = 1500, .height = 1500,
+      .summary = "planner against demonstration per group, by number of arrivals: "
+                 "throughput, immediate turns, holding; red better, blue worse" },
 };
 const size_t rwy_n_figures = sizeof rwy_figures / sizeof rwy_figures[0];
 

@@ -85,6 +85,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 
 /* ---- shared by the data figures (figdata.c) ------------------------------ */
 

@@ -41,6 +41,7 @@ fig validation validation --input "$out/ideal.csv"
 [ -s "$out/atc-sweep.csv" ] || "$rwycap" atc sweep -m "$out/atc-model.csv" -o "$out/atc-sweep.csv"
 "$rwycap" atc demo -o "$out/atc-demo.csv"
 "$rwycap" atc eval -m "$out/atc-model.csv" --plans "$out/atc-plans.csv" -o "$out/tables/atc-eval.txt"
+"$rwycap" atc eval -m "$out/atc-model.csv" --format csv -o "$out/tables/atc-eval.csv"
 "$rwycap" analyze "$out/atc-sweep.csv" -o "$out/tables/atc-surfaces.csv"
 for n in "8 7" "24 27"; do
     set -- $n
@@ -49,6 +50,7 @@ for n in "8 7" "24 27"; do
     fig "atc-entry-d$1s$2" atc-entry --input "$out/atc-d$1s$2.csv" --tracks "$out/atc-demo.csv"
     fig "atc-tracks-d$1s$2" atc-tracks --input "$out/atc-d$1s$2.csv" --instants 900,1800,2700,3600
 done
+fig atc-groups atc-groups --input "$out/tables/atc-eval.csv"
 fig atc-tracks atc-tracks --input "$out/atc-plans.csv" --tracks "$out/atc-demo.csv" --instants 600,1200,1800,2400
 for m in throughput immediate holding; do
     fig "contours-atc-$m" contours --metric $m --pa 1,0.8,0.6 --input "$out/atc-sweep.csv"

@@ -107,12 +107,16 @@ check "atc-tracks.png 600x600, atc-entry.png 600x440" test "$(png_size "$tmp/at.
 check "atc figures as PDF and SVG" sh -c "
     head -c 7 '$tmp/at.pdf' | grep -q '^%PDF-1' && head -c 5 '$tmp/ae.svg' | grep -q '<?xml'"
 "$RWYCAP" render atc-tracks --input "$tmp/af.csv" -o "$tmp/at1.png" || fail "atc-tracks, one panel"
+"$RWYCAP" atc eval -m "$tmp/am.csv" --tracks "$demo" --expansions 20000 --format csv -o "$tmp/ae.csv" &&
+"$RWYCAP" render atc-groups --input "$tmp/ae.csv" --width 600 -o "$tmp/ag.png" || fail "atc-groups"
+check "atc-groups from atc eval's CSV, 600x600" test "$(png_size "$tmp/ag.png")" = "600x600"
 check "atc-tracks of whole tracks" is_png "$tmp/at1.png"
 expect_bad "atc-tracks: needs \-\-input FILE (planned tracks" atc-tracks
 expect_bad "atc-entry: needs \-\-input FILE (augmented tracks" atc-entry
 expect_bad "\-\-instants: -5 is out of range" atc-tracks --input "$tmp/ap.csv" --instants 100,-5
 expect_bad "\-\-tracks $tmp/missing.csv: No such file or directory" atc-entry --input "$tmp/af.csv" --tracks "$tmp/missing.csv"
 expect_bad "\-\-input $tmp/s.csv:[0-9]*: not a track CSV" atc-tracks --input "$tmp/s.csv"
+expect_bad "s.csv:[0-9]*: no column 'group'; give the CSV of atc eval" atc-groups --input "$tmp/s.csv"
 rm -f "$tmp/nodir"
 "$RWYCAP" render link -o "$tmp/nodir/x.png" 2> "$tmp/err"; st=$?
 check "unwritable path: exit 2 ($st)" test "$st" -eq 2
