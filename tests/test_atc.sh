@@ -123,6 +123,8 @@ expect_bad "\-\-dw: '2.5': counts are whole numbers" sweep -m "$tmp/m1.csv" --dw
 expect_bad "\-\-pa: 0 is out of range; allowed (0, 1\]" sweep -m "$tmp/m1.csv" --pa 1,0
 expect_bad "\-\-link: 'radio' is not a link; allowed bernoulli|markov" sweep -m "$tmp/m1.csv" --link radio
 expect_bad "\-\-tau-msg: needs \-\-link markov" sweep -m "$tmp/m1.csv" --tau-msg 4
+expect_bad "\-\-flown: writes the tracks of a sweep of one row" sweep -m "$tmp/m1.csv" --si 1,2 --dw 1 --pa 1 --reps 1 --flown "$tmp/fl.csv"
+expect_bad "\-\-sep: '-1' is out of range" sweep -m "$tmp/m1.csv" --sep -1
 expect_bad "\-\-replan: '2' is out of range; allowed 0 (one advisory) or 5 to 3600 s" sweep -m "$tmp/m1.csv" --replan 2
 expect_bad "\-\-window: 20 aircraft of a stream 64 s apart need more than 600 s" sweep -m "$tmp/m1.csv" --window 600 --si 20 --dw 2
 expect_bad "\-\-ref-dw NOPE: no track has that id" sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --ref-dw NOPE
