@@ -8,6 +8,7 @@ AM_LDFLAGS = -pthread $(SAN_LDFLAGS)
 # ---- the model: a private static library (GSL and libc only) --------------
 noinst_LIBRARIES = src/librwymodel.a
 src_librwymodel_a_SOURCES = \
+	src/error.c src/error.h \
 	src/dvec.c src/dvec.h \
 	src/csv.c src/csv.h \
 	src/params.c src/params.h \

@@ -22,7 +22,7 @@ int rwy_out_format_parse(const char *name, rwy_out_format *f)
             *f = t[i].f;
             return 0;
         }
-    return -1;
+    return RWY_EINVAL;
 }
 
 const char *rwy_out_format_name(rwy_out_format f)
@@ -49,9 +49,8 @@ int rwy_canvas_open(rwy_canvas *c, rwy_out_format fmt, int width_px,
                        .dpi = dpi, .out = out };
     if (width_px < 16 || height_px < 16 || width_px > 20000 || height_px > 20000 ||
         !(dpi >= 10 && dpi <= 2400)) {
-        snprintf(err, errlen, "canvas: %dx%d pixels at %g dpi is out of range",
-                 width_px, height_px, dpi);
-        return -1;
+        return rwy_fail(err, errlen, RWY_EINVAL, "canvas: %dx%d pixels at %g dpi is "
+                        "out of range", width_px, height_px, dpi);
     }
     c->width = 72.0 * width_px / dpi;
     c->height = 72.0 * height_px / dpi;
@@ -83,13 +82,13 @@ int rwy_canvas_open(rwy_canvas *c, rwy_out_format fmt, int width_px,
     if (st != CAIRO_STATUS_SUCCESS) {
         snprintf(err, errlen, "cairo: %s", cairo_status_to_string(st));
         rwy_canvas_discard(c);
-        return -1;
+        return RWY_EFAIL;
     }
     c->cr = cairo_create(c->surface);
     if ((st = cairo_status(c->cr)) != CAIRO_STATUS_SUCCESS) {
         snprintf(err, errlen, "cairo: %s", cairo_status_to_string(st));
         rwy_canvas_discard(c);
-        return -1;
+        return RWY_EFAIL;
     }
     if (fmt == RWY_OUT_PNG)
         cairo_scale(c->cr, dpi / 72.0, dpi / 72.0);
@@ -104,10 +103,8 @@ int rwy_canvas_check(rwy_canvas *c, char *err, size_t errlen)
     cairo_status_t st = cairo_status(c->cr);
     if (st == CAIRO_STATUS_SUCCESS)
         st = cairo_surface_status(c->surface);
-    if (st != CAIRO_STATUS_SUCCESS) {
-        snprintf(err, errlen, "cairo: %s", cairo_status_to_string(st));
-        return -1;
-    }
+    if (st != CAIRO_STATUS_SUCCESS)
+        return rwy_fail(err, errlen, RWY_EFAIL, "cairo: %s", cairo_status_to_string(st));
     return 0;
 }
 
@@ -148,8 +145,7 @@ static int write_png(rwy_canvas *c, char *err, size_t errlen)
     unsigned char *row = malloc((size_t)w * 3);
     if (!row || !data) {
         free(row);
-        snprintf(err, errlen, "png: out of memory");
-        return -1;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "png: out of memory");
     }
     static png_err e;   /* static: setjmp must not see it clobbered */
     e.msg[0] = '\0';
@@ -159,14 +155,13 @@ static int write_png(rwy_canvas *c, char *err, size_t errlen)
     if (!png || !info) {
         png_destroy_write_struct(&png, &info);
         free(row);
-        snprintf(err, errlen, "png: out of memory");
-        return -1;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "png: out of memory");
     }
     if (setjmp(e.jb)) {
         png_destroy_write_struct(&png, &info);
         free(row);
         snprintf(err, errlen, "png: %s", c->write_error ? "write error" : e.msg);
-        return -1;
+        return c->write_error ? RWY_EIO : RWY_EFAIL;
     }
     png_init_io(png, c->out);
     png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB,
@@ -189,10 +184,8 @@ static int write_png(rwy_canvas *c, char *err, size_t errlen)
     png_write_end(png, info);
     png_destroy_write_struct(&png, &info);
     free(row);
-    if (ferror(c->out)) {
-        snprintf(err, errlen, "png: write error");
-        return -1;
-    }
+    if (ferror(c->out))
+        return rwy_fail(err, errlen, RWY_EIO, "png: write error");
     return 0;
 }
 
@@ -212,14 +205,13 @@ int rwy_canvas_close(rwy_canvas *c, char *err, size_t errlen)
         if (rc == 0 && (st != CAIRO_STATUS_SUCCESS || c->write_error)) {
             snprintf(err, errlen, "cairo: %s",
                      c->write_error ? "write error" : cairo_status_to_string(st));
-            rc = -1;
+            rc = c->write_error ? RWY_EIO : RWY_EFAIL;
         }
         cairo_surface_destroy(c->surface);
         c->surface = NULL;
     }
     if (rc == 0 && fflush(c->out) != 0) {
-        snprintf(err, errlen, "write error");
-        rc = -1;
+        rc = rwy_fail(err, errlen, RWY_EIO, "write error");
     }
     return rc;
 }

@@ -10,7 +10,8 @@
  *
  * Ownership: the canvas owns its Cairo surface and context; the stream
  * belongs to the caller, who also makes the file appear whole or not at
- * all.  Return values: 0, or -1 with a reason in err.
+ * all.  Return values (../src/error.h) are given with each function, with
+ * a reason in err.
  */
 #ifndef RWY_CANVAS_H
 #define RWY_CANVAS_H
@@ -18,13 +19,16 @@
 #include <cairo.h>
 #include <stdio.h>
 
+#include "../src/error.h"
+
 typedef enum rwy_out_format {
     RWY_OUT_PNG,
     RWY_OUT_PDF,
     RWY_OUT_SVG
 } rwy_out_format;
 
-/* "png", "pdf", "svg", or a file name ending in one of them; 0 or -1. */
+/* "png", "pdf", "svg", or a file name ending in one of them; 0, or
+ * RWY_EINVAL for anything else. */
 int rwy_out_format_parse(const char *name, rwy_out_format *f);
 const char *rwy_out_format_name(rwy_out_format f);
 
@@ -39,19 +43,22 @@ typedef struct rwy_canvas {
     int write_error;          /* set by the stream writer */
 } rwy_canvas;
 
+/* 0, RWY_EINVAL for a size or resolution out of range, or RWY_EFAIL when
+ * Cairo cannot make the surface. */
 int rwy_canvas_open(rwy_canvas *c, rwy_out_format fmt, int width_px,
                     int height_px, double dpi, FILE *out, char *err,
                     size_t errlen);
 
 /* Finishes the page and writes it out; checks every Cairo status.  The
- * canvas is released whatever the result. */
+ * canvas is released whatever the result.  0, RWY_EIO when a write fails,
+ * RWY_ENOMEM, or RWY_EFAIL for another Cairo or libpng failure. */
 int rwy_canvas_close(rwy_canvas *c, char *err, size_t errlen);
 
 /* Releases without writing (after an error). */
 void rwy_canvas_discard(rwy_canvas *c);
 
-/* 0 when the context is still in a good state, else -1 with Cairo's
- * reason. */
+/* 0 when the context is still in a good state, else RWY_EFAIL with
+ * Cairo's reason. */
 int rwy_canvas_check(rwy_canvas *c, char *err, size_t errlen);
 
 #endif

@@ -195,7 +195,7 @@ static int add_segments(void *ctx, const vtx *p, int n)
         if (c->n == c->cap) {
             seg *ns = realloc(c->s, 2 * c->cap * sizeof *c->s);
             if (!ns)
-                return -1;
+                return RWY_ENOMEM;
             c->s = ns;
             c->cap *= 2;
         }
@@ -283,7 +283,7 @@ oom:
     free(sc.is_end);
     free(sc.s);
     rwy_contour_free(out);
-    return -1;
+    return RWY_ENOMEM;
 }
 
 void rwy_contour_free(rwy_contour *c)
@@ -359,9 +359,10 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
     cairo_clip(cr);
     for (size_t k = 0; k < n; k++) {
         rwy_contour c;
-        if (rwy_contour_lines(f, levels[k], &c) != 0) {
+        int rc = rwy_contour_lines(f, levels[k], &c);
+        if (rc != RWY_OK) {
             cairo_restore(cr);
-            return -1;
+            return rc;
         }
         rwy_rgb ink = s->color;
         double alpha = s->alpha > 0 ? s->alpha : 1;

@@ -19,6 +19,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "../src/error.h"
 #include "plot.h"
 
 typedef struct rwy_field {
@@ -41,7 +42,7 @@ typedef struct rwy_contour {
 
 /* The level's lines, joined across cells: closed loops, and open lines
  * that end at the grid's edge or at missing data.  Each runs with
- * {z >= level} on its left.  0, or -1 when out of memory. */
+ * {z >= level} on its left.  0 or RWY_ENOMEM. */
 int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out);
 void rwy_contour_free(rwy_contour *c);
 
@@ -61,8 +62,8 @@ void rwy_contour_fill(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
 /* Contour lines of every level in style s, each labelled with its value
  * where the line is long enough, the line broken around the label.  With
  * on_fill (lines over rwy_contour_fill of the same levels), a level
- * between dark bands is drawn in white so it stays readable.  0, or -1
- * when out of memory. */
+ * between dark bands is drawn in white so it stays readable.  0 or
+ * RWY_ENOMEM. */
 int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            const double *levels, size_t n, const rwy_style *s,
                            bool labels, bool on_fill, double font);

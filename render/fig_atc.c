@@ -28,14 +28,13 @@ static int load(const char *path, const char *opt, atc_geodetic airport, atc_tra
 {
     atc_read_report rep;
     char why[400];
-    if (atc_tracks_read(path, airport, false, t, &rep, why, sizeof why) != 0) {
-        snprintf(err, errlen, "%s %s", opt, why);
-        return RWY_FIG_EINPUT;
-    }
+    int rc = atc_tracks_read(path, airport, false, t, &rep, why, sizeof why);
+    if (rc != RWY_OK)
+        return rwy_fail(err, errlen, rc, "%s %s", opt, why);
     if (t->n == 0) {
         snprintf(err, errlen, "%s %s: no tracks", opt, path);
         atc_tracks_free(t);
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     return 0;
 }
@@ -97,7 +96,7 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     if (!o->input) {
         snprintf(err, errlen, "--input: give planned tracks (atc eval --plans or atc "
                  "sweep --flown)");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     atc_tracks plans = { 0 }, demos = { 0 };
     int rc = load(o->input, "--input", o->airport, &plans, err, errlen);
@@ -118,8 +117,7 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         free(y);
         atc_tracks_free(&plans);
         atc_tracks_free(&demos);
-        snprintf(err, errlen, "render: out of memory");
-        return RWY_FIG_EFAIL;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     }
     double box[4] = { 0, 0, 0, 0 };   /* the threshold is in every panel */
     extend_box(&plans, box);
@@ -204,7 +202,7 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
 {
     entry *e = malloc(t->n * sizeof *e);
     if (!e)
-        return -1;
+        return RWY_ENOMEM;
     size_t nsi = 0;
     for (size_t i = 0; i < t->n; i++) {
         e[i] = (entry){ t->v[i].n ? t->v[i].p[0].t : 0, atc_eval_stream(&t->v[i]) };
@@ -239,7 +237,7 @@ int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t e
 {
     if (!o->input) {
         snprintf(err, errlen, "--input: give the augmented tracks (atc sweep --flown)");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     atc_tracks aug = { 0 }, orig = { 0 };
     int rc = load(o->input, "--input", o->airport, &aug, err, errlen);
@@ -256,10 +254,8 @@ int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t e
     rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, rows, 1,
                    0, 6.5 * f, ax);
     if ((orig.n && entry_panel(cr, &ax[0], &orig, false, "Original", f) != 0) ||
-        entry_panel(cr, &ax[rows - 1], &aug, true, "Augmented", f) != 0) {
-        snprintf(err, errlen, "render: out of memory");
-        rc = RWY_FIG_EFAIL;
-    }
+        entry_panel(cr, &ax[rows - 1], &aug, true, "Augmented", f) != 0)
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     atc_tracks_free(&aug);
     atc_tracks_free(&orig);
     return rc;
@@ -287,40 +283,41 @@ static int by_flights(const void *a, const void *b)
 }
 
 /* The groups of an `atc eval --format csv` report (its "all" row left
- * out), by number of flights.  0, or RWY_FIG_EINPUT with "PATH:LINE:". */
+ * out), by number of flights.  0, or RWY_EINPUT or RWY_ENOMEM with
+ * "PATH:LINE:". */
 static int read_groups(const char *path, group_row **out, size_t *n, char *err, size_t errlen)
 {
     *out = NULL;
     *n = 0;
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return RWY_FIG_EINPUT;
-    int col[G_N], gcol = -1, rc = rwy_csv_header(&r, NULL, NULL, err, errlen) ? RWY_FIG_EINPUT : 0;
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
+    int col[G_N], gcol = -1;
+    rc = rwy_csv_header(&r, NULL, NULL, err, errlen);
     if (rc == 0 && (gcol = rwy_csv_column(&r, "group")) < 0) {
         snprintf(err, errlen, "%s:%ld: no column 'group'; give the CSV of atc eval --format "
                  "csv", path, r.lineno);
-        rc = RWY_FIG_EINPUT;
+        rc = RWY_EINPUT;
     }
     for (int c = 0; rc == 0 && c < G_N; c++)
         if ((col[c] = rwy_csv_column(&r, group_cols[c])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; give the CSV of atc eval --format "
                      "csv", path, r.lineno, group_cols[c]);
-            rc = RWY_FIG_EINPUT;
+            rc = RWY_EINPUT;
         }
     size_t cap = 0;
     int got;
     while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
         if (got < 0) {
             snprintf(err, errlen, "%s: read error", path);
-            rc = RWY_FIG_EINPUT;
+            rc = RWY_EINPUT;
             break;
         }
         if (got == RWY_CSV_COMMENT)
             continue;
-        if (rwy_csv_check_width(&r, err, errlen) != 0) {
-            rc = RWY_FIG_EINPUT;
+        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
             break;
-        }
         if (strcmp(r.fld[gcol], "all") == 0)
             continue;
         group_row g = { 0 };
@@ -332,7 +329,7 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
             if (*f && (*end || !isfinite(g.v[c]) || g.v[c] < 0)) {
                 snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value", path,
                          r.lineno, group_cols[c], f);
-                rc = RWY_FIG_EINPUT;
+                rc = RWY_EINPUT;
             }
         }
         if (rc != 0)
@@ -341,8 +338,7 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
             cap = cap ? 2 * cap : 64;
             group_row *nv = realloc(*out, cap * sizeof *nv);
             if (!nv) {
-                snprintf(err, errlen, "render: out of memory");
-                rc = RWY_FIG_EFAIL;
+                rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
                 break;
             }
             *out = nv;
@@ -352,7 +348,7 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
     rwy_csv_close(&r);
     if (rc == 0 && *n == 0) {
         snprintf(err, errlen, "%s: no groups", path);
-        rc = RWY_FIG_EINPUT;
+        rc = RWY_EINPUT;
     }
     if (rc != 0) {
         free(*out);
@@ -367,7 +363,7 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
 {
     if (!o->input) {
         snprintf(err, errlen, "--input: give the CSV of atc eval --format csv");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     group_row *g;
     size_t n;

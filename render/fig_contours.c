@@ -36,8 +36,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         free(g);
         free(ax);
         rwy_cells_free(&cells);
-        snprintf(err, errlen, "render: out of memory");
-        return RWY_FIG_EFAIL;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     }
     double lo = INFINITY, hi = -INFINITY;
     /* the axes' extent: rates from 0 to 1/T_sep, counts over the grids */
@@ -58,8 +57,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             rwy_grid *q = &g[r * cols + m];
             if (rwy_fig_grid(&cells, (rwy_mode)modes[m], o->pa[r], o->metric, o->smooth,
                              q) != 0) {
-                rc = RWY_FIG_EFAIL;
-                snprintf(err, errlen, "render: out of memory");
+                rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
                 goto out;
             }
             for (size_t k = 0; k < q->f.nx * q->f.ny; k++)
@@ -71,7 +69,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         }
     if (with_data == 0) {
         snprintf(err, errlen, "%s: no cells at the P_A asked for (--pa)", o->input);
-        rc = RWY_FIG_EINPUT;
+        rc = RWY_EINPUT;
         goto out;
     }
     if (o->metric == RWY_METRIC_IMMEDIATE) {
@@ -101,8 +99,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                 rwy_contour_fill(cr, a, &q->f, lv, nl);
                 if (rwy_contour_draw_lines(cr, a, &q->f, lv, nl, &line, true, true,
                                            f * 0.78) != 0) {
-                    rc = RWY_FIG_EFAIL;
-                    snprintf(err, errlen, "render: out of memory");
+                    rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
                     goto out;
                 }
             } else {

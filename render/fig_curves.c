@@ -51,8 +51,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     double *x = malloc(c.n * sizeof *x), *y = malloc(c.n * sizeof *y);
     double *lo = malloc(c.n * sizeof *lo), *hi = malloc(c.n * sizeof *hi);
     if (!x || !y || !lo || !hi) {
-        rc = RWY_FIG_EFAIL;
-        snprintf(err, errlen, "render: out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
         goto out;
     }
     size_t drawn = 0;
@@ -115,7 +114,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
         }
     if (drawn == 0) {
         snprintf(err, errlen, "%s: no cells in the bands and P_A asked for", o->input);
-        rc = RWY_FIG_EINPUT;
+        rc = RWY_EINPUT;
     }
 out:
     free(x);

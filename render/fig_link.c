@@ -16,17 +16,19 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     gsl_rng *r = rwy_rng_new(), *rt = rwy_rng_new();
     rwy_link l = { 0 };
     rwy_truncnorm tn;
+    int rc;
     if (!r || !rt) {
-        snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
+        rc = rwy_fail(err, errlen, RWY_EGSL,
+                      "GSL could not allocate a random number generator");
         goto fail;
     }
     if (rwy_truncnorm_init(&tn, p->tau_mean, p->tau_sd, p->tau_min, p->tau_max) != 0) {
-        snprintf(err, errlen, "tau: the truncation interval has no mass");
+        rc = rwy_fail(err, errlen, RWY_EFAIL, "tau: the truncation interval has no mass");
         goto fail;
     }
     gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_LINK));
     gsl_rng_set(rt, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
-    if (rwy_link_init(&l, p->pa, p->mu_on, r) != 0) {
+    if ((rc = rwy_link_init(&l, p->pa, p->mu_on, r)) != RWY_OK) {
         snprintf(err, errlen, "render: out of memory");
         goto fail;
     }
@@ -141,5 +143,5 @@ fail:
         gsl_rng_free(r);
     if (rt)
         gsl_rng_free(rt);
-    return RWY_FIG_EFAIL;
+    return rc;
 }

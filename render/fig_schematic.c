@@ -118,13 +118,11 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
                          size_t errlen)
 {
     if (o->trace)
-        return rwy_trace_read(o->trace, tr, err, errlen) == 0 ? 0 : RWY_FIG_EINPUT;
+        return rwy_trace_read(o->trace, tr, err, errlen);
     if (o->aircraft) {
         tr->v = malloc((o->n_aircraft + 1) * sizeof *tr->v);
-        if (!tr->v) {
-            snprintf(err, errlen, "render: out of memory");
-            return RWY_FIG_EFAIL;
-        }
+        if (!tr->v)
+            return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
         memcpy(tr->v, o->aircraft, o->n_aircraft * sizeof *tr->v);
         tr->n = o->n_aircraft;
         return 0;
@@ -133,14 +131,16 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
     p.horizon = INFINITY;   /* the state at `at`, not a cut-off hour */
     rwy_engine *e = rwy_engine_new(&p, o->engine, o->seed, 0, err, errlen);
     if (!e)
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     int rc = rwy_engine_advance(e, o->at);
     size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
     tr->v = malloc((nsi + ndw + 1) * sizeof *tr->v);
-    if (rc != RWY_OK || !tr->v) {
-        snprintf(err, errlen, "%s", rwy_strerror(rc != RWY_OK ? rc : RWY_ENOMEM));
+    if (rc == RWY_OK && !tr->v)
+        rc = RWY_ENOMEM;
+    if (rc != RWY_OK) {
+        snprintf(err, errlen, "%s", rwy_strerror(rc));
         rwy_engine_free(e);
-        return RWY_FIG_EFAIL;
+        return rc;
     }
     tr->n = 0;
     for (size_t i = 0; i < nsi; i++)

@@ -24,22 +24,22 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     rwy_table_kind kind;
     if (!o->input) {
         snprintf(err, errlen, "--input: give a sweep CSV or a curves or slope table");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
-    if (rwy_table_kind_of(o->input, &kind, err, errlen) != 0)
-        return RWY_FIG_EINPUT;
+    int rc = rwy_table_kind_of(o->input, &kind, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     double tsep = 64;
-    int rc = 0;
     if (kind == RWY_TABLE_SLOPES) {
-        if (rwy_slopes_read(o->input, &sl, err, errlen) != 0)
-            return RWY_FIG_EINPUT;
+        if ((rc = rwy_slopes_read(o->input, &sl, err, errlen)) != RWY_OK)
+            return rc;
     } else {
         bool ideal;
         if ((rc = rwy_fig_cells(o, true, &c, &tsep, &ideal, err, errlen)) != 0)
             return rc;
-        if (rwy_analyze_slopes(&c, &sl, err, errlen) != 0) {
+        if ((rc = rwy_analyze_slopes(&c, &sl, err, errlen)) != RWY_OK) {
             rwy_cells_free(&c);
-            return RWY_FIG_EFAIL;
+            return rc;
         }
     }
     double pa = o->pa[0];
@@ -144,7 +144,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     }
     if (found == 0) {
         snprintf(err, errlen, "%s: no fits at P_A %g", o->input, pa);
-        rc = RWY_FIG_EINPUT;
+        rc = RWY_EINPUT;
     }
     rwy_slopes_free(&sl);
     rwy_cells_free(&c);

@@ -43,8 +43,8 @@ int rwy_fig_uncertainty(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     const rwy_params *p = &o->p;
     gsl_rng *r = rwy_rng_new();
     if (!r) {
-        snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
-        return RWY_FIG_EFAIL;
+        return rwy_fail(err, errlen, RWY_EGSL,
+                        "GSL could not allocate a random number generator");
     }
     static double x[DRAWS], edges[BINS + 1], h[BINS], px[201], py[201];
     cairo_t *cr = cv->cr;
@@ -88,7 +88,7 @@ int rwy_fig_uncertainty(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     if (rwy_truncnorm_init(&tn, p->tau_mean, p->tau_sd, p->tau_min, p->tau_max) != 0) {
         gsl_rng_free(r);
         snprintf(err, errlen, "tau: the truncation interval has no mass");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
     for (size_t i = 0; i < DRAWS; i++)

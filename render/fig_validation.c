@@ -38,22 +38,21 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                  "--validation; the closed form holds without delays at P_A = 1",
                  o->input);
         rwy_cells_free(&c);
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     /* the ideal cells are datalink at P_A 1 */
     rwy_grid g;
     if (rwy_fig_grid(&c, RWY_MODE_DATALINK, 1.0, RWY_METRIC_THROUGHPUT, o->smooth,
                      &g) != 0) {
         rwy_cells_free(&c);
-        snprintf(err, errlen, "render: out of memory");
-        return RWY_FIG_EFAIL;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     }
     if (g.cells == 0) {
         snprintf(err, errlen, "%s: no datalink cells at P_A 1; validation draws an "
                  "--ideal sweep", o->input);
         rwy_grid_free(&g);
         rwy_cells_free(&c);
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     double top = 3600.0 / tsep;
     enum { N = 225 };
@@ -87,10 +86,8 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_style th = { .color = rwy_palette(3), .width = 1.2 };
     rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
     if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
-        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0) {
-        rc = RWY_FIG_EFAIL;
-        snprintf(err, errlen, "render: out of memory");
-    }
+        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0)
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     char title[200];
     snprintf(title, sizeof title, "Throughput [aircraft/h], no delays, P<sub>A</sub> = 1: "
              "rms %.2f, max %.2f over %zu cells", rms, max, ideal_cells.n);

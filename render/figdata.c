@@ -55,23 +55,24 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
     if (!o->input) {
         snprintf(err, errlen, "--input: this figure draws data; give a sweep CSV "
                  "or a table of rwycap analyze");
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     rwy_table_kind kind;
-    if (rwy_table_kind_of(o->input, &kind, err, errlen) != 0)
-        return RWY_FIG_EINPUT;
+    int rc = rwy_table_kind_of(o->input, &kind, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     if (kind == RWY_TABLE_SLOPES) {
         snprintf(err, errlen, "%s: a slope table has no cells; give the sweep or "
                  "its surfaces or curves table", o->input);
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     if (kind == RWY_TABLE_CELLS) {
-        if (rwy_cells_read(o->input, c, err, errlen) != 0)
-            return RWY_FIG_EINPUT;
+        if ((rc = rwy_cells_read(o->input, c, err, errlen)) != RWY_OK)
+            return rc;
     } else {
         rwy_samples s = { .tsep = 64 };
-        if (rwy_samples_read(&s, o->input, err, errlen) != 0)
-            return RWY_FIG_EINPUT;
+        if ((rc = rwy_samples_read(&s, o->input, err, errlen)) != RWY_OK)
+            return rc;
         *tsep = s.tsep;
         *ideal = s.ideal;
         double *edges = NULL, bin = s.counts && !o->bin_given ? 1 : o->bin;
@@ -79,21 +80,20 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
         if (bands ? !(edges = malloc(ne * sizeof *edges))
                   : rwy_analyze_edges(&s, bin, &edges, &ne) != 0) {
             rwy_samples_free(&s);
-            snprintf(err, errlen, "render: out of memory");
-            return RWY_FIG_EFAIL;
+            return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
         }
         if (bands)
             memcpy(edges, o->bands, ne * sizeof *edges);
-        int rc = rwy_analyze_cells(&s, edges, ne, bin, 1, c, err, errlen);
+        rc = rwy_analyze_cells(&s, edges, ne, bin, 1, c, err, errlen);
         free(edges);
         rwy_samples_free(&s);
-        if (rc != 0)
-            return RWY_FIG_EFAIL;
+        if (rc != RWY_OK)
+            return rc;
     }
     if (c->n == 0) {
         snprintf(err, errlen, "%s: no data", o->input);
         rwy_cells_free(c);
-        return RWY_FIG_EINPUT;
+        return RWY_EINPUT;
     }
     return 0;
 }
@@ -133,7 +133,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         free(sum);
         free(cnt);
         rwy_grid_free(g);
-        return -1;
+        return RWY_ENOMEM;
     }
     for (size_t i = 0; i < nx; i++)
         g->x[i] = x0 + (i + 0.5) * wdw;

@@ -5,8 +5,9 @@
  * a seed; data figures (contours, curves, slope, validation) from --input,
  * a sweep CSV (analysed on the fly) or a table of `rwycap analyze`.
  *
- * Draw functions return 0, RWY_FIG_EINPUT for bad input (the caller exits
- * 2) or RWY_FIG_EFAIL for a failure while drawing, with a reason in err.
+ * Draw functions return 0, or with a reason in err RWY_EINPUT for a bad
+ * input file or option (the program exits 2), or another code of error.h
+ * for a failure while drawing (RWY_ENOMEM, RWY_EGSL, RWY_EFAIL).
  */
 #ifndef RWY_FIGURE_H
 #define RWY_FIGURE_H
@@ -18,10 +19,9 @@
 #include "../src/analyze.h"
 #include "../src/atc/geo.h"
 #include "../src/engine.h"
+#include "../src/error.h"
 #include "canvas.h"
 #include "contour.h"
-
-enum { RWY_FIG_EFAIL = -1, RWY_FIG_EINPUT = -2 };
 
 typedef enum rwy_metric {
     RWY_METRIC_THROUGHPUT,
@@ -91,7 +91,7 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
 
 /* Cells of o->input: a sweep binned by o->bin (or by o->bands when bands),
  * or a cells table as it is.  *tsep and *ideal from the sweep's header (64
- * and false for a table). */
+ * and false for a table).  Returns as the draw functions. */
 int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
                   bool *ideal, char *err, size_t errlen);
 
@@ -105,6 +105,7 @@ typedef struct rwy_grid {
     size_t cells;            /* cells with data */
 } rwy_grid;
 
+/* 0 (an empty grid when the panel has no cells) or RWY_ENOMEM. */
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                  double smooth, rwy_grid *g);
 void rwy_grid_free(rwy_grid *g);

@@ -60,7 +60,7 @@ int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *
         (*n)++;
     *edges = malloc(*n * sizeof **edges);
     if (!*edges)
-        return -1;
+        return RWY_ENOMEM;
     for (size_t i = 0; i < *n; i++)
         (*edges)[i] = (double)i * bin - off;
     return 0;
@@ -72,8 +72,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
 {
     *out = (rwy_cells){ 0 };
     if (n_edges < 2 || !(dw_width > 0)) {
-        snprintf(err, errlen, "analyze: need two edges and a positive bin width");
-        return -1;
+        return rwy_fail(err, errlen, RWY_EINVAL,
+                        "analyze: need two edges and a positive bin width");
     }
     /* distinct (mode, P_A), sorted */
     group *g = NULL;
@@ -89,8 +89,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
             group *ngp = realloc(g, (ng + 1) * sizeof *g);
             if (!ngp) {
                 free(g);
-                snprintf(err, errlen, "analyze: out of memory");
-                return -1;
+                return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
             }
             g = ngp;
             g[ng++] = (group){ x->mode, x->pa };
@@ -103,8 +102,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     acc_cell *acc = calloc(ng * nsi * ndw + 1, sizeof *acc);
     if (!acc) {
         free(g);
-        snprintf(err, errlen, "analyze: out of memory");
-        return -1;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
     }
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -130,10 +128,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         total += acc[i].n >= min_count && acc[i].n > 0;
     out->v = calloc(total ? total : 1, sizeof *out->v);
     int rc = 0;
-    if (!out->v) {
-        snprintf(err, errlen, "analyze: out of memory");
-        rc = -1;
-    }
+    if (!out->v)
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
     for (size_t k = 0; rc == 0 && k < ng; k++)
         for (size_t a = 0; rc == 0 && a < nsi; a++)
             for (size_t b = 0; b < ndw; b++) {
@@ -152,8 +148,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                 };
                 if (rwy_acc_stat(&c->thr, &o->thr) || rwy_acc_stat(&c->imm, &o->imm) ||
                     rwy_acc_stat(&c->hold, &o->hold)) {
-                    snprintf(err, errlen, "analyze: GSL failed on a t quantile");
-                    rc = -1;
+                    rc = rwy_fail(err, errlen, RWY_EGSL,
+                                  "analyze: GSL failed on a t quantile");
                     break;
                 }
             }
@@ -214,7 +210,8 @@ static double r_squared(const double *x, const double *y, size_t n, double a,
     return 1 - ss_res / ss_tot;
 }
 
-/* Levenberg-Marquardt from (a, k); 0 with the result, -1 if GSL fails. */
+/* Levenberg-Marquardt from (a, k); 0 with the result, RWY_EGSL if GSL
+ * fails. */
 static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
                           double *k)
 {
@@ -225,7 +222,7 @@ static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
     gsl_multifit_nlinear_workspace *w =
         gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &par, n, 2);
     if (!w)
-        return -1;
+        return RWY_EGSL;
     double p0[2] = { *a, *k };
     gsl_vector_view v = gsl_vector_view_array(p0, 2);
     int info, rc = gsl_multifit_nlinear_init(&v.vector, &fdf, w);
@@ -242,7 +239,7 @@ static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
         }
     }
     gsl_multifit_nlinear_free(w);
-    return rc == GSL_SUCCESS ? 0 : -1;
+    return rc == GSL_SUCCESS ? 0 : RWY_EGSL;
 }
 
 int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f)
@@ -252,13 +249,13 @@ int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f)
     double *xx = malloc((n ? n : 1) * sizeof *xx);
     double *yy = malloc((n ? n : 1) * sizeof *yy);
     size_t m = 0;
+    int rc = ly && xx && yy ? RWY_EFAIL : RWY_ENOMEM;
     for (size_t i = 0; ly && xx && yy && i < n; i++)
         if (y[i] > 0 && isfinite(y[i]) && isfinite(x[i])) {
             xx[m] = x[i];
             yy[m] = y[i];
             ly[m++] = log(y[i]);
         }
-    int rc = -1;
     double c0, c1, cov00, cov01, cov11, sumsq;
     if (m >= 2 && gsl_fit_linear(xx, 1, ly, 1, m, &c0, &c1, &cov00, &cov01, &cov11,
                                  &sumsq) == GSL_SUCCESS) {
@@ -290,8 +287,7 @@ int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
         free(x);
         free(y);
         rwy_slopes_free(out);
-        snprintf(err, errlen, "analyze: out of memory");
-        return -1;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
     }
     /* cells of one (mode, P_A, band) are adjacent */
     for (size_t i = 0; i < c->n;) {

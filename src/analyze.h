@@ -43,14 +43,14 @@ typedef struct rwy_cells {
 
 /* The regular beta_SI edges of surfaces, bin apart: from 0 to 1/T_sep
  * for rates; for counts, centred on 0, bin, 2 bin, ... up to the
- * largest count.  *edges is malloc'd.  0, or -1 when out of memory. */
+ * largest count.  *edges is malloc'd.  0 or RWY_ENOMEM. */
 int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n);
 
 /* Bins s.  si_edges (ascending, n_edges >= 2) cut beta_SI; samples outside
  * [si_edges[0], si_edges[n_edges-1]) are left out.  Cells with fewer than
  * min_count samples are dropped.  Ordered by mode (voice first), P_A
- * (descending), beta_SI, beta_DW.  0, or -1 (out of memory, GSL failure)
- * with a reason in err. */
+ * (descending), beta_SI, beta_DW.  0, or RWY_EINVAL (fewer than two edges,
+ * a width not above 0), RWY_ENOMEM or RWY_EGSL, with a reason in err. */
 int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                       size_t n_edges, double dw_width, uint64_t min_count,
                       rwy_cells *out, char *err, size_t errlen);
@@ -63,8 +63,8 @@ typedef struct rwy_fit {
     const char *method; /* "nonlinear" or, when that fails, "log-linear" */
 } rwy_fit;
 
-/* Fits y = a exp(k x) to n points (x, y > 0).  0, or -1 with fewer than 2
- * usable points. */
+/* Fits y = a exp(k x) to n points (x, y > 0).  0, RWY_EFAIL with fewer
+ * than 2 usable points (or when GSL's linear fit fails), or RWY_ENOMEM. */
 int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f);
 
 typedef struct rwy_slope {
@@ -79,7 +79,9 @@ typedef struct rwy_slopes {
 } rwy_slopes;
 
 /* One fit per (mode, P_A, band) of curve cells (from rwy_analyze_cells
- * with band edges) with at least 3 cells of defined mean holding. */
+ * with band edges) with at least 3 cells of defined mean holding.  0, or
+ * RWY_ENOMEM with a reason in err (a band that cannot be fitted is left
+ * out, not an error). */
 int rwy_analyze_slopes(const rwy_cells *curves, rwy_slopes *out, char *err,
                        size_t errlen);
 void rwy_slopes_free(rwy_slopes *s);

@@ -11,7 +11,7 @@ int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen)
     r->f = fopen(path, "r");
     if (!r->f) {
         snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return -1;
+        return RWY_EINPUT;
     }
     return 0;
 }
@@ -54,7 +54,7 @@ int rwy_csv_next(rwy_csv *r)
         r->n = rwy_csv_split(r->line, r->fld, RWY_CSV_MAX_FIELDS);
         return RWY_CSV_ROW;
     }
-    return ferror(r->f) ? -1 : 0;
+    return ferror(r->f) ? RWY_EINPUT : 0;
 }
 
 int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
@@ -67,12 +67,12 @@ int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
     if (rc != RWY_CSV_ROW) {
         snprintf(err, errlen, "%s: %s", r->path,
                  rc < 0 ? "read error" : "no header line");
-        return -1;
+        return RWY_EINPUT;
     }
     if (r->n > RWY_CSV_MAX_FIELDS) {
         snprintf(err, errlen, "%s:%ld: more than %d columns", r->path, r->lineno,
                  RWY_CSV_MAX_FIELDS);
-        return -1;
+        return RWY_EINPUT;
     }
     /* keep the names: the line buffer is reused by the next row */
     size_t total = 0;
@@ -81,7 +81,7 @@ int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
     r->header_line = malloc(total ? total : 1);
     if (!r->header_line) {
         snprintf(err, errlen, "%s: out of memory", r->path);
-        return -1;
+        return RWY_ENOMEM;
     }
     char *p = r->header_line;
     for (size_t i = 0; i < r->n; i++) {
@@ -108,5 +108,5 @@ int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen)
         return 0;
     snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", r->path,
              r->lineno, r->n, r->header_n);
-    return -1;
+    return RWY_EINPUT;
 }

@@ -4,7 +4,9 @@
  * by name in the header line.
  *
  * Ownership: a rwy_csv owns its line buffer; the fields point into it and
- * stay valid until the next rwy_csv_next().  Return values are below.
+ * stay valid until the next rwy_csv_next().  Return values are below
+ * (codes of error.h): RWY_EINPUT for a file that is missing, unreadable or
+ * malformed, RWY_ENOMEM.
  */
 #ifndef RWY_CSV_H
 #define RWY_CSV_H
@@ -12,6 +14,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
+
+#include "error.h"
 
 #define RWY_CSV_MAX_FIELDS 64
 
@@ -32,25 +36,26 @@ typedef struct rwy_csv {
  * fields there are (which may exceed max). */
 size_t rwy_csv_split(char *line, char **fld, size_t max);
 
-/* 0, or -1 with "PATH: reason" in err. */
+/* 0, or RWY_EINPUT with "PATH: reason" in err. */
 int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen);
 void rwy_csv_close(rwy_csv *r);
 
 /* The next line: RWY_CSV_ROW (fields in fld), RWY_CSV_COMMENT (the line,
- * newline stripped, in line), 0 at the end, or -1 on a read error. */
+ * newline stripped, in line), 0 at the end, or RWY_EINPUT on a read error. */
 enum { RWY_CSV_ROW = 1, RWY_CSV_COMMENT = 2 };
 int rwy_csv_next(rwy_csv *r);
 
 /* Reads up to the header line and keeps it; comment lines before it go to
- * on_comment when given.  0, or -1 with "PATH: ..." in err (no header). */
+ * on_comment when given.  0, or RWY_EINPUT (no header, a read error) or
+ * RWY_ENOMEM with "PATH: ..." in err. */
 int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
                    void *ctx, char *err, size_t errlen);
 
 /* The header's column of that name, or -1. */
 int rwy_csv_column(const rwy_csv *r, const char *name);
 
-/* 0 when the current row has as many fields as the header, else -1 with
- * "PATH:LINE: N fields, the header has M" in err. */
+/* 0 when the current row has as many fields as the header, else
+ * RWY_EINPUT with "PATH:LINE: N fields, the header has M" in err. */
 int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen);
 
 #endif

@@ -13,7 +13,7 @@ int dvec_reserve(dvec *d, size_t cap)
         c *= 2;
     double *v = realloc(d->v, c * sizeof *v);
     if (!v)
-        return -1;
+        return RWY_ENOMEM;
     d->v = v;
     d->cap = c;
     return 0;
@@ -22,7 +22,7 @@ int dvec_reserve(dvec *d, size_t cap)
 int dvec_push(dvec *d, double x)
 {
     if (d->n == d->cap && dvec_reserve(d, d->n + 1) != 0)
-        return -1;
+        return RWY_ENOMEM;
     d->v[d->n++] = x;
     return 0;
 }
@@ -30,7 +30,7 @@ int dvec_push(dvec *d, double x)
 int dvec_insert_sorted(dvec *d, double x)
 {
     if (d->n == d->cap && dvec_reserve(d, d->n + 1) != 0)
-        return -1;
+        return RWY_ENOMEM;
     size_t i = d->n;
     while (i > 0 && d->v[i - 1] > x)
         i--;

@@ -9,18 +9,6 @@
 /* Link history kept behind the evaluations, for the live view's strip. */
 #define LINK_RETAIN 600.0
 
-const char *rwy_strerror(int code)
-{
-    switch (code) {
-    case RWY_OK: return "success";
-    case RWY_ENOMEM: return "out of memory";
-    case RWY_EINVAL: return "invalid parameters or call";
-    case RWY_ESCRIPT: return "the script has no pilot delay left";
-    case RWY_EGSL: return "GSL could not allocate a random number generator";
-    default: return "unknown error";
-    }
-}
-
 const char *rwy_engine_kind_name(rwy_engine_kind k)
 {
     return k == RWY_ENGINE_STEP ? "step" : "event";
@@ -176,7 +164,7 @@ static rwy_engine *engine_alloc(const rwy_params *p, rwy_engine_kind kind,
     for (int i = 0; i < RWY_RNG_NSTREAMS; i++) {
         e->rng[i] = rwy_rng_new();
         if (!e->rng[i]) {
-            snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
+            snprintf(err, errlen, "GSL could not allocate a random number generator");
             rwy_engine_free(e);
             return NULL;
         }
@@ -266,8 +254,8 @@ int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
                                   e->script->link_sw, e->script->n_link_sw);
     else
         rc = rwy_link_init(&e->link, e->p.pa, e->p.mu_on, e->rng[RWY_RNG_LINK]);
-    if (rc != 0)
-        return RWY_ENOMEM;
+    if (rc != RWY_OK)
+        return rc;
     if ((rc = dw_ensure(e, 0)) != RWY_OK)
         return rc;
     return rwy_engine_si_ensure(e, e->vis);
@@ -474,9 +462,8 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
         return rc;
     if (dw_change && (rc = dw_ensure(e, e->now)) != RWY_OK)
         return rc;
-    if (link_change &&
-        rwy_link_set_rates(&e->link, e->now, np->pa, np->mu_on) != 0)
-        return RWY_ENOMEM;
+    if (link_change)
+        return rwy_link_set_rates(&e->link, e->now, np->pa, np->mu_on);
     return RWY_OK;
 }
 
@@ -506,14 +493,14 @@ const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
 
 int rwy_engine_link_period(rwy_engine *e, double t, bool *up, double *end)
 {
-    return rwy_link_code(rwy_link_period(&e->link, t, up, end));
+    return rwy_link_period(&e->link, t, up, end);
 }
 
 int rwy_engine_link_up(rwy_engine *e, double t)
 {
     bool up;
     double end;
-    int rc = rwy_link_code(rwy_link_period(&e->link, t, &up, &end));
+    int rc = rwy_link_period(&e->link, t, &up, &end);
     return rc != RWY_OK ? rc : up ? 1 : 0;
 }
 

@@ -20,9 +20,11 @@
  * the next advance, reset, parameter change or free.  A script given to
  * rwy_engine_new_script() is not copied and must outlive the engine.
  *
- * Return values: functions returning int give 0 (RWY_OK) on success or a
- * negative RWY_E* code; rwy_strerror() names it.  After RWY_ENOMEM an engine
- * may be half-way through a step: reset or free it.
+ * Return values (error.h): functions returning int give 0 (RWY_OK) or a
+ * negative RWY_E* code: RWY_ENOMEM, RWY_EINVAL for bad parameters or a
+ * bad call, RWY_ESCRIPT when a script runs out of pilot delays, RWY_EGSL
+ * when GSL cannot allocate a generator.  After RWY_ENOMEM an engine may be
+ * half-way through a step: reset or free it.
  */
 #ifndef RWY_ENGINE_H
 #define RWY_ENGINE_H
@@ -31,16 +33,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "error.h"
 #include "params.h"
-
-enum {
-    RWY_OK = 0,
-    RWY_ENOMEM = -1,  /* out of memory */
-    RWY_EINVAL = -2,  /* bad parameters or call */
-    RWY_ESCRIPT = -3, /* a script ran out of pilot delays */
-    RWY_EGSL = -4     /* GSL could not allocate a generator */
-};
-const char *rwy_strerror(int code);
 
 typedef enum rwy_engine_kind {
     RWY_ENGINE_EVENT = 0,
@@ -138,9 +132,11 @@ const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
                                         size_t i);
 
 /* Link state at t, for t within the last 600 s before now or later
- * (generating as needed).  1 up, 0 down, negative on error. */
+ * (generating as needed).  1 up, 0 down, or RWY_ENOMEM, or RWY_EINVAL for
+ * a t before that. */
 int rwy_engine_link_up(rwy_engine *e, double t);
-/* The same with the end of the period holding t (INFINITY if none). */
+/* The same with the end of the period holding t (INFINITY if none): 0 or
+ * one of those codes. */
 int rwy_engine_link_period(rwy_engine *e, double t, bool *up, double *end);
 
 /* What happens inside an advance, for a live view.  MESSAGE: a link check

@@ -57,7 +57,7 @@ int rwy_search_event(rwy_engine *e, double limit)
         double t = rwy_grid_time(e, e->n);
         bool up;
         double end;
-        int rc = rwy_link_code(rwy_link_period(&e->link, t, &up, &end));
+        int rc = rwy_link_period(&e->link, t, &up, &end);
         if (rc != RWY_OK)
             return rc;
         if (!up || t + e->tau_lo >= end) {

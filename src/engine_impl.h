@@ -78,13 +78,6 @@ static inline double rwy_grid_time(const rwy_engine *e, uint64_t n)
     return e->base + (double)n * e->p.dt;
 }
 
-/* A link status as an engine code: -2 is a query into forgotten history,
- * a bug in the caller; -1 is out of memory. */
-static inline int rwy_link_code(int rc)
-{
-    return rc == 0 ? RWY_OK : rc == -2 ? RWY_EINVAL : RWY_ENOMEM;
-}
-
 /* Straight-in slots generated until one lies beyond x (or none will).
  * 0 or RWY_ENOMEM. */
 int rwy_engine_si_ensure(rwy_engine *e, double x);

@@ -11,7 +11,7 @@ int rwy_search_step(rwy_engine *e, double limit)
             return 0;
         double tau = rwy_engine_draw_tau(e);
         bool ok;
-        int rc = rwy_link_code(rwy_link_pass(&e->link, t, tau, &ok));
+        int rc = rwy_link_pass(&e->link, t, tau, &ok);
         if (rc != RWY_OK)
             return rc;
         rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_MESSAGE, .t = t, .tau = tau,

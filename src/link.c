@@ -66,7 +66,7 @@ static int generate_one(rwy_link *l)
         next = l->last + gsl_ran_exponential(l->r, 1.0) / rate;
     }
     if (dvec_push(&l->sw, next) != 0)
-        return -1;
+        return RWY_ENOMEM;
     l->last = next;
     l->last_up = !l->last_up;
     return 0;
@@ -77,7 +77,7 @@ static int extend(rwy_link *l, double t)
 {
     while (!l->forever && l->last <= t)
         if (generate_one(l) != 0)
-            return -1;
+            return RWY_ENOMEM;
     return 0;
 }
 
@@ -98,9 +98,9 @@ static size_t first_after(const rwy_link *l, double t)
 int rwy_link_period(rwy_link *l, double t, bool *up, double *end)
 {
     if (t < l->t0)
-        return -2;
+        return RWY_EINVAL;
     if (extend(l, t) != 0)
-        return -1;
+        return RWY_ENOMEM;
     size_t i = first_after(l, t);
     *up = l->up0 ^ ((i - l->head) & 1);
     *end = i < l->sw.n ? l->sw.v[i] : INFINITY;
@@ -127,7 +127,7 @@ int rwy_link_set_rates(rwy_link *l, double t, double pa, double mu_on)
     if (l->script)
         return 0;
     if (extend(l, t) != 0)
-        return -1;
+        return RWY_ENOMEM;
     size_t i = first_after(l, t);
     bool up = l->up0 ^ ((i - l->head) & 1);
     /* Drop what was drawn beyond t; the residual of the current period

@@ -8,7 +8,9 @@
  * their random numbers (common random numbers across a sweep).
  *
  * Queries must not go back before the last rwy_link_forget() point.  The
- * owner of a rwy_link owns its storage, not its generator.
+ * owner of a rwy_link owns its storage, not its generator.  Return values
+ * (error.h): 0, RWY_ENOMEM, or RWY_EINVAL for a query into forgotten
+ * history (a bug in the caller).
  */
 #ifndef RWY_LINK_H
 #define RWY_LINK_H
@@ -18,6 +20,7 @@
 #include <stddef.h>
 
 #include "dvec.h"
+#include "error.h"
 
 typedef struct rwy_link {
     double lambda_off, mu_on; /* [1/s]; lambda_off = 0: never fails */
@@ -34,17 +37,17 @@ typedef struct rwy_link {
 } rwy_link;
 
 /* Random link: draws the state at 0.  *l must be zeroed, or a link
- * initialised before (its storage is reused).  0, or -1 when out of
- * memory. */
+ * initialised before (its storage is reused).  0 or RWY_ENOMEM. */
 int rwy_link_init(rwy_link *l, double pa, double mu_on, const gsl_rng *r);
 /* Scripted link: state up0 at 0, flipping at the given ascending times
- * (the array is not copied and must outlive the link); constant after. */
+ * (the array is not copied and must outlive the link); constant after.
+ * Always 0. */
 int rwy_link_init_script(rwy_link *l, bool up0, const double *switches,
                          size_t n);
 void rwy_link_free(rwy_link *l);
 
 /* The state at t and when the current period ends (INFINITY if never).
- * 0, -1 when out of memory, -2 when t lies before the forgotten part. */
+ * 0, RWY_ENOMEM, or RWY_EINVAL when t lies before the forgotten part. */
 int rwy_link_period(rwy_link *l, double t, bool *up, double *end);
 
 /* Whether a message of length tau sent at t gets through: up over all of
@@ -52,7 +55,8 @@ int rwy_link_period(rwy_link *l, double t, bool *up, double *end);
 int rwy_link_pass(rwy_link *l, double t, double tau, bool *ok);
 
 /* From time t on, new rates (P_A, mu_on).  By memorylessness the residual
- * of the current period is redrawn, so the change holds at once. */
+ * of the current period is redrawn, so the change holds at once.  0 or
+ * RWY_ENOMEM. */
 int rwy_link_set_rates(rwy_link *l, double t, double pa, double mu_on);
 
 /* History before t may be dropped. */

@@ -162,7 +162,7 @@ int rwy_parse_double(const char *text, double *out)
     errno = 0;
     double v = strtod(text, &end);
     if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
-        return -1;
+        return RWY_EINVAL;
     *out = v;
     return 0;
 }
@@ -221,7 +221,7 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
             p->mode = RWY_MODE_DATALINK;
         else {
             snprintf(err, errlen, "'%s' is not a mode; allowed %s", text, range);
-            return -1;
+            return RWY_EINVAL;
         }
         return 0;
     }
@@ -229,12 +229,12 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
     if (rwy_parse_double(text, &v) != 0) {
         snprintf(err, errlen, "'%s' is not a finite number; allowed %s%s%s",
                  text, range, *k->unit ? " " : "", k->unit);
-        return -1;
+        return RWY_EINVAL;
     }
     if (!in_range(k, v)) {
         snprintf(err, errlen, "%s is out of range; allowed %s%s%s", text, range,
                  *k->unit ? " " : "", k->unit);
-        return -1;
+        return RWY_EINVAL;
     }
     *field(p, key) = v;
     return 0;
@@ -254,7 +254,7 @@ static int blame(int *bad, const char *name, const char *other)
         bad[0] = rwy_param_key_find(name);
         bad[1] = other ? rwy_param_key_find(other) : -1;
     }
-    return -1;
+    return RWY_EINVAL;
 }
 
 int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])

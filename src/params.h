@@ -13,6 +13,8 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "error.h"
+
 typedef enum rwy_mode {
     RWY_MODE_VOICE = 0,   /* VHF voice: tau_msg ~ TN(mean, sd; [min, max]) */
     RWY_MODE_DATALINK = 1 /* RPAS/CPDLC datalink: tau_msg = 0 */
@@ -51,8 +53,8 @@ double rwy_beta_from_lambda(double lambda_per_h, double tsep);
 double rwy_lambda_from_beta(double beta_per_h, double tsep);
 
 /* Checks the whole set, including relations between fields.  Returns 0, or
- * -1 with a one-line message in err that starts with the offending key's
- * name and a colon and says what is allowed.  bad, when not NULL, gets the
+ * RWY_EINVAL with a one-line message in err that starts with the offending
+ * key's name and a colon and says what is allowed.  bad, when not NULL, gets the
  * index in rwy_param_keys of the key to blame and, for a relation between
  * two keys, of the other one (else -1). */
 int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2]);
@@ -82,8 +84,9 @@ extern const size_t rwy_n_param_keys;
 /* Index of a key by name ('-' and '_' are the same), or -1. */
 int rwy_param_key_find(const char *name);
 
-/* Sets one field from text.  Returns 0, or -1 with "VALUE is ...; allowed
- * ..." in err (the caller adds which option or file line it came from). */
+/* Sets one field from text.  Returns 0, or RWY_EINVAL with "VALUE is ...;
+ * allowed ..." in err (the caller adds which option or file line it came
+ * from). */
 int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
                       size_t errlen);
 
@@ -93,7 +96,8 @@ void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n);
 /* "(0, 1]", "[0, inf)", "voice|datalink" */
 void rwy_param_key_range(int key, char *buf, size_t n);
 
-/* Parses a finite double that fills the whole string; 0 or -1. */
+/* Parses a finite double that fills the whole string; 0, or RWY_EINVAL
+ * when the text is not one. */
 int rwy_parse_double(const char *text, double *out);
 
 /* Shortest %g form of x that strtod reads back as x ("inf", "nan" too). */

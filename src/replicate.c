@@ -98,7 +98,7 @@ int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
     *b = (rwy_batch){ .reps = reps };
     double *v = malloc((reps ? reps : 1) * 3 * sizeof *v);
     if (!v)
-        return -1;
+        return RWY_ENOMEM;
     double *thr = v, *imm = v + reps, *hold = v + 2 * reps;
     for (uint64_t i = 0; i < reps; i++) {
         b->n_si += m[i].n_si;
@@ -109,11 +109,12 @@ int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
         imm[i] = m[i].immediate_fraction;
         hold[i] = m[i].mean_hold;
     }
-    int rc = rwy_stat_compute(thr, reps, &b->throughput) |
-             rwy_stat_compute(imm, reps, &b->immediate) |
-             rwy_stat_compute(hold, reps, &b->hold);
+    /* all three, even when one fails */
+    int rc[3] = { rwy_stat_compute(thr, reps, &b->throughput),
+                  rwy_stat_compute(imm, reps, &b->immediate),
+                  rwy_stat_compute(hold, reps, &b->hold) };
     free(v);
-    return rc ? -1 : 0;
+    return rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
 }
 
 unsigned rwy_online_cpus(void)

@@ -23,12 +23,14 @@ typedef struct rwy_batch {
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to
  * `threads` threads (0: one), writing each one's metrics over (0, T] to
- * out[r - first].  0, or a negative RWY_E* code with a reason in err. */
+ * out[r - first].  0, or with a reason in err RWY_EINVAL (the horizon is
+ * not finite, or p is not valid), RWY_ENOMEM or RWY_EGSL. */
 int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
                   uint64_t first, uint64_t reps, unsigned threads,
                   rwy_metrics *out, char *err, size_t errlen);
 
-/* Summary of reps results.  0, or -1 when GSL fails. */
+/* Summary of reps results.  0, RWY_ENOMEM, or RWY_EGSL when GSL fails on
+ * a t quantile. */
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b);
 
 /* Online processors (at least 1). */

@@ -65,11 +65,11 @@ int rwy_truncnorm_init(rwy_truncnorm *t, double mu, double sigma, double a,
 {
     *t = (rwy_truncnorm){ .mu = mu, .sigma = sigma, .a = a, .b = b };
     if (!(a <= b) || !(sigma >= 0))
-        return -1;
+        return RWY_EINVAL;
     if (sigma == 0 || a == b) {
         t->constant = 1;
         t->value = sigma == 0 ? mu : a;
-        return t->value >= a && t->value <= b ? 0 : -1;
+        return t->value >= a && t->value <= b ? 0 : RWY_EINVAL;
     }
     t->za = (a - mu) / sigma;
     t->zb = (b - mu) / sigma;
@@ -86,7 +86,7 @@ int rwy_truncnorm_init(rwy_truncnorm *t, double mu, double sigma, double a,
         mass = t->pb - t->pa;
     }
     if (!(mass > 0) || !isfinite(mass))
-        return -1;
+        return RWY_EINVAL;
     /* Rejection from the normal is cheapest when most draws land inside
      * (the voice default keeps 97.6%); the inverse CDF serves the rest. */
     t->reject = mass >= 0.3;

@@ -19,6 +19,8 @@
 #include <gsl/gsl_rng.h>
 #include <stdint.h>
 
+#include "error.h"
+
 typedef enum rwy_rng_source {
     RWY_RNG_SI = 0,  /* straight-in inter-arrival times */
     RWY_RNG_DW,      /* downwind inter-arrival times */
@@ -63,7 +65,8 @@ typedef struct rwy_truncnorm {
     double value;
 } rwy_truncnorm;
 
-/* 0, or -1 when [a, b] carries no probability mass in double precision. */
+/* 0, or RWY_EINVAL when [a, b] carries no probability mass in double
+ * precision. */
 int rwy_truncnorm_init(rwy_truncnorm *t, double mu, double sigma, double a,
                        double b);
 double rwy_truncnorm_draw(const rwy_truncnorm *t, const gsl_rng *r);

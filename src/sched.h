@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "dvec.h"
+#include "error.h"
 
 typedef struct rwy_sched {
     dvec s;
@@ -23,7 +24,7 @@ void rwy_sched_init(rwy_sched *s, double tsep);
 void rwy_sched_free(rwy_sched *s);
 void rwy_sched_clear(rwy_sched *s);
 
-/* 0, or -1 when out of memory. */
+/* 0 or RWY_ENOMEM. */
 int rwy_sched_insert(rwy_sched *s, double t);
 
 /* The gap rule at x. */

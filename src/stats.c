@@ -26,7 +26,7 @@ int rwy_acc_stat(const rwy_acc *a, rwy_stat *s)
     s->sd = sqrt(a->m2 / (double)(a->n - 1));
     double q = gsl_cdf_tdist_Pinv(0.975, (double)(a->n - 1));
     if (!isfinite(q))
-        return -1;
+        return RWY_EGSL;
     s->ci95 = q * s->sd / sqrt((double)a->n);
     return 0;
 }

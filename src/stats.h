@@ -6,6 +6,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "error.h"
+
 typedef struct rwy_stat {
     uint64_t n;   /* values that were defined (NaNs are left out) */
     double mean;  /* NAN when n == 0 */
@@ -13,7 +15,7 @@ typedef struct rwy_stat {
     double ci95;  /* t_{0.975, n-1} sd / sqrt(n); NAN when n < 2 */
 } rwy_stat;
 
-/* Summarises x[0..n).  0, or -1 when GSL fails on the t quantile. */
+/* Summarises x[0..n).  0, or RWY_EGSL when GSL fails on the t quantile. */
 int rwy_stat_compute(const double *x, size_t n, rwy_stat *s);
 
 /* A running summary (Welford), for values that arrive one at a time. */

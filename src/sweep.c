@@ -36,15 +36,12 @@ static int check_grid(const char *name, double lo, double hi, double step,
 {
     double top = 3600.0 / tsep;
     if (!(lo > 0) || !(hi >= lo) || !(hi < top) || !(step > 0)) {
-        snprintf(err, errlen, "%s: %g,%g,%g is not a grid LO,HI,STEP with "
-                 "0 < LO <= HI < %g /h (3600 / tsep) and STEP > 0", name, lo,
-                 hi, step, top);
-        return -1;
+        return rwy_fail(err, errlen, RWY_EINVAL, "%s: %g,%g,%g is not a grid "
+                        "LO,HI,STEP with 0 < LO <= HI < %g /h (3600 / tsep) and "
+                        "STEP > 0", name, lo, hi, step, top);
     }
-    if (grid_count(lo, hi, step) > 100000) {
-        snprintf(err, errlen, "%s: more than 100000 values", name);
-        return -1;
-    }
+    if (grid_count(lo, hi, step) > 100000)
+        return rwy_fail(err, errlen, RWY_EINVAL, "%s: more than 100000 values", name);
     return 0;
 }
 
@@ -103,8 +100,8 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
         gsl_rng *r = rwy_rng_new();
         if (!r) {
             rwy_sweep_free(s);
-            snprintf(err, errlen, "%s", rwy_strerror(RWY_EGSL));
-            return RWY_EGSL;
+            return rwy_fail(err, errlen, RWY_EGSL,
+                            "GSL could not allocate a random number generator");
         }
         gsl_rng_set(r, rwy_rng_seed32_design(seed));
         double a = log(d->lambda_lo), b = log(d->lambda_hi);

@@ -84,7 +84,8 @@ void rwy_sweep_row_params(const rwy_sweep *s, uint64_t u, size_t r,
                           rwy_params *p);
 
 /* Runs unit u into out[0 .. rows_per_unit); *e is an engine to reuse
- * (created when NULL; the caller frees it).  0 or a negative RWY_E* code. */
+ * (created when NULL; the caller frees it).  0, or RWY_ENOMEM (the
+ * parameters were checked by rwy_sweep_init()). */
 int rwy_sweep_unit(const rwy_sweep *s, uint64_t u, rwy_engine **e,
                    rwy_sweep_row *out);
 

@@ -42,13 +42,13 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
             (unsigned long long)r->m.n_immediate);
 }
 
-int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
+bool rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
 {
     char buf[1024], *f[16];
     snprintf(buf, sizeof buf, "%s", line);
     buf[strcspn(buf, "\r\n")] = '\0';
     if (rwy_csv_split(buf, f, 16) != 16)
-        return -1;
+        return false;
     uint64_t unit = index / sw->rows_per_unit;
     size_t r = index % sw->rows_per_unit;
     rwy_params p;
@@ -56,12 +56,12 @@ int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
     char want[40];
     snprintf(want, sizeof want, "%llu", (unsigned long long)(unit / sw->d.reps));
     if (strcmp(f[0], want) != 0)
-        return -1;
+        return false;
     snprintf(want, sizeof want, "%llu", (unsigned long long)(unit % sw->d.reps));
     if (strcmp(f[1], want) != 0 || strcmp(f[6], rwy_mode_name(p.mode)) != 0)
-        return -1;
+        return false;
     rwy_format_double(p.pa, want, sizeof want);
-    return strcmp(f[7], want) == 0 ? 0 : -1;
+    return strcmp(f[7], want) == 0;
 }
 
 /* ---- reading ------------------------------------------------------------- */
@@ -128,16 +128,15 @@ static int grow(rwy_samples *s)
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
 {
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     size_t keep = s->n;
     header_info h = { .tsep = 64 };
-    int col[N_REQUIRED], rc = 0;
-    if (rwy_csv_header(&r, read_params_line, &h, err, errlen) != 0) {
-        if (strstr(err, "no header"))
-            snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
-        rc = -1;
-    }
+    int col[N_REQUIRED];
+    if ((rc = rwy_csv_header(&r, read_params_line, &h, err, errlen)) != RWY_OK &&
+        strstr(err, "no header"))
+        snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
     bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
     const char *const *required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
@@ -145,27 +144,25 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV has %s",
                      path, r.lineno, required[c],
                      counts ? ATC_SWEEP_COLUMNS : RWY_SWEEP_COLUMNS);
-            rc = -1;
+            rc = RWY_EINPUT;
         }
     if (rc == 0 && s->files > 0 && counts != s->counts) {
         snprintf(err, errlen, "%s: %s, the other files %s; analyse them apart", path,
                  counts ? "aircraft counts (atc sweep)" : "arrival rates (sweep)",
                  s->counts ? "counts" : "rates");
-        rc = -1;
+        rc = RWY_EINPUT;
     }
     int got;
     while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
         if (got < 0) {
             snprintf(err, errlen, "%s: read error", path);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         if (got == RWY_CSV_COMMENT)
             continue;
-        if (rwy_csv_check_width(&r, err, errlen) != 0) {
-            rc = -1;
+        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
             break;
-        }
         char **fld = r.fld;
         rwy_sample x;
         int bad = -1;
@@ -190,7 +187,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         if (bad >= 0) {
             snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value",
                      path, r.lineno, required[bad], fld[col[bad]]);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         const char *m = fld[col[C_MODE]];
@@ -201,12 +198,12 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         else {
             snprintf(err, errlen, "%s:%ld: column 'mode': '%s' is not voice or "
                      "datalink", path, r.lineno, m);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         if (grow(s) != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
-            rc = -1;
+            rc = RWY_ENOMEM;
             break;
         }
         s->v[s->n++] = x;
@@ -215,11 +212,11 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     if (rc == 0 && s->files > 0 && h.tsep != s->tsep) {
         snprintf(err, errlen, "%s: tsep %g differs from the other files' %g",
                  path, h.tsep, s->tsep);
-        rc = -1;
+        rc = RWY_EINPUT;
     }
-    if (rc != 0) {
+    if (rc != RWY_OK) {
         s->n = keep;
-        return -1;
+        return rc;
     }
     s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
     s->counts = counts;

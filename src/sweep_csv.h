@@ -13,6 +13,7 @@
 #define RWY_SWEEP_CSV_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "sweep.h"
@@ -37,8 +38,8 @@
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
 
 /* Whether a written line is row `index` of sw (its sample, replication,
- * mode and P_A): 0 if so, -1 if not. */
-int rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line);
+ * mode and P_A). */
+bool rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line);
 
 /* ---- reading ------------------------------------------------------------- */
 
@@ -61,8 +62,9 @@ typedef struct rwy_samples {
     int files;
 } rwy_samples;
 
-/* Appends the rows of one file.  0, or -1 with "PATH:LINE: what" in err
- * (nothing of that file is kept then). */
+/* Appends the rows of one file.  0, or RWY_EINPUT (the file is missing,
+ * malformed or does not fit the others) or RWY_ENOMEM, with "PATH:LINE:
+ * what" in err; nothing of that file is kept then. */
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen);
 void rwy_samples_free(rwy_samples *s);
 

@@ -75,10 +75,10 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
                       size_t errlen)
 {
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
-    int rc = rwy_csv_header(&r, NULL, NULL, err, errlen);
-    if (rc == 0) {
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
+    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_OK) {
         if (rwy_csv_column(&r, "throughput_mean") >= 0)
             *kind = RWY_TABLE_CELLS;
         else if (rwy_csv_column(&r, "rate_per_ac_h") >= 0)
@@ -91,7 +91,7 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
             snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
                      "analyze (no throughput, throughput_mean or rate_per_ac_h "
                      "column)", path, r.lineno);
-            rc = -1;
+            rc = RWY_EINPUT;
         }
     } else if (strstr(err, "no header")) {
         snprintf(err, errlen, "%s: empty file", path);
@@ -120,25 +120,25 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
                       void *ctx, bool *counts, char *err, size_t errlen)
 {
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     bool dummy = false;
-    int idx[32], rc = rwy_csv_header(&r, note_counts, counts ? counts : &dummy, err, errlen);
+    int idx[32];
+    rc = rwy_csv_header(&r, note_counts, counts ? counts : &dummy, err, errlen);
     for (size_t c = 0; rc == 0 && c < ncols; c++)
         if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
                      cols[c].name);
-            rc = -1;
+            rc = RWY_EINPUT;
         }
     double v[32];
     int got = 0;
     while (rc == 0 && (got = rwy_csv_next(&r)) > 0) {
         if (got == RWY_CSV_COMMENT)
             continue;
-        if (rwy_csv_check_width(&r, err, errlen) != 0) {
-            rc = -1;
+        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
             break;
-        }
         const char *mode = NULL;
         for (size_t c = 0; c < ncols && rc == 0; c++) {
             const char *t = r.fld[idx[c]];
@@ -148,22 +148,22 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
                 if (strcmp(t, "voice") != 0 && strcmp(t, "datalink") != 0) {
                     snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not voice "
                              "or datalink", path, r.lineno, cols[c].name, t);
-                    rc = -1;
+                    rc = RWY_EINPUT;
                 }
             } else if ((*t || !cols[c].allow_empty) && rwy_parse_double(t, &v[c]) != 0) {
                 snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a number",
                          path, r.lineno, cols[c].name, t);
-                rc = -1;
+                rc = RWY_EINPUT;
             }
         }
         if (rc == 0 && row(ctx, v, mode) != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
-            rc = -1;
+            rc = RWY_ENOMEM;
         }
     }
     if (rc == 0 && got < 0) {
         snprintf(err, errlen, "%s: read error", path);
-        rc = -1;
+        rc = RWY_EINPUT;
     }
     rwy_csv_close(&r);
     return rc;
@@ -217,12 +217,11 @@ int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
 {
     *c = (rwy_cells){ 0 };
     cells_ctx k = { c, 0 };
-    if (read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
-                   cell_row, &k, &c->counts, err, errlen) != 0) {
+    int rc = read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
+                        cell_row, &k, &c->counts, err, errlen);
+    if (rc != RWY_OK)
         rwy_cells_free(c);
-        return -1;
-    }
-    return 0;
+    return rc;
 }
 
 static const colspec slope_cols[] = {
@@ -261,10 +260,9 @@ int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen)
 {
     *s = (rwy_slopes){ 0 };
     slopes_ctx k = { s, 0 };
-    if (read_table(path, slope_cols, sizeof slope_cols / sizeof slope_cols[0],
-                   slope_row, &k, NULL, err, errlen) != 0) {
+    int rc = read_table(path, slope_cols, sizeof slope_cols / sizeof slope_cols[0],
+                        slope_row, &k, NULL, err, errlen);
+    if (rc != RWY_OK)
         rwy_slopes_free(s);
-        return -1;
-    }
-    return 0;
+    return rc;
 }

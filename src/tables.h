@@ -5,7 +5,8 @@
  * header line of column names after optional "#" comment lines; empty
  * fields are undefined values.  Readers find columns by name.
  *
- * Return values: 0, or -1 with "PATH:LINE: what" in err.
+ * Return values (error.h): 0, or RWY_EINPUT (the file is missing,
+ * unreadable or malformed) or RWY_ENOMEM, with "PATH:LINE: what" in err.
  */
 #ifndef RWY_TABLES_H
 #define RWY_TABLES_H

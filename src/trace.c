@@ -45,7 +45,7 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
             j++;
         }
     }
-    return ferror(f) ? -1 : 0;
+    return ferror(f) ? RWY_EIO : 0;
 }
 
 /* ---- reading ---------------------------------------------------------------- */
@@ -63,20 +63,19 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
 {
     *t = (rwy_trace){ 0 };
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     static const char *const want[] = { "stream", "entry", "turn", "merge", "hold",
                                         "immediate", "attempts", "status" };
-    int col[8], rc = 0;
-    if (rwy_csv_header(&r, NULL, NULL, err, errlen) != 0) {
+    int col[8];
+    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_EINPUT)
         snprintf(err, errlen, "%s: empty; not a trace", path);
-        rc = -1;
-    }
     for (int k = 0; rc == 0 && k < 8; k++)
         if ((col[k] = rwy_csv_column(&r, want[k])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
                      RWY_TRACE_COLUMNS, path, r.lineno, want[k]);
-            rc = -1;
+            rc = RWY_EINPUT;
         }
     size_t alloc = 0;
     uint32_t next_id[2] = { 1, 1 };
@@ -87,7 +86,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         if (got < 0 || rwy_csv_check_width(&r, err, errlen) != 0) {
             if (got < 0)
                 snprintf(err, errlen, "%s: read error", path);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         char **f = r.fld;
@@ -100,7 +99,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         else {
             snprintf(err, errlen, "%s:%ld: stream '%s' is not SI or DW", path,
                      r.lineno, st);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         double att = 0;
@@ -111,7 +110,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             rwy_parse_double(f[col[6]], &att) != 0) {
             snprintf(err, errlen, "%s:%ld: a time or count is not a number", path,
                      r.lineno);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         a.immediate = strcmp(f[col[5]], "1") == 0;
@@ -123,7 +122,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             rwy_aircraft *nv = realloc(t->v, nc * sizeof *nv);
             if (!nv) {
                 snprintf(err, errlen, "%s: out of memory", path);
-                rc = -1;
+                rc = RWY_ENOMEM;
                 break;
             }
             t->v = nv;

@@ -16,8 +16,8 @@
 
 #define RWY_TRACE_COLUMNS "id,stream,entry,turn,merge,hold,immediate,attempts,status"
 
-/* One row per aircraft known to e, in entry order; 0, or -1 on a stream
- * error. */
+/* One row per aircraft known to e, in entry order; 0, or RWY_EIO on a
+ * stream error. */
 int rwy_trace_write(FILE *f, const rwy_engine *e);
 
 typedef struct rwy_trace {
@@ -25,7 +25,8 @@ typedef struct rwy_trace {
     size_t n;
 } rwy_trace;
 
-/* 0, or -1 with "PATH:LINE: what" in err. */
+/* 0, or RWY_EINPUT (missing, unreadable or malformed) or RWY_ENOMEM with
+ * "PATH:LINE: what" in err. */
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen);
 void rwy_trace_free(rwy_trace *t);
 

@@ -184,7 +184,7 @@ static int bench_atc(void)
         double dt = now_s() - t0;
         printf("  U-turn, bound %7zu: %s cost %.3f km, last pass eps %.3f%s, %zu expansions, "
                "%zu states, %.1f ms (%.2f us an expansion)\n",
-               bounds[i], rc == ATC_PLAN_FOUND ? "found" : "none", p.cost, p.eps,
+               bounds[i], rc == RWY_OK ? "found" : "none", p.cost, p.eps,
                p.optimal ? " (optimal)" : "", p.expansions, p.states, 1e3 * dt,
                1e6 * dt / (double)(p.expansions ? p.expansions : 1));
         atc_plan_free(&p);
@@ -211,7 +211,7 @@ static int bench_atc(void)
         atc_plan info;
         if (atc_track_densify(&demos.v[i], 1, &ex) != 0)
             return -1;
-        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 1, &out, &info) == ATC_PLAN_FOUND;
+        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 1, &out, &info) == RWY_OK;
         exps += info.expansions;
         free(ex.p);
         free(out.p);

@@ -76,7 +76,7 @@ static void test_read(void)
     double dn = t.v[0].p[1].y - t.v[0].p[0].y;
     CHECK(fabs(dn + 0.01 * 111.2) < 0.01, "north difference %g km", dn);
     atc_tracks_free(&t);
-    CHECK(atc_tracks_read(plain, ksea, true, &t, &rep, err, sizeof err) == -1 &&
+    CHECK(atc_tracks_read(plain, ksea, true, &t, &rep, err, sizeof err) == RWY_EINPUT &&
               strstr(err, ":5: no valid latitude"), "strict: '%s'", err);
     const char *sky = tl_write_tmp("sky.csv",
         "time,icao24,lat,lon,velocity,heading,vertrate,callsign,onground,alert,spi,"
@@ -91,7 +91,7 @@ static void test_read(void)
           t.n ? t.v[0].p[0].z : NAN, t.n ? t.v[0].p[1].z : NAN);
     atc_tracks_free(&t);
     const char *bad = tl_write_tmp("bad.csv", "a,b,c\n1,2,3\n");
-    CHECK(atc_tracks_read(bad, ksea, false, &t, &rep, err, sizeof err) == -1 &&
+    CHECK(atc_tracks_read(bad, ksea, false, &t, &rep, err, sizeof err) == RWY_EINPUT &&
               strstr(err, ":1: not a track CSV"), "bad header: '%s'", err);
     unlink(plain);
     unlink(sky);

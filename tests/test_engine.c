@@ -450,9 +450,32 @@ static void test_reproducible(void)
     CHECK(memcmp(m1, m4, sizeof m1) != 0, "the seed does not matter");
 }
 
+/* The codes of error.h: distinct, named, and the user's mistakes apart. */
+static void test_error_codes(void)
+{
+    const int codes[] = { RWY_ENOMEM, RWY_EINVAL, RWY_ESCRIPT, RWY_EGSL,
+                          RWY_EINPUT, RWY_EIO,    RWY_ESTOP,   RWY_EFAIL };
+    size_t n = sizeof codes / sizeof codes[0];
+    bool ok = true;
+    for (size_t i = 0; i < n; i++) {
+        ok &= codes[i] < 0 && strcmp(rwy_strerror(codes[i]), "unknown error") != 0;
+        for (size_t j = 0; j < i; j++)
+            ok &= codes[i] != codes[j] &&
+                  strcmp(rwy_strerror(codes[i]), rwy_strerror(codes[j])) != 0;
+        ok &= rwy_error_is_input(codes[i]) ==
+              (codes[i] == RWY_EINVAL || codes[i] == RWY_EINPUT);
+    }
+    CHECK(ok && RWY_OK == 0 && !rwy_error_is_input(RWY_OK), "error codes");
+    char err[16] = "";
+    CHECK(rwy_fail(err, sizeof err, RWY_EINPUT, "%s:%d", "file.csv", 12) == RWY_EINPUT &&
+              strcmp(err, "file.csv:12") == 0 && rwy_fail(NULL, 0, RWY_EIO, "x") == RWY_EIO,
+          "rwy_fail: '%s'", err);
+}
+
 int main(void)
 {
     rwy_lib_init();
+    test_error_codes();
     test_hand_worked();
     test_draw_for_draw();
     test_chunks();

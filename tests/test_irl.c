@@ -255,7 +255,7 @@ static void test_file(void)
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         const char *p = tl_write_tmp(bad[i].name, bad[i].text);
         int rc = atc_model_read(p, &back, err, sizeof err);
-        CHECK(rc == -1 && strstr(err, bad[i].want) && strstr(err, p) && back.n == 0,
+        CHECK(rc == RWY_EINPUT && strstr(err, bad[i].want) && strstr(err, p) && back.n == 0,
               "%s: rc %d '%s'", bad[i].name, rc, err);
         unlink(p);
     }
@@ -401,7 +401,7 @@ static double known_gap(learning *k, const atc_model *m)
         atc_track ex, out;
         atc_plan info;
         atc_track_densify(&k->demos->v[i], 1, &ex);
-        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 1, &out, &info) == ATC_PLAN_FOUND)
+        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 1, &out, &info) == RWY_OK)
             sum += cost_known(&out) - cost_known(&ex);
         else
             k->failed++;
@@ -438,7 +438,7 @@ static void test_known_cost(void)
         atc_plan p;
         char id[16];
         snprintf(id, sizeof id, "X-%d", i);
-        made += atc_plan_find(L, &s, &g, &po, &truth, &p) == ATC_PLAN_FOUND &&
+        made += atc_plan_find(L, &s, &g, &po, &truth, &p) == RWY_OK &&
                 atc_plan_track(L, &p, 1, id, &demos.v[demos.n++]) == 0;
         atc_plan_free(&p);
     }

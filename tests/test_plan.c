@@ -333,7 +333,7 @@ static void test_search(const atc_lattice *L)
     atc_plan p;
     /* nine primitives, then 2.5 km of the tenth into the box at 29.5 km */
     int rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
-    CHECK(rc == ATC_PLAN_FOUND && p.optimal && fabs(p.cost - 29.5) < 1e-9 && p.n == 11 &&
+    CHECK(rc == RWY_OK && p.optimal && fabs(p.cost - 29.5) < 1e-9 && p.n == 11 &&
               fabs(p.frac - 5.0 / 6) < 1e-12 && fabs(p.t1 - 295) < 1e-9,
           "straight 30 km: rc %d cost %.6f n %zu frac %g t1 %g optimal %d", rc, p.cost, p.n,
           p.frac, p.t1, p.optimal);
@@ -341,7 +341,7 @@ static void test_search(const atc_lattice *L)
 
     o.deadline = 280;      /* 29.5 km takes 295 s */
     rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
-    CHECK(rc == ATC_PLAN_NONE && p.n == 0, "deadline 280 s: rc %d n %zu", rc, p.n);
+    CHECK(rc == RWY_EFAIL && p.n == 0, "deadline 280 s: rc %d n %zu", rc, p.n);
     atc_plan_free(&p);
     o.deadline = INFINITY;
 
@@ -370,10 +370,10 @@ static void test_search(const atc_lattice *L)
             tried++;
             rc = atc_plan_find(L, &st, &gl, &o, &cost, &p);
             double re = NAN;
-            if (rc == ATC_PLAN_FOUND && plan_valid(L, &p, &gl, &o, &cost, &re) &&
+            if (rc == RWY_OK && plan_valid(L, &p, &gl, &o, &cost, &re) &&
                 fabs(re - p.cost) < 1e-9)
                 valid++;
-            if (rc == ATC_PLAN_FOUND && p.optimal && fabs(p.cost - truth) < 1e-9)
+            if (rc == RWY_OK && p.optimal && fabs(p.cost - truth) < 1e-9)
                 agree++;
             else
                 worst = fmax(worst, fabs(p.cost - truth));
@@ -403,12 +403,12 @@ static void test_uturn(const atc_lattice *L)
     atc_plan p;
     atc_cost fail = { .j = failing };
     int rc = atc_plan_find(L, &s, &g, &o, &fail, &p);
-    CHECK(rc == ATC_PLAN_ECOST, "failing cost: rc %d", rc);
+    CHECK(rc == RWY_EINVAL, "failing cost: rc %d", rc);
     atc_plan_free(&p);
     rc = atc_plan_find(L, &s, &g, &o, NULL, &p);
     double q0[3] = { s.x, s.y, s.psi }, q1[3] = { g.x, g.y, g.psi };
     double dub = atc_dubins_length(q0, q1, ATC_TURN_RADIUS), re;
-    bool ok = rc == ATC_PLAN_FOUND && plan_valid(L, &p, &g, &o, NULL, &re);
+    bool ok = rc == RWY_OK && plan_valid(L, &p, &g, &o, NULL, &re);
     CHECK(ok && p.cost >= dub - 1.0 && p.cost <= 1.15 * dub,
           "U-turn: rc %d cost %.3f (Dubins %.3f), %zu expansions, eps %.3f", rc, p.cost, dub,
           p.expansions, p.eps);

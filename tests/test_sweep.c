@@ -341,8 +341,8 @@ static void test_fits(void)
               fabs(f.a - 1) < 1e-12 && strcmp(f.method, "log-linear") == 0,
           "two points: a %g rate %g", f.a, f.rate);
     double y0[2] = { 0, -1 };
-    CHECK(rwy_fit_exponential(x2, y0, 2, &f) == -1, "fit without positive values");
-    CHECK(rwy_fit_exponential(x2, y2, 1, &f) == -1, "fit of one point");
+    CHECK(rwy_fit_exponential(x2, y0, 2, &f) == RWY_EFAIL, "fit without positive values");
+    CHECK(rwy_fit_exponential(x2, y2, 1, &f) == RWY_EFAIL, "fit of one point");
     gsl_rng_free(r);
 
     /* the slope table: two bands with known laws, one sample per cell */
@@ -379,7 +379,7 @@ static void expect_read_error(const char *text, const char *want)
     rwy_samples s = { .tsep = 64 };
     char err[512] = "";
     const char *p = tl_write_tmp("samples.csv", text);
-    CHECK(rwy_samples_read(&s, p, err, sizeof err) == -1 && strstr(err, want) &&
+    CHECK(rwy_samples_read(&s, p, err, sizeof err) == RWY_EINPUT && strstr(err, want) &&
               s.n == 0, "reading should fail with '%s', got '%s'", want, err);
     rwy_samples_free(&s);
     unlink(p);
@@ -416,7 +416,7 @@ static void test_reader(void)
                       "mean_hold_s\n1,2,radio,1,3,0.5,1\n", "'radio' is not voice");
     expect_read_error("beta_si,beta_dw,mode,pa,throughput,immediate_fraction,"
                       "mean_hold_s\n1,2,voice,1,,0.5,1\n", "column 'throughput'");
-    CHECK(rwy_samples_read(&s, "/nonexistent/x.csv", err, sizeof err) == -1 &&
+    CHECK(rwy_samples_read(&s, "/nonexistent/x.csv", err, sizeof err) == RWY_EINPUT &&
               strstr(err, "No such file"), "missing file: '%s'", err);
 }
 

@@ -347,7 +347,7 @@ int cmd_render(int argc, char **argv)
         rwy_error(cmd, "%s", err);
         rwy_canvas_discard(&cv);
         rwy_outfile_abort(&out);
-        return rc == RWY_FIG_EINPUT ? RWY_EXIT_USAGE : RWY_EXIT_FAIL;
+        return rwy_error_is_input(rc) ? RWY_EXIT_USAGE : RWY_EXIT_FAIL;
     }
     if (rwy_canvas_close(&cv, err, sizeof err) != 0) {
         rwy_error(cmd, "%s: %s", o.output, err);

@@ -360,7 +360,7 @@ static int resume_scan(const char *cmd, const char *path, FILE *f,
         rc = RWY_EXIT_USAGE;
         goto out;
     }
-    if (data > 0 && rwy_sweep_row_check(sw, data - 1, last) != 0) {
+    if (data > 0 && !rwy_sweep_row_check(sw, data - 1, last)) {
         rwy_error(cmd, "--resume %s:%llu: the last row is not row %llu of this "
                   "sweep", path, (unsigned long long)(lineno - (len > 0)),
                   (unsigned long long)data);

@@ -57,6 +57,7 @@ double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t se
                        uint64_t rep, double t, int *rc)
 {
     uint64_t k = (uint64_t)ceil(t / o->tick - 1e-9);
+    int lrc;
     for (uint64_t tries = 0; tries < MAX_TICKS; tries++, k++) {
         double at = (double)k * o->tick;
         bool up;
@@ -64,8 +65,8 @@ double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t se
             up = true;
         else if (o->link == ATC_LINK_BERNOULLI)
             up = atc_aug_tick_up(seed, rep, k, o->pa);
-        else if (rwy_link_pass(link, at, o->tau_msg, &up) != 0) {
-            *rc = -1;
+        else if ((lrc = rwy_link_pass(link, at, o->tau_msg, &up)) != RWY_OK) {
+            *rc = lrc;
             return INFINITY;
         }
         if (up)
@@ -90,7 +91,7 @@ static int join_course(const atc_point *entry, double t_d, double dt, atc_track 
         return 0;
     atc_point *p = realloc(plan->p, (plan->n + k) * sizeof *p);
     if (!p)
-        return -1;
+        return RWY_ENOMEM;
     memmove(p + k, p, plan->n * sizeof *p);
     for (size_t j = 0; j < k; j++) {
         double s = (double)j * dt * ATC_SPEED;
@@ -106,19 +107,16 @@ static int draw_entries(uint64_t seed, uint64_t rep, rwy_rng_source src, size_t 
                         const atc_aug_opts *o, double *t, char *err, size_t errlen)
 {
     gsl_rng *r = rwy_rng_new();
-    if (!r) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
+    if (!r)
+        return rwy_fail(err, errlen, RWY_EGSL,
+                        "GSL could not allocate a random number generator");
     gsl_rng_set(r, rwy_rng_seed32(seed, rep, src));
     for (size_t k = 0; k < n; k++)
         t[k] = gsl_rng_uniform(r);
     gsl_rng_free(r);
-    if (!atc_aug_entries(t, n, o->window, o->min_gap)) {
-        snprintf(err, errlen, "%zu aircraft %g s apart do not fit in a %g s window", n,
-                 o->min_gap, o->window);
-        return -1;
-    }
+    if (!atc_aug_entries(t, n, o->window, o->min_gap))
+        return rwy_fail(err, errlen, RWY_EINVAL, "%zu aircraft %g s apart do not fit "
+                        "in a %g s window", n, o->min_gap, o->window);
     return 0;
 }
 
@@ -127,7 +125,7 @@ static int landing_intervals(atc_aug_result *out, const atc_aug_opts *o)
 {
     double *t = malloc((out->n ? out->n : 1) * sizeof *t);
     if (!t)
-        return -1;
+        return RWY_ENOMEM;
     size_t n = 0;
     for (size_t i = 0; i < out->n; i++)
         if (out->flight[i].landed)
@@ -191,7 +189,7 @@ static atc_point pose_at(const atc_track *t, double time)
  * aircraft is then (on its entry course before the first, on its track
  * after) to the reference's goal against the others' tracks; the track
  * from `at` on becomes the plan.  0 (also when no path is found: the
- * flight keeps what it had), or -1 with err. */
+ * flight keeps what it had), or a code of atc_fleet_plan() with err. */
 static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref,
                   const atc_aug_opts *o, atc_aug_flight *f, atc_track *tr, double at,
                   const atc_track *const *others, size_t n, char *err, size_t errlen)
@@ -213,13 +211,12 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
                            &info);
     f->expansions += info.expansions;
     f->advisories++;
-    if (r == ATC_PLAN_ENOMEM || r == ATC_PLAN_ECOST) {
+    if (r != RWY_OK && r != RWY_EFAIL) {
         free(plan.p);
-        snprintf(err, errlen, "%s: %s", f->id,
-                 r == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
-        return -1;
+        return rwy_fail(err, errlen, r, "%s: %s", f->id,
+                        r == RWY_ENOMEM ? "out of memory" : "the cost failed");
     }
-    if (r != ATC_PLAN_FOUND || plan.n == 0) {
+    if (r != RWY_OK || plan.n == 0) {
         free(plan.p);
         return 0;
     }
@@ -232,7 +229,7 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
         while (keep < tr->n && tr->p[keep].t < at - 1e-9)
             keep++;
         atc_point *p = realloc(plan.p, (plan.n + keep) * sizeof *p);
-        rc = p ? 0 : -1;
+        rc = p ? 0 : RWY_ENOMEM;
         if (p) {
             memmove(p + keep, p, plan.n * sizeof *p);
             memcpy(p, tr->p, keep * sizeof *p);
@@ -242,8 +239,7 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
     }
     if (rc != 0) {
         free(plan.p);
-        snprintf(err, errlen, "out of memory");
-        return -1;
+        return rwy_fail(err, errlen, rc, "out of memory");
     }
     free(tr->p);
     *tr = plan;
@@ -256,10 +252,9 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
 {
     *out = (atc_aug_result){ 0 };
     size_t n = o->n_si + o->n_dw;
-    if ((o->n_si && (!ref_si || ref_si->n < 2)) || (o->n_dw && (!ref_dw || ref_dw->n < 2))) {
-        snprintf(err, errlen, "a reference trajectory is missing or has fewer than 2 points");
-        return -1;
-    }
+    if ((o->n_si && (!ref_si || ref_si->n < 2)) || (o->n_dw && (!ref_dw || ref_dw->n < 2)))
+        return rwy_fail(err, errlen, RWY_EINVAL,
+                        "a reference trajectory is missing or has fewer than 2 points");
     double *t = malloc((n ? n : 1) * sizeof *t);
     pending *q = malloc((n ? n : 1) * sizeof *q);
     const atc_track **prev = malloc((n ? n : 1) * sizeof *prev);
@@ -268,21 +263,22 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
     gsl_rng *lr = NULL;
     rwy_link link = { 0 };
     bool have_link = false;
-    int rc = -1;
+    int rc = RWY_ENOMEM;
     if (!t || !q || !prev || !out->flight || !out->flown.v) {
         snprintf(err, errlen, "out of memory");
         goto done;
     }
-    if (draw_entries(seed, rep, RWY_RNG_SI, o->n_si, o, t, err, errlen) != 0 ||
-        draw_entries(seed, rep, RWY_RNG_DW, o->n_dw, o, t + o->n_si, err, errlen) != 0)
+    if ((rc = draw_entries(seed, rep, RWY_RNG_SI, o->n_si, o, t, err, errlen)) != 0 ||
+        (rc = draw_entries(seed, rep, RWY_RNG_DW, o->n_dw, o, t + o->n_si, err, errlen)) != 0)
         goto done;
     if (o->link == ATC_LINK_MARKOV && o->pa < 1) {
         if (!(lr = rwy_rng_new())) {
-            snprintf(err, errlen, "out of memory");
+            rc = rwy_fail(err, errlen, RWY_EGSL,
+                          "GSL could not allocate a random number generator");
             goto done;
         }
         gsl_rng_set(lr, rwy_rng_seed32(seed, rep, RWY_RNG_LINK));
-        if (rwy_link_init(&link, o->pa, o->mu_on, lr) != 0) {
+        if ((rc = rwy_link_init(&link, o->pa, o->mu_on, lr)) != 0) {
             snprintf(err, errlen, "out of memory");
             goto done;
         }
@@ -307,9 +303,8 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         f->entry = q[k].entry;
         f->holding = NAN;
         f->landing = f->length = NAN;
-        int lrc = 0;
-        f->delivered = atc_aug_deliver(o, &link, seed, rep, f->entry, &lrc);
-        if (lrc != 0) {
+        f->delivered = atc_aug_deliver(o, &link, seed, rep, f->entry, &rc);
+        if (rc != 0) {
             snprintf(err, errlen, "out of memory");
             goto done;
         }
@@ -340,16 +335,15 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         for (size_t j = 0; j < n; j++)
             if (j != k && out->flown.v[j].n > 0)
                 prev[np++] = &out->flown.v[j];
-        int r = advise(L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev, np,
-                       err, errlen);
-        if (r < 0)
+        rc = advise(L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev, np,
+                    err, errlen);
+        if (rc != 0)
             goto done;
         double issue = q[k].entry + o->replan;
         if (o->replan > 0 && tr->n > 0 && issue < tr->p[tr->n - 1].t) {
-            int lrc = 0;
             q[k].entry = issue;
-            q[k].delivered = atc_aug_deliver(o, &link, seed, rep, issue, &lrc);
-            if (lrc != 0) {
+            q[k].delivered = atc_aug_deliver(o, &link, seed, rep, issue, &rc);
+            if (rc != 0) {
                 snprintf(err, errlen, "out of memory");
                 goto done;
             }
@@ -371,11 +365,8 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
             f->holding = fmax(0, f->length - atc_eval_shortest(tr, o->eval.final_km));
     }
     summarise(out, o);
-    if (landing_intervals(out, o) != 0) {
+    if ((rc = landing_intervals(out, o)) != 0)
         snprintf(err, errlen, "out of memory");
-        goto done;
-    }
-    rc = 0;
 done:
     if (have_link)
         rwy_link_free(&link);

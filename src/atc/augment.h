@@ -102,15 +102,18 @@ bool atc_aug_tick_up(uint64_t seed, uint64_t rep, uint64_t k, double pa);
 
 /* When an advisory issued at t is delivered, or INFINITY when the link
  * never passes it (within 1e8 ticks).  link: the Markov chain (its
- * queries only; unused for Bernoulli or P_A = 1).  *rc = -1 when the
- * chain runs out of memory. */
+ * queries only; unused for Bernoulli or P_A = 1).  *rc gets the chain's
+ * code (RWY_ENOMEM when it runs out of memory), and is left alone
+ * otherwise. */
 struct rwy_link;
 double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t seed,
                        uint64_t rep, double t, int *rc);
 
 /* Runs one scenario: entries from (seed, rep) (the same for every P_A
- * and link), plans on the lattice L against model m.  0, or -1 with a
- * reason in err.  Free with atc_aug_free (also after -1). */
+ * and link), plans on the lattice L against model m.  0, or with a reason
+ * in err RWY_EINVAL (a reference missing or shorter than 2 points, entries
+ * that do not fit the window, or a failing cost), RWY_ENOMEM or RWY_EGSL.
+ * Free with atc_aug_free (also after a failure). */
 int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_si,
                 const atc_track *ref_dw, const atc_aug_opts *o, uint64_t seed, uint64_t rep,
                 atc_aug_result *out, char *err, size_t errlen);

@@ -154,5 +154,5 @@ oom:
         free(*y_turn);
         *y_turn = NULL;
     }
-    return -1;
+    return RWY_ENOMEM;
 }

@@ -34,8 +34,8 @@ typedef struct atc_demo_opts {
 
 void atc_demo_default(atc_demo_opts *o);
 
-/* 0, or -1 when out of memory.  The turn points are in *y_turn (one per
- * downwind flight, NAN for straight-in) when it is not NULL. */
+/* 0 or RWY_ENOMEM.  The turn points are in *y_turn (one per downwind
+ * flight, NAN for straight-in) when it is not NULL. */
 int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn);
 
 #endif

@@ -127,7 +127,7 @@ int atc_dubins_shortest(const double q0[3], const double q1[3], double rho,
                         atc_dubins_path *p)
 {
     if (!(rho > 0))
-        return -1;
+        return RWY_EINVAL;
     bool found = false;
     for (int w = 0; w < ATC_DUBINS_WORDS; w++) {
         atc_dubins_path c;

@@ -11,6 +11,8 @@
 
 #include <stdbool.h>
 
+#include "../error.h"
+
 typedef enum atc_dubins_word {
     ATC_LSL, ATC_RSR, ATC_LSR, ATC_RSL, ATC_RLR, ATC_LRL,
     ATC_DUBINS_WORDS
@@ -33,7 +35,7 @@ const char *atc_dubins_name(atc_dubins_word w);
 bool atc_dubins_word_path(const double q0[3], const double q1[3], double rho,
                           atc_dubins_word w, atc_dubins_path *p);
 
-/* The shortest of the six; rho must be > 0 (returns -1 otherwise, 0). */
+/* The shortest of the six: 0, or RWY_EINVAL unless rho > 0. */
 int atc_dubins_shortest(const double q0[3], const double q1[3], double rho,
                         atc_dubins_path *p);
 

@@ -128,17 +128,18 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
     const atc_track **prev = malloc((n ? n : 1) * sizeof *prev);
     out->flight = calloc(n ? n : 1, sizeof *out->flight);
     out->plans.v = calloc(n ? n : 1, sizeof(atc_track));
-    int rc = -1;
+    int rc = RWY_ENOMEM;
     if (!L || !ex.v || !order || !group || !prev || !out->flight || !out->plans.v)
         goto oom;
     atc_lattice_init(L);
     for (size_t i = 0; i < n; i++) {
-        if (atc_track_densify(&demos->v[i], o->dt, &ex.v[i]) != 0)
+        if ((rc = atc_track_densify(&demos->v[i], o->dt, &ex.v[i])) != 0)
             goto oom;
         ex.n++;
     }
-    if (atc_fleet_groups(&ex, order, group, &out->ngroups) != 0)
+    if ((rc = atc_fleet_groups(&ex, order, group, &out->ngroups)) != 0)
         goto oom;
+    rc = RWY_ENOMEM;
     out->group = calloc(out->ngroups + 1, sizeof *out->group);
     if (!out->group)
         goto oom;
@@ -160,12 +161,12 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         int r = atc_fleet_fly(L, m, d, prev, np, &o->plan, o->dt, &out->plans.v[k], &info);
         out->plans.n++;
         f->expansions = info.expansions;
-        if (r == ATC_PLAN_ENOMEM || r == ATC_PLAN_ECOST) {
-            snprintf(err, errlen, "%s: %s", d->id,
-                     r == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
+        if (r != RWY_OK && r != RWY_EFAIL) {
+            rc = rwy_fail(err, errlen, r, "%s: %s", d->id,
+                          r == RWY_ENOMEM ? "out of memory" : "the cost failed");
             goto fail;
         }
-        f->planned = r == ATC_PLAN_FOUND && out->plans.v[k].n > 0;
+        f->planned = r == RWY_OK && out->plans.v[k].n > 0;
         f->gap = NAN;
         f->landing[1] = f->length[1] = f->holding[1] = NAN;
         if (f->planned) {

@@ -73,8 +73,9 @@ atc_stream atc_eval_stream(const atc_track *t);
 /* The shortest downwind-to-final path of a track [km]. */
 double atc_eval_shortest(const atc_track *t, double final_km);
 
-/* Plans and measures; 0, or -1 with a reason in err.  Free with
- * atc_eval_free. */
+/* Plans and measures; 0, or RWY_ENOMEM, RWY_EGSL (densifying a track) or
+ * RWY_EINVAL (a failing cost) with a reason in err.  A flight without a
+ * plan is not an error.  Free with atc_eval_free. */
 int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opts *o,
                  atc_eval *out, char *err, size_t errlen);
 void atc_eval_free(atc_eval *e);

@@ -137,5 +137,5 @@ oom:
     free(w);
     free(q.v);
     atc_field_free(f);
-    return -1;
+    return RWY_ENOMEM;
 }

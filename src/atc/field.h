@@ -26,8 +26,8 @@ typedef struct atc_field {
     float *h;             /* nx * ny, row-major in y */
 } atc_field;
 
-/* Over the box around start and goal widened by margin_km.  0, or -1
- * when out of memory. */
+/* Over the box around start and goal widened by margin_km.  0 or
+ * RWY_ENOMEM. */
 int atc_field_build(atc_field *f, const atc_model *m, const atc_point *start,
                     const atc_point *goal, const atc_plan_opts *o, double margin_km);
 void atc_field_free(atc_field *f);

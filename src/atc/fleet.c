@@ -27,7 +27,7 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
 {
     start_of *s = malloc((t->n ? t->n : 1) * sizeof *s);
     if (!s)
-        return -1;
+        return RWY_ENOMEM;
     for (size_t i = 0; i < t->n; i++)
         s[i] = (start_of){ t->v[i].n ? t->v[i].p[0].t : 0, t->v[i].id, i };
     qsort(s, t->n, sizeof *s, by_start);
@@ -70,18 +70,22 @@ int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
                    const atc_plan_opts *o, double dt, atc_track *out, atc_plan *info)
 {
     atc_field field;
-    if (atc_field_build(&field, m, a, b, o, ATC_FIELD_MARGIN) != 0)
-        return ATC_PLAN_ENOMEM;
+    int rc = atc_field_build(&field, m, a, b, o, ATC_FIELD_MARGIN);
+    if (rc != RWY_OK) {
+        if (info)
+            *info = (atc_plan){ 0 };
+        return rc;
+    }
     atc_cost_ctx ctx = { .m = m, .others = others, .n_others = n, .field = &field };
     atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx };
     atc_plan p;
-    int rc = atc_plan_find(L, a, b, o, &cost, &p);
+    rc = atc_plan_find(L, a, b, o, &cost, &p);
     atc_field_free(&field);
     atc_stream stream = out->stream;
     char id[sizeof out->id];
     memcpy(id, out->id, sizeof id);
-    if (rc == ATC_PLAN_FOUND && atc_plan_track(L, &p, dt, id, out) != 0)
-        rc = ATC_PLAN_ENOMEM;
+    if (rc == RWY_OK)
+        rc = atc_plan_track(L, &p, dt, id, out);
     out->stream = stream;
     if (info) {
         *info = p;
@@ -101,7 +105,7 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
     if (track->n == 0) {
         if (info)
             *info = (atc_plan){ 0 };
-        return ATC_PLAN_NONE;
+        return RWY_EFAIL;
     }
     atc_point a, b;
     atc_fleet_ends(track, &a, &b);

@@ -16,8 +16,8 @@
 #include "track.h"
 
 /* order[0..n) gets the tracks' indices by start time, group[i] the group
- * of order[i] (0, 1, ... in time), *ngroups their number.  0, or -1 when
- * out of memory. */
+ * of order[i] (0, 1, ... in time), *ngroups their number.  0 or
+ * RWY_ENOMEM. */
 int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *ngroups);
 
 /* How far around start and goal the guiding field reaches [km]: beyond
@@ -31,8 +31,9 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
 /* Plans from the first to the last point of `track` (start pose and time,
  * goal pose) against the model and the tracks others[0..n), and flies the
  * plan every dt seconds into *out (id and stream copied; free out->p).
- * info (may be NULL) gets the search's figures.  Returns an ATC_PLAN_
- * code; *out is empty unless ATC_PLAN_FOUND. */
+ * info (may be NULL) gets the search's figures.  Returns as
+ * atc_plan_find() (RWY_EFAIL also for a track without points); *out is
+ * empty unless 0. */
 int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
                   const atc_track *const *others, size_t n, const atc_plan_opts *o,
                   double dt, atc_track *out, atc_plan *info);

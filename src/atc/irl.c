@@ -40,7 +40,7 @@ static int visits_add(visits *vs, uint64_t cell, int sign)
         size_t cap = vs->cap ? 2 * vs->cap : 4096;
         visit *v = realloc(vs->v, cap * sizeof *v);
         if (!v)
-            return -1;
+            return RWY_ENOMEM;
         vs->v = v;
         vs->cap = cap;
     }
@@ -70,7 +70,7 @@ static int add_track(visits *vs, const atc_track *t, int sign, gsl_rng *r,
         }
         uint64_t c;
         if (atc_model_cell(x, y, z, psi, &c) && visits_add(vs, c, sign) != 0)
-            return -1;
+            return RWY_ENOMEM;
     }
     return 0;
 }
@@ -87,7 +87,7 @@ static int visits_apply(atc_model *m, visits *vs, double alpha)
         if (net != 0) {
             double w = atc_model_weight(m, vs->v[i].cell) + alpha * (double)net;
             if (atc_model_set(m, vs->v[i].cell, w > 0 ? w : 0) != 0)
-                return -1;
+                return RWY_ENOMEM;
         }
         i = j;
     }
@@ -114,10 +114,11 @@ int atc_irl_route_step(atc_model *m, const atc_track *plan, const atc_track *dem
                        double alpha, const atc_train_opts *o, gsl_rng *r)
 {
     visits vs = { 0 };
-    int rc = add_track(&vs, plan, 1, r, o) != 0 || add_track(&vs, demo, -1, r, o) != 0 ||
-                     visits_apply(m, &vs, alpha) != 0
-                 ? -1
-                 : 0;
+    int rc = add_track(&vs, plan, 1, r, o);
+    if (rc == RWY_OK)
+        rc = add_track(&vs, demo, -1, r, o);
+    if (rc == RWY_OK)
+        rc = visits_apply(m, &vs, alpha);
     free(vs.v);
     return rc;
 }
@@ -157,6 +158,7 @@ static void trainer_free(trainer *t)
 static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t errlen)
 {
     size_t n = demos->n;
+    int rc = RWY_ENOMEM;
     t->expert.v = calloc(n ? n : 1, sizeof *t->expert.v);
     t->order = malloc((n ? n : 1) * sizeof *t->order);
     t->group = malloc((n ? n : 1) * sizeof *t->group);
@@ -168,12 +170,13 @@ static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t 
         !t->prev_expert || !t->r)
         goto oom;
     for (size_t i = 0; i < n; i++) {
-        if (atc_track_densify(&demos->v[i], t->o->dt, &t->expert.v[i]) != 0)
+        if ((rc = atc_track_densify(&demos->v[i], t->o->dt, &t->expert.v[i])) != 0)
             goto oom;
         t->expert.n++;
     }
-    if (atc_fleet_groups(&t->expert, t->order, t->group, &t->ngroups) != 0)
+    if ((rc = atc_fleet_groups(&t->expert, t->order, t->group, &t->ngroups)) != 0)
         goto oom;
+    rc = RWY_ENOMEM;
     atc_lattice_init(&t->L);
     gsl_rng_set(t->r, rwy_rng_seed32(t->o->seed, 0, RWY_RNG_SI));
     /* where traffic flies: the cells of the demonstrations and their
@@ -198,8 +201,7 @@ static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t 
         }
     return 0;
 oom:
-    snprintf(err, errlen, "out of memory");
-    return -1;
+    return rwy_fail(err, errlen, rc, "out of memory");
 }
 
 /* One flight: plan, step, keep the plan for the group's later flights.
@@ -221,22 +223,18 @@ static int train_flight(trainer *t, size_t k, size_t first, atc_epoch_report *re
     int rc = atc_fleet_fly(&t->L, t->m, ex, t->prev_plan, n, &t->o->plan, t->o->dt,
                            &t->plan[i], &info);
     rep->expansions += info.expansions;
-    if (rc == ATC_PLAN_ENOMEM || rc == ATC_PLAN_ECOST) {
-        snprintf(err, errlen, "%s: %s", ex->id,
-                 rc == ATC_PLAN_ENOMEM ? "out of memory" : "the cost failed");
-        return -1;
-    }
-    if (rc != ATC_PLAN_FOUND)
+    if (rc != RWY_OK && rc != RWY_EFAIL)
+        return rwy_fail(err, errlen, rc, "%s: %s", ex->id,
+                        rc == RWY_ENOMEM ? "out of memory" : "the cost failed");
+    if (rc != RWY_OK)
         return 0;
     rep->planned++;
     rep->mean_gap_km += atc_track_gap(&t->plan[i], ex);
     double gp[2], ge[2];
     atc_irl_space_grad(t->m, &t->plan[i], t->prev_plan, n, gp);
     atc_irl_space_grad(t->m, ex, t->prev_expert, n, ge);
-    if (atc_irl_route_step(t->m, &t->plan[i], ex, t->step, t->o, t->r) != 0) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
+    if ((rc = atc_irl_route_step(t->m, &t->plan[i], ex, t->step, t->o, t->r)) != 0)
+        return rwy_fail(err, errlen, rc, "out of memory");
     t->m->l_xy = fmax(0, t->m->l_xy + t->o->rate * clip(gp[0] - ge[0], t->o->clip));
     t->m->l_z = fmax(0, t->m->l_z + t->o->rate * clip(gp[1] - ge[1], t->o->clip));
     return 0;
@@ -262,7 +260,7 @@ static int average_add(average *a, const atc_model *m, size_t epoch)
         bool fresh = f == a->first.unseen;
         if (atc_model_set(&a->sum, c, (fresh ? 0 : atc_model_weight(&a->sum, c)) + m->w[i]) != 0 ||
             (fresh && atc_model_set(&a->first, c, (double)epoch) != 0))
-            return -1;
+            return RWY_ENOMEM;
     }
     a->l_xy += m->l_xy;
     a->l_z += m->l_z;
@@ -295,7 +293,7 @@ static int model_copy(atc_model *dst, const atc_model *src)
         free(dst->key);
         free(dst->w);
         atc_model_init(dst);
-        return -1;
+        return RWY_ENOMEM;
     }
     if (src->cap) {
         memcpy(dst->key, src->key, src->cap * sizeof *dst->key);
@@ -309,7 +307,7 @@ int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
               size_t errlen)
 {
     trainer t = { .m = m, .o = o };
-    int rc = -1;
+    int rc;
     size_t *gstart = NULL, *gorder = NULL;
     average avg = { 0 };
     atc_model mean;
@@ -317,12 +315,12 @@ int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
     atc_model_init(&avg.first);
     atc_model_init(&mean);
     avg.first.unseen = 0;     /* 0: not yet summed */
-    if (trainer_setup(&t, demos, err, errlen) != 0)
+    if ((rc = trainer_setup(&t, demos, err, errlen)) != 0)
         goto done;
     gstart = malloc((t.ngroups + 1) * sizeof *gstart);
     gorder = malloc((t.ngroups ? t.ngroups : 1) * sizeof *gorder);
     if (!gstart || !gorder) {
-        snprintf(err, errlen, "out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto done;
     }
     for (size_t g = 0, k = 0; g < t.ngroups; g++) {
@@ -341,12 +339,12 @@ int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
         for (size_t g = 0; g < t.ngroups; g++) {
             size_t a = gstart[gorder[g]], b = gstart[gorder[g] + 1];
             for (size_t k = a; k < b; k++)
-                if (train_flight(&t, k, a, &rep, err, errlen) != 0)
+                if ((rc = train_flight(&t, k, a, &rep, err, errlen)) != 0)
                     goto done;
         }
         if (average_add(&avg, m, e) != 0 || model_copy(&mean, m) != 0 ||
             average_take(&avg, e, &mean) != 0) {
-            snprintf(err, errlen, "out of memory");
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
             goto done;
         }
         clock_gettime(CLOCK_MONOTONIC, &t1);
@@ -361,7 +359,7 @@ int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
             on_epoch(ctx, &rep);
     }
     if (o->epochs > 0 && model_copy(m, &mean) != 0) {
-        snprintf(err, errlen, "out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto done;
     }
     snprintf(m->trained, sizeof m->trained,

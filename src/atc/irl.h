@@ -69,14 +69,15 @@ typedef struct atc_epoch_report {
 
 /* Trains m (which holds the starting thresholds and unseen weight) on
  * the demonstrations; on_epoch (may be NULL) hears after each epoch.
- * 0, or -1 with a reason in err (out of memory, a failing search). */
+ * 0, or RWY_ENOMEM, RWY_EGSL (densifying a track) or RWY_EINVAL (a failing
+ * cost) with a reason in err.  A flight without a plan is not an error. */
 int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
               void (*on_epoch)(void *ctx, const atc_epoch_report *r), void *ctx, char *err,
               size_t errlen);
 
 /* One flight's route step: J(c) += alpha (visits of c by plan's points -
  * by demo's), clamped at 0, each point jittered by o's deviations when r
- * is given.  0, or -1 when out of memory. */
+ * is given.  0 or RWY_ENOMEM. */
 int atc_irl_route_step(atc_model *m, const atc_track *plan, const atc_track *demo,
                        double alpha, const atc_train_opts *o, gsl_rng *r);
 

@@ -79,7 +79,7 @@ static int grow(atc_model *m)
     if (!k || !w) {
         free(k);
         free(w);
-        return -1;
+        return RWY_ENOMEM;
     }
     atc_model old = *m;
     m->key = k;
@@ -99,7 +99,7 @@ static int grow(atc_model *m)
 int atc_model_set(atc_model *m, uint64_t cell, double w)
 {
     if (2 * (m->n + 1) > m->cap && grow(m) != 0)
-        return -1;
+        return RWY_ENOMEM;
     size_t h = slot(m, cell);
     if (!m->key[h]) {
         m->key[h] = cell + 1;
@@ -162,7 +162,7 @@ int atc_model_write(FILE *f, const atc_model *m)
 {
     uint64_t *cells = malloc((m->n ? m->n : 1) * sizeof *cells);
     if (!cells)
-        return -1;
+        return RWY_ENOMEM;
     size_t k = 0;
     for (size_t i = 0; i < m->cap; i++)
         if (m->key[i])
@@ -182,7 +182,7 @@ int atc_model_write(FILE *f, const atc_model *m)
                 atc_model_weight(m, cells[i]));
     }
     free(cells);
-    return ferror(f) ? -1 : 0;
+    return ferror(f) ? RWY_EIO : 0;
 }
 
 typedef struct preamble {
@@ -260,15 +260,18 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
 {
     atc_model_init(m);
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
     preamble p = { .r = &r, .m = m };
-    int rc = -1;
-    if (rwy_csv_header(&r, on_comment, &p, err, errlen) != 0) {
-        if (p.err[0])
+    if ((rc = rwy_csv_header(&r, on_comment, &p, err, errlen)) != RWY_OK) {
+        if (p.err[0]) {
             snprintf(err, errlen, "%s", p.err);
+            rc = RWY_EINPUT;
+        }
         goto done;
     }
+    rc = RWY_EINPUT;
     if (p.err[0]) {
         snprintf(err, errlen, "%s", p.err);
         goto done;
@@ -293,7 +296,7 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
     while ((k = rwy_csv_next(&r)) > 0) {
         if (k != RWY_CSV_ROW)
             continue;
-        if (rwy_csv_check_width(&r, err, errlen) != 0)
+        if (rwy_csv_check_width(&r, err, errlen) != RWY_OK)
             goto done;
         double v[5];
         for (int i = 0; i < 5; i++)
@@ -315,6 +318,7 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
         }
         if (atc_model_set(m, c, v[4]) != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
+            rc = RWY_ENOMEM;
             goto done;
         }
     }

@@ -53,7 +53,7 @@ bool atc_model_cell(double x, double y, double z, double psi, uint64_t *cell);
 
 /* The weight of a cell (unseen when not held). */
 double atc_model_weight(const atc_model *m, uint64_t cell);
-/* Sets a cell's weight; 0, or -1 when out of memory. */
+/* Sets a cell's weight; 0 or RWY_ENOMEM. */
 int atc_model_set(atc_model *m, uint64_t cell, double w);
 
 double atc_model_route(const atc_model *m, double x, double y, double z, double psi);
@@ -75,9 +75,11 @@ typedef struct atc_cost_ctx {
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t);
 double atc_model_guide(void *ctx, double x, double y);
 
-/* 0, or -1 on a stream error; cells in key order. */
+/* Cells in key order; 0, RWY_ENOMEM, or RWY_EIO on a stream error. */
 int atc_model_write(FILE *f, const atc_model *m);
-/* 0, or -1 with "PATH:LINE: what" in err (*m then empty). */
+/* 0, or RWY_EINPUT (missing, unreadable, not a model of this version and
+ * grid, a bad row) or RWY_ENOMEM, with "PATH:LINE: what" in err (*m then
+ * empty). */
 int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen);
 
 #endif

@@ -87,7 +87,7 @@ static int table_grow(search *s)
     size_t cap = s->tcap ? 2 * s->tcap : 1 << 16;
     uint32_t *t = calloc(cap, sizeof *t);
     if (!t)
-        return -1;
+        return RWY_ENOMEM;
     for (size_t i = 0; i < s->n; i++) {
         size_t h = rwy_splitmix64(node_key(&s->pool[i])) & (cap - 1);
         while (t[h])
@@ -304,7 +304,9 @@ static double seconds_since(const struct timespec *t0)
     return (double)(t.tv_sec - t0->tv_sec) + 1e-9 * (double)(t.tv_nsec - t0->tv_nsec);
 }
 
-enum { PASS_DONE = 0, PASS_LIMIT = 1, PASS_ENOMEM = -1, PASS_ECOST = -2 };
+/* A pass ends PASS_DONE, PASS_LIMIT (a bound is spent), or with a
+ * negative RWY_* code. */
+enum { PASS_DONE = 0, PASS_LIMIT = 1 };
 
 static bool limits_hit(search *s)
 {
@@ -338,8 +340,9 @@ static int expand(search *s, uint32_t id)
         int hit = atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor);
         if (hit >= 0) {
             double g;
-            if (atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g) != 0)
-                return PASS_ECOST;
+            int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
+            if (rc != RWY_OK)
+                return rc;
             g += p->g;
             if (!s->best || g < s->best_g) {
                 s->best = id + 1;
@@ -356,13 +359,14 @@ static int expand(search *s, uint32_t id)
         if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
             continue;
         double edge;
-        if (atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge) != 0)
-            return PASS_ECOST;
+        int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
+        if (rc != RWY_OK)
+            return rc;
         double g = p->g + edge;
         bool fresh;
         long ci = state_get(s, c, depth, key, &fresh);
         if (ci < 0)
-            return PASS_ENOMEM;
+            return RWY_ENOMEM;
         node *n = &s->pool[ci];
         if (fresh) {
             n->hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
@@ -377,9 +381,9 @@ static int expand(search *s, uint32_t id)
         n->prim = (int8_t)k;
         if (!(n->flags & CLOSED)) {
             if (heap_push(s, (uint32_t)ci) != 0)
-                return PASS_ENOMEM;
+                return RWY_ENOMEM;
         } else if (!(n->flags & INCONS) && incons_add(s, (uint32_t)ci) != 0) {
-            return PASS_ENOMEM;
+            return RWY_ENOMEM;
         }
     }
     return PASS_DONE;
@@ -410,7 +414,7 @@ static int reopen(search *s)
         node *n = &s->pool[s->incons[i]];
         n->flags &= (uint8_t)~INCONS;
         if (!n->heap && heap_push(s, s->incons[i]) != 0)
-            return -1;
+            return RWY_ENOMEM;
     }
     s->in = 0;
     for (size_t i = 0; i < s->n; i++)
@@ -430,7 +434,7 @@ static int path_take(search *s, const atc_point *start, atc_plan *out)
     out->cell = malloc(n * sizeof *out->cell);
     out->prim = malloc(n * sizeof *out->prim);
     if (!out->cell || !out->prim)
-        return -1;
+        return RWY_ENOMEM;
     uint32_t id = s->best - 1;
     for (size_t i = last->depth + 1; i-- > 0;) {
         const node *v = &s->pool[id];
@@ -470,7 +474,7 @@ int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k,
         double j = cost->j(cost->ctx, x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi,
                            t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES);
         if (!(j >= 0))
-            return ATC_PLAN_ECOST;
+            return RWY_EINVAL;
         sum += j;
     }
     *g = len * (1 + sum / upto);
@@ -488,13 +492,13 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
     s.z_floor = floor_km;
     atc_cell c0 = atc_cell_of(start->x, start->y, start->z, start->psi);
     uint64_t key;
-    int rc = ATC_PLAN_NONE;
+    int rc = RWY_EFAIL;
     bool fresh;
     if (!pack(c0, 0, &key))
         goto done;
     long id = state_get(&s, c0, 0, key, &fresh);
     if (id < 0) {
-        rc = ATC_PLAN_ENOMEM;
+        rc = RWY_ENOMEM;
         goto done;
     }
     node *n0 = &s.pool[id];
@@ -512,14 +516,14 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
         s.eps = o->eps0 > 1 ? o->eps0 : 1;
         s.use_guide = s.eps > 1;
         if (heap_push(&s, 0) != 0) {
-            rc = ATC_PLAN_ENOMEM;
+            rc = RWY_ENOMEM;
             goto done;
         }
         for (;;) {
             int r = improve(&s);
             out->passes++;
-            if (r == PASS_ENOMEM || r == PASS_ECOST) {
-                rc = r == PASS_ENOMEM ? ATC_PLAN_ENOMEM : ATC_PLAN_ECOST;
+            if (r < 0) {
+                rc = r;
                 goto done;
             }
             if (r == PASS_LIMIT || !s.best)
@@ -532,13 +536,13 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
             s.eps = fmax(1, s.eps * o->eps_factor);
             s.use_guide = s.eps > 1 && o->guide == ATC_GUIDE_DUBINS;
             if (reopen(&s) != 0) {
-                rc = ATC_PLAN_ENOMEM;
+                rc = RWY_ENOMEM;
                 goto done;
             }
         }
     }
     if (s.best)
-        rc = path_take(&s, start, out) == 0 ? ATC_PLAN_FOUND : ATC_PLAN_ENOMEM;
+        rc = path_take(&s, start, out);
 done:
     out->expansions = s.expansions;
     out->states = s.n;
@@ -565,7 +569,7 @@ int atc_plan_track(const atc_lattice *L, const atc_plan *p, double dt, const cha
     size_t cap = 1 + (p->n > 0 ? p->n - 1 : 0) * ATC_FLY_MAX;
     out->p = malloc(cap * sizeof *out->p);
     if (!out->p)
-        return -1;
+        return RWY_ENOMEM;
     if (p->n == 0)
         return 0;
     double x, y, z, psi;

@@ -43,6 +43,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "../error.h"
 #include "lattice.h"
 #include "track.h"
 
@@ -64,7 +65,7 @@ typedef struct atc_plan_opts {
 void atc_plan_default(atc_plan_opts *o);
 
 /* The caller's cost.  j: J at a point and time, >= 0, or negative / NaN
- * for an error (the search stops and returns ATC_PLAN_ECOST).  guide (may
+ * for an error (the search stops and returns RWY_EINVAL).  guide (may
  * be NULL): an estimated cost to go from (x, y), NAN where it has none. */
 typedef struct atc_cost {
     double (*j)(void *ctx, double x, double y, double z, double psi, double t);
@@ -86,16 +87,18 @@ typedef struct atc_plan {
     size_t expansions, states, passes;
 } atc_plan;
 
-enum { ATC_PLAN_FOUND = 0, ATC_PLAN_NONE = 1, ATC_PLAN_ENOMEM = -1, ATC_PLAN_ECOST = -2 };
-
-/* Fills *out (free with atc_plan_free, also after ATC_PLAN_NONE, which
- * leaves n = 0).  cost may be NULL (J = 0). */
+/* Fills *out (free with atc_plan_free, whatever the result).  cost may be
+ * NULL (J = 0).  0 when a path was found; RWY_EFAIL when none was, within
+ * the bounds (n = 0; the figures of the search are kept); RWY_ENOMEM; or
+ * RWY_EINVAL when the cost returned a negative or NaN J (a bug in the
+ * caller's cost). */
 int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
                   const atc_plan_opts *o, const atc_cost *cost, atc_plan *out);
 
 /* The cost of the first `upto` cost samples (ATC_COST_SAMPLES: all) of
  * primitive k from cell c starting at time t: upto/ATC_COST_SAMPLES of its
- * length x (1 + mean J over them).  0 and *g, or ATC_PLAN_ECOST. */
+ * length x (1 + mean J over them).  0 and *g, or RWY_EINVAL when the cost
+ * fails. */
 int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
                   int upto, double *g);
 
@@ -117,7 +120,7 @@ bool atc_plan_in_goal_at(double x, double y, double z, double psi, const atc_poi
 bool atc_plan_in_goal(atc_cell c, const atc_point *goal, const atc_plan_opts *o);
 
 /* The plan flown every dt seconds (from the start's centre), as a track
- * with the given id.  0, or -1 when out of memory. */
+ * with the given id.  0 or RWY_ENOMEM. */
 int atc_plan_track(const atc_lattice *L, const atc_plan *p, double dt, const char *id,
                    atc_track *out);
 

@@ -72,7 +72,7 @@ static int group(row *rows, size_t n, atc_geodetic airport, atc_tracks *out)
         ntracks += i == 0 || strcmp(rows[i].id, rows[i - 1].id) != 0;
     out->v = calloc(ntracks ? ntracks : 1, sizeof *out->v);
     if (!out->v)
-        return -1;
+        return RWY_ENOMEM;
     for (size_t i = 0; i < n;) {
         size_t j = i;
         while (j < n && strcmp(rows[j].id, rows[i].id) == 0)
@@ -82,7 +82,7 @@ static int group(row *rows, size_t n, atc_geodetic airport, atc_tracks *out)
         tr->stream = stream_of(tr->id);
         tr->p = malloc((j - i) * sizeof *tr->p);
         if (!tr->p)
-            return -1;
+            return RWY_ENOMEM;
         for (size_t k = i; k < j; k++) {
             /* a repeated time adds nothing */
             if (tr->n > 0 && rows[k].t == tr->p[tr->n - 1].t)
@@ -103,11 +103,12 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
     *out = (atc_tracks){ 0 };
     *rep = (atc_read_report){ 0 };
     rwy_csv r;
-    if (rwy_csv_open(&r, path, err, errlen) != 0)
-        return -1;
-    if (rwy_csv_header(&r, NULL, NULL, err, errlen) != 0) {
+    int rc = rwy_csv_open(&r, path, err, errlen);
+    if (rc != RWY_OK)
+        return rc;
+    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) != RWY_OK) {
         rwy_csv_close(&r);
-        return -1;
+        return rc;
     }
     /* the OpenSky form, or the plain one */
     int c_id = rwy_csv_column(&r, "icao24"), c_t = rwy_csv_column(&r, "time");
@@ -124,15 +125,16 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
                  "OpenSky's time,icao24,lat,lon,...,baroaltitude,geoaltitude", path,
                  r.lineno);
         rwy_csv_close(&r);
-        return -1;
+        return RWY_EINPUT;
     }
     size_t cap = 4096, n = 0;
     row *rows = malloc(cap * sizeof *rows);
-    int rc = rows ? 0 : -1, got;
+    int got;
+    rc = rows ? RWY_OK : RWY_ENOMEM;
     while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
         if (got < 0) {
             snprintf(err, errlen, "%s: read error", path);
-            rc = -1;
+            rc = RWY_EINPUT;
             break;
         }
         if (got == RWY_CSV_COMMENT)
@@ -158,7 +160,7 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
         if (why) {
             if (strict) {
                 snprintf(err, errlen, "%s:%ld: %s", path, r.lineno, why);
-                rc = -1;
+                rc = RWY_EINPUT;
                 break;
             }
             report_skip(rep, "%s:%ld: %s; skipped", path, r.lineno, why);
@@ -168,7 +170,7 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
         if (n == cap) {
             row *nr = realloc(rows, 2 * cap * sizeof *rows);
             if (!nr) {
-                rc = -1;
+                rc = RWY_ENOMEM;
                 break;
             }
             rows = nr;
@@ -180,7 +182,7 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
     rwy_csv_close(&r);
     if (rc == 0 && group(rows, n, airport, out) != 0) {
         snprintf(err, errlen, "%s: out of memory", path);
-        rc = -1;
+        rc = RWY_ENOMEM;
     }
     free(rows);
     if (rc != 0) {
@@ -200,7 +202,7 @@ int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport)
             atc_geodetic g = atc_from_enu(airport, (atc_enu){ p->x, p->y, p->z });
             fprintf(f, "%s,%.1f,%.7f,%.7f,%.1f\n", t->v[i].id, p->t, g.lat, g.lon, g.h);
         }
-    return ferror(f) ? -1 : 0;
+    return ferror(f) ? RWY_EIO : 0;
 }
 
 size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
@@ -248,7 +250,7 @@ int atc_track_resample(const atc_track *in, double dt, atc_track *out)
     bool tail = t0 + (double)(n - 1) * dt < t1 - 1e-9;
     out->p = malloc((n + tail) * sizeof *out->p);
     if (!out->p)
-        return -1;
+        return RWY_ENOMEM;
     n += tail;
     size_t k = 0;
     for (size_t i = 0; i < n; i++) {
@@ -287,7 +289,7 @@ int atc_track_densify(const atc_track *in, double dt, atc_track *out)
                           gsl_spline_alloc(gsl_interp_cspline, m),
                           gsl_spline_alloc(gsl_interp_cspline, m) };
     gsl_interp_accel *acc = gsl_interp_accel_alloc();
-    int rc = -1;
+    int rc = RWY_ENOMEM;
     if (!t || !c || !sp[0] || !sp[1] || !sp[2] || !acc)
         goto done;
     for (size_t i = 0; i < m; i++)
@@ -295,8 +297,10 @@ int atc_track_densify(const atc_track *in, double dt, atc_track *out)
     for (int k = 0; k < 3; k++) {
         for (size_t i = 0; i < m; i++)
             c[i] = k == 0 ? in->p[i].x : k == 1 ? in->p[i].y : in->p[i].z;
-        if (gsl_spline_init(sp[k], t, c, m) != GSL_SUCCESS)
+        if (gsl_spline_init(sp[k], t, c, m) != GSL_SUCCESS) {
+            rc = RWY_EGSL;
             goto done;
+        }
     }
     double t0 = t[0], t1 = t[m - 1];
     size_t n = (size_t)floor((t1 - t0) / dt + 1e-9) + 1;
@@ -310,8 +314,10 @@ int atc_track_densify(const atc_track *in, double dt, atc_track *out)
         double v[3], d[3];
         for (int k = 0; k < 3; k++)
             if (gsl_spline_eval_e(sp[k], ti, acc, &v[k]) != GSL_SUCCESS ||
-                gsl_spline_eval_deriv_e(sp[k], ti, acc, &d[k]) != GSL_SUCCESS)
+                gsl_spline_eval_deriv_e(sp[k], ti, acc, &d[k]) != GSL_SUCCESS) {
+                rc = RWY_EGSL;
                 goto done;
+            }
         double psi = atan2(d[1], d[0]);
         out->p[i] = (atc_point){ ti, v[0], v[1], v[2], psi < 0 ? psi + 2 * M_PI : psi };
     }

@@ -8,8 +8,8 @@
  * (or, when strict, refused): never used silently.
  *
  * Ownership: atc_tracks owns its tracks and their points;
- * atc_tracks_free() releases them.  Functions return 0, or -1 with a reason
- * in err.
+ * atc_tracks_free() releases them.  Return values are RWY_* codes
+ * (../error.h), given with each function.
  */
 #ifndef ATC_TRACK_H
 #define ATC_TRACK_H
@@ -18,6 +18,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "../error.h"
 #include "geo.h"
 
 typedef enum atc_stream {
@@ -49,12 +50,15 @@ typedef struct atc_read_report {
     char first[5][160];   /* the first skipped rows, "FILE:LINE: why" */
 } atc_read_report;
 
+/* Reads path: 0, or RWY_EINPUT (missing, unreadable, not a track CSV, or
+ * with strict a bad row) or RWY_ENOMEM, with "PATH:LINE: why" in err. */
 int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
                     atc_tracks *out, atc_read_report *rep, char *err,
                     size_t errlen);
 void atc_tracks_free(atc_tracks *t);
 
-/* Writes the plain form (id,time,lat,lon,alt), every point. */
+/* Writes the plain form (id,time,lat,lon,alt), every point; 0, or
+ * RWY_EIO on a stream error. */
 int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport);
 
 /* Keeps each arrival's terminal part: its last `last_s` seconds within
@@ -65,13 +69,13 @@ size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
                       double last_s);
 
 /* The track at points every dt seconds (linear interpolation; headings
- * from the direction of motion).  0 or -1 when out of memory. */
+ * from the direction of motion).  0 or RWY_ENOMEM. */
 int atc_track_resample(const atc_track *in, double dt, atc_track *out);
 
 /* The track at points every dt seconds along a natural cubic spline
  * through its points (per coordinate, in time), headings from the
  * spline's velocity; linear for fewer than 3 points.  Keeps the first
- * and last points.  0, or -1 when out of memory or GSL fails. */
+ * and last points.  0, RWY_ENOMEM, or RWY_EGSL when GSL fails. */
 int atc_track_densify(const atc_track *in, double dt, atc_track *out);
 
 /* The position at time t, interpolated linearly; false outside the
