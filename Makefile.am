@@ -9,6 +9,7 @@ AM_LDFLAGS = -pthread $(SAN_LDFLAGS)
 noinst_LIBRARIES = src/librwymodel.a
 src_librwymodel_a_SOURCES = \
 	src/error.c src/error.h \
+	src/grow.c src/grow.h \
 	src/dvec.c src/dvec.h \
 	src/csv.c src/csv.h \
 	src/params.c src/params.h \

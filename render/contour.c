@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/grow.h"
 #include "text.h"
 
 /* A polygon vertex of a cell: a corner, or a crossing on an edge (with
@@ -192,13 +193,8 @@ static int add_segments(void *ctx, const vtx *p, int n)
         const vtx *u = &p[k], *v = &p[(k + 1) % n];
         if (u->edge < 0 || v->edge < 0 || u->edge == v->edge)
             continue;
-        if (c->n == c->cap) {
-            seg *ns = realloc(c->s, 2 * c->cap * sizeof *c->s);
-            if (!ns)
-                return RWY_ENOMEM;
-            c->s = ns;
-            c->cap *= 2;
-        }
+        if (RWY_GROW(c->s, c->n + 1, c->cap) != 0)
+            return RWY_ENOMEM;
         c->from[u->edge] = (long)c->n;
         c->is_end[v->edge] = true;
         c->s[c->n++] = (seg){ *u, *v };
@@ -212,13 +208,12 @@ int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out)
     if (f->nx < 2 || f->ny < 2)
         return 0;
     size_t nedges = f->ny * (f->nx - 1) + (f->ny - 1) * f->nx + f->nx;
-    seg_ctx sc = { .cap = 256 };
+    seg_ctx sc = { 0 };
     sc.from = malloc(nedges * sizeof *sc.from);
     sc.is_end = calloc(nedges, sizeof *sc.is_end);
-    sc.s = malloc(sc.cap * sizeof *sc.s);
     long *from = sc.from;
     bool *is_end = sc.is_end;
-    if (!from || !is_end || !sc.s)
+    if (!from || !is_end)
         goto oom;
     for (size_t e = 0; e < nedges; e++)
         from[e] = -1;
@@ -237,9 +232,9 @@ int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out)
         for (size_t k = 0; k < nseg; k++) {
             if (used[k] || (pass == 0 && is_end[s[k].a.edge]))
                 continue;
-            size_t n = 0, pcap = 16;
-            double *xy = malloc(pcap * 2 * sizeof *xy);
-            if (!xy) {
+            size_t n = 0, cap = 0;   /* cap in doubles, two a point */
+            double *xy = NULL;
+            if (RWY_GROW(xy, 32, cap) != 0) {
                 free(used);
                 goto oom;
             }
@@ -250,15 +245,10 @@ int rwy_contour_lines(const rwy_field *f, double level, rwy_contour *out)
             bool closed = false;
             while (cur >= 0 && !used[cur]) {
                 used[cur] = true;
-                if (n == pcap) {
-                    double *nx = realloc(xy, 2 * pcap * 2 * sizeof *xy);
-                    if (!nx) {
-                        free(xy);
-                        free(used);
-                        goto oom;
-                    }
-                    xy = nx;
-                    pcap *= 2;
+                if (RWY_GROW(xy, 2 * (n + 1), cap) != 0) {
+                    free(xy);
+                    free(used);
+                    goto oom;
                 }
                 xy[n * 2] = s[cur].b.x;
                 xy[n * 2 + 1] = s[cur].b.y;

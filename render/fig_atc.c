@@ -10,6 +10,7 @@
 
 #include "../src/atc/eval.h"
 #include "../src/csv.h"
+#include "../src/grow.h"
 #include "../src/atc/track.h"
 #include "figure.h"
 #include "text.h"
@@ -334,14 +335,9 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
         }
         if (rc != 0)
             break;
-        if (*n == cap) {
-            cap = cap ? 2 * cap : 64;
-            group_row *nv = realloc(*out, cap * sizeof *nv);
-            if (!nv) {
-                rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
-                break;
-            }
-            *out = nv;
+        if (RWY_GROW(*out, *n + 1, cap) != 0) {
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+            break;
         }
         (*out)[(*n)++] = g;
     }

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
 #include "theory.h"
 
 typedef struct group {
@@ -77,7 +78,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     }
     /* distinct (mode, P_A), sorted */
     group *g = NULL;
-    size_t ng = 0;
+    size_t ng = 0, gcap = 0;
     double dw_max = 0;
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -86,12 +87,10 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         while (k < ng && !(g[k].mode == x->mode && g[k].pa == x->pa))
             k++;
         if (k == ng) {
-            group *ngp = realloc(g, (ng + 1) * sizeof *g);
-            if (!ngp) {
+            if (RWY_GROW(g, ng + 1, gcap) != 0) {
                 free(g);
                 return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
             }
-            g = ngp;
             g[ng++] = (group){ x->mode, x->pa };
         }
     }

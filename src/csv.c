@@ -2,8 +2,11 @@
 #include "csv.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "params.h"
 
 int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen)
 {
@@ -109,4 +112,17 @@ int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen)
     snprintf(err, errlen, "%s:%ld: %zu fields, the header has %zu", r->path,
              r->lineno, r->n, r->header_n);
     return RWY_EINPUT;
+}
+
+void rwy_csv_num(FILE *f, double x, int digits)
+{
+    if (isnan(x) || (digits <= 0 && !isfinite(x)))
+        return;
+    if (digits > 0) {
+        fprintf(f, "%.*g", digits, x);
+        return;
+    }
+    char buf[40];
+    rwy_format_double(x, buf, sizeof buf);
+    fputs(buf, f);
 }

@@ -1,7 +1,8 @@
 /* csv.h: the line reader behind every CSV the program reads (sweeps,
  * analysis tables, traces): comment lines starting with '#', blank lines
  * skipped, fields split at commas (the files never quote), columns found
- * by name in the header line.
+ * by name in the header line; and the one number formatter its writers
+ * use.
  *
  * Ownership: a rwy_csv owns its line buffer; the fields point into it and
  * stay valid until the next rwy_csv_next().  Return values are below
@@ -57,5 +58,14 @@ int rwy_csv_column(const rwy_csv *r, const char *name);
 /* 0 when the current row has as many fields as the header, else
  * RWY_EINPUT with "PATH:LINE: N fields, the header has M" in err. */
 int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen);
+
+/* ---- writing -------------------------------------------------------------- */
+
+/* Writes x as one field, without separator.  NaN (undefined) is an empty
+ * field.  digits 0: the shortest text that reads back exactly, and an
+ * infinity empty too (the readers take finite numbers only); digits > 0:
+ * printf's %.<digits>g, an infinity as inf or -inf (an advisory never
+ * delivered, say). */
+void rwy_csv_num(FILE *f, double x, int digits);
 
 #endif

@@ -4,19 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
+
 int dvec_reserve(dvec *d, size_t cap)
 {
-    if (cap <= d->cap)
-        return 0;
-    size_t c = d->cap ? d->cap : 64;
-    while (c < cap)
-        c *= 2;
-    double *v = realloc(d->v, c * sizeof *v);
-    if (!v)
-        return RWY_ENOMEM;
-    d->v = v;
-    d->cap = c;
-    return 0;
+    return RWY_GROW(d->v, cap, d->cap);
 }
 
 int dvec_push(dvec *d, double x)

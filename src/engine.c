@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
+
 /* Link history kept behind the evaluations, for the live view's strip. */
 #define LINK_RETAIN 600.0
 
@@ -39,14 +41,8 @@ rwy_phase rwy_aircraft_phase(const rwy_aircraft *a, double t)
 
 static int acvec_push(acvec *v, rwy_aircraft a)
 {
-    if (v->n == v->cap) {
-        size_t c = v->cap ? 2 * v->cap : 256;
-        rwy_aircraft *nv = realloc(v->v, c * sizeof *nv);
-        if (!nv)
-            return RWY_ENOMEM;
-        v->v = nv;
-        v->cap = c;
-    }
+    if (RWY_GROW(v->v, v->n + 1, v->cap) != 0)
+        return RWY_ENOMEM;
     v->v[v->n++] = a;
     return RWY_OK;
 }

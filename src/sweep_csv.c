@@ -2,40 +2,32 @@
 #include "sweep_csv.h"
 
 #include "csv.h"
+#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void put_num(FILE *f, double x)
-{
-    char buf[40];
-    if (isfinite(x)) {
-        rwy_format_double(x, buf, sizeof buf);
-        fputs(buf, f);
-    }
-}
-
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
 {
     fprintf(f, "%llu,%llu,", (unsigned long long)r->point,
             (unsigned long long)r->rep);
-    put_num(f, r->lambda_si);
+    rwy_csv_num(f, r->lambda_si, 0);
     fputc(',', f);
-    put_num(f, r->lambda_dw);
+    rwy_csv_num(f, r->lambda_dw, 0);
     fputc(',', f);
-    put_num(f, r->beta_si);
+    rwy_csv_num(f, r->beta_si, 0);
     fputc(',', f);
-    put_num(f, r->beta_dw);
+    rwy_csv_num(f, r->beta_dw, 0);
     fprintf(f, ",%s,", rwy_mode_name(r->mode));
-    put_num(f, r->pa);
+    rwy_csv_num(f, r->pa, 0);
     fputc(',', f);
-    put_num(f, r->m.throughput);
+    rwy_csv_num(f, r->m.throughput, 0);
     fputc(',', f);
-    put_num(f, r->m.immediate_fraction);
+    rwy_csv_num(f, r->m.immediate_fraction, 0);
     fputc(',', f);
-    put_num(f, r->m.mean_hold);
+    rwy_csv_num(f, r->m.mean_hold, 0);
     fprintf(f, ",%llu,%llu,%llu,%llu,%llu\n", (unsigned long long)r->m.n_si,
             (unsigned long long)r->m.n_downwind, (unsigned long long)r->m.n_merged,
             (unsigned long long)(r->m.n_downwind - r->m.n_merged),
@@ -110,19 +102,6 @@ static void read_params_line(void *ctx, const char *line)
     const char *i = strstr(line, " ideal=");
     if (i)
         h->ideal = strncmp(i + 7, "true", 4) == 0;
-}
-
-static int grow(rwy_samples *s)
-{
-    if (s->n < s->cap)
-        return 0;
-    size_t nc = s->cap ? 2 * s->cap : 1024;
-    rwy_sample *nv = realloc(s->v, nc * sizeof *nv);
-    if (!nv)
-        return -1;
-    s->v = nv;
-    s->cap = nc;
-    return 0;
 }
 
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
@@ -201,7 +180,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             rc = RWY_EINPUT;
             break;
         }
-        if (grow(s) != 0) {
+        if (RWY_GROW(s->v, s->n + 1, s->cap) != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
             rc = RWY_ENOMEM;
             break;

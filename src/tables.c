@@ -2,29 +2,21 @@
 #include "tables.h"
 
 #include "csv.h"
+#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-static void num(FILE *f, double x)
-{
-    char b[40];
-    if (isfinite(x)) {
-        rwy_format_double(x, b, sizeof b);
-        fputs(b, f);
-    }
-}
-
 static void stat_cols(FILE *f, const rwy_stat *s)
 {
     fprintf(f, ",%llu,", (unsigned long long)s->n);
-    num(f, s->mean);
+    rwy_csv_num(f, s->mean, 0);
     fputc(',', f);
-    num(f, s->sd);
+    rwy_csv_num(f, s->sd, 0);
     fputc(',', f);
-    num(f, s->ci95);
+    rwy_csv_num(f, s->ci95, 0);
 }
 
 void rwy_cells_write(FILE *f, const rwy_cells *c)
@@ -37,13 +29,13 @@ void rwy_cells_write(FILE *f, const rwy_cells *c)
         fputs(rwy_mode_name(x->mode), f);
         for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
             fputc(',', f);
-            num(f, v[k]);
+            rwy_csv_num(f, v[k], 0);
         }
         stat_cols(f, &x->thr);
         stat_cols(f, &x->imm);
         stat_cols(f, &x->hold);
         fputc(',', f);
-        num(f, x->theory);
+        rwy_csv_num(f, x->theory, 0);
         fputc('\n', f);
     }
 }
@@ -54,17 +46,17 @@ void rwy_slopes_write(FILE *f, const rwy_slopes *s)
     for (size_t i = 0; i < s->n; i++) {
         const rwy_slope *x = &s->v[i];
         fprintf(f, "%s,", rwy_mode_name(x->mode));
-        num(f, x->pa);
+        rwy_csv_num(f, x->pa, 0);
         fputc(',', f);
-        num(f, x->si_lo);
+        rwy_csv_num(f, x->si_lo, 0);
         fputc(',', f);
-        num(f, x->si_hi);
+        rwy_csv_num(f, x->si_hi, 0);
         fprintf(f, ",%zu,", x->fit.points);
-        num(f, x->fit.a);
+        rwy_csv_num(f, x->fit.a, 0);
         fputc(',', f);
-        num(f, x->fit.rate);
+        rwy_csv_num(f, x->fit.rate, 0);
         fputc(',', f);
-        num(f, x->fit.r2);
+        rwy_csv_num(f, x->fit.r2, 0);
         fprintf(f, ",%s\n", x->fit.method);
     }
 }
@@ -196,14 +188,8 @@ static rwy_stat stat_of(const double *v)
 static int cell_row(void *ctx, const double *v, const char *mode)
 {
     cells_ctx *k = ctx;
-    if (k->c->n == k->cap) {
-        size_t nc = k->cap ? 2 * k->cap : 256;
-        rwy_cell *nv = realloc(k->c->v, nc * sizeof *nv);
-        if (!nv)
-            return -1;
-        k->c->v = nv;
-        k->cap = nc;
-    }
+    if (RWY_GROW(k->c->v, k->c->n + 1, k->cap) != 0)
+        return RWY_ENOMEM;
     k->c->v[k->c->n++] = (rwy_cell){
         .mode = strcmp(mode, "voice") == 0 ? RWY_MODE_VOICE : RWY_MODE_DATALINK,
         .pa = v[1], .si_lo = v[2], .si_hi = v[3], .dw_lo = v[4], .dw_hi = v[5],
@@ -239,14 +225,8 @@ typedef struct slopes_ctx {
 static int slope_row(void *ctx, const double *v, const char *mode)
 {
     slopes_ctx *k = ctx;
-    if (k->s->n == k->cap) {
-        size_t nc = k->cap ? 2 * k->cap : 64;
-        rwy_slope *nv = realloc(k->s->v, nc * sizeof *nv);
-        if (!nv)
-            return -1;
-        k->s->v = nv;
-        k->cap = nc;
-    }
+    if (RWY_GROW(k->s->v, k->s->n + 1, k->cap) != 0)
+        return RWY_ENOMEM;
     k->s->v[k->s->n++] = (rwy_slope){
         .mode = strcmp(mode, "voice") == 0 ? RWY_MODE_VOICE : RWY_MODE_DATALINK,
         .pa = v[1], .si_lo = v[2], .si_hi = v[3],

@@ -2,6 +2,7 @@
 #include "trace.h"
 
 #include "csv.h"
+#include "grow.h"
 
 #include <errno.h>
 #include <math.h>
@@ -117,16 +118,9 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         a.attempts = (uint32_t)att;
         a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
         a.id = next_id[a.stream]++;
-        if (t->n == alloc) {
-            size_t nc = alloc ? 2 * alloc : 256;
-            rwy_aircraft *nv = realloc(t->v, nc * sizeof *nv);
-            if (!nv) {
-                snprintf(err, errlen, "%s: out of memory", path);
-                rc = RWY_ENOMEM;
-                break;
-            }
-            t->v = nv;
-            alloc = nc;
+        if (RWY_GROW(t->v, t->n + 1, alloc) != 0) {
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "%s: out of memory", path);
+            break;
         }
         t->v[t->n++] = a;
     }

@@ -24,6 +24,8 @@
 #include <unistd.h>
 
 #include "../src/analyze.h"
+#include "../src/csv.h"
+#include "../src/grow.h"
 #include "../src/rng.h"
 #include "../src/sweep.h"
 #include "../src/sweep_csv.h"
@@ -222,10 +224,8 @@ static void test_execute(void)
 static void add(rwy_samples *s, rwy_mode m, double pa, double bsi, double bdw,
                 double thr, double imm, double hold)
 {
-    if (s->n == s->cap) {
-        s->cap = s->cap ? 2 * s->cap : 64;
-        s->v = realloc(s->v, s->cap * sizeof *s->v);
-    }
+    if (RWY_GROW(s->v, s->n + 1, s->cap) != 0)
+        abort();
     s->v[s->n++] = (rwy_sample){ bsi, bdw, m, pa, thr, imm, hold };
 }
 
@@ -420,9 +420,54 @@ static void test_reader(void)
               strstr(err, "No such file"), "missing file: '%s'", err);
 }
 
+/* ---- the writers' pieces ------------------------------------------------------- */
+
+/* What rwy_csv_num writes for x, in buf. */
+static const char *num_text(double x, int digits, char *buf, size_t n)
+{
+    FILE *f = fmemopen(buf, n, "w");
+    if (!f)
+        return "(fmemopen failed)";
+    rwy_csv_num(f, x, digits);
+    fclose(f);
+    return buf;
+}
+
+static void test_writers(void)
+{
+    static const struct { double x; int digits; const char *want; } cases[] = {
+        { 0.1, 0, "0.1" },        { 1.0 / 3, 0, "0.3333333333333333" },
+        { 1e300, 0, "1e+300" },   { NAN, 0, "" },
+        { INFINITY, 0, "" },      { -INFINITY, 0, "" },
+        { 1.0 / 3, 6, "0.333333" }, { 1.0 / 3, 10, "0.3333333333" },
+        { 12.5, 10, "12.5" },     { NAN, 10, "" },
+        { INFINITY, 10, "inf" },  { -INFINITY, 6, "-inf" },
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char buf[64] = "";
+        const char *got = num_text(cases[i].x, cases[i].digits, buf, sizeof buf);
+        CHECK(strcmp(got, cases[i].want) == 0, "rwy_csv_num(%g, %d): '%s', want '%s'",
+              cases[i].x, cases[i].digits, got, cases[i].want);
+    }
+    /* growth: at least 16, then doubling; need beyond that taken as it is */
+    int *v = NULL;
+    size_t cap = 0;
+    CHECK(RWY_GROW(v, 1, cap) == 0 && v && cap == 16, "first growth: cap %zu", cap);
+    int *was = v;
+    CHECK(RWY_GROW(v, 16, cap) == 0 && v == was && cap == 16, "no growth needed");
+    CHECK(RWY_GROW(v, 17, cap) == 0 && cap == 32, "doubling: cap %zu", cap);
+    CHECK(RWY_GROW(v, 100, cap) == 0 && cap == 100, "to need: cap %zu", cap);
+    v[99] = 7;
+    was = v;
+    CHECK(RWY_GROW(v, SIZE_MAX / 2, cap) == RWY_ENOMEM && v == was && cap == 100 &&
+              v[99] == 7, "overflow refused, array kept");
+    free(v);
+}
+
 int main(void)
 {
     rwy_lib_init();
+    test_writers();
     test_loguniform();
     test_grid();
     test_crn();

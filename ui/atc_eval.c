@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "../src/atc/eval.h"
+#include "../src/csv.h"
 #include "atc.h"
 #include "options.h"
 #include "outfile.h"
@@ -100,8 +101,7 @@ static const char synopsis[] =
 /* A CSV number, empty for NAN. */
 static void csv_num(FILE *f, double v)
 {
-    if (!isnan(v))
-        fprintf(f, "%.6g", v);
+    rwy_csv_num(f, v, 6);
 }
 
 /* A text column of that width and precision, "-" for NAN. */

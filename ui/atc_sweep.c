@@ -15,6 +15,7 @@
 
 #include "../src/atc/augment.h"
 #include "../src/atc/lattice.h"
+#include "../src/csv.h"
 #include "../src/replicate.h"
 #include "../src/sweep.h"
 #include "../src/sweep_csv.h"
@@ -317,8 +318,7 @@ typedef struct job {
 static void csv_num(FILE *f, double v)
 {
     fputc(',', f);
-    if (!isnan(v))
-        fprintf(f, "%.10g", v);
+    rwy_csv_num(f, v, 10);
 }
 
 static void flight_rows(FILE *f, size_t point, size_t rep, double pa,

@@ -5,6 +5,8 @@
 #include <stdint.h>
 #include <stdlib.h>
 
+#include "../grow.h"
+
 void atc_field_free(atc_field *f)
 {
     free(f->h);
@@ -31,14 +33,8 @@ typedef struct pq {
 
 static int pq_push(pq *q, item it)
 {
-    if (q->n == q->cap) {
-        size_t cap = q->cap ? 2 * q->cap : 4096;
-        item *v = realloc(q->v, cap * sizeof *v);
-        if (!v)
-            return -1;
-        q->v = v;
-        q->cap = cap;
-    }
+    if (RWY_GROW(q->v, q->n + 1, q->cap) != 0)
+        return RWY_ENOMEM;
     size_t i = q->n++;
     while (i > 0 && q->v[(i - 1) / 2].d > it.d) {
         q->v[i] = q->v[(i - 1) / 2];

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../grow.h"
 #include "../rng.h"
 #include "fleet.h"
 #include "lattice.h"
@@ -36,14 +37,8 @@ typedef struct visits {
 
 static int visits_add(visits *vs, uint64_t cell, int sign)
 {
-    if (vs->n == vs->cap) {
-        size_t cap = vs->cap ? 2 * vs->cap : 4096;
-        visit *v = realloc(vs->v, cap * sizeof *v);
-        if (!v)
-            return RWY_ENOMEM;
-        vs->v = v;
-        vs->cap = cap;
-    }
+    if (RWY_GROW(vs->v, vs->n + 1, vs->cap) != 0)
+        return RWY_ENOMEM;
     vs->v[vs->n++] = (visit){ cell, sign };
     return 0;
 }

@@ -14,6 +14,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "../grow.h"
 #include "../rng.h"
 #include "dubins.h"
 
@@ -48,7 +49,7 @@ typedef struct search {
     size_t tcap;
     uint32_t *heap;
     double *key;
-    size_t hn, hcap;
+    size_t hn, hcap, kcap;
     uint32_t *incons;
     size_t in, icap;
     double eps;
@@ -116,14 +117,9 @@ static long state_get(search *s, atc_cell c, uint32_t depth, uint64_t k, bool *f
         }
         h = (h + 1) & (s->tcap - 1);
     }
-    if (s->n == s->cap) {
-        size_t cap = s->cap ? 2 * s->cap : 1 << 14;
-        node *p = realloc(s->pool, cap * sizeof *p);
-        if (!p || cap > UINT32_MAX - 1)
-            return -1;
-        s->pool = p;
-        s->cap = cap;
-    }
+    /* pool indices + 1 must fit the table's uint32_t */
+    if (s->n + 1 >= UINT32_MAX || RWY_GROW(s->pool, s->n + 1, s->cap) != 0)
+        return -1;
     s->pool[s->n] = (node){ .c = c, .depth = depth, .g = INFINITY, .prim = -1 };
     s->table[h] = (uint32_t)s->n + 1;
     *fresh = true;
@@ -184,18 +180,9 @@ static int heap_push(search *s, uint32_t id)
         heap_up(s, n->heap - 1);
         return 0;
     }
-    if (s->hn == s->hcap) {
-        size_t cap = s->hcap ? 2 * s->hcap : 1 << 14;
-        uint32_t *h = realloc(s->heap, cap * sizeof *h);
-        if (!h)
-            return -1;
-        s->heap = h;
-        double *k = realloc(s->key, cap * sizeof *k);
-        if (!k)
-            return -1;
-        s->key = k;
-        s->hcap = cap;
-    }
+    if (RWY_GROW(s->heap, s->hn + 1, s->hcap) != 0 ||
+        RWY_GROW(s->key, s->hn + 1, s->kcap) != 0)
+        return RWY_ENOMEM;
     s->heap[s->hn] = id;
     s->key[s->hn] = priority(s, n);
     n->heap = (uint32_t)++s->hn;
@@ -318,14 +305,8 @@ static bool limits_hit(search *s)
 
 static int incons_add(search *s, uint32_t ci)
 {
-    if (s->in == s->icap) {
-        size_t cap = s->icap ? 2 * s->icap : 1024;
-        uint32_t *v = realloc(s->incons, cap * sizeof *v);
-        if (!v)
-            return -1;
-        s->incons = v;
-        s->icap = cap;
-    }
+    if (RWY_GROW(s->incons, s->in + 1, s->icap) != 0)
+        return RWY_ENOMEM;
     s->incons[s->in++] = ci;
     s->pool[ci].flags |= INCONS;
     return 0;

@@ -11,6 +11,7 @@
 #include <strings.h>
 
 #include "../csv.h"
+#include "../grow.h"
 #include "../params.h"
 
 typedef struct row {
@@ -127,10 +128,10 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
         rwy_csv_close(&r);
         return RWY_EINPUT;
     }
-    size_t cap = 4096, n = 0;
-    row *rows = malloc(cap * sizeof *rows);
+    size_t cap = 0, n = 0;
+    row *rows = NULL;
     int got;
-    rc = rows ? RWY_OK : RWY_ENOMEM;
+    rc = RWY_GROW(rows, 4096, cap);   /* up front: group() sorts it even when empty */
     while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
         if (got < 0) {
             snprintf(err, errlen, "%s: read error", path);
@@ -167,15 +168,8 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
             continue;
         }
         snprintf(x.id, sizeof x.id, "%s", r.fld[c_id]);
-        if (n == cap) {
-            row *nr = realloc(rows, 2 * cap * sizeof *rows);
-            if (!nr) {
-                rc = RWY_ENOMEM;
-                break;
-            }
-            rows = nr;
-            cap *= 2;
-        }
+        if ((rc = RWY_GROW(rows, n + 1, cap)) != RWY_OK)
+            break;
         rows[n++] = x;
         rep->used++;
     }
