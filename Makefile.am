@@ -10,6 +10,7 @@ noinst_LIBRARIES = src/librwymodel.a
 src_librwymodel_a_SOURCES = \
 	src/error.c src/error.h \
 	src/grow.c src/grow.h \
+	src/parallel.c src/parallel.h \
 	src/dvec.c src/dvec.h \
 	src/csv.c src/csv.h \
 	src/params.c src/params.h \
@@ -89,6 +90,7 @@ dist_man_MANS = man/rwycap.1
 TEST_LIB = tests/testlib.c tests/testlib.h
 check_PROGRAMS = \
 	tests/test_rng \
+	tests/test_parallel \
 	tests/test_link \
 	tests/test_sched \
 	tests/test_engine \
@@ -102,6 +104,8 @@ check_PROGRAMS = \
 	tests/test_irl
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
+tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
+tests_test_parallel_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
 tests_test_link_LDADD = $(MODEL_LIBS)
 tests_test_sched_SOURCES = tests/test_sched.c $(TEST_LIB)

@@ -1,96 +1,71 @@
-/* replicate.c: replications over threads. */
+/* replicate.c: replications on the ordered parallel map. */
 #include "replicate.h"
 
 #include <math.h>
-#include <pthread.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
 
+#include "parallel.h"
+
 typedef struct job {
     const rwy_params *p;
     rwy_engine_kind kind;
-    uint64_t seed, first, reps;
+    uint64_t seed, first;
     rwy_metrics *out;
-    atomic_uint_fast64_t next;
-    atomic_int failed;        /* first error code, 0 while none */
-    pthread_mutex_t lock;
-    char *err;
-    size_t errlen;
 } job;
 
-static void job_fail(job *j, int rc, const char *msg)
+/* A worker's engine, reset for each replication. */
+static int engine_new(void *ctx, void **state, char *err, size_t errlen)
 {
-    pthread_mutex_lock(&j->lock);
-    if (atomic_load(&j->failed) == 0) {
-        atomic_store(&j->failed, rc);
-        snprintf(j->err, j->errlen, "%s", msg);
-    }
-    pthread_mutex_unlock(&j->lock);
+    const job *j = ctx;
+    rwy_engine *e = rwy_engine_new(j->p, j->kind, j->seed, j->first, err, errlen);
+    if (!e)
+        return RWY_ENOMEM;   /* the parameters were checked */
+    *state = e;
+    return RWY_OK;
 }
 
-static void *worker(void *arg)
+static void engine_free(void *ctx, void *state)
 {
-    job *j = arg;
-    char err[256];
-    rwy_engine *e = rwy_engine_new(j->p, j->kind, j->seed, j->first, err,
-                                   sizeof err);
-    if (!e) {
-        job_fail(j, RWY_EINVAL, err);
-        return NULL;
-    }
-    for (;;) {
-        uint64_t i = atomic_fetch_add(&j->next, 1);
-        if (i >= j->reps || atomic_load(&j->failed) != 0)
-            break;
-        int rc = rwy_engine_reset(e, j->seed, j->first + i);
-        if (rc == RWY_OK)
-            rc = rwy_engine_advance(e, j->p->horizon);
-        if (rc != RWY_OK) {
-            job_fail(j, rc, rwy_strerror(rc));
-            break;
-        }
-        rwy_engine_metrics(e, 0, j->p->horizon, &j->out[i]);
-    }
-    rwy_engine_free(e);
-    return NULL;
+    rwy_engine_free(state);
+}
+
+static int run_rep(void *ctx, void *state, uint64_t i, void *result, char *err,
+                   size_t errlen)
+{
+    const job *j = ctx;
+    rwy_engine *e = state;
+    int rc = rwy_engine_reset(e, j->seed, j->first + i);
+    if (rc == RWY_OK)
+        rc = rwy_engine_advance(e, j->p->horizon);
+    if (rc != RWY_OK)
+        return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
+    rwy_engine_metrics(e, 0, j->p->horizon, result);
+    return RWY_OK;
+}
+
+static int keep_rep(void *ctx, uint64_t i, const void *result)
+{
+    const job *j = ctx;
+    j->out[i] = *(const rwy_metrics *)result;
+    return 0;
 }
 
 int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
                   uint64_t first, uint64_t reps, unsigned threads,
                   rwy_metrics *out, char *err, size_t errlen)
 {
-    if (!isfinite(p->horizon)) {
-        snprintf(err, errlen, "horizon: replications need a finite horizon");
+    if (!isfinite(p->horizon))
+        return rwy_fail(err, errlen, RWY_EINVAL,
+                        "horizon: replications need a finite horizon");
+    if (rwy_params_check(p, err, errlen, NULL) != 0)
         return RWY_EINVAL;
-    }
-    job j = { .p = p, .kind = kind, .seed = seed, .first = first,
-              .reps = reps, .out = out, .err = err, .errlen = errlen };
-    atomic_init(&j.next, 0);
-    atomic_init(&j.failed, 0);
-    pthread_mutex_init(&j.lock, NULL);
-    if (threads < 1)
-        threads = 1;
-    if (threads > reps)
-        threads = reps > 0 ? (unsigned)reps : 1;
-    pthread_t *tid = calloc(threads, sizeof *tid);
-    if (!tid) {
-        pthread_mutex_destroy(&j.lock);
-        snprintf(err, errlen, "%s", rwy_strerror(RWY_ENOMEM));
-        return RWY_ENOMEM;
-    }
-    unsigned started = 0;
-    /* The calling thread is a worker too; extra threads are best effort. */
-    for (unsigned i = 1; i < threads; i++, started++)
-        if (pthread_create(&tid[i], NULL, worker, &j) != 0)
-            break;
-    worker(&j);
-    for (unsigned i = 1; i <= started; i++)
-        pthread_join(tid[i], NULL);
-    free(tid);
-    pthread_mutex_destroy(&j.lock);
-    return atomic_load(&j.failed);
+    job j = { .p = p, .kind = kind, .seed = seed, .first = first, .out = out };
+    rwy_par_spec s = { .n = reps, .threads = threads, .result_size = sizeof *out,
+                       .ctx = &j, .run = run_rep, .state_new = engine_new,
+                       .state_free = engine_free };
+    return rwy_par_map(&s, keep_rep, &j, err, errlen);
 }
 
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)

@@ -22,9 +22,10 @@ typedef struct rwy_batch {
 } rwy_batch;
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to
- * `threads` threads (0: one), writing each one's metrics over (0, T] to
+ * `threads` threads (0 or 1: the calling thread; parallel.h), each worker
+ * reusing one engine, writing each one's metrics over (0, T] to
  * out[r - first].  0, or with a reason in err RWY_EINVAL (the horizon is
- * not finite, or p is not valid), RWY_ENOMEM or RWY_EGSL. */
+ * not finite, or p is not valid) or RWY_ENOMEM. */
 int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
                   uint64_t first, uint64_t reps, unsigned threads,
                   rwy_metrics *out, char *err, size_t errlen);

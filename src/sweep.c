@@ -3,12 +3,11 @@
 
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "parallel.h"
 #include "rng.h"
 
 void rwy_design_default(rwy_design *d)
@@ -188,156 +187,67 @@ int rwy_sweep_unit(const rwy_sweep *s, uint64_t u, rwy_engine **e,
     return RWY_OK;
 }
 
-/* ---- ordered parallel execution -------------------------------------------
- * Workers take units in order and compute them into a window of slots; the
- * calling thread emits them in order.  A worker never runs more than the
- * window ahead of the emitter, so memory stays bounded. */
+/* ---- ordered parallel execution ------------------------------------------
+ * Unit k of the map is sweep unit first + offset + k * stride; results are
+ * the units' rows, emitted in order by the map (parallel.h). */
 
-enum { SLOT_FREE, SLOT_BUSY, SLOT_DONE };
-
-typedef struct slot {
-    int state;
-    int rc;
-    uint64_t k;
-    rwy_sweep_row *rows;
-} slot;
-
-typedef struct pool {
+typedef struct exec_job {
     const rwy_sweep_exec *x;
-    pthread_mutex_t mu;
-    pthread_cond_t cv_work, cv_done;
-    uint64_t count, next_take, next_emit;
-    size_t window;
-    slot *slots;
-    bool quit;
-} pool;
+    uint64_t stride;
+    int emit_rc;            /* the caller's emit's, when it stopped the map */
+} exec_job;
 
-static uint64_t unit_of(const rwy_sweep_exec *x, uint64_t k)
+static uint64_t unit_of(const exec_job *j, uint64_t k)
 {
-    return x->first + x->offset + k * x->stride;
+    return j->x->first + j->x->offset + k * j->stride;
 }
 
-static bool stopped(const pool *p)
+/* A worker's engine, made by its first unit (rwy_sweep_unit). */
+static int holder_new(void *ctx, void **state, char *err, size_t errlen)
 {
-    return p->x->stop && *p->x->stop;
+    if (!(*state = calloc(1, sizeof(rwy_engine *))))
+        return rwy_fail(err, errlen, RWY_ENOMEM, "sweep: out of memory");
+    return RWY_OK;
 }
 
-static void *pool_worker(void *arg)
+static void holder_free(void *ctx, void *state)
 {
-    pool *p = arg;
-    rwy_engine *e = NULL;
-    pthread_mutex_lock(&p->mu);
-    for (;;) {
-        while (!p->quit && !stopped(p) && p->next_take < p->count &&
-               p->next_take >= p->next_emit + p->window)
-            pthread_cond_wait(&p->cv_work, &p->mu);
-        if (p->quit || stopped(p) || p->next_take >= p->count)
-            break;
-        uint64_t k = p->next_take++;
-        slot *sl = &p->slots[k % p->window];
-        sl->state = SLOT_BUSY;
-        sl->k = k;
-        pthread_mutex_unlock(&p->mu);
-        int rc = rwy_sweep_unit(p->x->s, unit_of(p->x, k), &e, sl->rows);
-        pthread_mutex_lock(&p->mu);
-        sl->rc = rc;
-        sl->state = SLOT_DONE;
-        pthread_cond_broadcast(&p->cv_done);
-    }
-    pthread_mutex_unlock(&p->mu);
-    rwy_engine_free(e);
-    return NULL;
+    rwy_engine **e = state;
+    rwy_engine_free(*e);
+    free(e);
 }
 
-/* Waits for cv_done at most 50 ms, so a stop set by a signal handler is
- * seen without anyone signalling the condition. */
-static void wait_done(pool *p)
+static int run_unit(void *ctx, void *state, uint64_t k, void *rows, char *err,
+                    size_t errlen)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    ts.tv_nsec += 50 * 1000 * 1000;
-    if (ts.tv_nsec >= 1000000000L) {
-        ts.tv_sec++;
-        ts.tv_nsec -= 1000000000L;
-    }
-    pthread_cond_timedwait(&p->cv_done, &p->mu, &ts);
+    const exec_job *j = ctx;
+    uint64_t u = unit_of(j, k);
+    int rc = rwy_sweep_unit(j->x->s, u, state, rows);
+    if (rc != RWY_OK)
+        return rwy_fail(err, errlen, rc, "sweep: unit %llu: %s", (unsigned long long)u,
+                        rwy_strerror(rc));
+    return RWY_OK;
+}
+
+static int emit_unit(void *ctx, uint64_t k, const void *rows)
+{
+    exec_job *j = ctx;
+    return j->emit_rc = j->x->emit(j->x->ctx, unit_of(j, k), rows);
 }
 
 int rwy_sweep_execute(const rwy_sweep_exec *x, char *err, size_t errlen)
 {
     const rwy_sweep *s = x->s;
-    uint64_t stride = x->stride ? x->stride : 1;
-    rwy_sweep_exec xx = *x;
-    xx.stride = stride;
-    pool p = { .x = &xx };
+    exec_job j = { .x = x, .stride = x->stride ? x->stride : 1 };
     uint64_t start = x->first + x->offset;
-    p.count = start < s->n_units ? (s->n_units - start + stride - 1) / stride : 0;
-    unsigned threads = x->threads ? x->threads : 1;
-    if (threads > p.count)
-        threads = p.count ? (unsigned)p.count : 1;
-    p.window = 4 * (size_t)threads + 8;
-    p.slots = calloc(p.window, sizeof *p.slots);
-    rwy_sweep_row *rows = calloc(p.window * s->rows_per_unit, sizeof *rows);
-    pthread_t *tid = calloc(threads, sizeof *tid);
-    if (!p.slots || !rows || !tid) {
-        free(p.slots);
-        free(rows);
-        free(tid);
-        snprintf(err, errlen, "%s", rwy_strerror(RWY_ENOMEM));
-        return RWY_ENOMEM;
-    }
-    for (size_t i = 0; i < p.window; i++)
-        p.slots[i].rows = rows + i * s->rows_per_unit;
-    pthread_mutex_init(&p.mu, NULL);
-    pthread_cond_init(&p.cv_work, NULL);
-    pthread_cond_init(&p.cv_done, NULL);
-    unsigned started = 0;
-    for (; started < threads; started++)
-        if (pthread_create(&tid[started], NULL, pool_worker, &p) != 0)
-            break;
-    int result = 0;
-    if (started == 0) {
-        snprintf(err, errlen, "sweep: cannot start a thread: %s", strerror(errno));
-        result = RWY_ENOMEM;
-    }
-    pthread_mutex_lock(&p.mu);
-    for (uint64_t k = 0; result == 0 && k < p.count; k++) {
-        slot *sl = &p.slots[k % p.window];
-        while (!(sl->state == SLOT_DONE && sl->k == k)) {
-            /* stopped, and nobody has taken unit k: the flush is complete */
-            if (stopped(&p) && k >= p.next_take) {
-                result = 1;
-                break;
-            }
-            wait_done(&p);
-        }
-        if (result)
-            break;
-        if (sl->rc < 0) {
-            snprintf(err, errlen, "sweep: unit %llu: %s",
-                     (unsigned long long)unit_of(&xx, k), rwy_strerror(sl->rc));
-            result = sl->rc;
-            break;
-        }
-        pthread_mutex_unlock(&p.mu);
-        int rc = x->emit(x->ctx, unit_of(&xx, k), sl->rows);
-        pthread_mutex_lock(&p.mu);
-        sl->state = SLOT_FREE;
-        p.next_emit = k + 1;
-        pthread_cond_broadcast(&p.cv_work);
-        if (rc != 0)
-            result = rc;
-    }
-    p.quit = true;
-    pthread_cond_broadcast(&p.cv_work);
-    pthread_mutex_unlock(&p.mu);
-    for (unsigned i = 0; i < started; i++)
-        pthread_join(tid[i], NULL);
-    pthread_cond_destroy(&p.cv_work);
-    pthread_cond_destroy(&p.cv_done);
-    pthread_mutex_destroy(&p.mu);
-    free(tid);
-    free(rows);
-    free(p.slots);
-    return result;
+    rwy_par_spec spec = {
+        .n = start < s->n_units ? (s->n_units - start + j.stride - 1) / j.stride : 0,
+        .threads = x->threads, .result_size = s->rows_per_unit * sizeof(rwy_sweep_row),
+        .ctx = &j, .run = run_unit, .state_new = holder_new, .state_free = holder_free,
+        .stop = x->stop,
+    };
+    int rc = rwy_par_map(&spec, emit_unit, &j, err, errlen);
+    if (j.emit_rc != 0)
+        return j.emit_rc;
+    return rc == RWY_ESTOP ? 1 : rc;
 }

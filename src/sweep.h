@@ -101,15 +101,17 @@ typedef struct rwy_sweep_exec {
     uint64_t first;         /* units first .. n_units - 1 ... */
     uint64_t stride;        /* ... with (u - first) % stride == offset; */
     uint64_t offset;        /* stride 1, offset 0: all of them */
-    unsigned threads;       /* workers; 0 means 1 */
+    unsigned threads;       /* workers; 0 or 1: the calling thread */
     volatile sig_atomic_t *stop; /* when set, no new unit starts; may be NULL */
     rwy_sweep_emit emit;
     void *ctx;
 } rwy_sweep_exec;
 
-/* 0 when every unit was emitted; 1 when *stop ended it early (every unit
- * before the first one not emitted was emitted); the emit callback's
- * non-zero return; or a negative RWY_E* code with a reason in err. */
+/* Runs the units on the ordered parallel map (parallel.h), each worker
+ * reusing one engine.  0 when every unit was emitted; 1 when *stop ended
+ * it early (every unit before the first one not emitted was emitted); the
+ * emit callback's non-zero return; or RWY_ENOMEM with a reason in err
+ * ("sweep: unit U: ..."). */
 int rwy_sweep_execute(const rwy_sweep_exec *x, char *err, size_t errlen);
 
 #endif
