@@ -38,7 +38,8 @@ src_librwymodel_a_SOURCES = \
 	src/atc/fleet.c src/atc/fleet.h \
 	src/atc/irl.c src/atc/irl.h \
 	src/atc/eval.c src/atc/eval.h \
-	src/atc/augment.c src/atc/augment.h
+	src/atc/augment.c src/atc/augment.h \
+	src/atc/study.c src/atc/study.h
 MODEL_LIBS = src/librwymodel.a $(GSL_LIBS) -lm
 
 # ---- the renderer: Cairo, Pango and libpng on top of the model ------------

@@ -42,6 +42,7 @@
 #include "../src/atc/demo.h"
 #include "../src/atc/lattice.h"
 #include "../src/atc/model.h"
+#include "../src/atc/study.h"
 #include "../src/link.h"
 #include "../src/rng.h"
 #include "testlib.h"
@@ -184,14 +185,20 @@ static void references(atc_tracks *demos, const atc_track **si, const atc_track 
     }
 }
 
+/* A model without route cost: lengths and spacing only. */
+static void zero_route(atc_model *m)
+{
+    atc_model_init(m);
+    m->unseen = 0;
+}
+
 static void test_scenario(atc_lattice *L)
 {
     atc_tracks demos;
     const atc_track *si, *dw;
     references(&demos, &si, &dw);
     atc_model m;
-    atc_model_init(&m);
-    m.unseen = 0;           /* a zero route cost: lengths and spacing only */
+    zero_route(&m);
     atc_aug_opts o;
     atc_aug_default(&o);
     o.n_si = o.n_dw = 2;
@@ -302,6 +309,110 @@ static void test_scenario(atc_lattice *L)
     atc_tracks_free(&demos);
 }
 
+/* ---- the study: units in order, the same for any thread count ---------- */
+
+/* Lines of a text. */
+static size_t lines(const char *t)
+{
+    size_t n = 0;
+    for (; *t; t++)
+        n += *t == '\n';
+    return n;
+}
+
+typedef struct collected {
+    char *rows, *flights;
+    size_t rlen, flen;
+    FILE *r, *f;
+    uint64_t next;
+    bool in_order;
+    volatile sig_atomic_t *stop;
+} collected;
+
+static int collect_unit(void *ctx, uint64_t unit, atc_study_unit *u)
+{
+    collected *c = ctx;
+    c->in_order &= unit == c->next++;
+    fputs(u->rows, c->r);
+    fputs(u->flights, c->f);
+    if (c->stop && c->next == 3)
+        *c->stop = 1;
+    return 0;
+}
+
+static int study_text(const atc_study *s, unsigned threads, volatile sig_atomic_t *stop,
+                      collected *c, char *err, size_t errlen)
+{
+    *c = (collected){ .in_order = true, .stop = stop };
+    c->r = open_memstream(&c->rows, &c->rlen);
+    c->f = open_memstream(&c->flights, &c->flen);
+    int rc = atc_study_run(s, threads, stop, collect_unit, c, err, errlen);
+    fclose(c->r);
+    fclose(c->f);
+    return rc;
+}
+
+static void test_study(atc_lattice *L)
+{
+    static const size_t nsi[2] = { 1, 2 }, ndw[2] = { 0, 1 };
+    static const double pa[2] = { 1, 0.5 };
+    atc_tracks demos;
+    const atc_track *si, *dw;
+    references(&demos, &si, &dw);
+    atc_model m;
+    zero_route(&m);
+    atc_study s = { .o = { .si = nsi, .dw = ndw, .n_si = 2, .n_dw = 2, .pa = pa, .n_pa = 2,
+                           .reps = 2, .seed = 5, .flights = true },
+                    .L = L, .m = &m, .ref_si = si, .ref_dw = dw };
+    atc_aug_default(&s.o.aug);
+    s.o.aug.window = 900;
+    s.o.aug.min_gap = 120;
+    s.o.aug.eval.plan.max_expansions = 5000;
+    char err[256] = "";
+    collected one, three;
+    int rc1 = study_text(&s, 1, NULL, &one, err, sizeof err);
+    int rc3 = study_text(&s, 3, NULL, &three, err, sizeof err);
+    uint64_t units = atc_study_units(&s.o);
+    CHECK(units == 8 && rc1 == 0 && rc3 == 0 && one.in_order && three.in_order &&
+              one.next == units && lines(one.rows) == units * 2,
+          "study: rc %d %d '%s', %llu units", rc1, rc3, err, (unsigned long long)one.next);
+    CHECK(strcmp(one.rows, three.rows) == 0 && strcmp(one.flights, three.flights) == 0,
+          "study: 3 threads give other text than 1");
+    /* a unit alone gives its part of the whole */
+    atc_study_unit u;
+    rc1 = atc_study_unit_run(&s, 3, &u, err, sizeof err);
+    const char *at = one.rows;
+    for (int k = 0; k < 3 * 2; k++)
+        at = strchr(at, '\n') + 1;
+    CHECK(rc1 == 0 && strncmp(at, u.rows, strlen(u.rows)) == 0 && lines(u.rows) == 2 &&
+              strncmp(u.rows, "1,1,1,1,", 8) == 0 && u.flown.n == 0,
+          "unit 3 alone: '%s'", rc1 ? err : u.rows);
+    atc_study_unit_free(&u);
+    free(three.rows);
+    free(three.flights);
+    /* stopped after 3 units (inline: the 8 fit one window of 3 threads) */
+    volatile sig_atomic_t stop = 0;
+    rc3 = study_text(&s, 1, &stop, &three, err, sizeof err);
+    CHECK(rc3 == RWY_ESTOP && three.next == 3 &&
+              strncmp(one.rows, three.rows, strlen(three.rows)) == 0,
+          "study stopped: rc %d after %llu", rc3, (unsigned long long)three.next);
+    free(three.rows);
+    free(three.flights);
+    /* no downwind reference: pair (1, 1), units 2 and 3, cannot run */
+    s.ref_dw = NULL;
+    rc3 = study_text(&s, 3, NULL, &three, err, sizeof err);
+    CHECK(rc3 == RWY_EINVAL && three.next == 2 && strstr(err, "reference trajectory") &&
+              strncmp(one.rows, three.rows, strlen(three.rows)) == 0,
+          "study failing at unit 2: rc %d '%s' after %llu", rc3, err,
+          (unsigned long long)three.next);
+    free(three.rows);
+    free(three.flights);
+    free(one.rows);
+    free(one.flights);
+    atc_model_free(&m);
+    atc_tracks_free(&demos);
+}
+
 /* Smallest horizontal distance between two tracks while both fly. */
 static double closest(const atc_track *a, const atc_track *b)
 {
@@ -344,8 +455,7 @@ static void test_spacing(atc_lattice *L)
     char err[256];
     for (int k = 0; k < 2; k++) {
         atc_model m;
-        atc_model_init(&m);
-        m.unseen = 0;
+        zero_route(&m);
         m.u = k;            /* 0: no spacing; 1: the learned thresholds on */
         int rc = atc_aug_run(L, &m, NULL, dw, &o, 1, 0, &r[k], err, sizeof err);
         CHECK(rc == 0 && r[k].landed_dw == 2, "spacing %d: %s", k, rc ? err : "planned");
@@ -356,8 +466,7 @@ static void test_spacing(atc_lattice *L)
     }
     /* both paths priced with spacing on */
     atc_model m;
-    atc_model_init(&m);
-    m.unseen = 0;
+    zero_route(&m);
     for (int k = 0; k < 2; k++) {
         const atc_track *other = &r[1].flown.v[0];
         cost[k] = spacing_cost(&m, &other, 1, &r[k].flown.v[1]);
@@ -391,6 +500,7 @@ int main(void)
     atc_lattice_init(L);
     test_scenario(L);
     test_spacing(L);
+    test_study(L);
     free(L);
     return tl_done();
 }

@@ -1,33 +1,24 @@
 /* atc_sweep.c: `rwycap atc sweep`, the paper's second case study: the
  * planner over aircraft counts and P_A, written as a sweep CSV.
  *
- * A unit is one (count pair, replication); its rows are one per P_A,
- * all on the same entries and link uniforms (common random numbers).
- * Workers take units in turn; rows are written in unit order, so the
- * file is the same for any thread count.  The file appears whole or
- * not at all.
+ * The options, the loading and the files are here; the study itself (its
+ * units, their rows in unit order for any thread count) is
+ * src/atc/study.h.  The files appear whole or not at all.
  */
 #include <math.h>
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "../src/atc/augment.h"
 #include "../src/atc/lattice.h"
-#include "../src/csv.h"
+#include "../src/atc/study.h"
 #include "../src/replicate.h"
 #include "../src/sweep.h"
-#include "../src/sweep_csv.h"
 #include "atc.h"
 #include "options.h"
 #include "outfile.h"
 
 #define MAX_COUNTS 256
-
-#define FLIGHT_COLUMNS                                                                 \
-    "sample,rep,pa,id,stream,entry,delivered,landed,landing,length_km,holding_km,"      \
-    "advisories,expansions"
 
 typedef struct sweep_opts {
     atc_track_source src;   /* first: the shared setters take it */
@@ -300,191 +291,28 @@ static const char synopsis[] =
 
 /* ---- the work ----------------------------------------------------------------- */
 
-typedef struct job {
-    const sweep_opts *o;
-    const atc_lattice *L;
-    const atc_model *m;
-    const atc_track *ref_si, *ref_dw;
-    size_t units;
-    char **rows;            /* per unit, the CSV text of its rows */
-    char **flights;         /* and of its flights, when asked for */
-    atc_tracks *flown;      /* a one-row sweep's tracks, when asked for */
-    char *err;              /* the first failure */
-    size_t next, done;
-    pthread_mutex_t lock;
-    pthread_cond_t more;
-} job;
+/* Where the units' text goes, in unit order. */
+typedef struct sink {
+    FILE *rows, *flights;   /* flights: NULL without --per-flight */
+    atc_tracks *flown;      /* --flown: the one unit's tracks */
+    uint64_t written, units;
+    bool show;
+} sink;
 
-static void csv_num(FILE *f, double v)
+static int sink_unit(void *ctx, uint64_t unit, atc_study_unit *r)
 {
-    fputc(',', f);
-    rwy_csv_num(f, v, 10);
-}
-
-static void flight_rows(FILE *f, size_t point, size_t rep, double pa,
-                        const atc_aug_result *r)
-{
-    for (size_t i = 0; i < r->n; i++) {
-        const atc_aug_flight *x = &r->flight[i];
-        fprintf(f, "%zu,%zu,%g,%s,%s", point, rep, pa, x->id, x->stream == ATC_SI ? "SI" : "DW");
-        csv_num(f, x->entry);
-        csv_num(f, x->delivered);
-        fprintf(f, ",%d", x->landed);
-        csv_num(f, x->landing);
-        csv_num(f, x->length);
-        csv_num(f, x->holding);
-        fprintf(f, ",%zu,%zu\n", x->advisories, x->expansions);
+    sink *k = ctx;
+    fputs(r->rows, k->rows);
+    if (k->flights)
+        fputs(r->flights, k->flights);
+    if (k->flown) {
+        *k->flown = r->flown;       /* one unit: nothing to replace */
+        r->flown = (atc_tracks){ 0 };
     }
-}
-
-/* The rows of one unit as text (and its flights' in *flights when not
- * NULL); NULL with err on failure. */
-static char *unit_rows(const job *j, size_t u, char **flights, char *err, size_t errlen)
-{
-    const sweep_opts *o = j->o;
-    size_t point = u / o->reps, rep = u % o->reps;
-    size_t nsi = o->si[point / o->n_dw], ndw = o->dw[point % o->n_dw];
-    char *text = NULL;
-    size_t len = 0;
-    char *ftext = NULL;
-    size_t flen = 0;
-    FILE *f = open_memstream(&text, &len);
-    FILE *ff = flights ? open_memstream(&ftext, &flen) : NULL;
-    if (!f || (flights && !ff)) {
-        if (f)
-            fclose(f);
-        free(text);
-        snprintf(err, errlen, "out of memory");
-        return NULL;
-    }
-    for (size_t k = 0; k < o->n_pa; k++) {
-        atc_aug_opts a = o->a;
-        a.n_si = nsi;
-        a.n_dw = ndw;
-        a.pa = o->pa[k];
-        atc_aug_result r;
-        if (atc_aug_run(j->L, j->m, j->ref_si, j->ref_dw, &a, o->seed, point * o->reps + rep,
-                        &r, err, errlen) != 0) {
-            fclose(f);
-            free(text);
-            if (ff)
-                fclose(ff);
-            free(ftext);
-            return NULL;
-        }
-        if (ff)
-            flight_rows(ff, point, rep, a.pa, &r);
-        if (j->flown) {
-            *j->flown = r.flown;        /* one unit, one row: no race */
-            r.flown = (atc_tracks){ 0 };
-        }
-        fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
-        csv_num(f, 3600.0 * (double)nsi / a.window);
-        csv_num(f, 3600.0 * (double)ndw / a.window);
-        fprintf(f, ",%s,%g", o->voice ? "voice" : "datalink", a.pa);
-        csv_num(f, r.throughput);
-        csv_num(f, r.immediate_fraction);
-        csv_num(f, r.holding);
-        fprintf(f, ",%zu,%zu,%zu,%zu,%zu", r.landed_si, ndw, r.landed_dw, ndw - r.landed_dw,
-                r.immediate);
-        csv_num(f, r.delay);
-        fprintf(f, ",%zu", r.close);
-        csv_num(f, r.min_interval);
-        fputc('\n', f);
-        atc_aug_free(&r);
-    }
-    int bad = fclose(f) != 0;
-    if (ff) {
-        bad |= fclose(ff) != 0;
-        *flights = ftext;
-    }
-    if (bad) {
-        free(text);
-        free(ftext);
-        if (flights)
-            *flights = NULL;
-        snprintf(err, errlen, "out of memory");
-        return NULL;
-    }
-    return text;
-}
-
-static void *worker(void *arg)
-{
-    job *j = arg;
-    char err[512];
-    for (;;) {
-        pthread_mutex_lock(&j->lock);
-        if (j->next >= j->units || j->err) {
-            pthread_mutex_unlock(&j->lock);
-            return NULL;
-        }
-        size_t u = j->next++;
-        pthread_mutex_unlock(&j->lock);
-        char *ftext = NULL;
-        char *text = unit_rows(j, u, j->flights ? &ftext : NULL, err, sizeof err);
-        pthread_mutex_lock(&j->lock);
-        if (!text && !j->err)
-            j->err = strdup(err);
-        j->rows[u] = text;
-        if (j->flights)
-            j->flights[u] = ftext;
-        j->done++;
-        pthread_cond_signal(&j->more);
-        pthread_mutex_unlock(&j->lock);
-        if (!text)
-            return NULL;
-    }
-}
-
-/* Runs every unit, writing rows to f in unit order as they come.  0, or
- * -1 with the failure in err. */
-static int run_units(job *j, FILE *f, FILE *ff, bool show, char *err, size_t errlen)
-{
-    unsigned nt = j->o->threads ? j->o->threads : rwy_online_cpus();
-    if (nt > j->units)
-        nt = (unsigned)(j->units ? j->units : 1);
-    pthread_t *tid = calloc(nt, sizeof *tid);
-    if (!tid) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    unsigned started = 0;
-    while (started < nt && pthread_create(&tid[started], NULL, worker, j) == 0)
-        started++;
-    if (started == 0)
-        worker(j);
-    size_t written = 0;
-    pthread_mutex_lock(&j->lock);
-    while (written < j->units && !j->err) {
-        while (!j->rows[written] && !j->err && started > 0)
-            pthread_cond_wait(&j->more, &j->lock);
-        while (written < j->units && j->rows[written]) {
-            fputs(j->rows[written], f);
-            free(j->rows[written]);
-            j->rows[written] = NULL;
-            if (ff) {
-                fputs(j->flights[written], ff);
-                free(j->flights[written]);
-                j->flights[written] = NULL;
-            }
-            written++;
-            if (show)
-                fprintf(stderr, "\ratc sweep: %zu/%zu units", written, j->units);
-        }
-        if (started == 0)
-            break;
-    }
-    pthread_mutex_unlock(&j->lock);
-    for (unsigned t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
-    free(tid);
-    if (show)
-        fputc('\n', stderr);
-    if (j->err) {
-        snprintf(err, errlen, "%s", j->err);
-        return -1;
-    }
+    k->written++;
+    if (k->show)
+        fprintf(stderr, "\ratc sweep: %llu/%llu units", (unsigned long long)k->written,
+                (unsigned long long)k->units);
     return 0;
 }
 
@@ -555,15 +383,16 @@ int atc_cmd_sweep(int argc, char **argv)
         return rc;
     atc_tracks tracks = { 0 }, flown = { 0 };
     atc_lattice *L = malloc(sizeof *L);
-    job j = { .o = &o, .m = &m, .L = L, .units = o.n_si * o.n_dw * o.reps,
-              .flown = o.flown ? &flown : NULL };
-    j.rows = calloc(j.units ? j.units : 1, sizeof *j.rows);
+    atc_study st = {
+        .o = { .si = o.si, .dw = o.dw, .n_si = o.n_si, .n_dw = o.n_dw, .pa = o.pa,
+               .n_pa = o.n_pa, .reps = o.reps, .seed = o.seed, .aug = o.a,
+               .voice = o.voice, .flights = o.per_flight != NULL, .flown = o.flown != NULL },
+        .L = L, .m = &m,
+    };
     rwy_outfile out = { 0 }, fout = { 0 }, tout = { 0 };
     bool open = false, fopen_ = false, topen = false;
-    if (o.per_flight)
-        j.flights = calloc(j.units ? j.units : 1, sizeof *j.flights);
     int status = RWY_EXIT_FAIL;
-    if (!L || !j.rows || (o.per_flight && !j.flights)) {
+    if (!L) {
         rwy_error(cmd, "out of memory");
         goto done;
     }
@@ -571,8 +400,8 @@ int atc_cmd_sweep(int argc, char **argv)
     if ((status = atc_source_load(&o.src, cmd, &tracks, what, sizeof what)) != RWY_EXIT_OK)
         goto done;
     status = RWY_EXIT_USAGE;
-    if ((most_si && !(j.ref_si = pick_ref(&tracks, o.ref_si, ATC_SI, cmd, "--ref-si"))) ||
-        (most_dw && !(j.ref_dw = pick_ref(&tracks, o.ref_dw, ATC_DW, cmd, "--ref-dw"))))
+    if ((most_si && !(st.ref_si = pick_ref(&tracks, o.ref_si, ATC_SI, cmd, "--ref-si"))) ||
+        (most_dw && !(st.ref_dw = pick_ref(&tracks, o.ref_dw, ATC_DW, cmd, "--ref-dw"))))
         goto done;
     if (rwy_outfile_open(&out, o.output, err, sizeof err) != 0) {
         rwy_error(cmd, "-o %s", err);
@@ -585,7 +414,7 @@ int atc_cmd_sweep(int argc, char **argv)
             goto done;
         }
         fopen_ = true;
-        fputs(FLIGHT_COLUMNS "\n", fout.f);
+        fputs(ATC_STUDY_FLIGHT_COLUMNS "\n", fout.f);
     }
     if (o.flown) {
         if (rwy_outfile_open(&tout, o.flown, err, sizeof err) != 0) {
@@ -595,42 +424,25 @@ int atc_cmd_sweep(int argc, char **argv)
         topen = true;
     }
     status = RWY_EXIT_FAIL;
-    fprintf(out.f, "# rwycap atc sweep: %zu count pairs x %llu reps x %zu P_A, model %s, "
-            "references %s and %s of %s\n", o.n_si * o.n_dw, (unsigned long long)o.reps,
-            o.n_pa, o.model, j.ref_si ? j.ref_si->id : "-", j.ref_dw ? j.ref_dw->id : "-",
-            what);
-    fprintf(out.f, "# params: seed=%llu window=%g min_gap=%g link=%s tick=%g mu_on=%g "
-            "latency=%g tau_msg=%g replan=%g sep=%g final=%g immediate=%g expansions=%zu\n",
-            (unsigned long long)o.seed, o.a.window, o.a.min_gap,
-            o.a.link == ATC_LINK_MARKOV ? "markov" : "bernoulli", o.a.tick, o.a.mu_on,
-            o.a.latency, o.a.tau_msg, o.a.replan, o.a.sep, o.a.eval.final_km, o.a.eval.immediate_km,
-            o.a.eval.plan.max_expansions);
-    fputs(ATC_SWEEP_COLUMNS "\n", out.f);
-    pthread_mutex_init(&j.lock, NULL);
-    pthread_cond_init(&j.more, NULL);
-    rc = run_units(&j, out.f, fopen_ ? fout.f : NULL, !o.quiet && isatty(STDERR_FILENO), err, sizeof err);
-    pthread_mutex_destroy(&j.lock);
-    pthread_cond_destroy(&j.more);
+    atc_study_write_head(out.f, &st, o.model, what);
+    sink k = { .rows = out.f, .flights = fopen_ ? fout.f : NULL,
+               .flown = o.flown ? &flown : NULL, .units = atc_study_units(&st.o),
+               .show = !o.quiet && isatty(STDERR_FILENO) };
+    rc = atc_study_run(&st, o.threads ? o.threads : rwy_online_cpus(), NULL, sink_unit, &k,
+                       err, sizeof err);
+    if (k.show)
+        fputc('\n', stderr);
     if (rc != 0) {
         rwy_error(cmd, "%s", err);
         goto done;
     }
     err[0] = '\0';
     if (topen) {
-        /* flights without a plan are left out */
-        atc_tracks found = { malloc((flown.n ? flown.n : 1) * sizeof(atc_track)), 0 };
-        if (!found.v) {
+        int wrc = atc_study_write_flown(tout.f, &st, &flown, o.src.airport);
+        if (wrc == RWY_ENOMEM) {
             rwy_error(cmd, "out of memory");
             goto done;
         }
-        for (size_t i = 0; i < flown.n; i++)
-            if (flown.v[i].n)
-                found.v[found.n++] = flown.v[i];
-        fprintf(tout.f, "# rwycap atc sweep: the flown tracks of %zu straight-in and %zu "
-                "downwind aircraft at P_A %g, seed %llu\n", o.si[0], o.dw[0], o.pa[0],
-                (unsigned long long)o.seed);
-        int wrc = atc_tracks_write(tout.f, &found, o.src.airport);
-        free(found.v);
         topen = false;
         if (wrc != 0 || ferror(tout.f) || rwy_outfile_commit(&tout, err, sizeof err) != 0) {
             rwy_error(cmd, "--flown %s", err[0] ? err : "write error");
@@ -660,14 +472,6 @@ done:
     if (topen)
         rwy_outfile_abort(&tout);
     atc_tracks_free(&flown);
-    for (size_t u = 0; j.rows && u < j.units; u++) {
-        free(j.rows[u]);
-        if (j.flights)
-            free(j.flights[u]);
-    }
-    free(j.rows);
-    free(j.flights);
-    free(j.err);
     free(L);
     atc_tracks_free(&tracks);
     atc_model_free(&m);

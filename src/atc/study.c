@@ -1,0 +1,181 @@
+/* study.c: the case study's units, their CSV text, and their run in
+ * order on the parallel map. */
+#include "study.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "../csv.h"
+#include "../parallel.h"
+#include "../sweep_csv.h"
+
+uint64_t atc_study_units(const atc_study_opts *o)
+{
+    return (uint64_t)o->n_si * o->n_dw * o->reps;
+}
+
+void atc_study_write_head(FILE *f, const atc_study *s, const char *model,
+                          const char *source)
+{
+    const atc_study_opts *o = &s->o;
+    const atc_aug_opts *a = &o->aug;
+    fprintf(f, "# rwycap atc sweep: %zu count pairs x %llu reps x %zu P_A, model %s, "
+            "references %s and %s of %s\n", o->n_si * o->n_dw, (unsigned long long)o->reps,
+            o->n_pa, model, s->ref_si ? s->ref_si->id : "-", s->ref_dw ? s->ref_dw->id : "-",
+            source);
+    fprintf(f, "# params: seed=%llu window=%g min_gap=%g link=%s tick=%g mu_on=%g "
+            "latency=%g tau_msg=%g replan=%g sep=%g final=%g immediate=%g expansions=%zu\n",
+            (unsigned long long)o->seed, a->window, a->min_gap,
+            a->link == ATC_LINK_MARKOV ? "markov" : "bernoulli", a->tick, a->mu_on,
+            a->latency, a->tau_msg, a->replan, a->sep, a->eval.final_km, a->eval.immediate_km,
+            a->eval.plan.max_expansions);
+    fputs(ATC_SWEEP_COLUMNS "\n", f);
+}
+
+/* A number field after its comma; %.10g keeps the files as they were. */
+static void put(FILE *f, double v)
+{
+    fputc(',', f);
+    rwy_csv_num(f, v, 10);
+}
+
+static void flight_rows(FILE *f, size_t point, size_t rep, double pa,
+                        const atc_aug_result *r)
+{
+    for (size_t i = 0; i < r->n; i++) {
+        const atc_aug_flight *x = &r->flight[i];
+        fprintf(f, "%zu,%zu,%g,%s,%s", point, rep, pa, x->id, x->stream == ATC_SI ? "SI" : "DW");
+        put(f, x->entry);
+        put(f, x->delivered);
+        fprintf(f, ",%d", x->landed);
+        put(f, x->landing);
+        put(f, x->length);
+        put(f, x->holding);
+        fprintf(f, ",%zu,%zu\n", x->advisories, x->expansions);
+    }
+}
+
+static void row(FILE *f, const atc_study_opts *o, size_t point, size_t rep, size_t nsi,
+                size_t ndw, const atc_aug_opts *a, const atc_aug_result *r)
+{
+    fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
+    put(f, 3600.0 * (double)nsi / a->window);
+    put(f, 3600.0 * (double)ndw / a->window);
+    fprintf(f, ",%s,%g", o->voice ? "voice" : "datalink", a->pa);
+    put(f, r->throughput);
+    put(f, r->immediate_fraction);
+    put(f, r->holding);
+    fprintf(f, ",%zu,%zu,%zu,%zu,%zu", r->landed_si, ndw, r->landed_dw, ndw - r->landed_dw,
+            r->immediate);
+    put(f, r->delay);
+    fprintf(f, ",%zu", r->close);
+    put(f, r->min_interval);
+    fputc('\n', f);
+}
+
+void atc_study_unit_free(atc_study_unit *r)
+{
+    free(r->rows);
+    free(r->flights);
+    atc_tracks_free(&r->flown);
+    *r = (atc_study_unit){ 0 };
+}
+
+int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char *err,
+                       size_t errlen)
+{
+    const atc_study_opts *o = &s->o;
+    *out = (atc_study_unit){ 0 };
+    size_t point = u / o->reps, rep = u % o->reps;
+    size_t nsi = o->si[point / o->n_dw], ndw = o->dw[point % o->n_dw];
+    size_t len = 0, flen = 0;
+    FILE *f = open_memstream(&out->rows, &len);
+    FILE *ff = o->flights ? open_memstream(&out->flights, &flen) : NULL;
+    int rc = f && (ff || !o->flights) ? RWY_OK
+                                      : rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    for (size_t k = 0; rc == RWY_OK && k < o->n_pa; k++) {
+        atc_aug_opts a = o->aug;
+        a.n_si = nsi;
+        a.n_dw = ndw;
+        a.pa = o->pa[k];
+        atc_aug_result r;
+        rc = atc_aug_run(s->L, s->m, s->ref_si, s->ref_dw, &a, o->seed, point * o->reps + rep,
+                         &r, err, errlen);
+        if (rc != RWY_OK)
+            break;
+        if (ff)
+            flight_rows(ff, point, rep, a.pa, &r);
+        if (o->flown) {
+            atc_tracks_free(&out->flown);
+            out->flown = r.flown;
+            r.flown = (atc_tracks){ 0 };
+        }
+        row(f, o, point, rep, nsi, ndw, &a, &r);
+        atc_aug_free(&r);
+    }
+    /* the texts are complete only once their streams are closed */
+    bool bad = (f && fclose(f) != 0) | (ff && fclose(ff) != 0);
+    if (rc == RWY_OK && bad)
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    if (rc != RWY_OK)
+        atc_study_unit_free(out);
+    return rc;
+}
+
+/* ---- every unit, in order -------------------------------------------------- */
+
+typedef struct study_job {
+    const atc_study *s;
+    atc_study_emit emit;
+    void *ctx;
+} study_job;
+
+static int job_run(void *ctx, void *state, uint64_t u, void *result, char *err,
+                   size_t errlen)
+{
+    const study_job *j = ctx;
+    return atc_study_unit_run(j->s, u, result, err, errlen);
+}
+
+static void job_discard(void *ctx, void *result)
+{
+    atc_study_unit_free(result);
+}
+
+static int job_emit(void *ctx, uint64_t u, const void *result)
+{
+    const study_job *j = ctx;
+    /* delivered, the unit is ours (parallel.h): lent to emit, then freed */
+    atc_study_unit *r = (atc_study_unit *)result;
+    int rc = j->emit(j->ctx, u, r);
+    atc_study_unit_free(r);
+    return rc;
+}
+
+int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *stop,
+                  atc_study_emit emit, void *ctx, char *err, size_t errlen)
+{
+    study_job j = { .s = s, .emit = emit, .ctx = ctx };
+    rwy_par_spec spec = { .n = atc_study_units(&s->o), .threads = threads,
+                          .result_size = sizeof(atc_study_unit), .ctx = &j,
+                          .run = job_run, .discard = job_discard, .stop = stop };
+    return rwy_par_map(&spec, job_emit, &j, err, errlen);
+}
+
+int atc_study_write_flown(FILE *f, const atc_study *s, const atc_tracks *flown,
+                          atc_geodetic airport)
+{
+    /* flights without a plan are left out */
+    atc_tracks found = { malloc((flown->n ? flown->n : 1) * sizeof(atc_track)), 0 };
+    if (!found.v)
+        return RWY_ENOMEM;
+    for (size_t i = 0; i < flown->n; i++)
+        if (flown->v[i].n)
+            found.v[found.n++] = flown->v[i];
+    fprintf(f, "# rwycap atc sweep: the flown tracks of %zu straight-in and %zu "
+            "downwind aircraft at P_A %g, seed %llu\n", s->o.si[0], s->o.dw[0], s->o.pa[0],
+            (unsigned long long)s->o.seed);
+    int rc = atc_tracks_write(f, &found, airport);
+    free(found.v);
+    return rc;
+}
