@@ -59,31 +59,39 @@ render_librwyrender_a_SOURCES = \
 RENDER_LIBS = render/librwyrender.a $(MODEL_LIBS) $(PANGOCAIRO_LIBS) \
 	$(CAIRO_LIBS) $(PNG_LIBS)
 
-# ---- the program: a thin main and one file per subcommand ------------------
-bin_PROGRAMS = rwycap
-rwycap_SOURCES = \
-	ui/main.c ui/commands.h \
-	ui/cmd_run.c \
-	ui/cmd_sweep.c \
-	ui/cmd_theory.c \
-	ui/cmd_analyze.c \
-	ui/cmd_render.c \
-	ui/cmd_tui.c ui/tui.h ui/tui_keys.c ui/tui_knobs.c ui/tui_draw.c \
-	ui/cmd_atc.c ui/atc.h ui/atc_demo.c ui/atc_source.c ui/atc_train.c ui/atc_eval.c ui/atc_sweep.c \
-	ui/mpi.h \
-	ui/options.c ui/options.h \
-	ui/outfile.c ui/outfile.h \
-	ui/report.c ui/report.h
-rwycap_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS) $(NCURSES_CFLAGS)
-rwycap_LDADD = $(RENDER_LIBS) $(INIH_LIBS) $(NCURSES_LIBS)
+# ---- the front end: a private library of the commands, and a thin main ------
+# ui/cli/ options, scenarios, output files, reports and dispatch; ui/cmd/
+# one file per command; ui/tui/ the live view.  Tests link it too.
+noinst_LIBRARIES += ui/librwyui.a
+ui_librwyui_a_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS) \
+	$(PANGOCAIRO_CFLAGS) $(NCURSES_CFLAGS)
+ui_librwyui_a_SOURCES = \
+	ui/commands.c ui/commands.h \
+	ui/cli/cli.c ui/cli/cli.h \
+	ui/cli/opt.c ui/cli/opt.h \
+	ui/cli/setup.c ui/cli/setup.h \
+	ui/cli/command.c ui/cli/command.h \
+	ui/cli/outfile.c ui/cli/outfile.h \
+	ui/cli/figfile.c ui/cli/figfile.h \
+	ui/cli/report.c ui/cli/report.h \
+	ui/cli/mpi.c ui/cli/mpi.h \
+	ui/cmd/common.c ui/cmd/common.h \
+	ui/cmd/run.c ui/cmd/sweep.c ui/cmd/theory.c ui/cmd/analyze.c \
+	ui/cmd/render.c ui/cmd/tui.c \
+	ui/cmd/atc.c ui/cmd/atc.h \
+	ui/cmd/atc_demo.c ui/cmd/atc_train.c ui/cmd/atc_eval.c ui/cmd/atc_sweep.c \
+	ui/tui/tui.h ui/tui/loop.c ui/tui/keys.c ui/tui/knobs.c ui/tui/draw.c
 if HAVE_MPI
-rwycap_SOURCES += ui/mpi.c
-rwycap_CFLAGS += $(MPI_CFLAGS)
-rwycap_LDADD += $(MPI_LIBS)
-else
-rwycap_SOURCES += ui/mpi_none.c
+ui_librwyui_a_CFLAGS += $(MPI_CFLAGS)
 endif
-EXTRA_rwycap_SOURCES = ui/mpi.c ui/mpi_none.c
+UI_LIBS = ui/librwyui.a $(RENDER_LIBS) $(INIH_LIBS) $(NCURSES_LIBS)
+if HAVE_MPI
+UI_LIBS += $(MPI_LIBS)
+endif
+
+bin_PROGRAMS = rwycap
+rwycap_SOURCES = ui/main.c
+rwycap_LDADD = $(UI_LIBS)
 
 dist_man_MANS = man/rwycap.1
 
@@ -102,7 +110,8 @@ check_PROGRAMS = \
 	tests/test_atc \
 	tests/test_augment \
 	tests/test_plan \
-	tests/test_irl
+	tests/test_irl \
+	tests/test_opt
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
@@ -130,6 +139,8 @@ tests_test_plan_SOURCES = tests/test_plan.c $(TEST_LIB)
 tests_test_plan_LDADD = $(MODEL_LIBS)
 tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)
 tests_test_irl_LDADD = $(MODEL_LIBS)
+tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
+tests_test_opt_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh
@@ -141,7 +152,7 @@ AM_TESTS_ENVIRONMENT = \
 	MPIRUN='$(MPIRUN)'; export MPIRUN; \
 	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; \
 	export LSAN_OPTIONS;
-EXTRA_DIST = README.md .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
+EXTRA_DIST = README.md doc .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench

@@ -8,7 +8,7 @@
  *
  * Two evaluation strategies share everything but the search for a
  * holding aircraft's next clearance:
- *   RWY_ENGINE_STEP   the dt-stepped definition of model.md, literally
+ *   RWY_ENGINE_STEP   the dt-stepped definition of doc/model.md, literally
  *                     (the oracle);
  *   RWY_ENGINE_EVENT  skips evaluations that provably fail (link down,
  *                     message surely cut by an outage, proposal in no open
@@ -167,7 +167,7 @@ typedef void (*rwy_observer)(void *ctx, const rwy_event *ev);
  * engine back. */
 void rwy_engine_set_observer(rwy_engine *e, rwy_observer fn, void *ctx);
 
-/* Metrics of model.md over (t_from, t_to]: throughput counts straight-in
+/* Metrics of doc/model.md over (t_from, t_to]: throughput counts straight-in
  * slots and downwind merges in the interval, the immediate-turn fraction
  * and mean holding time take downwind aircraft that entered, or merged, in
  * it.  A batch replication is (0, T]. */

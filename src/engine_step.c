@@ -1,4 +1,4 @@
-/* engine_step.c: the dt-stepped search of model.md, literally: the oracle
+/* engine_step.c: the dt-stepped search of doc/model.md, literally: the oracle
  * the event engine is tested against.  Every evaluation draws its message
  * time, checks the link over [t, t + tau], then the proposal's gap. */
 #include "engine_impl.h"

@@ -1,4 +1,4 @@
-/* params.h: the parameters of the merging model (shared/design/model.md).
+/* params.h: the parameters of the merging model (doc/model.md).
  *
  * A rwy_params is a plain value: copy it freely.  Every field is in the unit
  * its comment gives; arrival rates are per hour because every interface
@@ -40,7 +40,7 @@ typedef struct rwy_params {
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
 } rwy_params;
 
-/* The model's defaults (model.md, "Parameters and defaults"). */
+/* The model's defaults (doc/model.md, "Parameters and defaults"). */
 void rwy_params_default(rwy_params *p);
 
 /* The appendix's setting: P_A = 1, no latency, no pilot delay, no message

@@ -1,4 +1,4 @@
-/* sched.h: the landing schedule S and the gap rule of model.md.
+/* sched.h: the landing schedule S and the gap rule of doc/model.md.
  *
  * S holds slot times at the merge point, ascending: straight-in slots and
  * the merges of downwind aircraft.  A time x is open when its neighbours

@@ -73,7 +73,8 @@ typedef struct rwy_sweep_row {
 } rwy_sweep_row;
 
 /* Resolves the design into points and checks it, with every row's
- * parameters.  0, or RWY_EINVAL / RWY_ENOMEM with a reason in err. */
+ * parameters.  0, or RWY_EINVAL, RWY_ENOMEM or RWY_EGSL (no generator
+ * for the design) with a reason in err. */
 int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
                    rwy_engine_kind engine, uint64_t seed, char *err,
                    size_t errlen);

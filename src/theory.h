@@ -1,5 +1,5 @@
 /* theory.h: the closed forms the simulation is validated against
- * (model.md, "Closed forms"; the paper's appendix A).  Rates per hour,
+ * (doc/model.md, "Closed forms"; the paper's appendix A).  Rates per hour,
  * times in seconds. */
 #ifndef RWY_THEORY_H
 #define RWY_THEORY_H

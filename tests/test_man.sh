@@ -17,49 +17,92 @@ sed 's/\\-/-/g' "$MANPAGE" > "$tmp/man"
 
 # help text with wrapped lines joined back (continuations start at column 29)
 help_of() {
-    "$RWYCAP" "$1" --help | awk 'length > 79 { print "LONG " $0 > "/dev/stderr" }
+    "$RWYCAP" $1 --help | awk 'length > 79 { print "LONG " $0 > "/dev/stderr" }
         /^                            [^ ]/ { sub(/^ +/, ""); cur = cur " " $0; next }
         { if (NR > 1) print cur; cur = $0 } END { print cur }'
 }
 
-# options named in .TP headings of one section
-tp_options() { # SECTION-TITLE
-    awk -v sec="$1" '/^\.SH/ { inside = ($0 ~ sec) } inside && prev == ".TP" {
-         while (match($0, /--[a-z][a-z0-9-]*/)) {
-             print substr($0, RSTART, RLENGTH); $0 = substr($0, RSTART + RLENGTH) } }
-         { prev = $0 }' "$tmp/man" | sort -u
+# The part of the page that describes a command: its section, or for a
+# group's member (atc sweep) the part of the group's section from
+# ".B rwycap atc sweep" to the next member.
+part_of() { # CMD
+    case $1 in
+        *\ *) grp=${1%% *}; sec=$(echo "$grp" | tr a-z A-Z)" OPTIONS"
+              awk -v sec="^\\.SH $sec\$" -v me=".B rwycap $1" -v grp=".B rwycap $grp " '
+                  /^\.SH/ { insec = ($0 ~ sec); on = 0 }
+                  insec && index($0, grp) == 1 { on = ($0 == me) }
+                  insec && on' "$tmp/man" ;;
+        *) sec=$(echo "$1" | tr a-z A-Z)" OPTIONS"
+           awk -v sec="^\\.SH $sec\$" '/^\.SH/ { on = ($0 ~ sec) } on' "$tmp/man" ;;
+    esac
 }
 
-"$RWYCAP" --help | awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' > "$tmp/commands"
-[ -s "$tmp/commands" ] || fail "no commands in rwycap --help"
-for cmd in $(cat "$tmp/commands"); do
+# The options named by .TP headings of a part.
+tp_in() { awk 'prev == ".TP" || prev == ".TQ" { while (match($0, /--[a-z][a-z0-9-]*/)) {
+                  print substr($0, RSTART, RLENGTH); $0 = substr($0, RSTART + RLENGTH) } }
+               { prev = $0 }' | sort -u; }
+
+# An option's entry in a part: its .TP heading up to the next heading.
+entry_in() { # OPTION (the part on stdin)
+    awk -v o="$1" '/^\.(TP|SS|SH|PP)/ { inside = 0 }
+        (prev == ".TP" || prev == ".TQ") && (index($0, o " ") || substr($0, length($0) - length(o) + 1) == o) { inside = 1 }
+        inside { sub(/^\.(B|BR|BI|I|IR|RB|RI|IB) /, ""); print } { prev = $0 }' |
+        tr '\n' ' ' | sed 's/\\f[BIRP]//g; s/"//g; s/  */ /g'
+}
+
+# Whether an entry's text says "Default: X" (or "default: X").
+says_default() { # ENTRY X
+    case "$1" in
+        *"efault: $2"[.,\;\ \)]*|*"efault: $2") return 0 ;;
+    esac
+    return 1
+}
+
+# Every command, a group's members included: "run", ..., "atc sweep".
+"$RWYCAP" --help | awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' > "$tmp/top"
+[ -s "$tmp/top" ] || fail "no commands in rwycap --help"
+: > "$tmp/commands"
+for cmd in $(cat "$tmp/top"); do
     grep -q "^\.B $cmd\$" "$tmp/man" || fail "command $cmd has no entry under COMMANDS"
-    help_of "$cmd" > "$tmp/help.$cmd" 2> "$tmp/long.$cmd" || fail "$cmd --help"
-    [ -s "$tmp/long.$cmd" ] && fail "$cmd --help: lines over 79 columns: $(head -1 "$tmp/long.$cmd")"
-    sec=$(echo "$cmd" | tr a-z A-Z)" OPTIONS"
-    grep -q "^\.SH $sec\$" "$tmp/man" || { fail "no section $sec"; continue; }
-    # a command with commands of its own (atc): theirs count as its
-    subs=$(awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' "$tmp/help.$cmd")
-    for sub in $subs; do
-        "$RWYCAP" "$cmd" "$sub" --help | awk 'length > 79 { print "LONG " $0 > "/dev/stderr" }
-            /^                            [^ ]/ { sub(/^ +/, ""); cur = cur " " $0; next }
-            { if (NR > 1) print cur; cur = $0 } END { print cur }' >> "$tmp/help.$cmd" 2>> "$tmp/long.$cmd"
-        grep -q "^\.B rwycap $cmd $sub\$" "$tmp/man" || fail "$cmd $sub is not described in $sec"
-    done
-    [ -s "$tmp/long.$cmd" ] && fail "$cmd: help lines over 79 columns: $(head -1 "$tmp/long.$cmd")"
-    # the command's own options (its Options: blocks), help and config aside
-    awk '/^Options:/ { on = 1; next } /^$/ { on = 0 } on' "$tmp/help.$cmd" | cut -c1-28 |
-        grep -o -- '--[a-z][a-z0-9-]*' | grep -v -e '^--help$' -e '^--config$' | sort -u > "$tmp/own.$cmd"
-    grep -o -- '--[a-z][a-z0-9-]*' "$tmp/help.$cmd" | sort -u > "$tmp/all.$cmd"
-    tp_options "^\.SH $sec" > "$tmp/man.$cmd"
-    for o in $(comm -23 "$tmp/own.$cmd" "$tmp/man.$cmd"); do
-        fail "$cmd $o is in --help but has no entry in $sec"
-    done
-    for o in $(comm -13 "$tmp/all.$cmd" "$tmp/man.$cmd"); do
-        fail "$sec describes $o, which '$cmd --help' does not list"
-    done
+    subs=$("$RWYCAP" "$cmd" --help | awk '/^Commands:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }')
+    if [ -n "$subs" ]; then
+        for sub in $subs; do echo "$cmd $sub" >> "$tmp/commands"; done
+    else
+        echo "$cmd" >> "$tmp/commands"
+    fi
 done
 
+# Each command's own options (its Options: block) against its part of the
+# page: every one has an entry there, the entry says the default that help
+# shows ("Default: X" or "default: X"), and every entry is a real option.
+while IFS= read -r cmd; do
+    name=$(echo "$cmd" | tr ' ' _)
+    help_of "$cmd" > "$tmp/help.$name" 2> "$tmp/long.$name" || fail "$cmd --help"
+    [ -s "$tmp/long.$name" ] && fail "$cmd --help: lines over 79 columns: $(head -1 "$tmp/long.$name")"
+    part_of "$cmd" > "$tmp/part.$name"
+    [ -s "$tmp/part.$name" ] || { fail "$cmd: no part of the page describes it"; continue; }
+    case $cmd in *\ *) grep -q "^\.B rwycap $cmd\$" "$tmp/man" || fail "$cmd is not described" ;; esac
+    awk '/^Options:/ { on = 1; next } /^$/ { on = 0 } on' "$tmp/help.$name" |
+        grep -v -e '^  -h, --help' -e '^  --config ' > "$tmp/own.$name"
+    grep -o -- '--[a-z][a-z0-9-]*' "$tmp/help.$name" | sort -u > "$tmp/all.$name"
+    tp_in < "$tmp/part.$name" > "$tmp/man.$name"
+    while IFS= read -r line; do
+        opt=$(printf '%s\n' "$line" | cut -c1-28 | grep -o -- '--[a-z][a-z0-9-]*' | head -1)
+        [ -n "$opt" ] || continue
+        grep -qx -- "$opt" "$tmp/man.$name" || { fail "$cmd $opt is in --help but has no entry in its part of the page"; continue; }
+        def=$(printf '%s\n' "$line" | sed -n 's/.*(default: \(.*\))$/\1/p')
+        [ -n "$def" ] || continue
+        entry=$(entry_in "$opt" < "$tmp/part.$name")
+        says_default "$entry" "$def" && continue
+        # an entry "as for atc train" may leave the default to that one's
+        ref=$(printf '%s\n' "$entry" | sed -n 's/.*[Aa]s for \(atc [a-z]*\).*/\1/p')
+        [ -n "$ref" ] && says_default "$(part_of "$ref" | entry_in "$opt")" "$def" && continue
+        fail "$cmd $opt: help says default '$def', the page does not"
+    done < "$tmp/own.$name"
+    for o in $(comm -13 "$tmp/all.$name" "$tmp/man.$name"); do
+        fail "the page describes $cmd $o, which '$cmd --help' does not list"
+    done
+done < "$tmp/commands"
 # every figure of render --help has an entry under Figures
 "$RWYCAP" render --help | awk '/^Figures:/ { on = 1; next } on && /^  [a-z]/ { print $1 } /^$/ { on = 0 }' > "$tmp/figures"
 [ "$(wc -l < "$tmp/figures")" -ge 7 ] || fail "fewer than 7 figures in render --help"
@@ -126,5 +169,5 @@ else
     echo "groff not installed: rendering not checked"
 fi
 
-[ "$fails" -eq 0 ] && echo "man page agrees with --help of: $(tr '\n' ' ' < "$tmp/commands")"
+[ "$fails" -eq 0 ] && echo "man page agrees with --help of: $(tr '\n' ',' < "$tmp/commands")"
 [ "$fails" -eq 0 ]

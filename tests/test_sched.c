@@ -68,7 +68,7 @@ static void test_hand_built(void)
 }
 
 /* Every slot at or before x is T_sep behind it, every later one T_sep
- * ahead: written per slot, as model.md writes it per neighbour. */
+ * ahead: written per slot, as doc/model.md writes it per neighbour. */
 static bool oracle_open(const rwy_sched *s, double x)
 {
     for (size_t i = 0; i < s->s.n; i++) {

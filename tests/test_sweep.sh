@@ -97,11 +97,11 @@ check "theory: immediate closed form" awk -F, '$1 == 28 && $2 == 10 { L = 3600 /
 check "theory: default grid is 28 x 28" test "$("$RWYCAP" theory | grep -vc '^#')" -eq 785
 
 # ---- analyze's tables ----------------------------------------------------------------------
-mkdir -p "$tmp/tables"
-"$RWYCAP" analyze --outdir "$tmp/tables" "$tmp/t1/s.csv" || fail "analyze --outdir"
+"$RWYCAP" analyze --outdir "$tmp/tables/new" "$tmp/t1/s.csv" || fail "analyze --outdir"
 for t in surfaces curves slope; do
-    check "analyze wrote $t.csv" test -s "$tmp/tables/$t.csv"
+    check "analyze made the folder and wrote $t.csv" test -s "$tmp/tables/new/$t.csv"
 done
+mv "$tmp/tables/new"/* "$tmp/tables"
 check "surfaces: counts add up to the rows" awk -F, '/^(voice|datalink)/ { n += $9 } END { exit !(n == 4800) }' "$tmp/tables/surfaces.csv"
 check "slope table has 12 groups x 5 bands of fits at most" awk -F, '/^(voice|datalink)/ { n++ } END { exit !(n > 0 && n <= 60) }' "$tmp/tables/slope.csv"
 "$RWYCAP" analyze --table curves "$tmp/t1/s.csv" "$tmp/t2/s.csv" > "$tmp/c2.csv" || fail "two files"
@@ -152,9 +152,11 @@ expect_bad "\-\-validation: .* is not an \-\-ideal sweep" analyze --validation "
 expect_bad "\-\-bin: '0' is out of range" analyze --bin 0 "$tmp/t1/s.csv"
 expect_bad "\-\-bands: '5': need at least two band edges" analyze --bands 5 "$tmp/t1/s.csv"
 expect_bad "\-\-table: 'foo' is not a table" analyze --table foo "$tmp/t1/s.csv"
-expect_bad "\-\-outdir $tmp/nodir: No such file or directory" analyze --outdir "$tmp/nodir" "$tmp/t1/s.csv"
+: > "$tmp/afile"
+expect_bad "\-\-outdir $tmp/afile: not a directory" analyze --outdir "$tmp/afile" "$tmp/t1/s.csv"
+expect_bad "\-\-output $tmp/t1/s.csv: the same file as the input" analyze -o "$tmp/t1/s.csv" "$tmp/t1/s.csv"
 expect_bad "\-\-grid-si: rates must stay below 3600 / tsep" theory --grid-si 2,60,2 -o "$tmp/out.csv"
-expect_bad "\-\-tsep: '-1' is not a positive number" theory --tsep -1
+expect_bad '\-\-tsep: -1 is out of range; allowed (0, inf) s' theory --tsep -1
 
 # ---- the progress bar ---------------------------------------------------------------------------
 if command -v script >/dev/null 2>&1; then

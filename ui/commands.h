@@ -1,21 +1,24 @@
-/* commands.h: the subcommands of rwycap, one file each, listed in the
- * table of main.c.  A command gets argv with its own name in argv[0] and
- * returns the program's exit status (RWY_EXIT_* of options.h). */
+/* commands.h: the subcommands of rwycap, one file each under ui/cmd/,
+ * listed in the one table of ui/main.c (see ui/cli/command.h). */
 #ifndef RWY_COMMANDS_H
 #define RWY_COMMANDS_H
 
-typedef struct rwy_command {
-    const char *name;
-    int (*run)(int argc, char **argv);
-    const char *summary;
-} rwy_command;
+#include "cli/command.h"
 
-int cmd_run(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
-int cmd_theory(int argc, char **argv);
-int cmd_analyze(int argc, char **argv);
-int cmd_render(int argc, char **argv);
-int cmd_tui(int argc, char **argv);
-int cmd_atc(int argc, char **argv);
+extern const rwy_cmd rwy_cmd_run_entry;
+extern const rwy_cmd rwy_cmd_sweep_entry;
+extern const rwy_cmd rwy_cmd_theory_entry;
+extern const rwy_cmd rwy_cmd_analyze_entry;
+extern const rwy_cmd rwy_cmd_render_entry;
+extern const rwy_cmd rwy_cmd_tui_entry;
+extern const rwy_cmd rwy_cmd_atc_entry;
+extern const rwy_cmd rwy_cmd_atc_demo_entry;
+extern const rwy_cmd rwy_cmd_atc_train_entry;
+extern const rwy_cmd rwy_cmd_atc_eval_entry;
+extern const rwy_cmd rwy_cmd_atc_sweep_entry;
+
+/* All of them (commands.c). */
+extern const rwy_cmd *const rwy_commands[];
+extern const size_t rwy_n_commands;
 
 #endif

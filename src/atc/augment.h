@@ -1,6 +1,6 @@
 /* augment.h: the paper's second case study: a scenario augmented to
  * N_SI straight-in and N_DW downwind aircraft, planned through an
- * unreliable link.
+ * unreliable link (doc/autoatc.md, part 2).
  *
  * Scenario.  Copies of one reference trajectory per stream enter over a
  * window [0, W): per stream, N entry times at least `min_gap` apart,

@@ -1,5 +1,5 @@
 /* irl.h: learning the cost from demonstrations (maximum-entropy inverse
- * reinforcement learning, as in Tolstaya et al., IROS 2019).
+ * reinforcement learning, as in Tolstaya et al., IROS 2019; doc/autoatc.md).
  *
  * Before the first epoch every cell the demonstrations visit (their
  * tracks densified to dt along a cubic spline) and its neighbours up to

@@ -1,4 +1,5 @@
-/* lattice.h: the planner's state lattice and motion primitives.
+/* lattice.h: the planner's state lattice and motion primitives
+ * (doc/autoatc.md).
  *
  * A search state is an integer cell (ix, iy, iz, ipsi) at 0.125 km,
  * 0.125 km, 0.05 km and 2 pi / 128 rad (about 0.05 rad), plus time; a

@@ -1,5 +1,5 @@
 /* plan.h: one aircraft's path on the lattice by ARA* (anytime repairing
- * A*, Likhachev, Gordon and Thrun 2003).
+ * A*, Likhachev, Gordon and Thrun 2003; doc/autoatc.md, "Search").
  *
  * From a start state (snapped to its cell) to a goal box around a final
  * state: |x - gx| <= tol_x, |y - gy| <= tol_y, |z - gz| <= tol_z,

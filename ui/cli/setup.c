@@ -1,0 +1,380 @@
+/* setup.c: defaults, scenario files (inih) and the scenario keys as
+ * options. */
+#include "setup.h"
+
+#include <errno.h>
+#include <ini.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cli.h"
+
+/* ---- the keys beyond the model's parameters ---------------------------------- */
+
+static const rwy_opt extra_keys[] = {
+    { .name = "beta-si", .kind = RWY_OPT_REAL, RWY_AT(rwy_setup, beta_si),
+      .arg = "RATE", .unit = "/h", .range = { 0, INFINITY, true, true },
+      .def = "(from lambda)",
+      .help = "straight-in effective rate [/h], instead of --lambda-si" },
+    { .name = "beta-dw", .kind = RWY_OPT_REAL, RWY_AT(rwy_setup, beta_dw),
+      .arg = "RATE", .unit = "/h", .range = { 0, INFINITY, true, true },
+      .def = "(from lambda)",
+      .help = "downwind effective rate [/h], instead of --lambda-dw" },
+    { .name = "ideal", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, ideal),
+      .help = "the appendix's setting: P_A = 1, no latency, no pilot delay, "
+              "no message time" },
+    { .name = "seed", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, seed), .arg = "N",
+      .min = 0, .max = UINT64_MAX, .help = "seed of the random streams" },
+    { .name = "reps", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, reps), .arg = "N",
+      .min = 1, .max = 1000000000, .help = "independent replications, 1 to 1e9" },
+    { .name = "engine", .kind = RWY_OPT_ENUM, RWY_AT(rwy_setup, engine),
+      .words = RWY_WORDS("event", "step"), .arg = "step|event",
+      .help = "event (skips provably failing evaluations) or step (the "
+              "dt-stepped oracle)" },
+};
+#define N_EXTRA RWY_NOPTS(extra_keys)
+
+_Static_assert(RWY_ENGINE_EVENT == 0 && RWY_ENGINE_STEP == 1,
+               "the engine words follow the enum");
+
+size_t rwy_setup_n_keys(void)
+{
+    return rwy_n_param_keys + N_EXTRA;
+}
+
+const rwy_opt *rwy_setup_extra_key(const char *name)
+{
+    for (size_t i = 0; i < N_EXTRA; i++)
+        if (rwy_opt_named(name, extra_keys[i].name))
+            return &extra_keys[i];
+    return NULL;
+}
+
+int rwy_setup_key(const char *name)
+{
+    int k = rwy_param_key_find(name);
+    if (k >= 0)
+        return k;
+    for (size_t i = 0; i < N_EXTRA; i++)
+        if (rwy_opt_named(name, extra_keys[i].name))
+            return (int)(rwy_n_param_keys + i);
+    return -1;
+}
+
+static const char *key_name(size_t k)
+{
+    return k < rwy_n_param_keys ? rwy_param_keys[k].name
+                                : extra_keys[k - rwy_n_param_keys].name;
+}
+
+void rwy_setup_key_opt(size_t k, rwy_opt *o)
+{
+    if (k >= rwy_n_param_keys) {
+        *o = extra_keys[k - rwy_n_param_keys];
+        return;
+    }
+    const rwy_param_key *pk = &rwy_param_keys[k];
+    bool mode = pk->kind == RWY_KEY_MODE;
+    *o = (rwy_opt){
+        .name = pk->name, .kind = RWY_OPT_KEY,
+        .offset = offsetof(rwy_setup, p) + pk->offset,
+        .size = mode ? sizeof(rwy_mode) : sizeof(double),
+        .arg = mode ? "MODE" : "X",
+    };
+}
+
+static bool excluded(const char *const *ex, size_t k)
+{
+    for (; ex && *ex; ex++)
+        if (rwy_setup_key(*ex) == (int)k)
+            return true;
+    return false;
+}
+
+rwy_optset rwy_setup_optset(rwy_setup *s, const char *const *ex, rwy_opt *opts)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < rwy_setup_n_keys() && n < RWY_MAX_KEYS; k++)
+        if (!excluded(ex, k))
+            rwy_setup_key_opt(k, &opts[n++]);
+    return (rwy_optset){ opts, n, s, sizeof *s };
+}
+
+void rwy_setup_default(rwy_setup *s)
+{
+    memset(s, 0, sizeof *s);
+    rwy_params_default(&s->p);
+    s->seed = 1;
+    s->reps = 100;
+    s->engine = RWY_ENGINE_EVENT;
+    s->beta_si = s->beta_dw = NAN;
+    _Static_assert(RWY_MAX_KEYS >= 16 + N_EXTRA, "origin table too small");
+}
+
+/* Sets key k from text; 0, or -1 with the reason. */
+static int key_set(rwy_setup *s, size_t k, const char *text, char *err, size_t n)
+{
+    rwy_opt o;
+    rwy_setup_key_opt(k, &o);
+    return rwy_opt_set(&o, s, text, err, n);
+}
+
+/* ---- scenario files --------------------------------------------------------------- */
+
+typedef struct ini_ctx {
+    rwy_setup *s;
+    const char *cmd;
+    const char *path;
+    FILE *f;
+    int line;          /* lines read so far: the handler's line */
+    int err_line;      /* first handler error, 0 if none */
+    char err[400];
+} ini_ctx;
+
+static char *ini_reader_counting(char *str, int num, void *stream)
+{
+    ini_ctx *c = stream;
+    char *r = fgets(str, num, c->f);
+    if (r)
+        c->line++;
+    return r;
+}
+
+static int ini_fail(ini_ctx *c)
+{
+    c->err_line = c->line;
+    return 0;
+}
+
+static int scenario_line(void *user, const char *section, const char *name,
+                         const char *value)
+{
+    ini_ctx *c = user;
+    if (c->err_line)
+        return 1;
+    if (section[0] && strcasecmp(section, "scenario") != 0) {
+        snprintf(c->err, sizeof c->err, "[%s]: unknown section; allowed "
+                 "[scenario] or none", section);
+        return ini_fail(c);
+    }
+    int k = rwy_setup_key(name);
+    if (k < 0) {
+        snprintf(c->err, sizeof c->err, "%s: unknown key; see 'rwycap %s "
+                 "--help' for the keys", name, c->cmd);
+        return ini_fail(c);
+    }
+    char why[320];
+    /* a flag is written "ideal = true" in a file */
+    if (key_set(c->s, (size_t)k, value, why, sizeof why) != 0) {
+        snprintf(c->err, sizeof c->err, "%s: %s", name, why);
+        return ini_fail(c);
+    }
+    snprintf(c->s->origin[k], RWY_MAX_ORIGIN, "%s:%d: %s", c->path, c->line, name);
+    return 1;
+}
+
+int rwy_setup_read_ini(rwy_setup *s, const char *cmd, const char *path)
+{
+    ini_ctx c = { .s = s, .cmd = cmd, .path = path };
+    c.f = fopen(path, "r");
+    if (!c.f) {
+        rwy_error(cmd, "--config %s: %s", path, strerror(errno));
+        return RWY_EXIT_USAGE;
+    }
+    int rc = ini_parse_stream(ini_reader_counting, &c, scenario_line, &c);
+    int read_error = ferror(c.f);
+    fclose(c.f);
+    if (read_error) {
+        rwy_error(cmd, "--config %s: read error", path);
+        return RWY_EXIT_USAGE;
+    }
+    if (rc == 0)
+        return RWY_EXIT_OK;
+    if (c.err_line && c.err_line <= rc)
+        rwy_error(cmd, "%s:%d: %s", path, c.err_line, c.err);
+    else
+        rwy_error(cmd, "%s:%d: malformed line; expected 'key = value', "
+                  "'[scenario]' or a comment", path, rc > 0 ? rc : 0);
+    return RWY_EXIT_USAGE;
+}
+
+/* The key's value as a scenario file writes it. */
+static void key_value(const rwy_setup *s, size_t k, char *buf, size_t n)
+{
+    if (k < rwy_n_param_keys) {
+        rwy_param_key_format(&s->p, (int)k, buf, n);
+        return;
+    }
+    const rwy_opt *o = &extra_keys[k - rwy_n_param_keys];
+    if (o->kind == RWY_OPT_FLAG) {
+        bool v;
+        memcpy(&v, (const char *)s + o->offset, sizeof v);
+        snprintf(buf, n, "%s", v ? "true" : "false");
+        return;
+    }
+    rwy_opt plain = *o;
+    plain.def = NULL;
+    rwy_opt_default(&plain, s, buf, n);
+    /* the value without its unit */
+    char *sp = strchr(buf, ' ');
+    if (sp && o->unit)
+        *sp = '\0';
+}
+
+int rwy_setup_write_ini(FILE *f, const rwy_setup *s)
+{
+    char buf[64];
+    fprintf(f, "# rwycap scenario (rwycap run --config FILE)\n[scenario]\n");
+    for (size_t k = 0; k < rwy_setup_n_keys(); k++) {
+        /* effective rates are written as the lambdas they became */
+        if (strncmp(key_name(k), "beta-", 5) == 0)
+            continue;
+        key_value(s, k, buf, sizeof buf);
+        fprintf(f, "%s = %s\n", key_name(k), buf);
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+/* ---- the parse: origins, --ideal, effective rates, checks ------------------------------ */
+
+static int hook_config(void *ctx, const char *path)
+{
+    rwy_setup_parse *sp = ctx;
+    return rwy_setup_read_ini(sp->s, sp->cmd, path);
+}
+
+static void hook_on_set(void *ctx, void *base, const char *name)
+{
+    rwy_setup_parse *sp = ctx;
+    int k = base == sp->s ? rwy_setup_key(name) : -1;
+    if (k >= 0)
+        snprintf(sp->s->origin[k], RWY_MAX_ORIGIN, "--%s", key_name((size_t)k));
+}
+
+static const char *origin_or_key(const rwy_setup *s, int k, char *buf, size_t n)
+{
+    if (s->origin[k][0])
+        return s->origin[k];
+    snprintf(buf, n, "%s (default)", key_name((size_t)k));
+    return buf;
+}
+
+static int finish_ideal(rwy_setup *s, const char *cmd)
+{
+    static const char *const fixed[] = { "pa", "latency", "pilot-mean" };
+    for (size_t i = 0; i < 3; i++) {
+        int k = rwy_setup_key(fixed[i]);
+        if (s->origin[k][0]) {
+            rwy_error(cmd, "%s: conflicts with --ideal, which sets it "
+                      "(P_A = 1, no latency, no pilot delay)", s->origin[k]);
+            return RWY_EXIT_USAGE;
+        }
+    }
+    int km = rwy_setup_key("mode");
+    if (s->origin[km][0] && s->p.mode == RWY_MODE_VOICE) {
+        rwy_error(cmd, "%s: voice conflicts with --ideal, which has no "
+                  "message time", s->origin[km]);
+        return RWY_EXIT_USAGE;
+    }
+    rwy_params_make_ideal(&s->p);
+    return RWY_EXIT_OK;
+}
+
+/* Effective rates depend on T_sep, known only once everything is read. */
+static int finish_rates(rwy_setup *s, const char *cmd)
+{
+    struct { double beta; const char *bname, *lname; double *lambda; } conv[] = {
+        { s->beta_si, "beta-si", "lambda-si", &s->p.lambda_si },
+        { s->beta_dw, "beta-dw", "lambda-dw", &s->p.lambda_dw },
+    };
+    for (size_t i = 0; i < 2; i++) {
+        if (isnan(conv[i].beta))
+            continue;
+        int kb = rwy_setup_key(conv[i].bname), kl = rwy_setup_key(conv[i].lname);
+        if (s->origin[kl][0]) {
+            rwy_error(cmd, "%s: conflicts with %s; give one of the two",
+                      s->origin[kb], s->origin[kl]);
+            return RWY_EXIT_USAGE;
+        }
+        double l = rwy_lambda_from_beta(conv[i].beta, s->p.tsep);
+        if (isnan(l)) {
+            char hi[32];
+            rwy_format_double(3600.0 / s->p.tsep, hi, sizeof hi);
+            rwy_error(cmd, "%s: %g is out of range; allowed (0, %s) /h "
+                      "(3600 / tsep)", s->origin[kb], conv[i].beta, hi);
+            return RWY_EXIT_USAGE;
+        }
+        *conv[i].lambda = l;
+    }
+    return RWY_EXIT_OK;
+}
+
+static int hook_finish(void *ctx)
+{
+    rwy_setup_parse *sp = ctx;
+    rwy_setup *s = sp->s;
+    int rc;
+    if (s->ideal && (rc = finish_ideal(s, sp->cmd)) != RWY_EXIT_OK)
+        return rc;
+    if ((rc = finish_rates(s, sp->cmd)) != RWY_EXIT_OK)
+        return rc;
+    char why[256], tmp[RWY_MAX_ORIGIN];
+    int bad[2] = { -1, -1 };
+    if (rwy_params_check(&s->p, why, sizeof why, bad) != 0) {
+        /* blame the key the user set, if the relation has one */
+        int k = bad[0];
+        if (k >= 0 && !s->origin[k][0] && bad[1] >= 0 && s->origin[bad[1]][0])
+            k = bad[1];
+        /* why starts with the key's name; the origin replaces it */
+        const char *rest = strchr(why, ':');
+        rwy_error(sp->cmd, "%s%s", k >= 0 ? origin_or_key(s, k, tmp, sizeof tmp)
+                                          : "parameters", rest ? rest : why);
+        return RWY_EXIT_USAGE;
+    }
+    if (!isfinite(s->p.horizon)) {
+        rwy_error(sp->cmd, "horizon: must be finite");
+        return RWY_EXIT_USAGE;
+    }
+    return RWY_EXIT_OK;
+}
+
+rwy_parse_hooks rwy_setup_hooks(rwy_setup_parse *sp)
+{
+    return (rwy_parse_hooks){ .config = hook_config, .on_set = hook_on_set,
+                              .finish = hook_finish, .ctx = sp };
+}
+
+/* ---- help ------------------------------------------------------------------------------- */
+
+void rwy_setup_help(FILE *f, const rwy_setup *s, const char *const *ex)
+{
+    char opt[96], text[400], val[64], range[64];
+    fprintf(f, "\nModel parameters (scenario keys; default, range):\n");
+    for (size_t k = 0; k < rwy_n_param_keys; k++) {
+        if (excluded(ex, k))
+            continue;
+        const rwy_param_key *pk = &rwy_param_keys[k];
+        rwy_param_key_format(&s->p, (int)k, val, sizeof val);
+        rwy_param_key_range((int)k, range, sizeof range);
+        snprintf(opt, sizeof opt, "--%s %s", pk->name,
+                 pk->kind == RWY_KEY_MODE ? "MODE" : "X");
+        snprintf(text, sizeof text, "%s [%s%s%s; %s]", pk->help, val,
+                 *pk->unit ? " " : "", pk->unit, range);
+        rwy_help_item(f, opt, 28, text);
+    }
+    fprintf(f, "\nScenario (also scenario keys; default):\n");
+    for (size_t i = 0; i < N_EXTRA; i++) {
+        size_t k = rwy_n_param_keys + i;
+        if (excluded(ex, k))
+            continue;
+        if (extra_keys[i].def)
+            snprintf(val, sizeof val, "%s", extra_keys[i].def);
+        else
+            key_value(s, k, val, sizeof val);
+        rwy_opt_usage(&extra_keys[i], opt, sizeof opt);
+        snprintf(text, sizeof text, "%s [%s]", extra_keys[i].help, val);
+        rwy_help_item(f, opt, 28, text);
+    }
+}

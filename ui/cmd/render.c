@@ -1,0 +1,193 @@
+/* render.c: `rwycap render FIGURE`, the paper's figures as PNG, PDF or
+ * SVG. */
+#include <math.h>
+#include <string.h>
+
+#include "../../render/figure.h"
+#include "../cli/figfile.h"
+#include "../commands.h"
+#include "atc.h"
+
+typedef struct render_opts {
+    rwy_fig_opts f;
+    const char *output;
+    rwy_out_format format;
+    unsigned width, height;
+    double dpi;
+} render_opts;
+
+_Static_assert(RWY_OUT_PNG == 0 && RWY_OUT_PDF == 1 && RWY_OUT_SVG == 2,
+               "the format words follow the enum");
+_Static_assert(RWY_METRIC_THROUGHPUT == 0 && RWY_METRIC_IMMEDIATE == 1 &&
+               RWY_METRIC_HOLDING == 2, "the metric words follow the enum");
+
+static int parse_levels(void *field, const char *a, char *err, size_t n)
+{
+    double v[3];
+    size_t k;
+    if (rwy_parse_list(a, v, 3, &k, err, n) != 0 || k != 3 || !(v[1] > v[0]) ||
+        !(v[2] > 0) || (v[1] - v[0]) / v[2] > 60) {
+        snprintf(err, n, "'%s' is not LO,HI,STEP with LO < HI, STEP > 0 and at "
+                 "most 60 levels", a);
+        return -1;
+    }
+    memcpy(field, v, sizeof v);
+    return 0;
+}
+
+static const rwy_opt render_options[] = {
+    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
+      RWY_AT(render_opts, output), .arg = "FILE", .io = RWY_IO_OUT,
+      .def = "FIGURE.png, or the --format's extension",
+      .help = "write the figure to FILE, '-' for standard output" },
+    { .name = "format", .kind = RWY_OPT_ENUM, RWY_AT(render_opts, format),
+      .words = RWY_WORDS("png", "pdf", "svg"),
+      .def = "from FILE's extension, else png", .help = "output format" },
+    { .name = "width", .kind = RWY_OPT_UINT, RWY_AT(render_opts, width), .arg = "PX",
+      .min = 16, .max = 20000, .def = "the figure's own",
+      .help = "width in pixels at --dpi" },
+    { .name = "height", .kind = RWY_OPT_UINT, RWY_AT(render_opts, height), .arg = "PX",
+      .min = 16, .max = 20000, .def = "the figure's own, scaled with --width",
+      .help = "height in pixels" },
+    { .name = "dpi", .kind = RWY_OPT_REAL, RWY_AT(render_opts, dpi), .arg = "N",
+      .range = { 10, 2400 }, .help = "pixels per inch: fixes the page size of PDF and SVG" },
+    { .name = "input", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.input), .arg = "FILE",
+      .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
+      .help = "data figures: a sweep CSV, or a table of rwycap analyze" },
+    { .name = "metric", .kind = RWY_OPT_ENUM, RWY_AT(render_opts, f.metric),
+      .words = RWY_WORDS("throughput", "immediate", "holding"),
+      .help = "contours and curves: the metric" },
+    { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(render_opts, f.pa, f.n_pa),
+      .arg = "LIST", .key = "pa", .def = "1,0.8,0.6 (link: 0.8)",
+      .help = "data figures: P_A of the panels' rows; link: its first value" },
+    { .name = "bin", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.bin), .arg = "W",
+      .range = { 0.25, 28 }, .def = "2 /h, 1 aircraft",
+      .help = "bin width in beta when analysing a sweep, per hour, or in aircraft "
+              "for an atc sweep" },
+    { .name = "bands", .kind = RWY_OPT_LIST, RWY_LIST_AT(render_opts, f.bands, f.n_bands),
+      .arg = "LIST", .min_n = 2, .ascending = true, .what = "band edges",
+      .help = "curves and slope: beta_SI band edges" },
+    { .name = "smooth", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.smooth), .arg = "S",
+      .range = { 0, 20 },
+      .help = "contours: Gaussian kernel width in beta, per hour, 0 for none" },
+    { .name = "levels", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.levels),
+      .arg = "LO,HI,STEP", .parse = parse_levels, .def = "nice steps over the data",
+      .help = "contours: the levels" },
+    { .name = "trace", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.trace), .arg = "FILE",
+      .io = RWY_IO_IN | RWY_IO_FILE_ONLY, .def = "a run of the model with these parameters",
+      .help = "schematic: aircraft from a trace of rwycap run" },
+    { .name = "at", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.at), .arg = "T",
+      .range = { 0, 1e9 }, .unit = "s", .help = "schematic: the instant shown" },
+    { .name = "window", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.window), .arg = "S",
+      .range = { 5, 3600 }, .unit = "s", .help = "link: seconds shown" },
+    { .name = "tracks", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.tracks), .arg = "FILE",
+      .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
+      .help = "atc-tracks: the demonstrations; atc-entry: the original tracks" },
+    { .name = "airport", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.airport),
+      .arg = "LAT,LON,ELEV", .parse = atc_opt_parse_airport,
+      .format = atc_opt_format_airport,
+      .help = "atc figures: the origin of the tracks' frame" },
+    { .name = "instants", .kind = RWY_OPT_LIST,
+      RWY_LIST_AT(render_opts, f.instants, f.n_instants), .arg = "LIST",
+      .range = { 0, 1e7 }, .unit = "s", .def = "one panel of whole tracks",
+      .help = "atc-tracks: a panel per instant, seconds, up to 16" },
+    { .name = "font", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.font), .arg = "PT",
+      .range = { 4, 30 }, .unit = "pt", .help = "base font size" },
+};
+
+static const char *const render_excluded[] = { "pa", "reps", NULL };
+
+static void render_init(void *opts, rwy_setup *s)
+{
+    render_opts *o = opts;
+    rwy_fig_opts_default(&o->f);
+    o->dpi = 200;
+}
+
+/* The table of figures after the synopsis. */
+static void list_figures(FILE *f)
+{
+    fprintf(f, "Figures:\n");
+    for (size_t i = 0; i < rwy_n_figures; i++)
+        rwy_help_item(f, rwy_figures[i].name, 15, rwy_figures[i].summary);
+}
+
+/* The output's format: --format, else the file's extension, else png. */
+static int pick_format(const rwy_call *c, render_opts *o, const rwy_figure *fig,
+                       char *defname, size_t n)
+{
+    bool given = rwy_parsed_given(c->parsed, "format");
+    bool named = o->output && strcmp(o->output, "-") != 0;
+    rwy_out_format ext;
+    bool has_ext = named && rwy_out_format_parse(o->output, &ext) == 0;
+    if (!given && named && !has_ext) {
+        rwy_error(c->name, "-o %s: no .png, .pdf or .svg extension; give --format",
+                  o->output);
+        return RWY_EXIT_USAGE;
+    }
+    if (given && has_ext && ext != o->format) {
+        rwy_error(c->name, "--format %s: -o %s says %s; give one or make them agree",
+                  rwy_out_format_name(o->format), o->output, rwy_out_format_name(ext));
+        return RWY_EXIT_USAGE;
+    }
+    if (!given)
+        o->format = has_ext ? ext : RWY_OUT_PNG;
+    if (!o->output) {
+        snprintf(defname, n, "%s.%s", fig->name, rwy_out_format_name(o->format));
+        o->output = defname;
+    }
+    return RWY_EXIT_OK;
+}
+
+static int render_exec(const rwy_call *c)
+{
+    render_opts *o = c->opts;
+    const rwy_figure *fig = rwy_figure_find(c->operands[0]);
+    if (!fig) {
+        rwy_error(c->name, "'%s' is not a figure; see 'rwycap %s --help'", c->operands[0],
+                  c->name);
+        return RWY_EXIT_USAGE;
+    }
+    o->f.p = c->s->p;
+    o->f.seed = c->s->seed;
+    o->f.engine = c->s->engine;
+    o->f.bin_given = rwy_parsed_given(c->parsed, "bin");
+    o->f.levels_given = rwy_parsed_given(c->parsed, "levels");
+    if (strcmp(fig->name, "link") == 0)
+        o->f.p.pa = rwy_parsed_given(c->parsed, "pa") ? o->f.pa[0] : 0.8;
+    char defname[64];
+    int status = pick_format(c, o, fig, defname, sizeof defname);
+    if (status != RWY_EXIT_OK)
+        return status;
+    if (fig->needs_input && !o->f.input) {
+        rwy_error(c->name, "%s: needs --input FILE (%s)", fig->name,
+                  fig->input ? fig->input : "a sweep CSV or a table of rwycap analyze");
+        return RWY_EXIT_USAGE;
+    }
+    rwy_figfile ff = { .path = o->output, .opt = "-o", .format = o->format,
+                       .dpi = o->dpi };
+    ff.width = o->width ? (int)o->width : fig->width;
+    ff.height = o->height ? (int)o->height
+              : o->width  ? (int)lround((double)fig->height * o->width / fig->width)
+                          : fig->height;
+    char err[512];
+    int rc = rwy_figfile_write(&ff, fig, &o->f, err, sizeof err);
+    if (rc != 0) {
+        rwy_error(c->name, "%s", err);
+        return rwy_exit_of(rc);
+    }
+    return RWY_EXIT_OK;
+}
+
+const rwy_cmd rwy_cmd_render_entry = {
+    .name = "render",
+    .summary = "the paper's figures as PNG, PDF or SVG (Cairo, Pango)",
+    .synopsis = "Draws a figure of the paper with Cairo and Pango: PNG, PDF or SVG.",
+    .synopsis_more = list_figures,
+    .operands = "FIGURE", .operands_noun = "figure", .min_operands = 1,
+    .max_operands = 1,
+    .opts = render_options, .n_opts = RWY_NOPTS(render_options),
+    .opts_size = sizeof(render_opts), .init = render_init,
+    .scenario = true, .excluded = render_excluded,
+    .exec = render_exec,
+};

@@ -1,0 +1,109 @@
+/* run.c: `rwycap run`, replications at one operating point. */
+#include <stdlib.h>
+
+#include "../../src/replicate.h"
+#include "../../src/trace.h"
+#include "../cli/outfile.h"
+#include "../cli/report.h"
+#include "../commands.h"
+
+typedef struct run_opts {
+    const char *output;
+    const char *trace;
+    rwy_format format;
+    unsigned threads;
+} run_opts;
+
+_Static_assert(RWY_FMT_TEXT == 0 && RWY_FMT_JSON == 1 && RWY_FMT_CSV == 2,
+               "the format words follow the enum");
+
+static const rwy_opt run_options[] = {
+    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
+      RWY_AT(run_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
+      .help = "write the report to FILE" },
+    { .name = "format", .kind = RWY_OPT_ENUM, RWY_AT(run_opts, format),
+      .words = RWY_WORDS("text", "json", "csv"), .help = "report format" },
+    { .name = "trace", .kind = RWY_OPT_PATH, RWY_AT(run_opts, trace), .arg = "FILE",
+      .io = RWY_IO_OUT | RWY_IO_FILE_ONLY,
+      .help = "write one CSV row per aircraft of replication 0 to FILE" },
+    { .name = "threads", .kind = RWY_OPT_UINT, RWY_AT(run_opts, threads), .arg = "N",
+      .min = 1, .max = 1024, .def = "the online processors",
+      .help = "worker threads; results do not depend on it" },
+};
+
+static void run_init(void *opts, rwy_setup *s)
+{
+    run_opts *o = opts;
+    o->format = RWY_FMT_TEXT;
+    o->threads = rwy_online_cpus();
+}
+
+/* Replication 0 again, kept to write its trace (replications are
+ * reproducible, so this is the one the report includes). */
+static int write_trace(const rwy_setup *s, FILE *f, char *err, size_t n)
+{
+    rwy_engine *e = rwy_engine_new(&s->p, s->engine, s->seed, 0, err, n);
+    if (!e)
+        return RWY_EINVAL;
+    int rc = rwy_engine_advance(e, s->p.horizon);
+    if (rc != RWY_OK)
+        snprintf(err, n, "%s", rwy_strerror(rc));
+    else if ((rc = rwy_trace_write(f, e)) != 0)
+        snprintf(err, n, "--trace: write error");
+    rwy_engine_free(e);
+    return rc;
+}
+
+static int run_exec(const rwy_call *c)
+{
+    const run_opts *o = c->opts;
+    const rwy_setup *s = c->s;
+    rwy_outputs out;
+    FILE *report, *trace = NULL;
+    rwy_outputs_init(&out, c->name);
+    int status = rwy_outputs_open(&out, "-o", o->output, &report);
+    if (status == RWY_EXIT_OK && o->trace)
+        status = rwy_outputs_open(&out, "--trace", o->trace, &trace);
+    if (status != RWY_EXIT_OK) {
+        rwy_outputs_abort(&out);
+        return status;
+    }
+    char err[512];
+    rwy_batch b;
+    rwy_metrics *m = calloc(s->reps, sizeof *m);
+    int rc = m ? RWY_OK : RWY_ENOMEM;
+    if (!m)
+        snprintf(err, sizeof err, "out of memory for %llu replications",
+                 (unsigned long long)s->reps);
+    if (rc == RWY_OK)
+        rc = rwy_replicate(&s->p, s->engine, s->seed, 0, s->reps, o->threads, m, err,
+                           sizeof err);
+    if (rc == RWY_OK && (rc = rwy_batch_summarise(m, s->reps, &b)) != RWY_OK)
+        snprintf(err, sizeof err, "GSL failed on the t quantile");
+    if (rc == RWY_OK && trace)
+        rc = write_trace(s, trace, err, sizeof err);
+    if (rc == RWY_OK && (rc = rwy_report_write(report, o->format, s, &b)) != RWY_OK)
+        snprintf(err, sizeof err, "%s: write error",
+                 o->output ? o->output : "standard output");
+    free(m);
+    if (rc != RWY_OK) {
+        rwy_error(c->name, "%s", err);
+        rwy_outputs_abort(&out);
+        return RWY_EXIT_FAIL;
+    }
+    return rwy_outputs_commit(&out);
+}
+
+const rwy_cmd rwy_cmd_run_entry = {
+    .name = "run",
+    .summary = "replications at one operating point: throughput, immediate turns, "
+               "holding",
+    .synopsis =
+        "Runs independent replications of the merging model at one operating\n"
+        "point and reports throughput, immediate-turn fraction and mean holding\n"
+        "time: mean, standard deviation and 95% confidence half-width.",
+    .opts = run_options, .n_opts = RWY_NOPTS(run_options),
+    .opts_size = sizeof(run_opts), .init = run_init,
+    .scenario = true,
+    .exec = run_exec,
+};

@@ -1,0 +1,105 @@
+/* knobs.c: the parameters a person turns in the live view.  Each knob
+ * edits one scenario key of the running engine through
+ * rwy_engine_set_params(), so the model's own checks decide what is
+ * allowed, and the change holds from the current instant on. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tui.h"
+
+const tui_knob tui_knobs[] = {
+    { .key = "lambda-si", .label = "Λ_SI", .ascii = "Lambda_SI", .step = 1.25, .mult = true },
+    { .key = "lambda-dw", .label = "Λ_DW", .ascii = "Lambda_DW", .step = 1.25, .mult = true },
+    { .key = "pa", .label = "P_A", .ascii = "P_A", .step = 0.05 },
+    { .key = "mu-on", .label = "μ_on", .ascii = "mu_on", .step = 1.25, .mult = true },
+    { .key = "latency", .label = "ε", .ascii = "eps", .step = 0.1 },
+    { .key = "tau-mean", .label = "τ mean", .ascii = "tau mean", .step = 0.25 },
+    { .key = "tau-sd", .label = "τ sd", .ascii = "tau sd", .step = 0.25 },
+    { .key = "tau-min", .label = "τ min", .ascii = "tau min", .step = 0.25 },
+    { .key = "tau-max", .label = "τ max", .ascii = "tau max", .step = 0.25 },
+    { .key = "pilot-mean", .label = "η mean", .ascii = "eta mean", .step = 0.5 },
+    { .key = "pilot-shape", .label = "η shape", .ascii = "eta shape", .step = 0.5 },
+};
+const size_t tui_n_knobs = sizeof tui_knobs / sizeof tui_knobs[0];
+
+static double knob_get(const rwy_params *p, size_t k)
+{
+    char buf[48];
+    double v = NAN;
+    rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), buf, sizeof buf);
+    rwy_parse_double(buf, &v);
+    return v;
+}
+
+void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
+{
+    const rwy_params *p = rwy_engine_params(t->e);
+    int key = rwy_param_key_find(tui_knobs[k].key);
+    const char *unit = rwy_param_keys[key].unit;
+    double v = knob_get(p, k);
+    if (strcmp(tui_knobs[k].key, "lambda-si") == 0 ||
+        strcmp(tui_knobs[k].key, "lambda-dw") == 0)
+        snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
+                 rwy_beta_from_lambda(v, p->tsep));
+    else
+        snprintf(buf, n, "%.4g%s%s", v, *unit ? " " : "", unit);
+}
+
+int tui_apply(tui *t, const rwy_params *p, const char *what)
+{
+    char err[256];
+    if (rwy_engine_set_params(t->e, p, err, sizeof err) != RWY_OK) {
+        tui_say(t, "refused: %s", err);
+        return -1;
+    }
+    tui_log(t, TUI_C_TITLE, "%s (from now on)", what);
+    t->dirty = true;
+    return 0;
+}
+
+static void set_text(tui *t, size_t k, const char *text)
+{
+    rwy_params p = *rwy_engine_params(t->e);
+    int key = rwy_param_key_find(tui_knobs[k].key);
+    char err[200], old[48], what[160];
+    rwy_param_key_format(&p, key, old, sizeof old);
+    if (rwy_param_key_set(&p, key, text, err, sizeof err) != 0) {
+        tui_say(t, "%s: %s", tui_knobs[k].key, err);
+        return;
+    }
+    snprintf(what, sizeof what, "%s %s -> %s", t->utf8 ? tui_knobs[k].label
+                                                      : tui_knobs[k].ascii, old, text);
+    tui_apply(t, &p, what);
+}
+
+void tui_knob_step(tui *t, size_t k, int steps)
+{
+    const tui_knob *kn = &tui_knobs[k];
+    double v = knob_get(rwy_engine_params(t->e), k), nv;
+    if (kn->mult) {
+        nv = v * pow(kn->step, steps);
+        /* three significant digits, so repeated steps stay readable */
+        double mag = pow(10, floor(log10(nv)) - 2);
+        nv = round(nv / mag) * mag;
+    } else {
+        nv = round((v + kn->step * steps) / kn->step) * kn->step;
+    }
+    /* stop at the edge of the allowed range rather than refuse */
+    const rwy_param_key *pk = &rwy_param_keys[rwy_param_key_find(kn->key)];
+    if (nv > pk->hi)
+        nv = pk->hi;
+    if (nv < pk->lo || (pk->lo_open && nv <= pk->lo)) {
+        tui_say(t, "%s: already at its smallest step", kn->key);
+        return;
+    }
+    /* ten digits: 0.3, not 0.30000000000000004 */
+    char text[48];
+    snprintf(text, sizeof text, "%.10g", nv);
+    set_text(t, k, text);
+}
+
+void tui_knob_set(tui *t, size_t k, const char *text)
+{
+    set_text(t, k, text);
+}
