@@ -143,16 +143,21 @@ tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
 tests_test_opt_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
-	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh
+	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \
 	MANPAGE='$(abs_top_srcdir)/man/rwycap.1'; export MANPAGE; \
 	RWYCAP_MPI='$(with_mpi)'; export RWYCAP_MPI; \
 	MPIRUN='$(MPIRUN)'; export MPIRUN; \
+	README_TEST_FLAGS='$(README_TEST_FLAGS)'; export README_TEST_FLAGS; \
 	LSAN_OPTIONS='suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0'; \
 	export LSAN_OPTIONS;
-EXTRA_DIST = README.md doc .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
+# the README's mpirun examples run in a build with MPI
+if HAVE_MPI
+README_TEST_FLAGS = --mpi
+endif
+EXTRA_DIST = README.md doc examples .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench
