@@ -308,17 +308,7 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
             rc = RWY_EINPUT;
         }
     size_t cap = 0;
-    int got;
-    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
-        if (got < 0) {
-            snprintf(err, errlen, "%s: read error", path);
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (got == RWY_CSV_COMMENT)
-            continue;
-        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
-            break;
+    while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         if (strcmp(r.fld[gcol], "all") == 0)
             continue;
         group_row g = { 0 };

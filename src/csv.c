@@ -60,6 +60,21 @@ int rwy_csv_next(rwy_csv *r)
     return ferror(r->f) ? RWY_EINPUT : 0;
 }
 
+bool rwy_csv_row(rwy_csv *r, bool check_width, int *rc, char *err, size_t errlen)
+{
+    int got;
+    while ((got = rwy_csv_next(r)) == RWY_CSV_COMMENT)
+        ;
+    *rc = 0;
+    if (got < 0) {
+        snprintf(err, errlen, "%s: read error", r->path);
+        *rc = RWY_EINPUT;
+    } else if (got == RWY_CSV_ROW && check_width) {
+        *rc = rwy_csv_check_width(r, err, errlen);
+    }
+    return got == RWY_CSV_ROW && *rc == 0;
+}
+
 int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
                    void *ctx, char *err, size_t errlen)
 {

@@ -59,6 +59,13 @@ int rwy_csv_column(const rwy_csv *r, const char *name);
  * RWY_EINPUT with "PATH:LINE: N fields, the header has M" in err. */
 int rwy_csv_check_width(const rwy_csv *r, char *err, size_t errlen);
 
+/* The next data row, comment lines skipped: true with its fields in fld;
+ * false at the end (*rc 0) or on a failure (*rc RWY_EINPUT, with "PATH:
+ * read error" in err, or with check_width a row of another width than the
+ * header, as rwy_csv_check_width()).  So a reader's loop is
+ * while (rc == 0 && rwy_csv_row(&r, true, &rc, err, n)) { ... }. */
+bool rwy_csv_row(rwy_csv *r, bool check_width, int *rc, char *err, size_t errlen);
+
 /* ---- writing -------------------------------------------------------------- */
 
 /* Writes x as one field, without separator.  NaN (undefined) is an empty

@@ -131,17 +131,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                  s->counts ? "counts" : "rates");
         rc = RWY_EINPUT;
     }
-    int got;
-    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
-        if (got < 0) {
-            snprintf(err, errlen, "%s: read error", path);
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (got == RWY_CSV_COMMENT)
-            continue;
-        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
-            break;
+    while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         char **fld = r.fld;
         rwy_sample x;
         int bad = -1;

@@ -125,12 +125,7 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
             rc = RWY_EINPUT;
         }
     double v[32];
-    int got = 0;
-    while (rc == 0 && (got = rwy_csv_next(&r)) > 0) {
-        if (got == RWY_CSV_COMMENT)
-            continue;
-        if ((rc = rwy_csv_check_width(&r, err, errlen)) != RWY_OK)
-            break;
+    while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         const char *mode = NULL;
         for (size_t c = 0; c < ncols && rc == 0; c++) {
             const char *t = r.fld[idx[c]];
@@ -152,10 +147,6 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
             snprintf(err, errlen, "%s: out of memory", path);
             rc = RWY_ENOMEM;
         }
-    }
-    if (rc == 0 && got < 0) {
-        snprintf(err, errlen, "%s: read error", path);
-        rc = RWY_EINPUT;
     }
     rwy_csv_close(&r);
     return rc;

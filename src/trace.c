@@ -80,16 +80,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         }
     size_t alloc = 0;
     uint32_t next_id[2] = { 1, 1 };
-    int got;
-    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
-        if (got == RWY_CSV_COMMENT)
-            continue;
-        if (got < 0 || rwy_csv_check_width(&r, err, errlen) != 0) {
-            if (got < 0)
-                snprintf(err, errlen, "%s: read error", path);
-            rc = RWY_EINPUT;
-            break;
-        }
+    while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         char **f = r.fld;
         rwy_aircraft a = { .t_clear = NAN };
         const char *st = f[col[0]];

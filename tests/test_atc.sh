@@ -83,20 +83,7 @@ check "bad row reported with its line" grep -q "skipped $tmp/bad.csv:10: " "$tmp
 
 # expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
 # no model file or temporary left behind.
-expect_bad() {
-    pat=$1; shift
-    rm -f "$tmp/out.csv" "$tmp"/.out.csv.*
-    "$RWYCAP" atc "$@" -o "$tmp/out.csv" 2> "$tmp/err" > /dev/null
-    st=$?
-    lines=$(wc -l < "$tmp/err")
-    if [ "$st" -ne 2 ]; then fail "atc $* : exit $st, want 2"; return; fi
-    if [ "$lines" -ne 1 ]; then fail "atc $* : $lines lines on stderr"; return; fi
-    if ! grep -q -- "$pat" "$tmp/err"; then fail "atc $* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
-    if [ -e "$tmp/out.csv" ] || ls "$tmp"/.out.csv.* >/dev/null 2>&1; then
-        fail "atc $* : output file left behind"; return
-    fi
-    ok
-}
+expect_bad() { pat=$1; shift; bad_input "$tmp/out.csv" "$pat" "$RWYCAP" atc "$@" -o "$tmp/out.csv"; }
 expect_bad "train: \-\-strict.*\|train: \-\-tracks $tmp/bad.csv:10: " train --tracks "$tmp/bad.csv" --strict
 expect_bad "\-\-tracks $tmp/none.csv: No such file or directory" train --tracks "$tmp/none.csv"
 printf 'id,time,lat,lon,alt\nX,0,10,10,100\nX,10,10.01,10,100\n' > "$tmp/far.csv"

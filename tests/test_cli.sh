@@ -72,20 +72,7 @@ check "trace: entries in order" awk -F, 'NR > 2 && $3 < prev { bad = 1 } NR > 1 
 # ---- bad input ----------------------------------------------------------------------
 # expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
 # and neither the -o file nor a temporary left behind.
-expect_bad() {
-    pat=$1; shift
-    rm -f "$tmp/out.json" "$tmp"/.out.json.*
-    "$RWYCAP" run --reps 2 -o "$tmp/out.json" "$@" 2> "$tmp/err" > /dev/null
-    st=$?
-    lines=$(wc -l < "$tmp/err")
-    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2"; return; fi
-    if [ "$lines" -ne 1 ]; then fail "$* : $lines lines on stderr"; return; fi
-    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
-    if [ -e "$tmp/out.json" ] || ls "$tmp"/.out.json.* >/dev/null 2>&1; then
-        fail "$* : output file left behind"; return
-    fi
-    ok
-}
+expect_bad() { pat=$1; shift; bad_input "$tmp/out.json" "$pat" "$RWYCAP" run --reps 2 -o "$tmp/out.json" "$@"; }
 expect_bad '\-\-pa: 0 is out of range; allowed (0, 1]' --pa 0
 expect_bad '\-\-pa: 1.5 is out of range' --pa 1.5
 expect_bad "\-\-pa: 'abc' is not a finite number" --pa abc

@@ -90,65 +90,72 @@ static void expect_set(const char *name, const char *text, const char *want_err,
               name, text ? text : "", err, want_err);
 }
 
+/* One value given to one option: accepted (want NULL), or refused with a
+ * message starting with want. */
+typedef struct kind_case {
+    const char *name, *text, *want;
+} kind_case;
+
+static const kind_case kind_cases[] = {
+    { "flag", "maybe", "'maybe' is not a truth value; allowed true|false" },
+    { "small", "10", "'10' is not an integer in [2, 9]" },
+    { "small", "-3", "'-3' is not an integer in [2, 9]" },
+    { "small", "3.0", "'3.0' is not an integer" },
+    { "big", "18446744073709551616", "'18446744073709551616' is not an integer" },
+    { "real", "0", "'0' is out of range; allowed (0, 5] s" },
+    { "real", "nan", "'nan' is not a number; allowed (0, 5] s" },
+    { "real", "1e400", "'1e400' is not a number" },
+    { "real", "2x", "'2x' is not a number" },
+    { "word", "delta", "'delta' is not a word; allowed alpha|beta|gamma" },
+    { "edges", "5", "'5': need at least two band edges" },
+    { "edges", "1,2,3,4,5", "'1,2,3,4,5' has more than 4 values" },
+    { "edges", "2,1", "'2,1': band edges must be ascending" },
+    { "edges", "1,200", "200 is out of range; allowed [0, 100]" },
+    { "edges", "1,x", "'x' is not a number" },
+    { "xyz", "1,2", "'1,2' is not X,Y,Z (3 values: [0, 1], [0, 2], [0, 3])" },
+    { "xyz", "1,2,3,4", "'1,2,3,4' is not X,Y,Z" },
+    { "xyz", "1,2.5,3", "'1,2.5,3' is not X,Y,Z" },
+    /* the model's own range and message, whoever takes the key */
+    { "pa", "0", "0 is out of range; allowed (0, 1]" },
+    { "pas", "1,0", "0 is out of range; allowed (0, 1]" },
+    { "seed", "-1", "'-1' is not an integer in [0, 18446744073709551615]" },
+    { "out2", "-", "'-': needs a file, not standard output" },
+    { "in", "", "'': an empty file name" },
+};
+
 static void test_kinds(void)
 {
+    /* refusals leave the field as it was */
+    for (size_t i = 0; i < sizeof kind_cases / sizeof kind_cases[0]; i++) {
+        const kind_case *k = &kind_cases[i];
+        sample s = defaults(), before = s;
+        expect_set(k->name, k->text, k->want, &s);
+        CHECK(memcmp(&s, &before, sizeof s) == 0, "--%s %s: a refused value changes "
+              "nothing", k->name, k->text);
+    }
     sample s = defaults();
     expect_set("flag", NULL, NULL, &s);
     CHECK(s.flag, "a bare flag sets it");
     expect_set("flag", "off", NULL, &s);
     CHECK(!s.flag, "a file's 'off' clears it");
-    expect_set("flag", "maybe", "'maybe' is not a truth value; allowed true|false", &s);
-
     expect_set("small", "9", NULL, &s);
-    CHECK(s.small == 9, "unsigned stored (%u)", s.small);
-    expect_set("small", "10", "'10' is not an integer in [2, 9]", &s);
-    expect_set("small", "-3", "'-3' is not an integer in [2, 9]", &s);
-    expect_set("small", "3.0", "'3.0' is not an integer", &s);
     expect_set("big", "18446744073709551615", NULL, &s);
-    CHECK(s.big == UINT64_MAX, "the largest u64 stored");
-    expect_set("big", "18446744073709551616", "'18446744073709551616' is not an integer", &s);
     expect_set("count", "100", NULL, &s);
-    CHECK(s.count == 100, "a size_t stored whole");
-
     expect_set("real", "5", NULL, &s);
-    CHECK(s.real == 5, "a real at its closed bound");
-    expect_set("real", "0", "'0' is out of range; allowed (0, 5] s", &s);
-    expect_set("real", "nan", "'nan' is not a number; allowed (0, 5] s", &s);
-    expect_set("real", "1e400", "'1e400' is not a number", &s);
-    expect_set("real", "2x", "'2x' is not a number", &s);
-    CHECK(s.real == 5, "a refused value leaves the field as it was");
-
     expect_set("word", "gamma", NULL, &s);
-    CHECK(s.word == 2, "an enum stores the word's index");
-    expect_set("word", "delta", "'delta' is not a word; allowed alpha|beta|gamma", &s);
-
+    CHECK(s.small == 9 && s.big == UINT64_MAX && s.count == 100 && s.real == 5 &&
+          s.word == 2, "integers of every width, a real at its closed bound, an "
+          "enum's index");
     expect_set("edges", "0,10,20.5", NULL, &s);
     CHECK(s.n_list == 3 && s.list[2] == 20.5, "a counted list and its count");
-    expect_set("edges", "5", "'5': need at least two band edges", &s);
-    expect_set("edges", "1,2,3,4,5", "'1,2,3,4,5' has more than 4 values", &s);
-    expect_set("edges", "2,1", "'2,1': band edges must be ascending", &s);
-    expect_set("edges", "1,200", "200 is out of range; allowed [0, 100]", &s);
-    expect_set("edges", "1,x", "'x' is not a number", &s);
-    CHECK(s.n_list == 3, "a refused list leaves the count");
-
     expect_set("xyz", "1,2,3", NULL, &s);
     CHECK(s.tuple[0] == 1 && s.tuple[2] == 3, "a tuple");
-    expect_set("xyz", "1,2", "'1,2' is not X,Y,Z (3 values: [0, 1], [0, 2], [0, 3])", &s);
-    expect_set("xyz", "1,2,3,4", "'1,2,3,4' is not X,Y,Z", &s);
-    expect_set("xyz", "1,2.5,3", "'1,2.5,3' is not X,Y,Z", &s);
-
-    /* the model's own range and message, whoever takes the key */
     expect_set("pa", "0.5", NULL, &s);
-    CHECK(s.pa == 0.5, "a model key stored in a plain double");
-    expect_set("pa", "0", "0 is out of range; allowed (0, 1]", &s);
     expect_set("pas", "1,0.8,0.6", NULL, &s);
-    CHECK(s.n_pa == 3 && s.pas[1] == 0.8, "a list checked by a model key");
-    expect_set("pas", "1,0", "0 is out of range; allowed (0, 1]", &s);
+    CHECK(s.pa == 0.5 && s.n_pa == 3 && s.pas[1] == 0.8,
+          "a model key in a plain double, and a list checked by it");
     expect_set("seed", "18446744073709551615", NULL, &s);
-    expect_set("seed", "-1", "'-1' is not an integer in [0, 18446744073709551615]", &s);
-
-    expect_set("out2", "-", "'-': needs a file, not standard output", &s);
-    expect_set("in", "", "'': an empty file name", &s);
+    CHECK(s.seed == UINT64_MAX, "the setup's seed key in a plain field");
 }
 
 /* Runs the parser over sample_opts on a copy of args (NULL-terminated),

@@ -61,17 +61,7 @@ check "slope from a slope table" is_svg "$tmp/t3.svg"
 check "the same figure twice: the same PDF" cmp -s "$tmp/r1.pdf" "$tmp/r2.pdf"
 
 # ---- bad input ----------------------------------------------------------------------
-expect_bad() { # PATTERN ARGS...
-    pat=$1; shift
-    rm -f "$tmp/out.png" "$tmp"/.out.png.*
-    "$RWYCAP" render "$@" -o "$tmp/out.png" 2> "$tmp/err" > /dev/null
-    st=$?
-    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2 ($(cat "$tmp/err"))"; return; fi
-    if [ "$(wc -l < "$tmp/err")" -ne 1 ]; then fail "$* : $(wc -l < "$tmp/err") lines on stderr"; return; fi
-    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
-    if [ -e "$tmp/out.png" ] || ls "$tmp"/.out.png.* >/dev/null 2>&1; then fail "$* : output left behind"; return; fi
-    ok
-}
+expect_bad() { pat=$1; shift; bad_input "$tmp/out.png" "$pat" "$RWYCAP" render "$@" -o "$tmp/out.png"; }
 printf 'beta_si,beta_dw,mode,pa\n1,2,voice,1\n' > "$tmp/nocols.csv"
 printf '# nothing\nmode,pa,beta_si_lo,beta_si_hi,beta_dw_lo,beta_dw_hi,beta_si_mean,beta_dw_mean,throughput_n,throughput_mean,throughput_sd,throughput_ci95,immediate_n,immediate_mean,immediate_sd,immediate_ci95,hold_n,hold_mean,hold_sd,hold_ci95,theory_throughput\n' > "$tmp/empty.csv"
 expect_bad "'frobnicate' is not a figure" frobnicate

@@ -40,16 +40,21 @@ static double uniform_cdf(double x, const void *c)
     return x <= ab[0] ? 0 : x >= ab[1] ? 1 : (x - ab[0]) / (ab[1] - ab[0]);
 }
 
+/* A sweep of design d over the default parameters, seed 3. */
+static void sweep_of(const rwy_design *d, rwy_sweep *s)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    char err[256];
+    CHECK(rwy_sweep_init(s, d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) == 0, "%s", err);
+}
+
 static void test_loguniform(void)
 {
     rwy_design d;
     rwy_design_default(&d);
-    rwy_params p;
-    rwy_params_default(&p);
     rwy_sweep s;
-    char err[256];
-    CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) == 0,
-          "%s", err);
+    sweep_of(&d, &s);
     CHECK(s.n_points == 20000 && s.n_units == 20000 && s.rows_per_unit == 12,
           "paper design: %llu points, %zu rows per unit",
           (unsigned long long)s.n_points, s.rows_per_unit);
@@ -88,12 +93,8 @@ static void test_grid(void)
     d.si_lo = 10, d.si_hi = 30, d.si_step = 10;
     d.dw_lo = 5, d.dw_hi = 7, d.dw_step = 1;
     d.reps = 2;
-    rwy_params p;
-    rwy_params_default(&p);
     rwy_sweep s;
-    char err[256];
-    CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) == 0,
-          "%s", err);
+    sweep_of(&d, &s);
     CHECK(s.n_points == 9 && s.n_units == 18, "grid: %llu points",
           (unsigned long long)s.n_points);
     for (size_t i = 0; i < 9; i++) {
@@ -105,6 +106,9 @@ static void test_grid(void)
               "node %zu: lambda does not give beta", i);
     }
     rwy_sweep_free(&s);
+    rwy_params p;
+    rwy_params_default(&p);
+    char err[256];
     d.si_hi = 60;
     CHECK(rwy_sweep_init(&s, &d, &p, RWY_ENGINE_EVENT, 3, err, sizeof err) ==
               RWY_EINVAL && strstr(err, "grid-si"), "beta above 3600/tsep: '%s'", err);

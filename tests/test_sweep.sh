@@ -115,17 +115,7 @@ check "scenario mode" grep -q '^# modes: datalink$' "$tmp/ini.csv"
 check "scenario lambda_si is ignored, with a warning" grep -q "lambda_si: set by the sweep design; ignored" "$tmp/ini.err"
 
 # ---- bad input -------------------------------------------------------------------------------
-expect_bad() { # expect_bad PATTERN COMMAND ARGS...
-    pat=$1; shift
-    rm -f "$tmp/out.csv"
-    "$RWYCAP" "$@" 2> "$tmp/err" > /dev/null
-    st=$?
-    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2"; return; fi
-    if [ "$(wc -l < "$tmp/err")" -ne 1 ]; then fail "$* : $(wc -l < "$tmp/err") lines on stderr"; return; fi
-    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$(cat "$tmp/err")' lacks '$pat'"; return; fi
-    if [ -e "$tmp/out.csv" ]; then fail "$* : output file created"; return; fi
-    ok
-}
+expect_bad() { pat=$1; shift; bad_input "$tmp/out.csv" "$pat" "$RWYCAP" "$@"; }
 expect_bad "\-\-design: 'foo' is not a design" sweep --design foo -o "$tmp/out.csv"
 expect_bad "\-\-samples: '0' is not an integer" sweep --samples 0 -o "$tmp/out.csv"
 expect_bad "\-\-lambda-range: '5,1' is not a range" sweep --lambda-range 5,1 -o "$tmp/out.csv"

@@ -292,12 +292,8 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
     for (int i = 0; i < 5; i++)
         if (rwy_csv_column(&r, cols[i]) != i)
             goto bad_header;
-    int k;
-    while ((k = rwy_csv_next(&r)) > 0) {
-        if (k != RWY_CSV_ROW)
-            continue;
-        if (rwy_csv_check_width(&r, err, errlen) != RWY_OK)
-            goto done;
+    int k = 0;
+    while (rwy_csv_row(&r, true, &k, err, errlen)) {
         double v[5];
         for (int i = 0; i < 5; i++)
             if (rwy_parse_double(r.fld[i], &v[i]) != 0 || (i < 4 && v[i] != floor(v[i]))) {
@@ -322,10 +318,8 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
             goto done;
         }
     }
-    if (k < 0) {
-        snprintf(err, errlen, "%s: read error", path);
+    if (k < 0)
         goto done;
-    }
     rc = 0;
     goto done;
 bad_header:

@@ -165,17 +165,9 @@ int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *s
 int atc_study_write_flown(FILE *f, const atc_study *s, const atc_tracks *flown,
                           atc_geodetic airport)
 {
-    /* flights without a plan are left out */
-    atc_tracks found = { malloc((flown->n ? flown->n : 1) * sizeof(atc_track)), 0 };
-    if (!found.v)
-        return RWY_ENOMEM;
-    for (size_t i = 0; i < flown->n; i++)
-        if (flown->v[i].n)
-            found.v[found.n++] = flown->v[i];
+    /* a flight without a plan has no points, so no rows */
     fprintf(f, "# rwycap atc sweep: the flown tracks of %zu straight-in and %zu "
             "downwind aircraft at P_A %g, seed %llu\n", s->o.si[0], s->o.dw[0], s->o.pa[0],
             (unsigned long long)s->o.seed);
-    int rc = atc_tracks_write(f, &found, airport);
-    free(found.v);
-    return rc;
+    return atc_tracks_write(f, flown, airport);
 }

@@ -87,9 +87,9 @@ typedef int (*atc_study_emit)(void *ctx, uint64_t unit, atc_study_unit *r);
 int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *stop,
                   atc_study_emit emit, void *ctx, char *err, size_t errlen);
 
-/* The flown tracks of a one-row study, those with a plan (the others are
- * left out), in the plain track form under a comment line.  0, or RWY_EIO
- * or RWY_ENOMEM. */
+/* The flown tracks of a one-row study in the plain track form under a
+ * comment line (a flight without a plan has no points, so no rows).  0,
+ * or RWY_EIO. */
 int atc_study_write_flown(FILE *f, const atc_study *s, const atc_tracks *flown,
                           atc_geodetic airport);
 

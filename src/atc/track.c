@@ -130,16 +130,8 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
     }
     size_t cap = 0, n = 0;
     row *rows = NULL;
-    int got;
     rc = RWY_GROW(rows, 4096, cap);   /* up front: group() sorts it even when empty */
-    while (rc == 0 && (got = rwy_csv_next(&r)) != 0) {
-        if (got < 0) {
-            snprintf(err, errlen, "%s: read error", path);
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (got == RWY_CSV_COMMENT)
-            continue;
+    while (rc == 0 && rwy_csv_row(&r, false, &rc, err, errlen)) {
         rep->rows++;
         const char *why = NULL;
         row x = { 0 };

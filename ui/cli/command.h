@@ -57,6 +57,12 @@ struct rwy_cmd {
     int (*exec)(const rwy_call *c); /* returns an RWY_EXIT_* status */
 };
 
+/* The option fields of an entry: the table and the command's options
+ * struct, which init fills with defaults. */
+#define RWY_CMD_OPTIONS(table, type, init_fn)                                  \
+    .opts = (table), .n_opts = RWY_NOPTS(table), .opts_size = sizeof(type),   \
+    .init = (init_fn)
+
 /* Runs the table's command named by argv (argv[0] the program), groups
  * included ("atc sweep"); prints the list of commands for --help or an
  * unknown name.  Returns the process's exit status. */

@@ -96,6 +96,13 @@ struct rwy_opt {
     (&(const rwy_opt_group){ (table), sizeof(table) / sizeof((table)[0]) })
 #define RWY_NOPTS(table) (sizeof(table) / sizeof((table)[0]))
 
+/* The usual -o, --output FILE, standard output by default; what is "the
+ * report", "the CSV"... */
+#define RWY_OPT_OUTPUT(T, f, what)                                            \
+    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH, RWY_AT(T, f), \
+      .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,                 \
+      .help = "write " what " to FILE" }
+
 /* One table of options and the struct its offsets point into (size: of
  * that struct, for rwy_opt_check; 0 when unknown). */
 typedef struct rwy_optset {

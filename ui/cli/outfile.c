@@ -206,6 +206,21 @@ int rwy_outputs_open(rwy_outputs *o, const char *opt, const char *path, FILE **f
     return RWY_EXIT_OK;
 }
 
+int rwy_outputs_open_all(rwy_outputs *o, const rwy_output_req *req, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        *req[i].f = NULL;
+        if (!req[i].path && !req[i].stdio_default)
+            continue;
+        int status = rwy_outputs_open(o, req[i].opt, req[i].path, req[i].f);
+        if (status != RWY_EXIT_OK) {
+            rwy_outputs_abort(o);
+            return status;
+        }
+    }
+    return RWY_EXIT_OK;
+}
+
 int rwy_outputs_commit(rwy_outputs *o)
 {
     char err[512];
@@ -230,6 +245,15 @@ void rwy_outputs_abort(rwy_outputs *o)
     for (size_t i = 0; i < o->n; i++)
         rwy_outfile_abort(&o->f[i]);
     o->n = 0;
+}
+
+int rwy_outputs_end(rwy_outputs *o, int rc, const char *err)
+{
+    if (rc == 0)
+        return rwy_outputs_commit(o);
+    rwy_error(o->cmd, "%s", err && err[0] ? err : rwy_strerror(rc));
+    rwy_outputs_abort(o);
+    return RWY_EXIT_FAIL;
 }
 
 int rwy_output_write(const char *cmd, const char *opt, const char *path,

@@ -55,9 +55,22 @@ void rwy_outputs_init(rwy_outputs *o, const char *cmd);
 /* Opens path (NULL or "-": standard output) for option opt; *f gets the
  * stream.  RWY_EXIT_OK, or RWY_EXIT_USAGE. */
 int rwy_outputs_open(rwy_outputs *o, const char *opt, const char *path, FILE **f);
+/* Several at once: each entry's path (NULL: the output is not asked for,
+ * unless stdio_default says it is standard output).  RWY_EXIT_OK, or the
+ * first failure's status with every one opened before it aborted. */
+typedef struct rwy_output_req {
+    const char *opt;
+    const char *path;
+    FILE **f;                /* NULL when not opened */
+    bool stdio_default;
+} rwy_output_req;
+int rwy_outputs_open_all(rwy_outputs *o, const rwy_output_req *req, size_t n);
 /* RWY_EXIT_OK, or RWY_EXIT_FAIL with every file removed. */
 int rwy_outputs_commit(rwy_outputs *o);
 void rwy_outputs_abort(rwy_outputs *o);
+/* The end of a command's work: commits when rc is 0; otherwise prints
+ * err (or what rc names), removes every file and returns RWY_EXIT_FAIL. */
+int rwy_outputs_end(rwy_outputs *o, int rc, const char *err);
 
 /* One file written whole: opens it, fill() writes it (0, or an RWY_E*
  * code with err), commits it.  RWY_EXIT_* as above. */

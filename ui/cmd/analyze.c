@@ -24,6 +24,11 @@ typedef struct analyze_opts {
     uint64_t min_count;
 } analyze_opts;
 
+static const char synopsis[] =
+    "Reads sweep CSVs (rwycap sweep) and writes the tables the figures are\n"
+    "drawn from, as CSV: per mode and P_A, each cell's sample count, mean,\n"
+    "standard deviation and 95% confidence half-width of every metric.";
+
 static const rwy_opt analyze_options[] = {
     { .name = "table", .kind = RWY_OPT_ENUM, RWY_AT(analyze_opts, table),
       .words = table_names,
@@ -33,9 +38,7 @@ static const rwy_opt analyze_options[] = {
     { .name = "validation", .kind = RWY_OPT_FLAG, RWY_AT(analyze_opts, validation),
       .help = "compare an --ideal sweep's binned throughput with the closed "
               "form; prints rms= and max= in aircraft per hour" },
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(analyze_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the table to FILE" },
+    RWY_OPT_OUTPUT(analyze_opts, output, "the table"),
     { .name = "outdir", .kind = RWY_OPT_PATH, RWY_AT(analyze_opts, outdir),
       .arg = "DIR", .io = RWY_IO_FILE_ONLY,
       .help = "write every table into DIR, made if missing (surfaces.csv, "
@@ -234,15 +237,9 @@ out:
 }
 
 const rwy_cmd rwy_cmd_analyze_entry = {
-    .name = "analyze",
+    .name = "analyze", .exec = analyze_exec,
     .summary = "tables from sweeps: surfaces, curves, slopes, validation",
-    .synopsis =
-        "Reads sweep CSVs (rwycap sweep) and writes the tables the figures are\n"
-        "drawn from, as CSV: per mode and P_A, each cell's sample count, mean,\n"
-        "standard deviation and 95% confidence half-width of every metric.",
-    .operands = "SWEEP.csv...", .operands_noun = "sweep CSV",
-    .min_operands = 1, .max_operands = -1,
-    .opts = analyze_options, .n_opts = RWY_NOPTS(analyze_options),
-    .opts_size = sizeof(analyze_opts), .init = analyze_init,
-    .exec = analyze_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(analyze_options, analyze_opts, analyze_init),
+    .operands = "SWEEP.csv...", .operands_noun = "sweep CSV", .min_operands = 1,
+    .max_operands = -1,
 };

@@ -135,16 +135,3 @@ int atc_model_load(const char *cmd, const char *path, atc_model *m)
     }
     return RWY_EXIT_OK;
 }
-
-int atc_tracks_write_found(FILE *f, const atc_tracks *t, atc_geodetic airport)
-{
-    atc_tracks found = { malloc((t->n ? t->n : 1) * sizeof(atc_track)), 0 };
-    if (!found.v)
-        return RWY_ENOMEM;
-    for (size_t i = 0; i < t->n; i++)
-        if (t->v[i].n)
-            found.v[found.n++] = t->v[i];
-    int rc = atc_tracks_write(f, &found, airport);
-    free(found.v);
-    return rc;
-}

@@ -56,8 +56,4 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
  * RWY_EXIT_OK or RWY_EXIT_USAGE. */
 int atc_model_load(const char *cmd, const char *path, atc_model *m);
 
-/* Writes the tracks that have points (a flight without a plan has none);
- * 0, or an RWY_E* code. */
-int atc_tracks_write_found(FILE *f, const atc_tracks *t, atc_geodetic airport);
-
 #endif

@@ -11,10 +11,14 @@ typedef struct demo_opts {
     const char *output;
 } demo_opts;
 
+static const char synopsis[] =
+    "Writes labelled synthetic arrival tracks that imitate human vectoring\n"
+    "onto one southbound runway: a straight-in stream and a downwind stream\n"
+    "whose downwind legs the controller extends to fit the traffic.  The\n"
+    "form is the plain id,time,lat,lon,alt CSV; ids start SI or DW.";
+
 static const rwy_opt demo_options[] = {
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(demo_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the tracks to FILE" },
+    RWY_OPT_OUTPUT(demo_opts, output, "the tracks"),
     { .name = "flights", .kind = RWY_OPT_UINT, RWY_AT(demo_opts, d.flights), .arg = "N",
       .min = 1, .max = 100000, .help = "flights, alternately downwind and straight-in" },
     { .name = "seed", .kind = RWY_OPT_KEY, RWY_AT(demo_opts, d.seed),
@@ -69,14 +73,7 @@ static int demo_exec(const rwy_call *c)
 }
 
 const rwy_cmd rwy_cmd_atc_demo_entry = {
-    .name = "atc demo",
+    .name = "atc demo", .exec = demo_exec,
     .summary = "labelled synthetic arrival tracks of human vectoring (CSV)",
-    .synopsis =
-        "Writes labelled synthetic arrival tracks that imitate human vectoring\n"
-        "onto one southbound runway: a straight-in stream and a downwind stream\n"
-        "whose downwind legs the controller extends to fit the traffic.  The\n"
-        "form is the plain id,time,lat,lon,alt CSV; ids start SI or DW.",
-    .opts = demo_options, .n_opts = RWY_NOPTS(demo_options),
-    .opts_size = sizeof(demo_opts), .init = demo_init,
-    .exec = demo_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(demo_options, demo_opts, demo_init),
 };

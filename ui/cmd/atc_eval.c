@@ -17,13 +17,17 @@ typedef struct eval_opts {
     eval_format format;
 } eval_opts;
 
+static const char synopsis[] =
+    "Plans every demonstrated flight with a learned cost, group by group of\n"
+    "overlapping flights as training does, and reports planner against\n"
+    "demonstration: throughput, immediate-turn fraction and holding distance\n"
+    "of the downwind flights, and the gap between the paths.";
+
 static const rwy_opt eval_options[] = {
     { .name = "model", .short_name = 'm', .kind = RWY_OPT_PATH, RWY_AT(eval_opts, model),
       .arg = "FILE", .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
       .help = "the learned cost, from atc train (required)" },
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(eval_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the report to FILE" },
+    RWY_OPT_OUTPUT(eval_opts, output, "the report"),
     { .name = "format", .kind = RWY_OPT_ENUM, RWY_AT(eval_opts, format),
       .words = RWY_WORDS("text", "csv"), .help = "the report's form" },
     { .name = "plans", .kind = RWY_OPT_PATH, RWY_AT(eval_opts, plans), .arg = "FILE",
@@ -134,20 +138,19 @@ static int eval_exec(const rwy_call *c)
 {
     const eval_opts *o = c->opts;
     rwy_outputs out;
-    FILE *report, *flights = NULL, *plans = NULL;
+    FILE *report, *flights, *plans;
+    const rwy_output_req req[] = {
+        { "-o", o->output, &report, true },
+        { "--per-flight", o->per_flight, &flights, false },
+        { "--plans", o->plans, &plans, false },
+    };
     rwy_outputs_init(&out, c->name);
-    int status = rwy_outputs_open(&out, "-o", o->output, &report);
-    if (status == RWY_EXIT_OK && o->per_flight)
-        status = rwy_outputs_open(&out, "--per-flight", o->per_flight, &flights);
-    if (status == RWY_EXIT_OK && o->plans)
-        status = rwy_outputs_open(&out, "--plans", o->plans, &plans);
     atc_model m;
-    if (status == RWY_EXIT_OK)
-        status = atc_model_load(c->name, o->model, &m);
-    if (status != RWY_EXIT_OK) {
+    int status = rwy_outputs_open_all(&out, req, 3);
+    if (status == RWY_EXIT_OK && (status = atc_model_load(c->name, o->model, &m)) != 0)
         rwy_outputs_abort(&out);
+    if (status != RWY_EXIT_OK)
         return status;
-    }
     char err[512], what[200];
     atc_tracks demos;
     atc_eval e;
@@ -174,26 +177,15 @@ static int eval_exec(const rwy_call *c)
     int rc = 0;
     if (plans) {
         fprintf(plans, "# rwycap atc eval: plans of %s with %s\n", what, o->model);
-        rc = atc_tracks_write_found(plans, &e.plans, o->src.airport);
+        rc = atc_tracks_write(plans, &e.plans, o->src.airport);   /* unplanned: no rows */
+        snprintf(err, sizeof err, "--plans %s: %s", o->plans, rwy_strerror(rc));
     }
     atc_eval_free(&e);
-    if (rc != 0) {
-        rwy_error(c->name, "--plans %s: %s", o->plans, rwy_strerror(rc));
-        rwy_outputs_abort(&out);
-        return RWY_EXIT_FAIL;
-    }
-    return rwy_outputs_commit(&out);
+    return rwy_outputs_end(&out, rc, err);
 }
 
 const rwy_cmd rwy_cmd_atc_eval_entry = {
-    .name = "atc eval",
+    .name = "atc eval", .exec = eval_exec,
     .summary = "the planner against the demonstrations, group by group",
-    .synopsis =
-        "Plans every demonstrated flight with a learned cost, group by group of\n"
-        "overlapping flights as training does, and reports planner against\n"
-        "demonstration: throughput, immediate-turn fraction and holding distance\n"
-        "of the downwind flights, and the gap between the paths.",
-    .opts = eval_options, .n_opts = RWY_NOPTS(eval_options),
-    .opts_size = sizeof(eval_opts), .init = eval_init,
-    .exec = eval_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(eval_options, eval_opts, eval_init),
 };

@@ -106,13 +106,19 @@ static void format_seconds(const void *field, char *buf, size_t n)
 _Static_assert(ATC_LINK_BERNOULLI == 0 && ATC_LINK_MARKOV == 1,
                "the link words follow the enum");
 
+static const char synopsis[] =
+    "The paper's second case study: copies of one straight-in and one downwind\n"
+    "reference trajectory enter over a window, N_SI and N_DW of them, and are\n"
+    "planned one advisory each through a link up with probability P_A.  Writes\n"
+    "a sweep CSV over (N_SI, N_DW, P_A) that rwycap analyze and rwycap render\n"
+    "contours read: throughput, immediate-turn fraction and mean downwind\n"
+    "holding distance [km].";
+
 static const rwy_opt sweep_options[] = {
     { .name = "model", .short_name = 'm', .kind = RWY_OPT_PATH, RWY_AT(sweep_opts, model),
       .arg = "FILE", .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
       .help = "the learned cost, from atc train (required)" },
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(sweep_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the CSV to FILE" },
+    RWY_OPT_OUTPUT(sweep_opts, output, "the CSV"),
     { .name = "per-flight", .kind = RWY_OPT_PATH, RWY_AT(sweep_opts, per_flight),
       .arg = "FILE", .io = RWY_IO_OUT, .help = "also write one CSV row per flight of every row" },
     { .name = "flown", .kind = RWY_OPT_PATH, RWY_AT(sweep_opts, flown), .arg = "FILE",
@@ -302,20 +308,19 @@ static int sweep_exec(const rwy_call *c)
     if (status != RWY_EXIT_OK)
         return status;
     rwy_outputs out;
-    FILE *rows, *flights = NULL, *flown = NULL;
+    FILE *rows, *flights, *flown;
+    const rwy_output_req req[] = {
+        { "-o", o->output, &rows, true },
+        { "--per-flight", o->per_flight, &flights, false },
+        { "--flown", o->flown, &flown, false },
+    };
     rwy_outputs_init(&out, c->name);
-    status = rwy_outputs_open(&out, "-o", o->output, &rows);
-    if (status == RWY_EXIT_OK && o->per_flight)
-        status = rwy_outputs_open(&out, "--per-flight", o->per_flight, &flights);
-    if (status == RWY_EXIT_OK && o->flown)
-        status = rwy_outputs_open(&out, "--flown", o->flown, &flown);
     atc_model m;
-    if (status == RWY_EXIT_OK)
-        status = atc_model_load(c->name, o->model, &m);
-    if (status != RWY_EXIT_OK) {
+    status = rwy_outputs_open_all(&out, req, 3);
+    if (status == RWY_EXIT_OK && (status = atc_model_load(c->name, o->model, &m)) != 0)
         rwy_outputs_abort(&out);
+    if (status != RWY_EXIT_OK)
         return status;
-    }
     atc_tracks tracks = { 0 };
     atc_lattice *L = malloc(sizeof *L);
     atc_study st = {
@@ -350,16 +355,7 @@ static int sweep_exec(const rwy_call *c)
 }
 
 const rwy_cmd rwy_cmd_atc_sweep_entry = {
-    .name = "atc sweep",
+    .name = "atc sweep", .exec = sweep_exec,
     .summary = "the case study: augmented traffic over counts and P_A (sweep CSV)",
-    .synopsis =
-        "The paper's second case study: copies of one straight-in and one downwind\n"
-        "reference trajectory enter over a window, N_SI and N_DW of them, and are\n"
-        "planned one advisory each through a link up with probability P_A.  Writes\n"
-        "a sweep CSV over (N_SI, N_DW, P_A) that rwycap analyze and rwycap render\n"
-        "contours read: throughput, immediate-turn fraction and mean downwind\n"
-        "holding distance [km].",
-    .opts = sweep_options, .n_opts = RWY_NOPTS(sweep_options),
-    .opts_size = sizeof(sweep_opts), .init = sweep_init,
-    .exec = sweep_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(sweep_options, sweep_opts, sweep_init),
 };

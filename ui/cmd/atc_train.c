@@ -15,10 +15,17 @@ typedef struct train_opts {
     bool quiet;
 } train_opts;
 
+static const char synopsis[] =
+    "Learns the planner's cost from demonstrations of human vectoring:\n"
+    "route weights over a grid of position, height and heading, and the\n"
+    "spacing thresholds, by maximum-entropy inverse reinforcement learning\n"
+    "(Tolstaya et al. 2019).  Each epoch plans every flight with the current\n"
+    "cost against the plans of the flights before it, and steps the weights\n"
+    "towards the demonstration.  The model written is the mean of the\n"
+    "epochs' weights.";
+
 static const rwy_opt train_options[] = {
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(train_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the model to FILE" },
+    RWY_OPT_OUTPUT(train_opts, output, "the model"),
     { .name = "tracks", .kind = RWY_OPT_PATH, RWY_AT(train_opts, src.tracks),
       .arg = "FILE", .io = RWY_IO_IN, .def = "synthetic ones",
       .help = "demonstrations: arrival tracks, OpenSky state vectors or plain "
@@ -126,26 +133,11 @@ static int train_exec(const rwy_call *c)
     }
     atc_model_free(&m);
     atc_tracks_free(&demos);
-    if (rc != 0) {
-        rwy_error(c->name, "%s", err);
-        rwy_outputs_abort(&out);
-        return RWY_EXIT_FAIL;
-    }
-    return rwy_outputs_commit(&out);
+    return rwy_outputs_end(&out, rc, err);
 }
 
 const rwy_cmd rwy_cmd_atc_train_entry = {
-    .name = "atc train",
+    .name = "atc train", .exec = train_exec,
     .summary = "learn the planner's cost from demonstrations (model file)",
-    .synopsis =
-        "Learns the planner's cost from demonstrations of human vectoring:\n"
-        "route weights over a grid of position, height and heading, and the\n"
-        "spacing thresholds, by maximum-entropy inverse reinforcement learning\n"
-        "(Tolstaya et al. 2019).  Each epoch plans every flight with the current\n"
-        "cost against the plans of the flights before it, and steps the weights\n"
-        "towards the demonstration.  The model written is the mean of the\n"
-        "epochs' weights.",
-    .opts = train_options, .n_opts = RWY_NOPTS(train_options),
-    .opts_size = sizeof(train_opts), .init = train_init,
-    .exec = train_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(train_options, train_opts, train_init),
 };

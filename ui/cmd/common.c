@@ -1,4 +1,4 @@
-/* common.c: option values several commands share. */
+/* common.c: options several commands share. */
 #include "common.h"
 
 #include <stdio.h>
@@ -7,7 +7,7 @@
 #include "../../src/params.h"
 #include "../cli/opt.h"
 
-int rwy_opt_parse_grid(void *field, const char *arg, char *err, size_t errlen)
+static int parse_grid(void *field, const char *arg, char *err, size_t errlen)
 {
     double g[3];
     size_t k;
@@ -21,7 +21,7 @@ int rwy_opt_parse_grid(void *field, const char *arg, char *err, size_t errlen)
     return 0;
 }
 
-void rwy_opt_format_grid(const void *field, char *buf, size_t n)
+static void format_grid(const void *field, char *buf, size_t n)
 {
     double g[3];
     char a[3][32];
@@ -30,3 +30,13 @@ void rwy_opt_format_grid(const void *field, char *buf, size_t n)
         rwy_format_double(g[i], a[i], sizeof a[i]);
     snprintf(buf, n, "%s,%s,%s", a[0], a[1], a[2]);
 }
+
+static const rwy_opt grid_opts[] = {
+    { .name = "grid-si", .kind = RWY_OPT_CUSTOM, RWY_AT(rwy_beta_grid, si),
+      .arg = "LO,HI,STEP", .parse = parse_grid, .format = format_grid,
+      .help = "the grid's beta_SI values per hour" },
+    { .name = "grid-dw", .kind = RWY_OPT_CUSTOM, RWY_AT(rwy_beta_grid, dw),
+      .arg = "LO,HI,STEP", .parse = parse_grid, .format = format_grid,
+      .help = "the grid's beta_DW values per hour" },
+};
+const rwy_opt_group rwy_beta_grid_group = { grid_opts, RWY_NOPTS(grid_opts) };

@@ -1,13 +1,19 @@
-/* common.h: option values that several commands read alike and that
- * plain data cannot describe (RWY_OPT_CUSTOM parsers and their default
- * formatters), and the atc commands' shared pieces (atc.c). */
+/* common.h: options several commands share, as groups (the atc
+ * commands' are in atc.h). */
 #ifndef RWY_CMD_COMMON_H
 #define RWY_CMD_COMMON_H
 
 #include <stddef.h>
 
-/* A grid "LO,HI,STEP" with 0 < LO <= HI and STEP > 0, into double[3]. */
-int rwy_opt_parse_grid(void *field, const char *arg, char *err, size_t errlen);
-void rwy_opt_format_grid(const void *field, char *buf, size_t n);
+#include "../cli/opt.h"
+
+/* A grid in (beta_SI, beta_DW), per hour, as LO, HI, STEP each:
+ * --grid-si and --grid-dw (rwy_beta_grid_group), each "LO,HI,STEP" with
+ * 0 < LO <= HI and STEP > 0. */
+typedef struct rwy_beta_grid {
+    double si[3], dw[3];
+} rwy_beta_grid;
+
+extern const rwy_opt_group rwy_beta_grid_group;
 
 #endif

@@ -35,6 +35,9 @@ static int parse_levels(void *field, const char *a, char *err, size_t n)
     return 0;
 }
 
+static const char synopsis[] =
+    "Draws a figure of the paper with Cairo and Pango: PNG, PDF or SVG.";
+
 static const rwy_opt render_options[] = {
     { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
       RWY_AT(render_opts, output), .arg = "FILE", .io = RWY_IO_OUT,
@@ -180,14 +183,10 @@ static int render_exec(const rwy_call *c)
 }
 
 const rwy_cmd rwy_cmd_render_entry = {
-    .name = "render",
+    .name = "render", .exec = render_exec,
     .summary = "the paper's figures as PNG, PDF or SVG (Cairo, Pango)",
-    .synopsis = "Draws a figure of the paper with Cairo and Pango: PNG, PDF or SVG.",
-    .synopsis_more = list_figures,
-    .operands = "FIGURE", .operands_noun = "figure", .min_operands = 1,
-    .max_operands = 1,
-    .opts = render_options, .n_opts = RWY_NOPTS(render_options),
-    .opts_size = sizeof(render_opts), .init = render_init,
-    .scenario = true, .excluded = render_excluded,
-    .exec = render_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(render_options, render_opts, render_init),
+    .synopsis_more = list_figures, .operands = "FIGURE", .operands_noun = "figure",
+    .min_operands = 1, .max_operands = 1, .scenario = true,
+    .excluded = render_excluded,
 };

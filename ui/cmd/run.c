@@ -17,10 +17,13 @@ typedef struct run_opts {
 _Static_assert(RWY_FMT_TEXT == 0 && RWY_FMT_JSON == 1 && RWY_FMT_CSV == 2,
                "the format words follow the enum");
 
+static const char synopsis[] =
+    "Runs independent replications of the merging model at one operating\n"
+    "point and reports throughput, immediate-turn fraction and mean holding\n"
+    "time: mean, standard deviation and 95% confidence half-width.";
+
 static const rwy_opt run_options[] = {
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(run_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the report to FILE" },
+    RWY_OPT_OUTPUT(run_opts, output, "the report"),
     { .name = "format", .kind = RWY_OPT_ENUM, RWY_AT(run_opts, format),
       .words = RWY_WORDS("text", "json", "csv"), .help = "report format" },
     { .name = "trace", .kind = RWY_OPT_PATH, RWY_AT(run_opts, trace), .arg = "FILE",
@@ -59,15 +62,15 @@ static int run_exec(const rwy_call *c)
     const run_opts *o = c->opts;
     const rwy_setup *s = c->s;
     rwy_outputs out;
-    FILE *report, *trace = NULL;
+    FILE *report, *trace;
+    const rwy_output_req req[] = {
+        { "-o", o->output, &report, true },
+        { "--trace", o->trace, &trace, false },
+    };
     rwy_outputs_init(&out, c->name);
-    int status = rwy_outputs_open(&out, "-o", o->output, &report);
-    if (status == RWY_EXIT_OK && o->trace)
-        status = rwy_outputs_open(&out, "--trace", o->trace, &trace);
-    if (status != RWY_EXIT_OK) {
-        rwy_outputs_abort(&out);
+    int status = rwy_outputs_open_all(&out, req, 2);
+    if (status != RWY_EXIT_OK)
         return status;
-    }
     char err[512];
     rwy_batch b;
     rwy_metrics *m = calloc(s->reps, sizeof *m);
@@ -86,24 +89,12 @@ static int run_exec(const rwy_call *c)
         snprintf(err, sizeof err, "%s: write error",
                  o->output ? o->output : "standard output");
     free(m);
-    if (rc != RWY_OK) {
-        rwy_error(c->name, "%s", err);
-        rwy_outputs_abort(&out);
-        return RWY_EXIT_FAIL;
-    }
-    return rwy_outputs_commit(&out);
+    return rwy_outputs_end(&out, rc, err);
 }
 
 const rwy_cmd rwy_cmd_run_entry = {
-    .name = "run",
-    .summary = "replications at one operating point: throughput, immediate turns, "
-               "holding",
-    .synopsis =
-        "Runs independent replications of the merging model at one operating\n"
-        "point and reports throughput, immediate-turn fraction and mean holding\n"
-        "time: mean, standard deviation and 95% confidence half-width.",
-    .opts = run_options, .n_opts = RWY_NOPTS(run_options),
-    .opts_size = sizeof(run_opts), .init = run_init,
+    .name = "run", .exec = run_exec,
+    .summary = "replications at one operating point: throughput, immediate turns, holding",
+    .synopsis = synopsis, RWY_CMD_OPTIONS(run_options, run_opts, run_init),
     .scenario = true,
-    .exec = run_exec,
 };

@@ -29,7 +29,8 @@ typedef struct mode_list {
 
 typedef struct sweep_opts {
     rwy_design d;
-    double lambda_range[2], grid_si[3], grid_dw[3];
+    double lambda_range[2];
+    rwy_beta_grid grid;
     mode_list modes;
     const char *output;
     bool resume, quiet;
@@ -98,6 +99,11 @@ static void format_modes(const void *field, char *buf, size_t n)
              m->n > 1 ? rwy_mode_name(m->v[1]) : "");
 }
 
+static const char synopsis[] =
+    "Runs the merging model over many operating points: every sample (or grid\n"
+    "node) and replication under every mode and P_A, with common random\n"
+    "numbers, one CSV row each.  A commented header records the settings.";
+
 static const rwy_opt sweep_options[] = {
     { .name = "design", .kind = RWY_OPT_ENUM, RWY_AT(sweep_opts, d.kind),
       .words = RWY_WORDS("loguniform", "grid"),
@@ -108,19 +114,12 @@ static const rwy_opt sweep_options[] = {
     { .name = "lambda-range", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, lambda_range),
       .arg = "LO,HI", .parse = parse_lambda_range, .format = format_lambda_range,
       .help = "log-uniform: range of both Lambdas per hour" },
-    { .name = "grid-si", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, grid_si),
-      .arg = "LO,HI,STEP", .parse = rwy_opt_parse_grid, .format = rwy_opt_format_grid,
-      .help = "grid: beta_SI values per hour" },
-    { .name = "grid-dw", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, grid_dw),
-      .arg = "LO,HI,STEP", .parse = rwy_opt_parse_grid, .format = rwy_opt_format_grid,
-      .help = "grid: beta_DW values per hour" },
+    { .kind = RWY_OPT_GROUP, .group = &rwy_beta_grid_group, RWY_AT(sweep_opts, grid) },
     { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(sweep_opts, d.pa, d.n_pa),
       .arg = "LIST", .key = "pa", .help = "link availabilities, each in (0, 1]" },
     { .name = "modes", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, modes), .arg = "LIST",
       .parse = parse_modes, .format = format_modes, .help = "voice, datalink or both" },
-    { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
-      RWY_AT(sweep_opts, output), .arg = "FILE", .io = RWY_IO_OUT | RWY_IO_STDIO_DEFAULT,
-      .help = "write the CSV to FILE" },
+    RWY_OPT_OUTPUT(sweep_opts, output, "the CSV"),
     { .name = "resume", .kind = RWY_OPT_FLAG, RWY_AT(sweep_opts, resume),
       .help = "continue the partial FILE of an interrupted sweep with the same "
               "settings" },
@@ -142,8 +141,8 @@ static void sweep_init(void *opts, rwy_setup *s)
     rwy_design_default(&o->d);
     o->lambda_range[0] = o->d.lambda_lo;
     o->lambda_range[1] = o->d.lambda_hi;
-    memcpy(o->grid_si, (double[3]){ o->d.si_lo, o->d.si_hi, o->d.si_step }, sizeof o->grid_si);
-    memcpy(o->grid_dw, (double[3]){ o->d.dw_lo, o->d.dw_hi, o->d.dw_step }, sizeof o->grid_dw);
+    o->grid = (rwy_beta_grid){ { o->d.si_lo, o->d.si_hi, o->d.si_step },
+                               { o->d.dw_lo, o->d.dw_hi, o->d.dw_step } };
     o->modes.n = o->d.n_modes;
     memcpy(o->modes.v, o->d.modes, sizeof o->modes.v);
     o->threads = rwy_online_cpus();
@@ -463,8 +462,8 @@ static int resolve(const rwy_call *c, sweep_opts *o)
     rwy_design *d = &o->d;
     d->lambda_lo = o->lambda_range[0];
     d->lambda_hi = o->lambda_range[1];
-    d->si_lo = o->grid_si[0], d->si_hi = o->grid_si[1], d->si_step = o->grid_si[2];
-    d->dw_lo = o->grid_dw[0], d->dw_hi = o->grid_dw[1], d->dw_step = o->grid_dw[2];
+    d->si_lo = o->grid.si[0], d->si_hi = o->grid.si[1], d->si_step = o->grid.si[2];
+    d->dw_lo = o->grid.dw[0], d->dw_hi = o->grid.dw[1], d->dw_step = o->grid.dw[2];
     d->n_modes = o->modes.n;
     memcpy(d->modes, o->modes.v, sizeof d->modes);
     bool pa_given = rwy_parsed_given(c->parsed, "pa");
@@ -597,14 +596,8 @@ done:
 }
 
 const rwy_cmd rwy_cmd_sweep_entry = {
-    .name = "sweep",
+    .name = "sweep", .exec = sweep_exec,
     .summary = "Monte Carlo sweep over arrival rates, modes and P_A, to CSV",
-    .synopsis =
-        "Runs the merging model over many operating points: every sample (or grid\n"
-        "node) and replication under every mode and P_A, with common random\n"
-        "numbers, one CSV row each.  A commented header records the settings.",
-    .opts = sweep_options, .n_opts = RWY_NOPTS(sweep_options),
-    .opts_size = sizeof(sweep_opts), .init = sweep_init,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(sweep_options, sweep_opts, sweep_init),
     .scenario = true, .excluded = sweep_excluded, .mpi = true,
-    .exec = sweep_exec,
 };

@@ -25,6 +25,11 @@ static void format_size(const void *field, char *buf, size_t n)
     snprintf(buf, n, "%dx%d", sz->cols, sz->rows);
 }
 
+static const char synopsis[] =
+    "The live view: the merging simulation runs in front of you while you\n"
+    "turn the paper's knobs (arrival rates, P_A, tau_msg, eta, latency) and\n"
+    "watch capacity respond.";
+
 static const rwy_opt tui_options[] = {
     { .name = "speed", .kind = RWY_OPT_REAL, RWY_AT(tui_opts, speed), .arg = "X",
       .range = { 0.1, 10000 }, .unit = "x real time",
@@ -77,15 +82,8 @@ static int tui_exec(const rwy_call *c)
 }
 
 const rwy_cmd rwy_cmd_tui_entry = {
-    .name = "tui",
+    .name = "tui", .exec = tui_exec,
     .summary = "the live view: turn the knobs while the simulation runs",
-    .synopsis =
-        "The live view: the merging simulation runs in front of you while you\n"
-        "turn the paper's knobs (arrival rates, P_A, tau_msg, eta, latency) and\n"
-        "watch capacity respond.",
-    .synopsis_more = list_keys,
-    .opts = tui_options, .n_opts = RWY_NOPTS(tui_options),
-    .opts_size = sizeof(tui_opts), .init = tui_init,
-    .scenario = true, .excluded = tui_excluded,
-    .exec = tui_exec,
+    .synopsis = synopsis, RWY_CMD_OPTIONS(tui_options, tui_opts, tui_init),
+    .synopsis_more = list_keys, .scenario = true, .excluded = tui_excluded,
 };
