@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "params.h"
 
@@ -12,8 +13,14 @@ int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen)
 {
     *r = (rwy_csv){ .path = path };
     r->f = fopen(path, "r");
-    if (!r->f) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+    struct stat st;
+    /* a directory opens, and reading it fails with nothing clearer */
+    int why = !r->f ? errno : fstat(fileno(r->f), &st) == 0 && S_ISDIR(st.st_mode) ? EISDIR : 0;
+    if (why) {
+        if (r->f)
+            fclose(r->f);
+        r->f = NULL;
+        snprintf(err, errlen, "%s: %s", path, strerror(why));
         return RWY_EINPUT;
     }
     return 0;

@@ -110,11 +110,45 @@ expect_bad "$tmp/v.ini:4: lambda-si: -2 is out of range" --config "$tmp/v.ini"
 printf '# ok\npa = 0.5\nthis line has no equals sign\n' > "$tmp/m.ini"
 expect_bad "$tmp/m.ini:3: malformed line" --config "$tmp/m.ini"
 printf '[traffic]\npa = 0.5\n' > "$tmp/s2.ini"
-expect_bad "$tmp/s2.ini:2: \[traffic\]: unknown section" --config "$tmp/s2.ini"
+expect_bad "$tmp/s2.ini:1: \[traffic\]: unknown section" --config "$tmp/s2.ini"
 printf 'tau_min = 6\ntau_max = 5\n' > "$tmp/r.ini"
 expect_bad "$tmp/r.ini:2: tau_max: tau-max 5 is below tau-min 6" --config "$tmp/r.ini"
 expect_bad "\-o $tmp/nodir/x.json: No such file or directory" -o "$tmp/nodir/x.json"
 expect_bad "\-\-trace $tmp/nodir/t.csv: No such file or directory" --trace "$tmp/nodir/t.csv"
+
+expect_bad "\-\-ideal: takes no value" --ideal=yes
+expect_bad "\-\-lambda: ambiguous; could be \-\-lambda-si, \-\-lambda-dw" --lambda 3
+expect_bad "\-\-seed: ' -1' is not an integer" --seed " -1"
+mkdir -p "$tmp/adir"
+expect_bad "\-o $tmp/adir: is a directory" -o "$tmp/adir"
+expect_bad "\-\-trace $tmp/adir: is a directory" --trace "$tmp/adir"
+expect_bad "\-\-output $tmp/out.json: also given to \-\-trace" --trace "$tmp/out.json"
+printf 'pa = 0.5\n' > "$tmp/in.ini"
+cp "$tmp/in.ini" "$tmp/in0.ini"
+"$RWYCAP" run --reps 2 --config "$tmp/in.ini" -o "$tmp/in.ini" 2> "$tmp/err"; st=$?
+check "a scenario file is an input: -o onto it exits 2 ($st)" test "$st" -eq 2
+check "and leaves it as it was" cmp -s "$tmp/in.ini" "$tmp/in0.ini"
+check "and says so" grep -q "an output must not replace an input" "$tmp/err"
+
+# ---- scenario files, hostile and friendly ------------------------------------------
+printf '[scenario]\npa = 0.7 # a comment after the value\n  lambda_dw = 20\n' > "$tmp/c1.ini"
+check "comments after a value, indented keys" sh -c "'$RWYCAP' run --reps 2 --config '$tmp/c1.ini' --format json | jq -e '.params.pa == 0.7 and .params.lambda_dw == 20' >/dev/null"
+printf 'pa = 0.5\n  0.6\n' > "$tmp/c2.ini"
+expect_bad "$tmp/c2.ini:2: malformed line" --config "$tmp/c2.ini"
+printf 'pa = 0.5\0junk\n' > "$tmp/c3.ini"
+expect_bad "$tmp/c3.ini:1: a NUL byte" --config "$tmp/c3.ini"
+expect_bad "/dev/zero:1: a NUL byte" --config /dev/zero
+printf '# %0300d\npa = 0.5\nfoo = 1\n' 0 > "$tmp/c4.ini"
+expect_bad "$tmp/c4.ini:3: foo: unknown key" --config "$tmp/c4.ini"
+printf 'pa = 0.5\n[other]\n' > "$tmp/c5.ini"
+expect_bad "$tmp/c5.ini:2: \[other\]: unknown section" --config "$tmp/c5.ini"
+expect_bad "\-\-config $tmp/adir: Is a directory" --config "$tmp/adir"
+# the command line wins over the file where two keys exclude each other
+printf 'beta_si = 30\nideal = false\npa = 0.6\n' > "$tmp/c6.ini"
+check "--lambda-si over the file's beta_si" sh -c "'$RWYCAP' run --reps 2 --config '$tmp/c6.ini' --lambda-si 30 --format json | jq -e '.params.lambda_si == 30' >/dev/null"
+check "--ideal over the file's pa" sh -c "'$RWYCAP' run --reps 2 --config '$tmp/c6.ini' --ideal --format json | jq -e '.params.pa == 1 and .params.ideal' >/dev/null"
+printf 'ideal = true\n' > "$tmp/c7.ini"
+expect_bad "\-\-pa: conflicts with $tmp/c7.ini:1: ideal" --config "$tmp/c7.ini" --pa 0.5
 
 # ---- nothing half-written when interrupted ----------------------------------------------
 # A background job of a script starts with SIGINT ignored; env gives it
@@ -132,10 +166,21 @@ for sig in INT TERM; do
     check "SIG$sig leaves no temporary" sh -c "! ls '$tmp'/.int.json.* >/dev/null 2>&1"
 done
 
+# a closed pipe (SIGPIPE) leaves no temporary either
+"$RWYCAP" run --reps 2 --trace "$tmp/pipe.csv" | true
+check "SIGPIPE leaves no temporary" sh -c "! ls '$tmp'/.pipe.csv.* >/dev/null 2>&1"
+
 # ---- the program ---------------------------------------------------------------------------
 check "run --help" sh -c "'$RWYCAP' run --help | grep -q -- '--lambda-si'"
-"$RWYCAP" > /dev/null 2>&1; st=$?
-check "no command: exit 2 ($st)" test "$st" -eq 2
+"$RWYCAP" > /dev/null 2> "$tmp/err"; st=$?
+check "no command: exit 2 ($st), one line" test "$st" -eq 2 -a "$(wc -l < "$tmp/err")" -eq 1
+for args in "help run extra" "--version x" "help frobnicate" "help atc sweep x"; do
+    "$RWYCAP" $args > /dev/null 2> "$tmp/err"; st=$?
+    check "rwycap $args: exit 2 ($st), one line" test "$st" -eq 2 -a "$(wc -l < "$tmp/err")" -eq 1
+done
+check "rwycap help atc sweep is atc sweep's help" sh -c "'$RWYCAP' help atc sweep | head -1 | grep -q '^usage: rwycap atc sweep '"
+"$RWYCAP" run --help > /dev/full 2> /dev/null; st=$?
+check "help to a full disk: exit 1 ($st)" test "$st" -eq 1
 "$RWYCAP" frobnicate > /dev/null 2>&1; st=$?
 check "unknown command: exit 2 ($st)" test "$st" -eq 2
 check "--version" sh -c "'$RWYCAP' --version | grep -q '^rwycap '"

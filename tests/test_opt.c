@@ -118,6 +118,7 @@ static const kind_case kind_cases[] = {
     /* the model's own range and message, whoever takes the key */
     { "pa", "0", "0 is out of range; allowed (0, 1]" },
     { "pas", "1,0", "0 is out of range; allowed (0, 1]" },
+    { "pas", "1.0000001", "1.0000001 is out of range; allowed (0, 1]" },
     { "seed", "-1", "'-1' is not an integer in [0, 18446744073709551615]" },
     { "out2", "-", "'-': needs a file, not standard output" },
     { "in", "", "'': an empty file name" },

@@ -57,6 +57,7 @@ bad() { pat=$1; shift
 bad "needs a terminal" --seed 3
 bad "\-\-speed: '0' is out of range" --speed 0 --frames 1
 bad "\-\-size: '5x5' is not COLSxROWS" --size 5x5 --frames 1
+bad "\-\-keys: '{Up}' names no key" --keys "{Up}" --frames 1
 bad "\-\-keys and \-\-dump go with \-\-frames" --keys q
 bad "\-\-horizon: unknown option" --horizon 10 --frames 1
 bad "\-\-pa: 2 is out of range" --pa 2 --frames 1

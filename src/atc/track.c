@@ -156,7 +156,7 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
                 rc = RWY_EINPUT;
                 break;
             }
-            report_skip(rep, "%s:%ld: %s; skipped", path, r.lineno, why);
+            report_skip(rep, "%s:%ld: %s", path, r.lineno, why);
             continue;
         }
         snprintf(x.id, sizeof x.id, "%s", r.fld[c_id]);

@@ -30,6 +30,18 @@ void rwy_cmd_help(FILE *f, const rwy_cmd *cmd, const void *opts, const rwy_setup
                "input.\nSee rwycap(1).\n");
 }
 
+/* Help written to standard output: RWY_EXIT_OK, or RWY_EXIT_FAIL when it
+ * could not be (a full disk, a closed pipe). */
+static int stdout_status(const char *who)
+{
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "rwycap%s%s: standard output: write error\n", who ? " " : "",
+                who ? who : "");
+        return RWY_EXIT_FAIL;
+    }
+    return RWY_EXIT_OK;
+}
+
 /* ---- one command -------------------------------------------------------------- */
 
 static int check_operands(const rwy_cmd *cmd, int n, char **ops)
@@ -124,9 +136,11 @@ int rwy_cmd_run(const rwy_cmd *cmd, int argc, char **argv)
     status = rwy_opt_parse(argc, argv, sets, n_sets, &hooks, parsed);
     argv[0] = argv0;
     if (status == RWY_EXIT_HELP) {
-        if (c.rank == 0)
-            rwy_cmd_help(stdout, cmd, opts, s);
         status = RWY_EXIT_OK;
+        if (c.rank == 0) {
+            rwy_cmd_help(stdout, cmd, opts, s);
+            status = stdout_status(cmd->name);
+        }
         goto out;
     }
     if (status != RWY_EXIT_OK)
@@ -224,8 +238,9 @@ static void usage(FILE *f, const rwy_cmd *const *t, size_t n, const rwy_cmd *gro
                     t[i]->summary);
     }
     if (!group)
-        fprintf(f, "\n'rwycap COMMAND --help' describes a command; rwycap(1) all "
-                   "of them.\n  --version  print the version\n");
+        fprintf(f, "\n'rwycap COMMAND --help' (or 'rwycap help COMMAND') describes a "
+                   "command;\nrwycap(1) all of them.  On a terminal, rwycap alone opens "
+                   "the live view.\n  --version  print the version\n");
 }
 
 /* Runs a group's member, argv[0] the group's name. */
@@ -233,12 +248,12 @@ static int run_group(const rwy_cmd *const *t, size_t n, const rwy_cmd *g, int ar
                      char **argv)
 {
     if (argc < 2) {
-        usage(stderr, t, n, g);
+        rwy_error(g->name, "a command is needed; see 'rwycap %s --help'", g->name);
         return RWY_EXIT_USAGE;
     }
     if (is_help(argv[1])) {
         usage(stdout, t, n, g);
-        return RWY_EXIT_OK;
+        return stdout_status(g->name);
     }
     const rwy_cmd *c = find(t, n, g->name, argv[1]);
     if (!c) {
@@ -249,36 +264,50 @@ static int run_group(const rwy_cmd *const *t, size_t n, const rwy_cmd *g, int ar
     return rwy_cmd_run(c, argc - 1, argv + 1);
 }
 
+/* "rwycap help [CMD [SUB]]": CMD's (or SUB's) help, else the list. */
+static int help_of(const rwy_cmd *const *t, size_t n, int argc, char **argv)
+{
+    const rwy_cmd *c = argc > 2 ? find(t, n, NULL, argv[2]) : NULL;
+    if (argc > 2 && !c && strcmp(argv[2], "help") != 0) {
+        fprintf(stderr, "rwycap: '%s' is not a command; see 'rwycap --help'\n", argv[2]);
+        return RWY_EXIT_USAGE;
+    }
+    int extra = c && !c->exec ? 4 : 3;   /* a group names a member */
+    if (argc > extra) {
+        fprintf(stderr, "rwycap: help '%s': unexpected argument\n", argv[extra]);
+        return RWY_EXIT_USAGE;
+    }
+    if (!c) {
+        usage(stdout, t, n, NULL);
+        return stdout_status(NULL);
+    }
+    char *av[] = { argv[2], argc > 3 ? argv[3] : (char *)"--help",
+                   argc > 3 ? (char *)"--help" : NULL, NULL };
+    return c->exec ? rwy_cmd_run(c, 2, av) : run_group(t, n, c, argc > 3 ? 3 : 2, av);
+}
+
 int rwy_cmd_main(const rwy_cmd *const *t, size_t n, int argc, char **argv)
 {
     if (argc < 2) {
-        usage(stderr, t, n, NULL);
+        fprintf(stderr, "rwycap: a command is needed; see 'rwycap --help'\n");
         return RWY_EXIT_USAGE;
     }
     const char *name = argv[1];
-    if (strcmp(name, "--version") == 0) {
+    bool version = strcmp(name, "--version") == 0;
+    if ((version || is_help(name)) && argc > 2) {
+        fprintf(stderr, "rwycap: %s: takes nothing after it\n", name);
+        return RWY_EXIT_USAGE;
+    }
+    if (version) {
         printf("rwycap %s\n", PACKAGE_VERSION);
-        return RWY_EXIT_OK;
+        return stdout_status(NULL);
     }
     if (is_help(name)) {
         usage(stdout, t, n, NULL);
-        return RWY_EXIT_OK;
+        return stdout_status(NULL);
     }
-    /* "help CMD [SUB]" is "CMD [SUB] --help" */
-    char *av[5];
-    if (strcmp(name, "help") == 0) {
-        if (argc == 2 || argc > 4) {
-            usage(stdout, t, n, NULL);
-            return RWY_EXIT_OK;
-        }
-        av[0] = argv[0];
-        av[1] = argv[2];
-        av[2] = argc == 4 ? argv[3] : (char *)"--help";
-        av[3] = argc == 4 ? (char *)"--help" : NULL;
-        av[4] = NULL;
-        argv = av;
-        name = argv[1];
-    }
+    if (strcmp(name, "help") == 0)
+        return help_of(t, n, argc, argv);
     const rwy_cmd *c = find(t, n, NULL, name);
     if (!c) {
         fprintf(stderr, "rwycap: '%s' is not a command; see 'rwycap --help'\n", name);
@@ -291,49 +320,73 @@ int rwy_cmd_main(const rwy_cmd *const *t, size_t n, int argc, char **argv)
 
 /* ---- the command line as a record -------------------------------------------------- */
 
-static bool takes_arg(const rwy_cmd *cmd, const char *name)
+/* The command's own option called exactly name, or NULL. */
+static const rwy_opt *own_option(const rwy_cmd *cmd, const char *name, size_t len)
 {
     for (size_t i = 0; i < cmd->n_opts; i++)
-        if (cmd->opts[i].name && strcmp(cmd->opts[i].name, name) == 0)
-            return cmd->opts[i].kind != RWY_OPT_FLAG;
+        if (cmd->opts[i].name && strlen(cmd->opts[i].name) == len &&
+            strncmp(cmd->opts[i].name, name, len) == 0)
+            return &cmd->opts[i];
+    return NULL;
+}
+
+/* Whether a (an argument "--name" or "--name=...", getopt's abbreviations
+ * included) is an option in skip; *with_arg says its value follows. */
+static bool skipped_option(const rwy_cmd *cmd, const char *a, const char *const *skip,
+                           bool *with_arg)
+{
+    if (strncmp(a, "--", 2) != 0 || !a[2])
+        return false;
+    const char *name = a + 2;
+    size_t len = strcspn(name, "=");
+    for (const char *const *s = skip; s && *s; s++) {
+        /* an abbreviation, unless it is another option's whole name */
+        if (strncmp(*s, name, len) != 0 || (strlen(*s) != len && own_option(cmd, name, len)))
+            continue;
+        const rwy_opt *o = own_option(cmd, *s, strlen(*s));
+        *with_arg = name[len] != '=' && o && o->kind != RWY_OPT_FLAG;
+        return true;
+    }
     return false;
+}
+
+/* a as a shell word: as it is, in single quotes, or as $'...' when it
+ * holds control characters (a newline would break the comment line). */
+static void write_word(FILE *f, const char *a)
+{
+    bool plain = *a != '\0', control = false;
+    for (const unsigned char *p = (const unsigned char *)a; *p; p++) {
+        plain &= strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                        "0123456789_./,:=+-@%", *p) != NULL;
+        control |= *p < 0x20 || *p == 0x7f;
+    }
+    if (plain) {
+        fprintf(f, " %s", a);
+        return;
+    }
+    fputs(control ? " $'" : " '", f);
+    for (const unsigned char *p = (const unsigned char *)a; *p; p++)
+        if (*p == '\'')
+            fputs(control ? "\\'" : "'\\''", f);
+        else if (control && *p == '\\')
+            fputs("\\\\", f);
+        else if (control && (*p < 0x20 || *p == 0x7f))
+            fprintf(f, "\\x%02x", *p);
+        else
+            fputc(*p, f);
+    fputc('\'', f);
 }
 
 void rwy_call_write_command(FILE *f, const rwy_call *c, const char *const *skip)
 {
     fputs("# command: rwycap", f);
     for (int i = 0; i < c->argc; i++) {
-        const char *a = c->argv[i];
-        bool skipped = false;
-        for (const char *const *s = skip; s && *s && !skipped; s++) {
-            size_t l = strlen(*s);
-            if (strncmp(a, "--", 2) != 0 || strncmp(a + 2, *s, l) != 0)
-                continue;
-            if (a[2 + l] == '\0') {
-                skipped = true;
-                if (takes_arg(c->cmd, *s))
-                    i++;
-            } else if (a[2 + l] == '=') {
-                skipped = true;
-            }
-        }
-        if (skipped)
-            continue;
-        bool plain = *a != '\0';
-        for (const char *p = a; *p; p++)
-            plain &= strchr("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                            "0123456789_./,:=+-@%", *p) != NULL;
-        if (plain) {
-            fprintf(f, " %s", a);
+        bool with_arg = false;
+        if (skipped_option(c->cmd, c->argv[i], skip, &with_arg)) {
+            i += with_arg;
             continue;
         }
-        fputs(" '", f);
-        for (const char *p = a; *p; p++)
-            if (*p == '\'')
-                fputs("'\\''", f);
-            else
-                fputc(*p, f);
-        fputc('\'', f);
+        write_word(f, c->argv[i]);
     }
     fputc('\n', f);
 }

@@ -20,9 +20,10 @@ int rwy_parse_uint(const char *text, uint64_t lo, uint64_t hi, uint64_t *out,
 {
     char *end;
     errno = 0;
+    /* digits only: strtoull would skip blanks and wrap a minus sign */
     unsigned long long v = strtoull(text, &end, 10);
-    if (end == text || *end != '\0' || errno == ERANGE || text[0] == '-' ||
-        text[0] == '+' || v < lo || v > hi) {
+    if (!(text[0] >= '0' && text[0] <= '9') || *end != '\0' || errno == ERANGE ||
+        v < lo || v > hi) {
         snprintf(err, errlen, "'%s' is not an integer in [%llu, %llu]", text,
                  (unsigned long long)lo, (unsigned long long)hi);
         return -1;
@@ -42,8 +43,18 @@ int rwy_parse_list(const char *text, double *v, size_t max, size_t *n,
     }
     snprintf(buf, sizeof buf, "%s", text);
     *n = 0;
-    for (char *save, *tok = strtok_r(buf, ",", &save); tok;
-         tok = strtok_r(NULL, ",", &save)) {
+    if (!buf[0]) {
+        snprintf(err, errlen, "'' is an empty list");
+        return -1;
+    }
+    for (char *tok = buf, *next; tok; tok = next) {
+        next = strchr(tok, ',');
+        if (next)
+            *next++ = '\0';
+        if (!*tok) {
+            snprintf(err, errlen, "'%s' has an empty value", text);
+            return -1;
+        }
         if (*n == max) {
             snprintf(err, errlen, "'%s' has more than %zu values", text, max);
             return -1;
@@ -183,7 +194,7 @@ static int set_enum(const rwy_opt *o, void *dst, const char *arg, char *err,
                     size_t errlen)
 {
     for (int i = 0; o->words[i]; i++)
-        if (strcmp(arg, o->words[i]) == 0) {
+        if (strcasecmp(arg, o->words[i]) == 0) {
             memcpy(dst, &i, sizeof i);
             return 0;
         }
@@ -265,7 +276,12 @@ static int set_list(const rwy_opt *o, void *base, const char *arg, char *err,
     int key = o->key ? rwy_param_key_find(o->key) : -1;
     for (size_t i = 0; i < n; i++) {
         char text[40];
-        snprintf(text, sizeof text, "%g", v[i]);
+        rwy_format_double(v[i], text, sizeof text);   /* exactly the value stored */
+        for (size_t j = 0; o->distinct && j < i; j++)
+            if (v[j] == v[i]) {
+                snprintf(err, errlen, "'%s' names %s twice", arg, text);
+                return -1;
+            }
         if (key >= 0) {
             /* the key's own message: "0 is out of range; allowed (0, 1]" */
             double x;
@@ -539,12 +555,31 @@ static int flatten_sets(flat_list *fl, const rwy_optset *sets, size_t n_sets)
 /* getopt_long values: options from 1000 by flat index. */
 enum { VAL_OPT = 1000, VAL_CONFIG = 900, VAL_HELP = 901 };
 
-static void report_getopt(const char *cmd, int c, const char *bad)
+static void report_getopt(const char *cmd, int c, const char *bad, const flat_list *fl)
 {
-    if (c == ':')
+    if (c == ':') {
         rwy_error(cmd, "%s: needs an argument", bad);
-    else if (optopt && optopt < VAL_CONFIG)
+        return;
+    }
+    if (optopt >= VAL_OPT && (size_t)(optopt - VAL_OPT) < fl->n) {
+        rwy_error(cmd, "--%s: takes no value", fl->v[optopt - VAL_OPT].o.name);
+        return;
+    }
+    if (optopt && optopt < VAL_CONFIG) {
         rwy_error(cmd, "-%c: unknown option; see 'rwycap %s --help'", optopt, cmd);
+        return;
+    }
+    /* an abbreviation that fits several options */
+    char which[400] = "";
+    size_t len = strcspn(bad + 2, "="), used = 0, hits = 0;
+    for (size_t i = 0; strncmp(bad, "--", 2) == 0 && len > 0 && i < fl->n; i++)
+        if (strncmp(fl->v[i].o.name, bad + 2, len) == 0 && used < sizeof which) {
+            used += (size_t)snprintf(which + used, sizeof which - used, "%s--%s",
+                                     hits ? ", " : "", fl->v[i].o.name);
+            hits++;
+        }
+    if (hits > 1)
+        rwy_error(cmd, "%.*s: ambiguous; could be %s", (int)(len + 2), bad, which);
     else
         rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'", bad, cmd);
 }
@@ -607,6 +642,7 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
     opterr = 0;
     optind = 1;
     int c;
+    const char *config = NULL;
     while ((c = getopt_long(argc, argv, shorts, lo, NULL)) != -1) {
         if (c == VAL_HELP || c == 'h') {
             rc = RWY_EXIT_HELP;
@@ -614,6 +650,8 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
         }
         if (c == VAL_CONFIG && (rc = hooks->config(hooks->ctx, optarg)) != RWY_EXIT_OK)
             goto out;
+        if (c == VAL_CONFIG)
+            config = optarg;
     }
     /* Pass 2: every other option, in order. */
     optind = 1;
@@ -621,7 +659,7 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
     while ((c = getopt_long(argc, argv, shorts, lo, NULL)) != -1) {
         const char *bad = argv[optind - 1];
         if (c == '?' || c == ':') {
-            report_getopt(cmd, c, bad);
+            report_getopt(cmd, c, bad, fl);
             goto out;
         }
         if (c == VAL_CONFIG)
@@ -641,13 +679,15 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
             rwy_error(cmd, "--%s: %s", f->o.name, why);
             goto out;
         }
-        if (out->n_given < RWY_MAX_OPTS)
+        if (!rwy_parsed_given(out, f->o.name))   /* at most one per option */
             out->given[out->n_given++] = f->o.name;
         if (hooks && hooks->on_set)
             hooks->on_set(hooks->ctx, f->base, f->o.name);
     }
     out->first_operand = optind;
     collect_paths(fl, out);
+    if (config && out->n_paths < RWY_MAX_PATHS)
+        out->path[out->n_paths++] = (rwy_path_use){ "config", config, RWY_IO_IN };
     rc = hooks && hooks->finish ? hooks->finish(hooks->ctx) : RWY_EXIT_OK;
 out:
     free(lo);
@@ -688,6 +728,11 @@ static bool same_file(const char *a, unsigned ia, const char *b, unsigned ib)
     if (stat(da, &sa) == 0 && stat(db, &sb) == 0)
         return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     return strcmp(da, db) == 0;
+}
+
+bool rwy_same_file(const char *out, const char *in)
+{
+    return same_file(out, RWY_IO_OUT, in, RWY_IO_IN);
 }
 
 int rwy_parsed_check_paths(const rwy_parsed *p, const char *cmd, int argc,
@@ -856,11 +901,16 @@ void rwy_help_item(FILE *f, const char *item, int col, const char *text)
     while (*p) {
         size_t room = (size_t)(WIDTH - col), n = strlen(p);
         if (n > room) {
-            n = room;
-            while (n > 0 && p[n] != ' ')
-                n--;
-            if (n == 0)
-                n = strcspn(p, " ");
+            /* the last blank that fits, outside brackets: "[1; (0, 1]]"
+             * stays on one line */
+            size_t cut = 0;
+            int depth = 0;
+            for (size_t i = 0; i <= room; i++) {
+                if (p[i] == ' ' && depth == 0)
+                    cut = i;
+                depth += (p[i] == '[' || p[i] == '(') - (p[i] == ']' || p[i] == ')');
+            }
+            n = cut ? cut : strcspn(p, " ");
         }
         fprintf(f, "%.*s\n", (int)n, p);
         p += n;

@@ -79,6 +79,7 @@ struct rwy_opt {
     const char *what;       /* LIST: what the values are, in errors */
     size_t min_n;           /* counted LIST: fewest values (0 means 1) */
     bool ascending;         /* LIST: strictly ascending */
+    bool distinct;          /* LIST: no value twice */
     bool whole;             /* LIST: whole numbers */
     unsigned io;            /* PATH: RWY_IO_* */
     /* CUSTOM: reads arg into the field; 0 or -1 with err */
@@ -146,8 +147,8 @@ typedef struct rwy_path_use {
 } rwy_path_use;
 
 /* What a parse found besides the values: the long names of the options
- * given (in order, repeats included), the files the PATH options name
- * (given or default), and where the operands start. */
+ * given (each once), the files the PATH options and --config name (given
+ * or default), and where the operands start. */
 typedef struct rwy_parsed {
     const char *given[RWY_MAX_OPTS];
     size_t n_given;
@@ -192,6 +193,10 @@ int rwy_parsed_check_paths(const rwy_parsed *p, const char *cmd, int argc,
  * read back by its own option into the same value.  0, or -1 with the
  * first fault in err. */
 int rwy_opt_check(const rwy_optset *sets, size_t n_sets, char *err, size_t errlen);
+
+/* Whether an output named out would replace the file named in (the same
+ * existing regular file, or the same name in the same folder). */
+bool rwy_same_file(const char *out, const char *in);
 
 /* ---- help ----------------------------------------------------------------- */
 

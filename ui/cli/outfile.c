@@ -30,7 +30,7 @@ static void install_handlers(void)
 {
     if (handlers_installed)
         return;
-    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP };
+    static const int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGPIPE };
     for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
         struct sigaction sa = { .sa_handler = on_fatal_signal };
         sigemptyset(&sa.sa_mask);
@@ -69,14 +69,16 @@ int rwy_outfile_open(rwy_outfile *o, const char *path, char *err, size_t errlen)
     const char *slash = strrchr(path, '/');
     size_t dirlen = slash ? (size_t)(slash - path + 1) : 0;
     const char *base = path + dirlen;
-    if (!*base) {
+    struct stat st;
+    bool exists = stat(path, &st) == 0;
+    /* refused now, not when the finished file cannot be renamed over it */
+    if (!*base || (exists && S_ISDIR(st.st_mode))) {
         snprintf(err, errlen, "%s: is a directory", path);
         return -1;
     }
     /* a device or a pipe (/dev/null, a FIFO) is written as it is: a
      * rename would replace it with a file */
-    struct stat st;
-    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    if (exists && !S_ISREG(st.st_mode)) {
         if (!(o->path = strdup(path)) || !(o->f = fopen(path, "w"))) {
             snprintf(err, errlen, "%s: %s", path, o->path ? strerror(errno) : "out of memory");
             free(o->path);

@@ -3,7 +3,7 @@
  * rwy_outfile_open() creates a temporary file beside the target (or takes
  * standard output for "-" or NULL); rwy_outfile_commit() flushes, closes and
  * renames it into place; rwy_outfile_abort() removes it.  Temporary files
- * are also removed if SIGINT, SIGTERM or SIGHUP ends the program.  A
+ * are also removed if SIGINT, SIGTERM, SIGHUP or SIGPIPE ends the program.  A
  * target that exists and is not a regular file (/dev/null, a FIFO) is
  * written in place: renaming over it would replace the device.
  */

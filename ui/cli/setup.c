@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 
@@ -28,7 +29,8 @@ static const rwy_opt extra_keys[] = {
     { .name = "seed", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, seed), .arg = "N",
       .min = 0, .max = UINT64_MAX, .help = "seed of the random streams" },
     { .name = "reps", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, reps), .arg = "N",
-      .min = 1, .max = 1000000000, .help = "independent replications, 1 to 1e9" },
+      .min = 1, .max = 1000000000,
+      .help = "independent replications (a sweep's: per sample or grid node), 1 to 1e9" },
     { .name = "engine", .kind = RWY_OPT_ENUM, RWY_AT(rwy_setup, engine),
       .words = RWY_WORDS("event", "step"), .arg = "step|event",
       .help = "event (skips provably failing evaluations) or step (the "
@@ -129,23 +131,68 @@ typedef struct ini_ctx {
     const char *path;
     FILE *f;
     int line;          /* lines read so far: the handler's line */
-    int err_line;      /* first handler error, 0 if none */
+    int err_line;      /* first error, 0 if none */
     char err[400];
 } ini_ctx;
-
-static char *ini_reader_counting(char *str, int num, void *stream)
-{
-    ini_ctx *c = stream;
-    char *r = fgets(str, num, c->f);
-    if (r)
-        c->line++;
-    return r;
-}
 
 static int ini_fail(ini_ctx *c)
 {
     c->err_line = c->line;
     return 0;
+}
+
+/* The reader inih calls: one whole line at a time, so that the line
+ * numbers are true whatever its buffer; comments, blanks before a line
+ * (inih would take an indented line for a continuation of the key
+ * before), sections, over-long lines and NUL bytes are dealt with here.
+ * At an error it stops reading (NULL). */
+static char *ini_read_line(char *str, int num, void *stream)
+{
+    ini_ctx *c = stream;
+    char line[4096];
+    size_t len = 0;
+    int ch = 0;
+    bool nul = false;
+    if (c->err_line)
+        return NULL;
+    /* bounded, so that /dev/zero or a binary file ends at once */
+    while (len + 1 < sizeof line && (ch = getc(c->f)) != EOF && ch != '\n') {
+        nul |= ch == '\0';
+        line[len++] = (char)ch;
+    }
+    if (ch == EOF && len == 0)
+        return NULL;
+    c->line++;
+    line[len] = '\0';
+    if (nul || len + 1 == sizeof line) {
+        snprintf(c->err, sizeof c->err, nul ? "a NUL byte; not a scenario file"
+                                            : "a line longer than %zu characters",
+                 sizeof line - 2);
+        ini_fail(c);
+        return NULL;
+    }
+    const char *p = line + strspn(line, " \t");
+    char *hash = strpbrk(line, "#;");
+    /* a comment: a whole line, or after blank space on a key's line */
+    if (hash && (hash == p || hash[-1] == ' ' || hash[-1] == '\t'))
+        *hash = '\0';
+    if (*p == '[') {
+        const char *close = strchr(p, ']');
+        if (!close || strncasecmp(p, "[scenario]", 10) != 0 ||
+            close[1 + strspn(close + 1, " \t")] != '\0') {
+            snprintf(c->err, sizeof c->err, "%.*s: unknown section; allowed "
+                     "[scenario] or none", close ? (int)(close - p + 1) : 40, p);
+            ini_fail(c);
+            return NULL;
+        }
+    }
+    if (strlen(p) + 2 > (size_t)num) {
+        snprintf(c->err, sizeof c->err, "a line longer than %d characters", num - 2);
+        ini_fail(c);
+        return NULL;
+    }
+    snprintf(str, (size_t)num, "%s\n", p);
+    return str;
 }
 
 static int scenario_line(void *user, const char *section, const char *name,
@@ -183,17 +230,23 @@ int rwy_setup_read_ini(rwy_setup *s, const char *cmd, const char *path)
         rwy_error(cmd, "--config %s: %s", path, strerror(errno));
         return RWY_EXIT_USAGE;
     }
-    int rc = ini_parse_stream(ini_reader_counting, &c, scenario_line, &c);
+    struct stat st;
+    if (fstat(fileno(c.f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(c.f);
+        rwy_error(cmd, "--config %s: %s", path, strerror(EISDIR));
+        return RWY_EXIT_USAGE;
+    }
+    int rc = ini_parse_stream(ini_read_line, &c, scenario_line, &c);
     int read_error = ferror(c.f);
     fclose(c.f);
     if (read_error) {
         rwy_error(cmd, "--config %s: read error", path);
         return RWY_EXIT_USAGE;
     }
-    if (rc == 0)
-        return RWY_EXIT_OK;
-    if (c.err_line && c.err_line <= rc)
+    if (c.err_line && (rc == 0 || c.err_line <= rc))
         rwy_error(cmd, "%s:%d: %s", path, c.err_line, c.err);
+    else if (rc == 0)
+        return RWY_EXIT_OK;
     else
         rwy_error(cmd, "%s:%d: malformed line; expected 'key = value', "
                   "'[scenario]' or a comment", path, rc > 0 ? rc : 0);
@@ -261,21 +314,36 @@ static const char *origin_or_key(const rwy_setup *s, int k, char *buf, size_t n)
     return buf;
 }
 
+/* Whether key k was set on the command line (not by a file, not left at
+ * its default). */
+static bool on_command_line(const rwy_setup *s, int k)
+{
+    return strncmp(s->origin[k], "--", 2) == 0;
+}
+
+/* Two keys that exclude each other: a conflict when set at the same
+ * level; otherwise the command line wins over the file (true: a wins). */
+static bool first_wins(const rwy_setup *s, int a, int b)
+{
+    return on_command_line(s, a) && !on_command_line(s, b);
+}
+
 static int finish_ideal(rwy_setup *s, const char *cmd)
 {
     static const char *const fixed[] = { "pa", "latency", "pilot-mean" };
+    int ki = rwy_setup_key("ideal");
     for (size_t i = 0; i < 3; i++) {
         int k = rwy_setup_key(fixed[i]);
-        if (s->origin[k][0]) {
-            rwy_error(cmd, "%s: conflicts with --ideal, which sets it "
-                      "(P_A = 1, no latency, no pilot delay)", s->origin[k]);
+        if (s->origin[k][0] && !first_wins(s, ki, k)) {
+            rwy_error(cmd, "%s: conflicts with %s, which sets it "
+                      "(P_A = 1, no latency, no pilot delay)", s->origin[k], s->origin[ki]);
             return RWY_EXIT_USAGE;
         }
     }
     int km = rwy_setup_key("mode");
-    if (s->origin[km][0] && s->p.mode == RWY_MODE_VOICE) {
-        rwy_error(cmd, "%s: voice conflicts with --ideal, which has no "
-                  "message time", s->origin[km]);
+    if (s->origin[km][0] && s->p.mode == RWY_MODE_VOICE && !first_wins(s, ki, km)) {
+        rwy_error(cmd, "%s: voice conflicts with %s, which has no "
+                  "message time", s->origin[km], s->origin[ki]);
         return RWY_EXIT_USAGE;
     }
     rwy_params_make_ideal(&s->p);
@@ -293,7 +361,9 @@ static int finish_rates(rwy_setup *s, const char *cmd)
         if (isnan(conv[i].beta))
             continue;
         int kb = rwy_setup_key(conv[i].bname), kl = rwy_setup_key(conv[i].lname);
-        if (s->origin[kl][0]) {
+        if (s->origin[kl][0] && first_wins(s, kl, kb))
+            continue;   /* the command line's Lambda over the file's beta */
+        if (s->origin[kl][0] && !first_wins(s, kb, kl)) {
             rwy_error(cmd, "%s: conflicts with %s; give one of the two",
                       s->origin[kb], s->origin[kl]);
             return RWY_EXIT_USAGE;

@@ -129,9 +129,17 @@ static int write_outdir(const rwy_call *c, const analyze_opts *o, const tables *
     FILE *f[4];
     rwy_outputs_init(&out, c->name);
     for (size_t i = 0; i < 4; i++) {
+        snprintf(path[i], sizeof path[i], "%s/%s.csv", o->outdir, w[i].name);
+        for (int k = 0; w[i].on && k < c->n_operands; k++)
+            if (rwy_same_file(path[i], c->operands[k])) {
+                rwy_error(c->name, "--outdir %s: %s is the input %s; an output must "
+                          "not replace an input", o->outdir, path[i], c->operands[k]);
+                return RWY_EXIT_USAGE;
+            }
+    }
+    for (size_t i = 0; i < 4; i++) {
         if (!w[i].on)
             continue;
-        snprintf(path[i], sizeof path[i], "%s/%s.csv", o->outdir, w[i].name);
         int status = rwy_outputs_open(&out, "--outdir", path[i], &f[i]);
         if (status != RWY_EXIT_OK) {
             rwy_outputs_abort(&out);
@@ -199,6 +207,12 @@ static int analyze_exec(const rwy_call *c)
                                           &t.curves, err, sizeof err) != 0) ||
         (need_curves && rwy_analyze_slopes(&t.curves, &t.slopes, err, sizeof err) != 0)) {
         rwy_error(c->name, "%s", err);
+        goto out;
+    }
+    if (o.validation && t.surf.n == 0) {
+        rwy_error(c->name, "--validation: no cell holds %llu samples; sweep more or "
+                  "lower --min-count", (unsigned long long)o.min_count);
+        status = RWY_EXIT_USAGE;
         goto out;
     }
     if (o.validation) {

@@ -25,7 +25,8 @@ int atc_opt_parse_airport(void *field, const char *arg, char *err, size_t errlen
     size_t n;
     if (rwy_parse_list(arg, v, 3, &n, err, errlen) != 0 || n != 3 ||
         !(v[0] >= -90 && v[0] <= 90) || !(v[1] >= -180 && v[1] <= 180)) {
-        snprintf(err, errlen, "'%s' is not LAT,LON,ELEV (degrees, degrees, metres)", arg);
+        snprintf(err, errlen, "'%s' is not LAT,LON,ELEV (degrees in [-90, 90], degrees "
+                 "in [-180, 180], metres)", arg);
         return -1;
     }
     *(atc_geodetic *)field = (atc_geodetic){ v[0], v[1], v[2] };

@@ -132,7 +132,7 @@ static const rwy_opt sweep_options[] = {
       .parse = parse_counts, .format = format_counts,
       .help = "downwind aircraft counts, a list or LO:HI:STEP" },
     { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(sweep_opts, pa, n_pa), .arg = "LIST",
-      .key = "pa", .help = "link availabilities, each in (0, 1]" },
+      .key = "pa", .distinct = true, .help = "link availabilities, each in (0, 1]" },
     { .name = "reps", .kind = RWY_OPT_KEY, RWY_AT(sweep_opts, reps),
       .help = "replications per count pair" },
     { .name = "seed", .kind = RWY_OPT_KEY, RWY_AT(sweep_opts, seed),

@@ -61,7 +61,7 @@ static const rwy_opt render_options[] = {
       .words = RWY_WORDS("throughput", "immediate", "holding"),
       .help = "contours and curves: the metric" },
     { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(render_opts, f.pa, f.n_pa),
-      .arg = "LIST", .key = "pa", .def = "1,0.8,0.6 (link: 0.8)",
+      .arg = "LIST", .key = "pa", .distinct = true, .def = "1,0.8,0.6 (link: 0.8)",
       .help = "data figures: P_A of the panels' rows; link: its first value" },
     { .name = "bin", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.bin), .arg = "W",
       .range = { 0.25, 28 }, .def = "2 /h, 1 aircraft",
@@ -72,7 +72,8 @@ static const rwy_opt render_options[] = {
       .help = "curves and slope: beta_SI band edges" },
     { .name = "smooth", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.smooth), .arg = "S",
       .range = { 0, 20 },
-      .help = "contours: Gaussian kernel width in beta, per hour, 0 for none" },
+      .help = "contours and validation: Gaussian kernel width in beta, per hour, 0 "
+              "for none" },
     { .name = "levels", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.levels),
       .arg = "LO,HI,STEP", .parse = parse_levels, .def = "nice steps over the data",
       .help = "contours: the levels" },
@@ -110,7 +111,7 @@ static void render_init(void *opts, rwy_setup *s)
 /* The table of figures after the synopsis. */
 static void list_figures(FILE *f)
 {
-    fprintf(f, "Figures:\n");
+    fprintf(f, "\nFigures:\n");
     for (size_t i = 0; i < rwy_n_figures; i++)
         rwy_help_item(f, rwy_figures[i].name, 15, rwy_figures[i].summary);
 }

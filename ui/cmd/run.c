@@ -94,7 +94,7 @@ static int run_exec(const rwy_call *c)
 
 const rwy_cmd rwy_cmd_run_entry = {
     .name = "run", .exec = run_exec,
-    .summary = "replications at one operating point: throughput, immediate turns, holding",
+    .summary = "replications at one point: throughput, immediate turns, holding",
     .synopsis = synopsis, RWY_CMD_OPTIONS(run_options, run_opts, run_init),
     .scenario = true,
 };

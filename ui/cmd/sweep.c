@@ -67,8 +67,9 @@ static int parse_modes(void *field, const char *a, char *err, size_t n)
     mode_list *m = field, got = { 0 };
     char buf[64];
     snprintf(buf, sizeof buf, "%s", a);
-    for (char *save, *tok = strtok_r(buf, ",", &save); tok;
-         tok = strtok_r(NULL, ",", &save)) {
+    for (char *tok = buf, *next; tok; tok = next) {
+        if ((next = strchr(tok, ',')))
+            *next++ = '\0';
         rwy_mode mode;
         if (strcmp(tok, "voice") == 0)
             mode = RWY_MODE_VOICE;
@@ -116,7 +117,7 @@ static const rwy_opt sweep_options[] = {
       .help = "log-uniform: range of both Lambdas per hour" },
     { .kind = RWY_OPT_GROUP, .group = &rwy_beta_grid_group, RWY_AT(sweep_opts, grid) },
     { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(sweep_opts, d.pa, d.n_pa),
-      .arg = "LIST", .key = "pa", .help = "link availabilities, each in (0, 1]" },
+      .arg = "LIST", .key = "pa", .distinct = true, .help = "link availabilities, each in (0, 1]" },
     { .name = "modes", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, modes), .arg = "LIST",
       .parse = parse_modes, .format = format_modes, .help = "voice, datalink or both" },
     RWY_OPT_OUTPUT(sweep_opts, output, "the CSV"),

@@ -10,9 +10,9 @@ static int parse_size(void *field, const char *a, char *err, size_t n)
     tui_size *sz = field;
     int cols, rows;
     char tail;
-    if (sscanf(a, "%dx%d%c", &cols, &rows, &tail) != 2 || cols < 10 || rows < 5 ||
+    if (sscanf(a, "%dx%d%c", &cols, &rows, &tail) != 2 || cols < 40 || rows < 10 ||
         cols > 1000 || rows > 500) {
-        snprintf(err, n, "'%s' is not COLSxROWS between 10x5 and 1000x500", a);
+        snprintf(err, n, "'%s' is not COLSxROWS between 40x10 and 1000x500", a);
         return -1;
     }
     *sz = (tui_size){ cols, rows };
@@ -39,9 +39,10 @@ static const rwy_opt tui_options[] = {
     { .name = "frames", .kind = RWY_OPT_UINT, RWY_AT(tui_opts, frames), .arg = "N",
       .min = 1, .max = 1000000, .def = "",
       .help = "headless: draw N frames (1/20 s each) on a virtual terminal, then exit" },
-    { .name = "keys", .kind = RWY_OPT_STRING, RWY_AT(tui_opts, keys), .arg = "KEYS",
+    { .name = "keys", .kind = RWY_OPT_CUSTOM, RWY_AT(tui_opts, keys), .arg = "KEYS",
+      .parse = tui_keys_parse, .def = "",
       .help = "headless: keys to press, one a frame; {up} {down} {left} {right} "
-              "{enter} {esc} {resize} name the others" },
+              "{enter} {esc} {space} {resize} name the others" },
     { .name = "size", .kind = RWY_OPT_CUSTOM, RWY_AT(tui_opts, size), .arg = "COLSxROWS",
       .parse = parse_size, .format = format_size,
       .help = "headless: the virtual terminal's size" },

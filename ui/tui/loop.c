@@ -283,31 +283,54 @@ static void install_signals(void)
         signal(fatal[i], on_fatal_signal);
 }
 
-/* The next key of --keys: a character or a {name}. */
+/* The keys --keys may name. */
+static const struct { const char *name; int key; } named_keys[] = {
+    { "{up}", KEY_UP }, { "{down}", KEY_DOWN }, { "{left}", KEY_LEFT },
+    { "{right}", KEY_RIGHT }, { "{enter}", '\n' }, { "{esc}", 27 },
+    { "{resize}", KEY_RESIZE }, { "{space}", ' ' },
+};
+#define N_NAMED (sizeof named_keys / sizeof named_keys[0])
+
+/* The next key of --keys: a character or a {name}; ERR at the end, and
+ * for a '{' that starts no name (which tui_keys_parse refuses). */
 static int next_scripted_key(const char **p)
 {
-    static const struct { const char *name; int key; } named[] = {
-        { "{up}", KEY_UP }, { "{down}", KEY_DOWN }, { "{left}", KEY_LEFT },
-        { "{right}", KEY_RIGHT }, { "{enter}", '\n' }, { "{esc}", 27 },
-        { "{resize}", KEY_RESIZE }, { "{space}", ' ' },
-    };
     if (!**p)
         return ERR;
-    for (size_t i = 0; i < sizeof named / sizeof named[0]; i++) {
-        size_t l = strlen(named[i].name);
-        if (strncmp(*p, named[i].name, l) == 0) {
+    for (size_t i = 0; i < N_NAMED; i++) {
+        size_t l = strlen(named_keys[i].name);
+        if (strncmp(*p, named_keys[i].name, l) == 0) {
             *p += l;
-            return named[i].key;
+            return named_keys[i].key;
         }
     }
-    return (unsigned char)*(*p)++;
+    return **p == '{' ? ERR : (unsigned char)*(*p)++;
 }
 
+int tui_keys_parse(void *field, const char *arg, char *err, size_t n)
+{
+    for (const char *p = arg; *p;) {
+        if (next_scripted_key(&p) != ERR)
+            continue;
+        size_t used = (size_t)snprintf(err, n, "'%.*s' names no key; allowed",
+                                       (int)strcspn(p, "}") + (p[strcspn(p, "}")] == '}'), p);
+        for (size_t i = 0; i < N_NAMED && used < n; i++)
+            used += (size_t)snprintf(err + used, n - used, " %s", named_keys[i].name);
+        if (used < n)
+            snprintf(err + used, n - used, " and single characters");
+        return -1;
+    }
+    *(const char **)field = arg;
+    return 0;
+}
+
+/* The screen's text into path: RWY_EXIT_OK, RWY_EXIT_USAGE when path
+ * cannot be written, RWY_EXIT_FAIL when writing fails. */
 static int dump_screen(const char *path, char *err, size_t errlen)
 {
     rwy_outfile o;
     if (rwy_outfile_open(&o, path, err, errlen) != 0)
-        return -1;
+        return RWY_EXIT_USAGE;
     wchar_t ws[1024];
     char mb[4096];
     for (int y = 0; y < LINES; y++) {
@@ -323,7 +346,7 @@ static int dump_screen(const char *path, char *err, size_t errlen)
         mb[len] = '\0';
         fprintf(o.f, "%s\n", mb);
     }
-    return rwy_outfile_commit(&o, err, errlen);
+    return rwy_outfile_commit(&o, err, errlen) == 0 ? RWY_EXIT_OK : RWY_EXIT_FAIL;
 }
 
 int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
@@ -428,10 +451,11 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
     if (headless && o.dump) {
         tui_draw(&t);
         refresh();
-        if (dump_screen(o.dump, err, sizeof err) != 0) {
+        int rc = dump_screen(o.dump, err, sizeof err);
+        if (rc != RWY_EXIT_OK) {
             curses_end();
             rwy_error(cmd, "--dump %s", err);
-            status = RWY_EXIT_USAGE;
+            status = rc;
         }
     }
     curses_end();

@@ -34,6 +34,9 @@ typedef struct tui_opts {
     const char *dump;        /* headless: the last screen's text */
 } tui_opts;
 
+/* Checks and keeps a --keys script (RWY_OPT_CUSTOM). */
+int tui_keys_parse(void *field, const char *arg, char *err, size_t n);
+
 /* Runs the view until the person quits (or the frames are drawn);
  * returns the exit status (128 + the signal that ended it). */
 int tui_main(const char *cmd, const tui_opts *o, const rwy_setup *s);
