@@ -901,14 +901,23 @@ void rwy_help_item(FILE *f, const char *item, int col, const char *text)
     while (*p) {
         size_t room = (size_t)(WIDTH - col), n = strlen(p);
         if (n > room) {
-            /* the last blank that fits, outside brackets: "[1; (0, 1]]"
-             * stays on one line */
-            size_t cut = 0;
-            int depth = 0;
+            /* the last blank that fits, not inside a short bracket such
+             * as "[1; (0, 1]]", which stays on one line */
+            size_t cut = 0, keep_to = 0;
             for (size_t i = 0; i <= room; i++) {
-                if (p[i] == ' ' && depth == 0)
+                if ((p[i] == '[' || p[i] == '(') && i >= keep_to) {
+                    size_t close = i, depth = 0;
+                    for (; p[close]; close++) {
+                        depth += (p[close] == '[' || p[close] == '(');
+                        depth -= (p[close] == ']' || p[close] == ')');
+                        if (depth == 0)
+                            break;
+                    }
+                    if (close - i <= 24)
+                        keep_to = close;
+                }
+                if (p[i] == ' ' && i >= keep_to)
                     cut = i;
-                depth += (p[i] == '[' || p[i] == '(') - (p[i] == ']' || p[i] == ')');
             }
             n = cut ? cut : strcspn(p, " ");
         }
