@@ -143,7 +143,8 @@ tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
 tests_test_opt_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
-	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh
+	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh \
+	tests/test_hostile.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \

@@ -55,11 +55,9 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     for (size_t r = 0; r < rows; r++)
         for (size_t m = 0; m < cols; m++) {
             rwy_grid *q = &g[r * cols + m];
-            if (rwy_fig_grid(&cells, (rwy_mode)modes[m], o->pa[r], o->metric, o->smooth,
-                             q) != 0) {
-                rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+            if ((rc = rwy_fig_grid(&cells, (rwy_mode)modes[m], o->pa[r], o->metric,
+                                   o->smooth, q, err, errlen)) != 0)
                 goto out;
-            }
             for (size_t k = 0; k < q->f.nx * q->f.ny; k++)
                 if (isfinite(q->z[k])) {
                     lo = fmin(lo, q->z[k]);

@@ -42,10 +42,11 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     }
     /* the ideal cells are datalink at P_A 1 */
     rwy_grid g;
-    if (rwy_fig_grid(&c, RWY_MODE_DATALINK, 1.0, RWY_METRIC_THROUGHPUT, o->smooth,
-                     &g) != 0) {
+    int grc = rwy_fig_grid(&c, RWY_MODE_DATALINK, 1.0, RWY_METRIC_THROUGHPUT, o->smooth,
+                           &g, err, errlen);
+    if (grc != 0) {
         rwy_cells_free(&c);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        return grc;
     }
     if (g.cells == 0) {
         snprintf(err, errlen, "%s: no datalink cells at P_A 1; validation draws an "

@@ -71,16 +71,22 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
             return rc;
     } else {
         rwy_samples s = { .tsep = 64 };
-        if ((rc = rwy_samples_read(&s, o->input, err, errlen)) != RWY_OK)
+        if ((rc = rwy_samples_read(&s, o->input, err, errlen)) != RWY_OK) {
+            rwy_samples_free(&s);   /* what it grew before the bad row */
             return rc;
+        }
         *tsep = s.tsep;
         *ideal = s.ideal;
         double *edges = NULL, bin = s.counts && !o->bin_given ? 1 : o->bin;
         size_t ne = o->n_bands;
-        if (bands ? !(edges = malloc(ne * sizeof *edges))
-                  : rwy_analyze_edges(&s, bin, &edges, &ne) != 0) {
+        rc = bands ? (edges = malloc(ne * sizeof *edges)) ? 0 : RWY_ENOMEM
+                   : rwy_analyze_edges(&s, bin, &edges, &ne);
+        if (rc != 0) {
             rwy_samples_free(&s);
-            return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+            return rc == RWY_EINVAL
+                       ? rwy_fail(err, errlen, rc, "--bin: %g gives more than %g bins", bin,
+                                  RWY_ANALYZE_MAX_BINS)
+                       : rwy_fail(err, errlen, rc, "render: out of memory");
         }
         if (bands)
             memcpy(edges, o->bands, ne * sizeof *edges);
@@ -107,7 +113,7 @@ void rwy_grid_free(rwy_grid *g)
 }
 
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
-                 double smooth, rwy_grid *g)
+                 double smooth, rwy_grid *g, char *err, size_t errlen)
 {
     *g = (rwy_grid){ 0 };
     double wsi = 0, wdw = 0, si_max = 0, dw_max = 0;
@@ -124,7 +130,16 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         return 0;   /* nothing for this panel */
     /* rate bins start at 0, count bins half a bin below (centred on counts) */
     double x0 = c->counts ? -wdw / 2 : 0, y0 = c->counts ? -wsi / 2 : 0;
-    size_t nx = (size_t)lround((dw_max - x0) / wdw), ny = (size_t)lround((si_max - y0) / wsi);
+    double fx = round((dw_max - x0) / wdw), fy = round((si_max - y0) / wsi);
+    if (!(fx >= 1 && fy >= 1 && fx <= RWY_FIG_MAX_BINS && fy <= RWY_FIG_MAX_BINS))
+        return rwy_fail(err, errlen, RWY_EINPUT, "render: cells %g wide reaching %g make "
+                        "%.3g x %.3g bins; a figure takes at most %d a side", wdw, dw_max,
+                        fx, fy, RWY_FIG_MAX_BINS);
+    size_t nx = (size_t)fx, ny = (size_t)fy;
+    /* a kernel far narrower than a bin smooths nothing (and its weights
+     * would underflow) */
+    if (smooth < 1e-3 * fmin(wdw, wsi))
+        smooth = 0;
     g->x = malloc(nx * sizeof *g->x);
     g->y = malloc(ny * sizeof *g->y);
     g->z = malloc(nx * ny * sizeof *g->z);
@@ -133,7 +148,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         free(sum);
         free(cnt);
         rwy_grid_free(g);
-        return RWY_ENOMEM;
+        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
     }
     for (size_t i = 0; i < nx; i++)
         g->x[i] = x0 + (i + 0.5) * wdw;
@@ -158,8 +173,16 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
      * A node without data of its own is filled when data lie within about
      * the kernel's width (half a sample's weight); farther out it stays
      * empty: holes inside the data are bridged, nothing is extrapolated. */
-    long rx = smooth > 0 ? (long)ceil(3 * smooth / wdw) : 0;
-    long ry = smooth > 0 ? (long)ceil(3 * smooth / wsi) : 0;
+    long rx = smooth > 0 ? (long)fmin(ceil(3 * smooth / wdw), (double)nx) : 0;
+    long ry = smooth > 0 ? (long)fmin(ceil(3 * smooth / wsi), (double)ny) : 0;
+    if ((double)nx * (double)ny * (double)(2 * rx + 1) * (double)(2 * ry + 1) >
+        RWY_FIG_MAX_KERNEL) {
+        free(sum);
+        free(cnt);
+        rwy_grid_free(g);
+        return rwy_fail(err, errlen, RWY_EINVAL, "--smooth: %g is too wide for %zu x %zu "
+                        "bins of %g x %g; a smaller kernel", smooth, nx, ny, wdw, wsi);
+    }
     for (size_t j = 0; j < ny; j++)
         for (size_t i = 0; i < nx; i++) {
             size_t k = j * nx + i;

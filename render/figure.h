@@ -105,9 +105,16 @@ typedef struct rwy_grid {
     size_t cells;            /* cells with data */
 } rwy_grid;
 
-/* 0 (an empty grid when the panel has no cells) or RWY_ENOMEM. */
+/* The most bins along an axis, and the most kernel terms (bins x kernel
+ * width x height), that a figure's grid takes. */
+#define RWY_FIG_MAX_BINS 2000
+#define RWY_FIG_MAX_KERNEL 2e9
+
+/* 0 (an empty grid when the panel has no cells), or with err RWY_EINPUT
+ * (bins beyond RWY_FIG_MAX_BINS), RWY_EINVAL (a --smooth too wide for
+ * the bins) or RWY_ENOMEM. */
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
-                 double smooth, rwy_grid *g);
+                 double smooth, rwy_grid *g, char *err, size_t errlen);
 void rwy_grid_free(rwy_grid *g);
 
 /* Nice contour levels spanning [lo, hi], or the user's LO,HI,STEP. */

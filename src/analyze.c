@@ -56,7 +56,10 @@ int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *
             top = fmax(top, s->v[i].beta_si);
         off = bin / 2;
     }
-    *n = (size_t)ceil((top + off) / bin - 1e-9) + 1;
+    double bins = ceil((top + off) / bin - 1e-9) + 2;
+    if (!(bins <= RWY_ANALYZE_MAX_BINS))
+        return RWY_EINVAL;
+    *n = (size_t)bins - 1;
     if (s->counts && (double)(*n - 1) * bin - off <= top)
         (*n)++;
     *edges = malloc(*n * sizeof **edges);
@@ -87,6 +90,11 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         while (k < ng && !(g[k].mode == x->mode && g[k].pa == x->pa))
             k++;
         if (k == ng) {
+            if (ng == RWY_ANALYZE_MAX_GROUPS) {
+                free(g);
+                return rwy_fail(err, errlen, RWY_EINPUT, "analyze: more than %d (mode, P_A) "
+                                "pairs in the data", RWY_ANALYZE_MAX_GROUPS);
+            }
             if (RWY_GROW(g, ng + 1, gcap) != 0) {
                 free(g);
                 return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
@@ -97,6 +105,14 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     qsort(g, ng, sizeof *g, group_cmp);
     /* counts sit at bin centres, rates at edges from 0 */
     double off = s->counts ? dw_width / 2 : 0;
+    double cells = (double)ng * (double)(n_edges - 1) * (floor((dw_max + off) / dw_width) + 1);
+    if (!(cells <= RWY_ANALYZE_MAX_CELLS)) {
+        free(g);
+        return rwy_fail(err, errlen, RWY_EINVAL, "analyze: %.3g cells (%zu (mode, P_A) x %zu "
+                        "x %.0f bins) of width %g; at most %g: a wider --bin", cells, ng,
+                        n_edges - 1, floor((dw_max + off) / dw_width) + 1, dw_width,
+                        RWY_ANALYZE_MAX_CELLS);
+    }
     size_t nsi = n_edges - 1, ndw = (size_t)floor((dw_max + off) / dw_width) + 1;
     acc_cell *acc = calloc(ng * nsi * ndw + 1, sizeof *acc);
     if (!acc) {

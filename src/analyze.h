@@ -41,9 +41,17 @@ typedef struct rwy_cells {
                        the width, theory is NAN */
 } rwy_cells;
 
+/* Bounds on what an analysis holds, so that no file or bin width can
+ * make it exhaust memory: bins along an axis, cells of a table, (mode,
+ * P_A) pairs. */
+#define RWY_ANALYZE_MAX_BINS 1e5
+#define RWY_ANALYZE_MAX_CELLS 5e5
+#define RWY_ANALYZE_MAX_GROUPS 64
+
 /* The regular beta_SI edges of surfaces, bin apart: from 0 to 1/T_sep
  * for rates; for counts, centred on 0, bin, 2 bin, ... up to the
- * largest count.  *edges is malloc'd.  0 or RWY_ENOMEM. */
+ * largest count.  *edges is malloc'd.  0, RWY_EINVAL (more than
+ * RWY_ANALYZE_MAX_BINS edges) or RWY_ENOMEM. */
 int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n);
 
 /* Bins s.  si_edges (ascending, n_edges >= 2) cut beta_SI; samples outside

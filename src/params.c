@@ -161,7 +161,9 @@ int rwy_parse_double(const char *text, double *out)
     char *end;
     errno = 0;
     double v = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
+    /* an underflow is the tiny (or zero) number it gives, for the ranges to
+     * judge; an overflow is no number */
+    if (end == text || *end != '\0' || !isfinite(v) || (errno == ERANGE && fabs(v) > 1))
         return RWY_EINVAL;
     *out = v;
     return 0;
@@ -257,6 +259,67 @@ static int blame(int *bad, const char *name, const char *other)
     return RWY_EINVAL;
 }
 
+double rwy_params_expected_aircraft(const rwy_params *p)
+{
+    double span = p->horizon + p->tbase + 2 * p->tsep;
+    return span / (p->tsep + 3600.0 / p->lambda_si) +
+           p->horizon / (p->tsep + 3600.0 / p->lambda_dw);
+}
+
+/* The work bounds of params.h; the key named first is the one to change. */
+static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
+{
+    if (p->dt * RWY_DT_PER_TSEP > p->tsep) {
+        snprintf(err, errlen, "dt: %g s is not well below tsep %g s; need dt <= "
+                 "tsep / %d (evaluations dt apart step over the schedule's open "
+                 "windows, which can be narrower than dt)", p->dt, p->tsep, RWY_DT_PER_TSEP);
+        return blame(bad, "dt", "tsep");
+    }
+    if (3600.0 / p->dt > RWY_MAX_EVALS_PER_HOUR) {
+        snprintf(err, errlen, "dt: %g s means more than %g evaluations an hour of a "
+                 "holding aircraft; need dt >= %g s", p->dt, RWY_MAX_EVALS_PER_HOUR,
+                 3600.0 / RWY_MAX_EVALS_PER_HOUR);
+        return blame(bad, "dt", NULL);
+    }
+    double link_rate = 2 * p->mu_on * (1 - p->pa);       /* periods a second */
+    if (link_rate * 3600 > RWY_MAX_LINK_PERIODS) {
+        snprintf(err, errlen, "mu-on: %g /s at P_A %g makes %.3g link periods an "
+                 "hour; at most %g (at this P_A, mean outages of at least %.3g s)",
+                 p->mu_on, p->pa, link_rate * 3600, RWY_MAX_LINK_PERIODS,
+                 2 * 3600 * (1 - p->pa) / RWY_MAX_LINK_PERIODS);
+        return blame(bad, "mu-on", "pa");
+    }
+    double open = p->tbase + 2 * p->tsep;                 /* slots past the horizon */
+    if (!isfinite(open)) {
+        snprintf(err, errlen, "tsep: tbase + 2 tsep = %g + 2 x %g s overflows", p->tbase,
+                 p->tsep);
+        return blame(bad, p->tbase > p->tsep ? "tbase" : "tsep", NULL);
+    }
+    if (!isfinite(p->horizon))
+        return 0;                       /* the live view: per hour only */
+    double span = p->horizon + open, n = rwy_params_expected_aircraft(p);
+    if (!isfinite(span) || n > RWY_MAX_AIRCRAFT) {
+        const char *who = p->tbase > p->horizon ? "tbase" : "horizon";
+        snprintf(err, errlen, "%s: a replication of %g s (+ %g s of straight-in slots "
+                 "past it) at these rates holds %.3g aircraft; at most %g", who,
+                 p->horizon, open, n, RWY_MAX_AIRCRAFT);
+        return blame(bad, who, NULL);
+    }
+    if (p->horizon / p->dt > RWY_MAX_EVALS) {
+        snprintf(err, errlen, "horizon: %g s in steps of dt %g s is more than %g "
+                 "evaluations; need horizon / dt <= %g", p->horizon, p->dt, RWY_MAX_EVALS,
+                 RWY_MAX_EVALS);
+        return blame(bad, "horizon", "dt");
+    }
+    if (link_rate * p->horizon > RWY_MAX_LINK_PERIODS) {
+        snprintf(err, errlen, "mu-on: %g /s at P_A %g makes %.3g link periods in the "
+                 "horizon; at most %g", p->mu_on, p->pa, link_rate * p->horizon,
+                 RWY_MAX_LINK_PERIODS);
+        return blame(bad, "mu-on", "horizon");
+    }
+    return 0;
+}
+
 int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
     char range[64], val[32];
@@ -311,5 +374,5 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                  "dt <= horizon", p->dt, p->horizon);
         return blame(bad, "dt", "horizon");
     }
-    return 0;
+    return check_work(p, err, errlen, bad);
 }

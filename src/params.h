@@ -52,7 +52,26 @@ double rwy_beta_from_lambda(double lambda_per_h, double tsep);
 /* Inverse of the above; NAN unless 0 < beta < 3600 / tsep. */
 double rwy_lambda_from_beta(double beta_per_h, double tsep);
 
-/* Checks the whole set, including relations between fields.  Returns 0, or
+/* What one replication may cost, beyond which a parameter set is refused
+ * (rwy_params_check), so that no value in range makes a run hang or
+ * exhaust memory: expected aircraft (straight-in slots up to T + T_base +
+ * 2 T_sep and downwind entries up to T), evaluations of a holding aircraft
+ * (one every dt: T / dt, and 3600 / dt in any hour, the open horizon of
+ * the live view included), and link periods (2 mu_on (1 - P_A) a second). */
+#define RWY_MAX_AIRCRAFT 2e6
+#define RWY_MAX_EVALS 2e9
+#define RWY_MAX_EVALS_PER_HOUR 1e8
+#define RWY_MAX_LINK_PERIODS 1e7
+/* dt at most T_sep / RWY_DT_PER_TSEP: evaluations dt apart step over open
+ * windows narrower than dt, and the schedule's windows are T_sep wide. */
+#define RWY_DT_PER_TSEP 10
+
+/* Aircraft one replication holds, expected: straight-in slots over T +
+ * T_base + 2 T_sep and downwind entries over T, at their effective rates. */
+double rwy_params_expected_aircraft(const rwy_params *p);
+
+/* Checks the whole set, including relations between fields and the work
+ * bounds above.  Returns 0, or
  * RWY_EINVAL with a one-line message in err that starts with the offending
  * key's name and a colon and says what is allowed.  bad, when not NULL, gets the
  * index in rwy_param_keys of the key to blame and, for a relation between

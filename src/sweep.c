@@ -51,7 +51,7 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
     *s = (rwy_sweep){ .d = *d, .base = *base, .engine = engine, .seed = seed };
     if (d->reps < 1 || d->n_modes < 1 || d->n_modes > 2 || d->n_pa < 1 ||
         d->n_pa > RWY_SWEEP_MAX_PA) {
-        snprintf(err, errlen, "sweep: need at least one replication, mode and P_A");
+        snprintf(err, errlen, "need at least one replication, mode and P_A");
         return RWY_EINVAL;
     }
     if (!isfinite(base->horizon)) {
@@ -81,11 +81,18 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
     }
     if (s->n_points > UINT64_MAX / d->reps / 8 ||
         s->n_points * d->reps > (uint64_t)1 << 40) {
-        snprintf(err, errlen, "sweep: too many replications");
+        snprintf(err, errlen, "too many points times replications");
         return RWY_EINVAL;
     }
     s->n_units = s->n_points * d->reps;
     s->rows_per_unit = d->n_modes * d->n_pa;
+    /* The row bound is checked before the points are allocated, so an
+     * absurd design fails at once rather than after gigabytes of work. */
+    double rows = (double)s->n_units * (double)s->rows_per_unit;
+    if (rows > RWY_SWEEP_MAX_ROWS)
+        return rwy_fail(err, errlen, RWY_EINVAL, "%.3g rows to simulate; at "
+                        "most %g (fewer samples, grid nodes, replications, modes or "
+                        "P_A)", rows, RWY_SWEEP_MAX_ROWS);
     s->lambda_si = malloc(s->n_points * sizeof *s->lambda_si);
     s->lambda_dw = malloc(s->n_points * sizeof *s->lambda_dw);
     s->beta_si = malloc(s->n_points * sizeof *s->beta_si);
@@ -122,17 +129,39 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
             s->beta_dw[i] = bdw;
         }
     }
-    /* Every combination of mode and P_A must make valid parameters; the
-     * rates are positive by construction. */
+    /* Every combination of mode and P_A must make valid parameters, at the
+     * busiest point too (the work bounds depend on the rates), and the
+     * whole sweep must stay within its bounds. */
+    uint64_t busiest = 0;
+    double aircraft = 0, most = -1;
+    for (uint64_t i = 0; i < s->n_points; i++) {
+        rwy_params p = *base;
+        p.lambda_si = s->lambda_si[i];
+        p.lambda_dw = s->lambda_dw[i];
+        double n = rwy_params_expected_aircraft(&p);
+        aircraft += n;
+        if (n > most) {
+            most = n;
+            busiest = i;
+        }
+    }
     for (size_t r = 0; r < s->rows_per_unit; r++) {
         rwy_params p;
-        rwy_sweep_row_params(s, 0, r, &p);
+        rwy_sweep_row_params(s, busiest * d->reps, r, &p);
         char why[200];
         if (rwy_params_check(&p, why, sizeof why, NULL) != 0) {
             snprintf(err, errlen, "%s", why);
             rwy_sweep_free(s);
             return RWY_EINVAL;
         }
+    }
+    aircraft *= (double)d->reps * (double)s->rows_per_unit;
+    if (aircraft > RWY_SWEEP_MAX_AIRCRAFT) {
+        snprintf(err, errlen, "%.3g aircraft to simulate; at most %g (fewer "
+                 "samples, grid nodes, replications, modes or P_A, or a shorter "
+                 "horizon)", aircraft, RWY_SWEEP_MAX_AIRCRAFT);
+        rwy_sweep_free(s);
+        return RWY_EINVAL;
     }
     return RWY_OK;
 }

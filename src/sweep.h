@@ -25,6 +25,10 @@
 #include "engine.h"
 
 #define RWY_SWEEP_MAX_PA 32
+/* What a whole sweep may hold (rwy_sweep_init refuses more): rows of the
+ * file (about 2.4 GB of CSV), and aircraft simulated (hours of work). */
+#define RWY_SWEEP_MAX_ROWS 2e7
+#define RWY_SWEEP_MAX_AIRCRAFT 2e9
 
 typedef enum rwy_design_kind {
     RWY_DESIGN_LOGUNIFORM = 0, /* Lambda pairs log-uniform on [lo, hi] */

@@ -34,26 +34,127 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
             (unsigned long long)r->m.n_immediate);
 }
 
-bool rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line)
+/* Field k of row `index` as the writer writes it, when it follows from the
+ * sweep alone (sample, rep, rates, mode, P_A); "" for a metric. */
+static void expected_field(const rwy_sweep *sw, uint64_t index, int k, char *buf, size_t n)
 {
-    char buf[1024], *f[16];
+    uint64_t unit = index / sw->rows_per_unit, point = unit / sw->d.reps;
+    rwy_params p;
+    rwy_sweep_row_params(sw, unit, index % sw->rows_per_unit, &p);
+    const double v[] = { [2] = sw->lambda_si[point], [3] = sw->lambda_dw[point],
+                         [4] = sw->beta_si[point], [5] = sw->beta_dw[point], [7] = p.pa };
+    buf[0] = '\0';
+    if (k == 0 || k == 1)
+        snprintf(buf, n, "%llu", (unsigned long long)(k == 0 ? point : unit % sw->d.reps));
+    else if (k == 6)
+        snprintf(buf, n, "%s", rwy_mode_name(p.mode));
+    else if (k < 8 && isfinite(v[k]))
+        rwy_format_double(v[k], buf, n);
+}
+
+int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
+                          const rwy_sweep *sw, uint64_t *rows, long long *keep,
+                          char *err, size_t errlen)
+{
+    char *line = NULL;
+    size_t cap = 0, want_pos = 0, want_len = strlen(want);
+    ssize_t len;
+    long long good = 0;      /* end of the last complete, verified line */
+    uint64_t lineno = 0, data = 0, total = sw->n_units * sw->rows_per_unit;
+    int rc = 0;
+    while (rc == 0 && (len = getline(&line, &cap, f)) > 0) {
+        lineno++;
+        bool whole = line[len - 1] == '\n';
+        bool header = want_pos < want_len;
+        const char *w = want + want_pos;
+        size_t wl = strcspn(w, "\n") + (w[strcspn(w, "\n")] == '\n');
+        if (header && strncmp(line, "# command:", 10) == 0 && want_pos > 0 && whole) {
+            good += len;
+            continue;
+        }
+        if (!whole && (!header || strncmp(line, w, (size_t)len) == 0))
+            break;               /* a torn last line: left out */
+        if (header) {
+            if ((size_t)len != wl || memcmp(line, w, wl) != 0) {
+                rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: written with other "
+                              "settings, or not a sweep ('%.*s' here, '%.*s' now)", path,
+                              (unsigned long long)lineno, (int)strcspn(line, "\n"), line,
+                              (int)strcspn(w, "\n"), w);
+                break;
+            }
+            want_pos += wl;
+            good += len;
+            continue;
+        }
+        char why[300];
+        if (data == total)
+            rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: more rows than the sweep's "
+                          "%llu", path, (unsigned long long)lineno,
+                          (unsigned long long)total);
+        else if (rwy_sweep_row_verify(sw, data, line, why, sizeof why) != 0)
+            rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: not row %llu of this sweep: "
+                          "%s", path, (unsigned long long)lineno,
+                          (unsigned long long)data, why);
+        data++;
+        good += len;
+    }
+    if (rc == 0 && ferror(f))
+        rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: read error", path);
+    if (rc == 0 && want_pos > 0 && want_pos < want_len)
+        rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: the header is incomplete; remove the "
+                      "file to start afresh", path);
+    free(line);
+    if (rc == 0) {
+        *rows = data;
+        *keep = good;
+    }
+    return rc;
+}
+
+/* A count field: a whole number. */
+static bool count_field(const char *t, uint64_t *out)
+{
+    double v;
+    if (rwy_parse_double(t, &v) != 0 || v < 0 || v > 1e15 || v != floor(v))
+        return false;
+    *out = (uint64_t)v;
+    return true;
+}
+
+int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, char *why,
+                         size_t n)
+{
+    char buf[1024], *f[17], want[40];
+    if (strlen(line) >= sizeof buf)
+        return rwy_fail(why, n, RWY_EINPUT, "a row of more than %zu characters",
+                        sizeof buf - 1);
     snprintf(buf, sizeof buf, "%s", line);
     buf[strcspn(buf, "\r\n")] = '\0';
-    if (rwy_csv_split(buf, f, 16) != 16)
-        return false;
-    uint64_t unit = index / sw->rows_per_unit;
-    size_t r = index % sw->rows_per_unit;
-    rwy_params p;
-    rwy_sweep_row_params(sw, unit, r, &p);
-    char want[40];
-    snprintf(want, sizeof want, "%llu", (unsigned long long)(unit / sw->d.reps));
-    if (strcmp(f[0], want) != 0)
-        return false;
-    snprintf(want, sizeof want, "%llu", (unsigned long long)(unit % sw->d.reps));
-    if (strcmp(f[1], want) != 0 || strcmp(f[6], rwy_mode_name(p.mode)) != 0)
-        return false;
-    rwy_format_double(p.pa, want, sizeof want);
-    return strcmp(f[7], want) == 0;
+    size_t nf = rwy_csv_split(buf, f, 17);
+    if (nf != 16)
+        return rwy_fail(why, n, RWY_EINPUT, "%zu fields, a sweep row has 16", nf);
+    static const char *const names[] = { "sample", "rep", "lambda_si", "lambda_dw",
+                                         "beta_si", "beta_dw", "mode", "pa" };
+    for (int k = 0; k < 8; k++) {
+        expected_field(sw, index, k, want, sizeof want);
+        if (strcmp(f[k], want) != 0)
+            return rwy_fail(why, n, RWY_EINPUT, "%s '%s', row %llu of this sweep has '%s'",
+                            names[k], f[k], (unsigned long long)index, want);
+    }
+    double thr, imm = 0, hold = 0;
+    uint64_t c[5];
+    bool ok = rwy_parse_double(f[8], &thr) == 0 && thr >= 0 && thr <= 1e9 &&
+              (!*f[9] || (rwy_parse_double(f[9], &imm) == 0 && imm >= 0 && imm <= 1)) &&
+              (!*f[10] || (rwy_parse_double(f[10], &hold) == 0 && hold >= 0));
+    for (int k = 0; ok && k < 5; k++)
+        ok = count_field(f[11 + k], &c[k]);
+    /* n_merged + n_unmerged = n_downwind >= n_immediate (an immediate turn
+     * late in the horizon merges after it) */
+    if (!ok || c[2] + c[3] != c[1] || c[4] > c[1] || (!*f[9]) != (c[1] == 0) ||
+        (!*f[10]) != (c[2] == 0))
+        return rwy_fail(why, n, RWY_EINPUT, "its metrics are not a sweep's (a number out "
+                        "of range, or counts that do not add up)");
+    return 0;
 }
 
 /* ---- reading ------------------------------------------------------------- */
@@ -131,27 +232,35 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                  s->counts ? "counts" : "rates");
         rc = RWY_EINPUT;
     }
+    /* a rate stays below 1/T_sep (rounding aside); a count is an atc sweep's,
+     * at most 1000 a stream */
+    double top = counts ? ATC_MAX_COUNT : 3600.0 / h.tsep * (1 + 1e-9);
+    if (rc == 0 && !(h.tsep > 0 && isfinite(top))) {
+        snprintf(err, errlen, "%s: tsep %g in its header is not a separation", path, h.tsep);
+        rc = RWY_EINPUT;
+    }
     while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         char **fld = r.fld;
         rwy_sample x;
         int bad = -1;
         /* a count may be 0 (no aircraft of that stream), a rate may not */
         if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 ||
-            !(counts ? x.beta_si >= 0 : x.beta_si > 0))
+            !(counts ? x.beta_si >= 0 : x.beta_si > 0) || !(x.beta_si <= top))
             bad = C_BSI;
         else if (num_field(fld[col[C_BDW]], false, &x.beta_dw) != 0 ||
-                 !(counts ? x.beta_dw >= 0 : x.beta_dw > 0))
+                 !(counts ? x.beta_dw >= 0 : x.beta_dw > 0) || !(x.beta_dw <= top))
             bad = C_BDW;
         else if (num_field(fld[col[C_PA]], false, &x.pa) != 0 || !(x.pa > 0) ||
                  x.pa > 1)
             bad = C_PA;
         else if (num_field(fld[col[C_THR]], false, &x.throughput) != 0 ||
-                 x.throughput < 0)
+                 x.throughput < 0 || x.throughput > 1e9)
             bad = C_THR;
         else if (num_field(fld[col[C_IMM]], true, &x.immediate) != 0 ||
                  x.immediate < 0 || x.immediate > 1)
             bad = C_IMM;
-        else if (num_field(fld[col[C_HOLD]], true, &x.hold) != 0 || x.hold < 0)
+        else if (num_field(fld[col[C_HOLD]], true, &x.hold) != 0 || x.hold < 0 ||
+                 x.hold > 1e12)
             bad = C_HOLD;
         if (bad >= 0) {
             snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value",

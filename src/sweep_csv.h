@@ -29,6 +29,9 @@
  * is the mean wait of an advisory, n_close the landings less than the
  * separation after the one before, min_interval_s the least interval.  A reader that finds count_si takes
  * the file as counts (rwy_samples.counts). */
+/* The most aircraft of one stream an atc sweep holds. */
+#define ATC_MAX_COUNT 1000
+
 #define ATC_SWEEP_COLUMNS                                                    \
     "sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,"       \
     "immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,"     \
@@ -37,9 +40,23 @@
 /* Writes one row (with its newline). */
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
 
-/* Whether a written line is row `index` of sw (its sample, replication,
- * mode and P_A). */
-bool rwy_sweep_row_check(const rwy_sweep *sw, uint64_t index, const char *line);
+/* Whether a written line is row `index` of sw: its sample, replication,
+ * rates, mode and P_A exactly as written, its metrics numbers in range
+ * and its counts consistent.  0, or RWY_EINPUT with what is wrong in why. */
+int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, char *why,
+                         size_t n);
+
+/* Reads the file of an interrupted sweep from its start, to continue it:
+ * its header must be want (the settings text the sweep writes, "# command:"
+ * lines aside), every row must be the next row of sw (rwy_sweep_row_verify),
+ * and only a last line without its newline, a torn write, is left out (in
+ * the header, only one that begins the expected line).  Leaves the file as
+ * it is.  0 with *rows complete rows and *keep the bytes to keep, or
+ * RWY_EINPUT with "PATH:LINE: what" in err (not a sweep of these settings,
+ * a corrupt row). */
+int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
+                          const rwy_sweep *sw, uint64_t *rows, long long *keep,
+                          char *err, size_t errlen);
 
 /* ---- reading ------------------------------------------------------------- */
 

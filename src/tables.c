@@ -92,13 +92,24 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
     return rc;
 }
 
-/* A column read into a row's values: numbers (empty allowed or not) or the
- * mode column, whose text goes to the row callback. */
+/* A column read into a row's values: numbers (empty allowed or not) within
+ * [lo, hi] (whole numbers for counts), or the mode column, whose text goes
+ * to the row callback.  A number beyond its range is refused where it is
+ * read, so no later size or cast can overflow. */
 typedef struct colspec {
     const char *name;
     bool text;
     bool allow_empty;
+    double lo, hi;
+    bool whole;
 } colspec;
+
+/* the ranges of the columns: P_A, bin edges (rates per hour, or counts
+ * centred half a bin below), sample counts, metrics */
+#define PA_RANGE 0, 1
+#define EDGE_RANGE -1, 1e5
+#define COUNT_RANGE 0, 1e12, true
+#define VALUE_RANGE -1e15, 1e15
 
 /* analyze's provenance line says "axes=counts" for an atc sweep's */
 static void note_counts(void *ctx, const char *line)
@@ -141,9 +152,20 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
                 snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a number",
                          path, r.lineno, cols[c].name, t);
                 rc = RWY_EINPUT;
+            } else if (*t && (!(v[c] >= cols[c].lo && v[c] <= cols[c].hi) ||
+                              (cols[c].whole && v[c] != floor(v[c])))) {
+                snprintf(err, errlen, "%s:%ld: column '%s': %s is out of range; allowed "
+                         "[%g, %g]%s", path, r.lineno, cols[c].name, t, cols[c].lo,
+                         cols[c].hi, cols[c].whole ? ", whole numbers" : "");
+                rc = RWY_EINPUT;
             }
         }
-        if (rc == 0 && row(ctx, v, mode) != 0) {
+        int why = rc == 0 ? row(ctx, v, mode) : 0;
+        if (why == RWY_EINPUT) {
+            snprintf(err, errlen, "%s:%ld: a bin whose low edge is not below its high "
+                     "one", path, r.lineno);
+            rc = why;
+        } else if (why != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
             rc = RWY_ENOMEM;
         }
@@ -153,17 +175,27 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
 }
 
 static const colspec cell_cols[] = {
-    { "mode", true, false },         { "pa", false, false },
-    { "beta_si_lo", false, false },  { "beta_si_hi", false, false },
-    { "beta_dw_lo", false, false },  { "beta_dw_hi", false, false },
-    { "beta_si_mean", false, false }, { "beta_dw_mean", false, false },
-    { "throughput_n", false, false }, { "throughput_mean", false, true },
-    { "throughput_sd", false, true }, { "throughput_ci95", false, true },
-    { "immediate_n", false, false }, { "immediate_mean", false, true },
-    { "immediate_sd", false, true }, { "immediate_ci95", false, true },
-    { "hold_n", false, false },      { "hold_mean", false, true },
-    { "hold_sd", false, true },      { "hold_ci95", false, true },
-    { "theory_throughput", false, true },
+    { "mode", true, false, 0, 0, false },
+    { "pa", false, false, PA_RANGE, false },
+    { "beta_si_lo", false, false, EDGE_RANGE, false },
+    { "beta_si_hi", false, false, EDGE_RANGE, false },
+    { "beta_dw_lo", false, false, EDGE_RANGE, false },
+    { "beta_dw_hi", false, false, EDGE_RANGE, false },
+    { "beta_si_mean", false, false, EDGE_RANGE, false },
+    { "beta_dw_mean", false, false, EDGE_RANGE, false },
+    { "throughput_n", false, false, COUNT_RANGE },
+    { "throughput_mean", false, true, VALUE_RANGE, false },
+    { "throughput_sd", false, true, VALUE_RANGE, false },
+    { "throughput_ci95", false, true, VALUE_RANGE, false },
+    { "immediate_n", false, false, COUNT_RANGE },
+    { "immediate_mean", false, true, VALUE_RANGE, false },
+    { "immediate_sd", false, true, VALUE_RANGE, false },
+    { "immediate_ci95", false, true, VALUE_RANGE, false },
+    { "hold_n", false, false, COUNT_RANGE },
+    { "hold_mean", false, true, VALUE_RANGE, false },
+    { "hold_sd", false, true, VALUE_RANGE, false },
+    { "hold_ci95", false, true, VALUE_RANGE, false },
+    { "theory_throughput", false, true, VALUE_RANGE, false },
 };
 
 typedef struct cells_ctx {
@@ -179,6 +211,8 @@ static rwy_stat stat_of(const double *v)
 static int cell_row(void *ctx, const double *v, const char *mode)
 {
     cells_ctx *k = ctx;
+    if (!(v[2] < v[3]) || !(v[4] < v[5]))
+        return RWY_EINPUT;
     if (RWY_GROW(k->c->v, k->c->n + 1, k->cap) != 0)
         return RWY_ENOMEM;
     k->c->v[k->c->n++] = (rwy_cell){
@@ -202,10 +236,14 @@ int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
 }
 
 static const colspec slope_cols[] = {
-    { "mode", true, false },       { "pa", false, false },
-    { "beta_si_lo", false, false }, { "beta_si_hi", false, false },
-    { "points", false, false },    { "a_s", false, true },
-    { "rate_per_ac_h", false, true }, { "r2", false, true },
+    { "mode", true, false, 0, 0, false },
+    { "pa", false, false, PA_RANGE, false },
+    { "beta_si_lo", false, false, EDGE_RANGE, false },
+    { "beta_si_hi", false, false, EDGE_RANGE, false },
+    { "points", false, false, COUNT_RANGE },
+    { "a_s", false, true, VALUE_RANGE, false },
+    { "rate_per_ac_h", false, true, VALUE_RANGE, false },
+    { "r2", false, true, VALUE_RANGE, false },
 };
 
 typedef struct slopes_ctx {

@@ -1,6 +1,8 @@
 /* theory.c: closed forms of the appendix. */
 #include "theory.h"
 
+#include "params.h"
+
 #include <math.h>
 
 double rwy_theory_beta_max(double beta_si, double tsep)
@@ -21,4 +23,19 @@ double rwy_theory_immediate_sparse(double lambda_si, double tsep)
 {
     double lt = lambda_si / 3600.0 * tsep;
     return exp(-lt) / (1 + lt);
+}
+
+double rwy_theory_beta_max_lambda(double lambda_si, double tsep)
+{
+    if (!(lambda_si > 0) || !(tsep > 0))
+        return NAN;
+    /* 1/beta - T_sep is the mean gap 1/Lambda itself: no cancellation */
+    double gap = 3600.0 / lambda_si;
+    return rwy_beta_from_lambda(lambda_si, tsep) / -expm1(-tsep / gap);
+}
+
+double rwy_theory_throughput_lambda(double lambda_si, double lambda_dw, double tsep)
+{
+    return fmin(rwy_theory_beta_max_lambda(lambda_si, tsep),
+                rwy_beta_from_lambda(lambda_si, tsep) + rwy_beta_from_lambda(lambda_dw, tsep));
 }

@@ -12,6 +12,13 @@ double rwy_theory_beta_max(double beta_si, double tsep);
 /* Throughput bound min(beta_max, beta_SI + beta_DW). */
 double rwy_theory_throughput(double beta_si, double beta_dw, double tsep);
 
+/* The same from the Lambdas (per hour), as a run's parameters give them:
+ * exact where beta_SI rounds to 3600 / T_sep (Lambda_SI beyond about 1e16
+ * /h), where every slot is T_sep after the one before and beta_max is
+ * beta_SI itself. */
+double rwy_theory_beta_max_lambda(double lambda_si, double tsep);
+double rwy_theory_throughput_lambda(double lambda_si, double lambda_dw, double tsep);
+
 /* Immediate-turn fraction for sparse downwind traffic, no delays, P_A = 1:
  * the fraction of time a slot is open, exp(-L T_sep) / (1 + L T_sep) with
  * L = Lambda_SI. */

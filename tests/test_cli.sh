@@ -122,7 +122,7 @@ expect_bad "\-\-seed: ' -1' is not an integer" --seed " -1"
 mkdir -p "$tmp/adir"
 expect_bad "\-o $tmp/adir: is a directory" -o "$tmp/adir"
 expect_bad "\-\-trace $tmp/adir: is a directory" --trace "$tmp/adir"
-expect_bad "\-\-output $tmp/out.json: also given to \-\-trace" --trace "$tmp/out.json"
+expect_bad "\-o $tmp/out.json: also given to \-\-trace" --trace "$tmp/out.json"
 printf 'pa = 0.5\n' > "$tmp/in.ini"
 cp "$tmp/in.ini" "$tmp/in0.ini"
 "$RWYCAP" run --reps 2 --config "$tmp/in.ini" -o "$tmp/in.ini" 2> "$tmp/err"; st=$?
@@ -154,7 +154,7 @@ expect_bad "\-\-pa: conflicts with $tmp/c7.ini:1: ideal" --config "$tmp/c7.ini" 
 # A background job of a script starts with SIGINT ignored; env gives it
 # back its default so the program sees a Ctrl-C as from a terminal.
 for sig in INT TERM; do
-    env --default-signal=$sig "$RWYCAP" run --engine step --reps 100000000 \
+    env --default-signal=$sig "$RWYCAP" run --engine step --reps 1000000 \
         --threads 1 -o "$tmp/int.json" 2>/dev/null &
     pid=$!
     sleep 0.5

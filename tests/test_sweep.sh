@@ -152,7 +152,7 @@ expect_bad "\-\-bands: '5': need at least two band edges" analyze --bands 5 "$tm
 expect_bad "\-\-table: 'foo' is not a table" analyze --table foo "$tmp/t1/s.csv"
 : > "$tmp/afile"
 expect_bad "\-\-outdir $tmp/afile: not a directory" analyze --outdir "$tmp/afile" "$tmp/t1/s.csv"
-expect_bad "\-\-output $tmp/t1/s.csv: the same file as the input" analyze -o "$tmp/t1/s.csv" "$tmp/t1/s.csv"
+expect_bad "\-o $tmp/t1/s.csv: the same file as the input" analyze -o "$tmp/t1/s.csv" "$tmp/t1/s.csv"
 expect_bad "\-\-grid-si: rates must stay below 3600 / tsep" theory --grid-si 2,60,2 -o "$tmp/out.csv"
 expect_bad '\-\-tsep: -1 is out of range; allowed (0, inf) s' theory --tsep -1
 

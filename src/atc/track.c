@@ -139,8 +139,10 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
             why = "wrong number of fields";
         else if (!*r.fld[c_id])
             why = "no aircraft id";
-        else if (rwy_parse_double(r.fld[c_t], &x.t) != 0)
-            why = "time is not a number";
+        else if (strlen(r.fld[c_id]) >= sizeof x.id)
+            why = "an aircraft id longer than 31 characters";   /* cut, two could be one */
+        else if (rwy_parse_double(r.fld[c_t], &x.t) != 0 || fabs(x.t) > 1e12)
+            why = "time is not a number of seconds up to 1e12";
         else if (rwy_parse_double(r.fld[c_lat], &x.g.lat) != 0 ||
                  fabs(x.g.lat) > 90)
             why = "no valid latitude";

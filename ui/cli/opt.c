@@ -510,6 +510,7 @@ typedef struct flat {
     rwy_opt o;
     void *base;
     size_t base_size;
+    char typed[48];         /* as the command line spelled it last, or "" */
 } flat;
 
 typedef struct flat_list {
@@ -537,6 +538,7 @@ static int flatten(flat_list *fl, const rwy_opt *opts, size_t n, void *base,
             f->o.count_offset += offset;
         f->base = base;
         f->base_size = base_size;
+        f->typed[0] = '\0';
     }
     return 0;
 }
@@ -584,6 +586,20 @@ static void report_getopt(const char *cmd, int c, const char *bad, const flat_li
         rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'", bad, cmd);
 }
 
+/* The option getopt just returned as the command line spells it: "--pa",
+ * an abbreviation "--thr", or "-o". */
+static void typed_name(char **argv, int c, char *buf, size_t n)
+{
+    bool separate = optarg && optind >= 2 && argv[optind - 1] == optarg;
+    const char *tok = argv[optind - 1 - separate];
+    if (strncmp(tok, "--", 2) == 0)
+        snprintf(buf, n, "%.*s", (int)strcspn(tok, "="), tok);
+    else if (c > 0 && c < 128)
+        snprintf(buf, n, "-%c", c);
+    else
+        snprintf(buf, n, "%.40s", tok);
+}
+
 static void collect_paths(const flat_list *fl, rwy_parsed *out)
 {
     out->n_paths = 0;
@@ -597,7 +613,12 @@ static void collect_paths(const flat_list *fl, rwy_parsed *out)
             p = "-";
         if (!p)
             continue;
-        out->path[out->n_paths++] = (rwy_path_use){ f->o.name, p, f->o.io };
+        rwy_path_use *u = &out->path[out->n_paths++];
+        *u = (rwy_path_use){ .path = p, .io = f->o.io };
+        if (f->typed[0])
+            snprintf(u->opt, sizeof u->opt, "%s", f->typed);
+        else
+            snprintf(u->opt, sizeof u->opt, "--%s", f->o.name);
     }
 }
 
@@ -672,11 +693,12 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
             rwy_error(cmd, "%s: unknown option; see 'rwycap %s --help'", bad, cmd);
             goto out;
         }
-        const flat *f = &fl->v[i];
+        flat *f = &fl->v[i];
         char why[320];
+        typed_name(argv, c, f->typed, sizeof f->typed);
         if (rwy_opt_set(&f->o, f->base, f->o.kind == RWY_OPT_FLAG ? NULL : optarg,
                         why, sizeof why) != 0) {
-            rwy_error(cmd, "--%s: %s", f->o.name, why);
+            rwy_error(cmd, "%s: %s", f->typed, why);
             goto out;
         }
         if (!rwy_parsed_given(out, f->o.name))   /* at most one per option */
@@ -687,7 +709,7 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
     out->first_operand = optind;
     collect_paths(fl, out);
     if (config && out->n_paths < RWY_MAX_PATHS)
-        out->path[out->n_paths++] = (rwy_path_use){ "config", config, RWY_IO_IN };
+        out->path[out->n_paths++] = (rwy_path_use){ "--config", config, RWY_IO_IN };
     rc = hooks && hooks->finish ? hooks->finish(hooks->ctx) : RWY_EXIT_OK;
 out:
     free(lo);
@@ -747,15 +769,15 @@ int rwy_parsed_check_paths(const rwy_parsed *p, const char *cmd, int argc,
             if (j == i || (j < i && (b->io & RWY_IO_OUT)) ||
                 !same_file(a->path, a->io, b->path, b->io))
                 continue;
-            rwy_error(cmd, "--%s %s: also given to --%s; %s", a->name, a->path, b->name,
+            rwy_error(cmd, "%s %s: also given to %s; %s", a->opt, a->path, b->opt,
                       b->io & RWY_IO_OUT ? "give each output a file of its own"
                                          : "an output must not replace an input");
             return RWY_EXIT_USAGE;
         }
         for (int k = p->first_operand; k < argc; k++)
             if (same_file(a->path, a->io, argv[k], RWY_IO_IN)) {
-                rwy_error(cmd, "--%s %s: the same file as the input %s; an output "
-                          "must not replace an input", a->name, a->path, argv[k]);
+                rwy_error(cmd, "%s %s: the same file as the input %s; an output "
+                          "must not replace an input", a->opt, a->path, argv[k]);
                 return RWY_EXIT_USAGE;
             }
     }

@@ -141,7 +141,7 @@ bool rwy_opt_named(const char *want, const char *name);
 
 /* A file an option names (for the check that outputs stay apart). */
 typedef struct rwy_path_use {
-    const char *name;       /* the option's long name */
+    char opt[48];           /* the option as typed ("-o"), or "--output" */
     const char *path;       /* "-" for standard input or output */
     unsigned io;
 } rwy_path_use;

@@ -118,10 +118,22 @@ fail:
     return -1;
 }
 
+/* After a stream error, flush again to learn why (the first failed write's
+ * errno is long gone); true when the stream is fine. */
+static bool stream_ok(FILE *f)
+{
+    errno = 0;
+    if (ferror(f)) {
+        clearerr(f);
+        return fflush(f) == 0 && (errno = EIO, false);
+    }
+    return fflush(f) == 0;
+}
+
 int rwy_outfile_finish(rwy_outfile *o, char *err, size_t errlen)
 {
     if (!o->path) {
-        if (fflush(stdout) != 0 || ferror(stdout)) {
+        if (!stream_ok(stdout)) {
             snprintf(err, errlen, "standard output: %s", strerror(errno ? errno : EIO));
             return -1;
         }
@@ -132,7 +144,7 @@ int rwy_outfile_finish(rwy_outfile *o, char *err, size_t errlen)
     int rc = 0;
     errno = 0;
     /* a device or pipe written in place has nothing to sync */
-    if (ferror(o->f) || fflush(o->f) != 0 || (o->tmp && fsync(fileno(o->f)) != 0)) {
+    if (!stream_ok(o->f) || (o->tmp && fsync(fileno(o->f)) != 0)) {
         snprintf(err, errlen, "%s: %s", o->path, strerror(errno ? errno : EIO));
         rc = -1;
     }
@@ -269,12 +281,7 @@ int rwy_output_write(const char *cmd, const char *opt, const char *path,
     if (status != RWY_EXIT_OK)
         return status;
     char err[512] = "";
-    int rc = fill(f, ctx, err, sizeof err);
-    if (rc == 0 && ferror(f)) {
-        rc = RWY_EIO;
-        snprintf(err, sizeof err, "%s: write error", path && strcmp(path, "-") != 0
-                                                         ? path : "standard output");
-    }
+    int rc = fill(f, ctx, err, sizeof err);   /* a write error: the commit says */
     if (rc != 0) {
         rwy_error(cmd, "%s", err[0] ? err : rwy_strerror(rc));
         rwy_outputs_abort(&o);

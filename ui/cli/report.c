@@ -75,11 +75,10 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
             (unsigned long long)b->n_merged,
             (unsigned long long)(b->n_downwind - b->n_merged),
             (unsigned long long)b->n_immediate);
-    double bsi = beta_of(p->lambda_si, p->tsep), bdw = beta_of(p->lambda_dw, p->tsep);
     fputs("  \"theory\": {\"beta_max\": ", f);
-    num(f, rwy_theory_beta_max(bsi, p->tsep), "null");
+    num(f, rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), "null");
     fputs(", \"throughput_bound\": ", f);
-    num(f, rwy_theory_throughput(bsi, bdw, p->tsep), "null");
+    num(f, rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep), "null");
     fputs("}\n}\n", f);
 }
 
@@ -177,8 +176,8 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
             (unsigned long long)b->n_immediate, (unsigned long long)b->n_si);
     fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",
-            rwy_theory_beta_max(bsi, p->tsep),
-            rwy_theory_throughput(bsi, bdw, p->tsep));
+            rwy_theory_beta_max_lambda(p->lambda_si, p->tsep),
+            rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep));
 }
 
 int rwy_report_write(FILE *f, rwy_format fmt, const rwy_setup *s,

@@ -29,8 +29,8 @@ static const rwy_opt extra_keys[] = {
     { .name = "seed", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, seed), .arg = "N",
       .min = 0, .max = UINT64_MAX, .help = "seed of the random streams" },
     { .name = "reps", .kind = RWY_OPT_UINT, RWY_AT(rwy_setup, reps), .arg = "N",
-      .min = 1, .max = 1000000000,
-      .help = "independent replications (a sweep's: per sample or grid node), 1 to 1e9" },
+      .min = 1, .max = 1000000,
+      .help = "independent replications (a sweep's: per sample or grid node), 1 to 1e6" },
     { .name = "engine", .kind = RWY_OPT_ENUM, RWY_AT(rwy_setup, engine),
       .words = RWY_WORDS("event", "step"), .arg = "step|event",
       .help = "event (skips provably failing evaluations) or step (the "

@@ -186,8 +186,14 @@ static int analyze_exec(const rwy_call *c)
     double *edges = NULL;
     tables t = { 0 };
     int status = RWY_EXIT_FAIL;
-    if (rwy_analyze_edges(&s, o.bin, &edges, &ne) != 0) {
-        rwy_error(c->name, "out of memory");
+    int erc = rwy_analyze_edges(&s, o.bin, &edges, &ne);
+    if (erc != 0) {
+        if (erc == RWY_EINVAL)
+            rwy_error(c->name, "--bin: %g gives more than %g bins along beta_SI; a wider "
+                      "bin", o.bin, RWY_ANALYZE_MAX_BINS);
+        else
+            rwy_error(c->name, "out of memory");
+        status = rwy_exit_of(erc);
         goto out;
     }
     const char *plural = s.files == 1 ? "" : "s";
@@ -201,12 +207,15 @@ static int analyze_exec(const rwy_call *c)
                  (unsigned long long)o.min_count, s.tsep);
     bool need_surf = o.outdir || o.validation || o.table == T_SURFACES;
     bool need_curves = o.outdir || o.table != T_SURFACES;
-    if ((need_surf && rwy_analyze_cells(&s, edges, ne, o.bin, o.min_count, &t.surf,
-                                        err, sizeof err) != 0) ||
-        (need_curves && rwy_analyze_cells(&s, o.bands, o.n_bands, o.bin, o.min_count,
-                                          &t.curves, err, sizeof err) != 0) ||
-        (need_curves && rwy_analyze_slopes(&t.curves, &t.slopes, err, sizeof err) != 0)) {
+    int arc = 0;
+    if ((need_surf && (arc = rwy_analyze_cells(&s, edges, ne, o.bin, o.min_count, &t.surf,
+                                               err, sizeof err)) != 0) ||
+        (need_curves && (arc = rwy_analyze_cells(&s, o.bands, o.n_bands, o.bin, o.min_count,
+                                                 &t.curves, err, sizeof err)) != 0) ||
+        (need_curves && (arc = rwy_analyze_slopes(&t.curves, &t.slopes, err,
+                                                  sizeof err)) != 0)) {
         rwy_error(c->name, "%s", err);
+        status = rwy_exit_of(arc);
         goto out;
     }
     if (o.validation && t.surf.n == 0) {

@@ -11,6 +11,7 @@
 #include "../../src/atc/study.h"
 #include "../../src/replicate.h"
 #include "../../src/sweep.h"
+#include "../../src/sweep_csv.h"
 #include "../cli/outfile.h"
 #include "../commands.h"
 #include "atc.h"
@@ -44,10 +45,10 @@ static int parse_counts(void *field, const char *a, char *err, size_t len)
         double lo, hi, step;
         char tail;
         if (sscanf(a, "%lf:%lf:%lf%c", &lo, &hi, &step, &tail) != 3 || !(lo >= 0) ||
-            !(hi >= lo) || !(step >= 1) || hi > 1000 || lo != floor(lo) ||
+            !(hi >= lo) || !(step >= 1) || hi > ATC_MAX_COUNT || lo != floor(lo) ||
             step != floor(step)) {
             snprintf(err, len, "'%s' is not a grid LO:HI:STEP of whole counts (0 <= LO "
-                     "<= HI <= 1000, STEP >= 1)", a);
+                     "<= HI <= %d, STEP >= 1)", a, ATC_MAX_COUNT);
             return -1;
         }
         for (double x = lo; x <= hi + 1e-9 && got.n < MAX_COUNTS; x += step)
@@ -59,8 +60,8 @@ static int parse_counts(void *field, const char *a, char *err, size_t len)
     if (rwy_parse_list(a, g, MAX_COUNTS, &got.n, err, len) != 0)
         return -1;
     for (size_t i = 0; i < got.n; i++) {
-        if (!(g[i] >= 0 && g[i] <= 1000 && g[i] == floor(g[i]))) {
-            snprintf(err, len, "'%s': counts are whole numbers 0 to 1000", a);
+        if (!(g[i] >= 0 && g[i] <= ATC_MAX_COUNT && g[i] == floor(g[i]))) {
+            snprintf(err, len, "'%s': counts are whole numbers 0 to %d", a, ATC_MAX_COUNT);
             return -1;
         }
         got.v[i] = (size_t)g[i];

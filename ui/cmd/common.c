@@ -17,6 +17,11 @@ static int parse_grid(void *field, const char *arg, char *err, size_t errlen)
                  "and STEP > 0 (per hour)", arg);
         return -1;
     }
+    if ((g[1] - g[0]) / g[2] >= RWY_GRID_MAX_VALUES) {
+        snprintf(err, errlen, "'%s' has more than %d values; allowed (HI - LO) / STEP "
+                 "< %d", arg, RWY_GRID_MAX_VALUES, RWY_GRID_MAX_VALUES);
+        return -1;
+    }
     memcpy(field, g, sizeof g);
     return 0;
 }

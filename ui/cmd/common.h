@@ -16,4 +16,8 @@ typedef struct rwy_beta_grid {
 
 extern const rwy_opt_group rwy_beta_grid_group;
 
+/* Values of one axis of such a grid at most (a sweep or theory file of
+ * a few hundred MB at the most). */
+#define RWY_GRID_MAX_VALUES 1000
+
 #endif

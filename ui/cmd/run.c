@@ -7,6 +7,9 @@
 #include "../cli/report.h"
 #include "../commands.h"
 
+/* What one run may simulate (a minute or two on 2 cores at the worst). */
+#define RWY_RUN_MAX_AIRCRAFT 1e8
+
 typedef struct run_opts {
     const char *output;
     const char *trace;
@@ -72,6 +75,15 @@ static int run_exec(const rwy_call *c)
     if (status != RWY_EXIT_OK)
         return status;
     char err[512];
+    /* the work before it starts: minutes at most */
+    double aircraft = (double)s->reps * rwy_params_expected_aircraft(&s->p);
+    if (aircraft > RWY_RUN_MAX_AIRCRAFT) {
+        rwy_outputs_abort(&out);
+        rwy_error(c->name, "--reps: %llu replications of %.3g aircraft each are %.3g "
+                  "aircraft to simulate; at most %g", (unsigned long long)s->reps,
+                  rwy_params_expected_aircraft(&s->p), aircraft, RWY_RUN_MAX_AIRCRAFT);
+        return RWY_EXIT_USAGE;
+    }
     rwy_batch b;
     rwy_metrics *m = calloc(s->reps, sizeof *m);
     int rc = m ? RWY_OK : RWY_ENOMEM;

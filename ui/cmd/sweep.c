@@ -76,7 +76,8 @@ static int parse_modes(void *field, const char *a, char *err, size_t n)
         else if (strcmp(tok, "datalink") == 0)
             mode = RWY_MODE_DATALINK;
         else {
-            snprintf(err, n, "'%s' is not a mode; allowed voice, datalink or both", tok);
+            snprintf(err, n, "'%s' is not a mode; allowed voice and datalink, one or both, "
+                     "comma-separated", tok);
             return -1;
         }
         if (got.n == 2 || (got.n == 1 && got.v[0] == mode)) {
@@ -221,80 +222,24 @@ static const char *const not_recorded[] = { "quiet", "resume", "threads", NULL }
 
 /* ---- resuming ------------------------------------------------------------------ */
 
-/* Reads a partial sweep: checks its settings against want, truncates a
- * partial last line, and counts complete rows.  0 with *rows, or
- * RWY_EXIT_USAGE after printing why. */
+/* Continues a partial sweep: verifies it (rwy_sweep_resume_scan), drops
+ * a torn last line and counts its rows.  RWY_EXIT_OK with *rows, else the
+ * status after the error, the file untouched. */
 static int resume_scan(const char *cmd, const char *path, FILE *f,
                        const char *want, const rwy_sweep *sw, uint64_t *rows)
 {
-    char *line = NULL;
-    size_t cap = 0;
-    ssize_t len;
-    off_t good = 0;          /* end of the last complete line */
-    uint64_t lineno = 0, data = 0;
-    size_t want_pos = 0, want_len = strlen(want);
-    bool in_header = true;
-    char last[1024] = "";
-    int rc = RWY_EXIT_OK;
-    while ((len = getline(&line, &cap, f)) > 0) {
-        lineno++;
-        if (line[len - 1] != '\n')
-            break;           /* cut mid-line: dropped below */
-        if (in_header && strncmp(line, "# command:", 10) == 0) {
-            good += len;
-            continue;
-        }
-        if (in_header) {
-            size_t l = (size_t)len;
-            if (want_pos + l > want_len || memcmp(want + want_pos, line, l) != 0) {
-                const char *w = want + want_pos;
-                rwy_error(cmd, "--resume %s:%llu: written with other settings "
-                          "('%.*s' here, '%.*s' now)", path,
-                          (unsigned long long)lineno, (int)strcspn(line, "\n"),
-                          line, (int)strcspn(w, "\n"), w);
-                rc = RWY_EXIT_USAGE;
-                goto out;
-            }
-            want_pos += l;
-            good += len;
-            in_header = want_pos < want_len;
-            continue;
-        }
-        data++;
-        good += len;
-        snprintf(last, sizeof last, "%s", line);
+    char err[600];
+    long long keep;
+    if (rwy_sweep_resume_scan(f, path, want, sw, rows, &keep, err, sizeof err) != 0) {
+        rwy_error(cmd, "--resume %s", err);
+        return RWY_EXIT_USAGE;
     }
-    if (in_header && want_pos > 0) {
-        /* the header itself was cut: nothing to keep */
-        rwy_error(cmd, "--resume %s: the header is incomplete; remove the file "
-                  "to start afresh", path);
-        rc = RWY_EXIT_USAGE;
-        goto out;
-    }
-    if (data > sw->n_units * sw->rows_per_unit) {
-        rwy_error(cmd, "--resume %s: %llu rows, more than the sweep's %llu", path,
-                  (unsigned long long)data,
-                  (unsigned long long)(sw->n_units * sw->rows_per_unit));
-        rc = RWY_EXIT_USAGE;
-        goto out;
-    }
-    if (data > 0 && !rwy_sweep_row_check(sw, data - 1, last)) {
-        rwy_error(cmd, "--resume %s:%llu: the last row is not row %llu of this "
-                  "sweep", path, (unsigned long long)(lineno - (len > 0)),
-                  (unsigned long long)data);
-        rc = RWY_EXIT_USAGE;
-        goto out;
-    }
-    if (fflush(f) != 0 || ftruncate(fileno(f), good) != 0 ||
-        fseeko(f, good, SEEK_SET) != 0) {
+    if (fflush(f) != 0 || ftruncate(fileno(f), (off_t)keep) != 0 ||
+        fseeko(f, (off_t)keep, SEEK_SET) != 0) {
         rwy_error(cmd, "--resume %s: %s", path, strerror(errno));
-        rc = RWY_EXIT_FAIL;
-        goto out;
+        return RWY_EXIT_FAIL;
     }
-    *rows = data;
-out:
-    free(line);
-    return rc;
+    return RWY_EXIT_OK;
 }
 
 /* ---- writing and progress -------------------------------------------------------- */
@@ -448,19 +393,36 @@ static void install_stop_handlers(void)
 
 /* ---- the command ------------------------------------------------------------------ */
 
+/* The scenario's rates, which the design replaces, with a warning once
+ * everything else is known to be right. */
+static void warn_ignored(const rwy_call *c)
+{
+    static const char *const ignored[] = { "lambda-si", "lambda-dw", "beta-si",
+                                           "beta-dw" };
+    for (size_t i = 0; i < 4 && c->rank == 0; i++) {
+        int k = rwy_setup_key(ignored[i]);
+        if (c->s->origin[k][0])
+            fprintf(stderr, "rwycap %s: %s: set by the sweep design; ignored\n",
+                    c->name, c->s->origin[k]);
+    }
+}
+
 /* The design from options and scenario; RWY_EXIT_USAGE after an error. */
 static int resolve(const rwy_call *c, sweep_opts *o)
 {
     const rwy_setup *s = c->s;
-    static const char *const ignored[] = { "lambda-si", "lambda-dw", "beta-si",
-                                           "beta-dw" };
-    for (size_t i = 0; i < 4; i++) {
-        int k = rwy_setup_key(ignored[i]);
-        if (s->origin[k][0] && c->rank == 0)
-            fprintf(stderr, "rwycap %s: %s: set by the sweep design; ignored\n",
-                    c->name, s->origin[k]);
-    }
     rwy_design *d = &o->d;
+    /* options of the other design would be silently ignored */
+    static const char *const grid_only[] = { "grid-si", "grid-dw" };
+    static const char *const loguniform_only[] = { "samples", "lambda-range" };
+    for (size_t i = 0; i < 2; i++) {
+        const char *name = d->kind == RWY_DESIGN_GRID ? loguniform_only[i] : grid_only[i];
+        if (rwy_parsed_given(c->parsed, name)) {
+            rwy_error(c->name, "--%s: goes with --design %s", name,
+                      d->kind == RWY_DESIGN_GRID ? "loguniform" : "grid");
+            return RWY_EXIT_USAGE;
+        }
+    }
     d->lambda_lo = o->lambda_range[0];
     d->lambda_hi = o->lambda_range[1];
     d->si_lo = o->grid.si[0], d->si_hi = o->grid.si[1], d->si_step = o->grid.si[2];
@@ -536,6 +498,7 @@ static int sweep_exec(const rwy_call *c)
     }
     if (status != RWY_EXIT_OK)
         goto done;
+    warn_ignored(c);
     status = RWY_EXIT_FAIL;
     uint64_t first_unit = first_row / sw.rows_per_unit;
     w.skip = first_row % sw.rows_per_unit;

@@ -329,7 +329,7 @@ static void draw_metrics(tui *t, int y, int x, int w, int h)
     fmt_metric(now > 0 ? hour.throughput : NAN, 1, b, sizeof b);
     putf(y + 2, x + 1, w - 2, A_BOLD, "%-15s %8s %8s /h", "throughput", a, b);
     putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
-         sym(t, "β", "beta"), rwy_theory_beta_max(bsi, p->tsep), bsi + bdw);
+         sym(t, "β", "beta"), rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), bsi + bdw);
     fmt_metric(all.immediate_fraction, 3, a, sizeof a);
     fmt_metric(hour.immediate_fraction, 3, b, sizeof b);
     putf(y + 4, x + 1, w - 2, A_NORMAL, "%-15s %8s %8s", "immediate turns", a, b);

@@ -1,0 +1,146 @@
+#!/bin/sh
+# test_hostile.sh: the inputs an attacker (or an unlucky user) gives, from
+# the outside, each a regression test of a defect once found: exit 2 and one
+# line of valid UTF-8 for bad input, bounded time and memory for any single
+# value, no crash, no partial, leftover or destroyed file.  Numbered as the
+# findings of issue 11.
+. "$(dirname "$0")/lib.sh"
+
+# one line on stderr, exit 2, valid UTF-8, within 20 s
+refused() { # PATTERN CMD...
+    pat=$1; shift
+    timeout 20 "$@" > /dev/null 2> "$tmp/err"; st=$?
+    why=$(cat "$tmp/err")
+    if [ "$st" -ne 2 ]; then fail "$* : exit $st, want 2 ($why)"; return; fi
+    if [ "$(wc -l < "$tmp/err")" -ne 1 ]; then fail "$* : not one line: $why"; return; fi
+    if ! iconv -f UTF-8 -t UTF-8 "$tmp/err" > /dev/null 2>&1; then fail "$* : not UTF-8"; return; fi
+    if ! grep -q -- "$pat" "$tmp/err"; then fail "$* : '$why' lacks '$pat'"; return; fi
+    ok
+}
+R=$RWYCAP
+"$R" sweep --samples 20 --quiet -o "$tmp/s.csv" || fail "sweep"
+"$R" analyze --outdir "$tmp/t" "$tmp/s.csv" || fail "analyze"
+
+# 1. absurd rates in a sweep CSV: refused where read, not an overflow
+awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $5 = "1e20"; done = 1 } { print }' "$tmp/s.csv" > "$tmp/b20.csv"
+refused "b20.csv:[0-9]*: column 'beta_si': '1e20' is not a valid value" "$R" analyze "$tmp/b20.csv"
+refused "column 'beta_si'" "$R" render contours --input "$tmp/b20.csv" -o "$tmp/x.png"
+# 2. an absurd bin in a table
+awk -F, 'BEGIN { OFS = "," } /^(voice|datalink)/ && !done { $4 = "1e20"; done = 1 } { print }' "$tmp/t/surfaces.csv" > "$tmp/t20.csv"
+refused "column 'beta_si_hi': 1e20 is out of range" "$R" render contours --input "$tmp/t20.csv" -o "$tmp/x.png"
+# 3. outputs that cannot be: a folder, a full disk, a folder where a table goes
+mkdir -p "$tmp/dir" "$tmp/od/surfaces.csv"
+refused "\-o $tmp/dir: is a directory" "$R" analyze "$tmp/s.csv" -o "$tmp/dir"
+"$R" analyze "$tmp/s.csv" -o /dev/full 2> "$tmp/err"; st=$?
+check "analyze -o /dev/full: exit 1 ($st) naming it" sh -c "test $st -eq 1 && grep -q '/dev/full: No space left' '$tmp/err'"
+refused "\-\-outdir $tmp/od/surfaces.csv: is a directory" "$R" analyze --outdir "$tmp/od" "$tmp/s.csv"
+check "--outdir refused: no table of it in place" test ! -e "$tmp/od/curves.csv"
+
+# 4. --resume refuses what is not this sweep, and leaves it
+printf 'important' > "$tmp/p.txt"
+refused "p.txt:1: written with other settings, or not a sweep" "$R" sweep --samples 2 --quiet -o "$tmp/p.txt" --resume
+check "--resume leaves a foreign file as it was" test "$(cat "$tmp/p.txt")" = important
+head -n 30 "$tmp/s.csv" | awk -F, 'BEGIN { OFS = "," } NR == 30 { $9 = "abc" } { print }' > "$tmp/r1.csv"
+cp "$tmp/r1.csv" "$tmp/r1.orig"
+refused "r1.csv:30: not row" "$R" sweep --samples 20 --quiet -o "$tmp/r1.csv" --resume
+check "a corrupt last row is not dropped, the file not touched" cmp -s "$tmp/r1.csv" "$tmp/r1.orig"
+{ head -n 20 "$tmp/s.csv"; printf '10,0,nan,\001\002,x\n'; sed -n 22,30p "$tmp/s.csv"; } > "$tmp/r2.csv"
+refused "r2.csv:21: not row" "$R" sweep --samples 20 --quiet -o "$tmp/r2.csv" --resume
+{ head -n 20 "$tmp/s.csv"; printf '1,0,\0\0\n'; } > "$tmp/r3.csv"
+refused "r3.csv:21: not row" "$R" sweep --samples 20 --quiet -o "$tmp/r3.csv" --resume
+head -c 2000 "$tmp/s.csv" > "$tmp/r4.csv"
+"$R" sweep --samples 20 --quiet -o "$tmp/r4.csv" --resume || fail "resume of a torn file"
+check "a torn last line is dropped and the sweep completed" cmp -s "$tmp/r4.csv" "$tmp/s.csv"
+
+# 5. one value that would run forever or fill memory: refused at once
+refused "\-\-tsep: tbase + 2 tsep" "$R" run --tsep 1e308
+refused "\-\-tbase: a replication of 3600 s" "$R" run --tbase 1e15
+refused "\-\-horizon: a replication of 1e+308 s" "$R" run --horizon 1e308
+refused "\-\-dt: 1e-16 s means more than" "$R" run --dt 1e-16
+refused "\-\-tsep: tbase + 2 tsep" "$R" tui --frames 1 --tsep 1e308
+refused "\-\-grid-si: '1,56,1e-12' has more than 1000 values" "$R" theory --grid-si 1,56,1e-12
+awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $6 = "1e6"; done = 1 } { print }' "$tmp/s.csv" > "$tmp/bdw.csv"
+refused "column 'beta_dw'" "$R" analyze "$tmp/bdw.csv"
+awk -F, 'BEGIN { OFS = "," } /^(voice|datalink)/ && !done { $6 = "1e7"; done = 1 } { print }' "$tmp/t/surfaces.csv" > "$tmp/tdw.csv"
+refused "column 'beta_dw_hi': 1e7 is out of range" "$R" render contours --input "$tmp/tdw.csv" -o "$tmp/x.png"
+awk -F, 'BEGIN { OFS = "," } /^(voice|datalink)/ && !done { $6 = "90000"; done = 1 } { print }' "$tmp/t/surfaces.csv" > "$tmp/tdw2.csv"
+refused "render: cells .* a figure takes at most 2000 a side" "$R" render contours --input "$tmp/tdw2.csv" -o "$tmp/x.png"
+refused "\-\-bin: 1e-06 gives more than" "$R" analyze --bin 1e-6 "$tmp/s.csv"
+refused "\-\-reps: '1000000000' is not an integer in \[1, 1000000\]" "$R" run --reps 1000000000
+refused "\-\-reps: 1000000 replications" "$R" run --reps 1000000 --lambda-si 3000 --lambda-dw 3000
+refused "\-\-mu-on: 1e+06 /s at P_A 0.5" "$R" run --mu-on 1e6 --pa 0.5
+printf 'tbase = 1e308\n' > "$tmp/big.ini"
+refused "big.ini:1: tbase: a replication" "$R" run --config "$tmp/big.ini"
+refused "rwycap sweep: .* rows to simulate; at most" "$R" sweep --samples 100000000 -o "$tmp/x.csv"
+# and what a refusal costs: well under 100 MB (GNU time, outside the
+# sanitizer build whose shadow memory would dwarf it)
+if [ -x /usr/bin/time ] && ! grep -q __asan_init "$R" 2>/dev/null; then
+    most=0
+    for args in "run --tsep 1e308" "run --horizon 1e308" "run --dt 1e-16" "analyze --bin 1e-6 $tmp/s.csv" \
+                "analyze $tmp/bdw.csv" "render contours --input $tmp/tdw.csv -o $tmp/x.png" \
+                "theory --grid-si 1,56,1e-12" "run --reps 1000000000" "run --config /dev/zero"; do
+        /usr/bin/time -f %M "$R" $args > /dev/null 2> "$tmp/mem" || true
+        kb=$(tail -1 "$tmp/mem")
+        [ "$kb" -gt "$most" ] && most=$kb
+    done
+    echo "peak memory of a refused input: $most kB"
+    check "a refused input peaks under 100 MB ($most kB)" test "$most" -lt 102400
+else
+    echo "GNU time missing or a sanitizer build: peak memory not measured"
+fi
+
+# 6. outputs whole or not at all
+refused "\-o $tmp/dir: is a directory" "$R" run --reps 2 --trace "$tmp/tr.csv" -o "$tmp/dir"
+check "no trace left beside a refused report" test ! -e "$tmp/tr.csv"
+refused "\-\-output $tmp/t.csv: also given to \-\-trace\|\-\-trace $tmp/t.csv: also given" "$R" run --reps 2 --trace "$tmp/t.csv" --output "$tmp/t.csv"
+check "one path, two outputs: neither written" test ! -e "$tmp/t.csv"
+
+# 7. option values read whole
+refused "'.*' is longer than 511 characters" "$R" sweep --pa "0.5$(printf '%0520d' 0)junk" -o "$tmp/x.csv"
+refused "\-\-pa: '1,,0.5' has an empty value" "$R" sweep --pa 1,,0.5 -o "$tmp/x.csv"
+refused "\-\-size: '120x40junk' is not COLSxROWS" "$R" tui --frames 1 --size 120x40junk
+refused "\-\-keys: '{bogus}' names no key" "$R" tui --frames 1 --keys "{bogus}"
+refused "\-\-grid-si: '1,56,1e-20' has more than" "$R" sweep --design grid --grid-si 1,56,1e-20 -o "$tmp/x.csv"
+
+# 8. scenario files of long lines, comments after values, NUL bytes
+{ printf '# %0300d\n' 0; printf 'pa = 0.7 # a comment\n'; } > "$tmp/long.ini"
+"$R" run --reps 2 --config "$tmp/long.ini" --format csv -o "$tmp/long.csv" || fail "a long comment line"
+check "a 300-character comment and a comment after a value" sh -c "tail -1 '$tmp/long.csv' | cut -d, -f6 | grep -qx 0.7"
+{ printf '# %0300d\n' 0; printf 'pa = 7\n'; } > "$tmp/long2.ini"
+refused "long2.ini:2: pa: 7 is out of range" "$R" run --config "$tmp/long2.ini"
+printf 'pa = 0.5\0junk\n' > "$tmp/nul.ini"
+refused "nul.ini:1: a NUL byte" "$R" run --config "$tmp/nul.ini"
+
+# 9. valid input, no NaN
+"$R" run --reps 2 --lambda-si 1e20 --format json -o "$tmp/sat.json" || fail "run at Lambda_SI 1e20"
+check "beta_max at saturation is a number, the bound 56.25 /h" sh -c "grep -q '\"beta_max\": 56.25' '$tmp/sat.json' && grep -q '\"throughput_bound\": 56.25' '$tmp/sat.json'"
+"$R" sweep --ideal --samples 20 --quiet -o "$tmp/i.csv"
+refused "\-\-validation: no cell holds 5 samples" "$R" analyze --validation "$tmp/i.csv"
+
+# 10. messages: one line, UTF-8, naming the option
+refused "\-\-ideal: takes no value" "$R" run --ideal=yes
+refused "\-\-quiet: takes no value" "$R" sweep --quiet=1 -o "$tmp/x.csv"
+"$R" run --reps 1 --lambda-dw 1e-308 > /dev/null 2>&1 || fail "a tiny rate is a number"
+ok
+refused "'both' is not a mode; allowed voice and datalink, one or both" "$R" sweep --modes both,voice -o "$tmp/x.csv"
+"$R" theory -o /dev/full 2> "$tmp/err"
+check "theory -o /dev/full names the file" grep -q "\-o /dev/full: No space left" "$tmp/err"
+
+# 11. documented values do not fail while running
+refused "analyze: .* cells .* a wider --bin" "$R" analyze --bin 1e-3 "$tmp/s.csv"
+"$R" render contours --smooth 1e-300 --input "$tmp/s.csv" -o "$tmp/sm.png" || fail "--smooth 1e-300"
+ok
+
+# 12. a refused sweep CSV leaks nothing (the sanitizer build's LeakSanitizer
+# would make the status other than 2)
+refused "column 'beta_si'" "$R" render contours --input "$tmp/b20.csv" -o "$tmp/x.png"
+
+# 13. meaningless input
+refused "\-\-dt: 100 s is not well below tsep 64 s" "$R" run --dt 100
+refused "\-\-grid-si: goes with \-\-design grid" "$R" sweep --grid-si 2,10,2 -o "$tmp/x.csv"
+long_id=AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA
+printf 'id,time,lat,lon,alt\n%s1,0,47.5,-122.3,900\n%s2,0,47.6,-122.3,900\n' "$long_id" "$long_id" > "$tmp/longid.csv"
+refused "longid.csv:2: an aircraft id longer than 31 characters" "$R" atc train --tracks "$tmp/longid.csv" --strict -o "$tmp/m.csv"
+
+check "no temporary left anywhere" sh -c "! find '$tmp' -name '.*.??????' | grep -q ."
+finish
