@@ -19,6 +19,7 @@ refused() { # PATTERN CMD...
 }
 R=$RWYCAP
 "$R" sweep --samples 20 --quiet -o "$tmp/s.csv" || fail "sweep"
+mkdir -p "$tmp/t"
 "$R" analyze --outdir "$tmp/t" "$tmp/s.csv" || fail "analyze"
 
 # 1. absurd rates in a sweep CSV: refused where read, not an overflow
@@ -79,8 +80,10 @@ if [ -x /usr/bin/time ] && ! grep -q __asan_init "$R" 2>/dev/null; then
     for args in "run --tsep 1e308" "run --horizon 1e308" "run --dt 1e-16" "analyze --bin 1e-6 $tmp/s.csv" \
                 "analyze $tmp/bdw.csv" "render contours --input $tmp/tdw.csv -o $tmp/x.png" \
                 "theory --grid-si 1,56,1e-12" "run --reps 1000000000" "run --config /dev/zero"; do
-        /usr/bin/time -f %M "$R" $args > /dev/null 2> "$tmp/mem" || true
-        kb=$(tail -1 "$tmp/mem")
+        # capped, so that a binary without the bounds cannot take the machine
+        (ulimit -v 4000000; timeout 20 /usr/bin/time -f %M "$R" $args > /dev/null 2> "$tmp/mem") || true
+        kb=$(tail -1 "$tmp/mem" | grep -x '[0-9][0-9]*')
+        [ -n "$kb" ] || { fail "$args: no peak measured (killed or out of memory)"; kb=0; }
         [ "$kb" -gt "$most" ] && most=$kb
     done
     echo "peak memory of a refused input: $most kB"
@@ -120,16 +123,14 @@ refused "\-\-validation: no cell holds 5 samples" "$R" analyze --validation "$tm
 # 10. messages: one line, UTF-8, naming the option
 refused "\-\-ideal: takes no value" "$R" run --ideal=yes
 refused "\-\-quiet: takes no value" "$R" sweep --quiet=1 -o "$tmp/x.csv"
-"$R" run --reps 1 --lambda-dw 1e-308 > /dev/null 2>&1 || fail "a tiny rate is a number"
-ok
+check "a tiny rate is a number" "$R" run --reps 1 --lambda-dw 1e-308 -o "$tmp/tiny.txt"
 refused "'both' is not a mode; allowed voice and datalink, one or both" "$R" sweep --modes both,voice -o "$tmp/x.csv"
 "$R" theory -o /dev/full 2> "$tmp/err"
 check "theory -o /dev/full names the file" grep -q "\-o /dev/full: No space left" "$tmp/err"
 
 # 11. documented values do not fail while running
 refused "analyze: .* cells .* a wider --bin" "$R" analyze --bin 1e-3 "$tmp/s.csv"
-"$R" render contours --smooth 1e-300 --input "$tmp/s.csv" -o "$tmp/sm.png" || fail "--smooth 1e-300"
-ok
+check "--smooth 1e-300" "$R" render contours --smooth 1e-300 --input "$tmp/s.csv" -o "$tmp/sm.png"
 
 # 12. a refused sweep CSV leaks nothing (the sanitizer build's LeakSanitizer
 # would make the status other than 2)
