@@ -156,9 +156,36 @@ int rwy_param_key_find(const char *name)
     return -1;
 }
 
+/* Plain decimal notation only, [+-]D[.D][e[+-]D]: strtod would also take
+ * leading blanks, hexadecimal and the locale's decimal point, none of
+ * which any file or option of rwycap means. */
+static bool decimal_syntax(const char *s)
+{
+    size_t digits = 0;
+    s += *s == '+' || *s == '-';
+    for (; *s >= '0' && *s <= '9'; s++)
+        digits++;
+    if (*s == '.')
+        for (s++; *s >= '0' && *s <= '9'; s++)
+            digits++;
+    if (digits == 0)
+        return false;
+    if (*s == 'e' || *s == 'E') {
+        s++;
+        s += *s == '+' || *s == '-';
+        if (!(*s >= '0' && *s <= '9'))
+            return false;
+        while (*s >= '0' && *s <= '9')
+            s++;
+    }
+    return *s == '\0';
+}
+
 int rwy_parse_double(const char *text, double *out)
 {
     char *end;
+    if (!decimal_syntax(text))
+        return RWY_EINVAL;
     errno = 0;
     double v = strtod(text, &end);
     /* an underflow is the tiny (or zero) number it gives, for the ranges to
@@ -229,7 +256,7 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
     }
     double v;
     if (rwy_parse_double(text, &v) != 0) {
-        snprintf(err, errlen, "'%s' is not a finite number; allowed %s%s%s",
+        snprintf(err, errlen, "'%s' is not a finite decimal number; allowed %s%s%s",
                  text, range, *k->unit ? " " : "", k->unit);
         return RWY_EINVAL;
     }

@@ -115,8 +115,10 @@ void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n);
 /* "(0, 1]", "[0, inf)", "voice|datalink" */
 void rwy_param_key_range(int key, char *buf, size_t n);
 
-/* Parses a finite double that fills the whole string; 0, or RWY_EINVAL
- * when the text is not one. */
+/* Parses a finite double in plain decimal notation, [+-]D[.D][e[+-]D],
+ * that fills the whole string (no blanks, hexadecimal, "inf" or "nan"); an
+ * underflow gives its tiny value.  0, or RWY_EINVAL when the text is not
+ * one. */
 int rwy_parse_double(const char *text, double *out);
 
 /* Shortest %g form of x that strtod reads back as x ("inf", "nan" too). */

@@ -75,13 +75,13 @@ check "trace: entries in order" awk -F, 'NR > 2 && $3 < prev { bad = 1 } NR > 1 
 expect_bad() { pat=$1; shift; bad_input "$tmp/out.json" "$pat" "$RWYCAP" run --reps 2 -o "$tmp/out.json" "$@"; }
 expect_bad '\-\-pa: 0 is out of range; allowed (0, 1]' --pa 0
 expect_bad '\-\-pa: 1.5 is out of range' --pa 1.5
-expect_bad "\-\-pa: 'abc' is not a finite number" --pa abc
+expect_bad "\-\-pa: 'abc' is not a finite decimal number" --pa abc
 expect_bad '\-\-pa: needs an argument' --pa
 expect_bad '\-\-lambda-si: 0 is out of range; allowed (0, inf) /h' --lambda-si 0
 expect_bad '\-\-lambda-dw: -3 is out of range' --lambda-dw -3
 expect_bad '\-\-mu-on: 0 is out of range' --mu-on 0
 expect_bad '\-\-horizon: 0 is out of range' --horizon 0
-expect_bad "\-\-horizon: 'inf' is not a finite number" --horizon inf
+expect_bad "\-\-horizon: 'inf' is not a finite decimal number" --horizon inf
 expect_bad '\-\-dt: 0 is out of range' --dt 0
 expect_bad '\-\-dt: -1 is out of range' --dt -1
 expect_bad '\-\-dt: dt 5000 is longer than the horizon 3600' --dt 5000

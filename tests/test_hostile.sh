@@ -97,6 +97,18 @@ refused "\-o $tmp/dir: is a directory" "$R" run --reps 2 --trace "$tmp/tr.csv" -
 check "no trace left beside a refused report" test ! -e "$tmp/tr.csv"
 refused "\-\-output $tmp/t.csv: also given to \-\-trace\|\-\-trace $tmp/t.csv: also given" "$R" run --reps 2 --trace "$tmp/t.csv" --output "$tmp/t.csv"
 check "one path, two outputs: neither written" test ! -e "$tmp/t.csv"
+"$R" atc demo --flights 6 --seed 3 -o "$tmp/demo.csv" || fail "atc demo"
+"$R" atc train --tracks "$tmp/demo.csv" --epochs 1 --expansions 20000 -q -o "$tmp/m.csv" || fail "atc train"
+for c in theory "atc demo --flights 2" "atc eval -m $tmp/m.csv --tracks $tmp/demo.csv" \
+         "atc train --tracks $tmp/demo.csv --epochs 1"; do
+    refused "\-o $tmp/dir: is a directory" "$R" $c -o "$tmp/dir"
+done
+sweep1="atc sweep -m $tmp/m.csv --si 2 --dw 2 --pa 1 --reps 1 --flown $tmp/f.csv --per-flight $tmp/pf.csv"
+refused "\-o $tmp/dir: is a directory" "$R" $sweep1 -o "$tmp/dir"
+check "atc sweep refused: neither side file" sh -c "test ! -e '$tmp/f.csv' && test ! -e '$tmp/pf.csv'"
+"$R" $sweep1 -o /dev/full 2> "$tmp/err"; st=$?
+check "atc sweep -o /dev/full: exit 1 ($st), neither side file" \
+    sh -c "test $st -eq 1 && test ! -e '$tmp/f.csv' && test ! -e '$tmp/pf.csv'"
 
 # 7. option values read whole
 refused "'.*' is longer than 511 characters" "$R" sweep --pa "0.5$(printf '%0520d' 0)junk" -o "$tmp/x.csv"
@@ -142,6 +154,12 @@ refused "\-\-grid-si: goes with \-\-design grid" "$R" sweep --grid-si 2,10,2 -o 
 long_id=AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA
 printf 'id,time,lat,lon,alt\n%s1,0,47.5,-122.3,900\n%s2,0,47.6,-122.3,900\n' "$long_id" "$long_id" > "$tmp/longid.csv"
 refused "longid.csv:2: an aircraft id longer than 31 characters" "$R" atc train --tracks "$tmp/longid.csv" --strict -o "$tmp/m.csv"
+
+# beyond the thirteen: numbers are plain decimals, as every file writes them
+refused "\-\-pa: '0x1p-1' is not a finite decimal number" "$R" run --pa 0x1p-1
+refused "\-\-pa: ' 0.5' is not a finite decimal number" "$R" run --pa " 0.5"
+printf 'lambda_si = 0x10\n' > "$tmp/hex.ini"
+refused "hex.ini:1: lambda_si: '0x10' is not a finite decimal number" "$R" run --config "$tmp/hex.ini"
 
 check "no temporary left anywhere" sh -c "! find '$tmp' -name '.*.??????' | grep -q ."
 finish

@@ -374,6 +374,9 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
     rwy_engine_set_observer(e, observe, &t);
 
     setlocale(LC_ALL, "");
+    /* the user's locale for characters only: numbers written to scenario
+     * files and figures, and read back, keep the decimal point */
+    setlocale(LC_NUMERIC, "C");
     t.utf8 = strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
     SCREEN *scr = NULL;
     FILE *devnull_out = NULL, *devnull_in = NULL;
