@@ -28,7 +28,7 @@ static int load(const char *path, const char *opt, atc_geodetic airport, atc_tra
                 char *err, size_t errlen)
 {
     atc_read_report rep;
-    char why[400];
+    char why[RWY_ERRLEN];
     int rc = atc_tracks_read(path, airport, false, t, &rep, why, sizeof why);
     if (rc != RWY_OK)
         return rwy_fail(err, errlen, rc, "%s %s", opt, why);

@@ -32,6 +32,10 @@ enum {
                          no data to draw) */
 };
 
+/* Room for any one error line: a file name the system takes (PATH_MAX,
+ * 4096 bytes) and what is wrong with it. */
+#define RWY_ERRLEN 5120
+
 /* A short text for code ("out of memory"); "unknown error" for others. */
 const char *rwy_strerror(int code);
 

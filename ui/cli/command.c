@@ -183,7 +183,7 @@ int rwy_cmd_check(const rwy_cmd *cmd, char *err, size_t errlen)
         size_t n = 1;
         if (cmd->scenario)
             sets[n++] = rwy_setup_optset(s, cmd->excluded, keys);
-        char why[400];
+        char why[RWY_ERRLEN];
         rc = rwy_opt_check(sets, n, why, sizeof why);
         if (rc != 0)
             snprintf(err, errlen, "%s: %s", cmd->name, why);

@@ -11,7 +11,7 @@ int rwy_figfile_write(const rwy_figfile *ff, const rwy_figure *fig,
 {
     rwy_outfile out;
     rwy_canvas cv;
-    char why[400];
+    char why[RWY_ERRLEN];
     const char *opt = ff->opt ? ff->opt : "", *sp = ff->opt ? " " : "";
     if (rwy_outfile_open(&out, ff->path, why, sizeof why) != 0) {
         snprintf(err, errlen, "%s%s%s", opt, sp, why);

@@ -694,7 +694,7 @@ int rwy_opt_parse(int argc, char **argv, const rwy_optset *sets, size_t n_sets,
             goto out;
         }
         flat *f = &fl->v[i];
-        char why[320];
+        char why[RWY_ERRLEN];
         typed_name(argv, c, f->typed, sizeof f->typed);
         if (rwy_opt_set(&f->o, f->base, f->o.kind == RWY_OPT_FLAG ? NULL : optarg,
                         why, sizeof why) != 0) {

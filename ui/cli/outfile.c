@@ -206,7 +206,7 @@ void rwy_outputs_init(rwy_outputs *o, const char *cmd)
 
 int rwy_outputs_open(rwy_outputs *o, const char *opt, const char *path, FILE **f)
 {
-    char err[512];
+    char err[RWY_ERRLEN];
     if (o->n == RWY_MAX_OUTPUTS) {
         rwy_error(o->cmd, "%s: more than %d outputs (a bug)", opt, RWY_MAX_OUTPUTS);
         return RWY_EXIT_FAIL;
@@ -237,7 +237,7 @@ int rwy_outputs_open_all(rwy_outputs *o, const rwy_output_req *req, size_t n)
 
 int rwy_outputs_commit(rwy_outputs *o)
 {
-    char err[512];
+    char err[RWY_ERRLEN];
     for (size_t i = 0; i < o->n; i++)
         if (rwy_outfile_finish(&o->f[i], err, sizeof err) != 0) {
             rwy_error(o->cmd, "%s %s", o->opt[i], err);
@@ -280,7 +280,7 @@ int rwy_output_write(const char *cmd, const char *opt, const char *path,
     int status = rwy_outputs_open(&o, opt, path, &f);
     if (status != RWY_EXIT_OK)
         return status;
-    char err[512] = "";
+    char err[RWY_ERRLEN] = "";
     int rc = fill(f, ctx, err, sizeof err);   /* a write error: the commit says */
     if (rc != 0) {
         rwy_error(cmd, "%s", err[0] ? err : rwy_strerror(rc));

@@ -132,7 +132,7 @@ typedef struct ini_ctx {
     FILE *f;
     int line;          /* lines read so far: the handler's line */
     int err_line;      /* first error, 0 if none */
-    char err[400];
+    char err[RWY_ERRLEN];
 } ini_ctx;
 
 static int ini_fail(ini_ctx *c)
@@ -390,7 +390,7 @@ static int hook_finish(void *ctx)
         return rc;
     if ((rc = finish_rates(s, sp->cmd)) != RWY_EXIT_OK)
         return rc;
-    char why[256], tmp[RWY_MAX_ORIGIN];
+    char why[RWY_ERRLEN], tmp[RWY_MAX_ORIGIN];
     int bad[2] = { -1, -1 };
     if (rwy_params_check(&s->p, why, sizeof why, bad) != 0) {
         /* blame the key the user set, if the relation has one */

@@ -120,7 +120,7 @@ static int write_outdir(const rwy_call *c, const analyze_opts *o, const tables *
         { "slope", NULL, &t->slopes, true },
         { "validation", &t->surf, NULL, o->validation },
     };
-    char err[512], path[4][4096];
+    char err[RWY_ERRLEN], path[4][4096];
     if (make_dir(o->outdir, err, sizeof err) != 0) {
         rwy_error(c->name, "--outdir %s", err);
         return RWY_EXIT_USAGE;
@@ -160,7 +160,7 @@ static int analyze_exec(const rwy_call *c)
     if (o.validation && !rwy_parsed_given(c->parsed, "min-count"))
         o.min_count = 5;
     rwy_samples s = { .tsep = 64 };
-    char err[512];
+    char err[RWY_ERRLEN];
     for (int i = 0; i < c->n_operands; i++)
         if (rwy_samples_read(&s, c->operands[i], err, sizeof err) != 0) {
             rwy_error(c->name, "%s", err);

@@ -100,7 +100,7 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
         return RWY_EXIT_OK;
     }
     atc_read_report rep;
-    char err[512];
+    char err[RWY_ERRLEN];
     int rc = atc_tracks_read(s->tracks, s->airport, s->strict, out, &rep, err, sizeof err);
     if (rc != 0) {
         rwy_error(cmd, "--tracks %s", err);
@@ -129,7 +129,7 @@ int atc_model_load(const char *cmd, const char *path, atc_model *m)
         rwy_error(cmd, "--model: required (a model file from atc train)");
         return RWY_EXIT_USAGE;
     }
-    char err[512];
+    char err[RWY_ERRLEN];
     if (atc_model_read(path, m, err, sizeof err) != 0) {
         rwy_error(cmd, "--model %s", err);
         return RWY_EXIT_USAGE;

@@ -151,7 +151,7 @@ static int eval_exec(const rwy_call *c)
         rwy_outputs_abort(&out);
     if (status != RWY_EXIT_OK)
         return status;
-    char err[512], what[200];
+    char err[RWY_ERRLEN], what[200];
     atc_tracks demos;
     atc_eval e;
     status = atc_source_load(&o->src, c->name, &demos, what, sizeof what);

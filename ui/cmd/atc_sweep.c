@@ -280,7 +280,7 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *rows, FILE *f
                      FILE *flown_f, const char *what)
 {
     const sweep_opts *o = c->opts;
-    char err[512];
+    char err[RWY_ERRLEN];
     atc_tracks flown = { 0 };
     atc_study_write_head(rows, st, o->model, what);
     if (flights)

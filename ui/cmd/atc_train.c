@@ -111,7 +111,7 @@ static int train_exec(const rwy_call *c)
     int status = rwy_outputs_open(&out, "-o", o->output, &f);
     if (status != RWY_EXIT_OK)
         return status;
-    char err[512], what[200];
+    char err[RWY_ERRLEN], what[200];
     atc_tracks demos;
     if ((status = atc_source_load(&o->src, c->name, &demos, what, sizeof what)) !=
         RWY_EXIT_OK) {

@@ -174,7 +174,7 @@ static int render_exec(const rwy_call *c)
     ff.height = o->height ? (int)o->height
               : o->width  ? (int)lround((double)fig->height * o->width / fig->width)
                           : fig->height;
-    char err[512];
+    char err[RWY_ERRLEN];
     int rc = rwy_figfile_write(&ff, fig, &o->f, err, sizeof err);
     if (rc != 0) {
         rwy_error(c->name, "%s", err);

@@ -74,7 +74,7 @@ static int run_exec(const rwy_call *c)
     int status = rwy_outputs_open_all(&out, req, 2);
     if (status != RWY_EXIT_OK)
         return status;
-    char err[512];
+    char err[RWY_ERRLEN];
     /* the work before it starts: minutes at most */
     double aircraft = (double)s->reps * rwy_params_expected_aircraft(&s->p);
     if (aircraft > RWY_RUN_MAX_AIRCRAFT) {

@@ -228,7 +228,7 @@ static const char *const not_recorded[] = { "quiet", "resume", "threads", NULL }
 static int resume_scan(const char *cmd, const char *path, FILE *f,
                        const char *want, const rwy_sweep *sw, uint64_t *rows)
 {
-    char err[600];
+    char err[RWY_ERRLEN];
     long long keep;
     if (rwy_sweep_resume_scan(f, path, want, sw, rows, &keep, err, sizeof err) != 0) {
         rwy_error(cmd, "--resume %s", err);
@@ -474,7 +474,7 @@ static int sweep_exec(const rwy_call *c)
         return RWY_EXIT_USAGE;
     }
     rwy_sweep sw;
-    char err[512];
+    char err[RWY_ERRLEN];
     if (rwy_sweep_init(&sw, &o->d, &s->p, s->engine, s->seed, err, sizeof err) != RWY_OK) {
         rwy_error(c->name, "%s", err);
         return RWY_EXIT_USAGE;

@@ -356,7 +356,7 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
     bool headless = o.frames > 0;
     rwy_params p = s.p;
     p.horizon = INFINITY;
-    char err[512];
+    char err[RWY_ERRLEN];
     rwy_engine *e = rwy_engine_new(&p, s.engine, s.seed, 0, err, sizeof err);
     if (!e) {
         rwy_error(cmd, "%s", err);
