@@ -111,7 +111,8 @@ check_PROGRAMS = \
 	tests/test_augment \
 	tests/test_plan \
 	tests/test_irl \
-	tests/test_opt
+	tests/test_opt \
+	tests/test_fuzz
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
@@ -141,6 +142,11 @@ tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)
 tests_test_irl_LDADD = $(MODEL_LIBS)
 tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
 tests_test_opt_LDADD = $(UI_LIBS)
+# the fuzz targets on their corpus, and mutations of it (see "fuzzing" below)
+tests_test_fuzz_SOURCES = tests/test_fuzz.c tests/fuzz/targets.c tests/fuzz/targets.h \
+	$(TEST_LIB)
+tests_test_fuzz_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_fuzz_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh \
@@ -173,3 +179,40 @@ bench: tests/bench$(EXEEXT)
 figures: rwycap$(EXEEXT)
 	$(SHELL) $(srcdir)/render/figures.sh ./rwycap$(EXEEXT) figures
 .PHONY: bench figures
+
+# ---- fuzzing (not part of make check) ---------------------------------------------
+# tests/fuzz/README.  The targets (tests/fuzz/targets.c) run in make check
+# through tests/test_fuzz, on the corpus and deterministic mutations of it.
+# `make fuzz` builds one libFuzzer binary per target with clang into
+# $(FUZZ_DIR)/ (tests/fuzz/fuzz.mk: the sources compiled again with
+# -fsanitize=fuzzer,address,undefined, MPI left out) and runs each for
+# FUZZ_SECONDS on a copy of its corpus; a crash, leak, timeout or
+# out-of-memory leaves libFuzzer's crash-* (leak-*, timeout-*, oom-*) file
+# in $(FUZZ_DIR)/artifacts/TARGET/ and fails.  Without clang it says so
+# and succeeds.
+CLANG ?= clang
+FUZZ_SECONDS ?= 20
+FUZZ_DIR = build-fuzz
+FUZZ_TARGETS = ini sweep_csv cells slopes trace tracks model figure_input options
+AM_TESTS_ENVIRONMENT += \
+	FUZZ_CORPUS='$(abs_top_srcdir)/tests/fuzz/corpus'; export FUZZ_CORPUS;
+EXTRA_DIST += tests/fuzz/README tests/fuzz/libfuzzer.c tests/fuzz/fuzz.mk \
+	tests/fuzz/corpus tests/fuzz/regress tests/fuzz/crashes
+
+fuzz: config.h
+	@if ! command -v "$(CLANG)" >/dev/null 2>&1; then \
+	  echo "make fuzz: $(CLANG) not found (Debian: clang libclang-rt-14-dev); nothing fuzzed"; \
+	  exit 0; \
+	fi; \
+	$(MAKE) -f $(srcdir)/tests/fuzz/fuzz.mk \
+	  srcdir='$(srcdir)' CLANG='$(CLANG)' FUZZ_DIR='$(FUZZ_DIR)' \
+	  FUZZ_SECONDS='$(FUZZ_SECONDS)' FUZZ_TARGETS='$(FUZZ_TARGETS)' \
+	  FUZZ_SOURCES='$(src_librwymodel_a_SOURCES) $(render_librwyrender_a_SOURCES) $(ui_librwyui_a_SOURCES)' \
+	  FUZZ_CFLAGS='$(GSL_CFLAGS) $(INIH_CFLAGS) $(CAIRO_CFLAGS) $(PANGOCAIRO_CFLAGS) $(PNG_CFLAGS) $(NCURSES_CFLAGS)' \
+	  FUZZ_LIBS='$(GSL_LIBS) $(PANGOCAIRO_LIBS) $(CAIRO_LIBS) $(PNG_LIBS) $(INIH_LIBS) $(NCURSES_LIBS)' \
+	  LSAN_SUPP='$(abs_top_srcdir)/tests/lsan.supp' fuzz
+
+fuzz-clean:
+	rm -rf $(FUZZ_DIR)
+clean-local: fuzz-clean
+.PHONY: fuzz fuzz-clean

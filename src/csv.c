@@ -51,10 +51,53 @@ size_t rwy_csv_split(char *line, char **fld, size_t max)
     return n;
 }
 
+long rwy_csv_getline(FILE *f, char **line, size_t *cap, char *why, size_t whylen)
+{
+    size_t n = 0;
+    int c = 0;
+    flockfile(f);
+    while (n < (size_t)RWY_CSV_LINE_MAX && (c = getc_unlocked(f)) != EOF) {
+        if (c == '\0')
+            break;
+        if (n + 2 > *cap) {
+            size_t want = *cap ? 2 * *cap : 256;
+            char *p = realloc(*line, want);
+            if (!p) {
+                funlockfile(f);
+                snprintf(why, whylen, "out of memory");
+                return RWY_ENOMEM;
+            }
+            *line = p;
+            *cap = want;
+        }
+        (*line)[n++] = (char)c;
+        if (c == '\n')
+            break;
+    }
+    bool failed = ferror(f);
+    funlockfile(f);
+    if (c == '\0' && n < (size_t)RWY_CSV_LINE_MAX) {
+        snprintf(why, whylen, "a NUL byte; not a text file");
+        return RWY_EINPUT;
+    }
+    if (n == (size_t)RWY_CSV_LINE_MAX && (*line)[n - 1] != '\n') {
+        snprintf(why, whylen, "a line longer than %ld bytes; not a file of this program",
+                 RWY_CSV_LINE_MAX);
+        return RWY_EINPUT;
+    }
+    if (failed) {
+        snprintf(why, whylen, "read error");
+        return RWY_EINPUT;
+    }
+    if (n)
+        (*line)[n] = '\0';
+    return (long)n;
+}
+
 int rwy_csv_next(rwy_csv *r)
 {
-    ssize_t len;
-    while ((len = getline(&r->line, &r->cap, r->f)) >= 0) {
+    long len;
+    while ((len = rwy_csv_getline(r->f, &r->line, &r->cap, r->why, sizeof r->why)) > 0) {
         r->lineno++;
         r->line[strcspn(r->line, "\r\n")] = '\0';
         if (r->line[0] == '#')
@@ -64,7 +107,9 @@ int rwy_csv_next(rwy_csv *r)
         r->n = rwy_csv_split(r->line, r->fld, RWY_CSV_MAX_FIELDS);
         return RWY_CSV_ROW;
     }
-    return ferror(r->f) ? RWY_EINPUT : 0;
+    if (len < 0)
+        r->lineno++;   /* the line that failed */
+    return (int)len;
 }
 
 bool rwy_csv_row(rwy_csv *r, bool check_width, int *rc, char *err, size_t errlen)
@@ -74,8 +119,8 @@ bool rwy_csv_row(rwy_csv *r, bool check_width, int *rc, char *err, size_t errlen
         ;
     *rc = 0;
     if (got < 0) {
-        snprintf(err, errlen, "%s: read error", r->path);
-        *rc = RWY_EINPUT;
+        snprintf(err, errlen, "%s:%ld: %s", r->path, r->lineno, r->why);
+        *rc = got;
     } else if (got == RWY_CSV_ROW && check_width) {
         *rc = rwy_csv_check_width(r, err, errlen);
     }
@@ -89,9 +134,12 @@ int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
     while ((rc = rwy_csv_next(r)) == RWY_CSV_COMMENT)
         if (on_comment)
             on_comment(ctx, r->line);
+    if (rc < 0) {
+        snprintf(err, errlen, "%s:%ld: %s", r->path, r->lineno, r->why);
+        return rc;
+    }
     if (rc != RWY_CSV_ROW) {
-        snprintf(err, errlen, "%s: %s", r->path,
-                 rc < 0 ? "read error" : "no header line");
+        snprintf(err, errlen, "%s: no header line", r->path);
         return RWY_EINPUT;
     }
     if (r->n > RWY_CSV_MAX_FIELDS) {

@@ -58,11 +58,12 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
 {
     char *line = NULL;
     size_t cap = 0, want_pos = 0, want_len = strlen(want);
-    ssize_t len;
+    long len;
     long long good = 0;      /* end of the last complete, verified line */
     uint64_t lineno = 0, data = 0, total = sw->n_units * sw->rows_per_unit;
     int rc = 0;
-    while (rc == 0 && (len = getline(&line, &cap, f)) > 0) {
+    char why[300];
+    while (rc == 0 && (len = rwy_csv_getline(f, &line, &cap, why, sizeof why)) > 0) {
         lineno++;
         bool whole = line[len - 1] == '\n';
         bool header = want_pos < want_len;
@@ -86,7 +87,6 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
             good += len;
             continue;
         }
-        char why[300];
         if (data == total)
             rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: more rows than the sweep's "
                           "%llu", path, (unsigned long long)lineno,
@@ -98,8 +98,9 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
         data++;
         good += len;
     }
-    if (rc == 0 && ferror(f))
-        rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: read error", path);
+    if (rc == 0 && len < 0)
+        rc = rwy_fail(err, errlen, (int)len, "%s:%llu: %s", path,
+                      (unsigned long long)lineno + 1, why);
     if (rc == 0 && want_pos > 0 && want_pos < want_len)
         rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: the header is incomplete; remove the "
                       "file to start afresh", path);

@@ -70,7 +70,7 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
     static const char *const want[] = { "stream", "entry", "turn", "merge", "hold",
                                         "immediate", "attempts", "status" };
     int col[8];
-    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_EINPUT)
+    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_EINPUT && !r.why[0])
         snprintf(err, errlen, "%s: empty; not a trace", path);
     for (int k = 0; rc == 0 && k < 8; k++)
         if ((col[k] = rwy_csv_column(&r, want[k])) < 0) {

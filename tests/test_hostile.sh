@@ -48,7 +48,7 @@ check "a corrupt last row is not dropped, the file not touched" cmp -s "$tmp/r1.
 { head -n 20 "$tmp/s.csv"; printf '10,0,nan,\001\002,x\n'; sed -n 22,30p "$tmp/s.csv"; } > "$tmp/r2.csv"
 refused "r2.csv:21: not row" "$R" sweep --samples 20 --quiet -o "$tmp/r2.csv" --resume
 { head -n 20 "$tmp/s.csv"; printf '1,0,\0\0\n'; } > "$tmp/r3.csv"
-refused "r3.csv:21: not row" "$R" sweep --samples 20 --quiet -o "$tmp/r3.csv" --resume
+refused "r3.csv:21: a NUL byte" "$R" sweep --samples 20 --quiet -o "$tmp/r3.csv" --resume
 head -c 2000 "$tmp/s.csv" > "$tmp/r4.csv"
 "$R" sweep --samples 20 --quiet -o "$tmp/r4.csv" --resume || fail "resume of a torn file"
 check "a torn last line is dropped and the sweep completed" cmp -s "$tmp/r4.csv" "$tmp/s.csv"
