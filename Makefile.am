@@ -193,7 +193,7 @@ figures: rwycap$(EXEEXT)
 CLANG ?= clang
 FUZZ_SECONDS ?= 20
 FUZZ_DIR = build-fuzz
-FUZZ_TARGETS = ini sweep_csv cells slopes trace tracks model figure_input options
+FUZZ_TARGETS = ini sweep_csv cells slopes trace tracks model figure_input options resume
 AM_TESTS_ENVIRONMENT += \
 	FUZZ_CORPUS='$(abs_top_srcdir)/tests/fuzz/corpus'; export FUZZ_CORPUS;
 EXTRA_DIST += tests/fuzz/README tests/fuzz/libfuzzer.c tests/fuzz/fuzz.mk \

@@ -77,6 +77,7 @@ static const struct {
     { "ini", 300 },        { "sweep_csv", 250 }, { "cells", 250 },
     { "slopes", 250 },     { "trace", 250 },     { "tracks", 250 },
     { "model", 250 },      { "figure_input", 40 }, { "options", 300 },
+    { "resume", 150 },
 };
 
 #define CASE_SECONDS 5
@@ -525,8 +526,7 @@ static const struct {
 #if FUZZ_ASAN
 /* Leaks, as LeakSanitizer suppressions (a function of the leak's stack;
  * only the sanitizer build sees leaks). */
-static const char known_leaks[] =
-    "leak:rwy_fig_cells\n";   /* crashes/figure_input-leak-refused-sweep */
+static const char known_leaks[] = "";   /* none now */
 #endif
 
 static bool is_known(const plan *p, const char *how)

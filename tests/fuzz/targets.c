@@ -18,6 +18,7 @@
 #include "../../src/tables.h"
 #include "../../src/trace.h"
 #include "../../ui/cli/cli.h"
+#include "../../ui/cli/command.h"
 #include "../../ui/cli/opt.h"
 #include "../../ui/cli/setup.h"
 #include "../../ui/cmd/atc.h"
@@ -251,6 +252,30 @@ int fuzz_file_figure_input(const char *path)
     return 0;
 }
 
+/* ---- resume ---------------------------------------------------------------- */
+
+/* `rwycap sweep --resume` on the file, with the settings the corpus's
+ * files were written with (tests/fuzz/corpus/resume/); a file that passes
+ * is completed, a refused one left alone. */
+static int resume_file(const char *path)
+{
+    char out[4200];
+    snprintf(out, sizeof out, "%s", path);
+    char *argv[] = { (char *)"rwycap", (char *)"sweep", (char *)"--samples", (char *)"2",
+                     (char *)"--horizon", (char *)"600", (char *)"--pa", (char *)"1,0.5",
+                     (char *)"--threads", (char *)"1", (char *)"--quiet", (char *)"-o", out,
+                     (char *)"--resume", NULL };
+    rwy_cmd_main(rwy_commands, rwy_n_commands, (int)(sizeof argv / sizeof argv[0]) - 1,
+                 argv);
+    return 0;
+}
+
+int fuzz_resume(const uint8_t *data, size_t size)
+{
+    setup_once();
+    return with_file(data, size, resume_file);
+}
+
 BYTES_TARGET(ini)
 BYTES_TARGET(sweep_csv)
 BYTES_TARGET(cells)
@@ -340,6 +365,8 @@ const fuzz_target fuzz_targets[] = {
     FILE_TARGET(model),
     FILE_TARGET(figure_input),
     { "options", fuzz_options, NULL },
+    /* not a reader of any file: it writes the file it reads */
+    { "resume", fuzz_resume, NULL },
 };
 const size_t fuzz_n_targets = sizeof fuzz_targets / sizeof fuzz_targets[0];
 

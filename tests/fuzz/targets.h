@@ -38,6 +38,8 @@ int fuzz_figure_input(const uint8_t *data, size_t size);
 /* The bytes as the value of every option of every command, and of every
  * scenario key. */
 int fuzz_options(const uint8_t *data, size_t size);
+/* The bytes as the -o file of `rwycap sweep --resume`. */
+int fuzz_resume(const uint8_t *data, size_t size);
 
 /* The file targets' cores: the same on a file that exists (a pipe, say),
  * which is left in place. */
