@@ -70,8 +70,11 @@ AC_SUBST([WARN_CFLAGS])
 SAN_CFLAGS=""
 SAN_LDFLAGS=""
 AS_IF([test "x$enable_sanitizers" = xyes], [
-  SAN_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-  SAN_LDFLAGS="-fsanitize=address,undefined"
+  # float-cast-overflow: a number read from a file cast to an integer out
+  # of range is undefined, and GCC leaves it out of "undefined"
+  SAN_CFLAGS="-fsanitize=address,undefined,float-cast-overflow \
+-fno-sanitize-recover=undefined,float-cast-overflow -fno-omit-frame-pointer"
+  SAN_LDFLAGS="-fsanitize=address,undefined,float-cast-overflow"
 ])
 AC_SUBST([SAN_CFLAGS])
 AC_SUBST([SAN_LDFLAGS])

@@ -209,7 +209,8 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
         e[i] = (entry){ t->v[i].n ? t->v[i].p[0].t : 0, atc_eval_stream(&t->v[i]) };
         nsi += e[i].s == ATC_SI;
     }
-    qsort(e, t->n, sizeof *e, by_time);
+    if (t->n > 1)
+        qsort(e, t->n, sizeof *e, by_time);
     double origin = e[0].t, top = fmax((e[t->n - 1].t - origin) / 60, 1);
     double tk[32], step;
     rwy_nice_ticks(0, top, 6, tk, 32, &step);
@@ -341,7 +342,8 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
         *out = NULL;
         return rc;
     }
-    qsort(*out, *n, sizeof **out, by_flights);
+    if (*n > 1)
+        qsort(*out, *n, sizeof **out, by_flights);
     return 0;
 }
 

@@ -102,7 +102,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
             g[ng++] = (group){ x->mode, x->pa };
         }
     }
-    qsort(g, ng, sizeof *g, group_cmp);
+    if (ng > 1)   /* g is NULL without rows, which qsort may not take */
+        qsort(g, ng, sizeof *g, group_cmp);
     /* counts sit at bin centres, rates at edges from 0 */
     double off = s->counts ? dw_width / 2 : 0;
     double cells = (double)ng * (double)(n_edges - 1) * (floor((dw_max + off) / dw_width) + 1);

@@ -105,6 +105,12 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             rc = RWY_EINPUT;
             break;
         }
+        if (!(att >= 0 && att <= 1e9 && att == floor(att))) {
+            snprintf(err, errlen, "%s:%ld: attempts '%s' is not a whole number from 0 "
+                     "to 1e9", path, r.lineno, f[col[6]]);
+            rc = RWY_EINPUT;
+            break;
+        }
         a.immediate = strcmp(f[col[5]], "1") == 0;
         a.attempts = (uint32_t)att;
         a.merged = a.stream == RWY_SI || !isnan(a.t_merge);

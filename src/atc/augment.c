@@ -33,7 +33,8 @@ bool atc_aug_entries(double *u, size_t n, double window, double min_gap)
     double free_span = window - (n > 0 ? (double)(n - 1) : 0) * min_gap;
     if (!(free_span > 0))
         return false;
-    qsort(u, n, sizeof *u, by_value);
+    if (n > 1)
+        qsort(u, n, sizeof *u, by_value);
     for (size_t k = 0; k < n; k++)
         u[k] = u[k] * free_span + (double)k * min_gap;
     return true;
@@ -130,7 +131,8 @@ static int landing_intervals(atc_aug_result *out, const atc_aug_opts *o)
     for (size_t i = 0; i < out->n; i++)
         if (out->flight[i].landed)
             t[n++] = out->flight[i].landing;
-    qsort(t, n, sizeof *t, by_value);
+    if (n > 1)
+        qsort(t, n, sizeof *t, by_value);
     out->min_interval = NAN;
     for (size_t i = 1; i < n; i++) {
         double d = t[i] - t[i - 1];

@@ -30,7 +30,8 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
         return RWY_ENOMEM;
     for (size_t i = 0; i < t->n; i++)
         s[i] = (start_of){ t->v[i].n ? t->v[i].p[0].t : 0, t->v[i].id, i };
-    qsort(s, t->n, sizeof *s, by_start);
+    if (t->n > 1)
+        qsort(s, t->n, sizeof *s, by_start);
     double end = -INFINITY;
     size_t g = 0;
     for (size_t i = 0; i < t->n; i++) {

@@ -73,7 +73,8 @@ static int add_track(visits *vs, const atc_track *t, int sign, gsl_rng *r,
 /* J(c) += alpha (net visits), clamped at 0; vs is consumed. */
 static int visits_apply(atc_model *m, visits *vs, double alpha)
 {
-    qsort(vs->v, vs->n, sizeof *vs->v, by_cell);
+    if (vs->n > 1)
+        qsort(vs->v, vs->n, sizeof *vs->v, by_cell);
     for (size_t i = 0; i < vs->n;) {
         size_t j = i;
         long net = 0;

@@ -167,7 +167,8 @@ int atc_model_write(FILE *f, const atc_model *m)
     for (size_t i = 0; i < m->cap; i++)
         if (m->key[i])
             cells[k++] = m->key[i] - 1;
-    qsort(cells, k, sizeof *cells, cmp_u64);
+    if (k > 1)
+        qsort(cells, k, sizeof *cells, cmp_u64);
     fprintf(f, "# rwycap atc model %d\n# grid %g %g %g %d\n# unseen %.17g\n"
                "# spacing %.17g %.17g %.17g\n",
             ATC_MODEL_VERSION, ATC_GRID_XY, ATC_GRID_XY, ATC_GRID_Z, ATC_GRID_PSI_BINS,
@@ -302,7 +303,12 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
                 goto done;
             }
         uint64_t c;
-        if (v[4] < 0 || !pack((long)v[0], (long)v[1], (long)v[2], (long)v[3], &c)) {
+        /* the grid's indices are far inside a long: a bigger one is outside */
+        bool inside = true;
+        for (int i = 0; i < 4; i++)
+            inside = inside && fabs(v[i]) <= 1e9;
+        if (v[4] < 0 || !inside ||
+            !pack((long)v[0], (long)v[1], (long)v[2], (long)v[3], &c)) {
             snprintf(err, errlen, "%s:%ld: %s", path, r.lineno,
                      v[4] < 0 ? "weight below 0" : "cell outside the grid");
             goto done;

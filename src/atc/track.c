@@ -67,7 +67,8 @@ void atc_track_headings(atc_track *t)
 /* Groups sorted rows into tracks. */
 static int group(row *rows, size_t n, atc_geodetic airport, atc_tracks *out)
 {
-    qsort(rows, n, sizeof *rows, cmp_row);
+    if (n > 1)
+        qsort(rows, n, sizeof *rows, cmp_row);
     size_t ntracks = 0;
     for (size_t i = 0; i < n; i++)
         ntracks += i == 0 || strcmp(rows[i].id, rows[i - 1].id) != 0;
