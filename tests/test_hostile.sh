@@ -161,5 +161,20 @@ refused "\-\-pa: ' 0.5' is not a finite decimal number" "$R" run --pa " 0.5"
 printf 'lambda_si = 0x10\n' > "$tmp/hex.ini"
 refused "hex.ini:1: lambda_si: '0x10' is not a finite decimal number" "$R" run --config "$tmp/hex.ini"
 
+# endless input, and what is no text: refused at the first line, not read
+# into memory (it was: 4.4 GB in 20 s)
+refused "/dev/zero:1: a NUL byte; not a text file" "$R" analyze /dev/zero -o "$tmp/x.csv"
+refused "\-\-input /dev/zero:1: a NUL byte" "$R" render atc-groups --input /dev/zero -o "$tmp/x.png"
+head -c 1100000 /dev/zero | tr '\0' '1' > "$tmp/longline.csv"
+refused "longline.csv:1: a line longer than 1048576 bytes" "$R" analyze "$tmp/longline.csv"
+refused "longline.csv:1: a line longer than 1048576 bytes" "$R" atc train --tracks "$tmp/longline.csv" -o "$tmp/m.csv"
+cp "$tmp/longline.csv" "$tmp/r4.csv"
+refused "r4.csv:1: a line longer" "$R" sweep --samples 20 --quiet -o "$tmp/r4.csv" --resume
+check "a refused resume file is untouched" cmp -s "$tmp/longline.csv" "$tmp/r4.csv"
+# integers read from files: in range before they are cast
+"$R" run --reps 1 --trace "$tmp/tr.csv" -o "$tmp/run.txt" || fail "run --trace"
+awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "3e82" } { print }' "$tmp/tr.csv" > "$tmp/tr82.csv"
+refused "tr82.csv:2: attempts '3e82' is not a whole number from 0 to 1e9" "$R" render schematic --trace "$tmp/tr82.csv" -o "$tmp/x.png"
+
 check "no temporary left anywhere" sh -c "! find '$tmp' -name '.*.??????' | grep -q ."
 finish

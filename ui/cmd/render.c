@@ -143,6 +143,22 @@ static int pick_format(const rwy_call *c, render_opts *o, const rwy_figure *fig,
     return RWY_EXIT_OK;
 }
 
+/* "--input " when err begins with the file of --input (the readers name
+ * the file, not the option; the atc figures name both), likewise
+ * --tracks and --trace; else "". */
+static const char *input_option(const rwy_fig_opts *f, const char *err)
+{
+    const struct { const char *path, *opt; } files[] = {
+        { f->input, "--input " }, { f->tracks, "--tracks " }, { f->trace, "--trace " },
+    };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        size_t n = files[i].path ? strlen(files[i].path) : 0;
+        if (n && strncmp(err, files[i].path, n) == 0 && err[n] == ':')
+            return files[i].opt;
+    }
+    return "";
+}
+
 static int render_exec(const rwy_call *c)
 {
     render_opts *o = c->opts;
@@ -177,7 +193,7 @@ static int render_exec(const rwy_call *c)
     char err[RWY_ERRLEN];
     int rc = rwy_figfile_write(&ff, fig, &o->f, err, sizeof err);
     if (rc != 0) {
-        rwy_error(c->name, "%s", err);
+        rwy_error(c->name, "%s%s", input_option(&o->f, err), err);
         return rwy_exit_of(rc);
     }
     return RWY_EXIT_OK;
