@@ -2,6 +2,7 @@
 #include "canvas.h"
 
 #include <cairo-pdf.h>
+#include <errno.h>
 #include <cairo-svg.h>
 #include <png.h>
 #include <setjmp.h>
@@ -34,8 +35,9 @@ static cairo_status_t write_stream(void *closure, const unsigned char *data,
                                    unsigned int length)
 {
     rwy_canvas *c = closure;
+    errno = 0;
     if (fwrite(data, 1, length, c->out) != length) {
-        c->write_error = 1;
+        c->write_error = errno ? errno : EIO;
         return CAIRO_STATUS_WRITE_ERROR;
     }
     return CAIRO_STATUS_SUCCESS;
@@ -47,11 +49,15 @@ int rwy_canvas_open(rwy_canvas *c, rwy_out_format fmt, int width_px,
 {
     *c = (rwy_canvas){ .fmt = fmt, .width_px = width_px, .height_px = height_px,
                        .dpi = dpi, .out = out };
-    if (width_px < 16 || height_px < 16 || width_px > 20000 || height_px > 20000 ||
-        !(dpi >= 10 && dpi <= 2400)) {
-        return rwy_fail(err, errlen, RWY_EINVAL, "canvas: %dx%d pixels at %g dpi is "
-                        "out of range", width_px, height_px, dpi);
-    }
+    if (width_px < 16 || height_px < 16 || width_px > 20000 || height_px > 20000)
+        return rwy_fail(err, errlen, RWY_EINVAL, "--width/--height: %dx%d pixels; each "
+                        "side 16 to 20000", width_px, height_px);
+    if (!(dpi >= 10 && dpi <= 2400))
+        return rwy_fail(err, errlen, RWY_EINVAL, "--dpi: %g; allowed 10 to 2400", dpi);
+    if (fmt == RWY_OUT_PNG && (double)width_px * height_px > RWY_CANVAS_MAX_PIXELS)
+        return rwy_fail(err, errlen, RWY_EINVAL, "--width/--height: %dx%d pixels; a PNG "
+                        "has at most %g (4 bytes each in memory), PDF and SVG any",
+                        width_px, height_px, RWY_CANVAS_MAX_PIXELS);
     c->width = 72.0 * width_px / dpi;
     c->height = 72.0 * height_px / dpi;
     switch (fmt) {
@@ -132,6 +138,28 @@ static void png_fail(png_structp png, png_const_charp msg)
     longjmp(e->jb, 1);
 }
 
+/* libpng's writer, through the canvas so that a failed write keeps its
+ * errno (libpng's own says only "Write Error"). */
+static void png_write_data(png_structp png, png_bytep data, size_t length)
+{
+    rwy_canvas *c = png_get_io_ptr(png);
+    errno = 0;
+    if (fwrite(data, 1, length, c->out) != length) {
+        c->write_error = errno ? errno : EIO;
+        png_error(png, "write error");
+    }
+}
+
+static void png_flush_data(png_structp png)
+{
+    rwy_canvas *c = png_get_io_ptr(png);
+    errno = 0;
+    if (fflush(c->out) != 0) {
+        c->write_error = errno ? errno : EIO;
+        png_error(png, "write error");
+    }
+}
+
 static void png_warn(png_structp png, png_const_charp msg)
 {
 }
@@ -160,10 +188,10 @@ static int write_png(rwy_canvas *c, char *err, size_t errlen)
     if (setjmp(e.jb)) {
         png_destroy_write_struct(&png, &info);
         free(row);
-        snprintf(err, errlen, "png: %s", c->write_error ? "write error" : e.msg);
+        snprintf(err, errlen, "%s", c->write_error ? strerror(c->write_error) : e.msg);
         return c->write_error ? RWY_EIO : RWY_EFAIL;
     }
-    png_init_io(png, c->out);
+    png_set_write_fn(png, c, png_write_data, png_flush_data);
     png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                  PNG_FILTER_TYPE_DEFAULT);
@@ -185,7 +213,7 @@ static int write_png(rwy_canvas *c, char *err, size_t errlen)
     png_destroy_write_struct(&png, &info);
     free(row);
     if (ferror(c->out))
-        return rwy_fail(err, errlen, RWY_EIO, "png: write error");
+        return rwy_fail(err, errlen, RWY_EIO, "%s", strerror(errno ? errno : EIO));
     return 0;
 }
 
@@ -203,15 +231,14 @@ int rwy_canvas_close(rwy_canvas *c, char *err, size_t errlen)
         cairo_surface_finish(c->surface);
         cairo_status_t st = cairo_surface_status(c->surface);
         if (rc == 0 && (st != CAIRO_STATUS_SUCCESS || c->write_error)) {
-            snprintf(err, errlen, "cairo: %s",
-                     c->write_error ? "write error" : cairo_status_to_string(st));
+            snprintf(err, errlen, "%s", c->write_error ? strerror(c->write_error)
+                                                       : cairo_status_to_string(st));
             rc = c->write_error ? RWY_EIO : RWY_EFAIL;
         }
         cairo_surface_destroy(c->surface);
         c->surface = NULL;
     }
-    if (rc == 0 && fflush(c->out) != 0) {
-        rc = rwy_fail(err, errlen, RWY_EIO, "write error");
-    }
+    if (rc == 0 && fflush(c->out) != 0)
+        rc = rwy_fail(err, errlen, RWY_EIO, "%s", strerror(errno ? errno : EIO));
     return rc;
 }

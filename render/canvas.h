@@ -40,11 +40,16 @@ typedef struct rwy_canvas {
     cairo_surface_t *surface;
     cairo_t *cr;              /* draw here */
     FILE *out;
-    int write_error;          /* set by the stream writer */
+    int write_error;          /* errno of a failed write, set by the stream writer */
 } rwy_canvas;
 
-/* 0, RWY_EINVAL for a size or resolution out of range, or RWY_EFAIL when
- * Cairo cannot make the surface. */
+/* The most pixels of a PNG page: 200 MB of image in memory. */
+#define RWY_CANVAS_MAX_PIXELS 5e7
+
+/* 0, RWY_EINVAL for a size or resolution out of range (each side 16 to
+ * 20000 px, a PNG at most RWY_CANVAS_MAX_PIXELS, 10 to 2400 dpi; the
+ * message names the options of rwycap render), or RWY_EFAIL when Cairo
+ * cannot make the surface. */
 int rwy_canvas_open(rwy_canvas *c, rwy_out_format fmt, int width_px,
                     int height_px, double dpi, FILE *out, char *err,
                     size_t errlen);

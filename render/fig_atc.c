@@ -118,7 +118,7 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         free(y);
         atc_tracks_free(&plans);
         atc_tracks_free(&demos);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     double box[4] = { 0, 0, 0, 0 };   /* the threshold is in every panel */
     extend_box(&plans, box);
@@ -257,7 +257,7 @@ int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t e
                    0, 6.5 * f, ax);
     if ((orig.n && entry_panel(cr, &ax[0], &orig, false, "Original", f) != 0) ||
         entry_panel(cr, &ax[rows - 1], &aug, true, "Augmented", f) != 0)
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     atc_tracks_free(&aug);
     atc_tracks_free(&orig);
     return rc;
@@ -327,7 +327,7 @@ static int read_groups(const char *path, group_row **out, size_t *n, char *err, 
         if (rc != 0)
             break;
         if (RWY_GROW(*out, *n + 1, cap) != 0) {
-            rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
             break;
         }
         (*out)[(*n)++] = g;

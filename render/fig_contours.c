@@ -36,7 +36,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         free(g);
         free(ax);
         rwy_cells_free(&cells);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     double lo = INFINITY, hi = -INFINITY;
     /* the axes' extent: rates from 0 to 1/T_sep, counts over the grids */
@@ -97,7 +97,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                 rwy_contour_fill(cr, a, &q->f, lv, nl);
                 if (rwy_contour_draw_lines(cr, a, &q->f, lv, nl, &line, true, true,
                                            f * 0.78) != 0) {
-                    rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+                    rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
                     goto out;
                 }
             } else {

@@ -51,7 +51,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     double *x = malloc(c.n * sizeof *x), *y = malloc(c.n * sizeof *y);
     double *lo = malloc(c.n * sizeof *lo), *hi = malloc(c.n * sizeof *hi);
     if (!x || !y || !lo || !hi) {
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
     size_t drawn = 0;

@@ -13,6 +13,13 @@
 int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     const rwy_params *p = &o->p;
+    /* more periods than a page has points to show them with */
+    double periods = 2 * p->mu_on * (1 - p->pa) * o->window;
+    if (periods > RWY_FIG_MAX_LINK_PERIODS)
+        return rwy_fail(err, errlen, RWY_EINVAL, "--mu-on: %g /s at P_A %g makes %.3g "
+                        "link periods in the %g s shown; at most %g (a shorter --window "
+                        "or a lower --mu-on)", p->mu_on, p->pa, periods, o->window,
+                        RWY_FIG_MAX_LINK_PERIODS);
     gsl_rng *r = rwy_rng_new(), *rt = rwy_rng_new();
     rwy_link l = { 0 };
     rwy_truncnorm tn;
@@ -29,7 +36,7 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_LINK));
     gsl_rng_set(rt, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
     if ((rc = rwy_link_init(&l, p->pa, p->mu_on, r)) != RWY_OK) {
-        snprintf(err, errlen, "render: out of memory");
+        snprintf(err, errlen, "out of memory");
         goto fail;
     }
     double T = o->window;

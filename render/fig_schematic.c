@@ -122,7 +122,7 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
     if (o->aircraft) {
         tr->v = malloc((o->n_aircraft + 1) * sizeof *tr->v);
         if (!tr->v)
-            return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+            return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         memcpy(tr->v, o->aircraft, o->n_aircraft * sizeof *tr->v);
         tr->n = o->n_aircraft;
         return 0;

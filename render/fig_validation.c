@@ -88,7 +88,7 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
     if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
         rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0)
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     char title[200];
     snprintf(title, sizeof title, "Throughput [aircraft/h], no delays, P<sub>A</sub> = 1: "
              "rms %.2f, max %.2f over %zu cells", rms, max, ideal_cells.n);

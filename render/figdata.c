@@ -86,7 +86,7 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
             return rc == RWY_EINVAL
                        ? rwy_fail(err, errlen, rc, "--bin: %g gives more than %g bins", bin,
                                   RWY_ANALYZE_MAX_BINS)
-                       : rwy_fail(err, errlen, rc, "render: out of memory");
+                       : rwy_fail(err, errlen, rc, "out of memory");
         }
         if (bands)
             memcpy(edges, o->bands, ne * sizeof *edges);
@@ -132,7 +132,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     double x0 = c->counts ? -wdw / 2 : 0, y0 = c->counts ? -wsi / 2 : 0;
     double fx = round((dw_max - x0) / wdw), fy = round((si_max - y0) / wsi);
     if (!(fx >= 1 && fy >= 1 && fx <= RWY_FIG_MAX_BINS && fy <= RWY_FIG_MAX_BINS))
-        return rwy_fail(err, errlen, RWY_EINPUT, "render: cells %g wide reaching %g make "
+        return rwy_fail(err, errlen, RWY_EINPUT, "cells %g wide reaching %g make "
                         "%.3g x %.3g bins; a figure takes at most %d a side", wdw, dw_max,
                         fx, fy, RWY_FIG_MAX_BINS);
     size_t nx = (size_t)fx, ny = (size_t)fy;
@@ -148,7 +148,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         free(sum);
         free(cnt);
         rwy_grid_free(g);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "render: out of memory");
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     for (size_t i = 0; i < nx; i++)
         g->x[i] = x0 + (i + 0.5) * wdw;

@@ -109,6 +109,8 @@ typedef struct rwy_grid {
  * width x height), that a figure's grid takes. */
 #define RWY_FIG_MAX_BINS 2000
 #define RWY_FIG_MAX_KERNEL 2e9
+/* The most on/off periods the link figure draws. */
+#define RWY_FIG_MAX_LINK_PERIODS 1e5
 
 /* 0 (an empty grid when the panel has no cells), or with err RWY_EINPUT
  * (bins beyond RWY_FIG_MAX_BINS), RWY_EINVAL (a --smooth too wide for

@@ -77,7 +77,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     *out = (rwy_cells){ 0 };
     if (n_edges < 2 || !(dw_width > 0)) {
         return rwy_fail(err, errlen, RWY_EINVAL,
-                        "analyze: need two edges and a positive bin width");
+                        "need two edges and a positive bin width");
     }
     /* distinct (mode, P_A), sorted */
     group *g = NULL;
@@ -92,12 +92,12 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         if (k == ng) {
             if (ng == RWY_ANALYZE_MAX_GROUPS) {
                 free(g);
-                return rwy_fail(err, errlen, RWY_EINPUT, "analyze: more than %d (mode, P_A) "
+                return rwy_fail(err, errlen, RWY_EINPUT, "more than %d (mode, P_A) "
                                 "pairs in the data", RWY_ANALYZE_MAX_GROUPS);
             }
             if (RWY_GROW(g, ng + 1, gcap) != 0) {
                 free(g);
-                return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
+                return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
             }
             g[ng++] = (group){ x->mode, x->pa };
         }
@@ -109,7 +109,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     double cells = (double)ng * (double)(n_edges - 1) * (floor((dw_max + off) / dw_width) + 1);
     if (!(cells <= RWY_ANALYZE_MAX_CELLS)) {
         free(g);
-        return rwy_fail(err, errlen, RWY_EINVAL, "analyze: %.3g cells (%zu (mode, P_A) x %zu "
+        return rwy_fail(err, errlen, RWY_EINVAL, "%.3g cells (%zu (mode, P_A) x %zu "
                         "x %.0f bins) of width %g; at most %g: a wider --bin", cells, ng,
                         n_edges - 1, floor((dw_max + off) / dw_width) + 1, dw_width,
                         RWY_ANALYZE_MAX_CELLS);
@@ -118,7 +118,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     acc_cell *acc = calloc(ng * nsi * ndw + 1, sizeof *acc);
     if (!acc) {
         free(g);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -145,7 +145,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     out->v = calloc(total ? total : 1, sizeof *out->v);
     int rc = 0;
     if (!out->v)
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     for (size_t k = 0; rc == 0 && k < ng; k++)
         for (size_t a = 0; rc == 0 && a < nsi; a++)
             for (size_t b = 0; b < ndw; b++) {
@@ -165,7 +165,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                 if (rwy_acc_stat(&c->thr, &o->thr) || rwy_acc_stat(&c->imm, &o->imm) ||
                     rwy_acc_stat(&c->hold, &o->hold)) {
                     rc = rwy_fail(err, errlen, RWY_EGSL,
-                                  "analyze: GSL failed on a t quantile");
+                                  "GSL failed on a t quantile");
                     break;
                 }
             }
@@ -303,7 +303,7 @@ int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
         free(x);
         free(y);
         rwy_slopes_free(out);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "analyze: out of memory");
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     /* cells of one (mode, P_A, band) are adjacent */
     for (size_t i = 0; i < c->n;) {

@@ -99,6 +99,9 @@ int rwy_csv_next(rwy_csv *r)
     long len;
     while ((len = rwy_csv_getline(r->f, &r->line, &r->cap, r->why, sizeof r->why)) > 0) {
         r->lineno++;
+        /* a UTF-8 byte-order mark (spreadsheets write one) is no text */
+        if (r->lineno == 1 && strncmp(r->line, "\xef\xbb\xbf", 3) == 0)
+            memmove(r->line, r->line + 3, (size_t)len - 2);
         r->line[strcspn(r->line, "\r\n")] = '\0';
         if (r->line[0] == '#')
             return RWY_CSV_COMMENT;
@@ -147,6 +150,14 @@ int rwy_csv_header(rwy_csv *r, void (*on_comment)(void *, const char *),
                  RWY_CSV_MAX_FIELDS);
         return RWY_EINPUT;
     }
+    /* a column named twice: which one a reader took would be a guess */
+    for (size_t i = 0; i < r->n; i++)
+        for (size_t j = 0; j < i; j++)
+            if (strcmp(r->fld[i], r->fld[j]) == 0) {
+                snprintf(err, errlen, "%s:%ld: column '%s' appears twice", r->path,
+                         r->lineno, r->fld[i]);
+                return RWY_EINPUT;
+            }
     /* keep the names: the line buffer is reused by the next row */
     size_t total = 0;
     for (size_t i = 0; i < r->n; i++)

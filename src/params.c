@@ -339,10 +339,11 @@ static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
         return blame(bad, "horizon", "dt");
     }
     if (link_rate * p->horizon > RWY_MAX_LINK_PERIODS) {
-        snprintf(err, errlen, "mu-on: %g /s at P_A %g makes %.3g link periods in the "
-                 "horizon; at most %g", p->mu_on, p->pa, link_rate * p->horizon,
-                 RWY_MAX_LINK_PERIODS);
-        return blame(bad, "mu-on", "horizon");
+        /* an hour passed above: the horizon is what is long */
+        snprintf(err, errlen, "horizon: %g s with mu-on %g /s at P_A %g makes %.3g link "
+                 "periods; at most %g", p->horizon, p->mu_on, p->pa,
+                 link_rate * p->horizon, RWY_MAX_LINK_PERIODS);
+        return blame(bad, "horizon", "mu-on");
     }
     return 0;
 }

@@ -148,9 +148,10 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
     for (size_t r = 0; r < s->rows_per_unit; r++) {
         rwy_params p;
         rwy_sweep_row_params(s, busiest * d->reps, r, &p);
-        char why[200];
+        char why[400];
         if (rwy_params_check(&p, why, sizeof why, NULL) != 0) {
-            snprintf(err, errlen, "%s", why);
+            /* why begins with the key, which is also the option's name */
+            snprintf(err, errlen, "--%s (at the design's busiest point)", why);
             rwy_sweep_free(s);
             return RWY_EINVAL;
         }

@@ -264,8 +264,23 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                  x.hold > 1e12)
             bad = C_HOLD;
         if (bad >= 0) {
-            snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value",
-                     path, r.lineno, required[bad], fld[col[bad]]);
+            char allowed[80];
+            switch (bad) {
+            case C_BSI: case C_BDW:
+                snprintf(allowed, sizeof allowed, "a number %s 0 up to %g",
+                         counts ? "from" : "above", top);
+                break;
+            case C_PA: snprintf(allowed, sizeof allowed, "a number in (0, 1]"); break;
+            case C_THR: snprintf(allowed, sizeof allowed, "a number from 0 to 1e9"); break;
+            case C_IMM:
+                snprintf(allowed, sizeof allowed, "a number from 0 to 1, or empty");
+                break;
+            default:
+                snprintf(allowed, sizeof allowed, "a number from 0 to 1e12, or empty");
+                break;
+            }
+            snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
+                     "allowed %s", path, r.lineno, required[bad], fld[col[bad]], allowed);
             rc = RWY_EINPUT;
             break;
         }

@@ -65,7 +65,7 @@ refused "column 'beta_dw'" "$R" analyze "$tmp/bdw.csv"
 awk -F, 'BEGIN { OFS = "," } /^(voice|datalink)/ && !done { $6 = "1e7"; done = 1 } { print }' "$tmp/t/surfaces.csv" > "$tmp/tdw.csv"
 refused "column 'beta_dw_hi': 1e7 is out of range" "$R" render contours --input "$tmp/tdw.csv" -o "$tmp/x.png"
 awk -F, 'BEGIN { OFS = "," } /^(voice|datalink)/ && !done { $6 = "90000"; done = 1 } { print }' "$tmp/t/surfaces.csv" > "$tmp/tdw2.csv"
-refused "render: cells .* a figure takes at most 2000 a side" "$R" render contours --input "$tmp/tdw2.csv" -o "$tmp/x.png"
+refused "\\-\\-input .*tdw2.csv: cells .* a figure takes at most 2000 a side" "$R" render contours --input "$tmp/tdw2.csv" -o "$tmp/x.png"
 refused "\-\-bin: 1e-06 gives more than" "$R" analyze --bin 1e-6 "$tmp/s.csv"
 refused "\-\-reps: '1000000000' is not an integer in \[1, 1000000\]" "$R" run --reps 1000000000
 refused "\-\-reps: 1000000 replications" "$R" run --reps 1000000 --lambda-si 3000 --lambda-dw 3000
@@ -141,7 +141,7 @@ refused "'both' is not a mode; allowed voice and datalink, one or both" "$R" swe
 check "theory -o /dev/full names the file" grep -q "\-o /dev/full: No space left" "$tmp/err"
 
 # 11. documented values do not fail while running
-refused "analyze: .* cells .* a wider --bin" "$R" analyze --bin 1e-3 "$tmp/s.csv"
+refused "rwycap analyze: [0-9.e+]* cells .* a wider \\-\\-bin" "$R" analyze --bin 1e-3 "$tmp/s.csv"
 check "--smooth 1e-300" "$R" render contours --smooth 1e-300 --input "$tmp/s.csv" -o "$tmp/sm.png"
 
 # 12. a refused sweep CSV leaks nothing (the sanitizer build's LeakSanitizer
@@ -175,6 +175,47 @@ check "a refused resume file is untouched" cmp -s "$tmp/longline.csv" "$tmp/r4.c
 "$R" run --reps 1 --trace "$tmp/tr.csv" -o "$tmp/run.txt" || fail "run --trace"
 awk -F, 'BEGIN { OFS = "," } NR == 2 { $8 = "3e82" } { print }' "$tmp/tr.csv" > "$tmp/tr82.csv"
 refused "tr82.csv:2: attempts '3e82' is not a whole number from 0 to 1e9" "$R" render schematic --trace "$tmp/tr82.csv" -o "$tmp/x.png"
+
+# what a second attack found
+# raw bytes of a file or an argument are escaped: one line of UTF-8
+refused "\-\-pa: '0.5\\\\x0afoo' is not" "$R" run --pa "$(printf '0.5\nfoo')"
+refused "'\\\\xff' is not a command" "$R" "$(printf '\377')"
+awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { $7 = "\033[31mX\377"; done = 1 } { print }' "$tmp/s.csv" > "$tmp/esc.csv"
+refused "column 'mode': '\\\\x1b\[31mX\\\\xff' is not" "$R" analyze "$tmp/esc.csv"
+# a track file of swapped columns, or a column twice: one line, not a list of skips
+grep -v '^#' "$tmp/demo.csv" | sed '1s/.*/id,time,lon,lat,alt/' > "$tmp/swap.csv"
+refused "swap.csv: none of its [0-9]* rows is usable; the first: .*swap.csv:2: no valid latitude" "$R" atc train --tracks "$tmp/swap.csv" -o "$tmp/m2.csv"
+sed '/^id,/s/$/,alt/' "$tmp/demo.csv" > "$tmp/dup.csv"
+refused "dup.csv:2: column 'alt' appears twice" "$R" atc train --tracks "$tmp/dup.csv" -o "$tmp/m2.csv"
+# a byte-order mark is skipped; a refused value says what is allowed
+{ printf '\357\273\277'; cat "$tmp/s.csv"; } > "$tmp/bom.csv"
+check "a sweep CSV after a byte-order mark reads as without" sh -c "'$R' analyze '$tmp/bom.csv' > '$tmp/a1.txt' && '$R' analyze '$tmp/s.csv' > '$tmp/a2.txt' && cmp -s '$tmp/a1.txt' '$tmp/a2.txt'"
+sed 's/,voice,1,/,voice,7,/' "$tmp/s.csv" > "$tmp/pa7.csv"
+refused "column 'pa': '7' is not a valid value; allowed a number in (0, 1\]" "$R" analyze "$tmp/pa7.csv"
+# in-range values that ran for ever or filled memory
+refused "\-\-latency: 1e+06 s; at most 600 s" "$R" $sweep1 --latency 1e6 -o "$tmp/x.csv"
+refused "\-\-mu-on: 1e+06 /s at P_A 0.5 makes" "$R" atc sweep -m "$tmp/m.csv" --si 2 --dw 2 --pa 0.5 --reps 1 --link markov --mu-on 1e6 -o "$tmp/x.csv"
+refused "\-\-mu-on: 1e+06 /s at P_A 0.8 makes .* link periods" "$R" render link --mu-on 1e6 -o "$tmp/x.png"
+refused "\-\-width/\-\-height: 20000x20000 pixels; a PNG has at most" "$R" render schematic --width 20000 --height 20000 -o "$tmp/x.png"
+refused "\-\-horizon: 3e+07 s with mu-on 1 /s at P_A 0.8" "$R" sweep --samples 20 --horizon 3e7 -o "$tmp/x.csv"
+# --resume needs a regular file (a FIFO would wait for ever)
+refused "\-\-resume /dev/null: not a regular file" "$R" sweep --samples 20 --quiet -o /dev/null --resume
+mkfifo "$tmp/fifo"
+refused "fifo: not a regular file" "$R" sweep --samples 20 --quiet -o "$tmp/fifo" --resume
+rm -f "$tmp/fifo"
+# scenario and airport values
+printf '= 0.5\n' > "$tmp/nokey.ini"
+refused "nokey.ini:1: a value with no key before its '='" "$R" run --config "$tmp/nokey.ini"
+refused "\-\-airport: '0,0,1e308' is not LAT,LON,ELEV" "$R" atc demo --flights 2 --airport 0,0,1e308 -o "$tmp/x.csv"
+# write errors name the file and the reason
+for c in "atc demo --flights 2" "render link --format png"; do
+    "$R" $c -o /dev/full 2> "$tmp/err"; st=$?
+    check "$c -o /dev/full: exit 1 ($st), '-o /dev/full: No space left on device'" sh -c "test $st -eq 1 && grep -q -- '-o /dev/full: No space left on device' '$tmp/err'"
+done
+# per-flight times of real tracks keep their seconds
+awk -F, 'BEGIN { OFS = "," } /^[^#i]/ { $2 = sprintf("%.1f", $2 + 1501680000) } { print }' "$tmp/demo.csv" > "$tmp/unix.csv"
+"$R" atc eval -m "$tmp/m.csv" --tracks "$tmp/unix.csv" --per-flight "$tmp/pf2.csv" -o /dev/null 2> /dev/null
+check "atc eval --per-flight: Unix entry times whole ($(sed -n 2p "$tmp/pf2.csv" | cut -d, -f5))" sh -c "sed -n 2p '$tmp/pf2.csv' | cut -d, -f5 | grep -Eq '^1[0-9]{9}'"
 
 check "no temporary left anywhere" sh -c "! find '$tmp' -name '.*.??????' | grep -q ."
 finish

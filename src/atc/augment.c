@@ -58,8 +58,9 @@ double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t se
                        uint64_t rep, double t, int *rc)
 {
     uint64_t k = (uint64_t)ceil(t / o->tick - 1e-9);
+    uint64_t most = (uint64_t)ceil(ATC_AUG_MAX_WAIT / o->tick);
     int lrc;
-    for (uint64_t tries = 0; tries < MAX_TICKS; tries++, k++) {
+    for (uint64_t tries = 0; tries < most && tries < MAX_TICKS; tries++, k++) {
         double at = (double)k * o->tick;
         bool up;
         if (o->pa >= 1)

@@ -20,7 +20,9 @@
  * seed, replication and tick, so every P_A sees the same uniforms);
  * or the on/off Markov chain of the simulation core (link.h), which
  * must then be up for the message time tau_msg as well.  Delivered at
- * the first good tick + tau_msg + latency.  Until then the aircraft
+ * the first good tick + tau_msg + latency; an advisory whose link finds
+ * no good tick within ATC_AUG_MAX_WAIT of its issue is never delivered
+ * (the flight has not landed, as one without a path).  Until then the aircraft
  * holds its entry course at ATC_SPEED; it is planned from that state,
  * at the delivery time, against the tracks of the flights that have
  * one (the planner knows only plans it has sent), advisories taken in
@@ -48,6 +50,15 @@
 #include "lattice.h"
 #include "model.h"
 #include "track.h"
+
+/* The longest an advisory waits for the link [s]: three hours, beyond
+ * any approach, so that a link that is almost never up (a long message on
+ * a poor Markov link) ends the search rather than the memory. */
+#define ATC_AUG_MAX_WAIT 10800.0
+/* The most latency an advisory may have [s], and the most link periods the
+ * Markov chain may hold over one scenario's window and waits. */
+#define ATC_AUG_MAX_LATENCY 600.0
+#define ATC_AUG_MAX_LINK_PERIODS 1e7
 
 typedef enum atc_link_kind { ATC_LINK_BERNOULLI = 0, ATC_LINK_MARKOV } atc_link_kind;
 

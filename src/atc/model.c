@@ -309,8 +309,12 @@ int atc_model_read(const char *path, atc_model *m, char *err, size_t errlen)
             inside = inside && fabs(v[i]) <= 1e9;
         if (v[4] < 0 || !inside ||
             !pack((long)v[0], (long)v[1], (long)v[2], (long)v[3], &c)) {
-            snprintf(err, errlen, "%s:%ld: %s", path, r.lineno,
-                     v[4] < 0 ? "weight below 0" : "cell outside the grid");
+            if (v[4] < 0)
+                snprintf(err, errlen, "%s:%ld: weight below 0", path, r.lineno);
+            else
+                snprintf(err, errlen, "%s:%ld: cell outside the grid (ix and iy from -32768 "
+                         "to 32767, iz from -512 to 511, ipsi from 0 to %d)", path, r.lineno,
+                         ATC_GRID_PSI_BINS - 1);
             goto done;
         }
         if (m->cap && m->key[slot(m, c)]) {

@@ -169,6 +169,12 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
         rep->used++;
     }
     rwy_csv_close(&r);
+    if (rc == 0 && n == 0 && rep->skipped > 0) {
+        /* nothing usable: a refusal, with the first reason (the columns
+         * swapped, say), not a list of skips */
+        rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: none of its %zu rows is usable; the first: %s",
+                      path, rep->skipped, rep->first[0]);
+    }
     if (rc == 0 && group(rows, n, airport, out) != 0) {
         snprintf(err, errlen, "%s: out of memory", path);
         rc = RWY_ENOMEM;

@@ -23,9 +23,12 @@ enum {
 /* The exit status for a library code (0 for RWY_OK). */
 int rwy_exit_of(int code);
 
-/* Prints "rwycap CMD: MESSAGE" to stderr, unless silenced. */
+/* Prints "rwycap CMD: MESSAGE" to stderr as one line of valid UTF-8 (a
+ * control character or invalid byte as \xHH), unless silenced. */
 void rwy_error(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
+/* The same for a whole line ("rwycap: ..."). */
+void rwy_message(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* Silences rwy_error() (the other ranks of an MPI run). */
 void rwy_error_silence(bool quiet);

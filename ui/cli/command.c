@@ -35,8 +35,8 @@ void rwy_cmd_help(FILE *f, const rwy_cmd *cmd, const void *opts, const rwy_setup
 static int stdout_status(const char *who)
 {
     if (fflush(stdout) != 0 || ferror(stdout)) {
-        fprintf(stderr, "rwycap%s%s: standard output: write error\n", who ? " " : "",
-                who ? who : "");
+        rwy_message("rwycap%s%s: standard output: write error", who ? " " : "",
+                    who ? who : "");
         return RWY_EXIT_FAIL;
     }
     return RWY_EXIT_OK;
@@ -269,12 +269,12 @@ static int help_of(const rwy_cmd *const *t, size_t n, int argc, char **argv)
 {
     const rwy_cmd *c = argc > 2 ? find(t, n, NULL, argv[2]) : NULL;
     if (argc > 2 && !c && strcmp(argv[2], "help") != 0) {
-        fprintf(stderr, "rwycap: '%s' is not a command; see 'rwycap --help'\n", argv[2]);
+        rwy_message("rwycap: '%s' is not a command; see 'rwycap --help'", argv[2]);
         return RWY_EXIT_USAGE;
     }
     int extra = c && !c->exec ? 4 : 3;   /* a group names a member */
     if (argc > extra) {
-        fprintf(stderr, "rwycap: help '%s': unexpected argument\n", argv[extra]);
+        rwy_message("rwycap: help '%s': unexpected argument", argv[extra]);
         return RWY_EXIT_USAGE;
     }
     if (!c) {
@@ -289,13 +289,13 @@ static int help_of(const rwy_cmd *const *t, size_t n, int argc, char **argv)
 int rwy_cmd_main(const rwy_cmd *const *t, size_t n, int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "rwycap: a command is needed; see 'rwycap --help'\n");
+        rwy_message("rwycap: a command is needed; see 'rwycap --help'");
         return RWY_EXIT_USAGE;
     }
     const char *name = argv[1];
     bool version = strcmp(name, "--version") == 0;
     if ((version || is_help(name)) && argc > 2) {
-        fprintf(stderr, "rwycap: %s: takes nothing after it\n", name);
+        rwy_message("rwycap: %s: takes nothing after it", name);
         return RWY_EXIT_USAGE;
     }
     if (version) {
@@ -310,7 +310,7 @@ int rwy_cmd_main(const rwy_cmd *const *t, size_t n, int argc, char **argv)
         return help_of(t, n, argc, argv);
     const rwy_cmd *c = find(t, n, NULL, name);
     if (!c) {
-        fprintf(stderr, "rwycap: '%s' is not a command; see 'rwycap --help'\n", name);
+        rwy_message("rwycap: '%s' is not a command; see 'rwycap --help'", name);
         return RWY_EXIT_USAGE;
     }
     if (!c->exec)

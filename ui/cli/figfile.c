@@ -29,7 +29,8 @@ int rwy_figfile_write(const rwy_figfile *ff, const rwy_figure *fig,
         return rc;
     }
     if (rwy_canvas_close(&cv, why, sizeof why) != 0) {
-        snprintf(err, errlen, "%s: %s", ff->path, why);
+        snprintf(err, errlen, "%s%s%s: %s", opt, sp, ff->path ? ff->path : "standard output",
+                 why);
         rwy_outfile_abort(&out);
         return RWY_EIO;
     }

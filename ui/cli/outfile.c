@@ -261,11 +261,34 @@ void rwy_outputs_abort(rwy_outputs *o)
     o->n = 0;
 }
 
+/* The first output whose stream failed, and why ("No space left on
+ * device"): the error indicator keeps no errno, so the buffer is written
+ * once more to learn it.  -1 when no stream failed. */
+static int failed_output(rwy_outputs *o, const char **why)
+{
+    for (size_t i = 0; i < o->n; i++) {
+        FILE *f = o->f[i].path ? o->f[i].f : stdout;
+        if (!f || !ferror(f))
+            continue;
+        clearerr(f);
+        errno = 0;
+        *why = fflush(f) != 0 && errno ? strerror(errno) : strerror(EIO);
+        return (int)i;
+    }
+    return -1;
+}
+
 int rwy_outputs_end(rwy_outputs *o, int rc, const char *err)
 {
     if (rc == 0)
         return rwy_outputs_commit(o);
-    rwy_error(o->cmd, "%s", err && err[0] ? err : rwy_strerror(rc));
+    const char *why;
+    int k = rc == RWY_EIO ? failed_output(o, &why) : -1;
+    if (k >= 0)
+        rwy_error(o->cmd, "%s %s: %s", o->opt[k], o->f[k].path ? o->f[k].path
+                  : "standard output", why);
+    else
+        rwy_error(o->cmd, "%s", err && err[0] ? err : rwy_strerror(rc));
     rwy_outputs_abort(o);
     return RWY_EXIT_FAIL;
 }
@@ -281,7 +304,9 @@ int rwy_output_write(const char *cmd, const char *opt, const char *path,
     if (status != RWY_EXIT_OK)
         return status;
     char err[RWY_ERRLEN] = "";
-    int rc = fill(f, ctx, err, sizeof err);   /* a write error: the commit says */
+    int rc = fill(f, ctx, err, sizeof err);
+    if (rc == RWY_EIO)
+        return rwy_outputs_end(&o, rc, err);   /* names the file and the reason */
     if (rc != 0) {
         rwy_error(cmd, "%s", err[0] ? err : rwy_strerror(rc));
         rwy_outputs_abort(&o);

@@ -207,6 +207,10 @@ static int scenario_line(void *user, const char *section, const char *name,
         return ini_fail(c);
     }
     int k = rwy_setup_key(name);
+    if (!name[0]) {
+        snprintf(c->err, sizeof c->err, "a value with no key before its '='");
+        return ini_fail(c);
+    }
     if (k < 0) {
         snprintf(c->err, sizeof c->err, "%s: unknown key; see 'rwycap %s "
                  "--help' for the keys", name, c->cmd);

@@ -24,9 +24,11 @@ int atc_opt_parse_airport(void *field, const char *arg, char *err, size_t errlen
     double v[3];
     size_t n;
     if (rwy_parse_list(arg, v, 3, &n, err, errlen) != 0 || n != 3 ||
-        !(v[0] >= -90 && v[0] <= 90) || !(v[1] >= -180 && v[1] <= 180)) {
+        !(v[0] >= -90 && v[0] <= 90) || !(v[1] >= -180 && v[1] <= 180) ||
+        !(v[2] >= -500 && v[2] <= 9000)) {
+        /* elevations of the lowest and the highest airports, and some */
         snprintf(err, errlen, "'%s' is not LAT,LON,ELEV (degrees in [-90, 90], degrees "
-                 "in [-180, 180], metres)", arg);
+                 "in [-180, 180], metres in [-500, 9000])", arg);
         return -1;
     }
     *(atc_geodetic *)field = (atc_geodetic){ v[0], v[1], v[2] };
@@ -106,10 +108,6 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
         rwy_error(cmd, "--tracks %s", err);
         return rwy_exit_of(rc);
     }
-    for (size_t i = 0; i < rep.skipped && i < 5; i++)
-        rwy_error(cmd, "skipped %s", rep.first[i]);
-    if (rep.skipped > 5)
-        rwy_error(cmd, "skipped %zu rows in all", rep.skipped);
     size_t read = out->n;
     size_t dropped = atc_tracks_cut(out, s->cut[0], s->cut[1], s->cut[2]);
     if (out->n == 0) {
@@ -118,6 +116,11 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
         atc_tracks_free(out);
         return RWY_EXIT_USAGE;
     }
+    /* the rows left out, once the file is taken (a refusal is one line) */
+    for (size_t i = 0; i < rep.skipped && i < 5; i++)
+        rwy_error(cmd, "skipped %s", rep.first[i]);
+    if (rep.skipped > 5)
+        rwy_error(cmd, "skipped %zu rows in all", rep.skipped);
     snprintf(what, n, "%s: %zu arrivals (%zu other tracks dropped)", s->tracks, out->n,
              dropped);
     return RWY_EXIT_OK;

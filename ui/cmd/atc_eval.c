@@ -61,12 +61,14 @@ static void eval_init(void *opts, rwy_setup *s)
     "id,stream,group,planned,entry,landing_demo,landing_plan,length_demo,length_plan,"  \
     "holding_demo,holding_plan,gap,expansions"
 
-/* ",v,v,v" at six digits, empty for NAN */
+/* ",v,v,v" each as the shortest text that reads back exactly (times of
+ * real tracks are Unix seconds, 1.5e9: six digits would lose minutes),
+ * empty for NAN */
 static void csv_nums(FILE *f, const double *v, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
         fputc(',', f);
-        rwy_csv_num(f, v[i], 6);
+        rwy_csv_num(f, v[i], 0);
     }
 }
 

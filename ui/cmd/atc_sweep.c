@@ -259,6 +259,22 @@ static int check_combination(const char *cmd, const sweep_opts *o)
                   "independent ticks up would almost never pass)", o->a.tau_msg);
         return RWY_EXIT_USAGE;
     }
+    if (o->a.latency > ATC_AUG_MAX_LATENCY) {
+        rwy_error(cmd, "--latency: %g s; at most %g s (the flight holds its entry course "
+                  "until the advisory arrives)", o->a.latency, ATC_AUG_MAX_LATENCY);
+        return RWY_EXIT_USAGE;
+    }
+    /* the Markov chain is drawn over the window, the flights and their waits */
+    double span = o->a.window + 3600 + ATC_AUG_MAX_WAIT;
+    for (size_t i = 0; o->a.link == ATC_LINK_MARKOV && i < o->n_pa; i++) {
+        double periods = 2 * o->a.mu_on * (1 - o->pa[i]) * span;
+        if (periods > ATC_AUG_MAX_LINK_PERIODS) {
+            rwy_error(cmd, "--mu-on: %g /s at P_A %g makes %.3g link periods over %g s of "
+                      "window and waits; at most %g", o->a.mu_on, o->pa[i], periods, span,
+                      ATC_AUG_MAX_LINK_PERIODS);
+            return RWY_EXIT_USAGE;
+        }
+    }
     size_t most_si = most_of(&o->si), most_dw = most_of(&o->dw);
     size_t most = most_si > most_dw ? most_si : most_dw;
     if (most > 1 && (double)(most - 1) * o->a.min_gap >= o->a.window) {

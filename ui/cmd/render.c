@@ -143,18 +143,25 @@ static int pick_format(const rwy_call *c, render_opts *o, const rwy_figure *fig,
     return RWY_EXIT_OK;
 }
 
-/* "--input " when err begins with the file of --input (the readers name
- * the file, not the option; the atc figures name both), likewise
- * --tracks and --trace; else "". */
-static const char *input_option(const rwy_fig_opts *f, const char *err)
+/* What goes before err so that it names what the user gave: "--input "
+ * when err begins with the file of --input (the readers name the file,
+ * not the option; the atc figures name both), likewise --tracks and
+ * --trace; "--input FILE: " for a refusal of what the input holds that
+ * names neither; else "".  buf holds the latter. */
+static const char *input_option(const rwy_fig_opts *f, int rc, const char *err, char *buf,
+                                size_t n)
 {
     const struct { const char *path, *opt; } files[] = {
         { f->input, "--input " }, { f->tracks, "--tracks " }, { f->trace, "--trace " },
     };
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
-        size_t n = files[i].path ? strlen(files[i].path) : 0;
-        if (n && strncmp(err, files[i].path, n) == 0 && err[n] == ':')
+        size_t len = files[i].path ? strlen(files[i].path) : 0;
+        if (len && strncmp(err, files[i].path, len) == 0 && err[len] == ':')
             return files[i].opt;
+    }
+    if (rc == RWY_EINPUT && f->input && err[0] != '-') {
+        snprintf(buf, n, "--input %s: ", f->input);
+        return buf;
     }
     return "";
 }
@@ -193,7 +200,8 @@ static int render_exec(const rwy_call *c)
     char err[RWY_ERRLEN];
     int rc = rwy_figfile_write(&ff, fig, &o->f, err, sizeof err);
     if (rc != 0) {
-        rwy_error(c->name, "%s%s", input_option(&o->f, err), err);
+        char pre[RWY_ERRLEN];
+        rwy_error(c->name, "%s%s", input_option(&o->f, rc, err, pre, sizeof pre), err);
         return rwy_exit_of(rc);
     }
     return RWY_EXIT_OK;

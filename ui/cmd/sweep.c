@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/types.h>
 #include <time.h>
 #include <unistd.h>
@@ -348,6 +349,14 @@ static int open_output(const rwy_call *c, const char *settings, const rwy_sweep 
     if (!o->output || strcmp(o->output, "-") == 0) {
         *f = stdout;
     } else {
+        /* a device or a FIFO cannot be read back (and opening a FIFO waits
+         * for a writer) */
+        struct stat st;
+        if (o->resume && stat(o->output, &st) == 0 && !S_ISREG(st.st_mode)) {
+            rwy_error(c->name, "--resume %s: not a regular file; a sweep continues only "
+                      "in a file", o->output);
+            return RWY_EXIT_USAGE;
+        }
         /* a+ creates a missing file for --resume without truncating */
         *f = fopen(o->output, o->resume ? "a+" : "w");
         if (*f && o->resume)
@@ -402,8 +411,7 @@ static void warn_ignored(const rwy_call *c)
     for (size_t i = 0; i < 4 && c->rank == 0; i++) {
         int k = rwy_setup_key(ignored[i]);
         if (c->s->origin[k][0])
-            fprintf(stderr, "rwycap %s: %s: set by the sweep design; ignored\n",
-                    c->name, c->s->origin[k]);
+            rwy_error(c->name, "%s: set by the sweep design; ignored", c->s->origin[k]);
     }
 }
 
@@ -508,8 +516,8 @@ static int sweep_exec(const rwy_call *c)
     w.t0 = w.last = mono();
     if (first_row == w.total) {
         if (c->rank == 0 && !o->quiet)
-            fprintf(stderr, "rwycap %s: %s is complete (%llu rows)\n", c->name,
-                    o->output, (unsigned long long)w.total);
+            rwy_error(c->name, "%s is complete (%llu rows)", o->output,
+                      (unsigned long long)w.total);
         status = RWY_EXIT_OK;
         goto done;
     }
