@@ -84,7 +84,18 @@ int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn)
         f->v = 0.09 + 0.02 * gsl_rng_uniform(r);
     }
     /* sequence in entry order: straight-in aircraft land when they land;
-     * each downwind one gets the shortest extension that keeps sep_s */
+     * each downwind one gets the shortest extension that keeps sep_s.
+     * Landings differ by at least |t0_i - t0_j| - (the longest flight), so
+     * only flights entering within the longest flight + sep_s of each
+     * other can conflict: the rest are not looked at (entry times rise
+     * along each stream), which keeps this linear in the flights. */
+    double longest = 0;
+    for (size_t i = 0; i < o->flights; i++) {
+        flight g = fl[i];
+        g.y_turn = isnan(o->turn_km) ? 15.0001 : fmax(o->turn_km, 15.0001);
+        longest = fmax(longest, path_length(&g) / g.v);
+    }
+    double reach = longest + o->sep_s;
     for (size_t i = 0; i < o->flights; i++) {
         flight *f = &fl[i];
         f->y_turn = NAN;
@@ -95,11 +106,22 @@ int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn)
                 f->y_turn = yt;
                 double land = f->t0 + path_length(f) / f->v;
                 bool ok = true;
-                for (size_t j = 0; j < o->flights && ok; j++) {
-                    if (j == i || (fl[j].stream == ATC_DW && j > i))
+                /* earlier flights, back until both streams entered too early */
+                bool early[2] = { false, false };
+                for (size_t j = i; j-- > 0 && ok && !(early[0] && early[1]);) {
+                    if (fl[j].t0 < f->t0 - reach) {
+                        early[fl[j].stream == ATC_DW ? 0 : 1] = true;
                         continue;
-                    double other = fl[j].t0 + path_length(&fl[j]) / fl[j].v;
-                    ok = fabs(land - other) >= o->sep_s;
+                    }
+                    ok = fabs(land - (fl[j].t0 + path_length(&fl[j]) / fl[j].v)) >= o->sep_s;
+                }
+                /* later straight-in flights, until they enter too late */
+                for (size_t j = i + 1; j < o->flights && ok; j++) {
+                    if (fl[j].stream == ATC_DW)
+                        continue;
+                    if (fl[j].t0 > f->t0 + reach)
+                        break;
+                    ok = fabs(land - (fl[j].t0 + path_length(&fl[j]) / fl[j].v)) >= o->sep_s;
                 }
                 if (ok)
                     break;
