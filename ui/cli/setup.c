@@ -373,7 +373,7 @@ static int finish_rates(rwy_setup *s, const char *cmd)
             return RWY_EXIT_USAGE;
         }
         double l = rwy_lambda_from_beta(conv[i].beta, s->p.tsep);
-        if (isnan(l)) {
+        if (isnan(l) || !(l > 0)) {   /* a rate so small its Lambda underflows */
             char hi[32];
             rwy_format_double(3600.0 / s->p.tsep, hi, sizeof hi);
             rwy_error(cmd, "%s: %g is out of range; allowed (0, %s) /h "
