@@ -48,7 +48,7 @@ render_librwyrender_a_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS) $(PANGOCAIRO_CFLAGS)
 	$(PNG_CFLAGS)
 render_librwyrender_a_SOURCES = \
 	render/canvas.c render/canvas.h \
-	render/text.c render/text.h \
+	render/text.c render/text.h render/layout.c render/layout.h \
 	render/colormap.c render/colormap.h render/viridis.inc \
 	render/plot.c render/plot.h \
 	render/contour.c render/contour.h \
@@ -112,7 +112,8 @@ check_PROGRAMS = \
 	tests/test_plan \
 	tests/test_irl \
 	tests/test_opt \
-	tests/test_fuzz
+	tests/test_fuzz \
+	tests/test_layout
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
@@ -142,6 +143,9 @@ tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)
 tests_test_irl_LDADD = $(MODEL_LIBS)
 tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
 tests_test_opt_LDADD = $(UI_LIBS)
+tests_test_layout_SOURCES = tests/test_layout.c $(TEST_LIB)
+tests_test_layout_CFLAGS = $(AM_CFLAGS) $(CAIRO_CFLAGS)
+tests_test_layout_LDADD = $(UI_LIBS)
 # the fuzz targets on their corpus, and mutations of it (see "fuzzing" below)
 tests_test_fuzz_SOURCES = tests/test_fuzz.c tests/fuzz/targets.c tests/fuzz/targets.h \
 	$(TEST_LIB)

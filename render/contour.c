@@ -344,6 +344,8 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            bool labels, bool on_fill, double font)
 {
     double step = n > 1 ? levels[1] - levels[0] : 1;
+    double boxes[256][4];       /* the labels placed so far [pt] */
+    size_t n_boxes = 0;
     cairo_save(cr);
     cairo_rectangle(cr, a->x, a->y, a->w, a->h);
     cairo_clip(cr);
@@ -390,20 +392,36 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            s->dash == RWY_DASHED ? 2 : 0, 0);
             cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
             double gap = lw + 6;
-            if (labels && len > 3 * gap) {
-                double mid = len / 2, x, y, ang;
+            bool placed = false;
+            /* the middle of the line, else a place further along, where
+             * the label stays clear of the others and inside the axes */
+            static const double at[] = { 0.5, 0.35, 0.65, 0.2, 0.8 };
+            for (size_t t = 0; labels && len > 3 * gap && !placed && t < 5; t++) {
+                double mid = len * at[t], x, y, ang;
                 point_at(p, np, mid, &x, &y, &ang);
                 /* keep the text upright */
                 if (ang > 90)
                     ang -= 180;
                 if (ang < -90)
                     ang += 180;
+                double cs = fabs(cos(ang * M_PI / 180)), sn = fabs(sin(ang * M_PI / 180));
+                double hx = (lw * cs + lh * sn) / 2 + 1, hy = (lw * sn + lh * cs) / 2 + 1;
+                double box[4] = { x - hx, y - hy, x + hx, y + hy };
+                bool free_here = box[0] >= a->x && box[2] <= a->x + a->w && box[1] >= a->y &&
+                                 box[3] <= a->y + a->h;
+                for (size_t q = 0; free_here && q < n_boxes; q++)
+                    free_here = !rwy_boxes_overlap(box, boxes[q], 0);
+                if (!free_here)
+                    continue;
+                if (n_boxes < sizeof boxes / sizeof boxes[0])
+                    memcpy(boxes[n_boxes++], box, sizeof box);
                 stroke_between(cr, p, np, 0, mid - gap / 2);
                 stroke_between(cr, p, np, mid + gap / 2, len);
-                rwy_text(cr, lab, font, x, y, 0.5, 0.5, ang);
-            } else {
-                stroke_between(cr, p, np, 0, len + 1);
+                rwy_text(cr, RWY_TEXT_CONTOUR_LABEL, lab, font, x, y, 0.5, 0.5, ang);
+                placed = true;
             }
+            if (!placed)
+                stroke_between(cr, p, np, 0, len + 1);
             free(p);
         }
         rwy_contour_free(&c);

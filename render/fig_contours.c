@@ -78,9 +78,29 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     size_t nl = rwy_fig_levels(o, lo, hi, lv, 64);
     cairo_t *cr = cv->cr;
     double f = o->font;
-    double left = 4.8 * f, right = 8.5 * f, head = 2.6 * f, foot = 4.4 * f;
-    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
-                   (int)rows, (int)cols, 1.6 * f, 2.6 * f, ax);
+    char (*titles)[160] = calloc(np, sizeof *titles);
+    const char **tp = calloc(np, sizeof *tp);
+    if (!titles || !tp) {
+        free(titles);
+        free(tp);
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+        goto out;
+    }
+    for (size_t r = 0; r < rows; r++)
+        for (size_t m = 0; m < cols; m++) {
+            snprintf(titles[r * cols + m], sizeof titles[0], "%s, P<sub>A</sub> = %g",
+                     mode_titles[modes[m]], o->pa[r]);
+            tp[r * cols + m] = titles[r * cols + m];
+        }
+    const char *xlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"
+                                      : "β<sub>DW</sub> [aircraft/h]";
+    const char *ylabel = cells.counts ? "N<sub>SI</sub> [aircraft]"
+                                      : "β<sub>SI</sub> [aircraft/h]";
+    double right = rwy_colorbar_width(cr, lv, nl, rwy_metric_label(o->metric, cells.counts),
+                                      f * 0.9, 1.1 * f) + 1.6 * f;
+    rwy_panel_text pt = { .font = f, .xlabel = xlabel, .ylabel = ylabel, .titles = tp,
+                          .ylo = yr[0], .yhi = yr[1], .right = right };
+    rwy_panels_fit(cr, cv->width, cv->height, (int)rows, (int)cols, &pt, ax);
     rwy_style line = { .color = { 0.1, 0.1, 0.1 }, .alpha = 0.55, .width = 0.5 };
     for (size_t r = 0; r < rows; r++)
         for (size_t m = 0; m < cols; m++) {
@@ -90,9 +110,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             a->y0 = yr[0];
             a->y1 = yr[1];
             const rwy_grid *q = &g[r * cols + m];
-            char title[160];
-            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[modes[m]],
-                     o->pa[r]);
+            const char *title = tp[r * cols + m];
             if (q->cells > 0) {
                 rwy_contour_fill(cr, a, &q->f, lv, nl);
                 if (rwy_contour_draw_lines(cr, a, &q->f, lv, nl, &line, true, true,
@@ -101,22 +119,20 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                     goto out;
                 }
             } else {
-                rwy_text(cr, "no data", f, a->x + a->w / 2, a->y + a->h / 2, 0.5,
+                rwy_text(cr, RWY_TEXT_ANNOTATION, "no data", f, a->x + a->w / 2, a->y + a->h / 2, 0.5,
                          0.5, 0);
             }
             rwy_axis_opts ao = {
-                .xlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"
-                                       : "β<sub>DW</sub> [aircraft/h]",
-                .ylabel = cells.counts ? "N<sub>SI</sub> [aircraft]"
-                                       : "β<sub>SI</sub> [aircraft/h]",
-                .title = title, .font = f,
+                .xlabel = xlabel, .ylabel = ylabel, .title = title, .font = f,
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
             rwy_axes_draw(cr, a, &ao);
         }
     double bar_y = ax[0].y, bar_h = ax[np - 1].y + ax[np - 1].h - bar_y;
-    rwy_colorbar(cr, cv->width - right + 1.6 * f, bar_y, 1.1 * f, bar_h, lv, nl,
+    rwy_colorbar(cr, cv->width - right + 1.2 * f, bar_y, 1.1 * f, bar_h, lv, nl,
                  rwy_metric_label(o->metric, cells.counts), f * 0.9);
+    free(titles);
+    free(tp);
 out:
     for (size_t i = 0; i < np; i++)
         rwy_grid_free(&g[i]);

@@ -122,9 +122,9 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
             char lab[64];
             cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
             snprintf(lab, sizeof lab, "τ<sub>msg</sub> = %.1f s", tau);
-            rwy_text(cr, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
+            rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
             snprintf(lab, sizeof lab, "ε = %g s", p->latency);
-            rwy_text(cr, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
+            rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
         }
     }
     char title[256];
@@ -137,9 +137,9 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
                          .hide_yticklabels = true, .yticks = -1 };
     rwy_axes_draw(cr, &a, &ao);
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-    rwy_text(cr, "up", f, a.x - 5, rwy_py(&a, 1), 1, 0.5, 0);
-    rwy_text(cr, "down", f, a.x - 5, rwy_py(&a, 0), 1, 0.5, 0);
-    rwy_text(cr, "messages", f, a.x - 5, rwy_py(&a, 1.45), 1, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_TICK, "up", f, a.x - 5, rwy_py(&a, 1), 1, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_TICK, "down", f, a.x - 5, rwy_py(&a, 0), 1, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_TICK, "messages", f, a.x - 5, rwy_py(&a, 1.45), 1, 0.5, 0);
     rwy_link_free(&l);
     gsl_rng_free(r);
     gsl_rng_free(rt);

@@ -60,7 +60,7 @@ static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg
     cairo_stroke(cr);
     cairo_restore(cr);
     rwy_set_color(cr, INK, 1);
-    rwy_text(cr, label, font, px, py - 6, 0.5, 1, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, label, font, px, py - 6, 0.5, 1, 0);
 }
 
 /* The racetrack: straights at y0 and y0 + 2 rr from x0 to x1, turns of
@@ -110,7 +110,7 @@ static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double 
     cairo_line_to(cr, a1, b1 + 3);
     cairo_stroke(cr);
     cairo_restore(cr);
-    rwy_text(cr, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0, 0);
 }
 
 /* Aircraft from a trace, or from a run of the model to o->at. */
@@ -287,25 +287,25 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         snprintf(more, sizeof more, "+%zu more holding", queue - 9);
         to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
         cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-        rwy_text(cr, more, f * 0.75, px, py - f * 0.9, 1, 1, 0);
+        rwy_text(cr, RWY_TEXT_ANNOTATION, more, f * 0.75, px, py - f * 0.9, 1, 1, 0);
     }
 
     /* labels and dimensions */
     rwy_set_color(cr, INK, 1);
     to_page(&s, -RUNWAY / 2, -0.12, &px, &py);
-    rwy_text(cr, "runway", f * 0.85, px, py, 0.5, 0, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, "runway", f * 0.85, px, py, 0.5, 0, 0);
     to_page(&s, X_MERGE, -0.1, &px, &py);
-    rwy_text(cr, "merge point", f * 0.85, px, py, 0.5, 0, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, "merge point", f * 0.85, px, py, 0.5, 0, 0);
     to_page(&s, (X_MERGE + x_far) / 2, 0.28, &px, &py);
-    rwy_text(cr, "final approach: straight-in stream", f * 0.85, px, py, 0.5, 1, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, "final approach: straight-in stream", f * 0.85, px, py, 0.5, 1, 0);
     to_page(&s, hold_x0 - 0.2, 2 * s.r - 0.12, &px, &py);
-    rwy_text(cr, "downwind leg →", f * 0.85, px, py, 1, 0, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, "downwind leg →", f * 0.85, px, py, 1, 0, 0);
     to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
-    rwy_text(cr, "holding", f * 0.85, px, py, 1, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, "holding", f * 0.85, px, py, 1, 0.5, 0);
     char tb[96];
     snprintf(tb, sizeof tb, "180° turn, T<sub>base</sub> = %g s", s.tbase);
     to_page(&s, X_MERGE + s.r + 0.12, s.r, &px, &py);
-    rwy_text(cr, tb, f * 0.85, px, py, 0, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, tb, f * 0.85, px, py, 0, 0.5, 0);
     char ts[96];
     snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s.tsep, V_NM_S * s.tsep);
     dimension(cr, &s, X_MERGE, X_MERGE + V_NM_S * s.tsep, -0.62, ts, f * 0.8);
@@ -327,7 +327,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
              "%d holding, %d turning, %d landed; V = 140 kt", t,
              o->trace ? "trace" : o->aircraft ? "live view" : "model run", on_final, holding, turning, landed);
-    rwy_text(cr, title, f * 1.05, cv->width / 2, 1.2 * f, 0.5, 0, 0);
+    rwy_text(cr, RWY_TEXT_TITLE, title, f * 1.05, cv->width / 2, 1.2 * f, 0.5, 0, 0);
     rwy_trace_free(&tr);
     return 0;
 }

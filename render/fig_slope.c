@@ -130,7 +130,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                     char lab[32];
                     snprintf(lab, sizeof lab, "R² %.2f", s->fit.r2);
                     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-                    rwy_text(cr, lab, f * 0.75, rwy_px(b, bx[i]),
+                    rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.75, rwy_px(b, bx[i]),
                              rwy_py(b, by[i]) - 4, 0.5, 1, 0);
                     break;
                 }

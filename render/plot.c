@@ -64,13 +64,59 @@ void rwy_tick_label(double v, double step, char *buf, size_t n)
     }
 }
 
+/* Ticks on [lo, hi] over len [pt], about target of them, thinned until
+ * neighbouring labels keep a gap: along x their widths, along y their
+ * heights, plus half the font. */
+static int fitted_ticks(cairo_t *cr, double lo, double hi, int target, double len,
+                        bool along_x, double font, double *t, double *step)
+{
+    int n = 0;
+    for (int want = target; want >= 2; want--) {
+        n = rwy_nice_ticks(lo, hi, want, t, 32, step);
+        if (n < 2)
+            return n;
+        double need = 0;
+        char lab[64];
+        for (int i = 0; i < n; i++) {
+            double w, h;
+            rwy_tick_label(t[i], *step, lab, sizeof lab);
+            rwy_text_extent(cr, lab, font, &w, &h);
+            need = fmax(need, along_x ? w : h);
+        }
+        double gap = len * (*step) / (hi - lo);
+        if (gap >= need + font * 0.5)
+            return n;
+    }
+    /* not even two fit: the ends alone */
+    n = rwy_nice_ticks(lo, hi, 2, t, 32, step);
+    return n;
+}
+
+int rwy_axes_xticks(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o, double *t,
+                    double *step)
+{
+    double font = o->font > 0 ? o->font : 9;
+    return fitted_ticks(cr, a->x0, a->x1, o->xticks ? o->xticks : 6, a->w, true, font, t,
+                        step);
+}
+
+/* A y label's size: lf, or smaller (to 70%) to keep within the axes'
+ * height it runs along. */
+static double ylabel_size(cairo_t *cr, const char *label, double lf, double len)
+{
+    double w, h;
+    rwy_text_extent(cr, label, lf, &w, &h);
+    return w <= len ? lf : fmax(lf * 0.7, lf * len / w);
+}
+
 void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
 {
     double font = o->font > 0 ? o->font : 9;
     double xt[32], yt[32], xs, ys;
-    int nx = rwy_nice_ticks(a->x0, a->x1, o->xticks ? o->xticks : 6, xt, 32, &xs);
+    int nx = rwy_axes_xticks(cr, a, o, xt, &xs);
     int ny = o->yticks < 0 ? 0
-           : rwy_nice_ticks(a->y0, a->y1, o->yticks ? o->yticks : 6, yt, 32, &ys);
+           : fitted_ticks(cr, a->y0, a->y1, o->yticks ? o->yticks : 6, a->h, false, font,
+                          yt, &ys);
     char lab[64];
     cairo_save(cr);
     if (o->grid) {
@@ -100,7 +146,7 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
         cairo_line_to(cr, px, a->y + a->h + tl);
         if (!o->hide_xticklabels) {
             rwy_tick_label(xt[i], xs, lab, sizeof lab);
-            rwy_text(cr, lab, font, px, a->y + a->h + tl + 1.5, 0.5, 0, 0);
+            rwy_text(cr, RWY_TEXT_TICK, lab, font, px, a->y + a->h + tl + 1.5, 0.5, 0, 0);
         }
     }
     double ylab_w = 0;
@@ -113,20 +159,24 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
             double w, h;
             rwy_text_extent(cr, lab, font, &w, &h);
             ylab_w = fmax(ylab_w, w);
-            rwy_text(cr, lab, font, a->x - tl - 2, py, 1, 0.5, 0);
+            rwy_text(cr, RWY_TEXT_TICK, lab, font, a->x - tl - 2, py, 1, 0.5, 0);
         }
     }
     cairo_stroke(cr);
     double lf = font * 1.1;
     rwy_set_color(cr, INK, 1);
+    double xtick_w, xtick_h;
+    rwy_text_extent(cr, "0", font, &xtick_w, &xtick_h);
     if (o->xlabel && !o->hide_xticklabels)
-        rwy_text(cr, o->xlabel, lf, a->x + a->w / 2, a->y + a->h + tl + font * 1.5 + 3,
-                 0.5, 0, 0);
+        rwy_text(cr, RWY_TEXT_LABEL, o->xlabel, lf, a->x + a->w / 2,
+                 a->y + a->h + tl + 1.5 + xtick_h + 3, 0.5, 0, 0);
     if (o->ylabel && !o->hide_yticklabels)
-        rwy_text(cr, o->ylabel, lf, a->x - tl - ylab_w - 6, a->y + a->h / 2, 0.5, 1,
+        rwy_text(cr, RWY_TEXT_LABEL, o->ylabel, ylabel_size(cr, o->ylabel, lf, a->h),
+                 a->x - tl - ylab_w - 6, a->y + a->h / 2, 0.5, 1,
                  90);
     if (o->title)
-        rwy_text(cr, o->title, lf, a->x + a->w / 2, a->y - 5, 0.5, 1, 0);
+        rwy_text_fit(cr, RWY_TEXT_TITLE, o->title, lf, font * 0.8, a->x + a->w / 2, a->y - 5,
+                     0.5, 1, a->w);
     cairo_restore(cr);
 }
 
@@ -311,7 +361,7 @@ void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
             }
         }
         rwy_set_color(cr, INK, 1);
-        rwy_text(cr, e[i].label, font, kx + key + gap, cy, 0, 0.5, 0);
+        rwy_text(cr, RWY_TEXT_LEGEND, e[i].label, font, kx + key + gap, cy, 0, 0.5, 0);
     }
     cairo_restore(cr);
 }
@@ -319,6 +369,28 @@ void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
 rwy_rgb rwy_level_color(size_t i, size_t n)
 {
     return rwy_viridis(n > 2 ? (double)i / (double)(n - 2) : 0.5);
+}
+
+/* The widest level label of a colour bar [pt]. */
+static double colorbar_label_w(cairo_t *cr, const double *levels, size_t n, double font)
+{
+    double step = n > 1 ? levels[1] - levels[0] : 1, most = 0, w, h;
+    char lab[64];
+    for (size_t i = 0; i < n; i++) {
+        rwy_tick_label(levels[i], step, lab, sizeof lab);
+        rwy_text_extent(cr, lab, font, &w, &h);
+        most = fmax(most, w);
+    }
+    return most;
+}
+
+double rwy_colorbar_width(cairo_t *cr, const double *levels, size_t n, const char *label,
+                          double font, double w)
+{
+    double lw, lh = 0;
+    if (label)
+        rwy_text_extent(cr, label, font * 1.1, &lw, &lh);
+    return w + 5 + colorbar_label_w(cr, levels, n, font) + 4 + lh + 2;
 }
 
 void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
@@ -340,8 +412,12 @@ void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
     cairo_set_line_width(cr, 0.6);
     cairo_rectangle(cr, x, y, w, h);
     cairo_stroke(cr);
-    /* label every level when they fit, else every other */
-    size_t every = (double)n * font * 1.3 > h ? 2 : 1;
+    /* every k-th level, k as small as keeps the labels apart */
+    double tw, th;
+    rwy_text_extent(cr, "0", font, &tw, &th);
+    double spacing = h / (double)(n - 1);
+    size_t every = (size_t)ceil(th * 1.1 / spacing);
+    every = every < 1 ? 1 : every;
     double step = n > 1 ? levels[1] - levels[0] : 1;
     char lab[64];
     for (size_t i = 0; i < n; i += every) {
@@ -350,10 +426,13 @@ void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
         cairo_line_to(cr, x + w + 3, py);
         cairo_stroke(cr);
         rwy_tick_label(levels[i], step, lab, sizeof lab);
-        rwy_text(cr, lab, font, x + w + 5, py, 0, 0.5, 0);
+        rwy_text(cr, RWY_TEXT_COLORBAR, lab, font, x + w + 5, py, 0, 0.5, 0);
     }
-    if (label)
-        rwy_text(cr, label, font * 1.1, x + w + font * 3.8, y + h / 2, 0.5, 0, 90);
+    if (label) {
+        double lx = x + w + 5 + colorbar_label_w(cr, levels, n, font) + 4;
+        rwy_text(cr, RWY_TEXT_COLORBAR, label, ylabel_size(cr, label, font * 1.1, h), lx,
+                 y + h / 2, 0.5, 0, 90);
+    }
     cairo_restore(cr);
 }
 
@@ -369,4 +448,70 @@ void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
             a->w = pw;
             a->h = ph;
         }
+}
+
+/* The height a title takes over a panel w wide, as rwy_axes_draw() sets
+ * it, and its gap. */
+static double title_height(cairo_t *cr, const char *title, double font, double w)
+{
+    if (!title)
+        return 0;
+    double tw, th;
+    rwy_text_fit_extent(cr, title, font * 1.1, font * 0.8, w, &tw, &th);
+    return th + 5;
+}
+
+void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
+                    const rwy_panel_text *t, rwy_axes *out)
+{
+    double font = t->font > 0 ? t->font : 9, lf = font * 1.1, pad = font * 0.6;
+    double tw, th;
+    /* the widest y tick label over the range */
+    double yt[32], ys, ytick_w = 0;
+    int ny = rwy_nice_ticks(t->ylo, t->yhi, 6, yt, 32, &ys);
+    char lab[64];
+    for (int i = 0; i < ny; i++) {
+        rwy_tick_label(yt[i], ys, lab, sizeof lab);
+        rwy_text_extent(cr, lab, font, &tw, &th);
+        ytick_w = fmax(ytick_w, tw);
+    }
+    rwy_text_extent(cr, "0", font, &tw, &th);
+    double xtick_h = th, ylab_h = 0, xlab_h = 0;
+    if (t->ylabel) {
+        rwy_text_extent(cr, t->ylabel, lf, &tw, &th);
+        ylab_h = th;
+    }
+    if (t->xlabel) {
+        rwy_text_extent(cr, t->xlabel, lf, &tw, &th);
+        xlab_h = th;
+    }
+    /* as rwy_axes_draw() puts them: tick 3.5, labels 2 and 6 beyond */
+    double left = pad + ylab_h + 6 + ytick_w + 2 + 3.5;
+    double foot = 3.5 + 1.5 + xtick_h + (t->xlabel ? 3 + xlab_h : 0) + pad;
+    double hgap = t->own_y ? left : font * 1.6;
+    double vfoot = t->own_x ? foot : font * 0.8;
+    /* titles depend on the panels' width, which does not on them */
+    double pw = (w - left - t->right - pad - hgap * (cols - 1)) / cols;
+    double heads[64] = { 0 }, sum_heads = 0;
+    for (int r = 0; r < rows && r < 64; r++) {
+        for (int c = 0; c < cols; c++) {
+            const char *ti = t->titles ? t->titles[r * cols + c] : NULL;
+            heads[r] = fmax(heads[r], title_height(cr, ti, font, pw));
+        }
+        heads[r] = fmax(heads[r], pad);
+        sum_heads += heads[r];
+    }
+    double ph = (h - sum_heads - foot - vfoot * (rows - 1) - pad * 0.5) / rows;
+    double y = pad * 0.5;
+    for (int r = 0; r < rows; r++) {
+        y += heads[r < 64 ? r : 63];
+        for (int c = 0; c < cols; c++) {
+            rwy_axes *a = &out[r * cols + c];
+            a->x = left + c * (pw + hgap);
+            a->y = y;
+            a->w = pw;
+            a->h = ph;
+        }
+        y += ph + vfoot;
+    }
 }

@@ -37,8 +37,12 @@ typedef struct rwy_axis_opts {
     int xticks, yticks;                    /* targets, 0 for 6, -1 for none */
 } rwy_axis_opts;
 
-/* Grid, frame, ticks and labels. */
+/* Grid, frame, ticks and labels.  Ticks are thinned until their labels
+ * keep apart; the title shrinks, then wraps, within the axes' width. */
 void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o);
+/* The x ticks rwy_axes_draw() puts (at most 32): their count. */
+int rwy_axes_xticks(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o, double *t,
+                    double *step);
 
 typedef enum rwy_dash { RWY_SOLID, RWY_DASHED, RWY_DOTTED } rwy_dash;
 typedef enum rwy_marker { RWY_NONE, RWY_CIRCLE, RWY_SQUARE, RWY_TRIANGLE } rwy_marker;
@@ -89,5 +93,27 @@ rwy_rgb rwy_level_color(size_t i, size_t n);
  * gaps between them [pt]; out[r * cols + c]. */
 void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
                     double hgap, double vgap, rwy_axes *out);
+
+/* The width a colour bar w wide takes with its labels [pt]. */
+double rwy_colorbar_width(cairo_t *cr, const double *levels, size_t n, const char *label,
+                          double font, double w);
+
+/* What sits around a grid of panels, for rwy_panels_fit(). */
+typedef struct rwy_panel_text {
+    double font;              /* tick labels [pt]; labels and titles 1.1x */
+    const char *xlabel, *ylabel;
+    const char *const *titles; /* rows x cols, NULL entries for none; or NULL */
+    double ylo, yhi;          /* the y range, for the widest tick label */
+    bool own_x, own_y;        /* every panel labels its x (y) axis, not the
+                                 bottom row (left column) alone */
+    double right;             /* kept free at the right [pt] (a colour bar) */
+} rwy_panel_text;
+
+/* Panels over the page (w x h pt) with margins and gaps measured from the
+ * text around them: the widest y tick label and the y label on the left,
+ * tick labels and the x label below, each row's title (shrunk or wrapped
+ * as rwy_axes_draw() sets it) above; out[r * cols + c]. */
+void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
+                    const rwy_panel_text *t, rwy_axes *out);
 
 #endif

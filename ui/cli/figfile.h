@@ -13,9 +13,12 @@ typedef struct rwy_figfile {
     rwy_out_format format;
     int width, height;       /* pixels at dpi */
     double dpi;
+    const char *layout_path; /* also the layout report (render/layout.h), or NULL */
+    const char *layout_opt;  /* the option naming it */
 } rwy_figfile;
 
-/* Draws fig with o into the file.  0, or an RWY_E* code with the reason
+/* Draws fig with o into the file, and its layout report when asked (both
+ * appear, or neither).  0, or an RWY_E* code with the reason
  * in err: RWY_EINVAL for a path that cannot be written ("OPT PATH:
  * reason"), the canvas's or the figure's own code (RWY_EINPUT for bad
  * input), RWY_EIO when writing failed. */

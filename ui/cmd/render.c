@@ -11,6 +11,7 @@
 typedef struct render_opts {
     rwy_fig_opts f;
     const char *output;
+    const char *layout;     /* --layout FILE: the text boxes as JSON */
     rwy_out_format format;
     unsigned width, height;
     double dpi;
@@ -43,6 +44,11 @@ static const rwy_opt render_options[] = {
       RWY_AT(render_opts, output), .arg = "FILE", .io = RWY_IO_OUT,
       .def = "FIGURE.png, or the --format's extension",
       .help = "write the figure to FILE, '-' for standard output" },
+    { .name = "layout", .kind = RWY_OPT_PATH, RWY_AT(render_opts, layout), .arg = "FILE",
+      .io = RWY_IO_OUT,
+      .help = "also write where every text went, as JSON: {\"width\", \"height\", "
+              "\"items\": [{\"kind\", \"text\", \"box\": [x0, y0, x1, y1]}]} in "
+              "pixels of the PNG" },
     { .name = "format", .kind = RWY_OPT_ENUM, RWY_AT(render_opts, format),
       .words = RWY_WORDS("png", "pdf", "svg"),
       .def = "from FILE's extension, else png", .help = "output format" },
@@ -192,6 +198,7 @@ static int render_exec(const rwy_call *c)
         return RWY_EXIT_USAGE;
     }
     rwy_figfile ff = { .path = o->output, .opt = "-o", .format = o->format,
+                       .layout_path = o->layout, .layout_opt = "--layout",
                        .dpi = o->dpi };
     ff.width = o->width ? (int)o->width : fig->width;
     ff.height = o->height ? (int)o->height
