@@ -124,6 +124,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             }
             rwy_axis_opts ao = {
                 .xlabel = xlabel, .ylabel = ylabel, .title = title, .font = f,
+                .title_size = pt.title_size,
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
             rwy_axes_draw(cr, a, &ao);

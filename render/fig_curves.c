@@ -33,9 +33,6 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
         for (size_t i = 0; i < c.n; i++)
             top = fmax(top, c.v[i].dw_hi);
     }
-    double left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
-    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot,
-                   (int)rows, 2, 1.6 * f, 2.6 * f, ax);
     /* one y range for all panels */
     double ymax = 0;
     for (size_t i = 0; i < c.n; i++) {
@@ -48,6 +45,37 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     int nt = rwy_nice_ticks(0, ymax > 0 ? ymax : 1, 6, t, 32, &step);
     double y1 = o->metric == RWY_METRIC_IMMEDIATE ? 1
               : nt > 0 ? ceil(ymax / step - 1e-9) * step : 1;
+    char titles[32][160];
+    const char *tp[32];
+    for (size_t r = 0; r < rows && r < 16; r++)
+        for (int m = 0; m < 2; m++) {
+            snprintf(titles[r * 2 + (size_t)m], sizeof titles[0], "%s, P<sub>A</sub> = %g",
+                     mode_titles[m], o->pa[r]);
+            tp[r * 2 + (size_t)m] = titles[r * 2 + (size_t)m];
+        }
+    const char *xlabel = c.counts ? "N<sub>DW</sub> [aircraft]" : "β<sub>DW</sub> [aircraft/h]";
+    const char *ylabel = rwy_metric_label(o->metric, c.counts);
+    rwy_panel_text pt = { .font = f, .xlabel = xlabel, .ylabel = ylabel, .titles = tp,
+                          .ylo = 0, .yhi = y1 };
+    rwy_panels_fit(cr, cv->width, cv->height, (int)rows, 2, &pt, ax);
+    /* every band's entry; inside the first panel when they fit there,
+     * else in rows below the panels */
+    static char labels[32][64];
+    rwy_legend_entry all[32];
+    for (size_t k = 0; k < nb && k < 32; k++) {
+        snprintf(labels[k], sizeof labels[k], "%s %g–%g",
+                 c.counts ? "N<sub>SI</sub>" : "β<sub>SI</sub>", o->bands[k], o->bands[k + 1]);
+        all[k] = (rwy_legend_entry){ labels[k], { .color = band_color(k, nb), .width = 1.3,
+                                                  .marker = RWY_CIRCLE, .marker_size = 3.2 },
+                                     false };
+    }
+    bool below = !rwy_legend_fits(cr, &ax[0], all, nb, f * 0.85);
+    double legend_w = cv->width - ax[0].x - f;
+    if (below) {
+        pt.bottom = rwy_legend_below_height(cr, all, nb, legend_w, f * 0.85) + f * 0.5;
+        rwy_panels_fit(cr, cv->width, cv->height, (int)rows, 2, &pt, ax);
+        rwy_legend_below(cr, ax[0].x, cv->height - pt.bottom, legend_w, all, nb, f * 0.85);
+    }
     double *x = malloc(c.n * sizeof *x), *y = malloc(c.n * sizeof *y);
     double *lo = malloc(c.n * sizeof *lo), *hi = malloc(c.n * sizeof *hi);
     if (!x || !y || !lo || !hi) {
@@ -88,19 +116,11 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                 rwy_style s = { .color = col, .width = 1.3, .marker = RWY_CIRCLE,
                                 .marker_size = 3.2 };
                 rwy_plot_line(cr, a, x, y, n, &s);
-                static char labels[32][64];
-                snprintf(labels[k], sizeof labels[k], "%s %g–%g",
-                         c.counts ? "N<sub>SI</sub>" : "β<sub>SI</sub>", o->bands[k],
-                         o->bands[k + 1]);
-                le[nle++] = (rwy_legend_entry){ labels[k], s, false };
+                le[nle++] = all[k];
                 drawn++;
             }
-            char title[160];
-            snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g", mode_titles[m],
-                     o->pa[r]);
             rwy_axis_opts ao = {
-                .xlabel = c.counts ? "N<sub>DW</sub> [aircraft]" : "β<sub>DW</sub> [aircraft/h]",
-                .ylabel = (char *)rwy_metric_label(o->metric, c.counts), .title = title,
+                .xlabel = xlabel, .ylabel = ylabel, .title = tp[r * 2 + (size_t)m], .title_size = pt.title_size,
                 .font = f, .grid = true,
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
@@ -109,7 +129,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
              * right, immediate turns fall, holding rises from zero */
             int corner = o->metric == RWY_METRIC_THROUGHPUT ? 2
                        : o->metric == RWY_METRIC_IMMEDIATE ? 0 : 1;
-            if (r == 0 && m == 0)
+            if (r == 0 && m == 0 && !below)
                 rwy_legend(cr, a, le, nle, corner, f * 0.85);
         }
     if (drawn == 0) {

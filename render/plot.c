@@ -175,8 +175,9 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
                  a->x - tl - ylab_w - 6, a->y + a->h / 2, 0.5, 1,
                  90);
     if (o->title)
-        rwy_text_fit(cr, RWY_TEXT_TITLE, o->title, lf, font * 0.8, a->x + a->w / 2, a->y - 5,
-                     0.5, 1, a->w);
+        rwy_text_fit(cr, RWY_TEXT_TITLE, o->title, o->title_size > 0 ? o->title_size : lf,
+                     o->title_size > 0 ? o->title_size : font * 0.8, a->x + a->w / 2,
+                     a->y - 5, 0.5, 1, a->w);
     cairo_restore(cr);
 }
 
@@ -316,18 +317,71 @@ void rwy_plot_bars(cairo_t *cr, const rwy_axes *a, const double *edges,
 
 /* ---- legends and colour bars ------------------------------------------------ */
 
-void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
-                size_t n, int corner, double font)
+#define LEGEND_PAD 5
+#define LEGEND_KEY 18
+#define LEGEND_GAP 5
+
+static double legend_line_h(double font)
 {
-    if (n == 0)
-        return;
-    double pad = 5, key = 18, gap = 5, line_h = font * 1.45, wmax = 0;
+    return font * 1.45;
+}
+
+/* One entry's key at (kx, cy) and its text after it. */
+static void legend_entry(cairo_t *cr, const rwy_legend_entry *e, double kx, double cy,
+                         double font)
+{
+    if (e->patch) {
+        rwy_set_color(cr, e->style.color, e->style.alpha > 0 ? e->style.alpha : 1);
+        cairo_rectangle(cr, kx + 3, cy - font * 0.35, LEGEND_KEY - 6, font * 0.7);
+        cairo_fill(cr);
+    } else {
+        if (e->style.width > 0) {
+            apply_style(cr, &e->style);
+            cairo_move_to(cr, kx, cy);
+            cairo_line_to(cr, kx + LEGEND_KEY, cy);
+            cairo_stroke(cr);
+            cairo_set_dash(cr, NULL, 0, 0);
+        }
+        if (e->style.marker != RWY_NONE) {
+            marker_path(cr, e->style.marker, kx + LEGEND_KEY / 2, cy,
+                        (e->style.marker_size > 0 ? e->style.marker_size : 4) / 2);
+            rwy_set_color(cr, e->style.color, 1);
+            cairo_fill(cr);
+        }
+    }
+    rwy_set_color(cr, INK, 1);
+    rwy_text(cr, RWY_TEXT_LEGEND, e->label, font, kx + LEGEND_KEY + LEGEND_GAP, cy, 0, 0.5,
+             0);
+}
+
+void rwy_legend_size(cairo_t *cr, const rwy_legend_entry *e, size_t n, double font,
+                     double *bw, double *bh)
+{
+    double wmax = 0;
     for (size_t i = 0; i < n; i++) {
         double w, h;
         rwy_text_extent(cr, e[i].label, font, &w, &h);
         wmax = fmax(wmax, w);
     }
-    double bw = pad * 2 + key + gap + wmax, bh = pad * 2 + line_h * (double)n;
+    *bw = LEGEND_PAD * 2 + LEGEND_KEY + LEGEND_GAP + wmax;
+    *bh = LEGEND_PAD * 2 + legend_line_h(font) * (double)n;
+}
+
+bool rwy_legend_fits(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e, size_t n,
+                     double font)
+{
+    double bw, bh;
+    rwy_legend_size(cr, e, n, font, &bw, &bh);
+    return bw <= a->w * 0.6 && bh <= a->h * 0.7;
+}
+
+void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
+                size_t n, int corner, double font)
+{
+    if (n == 0)
+        return;
+    double bw, bh, line_h = legend_line_h(font);
+    rwy_legend_size(cr, e, n, font, &bw, &bh);
     double bx = corner == 0 || corner == 2 ? a->x + a->w - bw - 6 : a->x + 6;
     double by = corner <= 1 ? a->y + 6 : a->y + a->h - bh - 6;
     cairo_save(cr);
@@ -337,32 +391,54 @@ void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
     cairo_set_source_rgba(cr, 0, 0, 0, 0.25);
     cairo_set_line_width(cr, 0.5);
     cairo_stroke(cr);
+    for (size_t i = 0; i < n; i++)
+        legend_entry(cr, &e[i], bx + LEGEND_PAD, by + LEGEND_PAD + line_h * ((double)i + 0.5),
+                     font);
+    cairo_restore(cr);
+}
+
+/* The entries flowed into rows across w: how many rows, and each entry's
+ * offset (when x is given). */
+static size_t legend_flow(cairo_t *cr, const rwy_legend_entry *e, size_t n, double w,
+                          double font, double *x, size_t *row)
+{
+    double at = 0;
+    size_t rows = n ? 1 : 0;
     for (size_t i = 0; i < n; i++) {
-        double cy = by + pad + line_h * ((double)i + 0.5);
-        double kx = bx + pad;
-        if (e[i].patch) {
-            rwy_set_color(cr, e[i].style.color,
-                          e[i].style.alpha > 0 ? e[i].style.alpha : 1);
-            cairo_rectangle(cr, kx + 3, cy - font * 0.35, key - 6, font * 0.7);
-            cairo_fill(cr);
-        } else {
-            if (e[i].style.width > 0) {
-                apply_style(cr, &e[i].style);
-                cairo_move_to(cr, kx, cy);
-                cairo_line_to(cr, kx + key, cy);
-                cairo_stroke(cr);
-                cairo_set_dash(cr, NULL, 0, 0);
-            }
-            if (e[i].style.marker != RWY_NONE) {
-                marker_path(cr, e[i].style.marker, kx + key / 2, cy,
-                            (e[i].style.marker_size > 0 ? e[i].style.marker_size : 4) / 2);
-                rwy_set_color(cr, e[i].style.color, 1);
-                cairo_fill(cr);
-            }
+        double tw, th;
+        rwy_text_extent(cr, e[i].label, font, &tw, &th);
+        double ew = LEGEND_KEY + LEGEND_GAP + tw + font * 1.5;
+        if (at > 0 && at + ew > w) {
+            rows++;
+            at = 0;
         }
-        rwy_set_color(cr, INK, 1);
-        rwy_text(cr, RWY_TEXT_LEGEND, e[i].label, font, kx + key + gap, cy, 0, 0.5, 0);
+        if (x) {
+            x[i] = at;
+            row[i] = rows - 1;
+        }
+        at += ew;
     }
+    return rows;
+}
+
+double rwy_legend_below_height(cairo_t *cr, const rwy_legend_entry *e, size_t n, double w,
+                               double font)
+{
+    return (double)legend_flow(cr, e, n, w, font, NULL, NULL) * legend_line_h(font);
+}
+
+void rwy_legend_below(cairo_t *cr, double x, double y, double w, const rwy_legend_entry *e,
+                      size_t n, double font)
+{
+    double off[64];
+    size_t row[64];
+    if (n > 64)
+        n = 64;
+    legend_flow(cr, e, n, w, font, off, row);
+    cairo_save(cr);
+    for (size_t i = 0; i < n; i++)
+        legend_entry(cr, &e[i], x + off[i],
+                     y + legend_line_h(font) * ((double)row[i] + 0.5), font);
     cairo_restore(cr);
 }
 
@@ -452,17 +528,17 @@ void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
 
 /* The height a title takes over a panel w wide, as rwy_axes_draw() sets
  * it, and its gap. */
-static double title_height(cairo_t *cr, const char *title, double font, double w)
+static double title_height(cairo_t *cr, const char *title, double size, double w)
 {
     if (!title)
         return 0;
     double tw, th;
-    rwy_text_fit_extent(cr, title, font * 1.1, font * 0.8, w, &tw, &th);
+    rwy_text_fit_extent(cr, title, size, size, w, &tw, &th);
     return th + 5;
 }
 
 void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
-                    const rwy_panel_text *t, rwy_axes *out)
+                    rwy_panel_text *t, rwy_axes *out)
 {
     double font = t->font > 0 ? t->font : 9, lf = font * 1.1, pad = font * 0.6;
     double tw, th;
@@ -493,15 +569,20 @@ void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
     /* titles depend on the panels' width, which does not on them */
     double pw = (w - left - t->right - pad - hgap * (cols - 1)) / cols;
     double heads[64] = { 0 }, sum_heads = 0;
+    t->title_size = lf;
+    for (int r = 0; r < rows * cols && t->titles; r++)
+        if (t->titles[r])
+            t->title_size = fmin(t->title_size,
+                                 rwy_text_fit_size(cr, t->titles[r], lf, font * 0.8, pw));
     for (int r = 0; r < rows && r < 64; r++) {
         for (int c = 0; c < cols; c++) {
             const char *ti = t->titles ? t->titles[r * cols + c] : NULL;
-            heads[r] = fmax(heads[r], title_height(cr, ti, font, pw));
+            heads[r] = fmax(heads[r], title_height(cr, ti, t->title_size, pw));
         }
         heads[r] = fmax(heads[r], pad);
         sum_heads += heads[r];
     }
-    double ph = (h - sum_heads - foot - vfoot * (rows - 1) - pad * 0.5) / rows;
+    double ph = (h - sum_heads - foot - t->bottom - vfoot * (rows - 1) - pad * 0.5) / rows;
     double y = pad * 0.5;
     for (int r = 0; r < rows; r++) {
         y += heads[r < 64 ? r : 63];

@@ -34,6 +34,9 @@ typedef struct rwy_axis_opts {
     bool hide_xticklabels, hide_yticklabels;
     bool grid;
     double font;                           /* tick labels [pt]; labels 1.1x */
+    double title_size;                     /* the title's size [pt], wrapped
+                                              not shrunk; 0: 1.1 font, shrunk
+                                              as it must */
     int xticks, yticks;                    /* targets, 0 for 6, -1 for none */
 } rwy_axis_opts;
 
@@ -80,6 +83,19 @@ typedef struct rwy_legend_entry {
  * 2 lower right, 3 lower left. */
 void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
                 size_t n, int corner, double font);
+/* The frame's width and height [pt]. */
+void rwy_legend_size(cairo_t *cr, const rwy_legend_entry *e, size_t n, double font,
+                     double *bw, double *bh);
+/* Whether it fits inside the axes without hiding most of them (at most
+ * 60% of their width and 70% of their height). */
+bool rwy_legend_fits(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e, size_t n,
+                     double font);
+/* Unframed, outside the axes: the entries in rows across w from (x, y),
+ * and the height that takes [pt] (up to 64 entries). */
+double rwy_legend_below_height(cairo_t *cr, const rwy_legend_entry *e, size_t n, double w,
+                               double font);
+void rwy_legend_below(cairo_t *cr, double x, double y, double w, const rwy_legend_entry *e,
+                      size_t n, double font);
 
 /* A vertical colour bar with one band per level interval, coloured as
  * rwy_level_color() colours filled contours. */
@@ -107,6 +123,9 @@ typedef struct rwy_panel_text {
     bool own_x, own_y;        /* every panel labels its x (y) axis, not the
                                  bottom row (left column) alone */
     double right;             /* kept free at the right [pt] (a colour bar) */
+    double bottom;            /* kept free at the bottom [pt] (a legend) */
+    double title_size;        /* out: one size for every title, the smallest
+                                 any needs (rwy_axis_opts.title_size) */
 } rwy_panel_text;
 
 /* Panels over the page (w x h pt) with margins and gaps measured from the
@@ -114,6 +133,6 @@ typedef struct rwy_panel_text {
  * tick labels and the x label below, each row's title (shrunk or wrapped
  * as rwy_axes_draw() sets it) above; out[r * cols + c]. */
 void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
-                    const rwy_panel_text *t, rwy_axes *out);
+                    rwy_panel_text *t, rwy_axes *out);
 
 #endif

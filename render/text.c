@@ -207,3 +207,12 @@ double rwy_text_fit(cairo_t *cr, rwy_text_kind kind, const char *markup, double 
     g_object_unref(l);
     return lh;
 }
+
+double rwy_text_fit_size(cairo_t *cr, const char *markup, double size, double min_size,
+                         double max_w)
+{
+    double used;
+    PangoLayout *l = fitted_layout(cr, markup, size, min_size, max_w, 0.5, &used);
+    g_object_unref(l);
+    return used;
+}

@@ -32,6 +32,10 @@ double rwy_text_fit(cairo_t *cr, rwy_text_kind kind, const char *markup, double 
 void rwy_text_fit_extent(cairo_t *cr, const char *markup, double size, double min_size,
                          double max_w, double *w, double *h);
 
+/* The size rwy_text_fit() would set markup at. */
+double rwy_text_fit_size(cairo_t *cr, const char *markup, double size, double min_size,
+                         double max_w);
+
 /* Its width and height [pt]. */
 void rwy_text_extent(cairo_t *cr, const char *markup, double size, double *w,
                      double *h);
