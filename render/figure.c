@@ -3,6 +3,8 @@
 
 #include "figure.h"
 
+#include <math.h>
+
 const rwy_figure rwy_figures[] = {
     { .name = "schematic", .draw = rwy_fig_schematic, .width = 1800, .height = 820,
       .summary = "the merging scenario: runway, final, merge point, downwind "
@@ -54,4 +56,16 @@ const rwy_figure *rwy_figure_find(const char *name)
         if (strcmp(rwy_figures[i].name, name) == 0)
             return &rwy_figures[i];
     return NULL;
+}
+
+int rwy_figure_draw(const rwy_figure *fig, rwy_canvas *cv, const rwy_fig_opts *o,
+                    char *err, size_t errlen)
+{
+    /* a page narrower than the figure's own keeps more of its room for
+     * data: the text shrinks with the square root of the width, to 75% */
+    rwy_fig_opts scaled = *o;
+    double ratio = (double)cv->width_px / (double)fig->width;
+    if (ratio < 1)
+        scaled.font = o->font * fmax(0.75, sqrt(ratio));
+    return fig->draw(cv, &scaled, err, errlen);
 }

@@ -67,6 +67,13 @@ typedef struct rwy_figure {
     int (*draw)(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen);
 } rwy_figure;
 
+/* Draws fig on cv: its draw function with o, the font made smaller on a
+ * page narrower than the figure's own width (by the square root of the
+ * ratio, to 75%), so that a journal column keeps room for data.  Returns
+ * as the draw functions. */
+int rwy_figure_draw(const rwy_figure *fig, rwy_canvas *cv, const rwy_fig_opts *o,
+                    char *err, size_t errlen);
+
 extern const rwy_figure rwy_figures[];
 extern const size_t rwy_n_figures;
 const rwy_figure *rwy_figure_find(const char *name);

@@ -137,7 +137,7 @@ static void check_figure(const rwy_figure *fig, int width, bool verbose)
     int rc = rwy_canvas_open(&cv, RWY_OUT_PNG, width, height, 200, out, err, sizeof err);
     if (rc == 0) {
         rwy_layout_attach(cv.cr, &lay);
-        rc = fig->draw(&cv, &o, err, sizeof err);
+        rc = rwy_figure_draw(fig, &cv, &o, err, sizeof err);
     }
     CHECK(rc == 0, "%s at %d px: drawn (%s)", fig->name, width, err);
     if (rc == 0) {

@@ -216,7 +216,7 @@ static void draw_tiny(const rwy_figure *fig, const rwy_fig_opts *o, FILE *out)
     char err[512] = "";
     if (rwy_canvas_open(&cv, RWY_OUT_PNG, 64, 48, 96, out, err, sizeof err) != 0)
         return;
-    if (fig->draw(&cv, o, err, sizeof err) != 0) {
+    if (rwy_figure_draw(fig, &cv, o, err, sizeof err) != 0) {
         rwy_canvas_discard(&cv);
         return;
     }

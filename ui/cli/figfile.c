@@ -37,7 +37,7 @@ int rwy_figfile_write(const rwy_figfile *ff, const rwy_figure *fig,
         rwy_canvas_discard(&cv);
         goto fail;
     }
-    if ((rc = fig->draw(&cv, o, err, errlen)) != 0) {
+    if ((rc = rwy_figure_draw(fig, &cv, o, err, errlen)) != 0) {
         rwy_canvas_discard(&cv);
         goto fail;
     }
