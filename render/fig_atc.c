@@ -367,10 +367,24 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     const rwy_rgb better = { 0.84, 0.15, 0.16 }, worse = { 0.12, 0.47, 0.71 };
     const rwy_rgb grey = { 0.25, 0.25, 0.25 };
     cairo_t *cr = cv->cr;
-    double f = o->font, left = 5.2 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
+    double f = o->font;
     rwy_axes ax[3];
-    rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, 3, 1, 0,
-                   2.2 * f, ax);
+    char titles[3][160];
+    const char *tp[3];
+    double most = 1;
+    for (int p = 0; p < 3; p++) {
+        snprintf(titles[p], sizeof titles[p], "%s: %zu groups by number of arrivals (%g to %g)",
+                 panels[p].label, n, g[0].v[G_FLIGHTS], g[n - 1].v[G_FLIGHTS]);
+        tp[p] = titles[p];
+        for (size_t i = 0; i < n; i++)
+            for (int k = 0; k < 2; k++)
+                if (isfinite(g[i].v[panels[p].demo + k]))
+                    most = fmax(most, g[i].v[panels[p].demo + k]);
+    }
+    /* each panel's y label runs along it; the x axis is the bottom one's */
+    rwy_panel_text pt = { .font = f, .xlabel = "group, by number of arrivals",
+                          .ylabel = panels[2].label, .titles = tp, .ylo = 0, .yhi = most * 1.05 };
+    rwy_panels_fit(cr, cv->width, cv->height, 3, 1, &pt, ax);
     for (int p = 0; p < 3; p++) {
         int d = panels[p].demo;
         double top = 0;
@@ -404,11 +418,9 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
                     rwy_plot_markers(cr, a, xs, ys, 1, &m);
             }
         }
-        char title[160];
-        snprintf(title, sizeof title, "%s: %zu groups by number of arrivals (%g to %g)",
-                 panels[p].label, n, g[0].v[G_FLIGHTS], g[n - 1].v[G_FLIGHTS]);
-        rwy_axis_opts ao = { .xlabel = p == 2 ? "group, by number of arrivals" : NULL,
-                             .ylabel = panels[p].label, .title = title, .font = f, .grid = true,
+        rwy_axis_opts ao = { .xlabel = p == 2 ? pt.xlabel : NULL,
+                             .ylabel = panels[p].label, .title = tp[p],
+                             .title_size = pt.title_size, .font = f, .grid = true,
                              .hide_xticklabels = p < 2 };
         rwy_axes_draw(cr, a, &ao);
         if (p == 0) {

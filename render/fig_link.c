@@ -42,8 +42,31 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     double T = o->window;
     cairo_t *cr = cv->cr;
     double f = o->font;
-    rwy_axes a = { 5.5 * f, 3.2 * f, cv->width - 7 * f, cv->height - 8 * f, 0, T,
-                   -0.35, 2.1 };
+    /* margins from the text: the row names at the left, the title (its
+     * longest form: every count at three digits) above, ticks and the
+     * label below */
+    bool voice = p->mode == RWY_MODE_VOICE;
+    double w, h, left = 0, pad = f * 0.6;
+    static const char *const rows[] = { "up", "down", "messages" };
+    for (int i = 0; i < 3; i++) {
+        rwy_text_extent(cr, rows[i], f, &w, &h);
+        left = fmax(left, w);
+    }
+    left += 5 + 3.5 + pad;
+    double aw = cv->width - left - f * 1.6;
+    char longest[256];
+    snprintf(longest, sizeof longest,
+             "Link: P<sub>A</sub> = %g, μ<sub>on</sub> = %g /s, λ<sub>off</sub> = %.3g /s "
+             "(up 100%% of this window); %s messages: 999 through, 999 cut", p->pa,
+             p->mu_on, rwy_link_lambda_off(p->pa, p->mu_on), voice ? "voice" : "datalink");
+    double title_size = rwy_text_fit_size(cr, longest, f * 1.1, f * 0.8, aw);
+    rwy_text_fit_extent(cr, longest, title_size, title_size, aw, &w, &h);
+    double head = pad + h + 5;
+    rwy_text_extent(cr, "0", f, &w, &h);
+    double foot = 3.5 + 1.5 + h + 3;
+    rwy_text_extent(cr, "time [s]", f * 1.1, &w, &h);
+    foot += h + pad;
+    rwy_axes a = { left, head, aw, cv->height - head - foot, 0, T, -0.35, 2.1 };
     /* up periods shaded, the state as a step line */
     double up_time = 0, t = 0;
     cairo_save(cr);
@@ -79,7 +102,6 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     rwy_style state = { .color = rwy_palette(2), .width = 1.4 };
     rwy_plot_line(cr, &a, sx, sy, n, &state);
     /* message attempts: sent every 4 s, through (green) or cut (red) */
-    bool voice = p->mode == RWY_MODE_VOICE;
     int through = 0, cut = 0;
     bool annotated = false;
     for (double ts = 1; ts < T - 1; ts += 4) {
@@ -124,6 +146,13 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
             snprintf(lab, sizeof lab, "τ<sub>msg</sub> = %.1f s", tau);
             rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
             snprintf(lab, sizeof lab, "ε = %g s", p->latency);
+            /* on a light backing: it sits among the message bars */
+            double lw, lh;
+            rwy_text_extent(cr, lab, f * 0.85, &lw, &lh);
+            cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+            cairo_rectangle(cr, xe + 2, ya + 9 - lh / 2, lw + 2, lh);
+            cairo_fill(cr);
+            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
             rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
         }
     }
@@ -133,7 +162,8 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
              "(up %.0f%% of this window); %s messages: %d through, %d cut",
              p->pa, p->mu_on, rwy_link_lambda_off(p->pa, p->mu_on), 100 * up_time / T,
              voice ? "voice" : "datalink", through, cut);
-    rwy_axis_opts ao = { .xlabel = "time [s]", .title = title, .font = f,
+    rwy_axis_opts ao = { .xlabel = "time [s]", .title = title, .title_size = title_size,
+                         .font = f,
                          .hide_yticklabels = true, .yticks = -1 };
     rwy_axes_draw(cr, &a, &ao);
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);

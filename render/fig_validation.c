@@ -82,25 +82,37 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_analyze_validation(&ideal_cells, &rms, &max);
     cairo_t *cr = cv->cr;
     double f = o->font;
-    rwy_axes a = { 5 * f, 3 * f, cv->width - 6.5 * f, cv->height - 7.6 * f, 0, top, 0,
-                   top };
-    rwy_style th = { .color = rwy_palette(3), .width = 1.2 };
-    rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
-    if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
-        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0)
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     char title[200];
     snprintf(title, sizeof title, "Throughput [aircraft/h], no delays, P<sub>A</sub> = 1: "
              "rms %.2f, max %.2f over %zu cells", rms, max, ideal_cells.n);
-    rwy_axis_opts ao = { .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                         .ylabel = "β<sub>SI</sub> [aircraft/h]", .title = title,
-                         .font = f, .grid = true };
-    rwy_axes_draw(cr, &a, &ao);
+    rwy_style th = { .color = rwy_palette(3), .width = 1.2 };
+    rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
     rwy_legend_entry le[2] = {
         { "closed form (appendix A)", th, false },
         { ideal ? "simulation (ideal sweep)" : "simulation", sim, false },
     };
-    rwy_legend(cr, &a, le, 2, 0, f * 0.9);
+    const char *tp[1] = { title };
+    rwy_panel_text pt = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                          .ylabel = "β<sub>SI</sub> [aircraft/h]", .titles = tp, .ylo = 0,
+                          .yhi = top };
+    rwy_axes a;
+    rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);
+    bool below = !rwy_legend_fits(cr, &a, le, 2, f * 0.9);
+    if (below) {
+        pt.bottom = rwy_legend_below_height(cr, le, 2, a.w, f * 0.9) + f * 0.5;
+        rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);
+    }
+    a.x0 = 0, a.x1 = top, a.y0 = 0, a.y1 = top;
+    if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
+        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0)
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    rwy_axis_opts ao = { .xlabel = pt.xlabel, .ylabel = pt.ylabel, .title = title,
+                         .title_size = pt.title_size, .font = f, .grid = true };
+    rwy_axes_draw(cr, &a, &ao);
+    if (below)
+        rwy_legend_below(cr, a.x, cv->height - pt.bottom, a.w, le, 2, f * 0.9);
+    else
+        rwy_legend(cr, &a, le, 2, 0, f * 0.9);
     rwy_grid_free(&g);
     rwy_cells_free(&c);
     return rc;

@@ -567,7 +567,9 @@ void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
     double hgap = t->own_y ? left : font * 1.6;
     double vfoot = t->own_x ? foot : font * 0.8;
     /* titles depend on the panels' width, which does not on them */
-    double pw = (w - left - t->right - pad - hgap * (cols - 1)) / cols;
+    /* the last x tick label is centred on the frame's right edge */
+    double right = fmax(t->right, font * 1.6);
+    double pw = (w - left - right - hgap * (cols - 1)) / cols;
     double heads[64] = { 0 }, sum_heads = 0;
     t->title_size = lf;
     for (int r = 0; r < rows * cols && t->titles; r++)
