@@ -45,12 +45,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     double pa = o->pa[0];
     cairo_t *cr = cv->cr;
     double f = o->font, top = 3600.0 / tsep;
-    double left = 5.6 * f, right = 1.5 * f, head = 2.6 * f, foot = 4.4 * f;
-    double W = cv->width - left - right, H = cv->height - head - foot;
     rwy_axes ax[4];
-    rwy_panel_grid(left, head, W * 0.62, H, 2, 1, 0, 2.8 * f, ax);
-    rwy_panel_grid(left + W * 0.62 + 5 * f, head, W * 0.38 - 5 * f, H, 2, 1, 0,
-                   2.8 * f, ax + 2);
     size_t nb = o->n_bands - 1, found = 0;
     double hmax = 0;
     for (size_t i = 0; i < c.n; i++)
@@ -68,13 +63,45 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
             kmax = fmax(kmax, sl.v[i].fit.rate);
     rwy_nice_ticks(0, kmax > 0 ? kmax : 0.1, 5, t, 32, &step);
     double ktop = kmax > 0 ? ceil(kmax * 1.15 / step - 1e-9) * step : 0.1;
+    /* the fits in the wider column, the rates in the other; each sized
+     * from its own text */
+    char fit_titles[2][160], rate_title[160];
+    const char *ft[2], *rt[2];
+    for (int m = 0; m < 2; m++) {
+        snprintf(fit_titles[m], sizeof fit_titles[m], "%s, P<sub>A</sub> = %g: fits",
+                 mode_titles[m], pa);
+        ft[m] = fit_titles[m];
+    }
+    snprintf(rate_title, sizeof rate_title, "hold = a e<sup>k β<sub>DW</sub></sup>: rate k, R²");
+    rt[0] = rt[1] = rate_title;
+    double split = cv->width * 0.6;
+    rwy_panel_text fp = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
+                          .ylabel = "Mean holding time [s]", .titles = ft, .ylo = 0,
+                          .yhi = ytop, .right = f * 1.6 };
+    rwy_panel_text rp = { .font = f, .xlabel = "β<sub>SI</sub> band [aircraft/h]",
+                          .ylabel = "k [per aircraft/h]", .titles = rt, .ylo = 0, .yhi = ktop,
+                          .x0 = split };
+    /* the bands' key below the fits, where it covers none of them */
+    static char labels[32][96];
+    rwy_legend_entry key[32];
+    for (size_t k = 0; k < nb && k < 32; k++) {
+        snprintf(labels[k], sizeof labels[k], "β<sub>SI</sub> %g–%g", o->bands[k],
+                 o->bands[k + 1]);
+        key[k] = (rwy_legend_entry){ labels[k], { .color = band_color(k, nb), .width = 1.3 },
+                                     false };
+    }
+    rwy_panels_fit(cr, split, cv->height, 2, 1, &fp, ax);
+    double key_w = cv->width - ax[0].x - f;
+    fp.bottom = rwy_legend_below_height(cr, key, nb, key_w, f * 0.8) + f * 0.4;
+    rwy_panels_fit(cr, split, cv->height, 2, 1, &fp, ax);
+    rwy_legend_below(cr, ax[0].x, cv->height - fp.bottom, key_w, key, nb, f * 0.8);
+    rp.bottom = fp.bottom;
+    rwy_panels_fit(cr, cv->width - split, cv->height, 2, 1, &rp, ax + 2);
     for (int m = 0; m < 2; m++) {
         rwy_axes *a = &ax[m], *b = &ax[2 + m];
         *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, ytop };
         *b = (rwy_axes){ b->x, b->y, b->w, b->h, 0, o->bands[nb], 0, ktop };
-        rwy_legend_entry le[32];
-        static char labels[2][32][96];
-        size_t nle = 0;
+
         double bx[32], by[32];
         size_t nbx = 0;
         for (size_t k = 0; k < nb; k++) {
@@ -107,22 +134,21 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
             }
             rwy_style fit = { .color = col, .width = 1.3 };
             rwy_plot_line(cr, a, fx, fy, 101, &fit);
-            snprintf(labels[m][k], sizeof labels[m][k], "β<sub>SI</sub> %g–%g",
-                     o->bands[k], o->bands[k + 1]);
-            le[nle++] = (rwy_legend_entry){ labels[m][k], fit, false };
             bx[nbx] = 0.5 * (o->bands[k] + o->bands[k + 1]);
             by[nbx++] = s->fit.rate;
         }
-        char title[160];
-        snprintf(title, sizeof title, "%s, P<sub>A</sub> = %g: fits", mode_titles[m], pa);
-        rwy_axis_opts ao = { .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                             .ylabel = "Mean holding time [s]", .title = title,
-                             .font = f, .grid = true, .hide_xticklabels = m == 0 };
+        rwy_axis_opts ao = { .xlabel = fp.xlabel, .ylabel = fp.ylabel, .title = ft[m],
+                             .title_size = fp.title_size, .font = f, .grid = true,
+                             .hide_xticklabels = m == 0 };
         rwy_axes_draw(cr, a, &ao);
-        rwy_legend(cr, a, le, nle, 1, f * 0.75);
+
         rwy_style rate = { .color = rwy_palette(0), .width = 1.2, .marker = RWY_SQUARE,
                            .marker_size = 4 };
         rwy_plot_line(cr, b, bx, by, nbx, &rate);
+        rwy_placer placer = { .n = 0 };
+        for (size_t i = 0; i < nbx; i++)
+            rwy_placer_block(&placer, rwy_px(b, bx[i]) - 3, rwy_py(b, by[i]) - 3,
+                             rwy_px(b, bx[i]) + 3, rwy_py(b, by[i]) + 3);
         for (size_t i = 0; i < nbx; i++) {
             for (size_t j = 0; j < sl.n; j++) {
                 const rwy_slope *s = &sl.v[j];
@@ -130,16 +156,15 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                     char lab[32];
                     snprintf(lab, sizeof lab, "R² %.2f", s->fit.r2);
                     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-                    rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.75, rwy_px(b, bx[i]),
-                             rwy_py(b, by[i]) - 4, 0.5, 1, 0);
+                    rwy_place_text(cr, &placer, RWY_TEXT_ANNOTATION, lab, f * 0.75,
+                                   rwy_px(b, bx[i]), rwy_py(b, by[i]), 4, b);
                     break;
                 }
             }
         }
-        snprintf(title, sizeof title, "hold = a e<sup>k β<sub>DW</sub></sup>: rate k, R²");
-        rwy_axis_opts bo = { .xlabel = "β<sub>SI</sub> band [aircraft/h]",
-                             .ylabel = "k [per aircraft/h]", .title = title,
-                             .font = f, .grid = true, .hide_xticklabels = m == 0 };
+        rwy_axis_opts bo = { .xlabel = rp.xlabel, .ylabel = rp.ylabel, .title = rate_title,
+                             .title_size = rp.title_size, .font = f, .grid = true,
+                             .hide_xticklabels = m == 0 };
         rwy_axes_draw(cr, b, &bo);
     }
     if (found == 0) {

@@ -590,11 +590,72 @@ void rwy_panels_fit(cairo_t *cr, double w, double h, int rows, int cols,
         y += heads[r < 64 ? r : 63];
         for (int c = 0; c < cols; c++) {
             rwy_axes *a = &out[r * cols + c];
-            a->x = left + c * (pw + hgap);
+            a->x = t->x0 + left + c * (pw + hgap);
             a->y = y;
             a->w = pw;
             a->h = ph;
         }
         y += ph + vfoot;
     }
+}
+
+bool rwy_place_text(cairo_t *cr, rwy_placer *pl, rwy_text_kind kind, const char *markup,
+                    double size, double x, double y, double gap, const rwy_axes *a)
+{
+    double w, h;
+    rwy_text_extent(cr, markup, size, &w, &h);
+    /* anchor (halign, valign) and offset of each place tried */
+    static const double at[4][4] = {
+        { 0.5, 1, 0, -1 }, { 0.5, 0, 0, 1 }, { 0, 0.5, 1, 0 }, { 1, 0.5, -1, 0 },
+    };
+    for (int k = 0; k < 4; k++) {
+        double px = x + at[k][2] * gap, py = y + at[k][3] * gap;
+        double box[4] = { px - at[k][0] * w, py - at[k][1] * h, px - at[k][0] * w + w,
+                          py - at[k][1] * h + h };
+        bool ok = box[0] >= a->x && box[2] <= a->x + a->w && box[1] >= a->y &&
+                  box[3] <= a->y + a->h;
+        for (size_t i = 0; ok && i < pl->n; i++)
+            ok = !rwy_boxes_overlap(box, pl->box[i], 0);
+        if (!ok)
+            continue;
+        if (pl->n < sizeof pl->box / sizeof pl->box[0])
+            memcpy(pl->box[pl->n++], box, sizeof box);
+        rwy_text(cr, kind, markup, size, px, py, at[k][0], at[k][1], 0);
+        return true;
+    }
+    return false;
+}
+
+void rwy_placer_block(rwy_placer *pl, double x0, double y0, double x1, double y1)
+{
+    if (pl->n < sizeof pl->box / sizeof pl->box[0]) {
+        double b[4] = { x0, y0, x1, y1 };
+        memcpy(pl->box[pl->n++], b, sizeof b);
+    }
+}
+
+int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
+                      size_t ne, double font, const double *x, const double *y, size_t n)
+{
+    double bw, bh;
+    rwy_legend_size(cr, e, ne, font, &bw, &bh);
+    int best = 0;
+    size_t fewest = (size_t)-1;
+    /* upper left, upper right, lower right, lower left: the usual order */
+    static const int order[4] = { 1, 0, 2, 3 };
+    for (int k = 0; k < 4; k++) {
+        int c = order[k];
+        double bx = c == 0 || c == 2 ? a->x + a->w - bw - 6 : a->x + 6;
+        double by = c <= 1 ? a->y + 6 : a->y + a->h - bh - 6;
+        size_t hits = 0;
+        for (size_t i = 0; i < n; i++) {
+            double px = rwy_px(a, x[i]), py = rwy_py(a, y[i]);
+            hits += px >= bx - 3 && px <= bx + bw + 3 && py >= by - 3 && py <= by + bh + 3;
+        }
+        if (hits < fewest) {
+            fewest = hits;
+            best = c;
+        }
+    }
+    return best;
 }

@@ -13,6 +13,7 @@
 #include <stddef.h>
 
 #include "colormap.h"
+#include "layout.h"
 
 typedef struct rwy_axes {
     double x, y, w, h;        /* plot area on the page [pt], y down */
@@ -83,6 +84,10 @@ typedef struct rwy_legend_entry {
  * 2 lower right, 3 lower left. */
 void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
                 size_t n, int corner, double font);
+/* The corner (as rwy_legend's) where the legend covers the fewest of the
+ * n points (x, y in data units), the first of the least at a tie. */
+int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
+                      size_t ne, double font, const double *x, const double *y, size_t n);
 /* The frame's width and height [pt]. */
 void rwy_legend_size(cairo_t *cr, const rwy_legend_entry *e, size_t n, double font,
                      double *bw, double *bh);
@@ -114,6 +119,20 @@ void rwy_panel_grid(double x, double y, double w, double h, int rows, int cols,
 double rwy_colorbar_width(cairo_t *cr, const double *levels, size_t n, const char *label,
                           double font, double w);
 
+/* Labels placed next to points without covering each other. */
+typedef struct rwy_placer {
+    double box[128][4];
+    size_t n;
+} rwy_placer;
+
+/* Marks a box [pt] as taken (a point's marker, say). */
+void rwy_placer_block(rwy_placer *pl, double x0, double y0, double x1, double y1);
+/* Draws markup next to (x, y) [pt], gap away: above, else below, right or
+ * left, the first place clear of the labels placed before and inside the
+ * axes a.  false, and nothing drawn, when there is none. */
+bool rwy_place_text(cairo_t *cr, rwy_placer *pl, rwy_text_kind kind, const char *markup,
+                    double size, double x, double y, double gap, const rwy_axes *a);
+
 /* What sits around a grid of panels, for rwy_panels_fit(). */
 typedef struct rwy_panel_text {
     double font;              /* tick labels [pt]; labels and titles 1.1x */
@@ -124,6 +143,7 @@ typedef struct rwy_panel_text {
                                  bottom row (left column) alone */
     double right;             /* kept free at the right [pt] (a colour bar) */
     double bottom;            /* kept free at the bottom [pt] (a legend) */
+    double x0;                /* the panels' share of the page starts here [pt] */
     double title_size;        /* out: one size for every title, the smallest
                                  any needs (rwy_axis_opts.title_size) */
 } rwy_panel_text;
