@@ -112,7 +112,8 @@ check_PROGRAMS = \
 	tests/test_plan \
 	tests/test_irl \
 	tests/test_opt \
-	tests/test_fuzz
+	tests/test_fuzz \
+	tests/test_layout
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
 tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
@@ -170,9 +171,7 @@ endif
 EXTRA_DIST = README.md doc examples .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
-# tests/test_layout joins check_PROGRAMS once every figure passes it
-# (issue 12); `make tests/test_layout && tests/test_layout` runs it now
-EXTRA_PROGRAMS = tests/bench tests/test_layout
+EXTRA_PROGRAMS = tests/bench
 tests_bench_SOURCES = tests/bench.c
 tests_bench_LDADD = $(MODEL_LIBS)
 CLEANFILES = tests/bench

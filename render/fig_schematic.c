@@ -40,7 +40,7 @@ static void to_page(const scene *s, double x, double y, double *px, double *py)
 
 /* A small aircraft pointing along heading (radians, 0 = +x) with its label. */
 static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg,
-                     rwy_rgb c, const char *label, double font)
+                     rwy_rgb c, const char *label, double font, rwy_placer *pl)
 {
     double px, py;
     to_page(s, x, y, &px, &py);
@@ -60,7 +60,8 @@ static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg
     cairo_stroke(cr);
     cairo_restore(cr);
     rwy_set_color(cr, INK, 1);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, label, font, px, py - 6, 0.5, 1, 0);
+    /* beside the aircraft where the other labels leave room, else none */
+    rwy_place_text(cr, pl, RWY_TEXT_ANNOTATION, label, font, px, py, 6, &s->a);
 }
 
 /* The racetrack: straights at y0 and y0 + 2 rr from x0 to x1, turns of
@@ -93,8 +94,18 @@ static void path_line(cairo_t *cr, const scene *s, double x0, double y0, double 
     cairo_line_to(cr, a, b);
 }
 
+/* A label at a fixed place, kept clear by the aircraft labels after it. */
+static void fixed_label(cairo_t *cr, rwy_placer *pl, const char *markup, double size,
+                        double px, double py, double ha, double va)
+{
+    double w, h;
+    rwy_text_extent(cr, markup, size, &w, &h);
+    rwy_placer_block(pl, px - ha * w, py - va * h, px - ha * w + w, py - va * h + h);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, markup, size, px, py, ha, va, 0);
+}
+
 static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double y,
-                      const char *label, double font)
+                      const char *label, double font, rwy_placer *pl)
 {
     double a0, b0, a1, b1;
     to_page(s, x0, y, &a0, &b0);
@@ -110,7 +121,8 @@ static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double 
     cairo_line_to(cr, a1, b1 + 3);
     cairo_stroke(cr);
     cairo_restore(cr);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0, 0);
+    rwy_set_color(cr, INK, 1);
+    fixed_label(cr, pl, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0);
 }
 
 /* Aircraft from a trace, or from a run of the model to o->at. */
@@ -151,6 +163,59 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
     return 0;
 }
 
+/* How many aircraft are in each phase at s->t, as the scene draws them. */
+static void count_phases(const rwy_trace *tr, const scene *s, double x_far, int *on_final,
+                         int *holding, int *turning, int *landed)
+{
+    double t = s->t;
+    for (size_t i = 0; i < tr->n; i++) {
+        const rwy_aircraft *ac = &tr->v[i];
+        if (ac->stream == RWY_SI) {
+            double x = X_MERGE + V_NM_S * (ac->t_merge - t);
+            if (x <= 0)
+                (*landed)++;
+            else if (x <= x_far)
+                (*on_final)++;
+        } else if (t < ac->t_entry) {
+            continue;
+        } else if (!ac->merged || t < ac->t_turn) {
+            (*holding)++;
+        } else if (t < ac->t_merge) {
+            (*turning)++;
+        } else if (X_MERGE - V_NM_S * (t - ac->t_merge) > 0) {
+            (*on_final)++;
+        } else {
+            (*landed)++;
+        }
+    }
+}
+
+/* The scene's names and dimensions, before any aircraft's label. */
+static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
+                         double hold_x0, double x_far, double hold_lx, double hold_ly)
+{
+    double px, py;
+    to_page(s, -RUNWAY / 2, -0.12, &px, &py);
+    fixed_label(cr, pl, "runway", f * 0.85, px, py, 0.5, 0);
+    to_page(s, X_MERGE, -0.1, &px, &py);
+    fixed_label(cr, pl, "merge point", f * 0.85, px, py, 0.5, 0);
+    /* along final, clear of the turn's label */
+    char tb[96];
+    snprintf(tb, sizeof tb, "180° turn, T<sub>base</sub> = %g s", s->tbase);
+    to_page(s, X_MERGE + s->r + 0.12, s->r, &px, &py);
+    fixed_label(cr, pl, tb, f * 0.85, px, py, 0, 0.5);
+    double fx, fy;
+    to_page(s, x_far - 0.1, 0.12, &fx, &fy);
+    fixed_label(cr, pl, "final approach: straight-in stream", f * 0.85, fx, fy, 1, 1);
+    to_page(s, hold_x0 - 0.2, 2 * s->r - 0.12, &px, &py);
+    fixed_label(cr, pl, "downwind leg →", f * 0.85, px, py, 1, 0);
+    fixed_label(cr, pl, "holding", f * 0.85, hold_lx, hold_ly, 1, 0.5);
+    char ts[96];
+    snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s->tsep, V_NM_S * s->tsep);
+    dimension(cr, s, X_MERGE, X_MERGE + V_NM_S * s->tsep, -0.62, ts, f * 0.8, pl);
+    dimension(cr, s, s->a.x1 - 1.3, s->a.x1 - 0.3, s->a.y0 + 0.25, "1 nm", f * 0.75, pl);
+}
+
 int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                       size_t errlen)
 {
@@ -165,15 +230,44 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     double x_far = X_MERGE + V_NM_S * (s.tbase + 2 * s.tsep) + 0.6;
     double x_lo = -RUNWAY - 0.4, x_hi = x_far + 0.3;
     double y_lo = -1.25, y_hi = 2 * s.r + 1.5;
-    /* equal scale: fit the box into the page below the title */
-    double bw = cv->width - 2 * f, bh = cv->height - 7 * f;
-    double scale = fmin(bw / (x_hi - x_lo), bh / (y_hi - y_lo));
-    double w = scale * (x_hi - x_lo), h = scale * (y_hi - y_lo);
-    s.a = (rwy_axes){ (cv->width - w) / 2, 3.2 * f + (bh - h) / 2, w, h, x_lo, x_hi,
-                      y_lo, y_hi };
     rwy_rgb c_final = rwy_palette(0), c_hold = rwy_palette(1),
             c_turn = rwy_palette(2), c_landing = rwy_palette(7),
             c_enter = rwy_palette(4);
+    /* the counts first: the title says them */
+    int on_final = 0, holding = 0, turning = 0, landed = 0;
+    count_phases(&tr, &s, x_far, &on_final, &holding, &turning, &landed);
+    char title[256];
+    snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
+             "%d holding, %d turning, %d landed; V = 140 kt", s.t,
+             o->trace ? "trace" : o->aircraft ? "live view" : "model run", on_final, holding,
+             turning, landed);
+    rwy_legend_entry le[5] = {
+        { "straight-in, on final", { .color = c_final, .marker = RWY_TRIANGLE,
+                                     .marker_size = 6 }, false },
+        { "entering downwind", { .color = c_enter, .marker = RWY_TRIANGLE,
+                                 .marker_size = 6 }, false },
+        { "holding", { .color = c_hold, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
+        { "turning", { .color = c_turn, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
+        { "past the merge point", { .color = c_landing, .marker = RWY_TRIANGLE,
+                                    .marker_size = 6 }, false },
+    };
+    /* title above, the key below, the scene at equal scale between */
+    double pad = f * 0.6, tw, th;
+    double title_size = rwy_text_fit_size(cr, title, f * 1.05, f * 0.8, cv->width - 2 * pad);
+    rwy_text_fit_extent(cr, title, title_size, title_size, cv->width - 2 * pad, &tw, &th);
+    double key_h = rwy_legend_below_height(cr, le, 5, cv->width - 2 * pad, f * 0.8);
+    double top_y = pad + th + pad, bot = key_h + pad * 1.5;
+    double bw = cv->width - 2 * pad, bh = cv->height - top_y - bot;
+    double scale = fmin(bw / (x_hi - x_lo), bh / (y_hi - y_lo));
+    double w = scale * (x_hi - x_lo), h = scale * (y_hi - y_lo);
+    s.a = (rwy_axes){ (cv->width - w) / 2, top_y + (bh - h) / 2, w, h, x_lo, x_hi,
+                      y_lo, y_hi };
+    rwy_set_color(cr, INK, 1);
+    rwy_text_fit(cr, RWY_TEXT_TITLE, title, title_size, title_size, cv->width / 2, pad, 0.5,
+                 0, cv->width - 2 * pad);
+    rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, le, 5,
+                     f * 0.8);
+    rwy_placer placer = { .n = 0 };
 
     /* runway, final, downwind leg, the turn, the racetrack */
     double px, py, qx, qy;
@@ -228,8 +322,11 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     cairo_set_line_width(cr, 1);
     cairo_stroke(cr);
 
-    /* the aircraft at t */
-    int on_final = 0, holding = 0, turning = 0, landed = 0;
+    /* the scene's own labels first, then the aircraft's where room is left */
+    rwy_set_color(cr, INK, 1);
+    double hold_lx, hold_ly;
+    to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &hold_lx, &hold_ly);
+    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly);
     double t = s.t;
     char lab[32];
     size_t queue = 0;
@@ -237,23 +334,20 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         const rwy_aircraft *ac = &tr.v[i];
         if (ac->stream == RWY_SI) {
             double x = X_MERGE + V_NM_S * (ac->t_merge - t);
-            if (x <= 0) {
-                landed++;
+            if (x <= 0)
                 continue;
-            }
             if (x > x_far)
                 continue;
             snprintf(lab, sizeof lab, "S%u", ac->id);
             aircraft(cr, &s, x, 0, M_PI, ac->t_merge > t ? c_final : c_landing, lab,
-                     f * 0.7);
-            on_final++;
+                     f * 0.7, &placer);
             continue;
         }
         snprintf(lab, sizeof lab, "D%u", ac->id);
         if (t < ac->t_entry) {
             double x = X_MERGE - 2.4 - V_NM_S * (ac->t_entry - t);
             if (x > x_lo + 0.3)
-                aircraft(cr, &s, x, 2 * s.r, 0, c_enter, lab, f * 0.7);
+                aircraft(cr, &s, x, 2 * s.r, 0, c_enter, lab, f * 0.7, &placer);
             continue;
         }
         if (!ac->merged || t < ac->t_turn) {
@@ -262,72 +356,27 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r,
                          0.98 - 0.11 * (double)queue, &x, &y, &hdg);
             if (queue < 9)
-                aircraft(cr, &s, x, y, hdg, c_hold, lab, f * 0.7);
+                aircraft(cr, &s, x, y, hdg, c_hold, lab, f * 0.7, &placer);
             queue++;
-            holding++;
             continue;
         }
         if (t < ac->t_merge) {
             double phi = M_PI * (t - ac->t_turn) / s.tbase;
             aircraft(cr, &s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), -phi, c_turn,
-                     lab, f * 0.7);
-            turning++;
+                     lab, f * 0.7, &placer);
             continue;
         }
         double x = X_MERGE - V_NM_S * (t - ac->t_merge);
-        if (x > 0) {
-            aircraft(cr, &s, x, 0, M_PI, c_landing, lab, f * 0.7);
-            on_final++;
-        } else {
-            landed++;
-        }
+        if (x > 0)
+            aircraft(cr, &s, x, 0, M_PI, c_landing, lab, f * 0.7, &placer);
     }
     if (queue > 9) {
         char more[48];
-        snprintf(more, sizeof more, "+%zu more holding", queue - 9);
-        to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
+        snprintf(more, sizeof more, "+%zu more", queue - 9);
         cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-        rwy_text(cr, RWY_TEXT_ANNOTATION, more, f * 0.75, px, py - f * 0.9, 1, 1, 0);
+        rwy_place_text(cr, &placer, RWY_TEXT_ANNOTATION, more, f * 0.75, hold_lx,
+                       hold_ly - f * 1.2, 2, &s.a);
     }
-
-    /* labels and dimensions */
-    rwy_set_color(cr, INK, 1);
-    to_page(&s, -RUNWAY / 2, -0.12, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, "runway", f * 0.85, px, py, 0.5, 0, 0);
-    to_page(&s, X_MERGE, -0.1, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, "merge point", f * 0.85, px, py, 0.5, 0, 0);
-    to_page(&s, (X_MERGE + x_far) / 2, 0.28, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, "final approach: straight-in stream", f * 0.85, px, py, 0.5, 1, 0);
-    to_page(&s, hold_x0 - 0.2, 2 * s.r - 0.12, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, "downwind leg →", f * 0.85, px, py, 1, 0, 0);
-    to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, "holding", f * 0.85, px, py, 1, 0.5, 0);
-    char tb[96];
-    snprintf(tb, sizeof tb, "180° turn, T<sub>base</sub> = %g s", s.tbase);
-    to_page(&s, X_MERGE + s.r + 0.12, s.r, &px, &py);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, tb, f * 0.85, px, py, 0, 0.5, 0);
-    char ts[96];
-    snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s.tsep, V_NM_S * s.tsep);
-    dimension(cr, &s, X_MERGE, X_MERGE + V_NM_S * s.tsep, -0.62, ts, f * 0.8);
-    dimension(cr, &s, x_hi - 1.3, x_hi - 0.3, y_lo + 0.25, "1 nm", f * 0.75);
-
-    rwy_legend_entry le[5] = {
-        { "straight-in, on final", { .color = c_final, .marker = RWY_TRIANGLE,
-                                     .marker_size = 6 }, false },
-        { "entering downwind", { .color = c_enter, .marker = RWY_TRIANGLE,
-                                 .marker_size = 6 }, false },
-        { "holding", { .color = c_hold, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
-        { "turning", { .color = c_turn, .marker = RWY_TRIANGLE, .marker_size = 6 }, false },
-        { "past the merge point", { .color = c_landing, .marker = RWY_TRIANGLE,
-                                    .marker_size = 6 }, false },
-    };
-    rwy_axes corner = s.a;
-    rwy_legend(cr, &corner, le, 5, 3, f * 0.8);
-    char title[256];
-    snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
-             "%d holding, %d turning, %d landed; V = 140 kt", t,
-             o->trace ? "trace" : o->aircraft ? "live view" : "model run", on_final, holding, turning, landed);
-    rwy_text(cr, RWY_TEXT_TITLE, title, f * 1.05, cv->width / 2, 1.2 * f, 0.5, 0, 0);
     rwy_trace_free(&tr);
     return 0;
 }

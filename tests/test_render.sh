@@ -112,4 +112,21 @@ rm -f "$tmp/nodir"
 check "unwritable path: exit 2 ($st)" test "$st" -eq 2
 check "unwritable path: says why" grep -q "nodir/x.png: No such file or directory" "$tmp/err"
 
+# the layout report: JSON of the figure's size and its text boxes, in PNG
+# pixels whatever the format, with the figure or not at all
+"$RWYCAP" render contours --input "$tmp/s.csv" --width 700 -o "$tmp/lay.png" \
+    --layout "$tmp/lay.json" || fail "render --layout"
+check "--layout: the page's size" sh -c "jq -e '.width == 700 and .height > 700' '$tmp/lay.json' > /dev/null"
+check "--layout: titles, labels, ticks, contour and colour-bar labels" sh -c \
+    "jq -e '[.items[].kind] | (index(\"title\") and index(\"label\") and index(\"tick\") and index(\"contour-label\") and index(\"colorbar\")) != null' '$tmp/lay.json' > /dev/null"
+check "--layout: every box inside the page, x0 < x1, y0 < y1" sh -c \
+    "jq -e '.width as \$w | .height as \$h | all(.items[]; .box[0] >= -0.5 and .box[1] >= -0.5 and .box[2] <= \$w + 0.5 and .box[3] <= \$h + 0.5 and .box[0] < .box[2] and .box[1] < .box[3])' '$tmp/lay.json' > /dev/null"
+check "--layout: a title's text without markup" sh -c "jq -e 'any(.items[]; .kind == \"title\" and (.text | test(\"PA = 1\")) and (.text | test(\"<\") | not))' '$tmp/lay.json' > /dev/null"
+"$RWYCAP" render contours --input "$tmp/s.csv" --width 700 -o "$tmp/lay.pdf" \
+    --layout "$tmp/lay2.json" || fail "render pdf --layout"
+check "--layout: the same boxes for PDF as for PNG (to 0.5 px)" sh -c "jq -n -e --slurpfile a '$tmp/lay.json' --slurpfile b '$tmp/lay2.json' '(\$a[0].items | length) == (\$b[0].items | length) and ([\$a[0].items, \$b[0].items] | transpose | all(.[0].text == .[1].text and ([.[0].box, .[1].box] | transpose | all((.[0] - .[1]) | fabs < 0.5))))' > /dev/null"
+rm -f "$tmp/x.png"
+"$RWYCAP" render link -o "$tmp/x.png" --layout "$tmp/nodir/l.json" 2> "$tmp/err"; st=$?
+check "--layout unwritable: exit 2 ($st), no figure either" sh -c "test $st -eq 2 && ! test -e '$tmp/x.png' && grep -q -- '--layout .*nodir/l.json' '$tmp/err'"
+
 finish
