@@ -100,8 +100,21 @@ static void fixed_label(cairo_t *cr, rwy_placer *pl, const char *markup, double 
 {
     double w, h;
     rwy_text_extent(cr, markup, size, &w, &h);
-    rwy_placer_block(pl, px - ha * w, py - va * h, px - ha * w + w, py - va * h + h);
-    rwy_text(cr, RWY_TEXT_ANNOTATION, markup, size, px, py, ha, va, 0);
+    /* its place, else a line above or below it (a small page crowds) */
+    static const double shift[][2] = { { 0, 0 }, { 0, 1 }, { 0, -1 }, { 0.6, 0 }, { -0.6, 0 },
+                                       { 0.6, 1 }, { -0.6, 1 }, { 0, 2 }, { 0, -2 } };
+    for (size_t k = 0; k < sizeof shift / sizeof shift[0]; k++) {
+        double x = px + shift[k][0] * w, y = py + shift[k][1] * h;
+        double box[4] = { x - ha * w, y - va * h, x - ha * w + w, y - va * h + h };
+        bool free_here = true;
+        for (size_t i = 0; free_here && i < pl->n; i++)
+            free_here = !rwy_boxes_overlap(box, pl->box[i], 0);
+        if (!free_here && k + 1 < sizeof shift / sizeof shift[0])
+            continue;
+        rwy_placer_block(pl, box[0], box[1], box[2], box[3]);
+        rwy_text(cr, RWY_TEXT_ANNOTATION, markup, size, x, y, ha, va, 0);
+        return;
+    }
 }
 
 static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double y,
@@ -268,6 +281,9 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, le, 5,
                      f * 0.8);
     rwy_placer placer = { .n = 0 };
+    /* the title and the key are taken */
+    rwy_placer_block(&placer, 0, 0, cv->width, top_y - pad * 0.5);
+    rwy_placer_block(&placer, 0, cv->height - bot, cv->width, cv->height);
 
     /* runway, final, downwind leg, the turn, the racetrack */
     double px, py, qx, qy;

@@ -168,7 +168,8 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
     double xtick_w, xtick_h;
     rwy_text_extent(cr, "0", font, &xtick_w, &xtick_h);
     if (o->xlabel && !o->hide_xticklabels)
-        rwy_text(cr, RWY_TEXT_LABEL, o->xlabel, lf, a->x + a->w / 2,
+        rwy_text(cr, RWY_TEXT_LABEL, o->xlabel, ylabel_size(cr, o->xlabel, lf, a->w),
+                 a->x + a->w / 2,
                  a->y + a->h + tl + 1.5 + xtick_h + 3, 0.5, 0, 0);
     if (o->ylabel && !o->hide_yticklabels)
         rwy_text(cr, RWY_TEXT_LABEL, o->ylabel, ylabel_size(cr, o->ylabel, lf, a->h),
