@@ -70,9 +70,18 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         rc = RWY_EINPUT;
         goto out;
     }
-    if (o->metric == RWY_METRIC_IMMEDIATE) {
-        lo = fmax(lo, 0);
-        hi = fmin(hi, 1);
+    /* one colour scale per metric, whatever the panels hold, so that the
+     * main and the appendix figures compare: throughput 0 to 3600/T_sep
+     * (the runway's bound), immediate turns 0 to 1, holding from 0 to the
+     * most any panel shows */
+    if (o->metric == RWY_METRIC_THROUGHPUT && !cells.counts) {
+        lo = 0;
+        hi = 3600.0 / tsep;
+    } else if (o->metric == RWY_METRIC_IMMEDIATE) {
+        lo = 0;
+        hi = 1;
+    } else {
+        lo = fmin(lo, 0);
     }
     double lv[64];
     size_t nl = rwy_fig_levels(o, lo, hi, lv, 64);

@@ -210,7 +210,40 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         }
     free(sum);
     free(cnt);
-    g->f = (rwy_field){ nx, ny, g->x, g->y, g->z };
+    /* nodes on the bins' outer edges too, each the value of the bin
+     * within: the fills then reach the frame (bin centres stop half a bin
+     * short of it) */
+    size_t px = nx + 2, py = ny + 2;
+    double *x2 = malloc(px * sizeof *x2), *y2 = malloc(py * sizeof *y2);
+    double *z2 = malloc(px * py * sizeof *z2);
+    if (!x2 || !y2 || !z2) {
+        free(x2);
+        free(y2);
+        free(z2);
+        rwy_grid_free(g);
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
+    x2[0] = x0;
+    x2[px - 1] = x0 + (double)nx * wdw;
+    for (size_t i = 0; i < nx; i++)
+        x2[i + 1] = g->x[i];
+    y2[0] = y0;
+    y2[py - 1] = y0 + (double)ny * wsi;
+    for (size_t j = 0; j < ny; j++)
+        y2[j + 1] = g->y[j];
+    for (size_t j = 0; j < py; j++)
+        for (size_t i = 0; i < px; i++) {
+            size_t si = i == 0 ? 0 : i > nx ? nx - 1 : i - 1;
+            size_t sj = j == 0 ? 0 : j > ny ? ny - 1 : j - 1;
+            z2[j * px + i] = g->z[sj * nx + si];
+        }
+    free(g->x);
+    free(g->y);
+    free(g->z);
+    g->x = x2;
+    g->y = y2;
+    g->z = z2;
+    g->f = (rwy_field){ px, py, g->x, g->y, g->z };
     return 0;
 }
 
