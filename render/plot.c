@@ -493,8 +493,8 @@ void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
     double tw, th;
     rwy_text_extent(cr, "0", font, &tw, &th);
     double spacing = h / (double)(n - 1);
-    size_t every = (size_t)ceil(th * 1.1 / spacing);
-    every = every < 1 ? 1 : every;
+    double need = spacing > 0 ? ceil(th * 1.1 / spacing) : (double)n;
+    size_t every = !(need >= 1) ? 1 : need > (double)n ? n : (size_t)need;
     double step = n > 1 ? levels[1] - levels[0] : 1;
     char lab[64];
     for (size_t i = 0; i < n; i += every) {
