@@ -76,9 +76,13 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
         rwy_panels_fit(cr, cv->width, cv->height, (int)rows, 2, &pt, ax);
         rwy_legend_below(cr, ax[0].x, cv->height - pt.bottom, legend_w, all, nb, f * 0.85);
     }
-    double *x = malloc(c.n * sizeof *x), *y = malloc(c.n * sizeof *y);
-    double *lo = malloc(c.n * sizeof *lo), *hi = malloc(c.n * sizeof *hi);
-    if (!x || !y || !lo || !hi) {
+    /* room for a break between any two points */
+    size_t room = 2 * c.n + 1;
+    double *x = malloc(room * sizeof *x), *y = malloc(room * sizeof *y);
+    double *lo = malloc(room * sizeof *lo), *hi = malloc(room * sizeof *hi);
+    double *seen_x = malloc(room * sizeof *seen_x), *seen_y = malloc(room * sizeof *seen_y);
+    size_t nseen = 0;
+    if (!x || !y || !lo || !hi || !seen_x || !seen_y) {
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
@@ -89,8 +93,10 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
             *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, y1 };
             rwy_legend_entry le[32];
             size_t nle = 0;
+            nseen = 0;
             for (size_t k = 0; k < nb; k++) {
                 size_t n = 0;
+                double prev_hi = NAN;
                 for (size_t i = 0; i < c.n; i++) {
                     const rwy_cell *q = &c.v[i];
                     if (q->mode != (rwy_mode)m || q->pa != o->pa[r] ||
@@ -103,6 +109,12 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                                                                          : &q->thr;
                     if (cnt == 0)
                         continue;
+                    /* an empty bin between two: the curve breaks there */
+                    if (n > 0 && q->dw_lo > prev_hi + 1e-9) {
+                        x[n] = y[n] = lo[n] = hi[n] = NAN;
+                        n++;
+                    }
+                    prev_hi = q->dw_hi;
                     x[n] = 0.5 * (q->dw_lo + q->dw_hi);
                     y[n] = v;
                     lo[n] = isfinite(st->ci95) ? v - st->ci95 : NAN;
@@ -116,6 +128,11 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                 rwy_style s = { .color = col, .width = 1.3, .marker = RWY_CIRCLE,
                                 .marker_size = 3.2 };
                 rwy_plot_line(cr, a, x, y, n, &s);
+                for (size_t i = 0; i < n && nseen < room; i++)
+                    if (isfinite(x[i])) {
+                        seen_x[nseen] = x[i];
+                        seen_y[nseen++] = y[i];
+                    }
                 le[nle++] = all[k];
                 drawn++;
             }
@@ -125,10 +142,8 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
             rwy_axes_draw(cr, a, &ao);
-            /* where these curves leave room: throughput rises to the
-             * right, immediate turns fall, holding rises from zero */
-            int corner = o->metric == RWY_METRIC_THROUGHPUT ? 2
-                       : o->metric == RWY_METRIC_IMMEDIATE ? 0 : 1;
+            /* the corner with the fewest of this panel's points */
+            int corner = rwy_legend_corner(cr, a, le, nle, f * 0.85, seen_x, seen_y, nseen);
             if (r == 0 && m == 0 && !below)
                 rwy_legend(cr, a, le, nle, corner, f * 0.85);
         }
@@ -141,6 +156,8 @@ out:
     free(y);
     free(lo);
     free(hi);
+    free(seen_x);
+    free(seen_y);
     rwy_cells_free(&c);
     return rc;
 }
