@@ -64,6 +64,9 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                     hi = fmax(hi, q->z[k]);
                 }
             with_data += q->cells > 0;
+            /* the paper's orientation: beta_SI across */
+            if (!o->swap_axes && (rc = rwy_grid_transpose(q, err, errlen)) != 0)
+                goto out;
         }
     if (with_data == 0) {
         snprintf(err, errlen, "%s: no cells at the P_A asked for (--pa)", o->input);
@@ -101,10 +104,17 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                      mode_titles[modes[m]], o->pa[r]);
             tp[r * cols + m] = titles[r * cols + m];
         }
-    const char *xlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"
-                                      : "β<sub>DW</sub> [aircraft/h]";
-    const char *ylabel = cells.counts ? "N<sub>SI</sub> [aircraft]"
-                                      : "β<sub>SI</sub> [aircraft/h]";
+    const char *dwlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"
+                                       : "β<sub>DW</sub> [aircraft/h]";
+    const char *silabel = cells.counts ? "N<sub>SI</sub> [aircraft]"
+                                       : "β<sub>SI</sub> [aircraft/h]";
+    const char *xlabel = o->swap_axes ? dwlabel : silabel;
+    const char *ylabel = o->swap_axes ? silabel : dwlabel;
+    if (!o->swap_axes) {
+        double t0 = xr[0], t1 = xr[1];
+        xr[0] = yr[0], xr[1] = yr[1];
+        yr[0] = t0, yr[1] = t1;
+    }
     double right = rwy_colorbar_width(cr, lv, nl, rwy_metric_label(o->metric, cells.counts),
                                       f * 0.9, 1.1 * f) + 1.6 * f;
     rwy_panel_text pt = { .font = f, .xlabel = xlabel, .ylabel = ylabel, .titles = tp,

@@ -60,9 +60,16 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     static double tx[N], ty[N], tz[N * N];
     for (int i = 0; i < N; i++)
         tx[i] = ty[i] = top * (i + 0.5) / N;
+    /* beta_SI across (the paper's), or up with --swap-axes */
     for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++)
-            tz[j * N + i] = rwy_theory_throughput(ty[j], tx[i], tsep);
+            tz[j * N + i] = o->swap_axes ? rwy_theory_throughput(ty[j], tx[i], tsep)
+                                         : rwy_theory_throughput(tx[i], ty[j], tsep);
+    if (!o->swap_axes && (grc = rwy_grid_transpose(&g, err, errlen)) != 0) {
+        rwy_grid_free(&g);
+        rwy_cells_free(&c);
+        return grc;
+    }
     rwy_field theory = { N, N, tx, ty, tz };
     double lv[64];
     size_t nl;
@@ -92,8 +99,9 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         { ideal ? "simulation (ideal sweep)" : "simulation", sim, false },
     };
     const char *tp[1] = { title };
-    rwy_panel_text pt = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                          .ylabel = "β<sub>SI</sub> [aircraft/h]", .titles = tp, .ylo = 0,
+    const char *dw = "β<sub>DW</sub> [aircraft/h]", *si = "β<sub>SI</sub> [aircraft/h]";
+    rwy_panel_text pt = { .font = f, .xlabel = o->swap_axes ? dw : si,
+                          .ylabel = o->swap_axes ? si : dw, .titles = tp, .ylo = 0,
                           .yhi = top };
     rwy_axes a;
     rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);

@@ -270,3 +270,23 @@ size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,
         lv[n++] = fabs(v) < step * 1e-9 ? 0 : v;
     return n;
 }
+
+int rwy_grid_transpose(rwy_grid *g, char *err, size_t errlen)
+{
+    size_t nx = g->f.nx, ny = g->f.ny;
+    if (!g->z)
+        return 0;
+    double *z = malloc(nx * ny * sizeof *z);
+    if (!z)
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++)
+            z[i * ny + j] = g->z[j * nx + i];
+    free(g->z);
+    g->z = z;
+    double *t = g->x;
+    g->x = g->y;
+    g->y = t;
+    g->f = (rwy_field){ ny, nx, g->x, g->y, g->z };
+    return 0;
+}

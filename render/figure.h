@@ -50,6 +50,8 @@ typedef struct rwy_fig_opts {
     double levels[3];        /* LO, HI, STEP of contour levels */
     bool levels_given;
     double font;             /* base font size [pt] */
+    bool swap_axes;          /* contours, validation: beta_DW across, beta_SI up
+                                (the paper has beta_SI across) */
     const char *tracks;      /* atc figures: demonstrated / original tracks */
     atc_geodetic airport;    /* atc figures: the frame's origin */
     double instants[16];     /* atc-tracks: one panel per instant [s] */
@@ -125,6 +127,8 @@ typedef struct rwy_grid {
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                  double smooth, rwy_grid *g, char *err, size_t errlen);
 void rwy_grid_free(rwy_grid *g);
+/* Swaps the grid's axes (its x becomes y): 0, or RWY_ENOMEM with err. */
+int rwy_grid_transpose(rwy_grid *g, char *err, size_t errlen);
 
 /* Nice contour levels spanning [lo, hi], or the user's LO,HI,STEP. */
 size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,

@@ -359,6 +359,39 @@ static void write_cells_table(const char *path)
     fclose(f);
 }
 
+/* The grid of a cells table by hand-worked values: node (i, j) holds the
+ * bin's mean, the outer nodes the nearest bin's, and transposing puts
+ * beta_SI across (the paper's orientation) with the same values. */
+static void test_grid_orientation(void)
+{
+    write_cells_table("test_render_cells.csv");
+    rwy_fig_opts o;
+    rwy_fig_opts_default(&o);
+    o.input = "test_render_cells.csv";
+    rwy_cells c;
+    double tsep;
+    bool ideal;
+    char err[512];
+    CHECK(rwy_fig_cells(&o, false, &c, &tsep, &ideal, err, sizeof err) == 0, "cells: %s", err);
+    rwy_grid g;
+    CHECK(rwy_fig_grid(&c, RWY_MODE_VOICE, 1, RWY_METRIC_THROUGHPUT, 0, &g, err, sizeof err)
+          == 0, "grid: %s", err);
+    /* 28 x 28 bins of 2, plus the outer edges: x = beta_DW 0, 1, 3, ..., 55, 56 */
+    CHECK(g.f.nx == 30 && g.f.ny == 30 && g.x[0] == 0 && g.x[1] == 1 && g.x[29] == 56,
+          "grid: %zu x %zu nodes, x %g %g .. %g", g.f.nx, g.f.ny, g.x[0], g.x[1], g.x[29]);
+    /* the bin si [4, 6), dw [10, 12): throughput min(48, 5 + 11 x 0.7) = 12.7 */
+    double v = g.z[3 * g.f.nx + 6];
+    CHECK(fabs(v - 12.7) < 1e-12, "grid (dw 11, si 5) = %g, want 12.7", v);
+    CHECK(fabs(g.z[0] - fmin(48, 1 + 0.7)) < 1e-12, "outer corner takes its bin: %g", g.z[0]);
+    CHECK(rwy_grid_transpose(&g, err, sizeof err) == 0, "transpose");
+    v = g.z[6 * g.f.nx + 3];
+    CHECK(fabs(v - 12.7) < 1e-12 && g.x[3] == 5 && g.y[6] == 11,
+          "transposed: (si %g, dw %g) = %g, want (5, 11) = 12.7", g.x[3], g.y[6], v);
+    rwy_grid_free(&g);
+    rwy_cells_free(&c);
+    remove("test_render_cells.csv");
+}
+
 /* Renders fig and compares it with tests/data/ref_NAME.png; expect says
  * whether they should match (false: a negative control that must be told
  * apart). */
@@ -474,6 +507,7 @@ int main(void)
     test_ticks();
     test_viridis();
     test_outputs();
+    test_grid_orientation();
     test_references();
     return tl_done();
 }

@@ -125,6 +125,12 @@ check "--layout: a title's text without markup" sh -c "jq -e 'any(.items[]; .kin
 "$RWYCAP" render contours --input "$tmp/s.csv" --width 700 -o "$tmp/lay.pdf" \
     --layout "$tmp/lay2.json" || fail "render pdf --layout"
 check "--layout: the same boxes for PDF as for PNG (to 0.5 px)" sh -c "jq -n -e --slurpfile a '$tmp/lay.json' --slurpfile b '$tmp/lay2.json' '(\$a[0].items | length) == (\$b[0].items | length) and ([\$a[0].items, \$b[0].items] | transpose | all(.[0].text == .[1].text and ([.[0].box, .[1].box] | transpose | all((.[0] - .[1]) | fabs < 0.5))))' > /dev/null"
+# the paper's orientation: beta_SI across, unless --swap-axes
+"$RWYCAP" render contours --input "$tmp/s.csv" --swap-axes -o "$tmp/sw.png" \
+    --layout "$tmp/sw.json" || fail "render --swap-axes"
+xlab() { jq -r '[.items[] | select(.kind == "label")] | max_by(.box[1]) | .text' "$1"; }
+check "contours: beta_SI across by default ($(xlab "$tmp/lay.json"))" test "$(xlab "$tmp/lay.json")" = "βSI [aircraft/h]"
+check "contours --swap-axes: beta_DW across ($(xlab "$tmp/sw.json"))" test "$(xlab "$tmp/sw.json")" = "βDW [aircraft/h]"
 rm -f "$tmp/x.png"
 "$RWYCAP" render link -o "$tmp/x.png" --layout "$tmp/nodir/l.json" 2> "$tmp/err"; st=$?
 check "--layout unwritable: exit 2 ($st), no figure either" sh -c "test $st -eq 2 && ! test -e '$tmp/x.png' && grep -q -- '--layout .*nodir/l.json' '$tmp/err'"

@@ -76,6 +76,9 @@ static const rwy_opt render_options[] = {
     { .name = "bands", .kind = RWY_OPT_LIST, RWY_LIST_AT(render_opts, f.bands, f.n_bands),
       .arg = "LIST", .min_n = 2, .ascending = true, .what = "band edges",
       .help = "curves and slope: beta_SI band edges" },
+    { .name = "swap-axes", .kind = RWY_OPT_FLAG, RWY_AT(render_opts, f.swap_axes),
+      .help = "contours and validation: beta_DW across and beta_SI up (the paper, and "
+              "the default, has beta_SI across)" },
     { .name = "smooth", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.smooth), .arg = "S",
       .range = { 0, 20 },
       .help = "contours and validation: Gaussian kernel width in beta, per hour, 0 "
