@@ -12,6 +12,17 @@
 
 static const char *const mode_titles[2] = { "Voice (VHF)", "Datalink (RPAS/CPDLC)" };
 
+/* Whether two panels' grids hold the same values (empty nodes alike). */
+static bool same_grid(const rwy_grid *a, const rwy_grid *b)
+{
+    if (a->cells == 0 || a->f.nx != b->f.nx || a->f.ny != b->f.ny)
+        return false;
+    for (size_t k = 0; k < a->f.nx * a->f.ny; k++)
+        if (!(a->z[k] == b->z[k] || (isnan(a->z[k]) && isnan(b->z[k]))))
+            return false;
+    return true;
+}
+
 int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                      size_t errlen)
 {
@@ -100,8 +111,11 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     }
     for (size_t r = 0; r < rows; r++)
         for (size_t m = 0; m < cols; m++) {
-            snprintf(titles[r * cols + m], sizeof titles[0], "%s, P<sub>A</sub> = %g",
-                     mode_titles[modes[m]], o->pa[r]);
+            /* two panels the same by the model say so (at P_A = 1 no message
+             * time enters the timing: voice is datalink) */
+            bool same = m == 1 && same_grid(&g[r * cols], &g[r * cols + 1]);
+            snprintf(titles[r * cols + m], sizeof titles[0], "%s, P<sub>A</sub> = %g%s",
+                     mode_titles[modes[m]], o->pa[r], same ? " (the same as voice)" : "");
             tp[r * cols + m] = titles[r * cols + m];
         }
     const char *dwlabel = cells.counts ? "N<sub>DW</sub> [aircraft]"

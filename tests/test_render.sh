@@ -124,7 +124,12 @@ check "--layout: every box inside the page, x0 < x1, y0 < y1" sh -c \
 check "--layout: a title's text without markup" sh -c "jq -e 'any(.items[]; .kind == \"title\" and (.text | test(\"PA = 1\")) and (.text | test(\"<\") | not))' '$tmp/lay.json' > /dev/null"
 "$RWYCAP" render contours --input "$tmp/s.csv" --width 700 -o "$tmp/lay.pdf" \
     --layout "$tmp/lay2.json" || fail "render pdf --layout"
-check "--layout: the same boxes for PDF as for PNG (to 0.5 px)" sh -c "jq -n -e --slurpfile a '$tmp/lay.json' --slurpfile b '$tmp/lay2.json' '(\$a[0].items | length) == (\$b[0].items | length) and ([\$a[0].items, \$b[0].items] | transpose | all(.[0].text == .[1].text and ([.[0].box, .[1].box] | transpose | all((.[0] - .[1]) | fabs < 0.5))))' > /dev/null"
+# (contour labels aside: a tenth of a pixel between the backends' text
+# extents can move one to the next free place along its line)
+check "--layout: the same boxes for PDF as for PNG (to 0.5 px)" sh -c "jq -n -e --slurpfile a '$tmp/lay.json' --slurpfile b '$tmp/lay2.json' '[\$a[0].items[] | select(.kind != \"contour-label\")] as \$p | [\$b[0].items[] | select(.kind != \"contour-label\")] as \$q | (\$p | length) == (\$q | length) and ([\$p, \$q] | transpose | all(.[0].text == .[1].text and ([.[0].box, .[1].box] | transpose | all((.[0] - .[1]) | fabs < 0.5))))' > /dev/null"
+# panels the same by the model say so: voice is datalink at P_A = 1 alone
+check "contours: the datalink panel at P_A = 1 says it is the voice one, no other does" sh -c \
+    "test \"\$(jq -r '[.items[] | select(.kind == \"title\") | .text] | join(\" \") | [scan(\"[^ ]+ = [0-9.]+ \\\\(the same as voice\\\\)\")] | join(\";\")' '$tmp/lay.json')\" = 'PA = 1 (the same as voice)'"
 # the paper's orientation: beta_SI across, unless --swap-axes
 "$RWYCAP" render contours --input "$tmp/s.csv" --swap-axes -o "$tmp/sw.png" \
     --layout "$tmp/sw.json" || fail "render --swap-axes"
