@@ -60,7 +60,8 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     double kmax = 0;
     for (size_t i = 0; i < sl.n; i++)
         if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.rate))
-            kmax = fmax(kmax, sl.v[i].fit.rate);
+            kmax = fmax(kmax, sl.v[i].fit.rate + (isfinite(sl.v[i].fit.rate_se)
+                                                      ? 1.96 * sl.v[i].fit.rate_se : 0));
     rwy_nice_ticks(0, kmax > 0 ? kmax : 0.1, 5, t, 32, &step);
     double ktop = kmax > 0 ? ceil(kmax * 1.15 / step - 1e-9) * step : 0.1;
     /* the fits in the wider column, the rates in the other; each sized
@@ -72,7 +73,8 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                  mode_titles[m], pa);
         ft[m] = fit_titles[m];
     }
-    snprintf(rate_title, sizeof rate_title, "hold = a e<sup>k β<sub>DW</sub></sup>: rate k, R²");
+    snprintf(rate_title, sizeof rate_title,
+             "hold = a e<sup>k β<sub>DW</sub></sup>: rate k ± 95%%, R²");
     rt[0] = rt[1] = rate_title;
     double split = cv->width * 0.6;
     rwy_panel_text fp = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
@@ -90,11 +92,35 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
         key[k] = (rwy_legend_entry){ labels[k], { .color = band_color(k, nb), .width = 1.3 },
                                      false };
     }
+    /* a band with cells but no fit (under RWY_FIT_MIN_POINTS cells) is
+     * drawn faint, and the key says so */
+    bool sparse = false;
+    for (int m = 0; m < 2 && !sparse; m++)
+        for (size_t k = 0; k < nb && !sparse; k++) {
+            bool cells_here = false, fitted = false;
+            for (size_t i = 0; i < c.n && !cells_here; i++)
+                cells_here = c.v[i].mode == (rwy_mode)m && c.v[i].pa == pa &&
+                             c.v[i].hold.n > 0 && fabs(c.v[i].si_lo - o->bands[k]) < 1e-9;
+            for (size_t i = 0; i < sl.n && !fitted; i++)
+                fitted = sl.v[i].mode == (rwy_mode)m && sl.v[i].pa == pa &&
+                         fabs(sl.v[i].si_lo - o->bands[k]) < 1e-9;
+            sparse = cells_here && !fitted;
+        }
+    size_t nkey = nb < 31 ? nb : 31;
+    static char sparse_label[96];
+    if (sparse) {
+        snprintf(sparse_label, sizeof sparse_label, "faint: under %d cells, not fitted",
+                 RWY_FIT_MIN_POINTS);
+        key[nkey++] = (rwy_legend_entry){ sparse_label, { .color = { 0.4, 0.4, 0.4 },
+                                                          .alpha = 0.25,
+                                                          .marker = RWY_CIRCLE,
+                                                          .marker_size = 3.4 }, false };
+    }
     rwy_panels_fit(cr, split, cv->height, 2, 1, &fp, ax);
     double key_w = cv->width - ax[0].x - f;
-    fp.bottom = rwy_legend_below_height(cr, key, nb, key_w, f * 0.8) + f * 0.4;
+    fp.bottom = rwy_legend_below_height(cr, key, nkey, key_w, f * 0.8) + f * 0.4;
     rwy_panels_fit(cr, split, cv->height, 2, 1, &fp, ax);
-    rwy_legend_below(cr, ax[0].x, cv->height - fp.bottom, key_w, key, nb, f * 0.8);
+    rwy_legend_below(cr, ax[0].x, cv->height - fp.bottom, key_w, key, nkey, f * 0.8);
     rp.bottom = fp.bottom;
     rwy_panels_fit(cr, cv->width - split, cv->height, 2, 1, &rp, ax + 2);
     for (int m = 0; m < 2; m++) {
@@ -102,7 +128,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
         *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, ytop };
         *b = (rwy_axes){ b->x, b->y, b->w, b->h, 0, o->bands[nb], 0, ktop };
 
-        double bx[32], by[32];
+        double bx[32], by[32], bse[32];
         size_t nbx = 0;
         for (size_t k = 0; k < nb; k++) {
             rwy_rgb col = band_color(k, nb);
@@ -116,14 +142,15 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                     y[n++] = q->hold.mean;
                 }
             }
-            rwy_style pts = { .color = col, .marker = RWY_CIRCLE, .marker_size = 3.4,
-                              .alpha = 0.85 };
-            rwy_plot_markers(cr, a, x, y, n, &pts);
             const rwy_slope *s = NULL;
             for (size_t i = 0; i < sl.n; i++)
                 if (sl.v[i].mode == (rwy_mode)m && sl.v[i].pa == pa &&
                     fabs(sl.v[i].si_lo - o->bands[k]) < 1e-9)
                     s = &sl.v[i];
+            /* a band too sparse to fit: its points faint, and no curve */
+            rwy_style pts = { .color = col, .marker = RWY_CIRCLE, .marker_size = 3.4,
+                              .alpha = s ? 0.85 : 0.25 };
+            rwy_plot_markers(cr, a, x, y, n, &pts);
             if (!s)
                 continue;
             found++;
@@ -135,6 +162,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
             rwy_style fit = { .color = col, .width = 1.3 };
             rwy_plot_line(cr, a, fx, fy, 101, &fit);
             bx[nbx] = 0.5 * (o->bands[k] + o->bands[k + 1]);
+            bse[nbx] = s->fit.rate_se;
             by[nbx++] = s->fit.rate;
         }
         rwy_axis_opts ao = { .xlabel = fp.xlabel, .ylabel = fp.ylabel, .title = ft[m],
@@ -144,6 +172,14 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
 
         rwy_style rate = { .color = rwy_palette(0), .width = 1.2, .marker = RWY_SQUARE,
                            .marker_size = 4 };
+        /* 95% intervals of the rates (1.96 standard errors) */
+        for (size_t i = 0; i < nbx; i++)
+            if (isfinite(bse[i])) {
+                double ex[2] = { bx[i], bx[i] }, ey[2] = { by[i] - 1.96 * bse[i],
+                                                           by[i] + 1.96 * bse[i] };
+                rwy_style bar = { .color = rwy_palette(0), .width = 1.0, .alpha = 0.7 };
+                rwy_plot_line(cr, b, ex, ey, 2, &bar);
+            }
         rwy_plot_line(cr, b, bx, by, nbx, &rate);
         rwy_placer placer = { .n = 0 };
         for (size_t i = 0; i < nbx; i++)

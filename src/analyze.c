@@ -1,6 +1,7 @@
 /* analyze.c: binning, exponential fits and validation of sweep samples. */
 #include "analyze.h"
 
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
 #include <gsl/gsl_multifit_nlinear.h>
@@ -229,7 +230,7 @@ static double r_squared(const double *x, const double *y, size_t n, double a,
 /* Levenberg-Marquardt from (a, k); 0 with the result, RWY_EGSL if GSL
  * fails. */
 static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
-                          double *k)
+                          double *k, double *k_se)
 {
     pts d = { x, y };
     gsl_multifit_nlinear_fdf fdf = { .f = expo_f, .df = expo_df, .n = n, .p = 2,
@@ -250,6 +251,16 @@ static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
         if (isfinite(na) && isfinite(nk)) {
             *a = na;
             *k = nk;
+            /* the covariance scaled by the residual variance */
+            gsl_matrix *cov = gsl_matrix_alloc(2, 2);
+            double chi = gsl_blas_dnrm2(gsl_multifit_nlinear_residual(w));
+            *k_se = NAN;
+            if (cov && n > 2 &&
+                gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov) ==
+                    GSL_SUCCESS)
+                *k_se = sqrt(chi * chi / (double)(n - 2) * gsl_matrix_get(cov, 1, 1));
+            if (cov)
+                gsl_matrix_free(cov);
         } else {
             rc = GSL_FAILURE;
         }
@@ -260,7 +271,7 @@ static int expo_nonlinear(const double *x, const double *y, size_t n, double *a,
 
 int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f)
 {
-    *f = (rwy_fit){ .a = NAN, .rate = NAN, .r2 = NAN };
+    *f = (rwy_fit){ .a = NAN, .rate = NAN, .rate_se = NAN, .r2 = NAN };
     double *ly = malloc((n ? n : 1) * sizeof *ly);
     double *xx = malloc((n ? n : 1) * sizeof *xx);
     double *yy = malloc((n ? n : 1) * sizeof *yy);
@@ -276,10 +287,13 @@ int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f)
     if (m >= 2 && gsl_fit_linear(xx, 1, ly, 1, m, &c0, &c1, &cov00, &cov01, &cov11,
                                  &sumsq) == GSL_SUCCESS) {
         double a = exp(c0), k = c1;
+        /* GSL's covariance is scaled by the scatter about the line */
+        double k_se = m > 2 ? sqrt(cov11) : NAN;
         f->method = "log-linear";
         /* two points are fitted exactly by the log-linear line */
-        if (m > 2 && expo_nonlinear(xx, yy, m, &a, &k) == 0)
+        if (m > 2 && expo_nonlinear(xx, yy, m, &a, &k, &k_se) == 0)
             f->method = "nonlinear";
+        f->rate_se = k_se;
         f->points = m;
         f->a = a;
         f->rate = k;
@@ -317,8 +331,7 @@ int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
                 y[m++] = c->v[j].hold.mean;
             }
         rwy_fit f;
-        /* two points always fit exactly: no evidence for a law */
-        if (m >= 3 && rwy_fit_exponential(x, y, m, &f) == 0)
+        if (m >= RWY_FIT_MIN_POINTS && rwy_fit_exponential(x, y, m, &f) == 0)
             out->v[out->n++] = (rwy_slope){ .mode = h->mode, .pa = h->pa,
                                             .si_lo = h->si_lo, .si_hi = h->si_hi,
                                             .fit = f };

@@ -67,6 +67,7 @@ void rwy_cells_free(rwy_cells *c);
 typedef struct rwy_fit {
     size_t points;
     double a, rate;     /* hold = a exp(rate beta_DW): s and per (ac/h) */
+    double rate_se;     /* the rate's standard error (NaN with 2 points) */
     double r2;          /* 1 - SS_res / SS_tot, in seconds */
     const char *method; /* "nonlinear" or, when that fails, "log-linear" */
 } rwy_fit;
@@ -74,6 +75,10 @@ typedef struct rwy_fit {
 /* Fits y = a exp(k x) to n points (x, y > 0).  0, RWY_EFAIL with fewer
  * than 2 usable points (or when GSL's linear fit fails), or RWY_ENOMEM. */
 int rwy_fit_exponential(const double *x, const double *y, size_t n, rwy_fit *f);
+
+/* The fewest cells a band's slope is fitted to: with fewer, a two-parameter
+ * law through them says little (three points gave R^2 0.99 on noise). */
+#define RWY_FIT_MIN_POINTS 5
 
 typedef struct rwy_slope {
     rwy_mode mode;

@@ -56,6 +56,8 @@ void rwy_slopes_write(FILE *f, const rwy_slopes *s)
         fputc(',', f);
         rwy_csv_num(f, x->fit.rate, 0);
         fputc(',', f);
+        rwy_csv_num(f, x->fit.rate_se, 0);
+        fputc(',', f);
         rwy_csv_num(f, x->fit.r2, 0);
         fprintf(f, ",%s\n", x->fit.method);
     }
@@ -243,6 +245,7 @@ static const colspec slope_cols[] = {
     { "points", false, false, COUNT_RANGE },
     { "a_s", false, true, VALUE_RANGE, false },
     { "rate_per_ac_h", false, true, VALUE_RANGE, false },
+    { "rate_se", false, true, VALUE_RANGE, false },
     { "r2", false, true, VALUE_RANGE, false },
 };
 
@@ -259,8 +262,8 @@ static int slope_row(void *ctx, const double *v, const char *mode)
     k->s->v[k->s->n++] = (rwy_slope){
         .mode = strcmp(mode, "voice") == 0 ? RWY_MODE_VOICE : RWY_MODE_DATALINK,
         .pa = v[1], .si_lo = v[2], .si_hi = v[3],
-        .fit = { .points = (size_t)v[4], .a = v[5], .rate = v[6], .r2 = v[7],
-                 .method = "read" },
+        .fit = { .points = (size_t)v[4], .a = v[5], .rate = v[6], .rate_se = v[7],
+                 .r2 = v[8], .method = "read" },
     };
     return 0;
 }

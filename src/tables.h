@@ -21,7 +21,7 @@
     "throughput_ci95,immediate_n,immediate_mean,immediate_sd,"              \
     "immediate_ci95,hold_n,hold_mean,hold_sd,hold_ci95,theory_throughput"
 #define RWY_SLOPES_COLUMNS                                                  \
-    "mode,pa,beta_si_lo,beta_si_hi,points,a_s,rate_per_ac_h,r2,method"
+    "mode,pa,beta_si_lo,beta_si_hi,points,a_s,rate_per_ac_h,rate_se,r2,method"
 
 typedef enum rwy_table_kind {
     RWY_TABLE_SWEEP,   /* rows of `rwycap sweep` */

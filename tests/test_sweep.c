@@ -339,30 +339,55 @@ static void test_fits(void)
         ss_ll += pow(yn[i] - exp(c0) * exp(c1 * xn[i]), 2);
     }
     CHECK(ss_nl <= ss_ll * (1 + 1e-12), "nonlinear fit worse than its start");
+    /* the rate's standard error against the rates' spread over 400 data
+     * sets of that law (20 points each, noise sd 2 s; seed 5): the mean
+     * reported error within 15% of the sample sd (the sd's own sampling
+     * error is about 3.5%) */
+    {
+        enum { SETS = 400, PTS = 20 };
+        double rates[SETS], se_sum = 0, xs[PTS], ys[PTS];
+        for (int s2 = 0; s2 < SETS; s2++) {
+            for (int i = 0; i < PTS; i++) {
+                xs[i] = 2.5 * i;
+                ys[i] = 12 * exp(0.1 * xs[i]) + gsl_ran_gaussian(r, 2);
+            }
+            rwy_fit g;
+            rwy_fit_exponential(xs, ys, PTS, &g);
+            rates[s2] = g.rate;
+            se_sum += g.rate_se;
+        }
+        double sd = sqrt(tl_var(rates, SETS)), se = se_sum / SETS;
+        CHECK(fabs(se / sd - 1) < 0.15, "rate_se: mean %.3g vs the rates' sd %.3g", se, sd);
+    }
     /* two points: exact; one point or non-positive values: no fit */
     double x2[2] = { 1, 3 }, y2[2] = { 2, 8 };
     CHECK(rwy_fit_exponential(x2, y2, 2, &f) == 0 && fabs(f.rate - log(2)) < 1e-12 &&
               fabs(f.a - 1) < 1e-12 && strcmp(f.method, "log-linear") == 0,
           "two points: a %g rate %g", f.a, f.rate);
+    CHECK(isnan(f.rate_se), "two points: no standard error (%g)", f.rate_se);
     double y0[2] = { 0, -1 };
     CHECK(rwy_fit_exponential(x2, y0, 2, &f) == RWY_EFAIL, "fit without positive values");
     CHECK(rwy_fit_exponential(x2, y2, 1, &f) == RWY_EFAIL, "fit of one point");
     gsl_rng_free(r);
 
-    /* the slope table: two bands with known laws, one sample per cell */
+    /* the slope table: two bands with known laws, one sample per cell, and
+     * a third of RWY_FIT_MIN_POINTS - 1 cells, which is not fitted */
     rwy_samples s = { .tsep = 64 };
     for (int i = 0; i < 25; i++) {
         double bdw = 2.0 * i + 1;
         add(&s, RWY_MODE_DATALINK, 0.8, 5, bdw, 20, 0.5, 3 * exp(0.1 * bdw));
         add(&s, RWY_MODE_DATALINK, 0.8, 15, bdw, 20, 0.5, 40 * exp(0.05 * bdw));
+        if (i < RWY_FIT_MIN_POINTS - 1)
+            add(&s, RWY_MODE_DATALINK, 0.8, 25, bdw, 20, 0.5, 9 * exp(0.2 * bdw));
     }
-    double bands[] = { 0, 10, 20 };
+    double bands[] = { 0, 10, 20, 30 };
     rwy_cells c;
     rwy_slopes sl;
     char err[256];
-    rwy_analyze_cells(&s, bands, 3, 2, 1, &c, err, sizeof err);
-    CHECK(rwy_analyze_slopes(&c, &sl, err, sizeof err) == 0 && sl.n == 2, "slopes: %zu",
-          sl.n);
+    rwy_analyze_cells(&s, bands, 4, 2, 1, &c, err, sizeof err);
+    int src = rwy_analyze_slopes(&c, &sl, err, sizeof err);
+    CHECK(src == 0 && sl.n == 2,
+          "slopes: %zu (the band of %d cells left out)", sl.n, RWY_FIT_MIN_POINTS - 1);
     if (sl.n == 2) {
         CHECK(sl.v[0].si_lo == 0 && fabs(sl.v[0].fit.rate - 0.1) < 1e-9 &&
                   fabs(sl.v[0].fit.a - 3) < 1e-7 && sl.v[0].fit.points == 25,
