@@ -220,6 +220,10 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
         double ed[2] = { (double)i + 0.6, (double)i + 1.4 }, h = (e[i].t - origin) / 60;
         rwy_rgb c = stream_colors[e[i].s == ATC_DW];
         rwy_plot_bars(cr, a, ed, &h, 1, c, light ? 0.45 : 0.95, c);
+        /* a dot on each bar's top: the first aircraft's bar has no height */
+        double mx = (double)i + 1;
+        rwy_style dot = { .color = c, .marker = RWY_CIRCLE, .marker_size = 3.2 };
+        rwy_plot_markers(cr, a, &mx, &h, 1, &dot);
     }
     char full[200];
     snprintf(full, sizeof full, "%s: %zu straight-in, %zu downwind", title, nsi, t->n - nsi);
