@@ -100,9 +100,9 @@ int rwy_axes_xticks(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o, doub
                         step);
 }
 
-/* A y label's size: lf, or smaller (to 70%) to keep within the axes'
- * height it runs along. */
-static double ylabel_size(cairo_t *cr, const char *label, double lf, double len)
+/* An axis label's size: lf, or smaller (to 70%) to keep within the axis
+ * length it runs along (a colour bar's too). */
+static double label_size(cairo_t *cr, const char *label, double lf, double len)
 {
     double w, h;
     rwy_text_extent(cr, label, lf, &w, &h);
@@ -168,11 +168,11 @@ void rwy_axes_draw(cairo_t *cr, const rwy_axes *a, const rwy_axis_opts *o)
     double xtick_w, xtick_h;
     rwy_text_extent(cr, "0", font, &xtick_w, &xtick_h);
     if (o->xlabel && !o->hide_xticklabels)
-        rwy_text(cr, RWY_TEXT_LABEL, o->xlabel, ylabel_size(cr, o->xlabel, lf, a->w),
+        rwy_text(cr, RWY_TEXT_LABEL, o->xlabel, label_size(cr, o->xlabel, lf, a->w),
                  a->x + a->w / 2,
                  a->y + a->h + tl + 1.5 + xtick_h + 3, 0.5, 0, 0);
     if (o->ylabel && !o->hide_yticklabels)
-        rwy_text(cr, RWY_TEXT_LABEL, o->ylabel, ylabel_size(cr, o->ylabel, lf, a->h),
+        rwy_text(cr, RWY_TEXT_LABEL, o->ylabel, label_size(cr, o->ylabel, lf, a->h),
                  a->x - tl - ylab_w - 6, a->y + a->h / 2, 0.5, 1,
                  90);
     if (o->title)
@@ -507,7 +507,7 @@ void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
     }
     if (label) {
         double lx = x + w + 5 + colorbar_label_w(cr, levels, n, font) + 4;
-        rwy_text(cr, RWY_TEXT_COLORBAR, label, ylabel_size(cr, label, font * 1.1, h), lx,
+        rwy_text(cr, RWY_TEXT_COLORBAR, label, label_size(cr, label, font * 1.1, h), lx,
                  y + h / 2, 0.5, 0, 90);
     }
     cairo_restore(cr);
