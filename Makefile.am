@@ -54,7 +54,8 @@ render_librwyrender_a_SOURCES = \
 	render/contour.c render/contour.h \
 	render/figure.c render/figure.h render/figdata.c \
 	render/fig_schematic.c render/fig_link.c render/fig_uncertainty.c \
-	render/fig_contours.c render/fig_curves.c render/fig_slope.c \
+	render/fig_contours.c render/fig_capdelay.c render/fig_timeline.c \
+	render/fig_curves.c render/fig_slope.c \
 	render/fig_validation.c render/fig_atc.c
 RENDER_LIBS = render/librwyrender.a $(MODEL_LIBS) $(PANGOCAIRO_LIBS) \
 	$(CAIRO_LIBS) $(PNG_LIBS)

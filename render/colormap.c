@@ -25,6 +25,27 @@ rwy_rgb rwy_viridis(double t)
     };
 }
 
+rwy_rgb rwy_diverging(double t)
+{
+    /* ColorBrewer 2.0 RdBu, 11 classes (Cynthia Brewer, Apache 2.0),
+     * reversed, interpolated in sRGB */
+    static const unsigned rdbu_r[11] = {
+        0x053061, 0x2166ac, 0x4393c3, 0x92c5de, 0xd1e5f0, 0xf7f7f7,
+        0xfddbc7, 0xf4a582, 0xd6604d, 0xb2182b, 0x67001f,
+    };
+    if (!(t > 0))
+        t = 0;
+    if (t > 1)
+        t = 1;
+    double x = t * 10;
+    int i = (int)floor(x);
+    if (i >= 10)
+        return rwy_rgb_hex(rdbu_r[10]);
+    rwy_rgb a = rwy_rgb_hex(rdbu_r[i]), b = rwy_rgb_hex(rdbu_r[i + 1]);
+    double f = x - i;
+    return (rwy_rgb){ a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b) };
+}
+
 rwy_rgb rwy_rgb_hex(unsigned hex)
 {
     return (rwy_rgb){ ((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0,

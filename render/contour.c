@@ -155,7 +155,7 @@ double rwy_contour_region_area(const rwy_field *f, double level)
 }
 
 void rwy_contour_fill(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
-                      const double *levels, size_t n)
+                      const double *levels, size_t n, rwy_cmap cm)
 {
     cairo_save(cr);
     cairo_rectangle(cr, a->x, a->y, a->w, a->h);
@@ -165,7 +165,7 @@ void rwy_contour_fill(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
     for (size_t k = 0; k + 1 < n; k++) {
         cairo_new_path(cr);
         rwy_contour_region_path(cr, a, f, levels[k]);
-        rwy_set_color(cr, rwy_level_color(k, n), 1);
+        rwy_set_color(cr, rwy_level_color(cm, k, n), 1);
         cairo_fill(cr);
     }
     cairo_restore(cr);
@@ -341,15 +341,24 @@ static double luminance(rwy_rgb c)
 
 int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            const double *levels, size_t n, const rwy_style *s,
-                           bool labels, bool on_fill, double font)
+                           bool labels, rwy_cmap fill, double font, rwy_placer *taken)
 {
     double step = n > 1 ? levels[1] - levels[0] : 1;
-    double boxes[256][4];       /* the labels placed so far [pt] */
-    size_t n_boxes = 0;
+    rwy_placer own = { .n = 0 }, *labs = taken ? taken : &own;
     cairo_save(cr);
     cairo_rectangle(cr, a->x, a->y, a->w, a->h);
     cairo_clip(cr);
+    /* a level at the field's least or greatest value bounds a plateau,
+     * not a slope: its line would trace the plateau's cells as boxes */
+    double zlo = INFINITY, zhi = -INFINITY;
+    for (size_t q = 0; q < f->nx * f->ny; q++)
+        if (isfinite(f->z[q])) {
+            zlo = fmin(zlo, f->z[q]);
+            zhi = fmax(zhi, f->z[q]);
+        }
     for (size_t k = 0; k < n; k++) {
+        if (!(levels[k] > zlo && levels[k] < zhi))
+            continue;
         rwy_contour c;
         int rc = rwy_contour_lines(f, levels[k], &c);
         if (rc != RWY_OK) {
@@ -358,10 +367,10 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
         }
         rwy_rgb ink = s->color;
         double alpha = s->alpha > 0 ? s->alpha : 1;
-        if (on_fill) {
+        if (fill != RWY_CMAP_NONE) {
             /* the bands on either side of this level */
-            rwy_rgb below = rwy_level_color(k > 0 ? k - 1 : 0, n);
-            rwy_rgb above = rwy_level_color(k + 1 < n ? k : n - 2, n);
+            rwy_rgb below = rwy_level_color(fill, k > 0 ? k - 1 : 0, n);
+            rwy_rgb above = rwy_level_color(fill, k + 1 < n ? k : n - 2, n);
             if ((luminance(below) + luminance(above)) / 2 < 0.33) {
                 ink = (rwy_rgb){ 1, 1, 1 };
                 alpha = 0.8;
@@ -409,12 +418,13 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                 double box[4] = { x - hx, y - hy, x + hx, y + hy };
                 bool free_here = box[0] >= a->x && box[2] <= a->x + a->w && box[1] >= a->y &&
                                  box[3] <= a->y + a->h;
-                for (size_t q = 0; free_here && q < n_boxes; q++)
-                    free_here = !rwy_boxes_overlap(box, boxes[q], 0);
+                for (size_t q = 0; free_here && q < labs->n; q++)
+                    free_here = !rwy_boxes_overlap(box, labs->box[q], 0);
                 if (!free_here)
                     continue;
-                if (n_boxes < sizeof boxes / sizeof boxes[0])
-                    memcpy(boxes[n_boxes++], box, sizeof box);
+                if (labs->n == sizeof labs->box / sizeof labs->box[0])
+                    continue;   /* no room to remember it: no label */
+                memcpy(labs->box[labs->n++], box, sizeof box);
                 stroke_between(cr, p, np, 0, mid - gap / 2);
                 stroke_between(cr, p, np, mid + gap / 2, len);
                 rwy_text(cr, RWY_TEXT_CONTOUR_LABEL, lab, font, x, y, 0.5, 0.5, ang);
@@ -428,4 +438,40 @@ int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
     }
     cairo_restore(cr);
     return 0;
+}
+
+void rwy_hatch_cells(cairo_t *cr, const rwy_axes *a, const bool *mask, size_t nx, size_t ny,
+                     double x0, double y0, double cw, double ch)
+{
+    cairo_save(cr);
+    cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+    cairo_clip(cr);
+    cairo_new_path(cr);
+    bool any = false;
+    for (size_t j = 0; j < ny; j++)
+        for (size_t i = 0; i < nx; i++) {
+            if (!mask[j * nx + i])
+                continue;
+            double px0 = rwy_px(a, x0 + (double)i * cw), px1 = rwy_px(a, x0 + (double)(i + 1) * cw);
+            double py0 = rwy_py(a, y0 + (double)j * ch), py1 = rwy_py(a, y0 + (double)(j + 1) * ch);
+            cairo_rectangle(cr, fmin(px0, px1), fmin(py0, py1), fabs(px1 - px0), fabs(py1 - py0));
+            any = true;
+        }
+    if (any) {
+        /* one clip of every masked cell, then lines across the axes: the
+         * hatching runs on unbroken from cell to cell */
+        cairo_clip(cr);
+        cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
+        cairo_set_line_width(cr, 0.45);
+        /* a few lines to a cell even where cells are small */
+        double cell = fmin(fabs(rwy_px(a, x0 + cw) - rwy_px(a, x0)),
+                           fabs(rwy_py(a, y0 + ch) - rwy_py(a, y0)));
+        double gap = fmax(1.4, fmin(3.2, cell / 2.5));
+        for (double d = -a->h; d < a->w; d += gap) {
+            cairo_move_to(cr, a->x + d, a->y + a->h);
+            cairo_line_to(cr, a->x + d + a->h, a->y);
+        }
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
 }

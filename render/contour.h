@@ -55,17 +55,25 @@ void rwy_contour_region_path(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
 double rwy_contour_region_area(const rwy_field *f, double level);
 
 /* Filled contours: band i between levels[i] and levels[i + 1] in
- * rwy_level_color(i, n); values below levels[0] are left unfilled. */
+ * rwy_level_color(cm, i, n); values below levels[0] are left unfilled. */
 void rwy_contour_fill(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
-                      const double *levels, size_t n);
+                      const double *levels, size_t n, rwy_cmap cm);
 
 /* Contour lines of every level in style s, each labelled with its value
- * where the line is long enough, the line broken around the label.  With
- * on_fill (lines over rwy_contour_fill of the same levels), a level
- * between dark bands is drawn in white so it stays readable.  0 or
+ * where the line is long enough, the line broken around the label.  Over
+ * rwy_contour_fill of the same levels in map `fill` (RWY_CMAP_NONE: on a
+ * white page), a level between dark bands (mean luminance below 0.33) is
+ * drawn, and labelled, in white so that it stays readable.  Labels keep
+ * clear of each other and of the boxes in taken (NULL: none), and are
+ * added to it, so that two sets of lines label the same axes.  0 or
  * RWY_ENOMEM. */
 int rwy_contour_draw_lines(cairo_t *cr, const rwy_axes *a, const rwy_field *f,
                            const double *levels, size_t n, const rwy_style *s,
-                           bool labels, bool on_fill, double font);
+                           bool labels, rwy_cmap fill, double font, rwy_placer *taken);
+
+/* Hatches (thin diagonal lines) the rectangles of cells where mask[j * nx
+ * + i] is set: nx x ny cells of cw x ch from (x0, y0) in data units. */
+void rwy_hatch_cells(cairo_t *cr, const rwy_axes *a, const bool *mask, size_t nx, size_t ny,
+                     double x0, double y0, double cw, double ch);
 
 #endif

@@ -385,10 +385,46 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
                 if (isfinite(g[i].v[panels[p].demo + k]))
                     most = fmax(most, g[i].v[panels[p].demo + k]);
     }
-    /* each panel's y label runs along it; the x axis is the bottom one's */
-    rwy_panel_text pt = { .font = f, .xlabel = "group, by number of arrivals",
-                          .ylabel = panels[2].label, .titles = tp, .ylo = 0, .yhi = most * 1.05 };
+    /* groups at their number of arrivals; groups of one count side by side */
+    double *gx = malloc((n + 1) * sizeof *gx), xmax = 1;
+    if (!gx) {
+        free(g);
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
+    for (size_t i = 0; i < n; i++) {
+        size_t same = 0, before = 0;
+        for (size_t j = 0; j < n; j++)
+            if (g[j].v[G_FLIGHTS] == g[i].v[G_FLIGHTS]) {
+                same++;
+                before += j < i;
+            }
+        gx[i] = g[i].v[G_FLIGHTS] + (same > 1 ? 0.5 * ((double)before / (double)(same - 1) - 0.5)
+                                              : 0);
+        xmax = fmax(xmax, g[i].v[G_FLIGHTS]);
+    }
+    const rwy_rgb plan_c = rwy_palette(2), demo_c = rwy_palette(4);
+    rwy_legend_entry le[4] = {
+        { "plan", { .color = plan_c, .marker = RWY_CIRCLE, .marker_size = 5 }, false },
+        { "demonstration", { .color = demo_c, .marker = RWY_SQUARE, .marker_size = 5 }, false },
+        { "plan better", { .color = better, .width = 1.6 }, false },
+        { "plan worse", { .color = worse, .width = 1.6 }, false },
+    };
+    /* each panel's title names its metric and unit (a y label as well
+     * would not fit along a short panel); the x axis is the bottom one's;
+     * the key below when every corner of the first panel has points */
+    rwy_panel_text pt = { .font = f, .xlabel = "Arrivals in the group [aircraft]",
+                          .titles = tp, .ylo = 0, .yhi = most * 1.05 };
     rwy_panels_fit(cr, cv->width, cv->height, 3, 1, &pt, ax);
+    double *px = malloc((2 * n + 1) * sizeof *px), *py = malloc((2 * n + 1) * sizeof *py);
+    if (!px || !py) {
+        free(px);
+        free(py);
+        free(gx);
+        free(g);
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
+    int corner = 2;
+    bool below = !rwy_legend_fits(cr, &ax[0], le, 4, f * 0.85);
     for (int p = 0; p < 3; p++) {
         int d = panels[p].demo;
         double top = 0;
@@ -399,11 +435,40 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         rwy_nice_ticks(0, top > 0 ? top : 1, 5, tk, 32, &step);
         rwy_axes *a = &ax[p];
         a->x0 = 0;
-        a->x1 = (double)n + 1;
+        a->x1 = xmax + 1;
         a->y0 = 0;
         a->y1 = d == G_IMM0 ? 1.05 : ceil((top > 0 ? top : 1) / step - 1e-9) * step * 1.05;
+    }
+    if (!below) {
+        size_t np = 0, covered = 0;
+        for (size_t i = 0; i < n; i++)
+            for (int k = 0; k < 2; k++)
+                if (isfinite(g[i].v[G_THR0 + k])) {
+                    px[np] = gx[i];
+                    py[np++] = g[i].v[G_THR0 + k];
+                }
+        corner = rwy_legend_corner(cr, &ax[0], le, 4, f * 0.85, px, py, np, &covered);
+        below = covered > 0;
+    }
+    if (below) {
+        double lw = cv->width - ax[0].x - f;
+        rwy_axes keep[3];
+        memcpy(keep, ax, sizeof keep);
+        pt.bottom = rwy_legend_below_height(cr, le, 4, lw, f * 0.85) + f * 0.5;
+        rwy_panels_fit(cr, cv->width, cv->height, 3, 1, &pt, ax);
+        for (int p = 0; p < 3; p++) {
+            ax[p].x0 = keep[p].x0;
+            ax[p].x1 = keep[p].x1;
+            ax[p].y0 = keep[p].y0;
+            ax[p].y1 = keep[p].y1;
+        }
+        rwy_legend_below(cr, ax[0].x, cv->height - pt.bottom, lw, le, 4, f * 0.85);
+    }
+    for (int p = 0; p < 3; p++) {
+        int d = panels[p].demo;
+        rwy_axes *a = &ax[p];
         for (size_t i = 0; i < n; i++) {
-            double x[2] = { (double)i + 1, (double)i + 1 }, y[2] = { g[i].v[d], g[i].v[d + 1] };
+            double x[2] = { gx[i], gx[i] }, y[2] = { g[i].v[d], g[i].v[d + 1] };
             if (!isfinite(y[0]) || !isfinite(y[1]))
                 continue;
             bool up = y[1] > y[0], same = fabs(y[1] - y[0]) < 1e-12;
@@ -413,31 +478,25 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         }
         for (int k = 0; k < 2; k++) {
             double xs[1], ys[1];
-            rwy_style m = { .color = grey, .marker = k ? RWY_CIRCLE : RWY_SQUARE,
-                            .marker_size = 3.4, .alpha = k ? 1 : 0.8 };
+            rwy_style m = { .color = k ? plan_c : demo_c, .marker = k ? RWY_CIRCLE : RWY_SQUARE,
+                            .marker_size = 5, .alpha = 0.9 };
             for (size_t i = 0; i < n; i++) {
-                xs[0] = (double)i + 1;
+                xs[0] = gx[i];
                 ys[0] = g[i].v[d + k];
                 if (isfinite(ys[0]))
                     rwy_plot_markers(cr, a, xs, ys, 1, &m);
             }
         }
         rwy_axis_opts ao = { .xlabel = p == 2 ? pt.xlabel : NULL,
-                             .ylabel = panels[p].label, .title = tp[p],
-                             .title_size = pt.title_size, .font = f, .grid = true,
-                             .hide_xticklabels = p < 2 };
+                             .title = tp[p], .title_size = pt.title_size, .font = f,
+                             .grid = true, .hide_xticklabels = p < 2 };
         rwy_axes_draw(cr, a, &ao);
-        if (p == 0) {
-            rwy_legend_entry le[4] = {
-                { "plan", { .color = grey, .marker = RWY_CIRCLE, .marker_size = 3.4 }, false },
-                { "demonstration", { .color = grey, .marker = RWY_SQUARE, .marker_size = 3.4 },
-                  false },
-                { "plan better", { .color = better, .width = 1.6 }, false },
-                { "plan worse", { .color = worse, .width = 1.6 }, false },
-            };
-            rwy_legend(cr, a, le, 4, 2, f * 0.85);
-        }
+        if (p == 0 && !below)
+            rwy_legend(cr, a, le, 4, corner, f * 0.85);
     }
+    free(px);
+    free(py);
+    free(gx);
     free(g);
     return 0;
 }

@@ -16,6 +16,59 @@ static rwy_rgb band_color(size_t k, size_t nb)
     return rwy_viridis(nb > 1 ? 0.92 * (double)k / (double)(nb - 1) : 0.5);
 }
 
+/* Whether voice and datalink cells at pa hold the same means of m.  The
+ * cells are ordered by mode, P_A, beta_SI, beta_DW: the two modes' cells
+ * at pa pair up in order. */
+static bool modes_alike(const rwy_cells *c, double pa, rwy_metric m)
+{
+    size_t v = 0, d = 0, pairs = 0;
+    for (;;) {
+        while (v < c->n && !(c->v[v].mode == RWY_MODE_VOICE && c->v[v].pa == pa))
+            v++;
+        while (d < c->n && !(c->v[d].mode == RWY_MODE_DATALINK && c->v[d].pa == pa))
+            d++;
+        if (v == c->n || d == c->n)
+            return v == c->n && d == c->n && pairs > 0;
+        const rwy_cell *x = &c->v[v++], *y = &c->v[d++];
+        uint64_t a, b;
+        double p = rwy_cell_value(x, m, &a), q = rwy_cell_value(y, m, &b);
+        if (x->si_lo != y->si_lo || x->dw_lo != y->dw_lo || a != b ||
+            !(p == q || (isnan(p) && isnan(q))))
+            return false;
+        pairs++;
+    }
+}
+
+/* Band k's points of one panel into x, y and its 95% interval lo, hi,
+ * with a NaN break at each empty bin between two: their count. */
+static size_t band_points(const rwy_cells *c, const rwy_fig_opts *o, rwy_mode m, double pa,
+                          size_t k, double *x, double *y, double *lo, double *hi)
+{
+    size_t n = 0;
+    double prev_hi = NAN;
+    for (size_t i = 0; i < c->n; i++) {
+        const rwy_cell *q = &c->v[i];
+        if (q->mode != m || q->pa != pa || fabs(q->si_lo - o->bands[k]) > 1e-9)
+            continue;
+        uint64_t cnt;
+        double v = rwy_cell_value(q, o->metric, &cnt), ci = rwy_cell_ci(q, o->metric);
+        if (cnt == 0)
+            continue;
+        /* an empty bin between two: the curve breaks there */
+        if (n > 0 && q->dw_lo > prev_hi + 1e-9) {
+            x[n] = y[n] = lo[n] = hi[n] = NAN;
+            n++;
+        }
+        prev_hi = q->dw_hi;
+        x[n] = 0.5 * (q->dw_lo + q->dw_hi);
+        y[n] = v;
+        lo[n] = isfinite(ci) ? v - ci : NAN;
+        hi[n] = isfinite(ci) ? v + ci : NAN;
+        n++;
+    }
+    return n;
+}
+
 int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     rwy_cells c;
@@ -49,8 +102,11 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     const char *tp[32];
     for (size_t r = 0; r < rows && r < 16; r++)
         for (int m = 0; m < 2; m++) {
-            snprintf(titles[r * 2 + (size_t)m], sizeof titles[0], "%s, P<sub>A</sub> = %g",
-                     mode_titles[m], o->pa[r]);
+            /* at P_A = 1 no message time enters the timing: say so */
+            snprintf(titles[r * 2 + (size_t)m], sizeof titles[0], "%s, P<sub>A</sub> = %g%s",
+                     mode_titles[m], o->pa[r],
+                     m == 1 && modes_alike(&c, o->pa[r], o->metric) ? " (the same as voice)"
+                                                                   : "");
             tp[r * 2 + (size_t)m] = titles[r * 2 + (size_t)m];
         }
     const char *xlabel = c.counts ? "N<sub>DW</sub> [aircraft]" : "β<sub>DW</sub> [aircraft/h]";
@@ -63,64 +119,59 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
     static char labels[32][64];
     rwy_legend_entry all[32];
     for (size_t k = 0; k < nb && k < 32; k++) {
-        snprintf(labels[k], sizeof labels[k], "%s %g–%g",
-                 c.counts ? "N<sub>SI</sub>" : "β<sub>SI</sub>", o->bands[k], o->bands[k + 1]);
+        snprintf(labels[k], sizeof labels[k], "%s %g–%g%s",
+                 c.counts ? "N<sub>SI</sub>" : "β<sub>SI</sub>", o->bands[k], o->bands[k + 1],
+                 c.counts ? " aircraft" : " /h");
         all[k] = (rwy_legend_entry){ labels[k], { .color = band_color(k, nb), .width = 1.3,
                                                   .marker = RWY_CIRCLE, .marker_size = 3.2 },
                                      false };
     }
+    /* room for a break between any two points */
+    size_t room = 2 * c.n + 1;
+    double *x = malloc(room * sizeof *x), *y = malloc(room * sizeof *y);
+    double *lo = malloc(room * sizeof *lo), *hi = malloc(room * sizeof *hi);
+    double *seen_x = malloc(3 * room * sizeof *seen_x), *seen_y = malloc(3 * room * sizeof *seen_y);
+    size_t nseen = 0;
+    if (!x || !y || !lo || !hi || !seen_x || !seen_y) {
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+        goto out;
+    }
+    /* the first panel's points and interval ends: where its legend would
+     * cover them */
+    for (size_t k = 0; k < nb; k++) {
+        size_t n = band_points(&c, o, RWY_MODE_VOICE, o->pa[0], k, x, y, lo, hi);
+        for (size_t i = 0; i < n; i++)
+            if (isfinite(x[i])) {
+                const double v[3] = { y[i], lo[i], hi[i] };
+                for (int j = 0; j < 3; j++)
+                    if (isfinite(v[j])) {
+                        seen_x[nseen] = x[i];
+                        seen_y[nseen++] = v[j];
+                    }
+            }
+    }
+    size_t covered = 0;
+    int corner = 0;
     bool below = !rwy_legend_fits(cr, &ax[0], all, nb, f * 0.85);
+    if (!below) {
+        rwy_axes a0 = { ax[0].x, ax[0].y, ax[0].w, ax[0].h, 0, top, 0, y1 };
+        corner = rwy_legend_corner(cr, &a0, all, nb, f * 0.85, seen_x, seen_y, nseen, &covered);
+        /* no corner free of data: outside, below the panels */
+        below = covered > 0;
+    }
     double legend_w = cv->width - ax[0].x - f;
     if (below) {
         pt.bottom = rwy_legend_below_height(cr, all, nb, legend_w, f * 0.85) + f * 0.5;
         rwy_panels_fit(cr, cv->width, cv->height, (int)rows, 2, &pt, ax);
         rwy_legend_below(cr, ax[0].x, cv->height - pt.bottom, legend_w, all, nb, f * 0.85);
     }
-    /* room for a break between any two points */
-    size_t room = 2 * c.n + 1;
-    double *x = malloc(room * sizeof *x), *y = malloc(room * sizeof *y);
-    double *lo = malloc(room * sizeof *lo), *hi = malloc(room * sizeof *hi);
-    double *seen_x = malloc(room * sizeof *seen_x), *seen_y = malloc(room * sizeof *seen_y);
-    size_t nseen = 0;
-    if (!x || !y || !lo || !hi || !seen_x || !seen_y) {
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
-        goto out;
-    }
     size_t drawn = 0;
     for (size_t r = 0; r < rows; r++)
         for (int m = 0; m < 2; m++) {
             rwy_axes *a = &ax[r * 2 + (size_t)m];
             *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, top, 0, y1 };
-            rwy_legend_entry le[32];
-            size_t nle = 0;
-            nseen = 0;
             for (size_t k = 0; k < nb; k++) {
-                size_t n = 0;
-                double prev_hi = NAN;
-                for (size_t i = 0; i < c.n; i++) {
-                    const rwy_cell *q = &c.v[i];
-                    if (q->mode != (rwy_mode)m || q->pa != o->pa[r] ||
-                        fabs(q->si_lo - o->bands[k]) > 1e-9)
-                        continue;
-                    uint64_t cnt;
-                    double v = rwy_cell_value(q, o->metric, &cnt);
-                    const rwy_stat *st = o->metric == RWY_METRIC_IMMEDIATE ? &q->imm
-                                       : o->metric == RWY_METRIC_HOLDING ? &q->hold
-                                                                         : &q->thr;
-                    if (cnt == 0)
-                        continue;
-                    /* an empty bin between two: the curve breaks there */
-                    if (n > 0 && q->dw_lo > prev_hi + 1e-9) {
-                        x[n] = y[n] = lo[n] = hi[n] = NAN;
-                        n++;
-                    }
-                    prev_hi = q->dw_hi;
-                    x[n] = 0.5 * (q->dw_lo + q->dw_hi);
-                    y[n] = v;
-                    lo[n] = isfinite(st->ci95) ? v - st->ci95 : NAN;
-                    hi[n] = isfinite(st->ci95) ? v + st->ci95 : NAN;
-                    n++;
-                }
+                size_t n = band_points(&c, o, (rwy_mode)m, o->pa[r], k, x, y, lo, hi);
                 if (n == 0)
                     continue;
                 rwy_rgb col = band_color(k, nb);
@@ -128,12 +179,6 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                 rwy_style s = { .color = col, .width = 1.3, .marker = RWY_CIRCLE,
                                 .marker_size = 3.2 };
                 rwy_plot_line(cr, a, x, y, n, &s);
-                for (size_t i = 0; i < n && nseen < room; i++)
-                    if (isfinite(x[i])) {
-                        seen_x[nseen] = x[i];
-                        seen_y[nseen++] = y[i];
-                    }
-                le[nle++] = all[k];
                 drawn++;
             }
             rwy_axis_opts ao = {
@@ -142,10 +187,9 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                 .hide_xticklabels = r + 1 < rows, .hide_yticklabels = m > 0,
             };
             rwy_axes_draw(cr, a, &ao);
-            /* the corner with the fewest of this panel's points */
-            int corner = rwy_legend_corner(cr, a, le, nle, f * 0.85, seen_x, seen_y, nseen);
+            /* in the first panel's corner that covers none of its data */
             if (r == 0 && m == 0 && !below)
-                rwy_legend(cr, a, le, nle, corner, f * 0.85);
+                rwy_legend(cr, a, all, nb, corner, f * 0.85);
         }
     if (drawn == 0) {
         snprintf(err, errlen, "%s: no cells in the bands and P_A asked for", o->input);

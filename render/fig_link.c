@@ -67,6 +67,18 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     rwy_text_extent(cr, "time [s]", f * 1.1, &w, &h);
     foot += h + pad;
     rwy_axes a = { left, head, aw, cv->height - head - foot, 0, T, -0.35, 2.1 };
+    /* the message rows clear of the "up" label, and room above them for
+     * the tau_msg dimension and its label, however short the axes: in
+     * data units a point is (y1 - y0) / h, which depends on y1 */
+    double tick_h, lab_h;
+    rwy_text_extent(cr, "up", f, &w, &tick_h);
+    rwy_text_extent(cr, "τ<sub>msg</sub>", f * 0.85, &w, &lab_h);
+    double row = 1.35;
+    for (int it = 0; it < 20 && a.h > 0; it++) {
+        double pt = (a.y1 - a.y0) / a.h;
+        row = fmax(1.35, 1 + (tick_h * 1.1 + 2.5) * pt);
+        a.y1 = fmax(2.1, row + 0.18 + (lab_h + 14) * pt);
+    }
     /* up periods shaded, the state as a step line */
     double up_time = 0, t = 0;
     cairo_save(cr);
@@ -111,7 +123,7 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
         through += ok;
         cut += !ok;
         rwy_rgb c = ok ? rwy_palette(2) : rwy_palette(3);
-        double y = 1.35 + 0.18 * ((int)(ts / 4) % 2);
+        double y = row + 0.18 * ((int)(ts / 4) % 2);
         cairo_save(cr);
         rwy_set_color(cr, c, 0.85);
         double x0 = rwy_px(&a, ts), x1 = rwy_px(&a, ts + fmax(tau, 0.25));
@@ -169,7 +181,7 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
     rwy_text(cr, RWY_TEXT_TICK, "up", f, a.x - 5, rwy_py(&a, 1), 1, 0.5, 0);
     rwy_text(cr, RWY_TEXT_TICK, "down", f, a.x - 5, rwy_py(&a, 0), 1, 0.5, 0);
-    rwy_text(cr, RWY_TEXT_TICK, "messages", f, a.x - 5, rwy_py(&a, 1.45), 1, 0.5, 0);
+    rwy_text(cr, RWY_TEXT_TICK, "messages", f, a.x - 5, rwy_py(&a, row + 0.09), 1, 0.5, 0);
     rwy_link_free(&l);
     gsl_rng_free(r);
     gsl_rng_free(rt);

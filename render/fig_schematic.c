@@ -98,22 +98,33 @@ static void path_line(cairo_t *cr, const scene *s, double x0, double y0, double 
 static void fixed_label(cairo_t *cr, rwy_placer *pl, const char *markup, double size,
                         double px, double py, double ha, double va)
 {
-    double w, h;
-    rwy_text_extent(cr, markup, size, &w, &h);
-    /* its place, else a line above or below it (a small page crowds) */
+    /* its place, else a line above or below it, else aside; and smaller
+     * on a small page that crowds them all */
     static const double shift[][2] = { { 0, 0 }, { 0, 1 }, { 0, -1 }, { 0.6, 0 }, { -0.6, 0 },
                                        { 0.6, 1 }, { -0.6, 1 }, { 0, 2 }, { 0, -2 } };
-    for (size_t k = 0; k < sizeof shift / sizeof shift[0]; k++) {
-        double x = px + shift[k][0] * w, y = py + shift[k][1] * h;
-        double box[4] = { x - ha * w, y - va * h, x - ha * w + w, y - va * h + h };
-        bool free_here = true;
-        for (size_t i = 0; free_here && i < pl->n; i++)
-            free_here = !rwy_boxes_overlap(box, pl->box[i], 0);
-        if (!free_here && k + 1 < sizeof shift / sizeof shift[0])
-            continue;
-        rwy_placer_block(pl, box[0], box[1], box[2], box[3]);
-        rwy_text(cr, RWY_TEXT_ANNOTATION, markup, size, x, y, ha, va, 0);
-        return;
+    static const double scale[] = { 1, 0.85, 0.72 };
+    size_t ns = sizeof scale / sizeof scale[0], nk = sizeof shift / sizeof shift[0];
+    for (size_t q = 0; q < ns; q++) {
+        double w, h, sz = size * scale[q];
+        rwy_text_extent(cr, markup, sz, &w, &h);
+        for (size_t k = 0; k < nk; k++) {
+            double x = px + shift[k][0] * w, y = py + shift[k][1] * h;
+            double box[4] = { x - ha * w, y - va * h, x - ha * w + w, y - va * h + h };
+            bool free_here = true;
+            for (size_t i = 0; free_here && i < pl->n; i++)
+                free_here = !rwy_boxes_overlap(box, pl->box[i], 0);
+            /* the last resort: the smallest size at its own place */
+            if (!free_here && !(q + 1 == ns && k + 1 == nk))
+                continue;
+            if (!free_here) {
+                x = px;
+                y = py;
+                box[0] = x - ha * w, box[1] = y - va * h, box[2] = box[0] + w, box[3] = box[1] + h;
+            }
+            rwy_placer_block(pl, box[0], box[1], box[2], box[3]);
+            rwy_text(cr, RWY_TEXT_ANNOTATION, markup, sz, x, y, ha, va, 0);
+            return;
+        }
     }
 }
 

@@ -74,7 +74,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
         ft[m] = fit_titles[m];
     }
     snprintf(rate_title, sizeof rate_title,
-             "hold = a e<sup>k β<sub>DW</sub></sup>: rate k ± 95%%, R²");
+             "hold = a e<sup>k β<sub>DW</sub></sup>: rate k ± 95%%, cells n, R²");
     rt[0] = rt[1] = rate_title;
     double split = cv->width * 0.6;
     rwy_panel_text fp = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
@@ -190,7 +190,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                 const rwy_slope *s = &sl.v[j];
                 if (s->mode == (rwy_mode)m && s->pa == pa && s->fit.rate == by[i]) {
                     char lab[32];
-                    snprintf(lab, sizeof lab, "R² %.2f", s->fit.r2);
+                    snprintf(lab, sizeof lab, "n %zu, R² %.2f", s->fit.points, s->fit.r2);
                     cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
                     rwy_place_text(cr, &placer, RWY_TEXT_ANNOTATION, lab, f * 0.75,
                                    rwy_px(b, bx[i]), rwy_py(b, by[i]), 4, b);

@@ -103,24 +103,25 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_panel_text pt = { .font = f, .xlabel = o->swap_axes ? dw : si,
                           .ylabel = o->swap_axes ? si : dw, .titles = tp, .ylo = 0,
                           .yhi = top };
+    /* the legend below: the lines of both sets run through every corner */
     rwy_axes a;
     rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);
-    bool below = !rwy_legend_fits(cr, &a, le, 2, f * 0.9);
-    if (below) {
-        pt.bottom = rwy_legend_below_height(cr, le, 2, a.w, f * 0.9) + f * 0.5;
-        rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);
-    }
+    pt.bottom = rwy_legend_below_height(cr, le, 2, a.w, f * 0.9) + f * 0.5;
+    rwy_panels_fit(cr, cv->width, cv->height, 1, 1, &pt, &a);
     a.x0 = 0, a.x1 = top, a.y0 = 0, a.y1 = top;
-    if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, false, f * 0.8) != 0 ||
-        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim, false, false, f * 0.8) != 0)
+    /* both sets labelled, the simulation's in its colour, none on another */
+    static rwy_placer taken;
+    taken.n = 0;
+    rwy_style sim_ink = sim;
+    if (rwy_contour_draw_lines(cr, &a, &theory, lv, nl, &th, true, RWY_CMAP_NONE, f * 0.8,
+                               &taken) != 0 ||
+        rwy_contour_draw_lines(cr, &a, &g.f, lv, nl, &sim_ink, true, RWY_CMAP_NONE, f * 0.8,
+                               &taken) != 0)
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     rwy_axis_opts ao = { .xlabel = pt.xlabel, .ylabel = pt.ylabel, .title = title,
                          .title_size = pt.title_size, .font = f, .grid = true };
     rwy_axes_draw(cr, &a, &ao);
-    if (below)
-        rwy_legend_below(cr, a.x, cv->height - pt.bottom, a.w, le, 2, f * 0.9);
-    else
-        rwy_legend(cr, &a, le, 2, 0, f * 0.9);
+    rwy_legend_below(cr, a.x, cv->height - pt.bottom, a.w, le, 2, f * 0.9);
     rwy_grid_free(&g);
     rwy_cells_free(&c);
     return rc;

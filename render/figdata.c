@@ -7,6 +7,7 @@
 #include "../src/sweep_csv.h"
 #include "../src/tables.h"
 #include "figure.h"
+#include "text.h"
 
 void rwy_fig_opts_default(rwy_fig_opts *o)
 {
@@ -16,7 +17,7 @@ void rwy_fig_opts_default(rwy_fig_opts *o)
         .pa = { 1.0, 0.8, 0.6 }, .n_pa = 3,
         .bin = 2,
         .bands = { 0, 10, 20, 30, 40, 50, 56.25 }, .n_bands = 7,
-        .smooth = 2, .font = 8.5,
+        .smooth = 2, .font = 8.5, .mix = 0.3, .mix_tol = 0.05,
         .airport = { 47.4502, -122.3088, 131 },   /* KSEA, as atc's default */
     };
     rwy_params_default(&o->p);
@@ -35,6 +36,13 @@ const char *rwy_metric_label(rwy_metric m, bool counts)
          : m == RWY_METRIC_HOLDING   ? (counts ? "Mean holding distance [km]"
                                                : "Mean holding time [s]")
                                      : "Throughput [aircraft/h]";
+}
+
+double rwy_cell_ci(const rwy_cell *c, rwy_metric m)
+{
+    return m == RWY_METRIC_IMMEDIATE ? c->imm.ci95
+         : m == RWY_METRIC_HOLDING   ? c->hold.ci95
+                                     : c->thr.ci95;
 }
 
 double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n)
@@ -64,6 +72,12 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
     if (kind == RWY_TABLE_SLOPES) {
         snprintf(err, errlen, "%s: a slope table has no cells; give the sweep or "
                  "its surfaces or curves table", o->input);
+        return RWY_EINPUT;
+    }
+    if (kind == RWY_TABLE_THEORY) {
+        snprintf(err, errlen, "%s: a table of rwycap theory, which only contours draws "
+                 "(a map of the closed forms); give a sweep or a table of analyze",
+                 o->input);
         return RWY_EINPUT;
     }
     if (kind == RWY_TABLE_CELLS) {
@@ -109,22 +123,49 @@ void rwy_grid_free(rwy_grid *g)
     free(g->x);
     free(g->y);
     free(g->z);
+    free(g->ci);
     *g = (rwy_grid){ 0 };
+}
+
+/* The value at the node (offsets 0) of the weighted least-squares plane
+ * z = a + b dx + c dy through the kernel's cells: a local linear
+ * regression, which unlike the kernel's weighted mean has no first-order
+ * bias at the data's edge (where the weighted mean pulls a slope's
+ * contours towards the interior).  Where the cells do not span a plane
+ * (one row of them, say), their weighted mean. */
+static double local_linear(double s0, double sx, double sy, double sxx, double sxy,
+                           double syy, double vs, double vx, double vy, double wx, double wy)
+{
+    double mean = vs / s0;
+    /* centred about the weighted mean offset: the 2 x 2 system of the
+     * slopes, then the intercept */
+    double mx = sx / s0, my = sy / s0;
+    double cxx = sxx / s0 - mx * mx, cxy = sxy / s0 - mx * my, cyy = syy / s0 - my * my;
+    double cxz = vx / s0 - mx * mean, cyz = vy / s0 - my * mean;
+    double det = cxx * cyy - cxy * cxy;
+    /* cells spread over a tenth of a bin squared each way, and not along
+     * one line (correlation under 0.95): else the slopes are guesses */
+    if (!(cxx >= 0.1 * wx * wx) || !(cyy >= 0.1 * wy * wy) || !(det >= 0.1 * cxx * cyy))
+        return mean;
+    double b = (cxz * cyy - cyz * cxy) / det, c = (cyz * cxx - cxz * cxy) / det;
+    return mean - b * mx - c * my;
 }
 
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                  double smooth, rwy_grid *g, char *err, size_t errlen)
 {
     *g = (rwy_grid){ 0 };
+    /* the extent of all the cells, so that every panel's grid has the same
+     * nodes (and a difference of two is taken node by node) */
     double wsi = 0, wdw = 0, si_max = 0, dw_max = 0;
     for (size_t i = 0; i < c->n; i++) {
         const rwy_cell *x = &c->v[i];
+        si_max = fmax(si_max, x->si_hi);
+        dw_max = fmax(dw_max, x->dw_hi);
         if (x->mode != mode || x->pa != pa)
             continue;
         wsi = x->si_hi - x->si_lo;
         wdw = x->dw_hi - x->dw_lo;
-        si_max = fmax(si_max, x->si_hi);
-        dw_max = fmax(dw_max, x->dw_hi);
     }
     if (!(wsi > 0) || !(wdw > 0))
         return 0;   /* nothing for this panel */
@@ -143,13 +184,26 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     g->x = malloc(nx * sizeof *g->x);
     g->y = malloc(ny * sizeof *g->y);
     g->z = malloc(nx * ny * sizeof *g->z);
+    g->ci = malloc(nx * ny * sizeof *g->ci);
     double *sum = calloc(nx * ny, sizeof *sum), *cnt = calloc(nx * ny, sizeof *cnt);
-    if (!g->x || !g->y || !g->z || !sum || !cnt) {
+    /* where each cell's samples lie on average: the kernel regresses on
+     * those, not on bin centres (sampling need not be uniform in a bin) */
+    double *pos = calloc(2 * nx * ny, sizeof *pos);
+    if (!g->x || !g->y || !g->z || !g->ci || !sum || !cnt || !pos) {
+        free(pos);
         free(sum);
         free(cnt);
         rwy_grid_free(g);
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
+    g->bx = nx;
+    g->by = ny;
+    g->bx0 = x0;
+    g->by0 = y0;
+    g->bw = wdw;
+    g->bh = wsi;
+    for (size_t k = 0; k < nx * ny; k++)
+        g->ci[k] = NAN;
     for (size_t i = 0; i < nx; i++)
         g->x[i] = x0 + (i + 0.5) * wdw;
     for (size_t j = 0; j < ny; j++)
@@ -166,7 +220,14 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
             continue;
         sum[(size_t)b * nx + (size_t)a] = v * (double)n;
+        double mx = isfinite(x->dw_mean) ? x->dw_mean : 0.5 * (x->dw_lo + x->dw_hi);
+        double my = isfinite(x->si_mean) ? x->si_mean : 0.5 * (x->si_lo + x->si_hi);
+        pos[2 * ((size_t)b * nx + (size_t)a)] = mx;
+        pos[2 * ((size_t)b * nx + (size_t)a) + 1] = my;
         cnt[(size_t)b * nx + (size_t)a] = (double)n;
+        /* one sample: a half-width that is not known counts as too wide */
+        double ci = rwy_cell_ci(x, m);
+        g->ci[(size_t)b * nx + (size_t)a] = isfinite(ci) ? ci : INFINITY;
     }
     /* Nadaraya-Watson over the cells: weights are the samples behind each
      * cell times a Gaussian of its distance, so sparse cells count little.
@@ -177,6 +238,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     long ry = smooth > 0 ? (long)fmin(ceil(3 * smooth / wsi), (double)ny) : 0;
     if ((double)nx * (double)ny * (double)(2 * rx + 1) * (double)(2 * ry + 1) >
         RWY_FIG_MAX_KERNEL) {
+        free(pos);
         free(sum);
         free(cnt);
         rwy_grid_free(g);
@@ -191,7 +253,8 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                 g->cells += cnt[k] > 0;
                 continue;
             }
-            double ws = 0, vs = 0;
+            /* weighted sums of a plane's normal equations about the node */
+            double s0 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, vs = 0, vx = 0, vy = 0;
             for (long b = (long)j - ry; b <= (long)j + ry; b++)
                 for (long a = (long)i - rx; a <= (long)i + rx; a++) {
                     if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
@@ -199,20 +262,28 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                     size_t q = (size_t)b * nx + (size_t)a;
                     if (cnt[q] == 0)
                         continue;
-                    double dx = (a - (long)i) * wdw, dy = (b - (long)j) * wsi;
-                    double w = exp(-(dx * dx + dy * dy) / (2 * smooth * smooth));
-                    ws += w * cnt[q];
-                    vs += w * sum[q];
+                    double dx = pos[2 * q] - g->x[i], dy = pos[2 * q + 1] - g->y[j];
+                    double w = exp(-(dx * dx + dy * dy) / (2 * smooth * smooth)) * cnt[q];
+                    double zq = sum[q] / cnt[q];
+                    s0 += w;
+                    sx += w * dx;
+                    sy += w * dy;
+                    sxx += w * dx * dx;
+                    sxy += w * dx * dy;
+                    syy += w * dy * dy;
+                    vs += w * zq;
+                    vx += w * dx * zq;
+                    vy += w * dy * zq;
                 }
-            bool keep = cnt[k] > 0 || ws >= 0.5;
-            g->z[k] = keep ? vs / ws : NAN;
+            bool keep = cnt[k] > 0 || s0 >= 0.5;
+            g->z[k] = keep ? local_linear(s0, sx, sy, sxx, sxy, syy, vs, vx, vy, wdw, wsi) : NAN;
             g->cells += keep;
         }
+    free(pos);
     free(sum);
     free(cnt);
-    /* nodes on the bins' outer edges too, each the value of the bin
-     * within: the fills then reach the frame (bin centres stop half a bin
-     * short of it) */
+    /* nodes on the bins' outer edges too: the fills then reach the frame
+     * (bin centres stop half a bin short of it) */
     size_t px = nx + 2, py = ny + 2;
     double *x2 = malloc(px * sizeof *x2), *y2 = malloc(py * sizeof *y2);
     double *z2 = malloc(px * py * sizeof *z2);
@@ -231,11 +302,37 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     y2[py - 1] = y0 + (double)ny * wsi;
     for (size_t j = 0; j < ny; j++)
         y2[j + 1] = g->y[j];
+    double zlo = INFINITY, zhi = -INFINITY;
+    for (size_t k = 0; k < nx * ny; k++)
+        if (isfinite(g->z[k])) {
+            zlo = fmin(zlo, g->z[k]);
+            zhi = fmax(zhi, g->z[k]);
+        }
     for (size_t j = 0; j < py; j++)
         for (size_t i = 0; i < px; i++) {
             size_t si = i == 0 ? 0 : i > nx ? nx - 1 : i - 1;
             size_t sj = j == 0 ? 0 : j > ny ? ny - 1 : j - 1;
-            z2[j * px + i] = g->z[sj * nx + si];
+            double z = g->z[sj * nx + si];
+            /* a smoothed surface goes on with its slope the half bin to the
+             * edge (within the values it has), so that contours cross the
+             * frame as they run; cells as they are keep their value */
+            if (smooth > 0 && isfinite(z)) {
+                double dz = 0;
+                if ((i == 0 || i == px - 1) && nx > 1) {
+                    size_t in2 = i == 0 ? 1 : nx - 2;
+                    double z2x = g->z[sj * nx + in2];
+                    if (isfinite(z2x))
+                        dz += 0.5 * (z - z2x);
+                }
+                if ((j == 0 || j == py - 1) && ny > 1) {
+                    size_t jn2 = j == 0 ? 1 : ny - 2;
+                    double z2y = g->z[jn2 * nx + si];
+                    if (isfinite(z2y))
+                        dz += 0.5 * (z - z2y);
+                }
+                z = fmin(zhi, fmax(zlo, z + dz));
+            }
+            z2[j * px + i] = z;
         }
     free(g->x);
     free(g->y);
@@ -277,16 +374,95 @@ int rwy_grid_transpose(rwy_grid *g, char *err, size_t errlen)
     if (!g->z)
         return 0;
     double *z = malloc(nx * ny * sizeof *z);
-    if (!z)
+    double *ci = g->ci ? malloc(g->bx * g->by * sizeof *ci + 1) : NULL;
+    if (!z || (g->ci && !ci)) {
+        free(z);
+        free(ci);
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
     for (size_t j = 0; j < ny; j++)
         for (size_t i = 0; i < nx; i++)
             z[i * ny + j] = g->z[j * nx + i];
+    for (size_t j = 0; ci && j < g->by; j++)
+        for (size_t i = 0; i < g->bx; i++)
+            ci[i * g->by + j] = g->ci[j * g->bx + i];
     free(g->z);
     g->z = z;
+    free(g->ci);
+    g->ci = ci;
+    size_t tb = g->bx;
+    g->bx = g->by;
+    g->by = tb;
+    double t0 = g->bx0, tw = g->bw;
+    g->bx0 = g->by0;
+    g->by0 = t0;
+    g->bw = g->bh;
+    g->bh = tw;
     double *t = g->x;
     g->x = g->y;
     g->y = t;
     g->f = (rwy_field){ ny, nx, g->x, g->y, g->z };
     return 0;
+}
+
+size_t rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit)
+{
+    size_t nb = g->bx * g->by, hatched = 0;
+    if (!g->ci || nb == 0)
+        return 0;
+    bool *mask = calloc(nb, sizeof *mask);
+    if (!mask)
+        return 0;   /* a figure without its hatching, not a failure */
+    for (size_t k = 0; k < nb; k++)
+        if (!isnan(g->ci[k]) && g->ci[k] > limit) {
+            mask[k] = true;
+            hatched++;
+        }
+    if (hatched)
+        rwy_hatch_cells(cr, a, mask, g->bx, g->by, g->bx0, g->by0, g->bw, g->bh);
+    free(mask);
+    return hatched;
+}
+
+void rwy_hatch_key_text(const rwy_fig_opts *o, double limit, const char *unit, char *buf,
+                        size_t n)
+{
+    char v[32];
+    snprintf(v, sizeof v, "%.3g", limit);
+    snprintf(buf, n, "Hatched: bins whose mean's 95%% confidence half-width exceeds %g%% of "
+             "the colour scale (%s%s%s), or that hold one sample", o->ci_mask * 100, v,
+             unit[0] ? " " : "", unit);
+}
+
+/* The swatch's side [pt]. */
+static double hatch_swatch(double font)
+{
+    return font * 1.3;
+}
+
+double rwy_hatch_key_height(cairo_t *cr, const char *text, double w, double font)
+{
+    double tw, th, sw = hatch_swatch(font);
+    rwy_text_fit_extent(cr, text, font, font * 0.8, w - sw - font * 0.5, &tw, &th);
+    return fmax(th, sw);
+}
+
+void rwy_hatch_key(cairo_t *cr, const char *text, double x, double y, double w, double font)
+{
+    double sw = hatch_swatch(font), h = rwy_hatch_key_height(cr, text, w, font);
+    rwy_axes box = { x, y + (h - sw) / 2, sw, sw, 0, 1, 0, 1 };
+    bool on = true;
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_rectangle(cr, box.x, box.y, sw, sw);
+    cairo_fill(cr);
+    rwy_hatch_cells(cr, &box, &on, 1, 1, 0, 0, 1, 1);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 0.5);
+    cairo_rectangle(cr, box.x, box.y, sw, sw);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    rwy_text_fit(cr, RWY_TEXT_ANNOTATION, text, font, font * 0.8, x + sw + font * 0.5,
+                 y + h / 2, 0, 0.5, w - sw - font * 0.5);
 }

@@ -32,6 +32,19 @@ const rwy_figure rwy_figures[] = {
       .width = 1300, .height = 1150,
       .summary = "closed-form throughput contours (solid) against an ideal "
                  "sweep's (dashed)" },
+    { .name = "delta", .draw = rwy_fig_delta, .needs_input = true,
+      .width = 1500, .height = 1900,
+      .summary = "the capacity the link costs: a metric at each P_A against P_A = 1, "
+                 "or datalink against voice (--against), on a diverging scale" },
+    { .name = "capacity-delay", .draw = rwy_fig_capacity_delay, .needs_input = true,
+      .input = "a sweep CSV",
+      .width = 1500, .height = 1050,
+      .summary = "throughput against mean holding as demand grows along one traffic "
+                 "mix (--mix), a curve per mode and P_A" },
+    { .name = "timeline", .draw = rwy_fig_timeline,
+      .width = 1600, .height = 1200,
+      .summary = "throughput and holding over the time of one run (--trace, or a run "
+                 "of the model with these parameters)" },
     { .name = "atc-tracks", .draw = rwy_fig_atc_tracks, .needs_input = true,
       .input = "planned tracks: atc eval --plans or atc sweep --flown",
       .width = 1500, .height = 1500,
@@ -56,6 +69,26 @@ const rwy_figure *rwy_figure_find(const char *name)
         if (strcmp(rwy_figures[i].name, name) == 0)
             return &rwy_figures[i];
     return NULL;
+}
+
+void rwy_figure_defaults(const rwy_figure *fig, rwy_fig_opts *o,
+                         bool (*given)(void *ctx, const char *opt), void *ctx)
+{
+#define GIVEN(name) (given && given(ctx, name))
+    if (strcmp(fig->name, "link") == 0)
+        o->p.pa = GIVEN("pa") ? o->pa[0] : 0.8;
+    if (strcmp(fig->name, "timeline") == 0 && !GIVEN("window"))
+        o->window = 600;
+    /* a demand bin takes samples from a band of the plane, not a cell */
+    if (strcmp(fig->name, "capacity-delay") == 0 && !GIVEN("bin"))
+        o->bin = 4;
+    /* against P_A = 1, a row at P_A 1 would be zero throughout */
+    if (strcmp(fig->name, "delta") == 0 && !GIVEN("pa")) {
+        static const double rows[] = { 0.9, 0.7, 0.5 };
+        memcpy(o->pa, rows, sizeof rows);
+        o->n_pa = 3;
+    }
+#undef GIVEN
 }
 
 int rwy_figure_draw(const rwy_figure *fig, rwy_canvas *cv, const rwy_fig_opts *o,

@@ -29,6 +29,12 @@ typedef enum rwy_metric {
     RWY_METRIC_HOLDING
 } rwy_metric;
 
+/* What the delta figure takes a panel's metric against. */
+typedef enum rwy_delta_base {
+    RWY_DELTA_PA1,           /* the same mode at P_A = 1 */
+    RWY_DELTA_VOICE          /* datalink against voice at the same P_A */
+} rwy_delta_base;
+
 typedef struct rwy_fig_opts {
     rwy_params p;            /* model parameters */
     uint64_t seed;
@@ -56,6 +62,11 @@ typedef struct rwy_fig_opts {
     atc_geodetic airport;    /* atc figures: the frame's origin */
     double instants[16];     /* atc-tracks: one panel per instant [s] */
     size_t n_instants;       /* 0: one panel, whole tracks */
+    double ci_mask;          /* contours, delta: hatch bins whose 95% half-width
+                                exceeds this share of the colour scale; 0 none */
+    rwy_delta_base against;  /* delta: the baseline */
+    double mix, mix_tol;     /* capacity-delay: downwind share of demand, +- */
+    bool horizon_given;      /* timeline: --horizon given, checked against a trace */
 } rwy_fig_opts;
 
 void rwy_fig_opts_default(rwy_fig_opts *o);
@@ -76,6 +87,13 @@ typedef struct rwy_figure {
 int rwy_figure_draw(const rwy_figure *fig, rwy_canvas *cv, const rwy_fig_opts *o,
                     char *err, size_t errlen);
 
+/* Sets the figure's own defaults in o where they differ from
+ * rwy_fig_opts_default()'s, for the options given(ctx, "name") says were
+ * not given (given NULL: none was): link P_A 0.8, timeline --window
+ * 600 s, capacity-delay --bin 4 /h, delta --pa 0.9,0.7,0.5. */
+void rwy_figure_defaults(const rwy_figure *fig, rwy_fig_opts *o,
+                         bool (*given)(void *ctx, const char *opt), void *ctx);
+
 extern const rwy_figure rwy_figures[];
 extern const size_t rwy_n_figures;
 const rwy_figure *rwy_figure_find(const char *name);
@@ -95,6 +113,9 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
 int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
+int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);
 
 /* ---- shared by the data figures (figdata.c) ------------------------------ */
 
@@ -112,6 +133,12 @@ typedef struct rwy_grid {
     rwy_field f;
     double *x, *y, *z;
     size_t cells;            /* cells with data */
+    /* the bins themselves, unsmoothed: bx x by of bw x bh from (bx0, by0),
+     * ci[j * bx + i] the 95% half-width of the metric's mean in bin (i, j):
+     * infinite with one sample, NaN with none */
+    size_t bx, by;
+    double bx0, by0, bw, bh;
+    double *ci;
 } rwy_grid;
 
 /* The most bins along an axis, and the most kernel terms (bins x kernel
@@ -121,12 +148,23 @@ typedef struct rwy_grid {
 /* The most on/off periods the link figure draws. */
 #define RWY_FIG_MAX_LINK_PERIODS 1e5
 
-/* 0 (an empty grid when the panel has no cells), or with err RWY_EINPUT
+/* The grid spans the extent of all of c's cells, whatever their mode and
+ * P_A, so that the panels of one figure share their nodes.
+ * 0 (an empty grid when the panel has no cells), or with err RWY_EINPUT
  * (bins beyond RWY_FIG_MAX_BINS), RWY_EINVAL (a --smooth too wide for
  * the bins) or RWY_ENOMEM. */
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                  double smooth, rwy_grid *g, char *err, size_t errlen);
 void rwy_grid_free(rwy_grid *g);
+/* Hatches g's bins whose half-width exceeds limit (rwy_hatch_cells), and
+ * says how many there are. */
+size_t rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit);
+/* The hatching's key below the panels: the text, and the height it takes
+ * across w [pt]. */
+void rwy_hatch_key_text(const rwy_fig_opts *o, double limit, const char *unit, char *buf,
+                        size_t n);
+double rwy_hatch_key_height(cairo_t *cr, const char *text, double w, double font);
+void rwy_hatch_key(cairo_t *cr, const char *text, double x, double y, double w, double font);
 /* Swaps the grid's axes (its x becomes y): 0, or RWY_ENOMEM with err. */
 int rwy_grid_transpose(rwy_grid *g, char *err, size_t errlen);
 
@@ -136,5 +174,7 @@ size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,
 
 /* The value of metric m in a cell and the samples behind it. */
 double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n);
+/* Its mean's 95% confidence half-width (NaN with fewer than 2 samples). */
+double rwy_cell_ci(const rwy_cell *c, rwy_metric m);
 
 #endif

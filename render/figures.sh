@@ -1,6 +1,7 @@
 #!/bin/sh
-# figures.sh: every figure of the paper, main text and appendix, into a
-# directory, from one paper-size sweep (20,000 log-uniform samples x 2
+# figures.sh: every figure of the paper, main text and appendix, and the
+# figures beyond it (delta, capacity-delay, timeline), into a directory,
+# from one paper-size sweep (20,000 log-uniform samples x 2
 # modes x 6 P_A, seed 1; about 8 s on 2 cores) and one ideal sweep; and
 # the second case study's from a planner trained on the synthetic
 # demonstrations and its atc sweep (about 3 minutes on 2 cores).
@@ -34,6 +35,13 @@ for m in throughput immediate holding; do
 done
 fig slope slope --pa 0.8 --input "$out/paper.csv"
 fig validation validation --input "$out/ideal.csv"
+
+# beyond the paper: what the link costs, capacity against delay, one run
+fig delta-throughput delta --metric throughput --ci-mask 0.05 --input "$out/paper.csv"
+fig delta-holding delta --metric holding --input "$out/paper.csv"
+fig delta-voice delta --against voice --metric holding --pa 0.9,0.7,0.5 --ci-mask 0.2 --input "$out/paper.csv"
+fig capacity-delay capacity-delay --pa 1,0.8,0.6 --input "$out/paper.csv"
+fig timeline timeline --horizon 14400 --lambda-dw 20 --window 900
 
 # the second case study: the planner against its demonstrations, the
 # augmented scenarios of the paper (8 + 7 and 24 + 27) and the sweep

@@ -55,6 +55,9 @@ int rwy_nice_ticks(double lo, double hi, int target, double *t, int max,
 void rwy_tick_label(double v, double step, char *buf, size_t n)
 {
     int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+    /* a value between the steps (a level at half a step) keeps its digits */
+    while (dec < 6 && fabs(v - round(v * pow(10, dec)) / pow(10, dec)) > 1e-9 * fmax(1, fabs(v)))
+        dec++;
     snprintf(buf, n, "%.*f", dec, v);
     /* a proper minus sign */
     if (buf[0] == '-') {
@@ -443,8 +446,14 @@ void rwy_legend_below(cairo_t *cr, double x, double y, double w, const rwy_legen
     cairo_restore(cr);
 }
 
-rwy_rgb rwy_level_color(size_t i, size_t n)
+rwy_rgb rwy_level_color(rwy_cmap cm, size_t i, size_t n)
 {
+    if (cm == RWY_CMAP_DIVERGING || cm == RWY_CMAP_DIVERGING_R) {
+        /* by the band's middle, so that symmetric levels about 0 put the
+         * palest bands either side of it */
+        double t = n > 1 ? ((double)i + 0.5) / (double)(n - 1) : 0.5;
+        return rwy_diverging(cm == RWY_CMAP_DIVERGING ? t : 1 - t);
+    }
     return rwy_viridis(n > 2 ? (double)i / (double)(n - 2) : 0.5);
 }
 
@@ -471,7 +480,7 @@ double rwy_colorbar_width(cairo_t *cr, const double *levels, size_t n, const cha
 }
 
 void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
-                  const double *levels, size_t n, const char *label, double font)
+                  const double *levels, size_t n, rwy_cmap cm, const char *label, double font)
 {
     if (n < 2)
         return;
@@ -480,7 +489,7 @@ void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
     for (size_t i = 0; i + 1 < n; i++) {
         double y0 = y + h - (levels[i] - levels[0]) / span * h;
         double y1 = y + h - (levels[i + 1] - levels[0]) / span * h;
-        rwy_set_color(cr, rwy_level_color(i, n), 1);
+        rwy_set_color(cr, rwy_level_color(cm, i, n), 1);
         /* overlap by a hair so no seam shows between bands */
         cairo_rectangle(cr, x, y1 - 0.2, w, y0 - y1 + 0.4);
         cairo_fill(cr);
@@ -636,7 +645,8 @@ void rwy_placer_block(rwy_placer *pl, double x0, double y0, double x1, double y1
 }
 
 int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
-                      size_t ne, double font, const double *x, const double *y, size_t n)
+                      size_t ne, double font, const double *x, const double *y, size_t n,
+                      size_t *covered)
 {
     double bw, bh;
     rwy_legend_size(cr, e, ne, font, &bw, &bh);
@@ -658,5 +668,7 @@ int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
             best = c;
         }
     }
+    if (covered)
+        *covered = fewest;
     return best;
 }

@@ -85,9 +85,11 @@ typedef struct rwy_legend_entry {
 void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
                 size_t n, int corner, double font);
 /* The corner (as rwy_legend's) where the legend covers the fewest of the
- * n points (x, y in data units), the first of the least at a tie. */
+ * n points (x, y in data units), the first of the least at a tie; how
+ * many it covers there in *covered (NULL: not wanted). */
 int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
-                      size_t ne, double font, const double *x, const double *y, size_t n);
+                      size_t ne, double font, const double *x, const double *y, size_t n,
+                      size_t *covered);
 /* The frame's width and height [pt]. */
 void rwy_legend_size(cairo_t *cr, const rwy_legend_entry *e, size_t n, double font,
                      double *bw, double *bh);
@@ -105,10 +107,10 @@ void rwy_legend_below(cairo_t *cr, double x, double y, double w, const rwy_legen
 /* A vertical colour bar with one band per level interval, coloured as
  * rwy_level_color() colours filled contours. */
 void rwy_colorbar(cairo_t *cr, double x, double y, double w, double h,
-                  const double *levels, size_t n, const char *label,
+                  const double *levels, size_t n, rwy_cmap cm, const char *label,
                   double font);
-/* The colour of band i of n - 1 between n levels. */
-rwy_rgb rwy_level_color(size_t i, size_t n);
+/* The colour of band i of n - 1 between n levels in map cm. */
+rwy_rgb rwy_level_color(rwy_cmap cm, size_t i, size_t n);
 
 /* Panels of a page: rows x cols axes in the rectangle (x, y, w, h) with
  * gaps between them [pt]; out[r * cols + c]. */
@@ -121,7 +123,7 @@ double rwy_colorbar_width(cairo_t *cr, const double *levels, size_t n, const cha
 
 /* Labels placed next to points without covering each other. */
 typedef struct rwy_placer {
-    double box[128][4];
+    double box[512][4];
     size_t n;
 } rwy_placer;
 

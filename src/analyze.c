@@ -178,6 +178,69 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
     return rc;
 }
 
+int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, double bin,
+                               uint64_t min_count, rwy_cells *out, char *err,
+                               size_t errlen)
+{
+    *out = (rwy_cells){ 0 };
+    if (!(mix >= 0 && mix <= 1) || !(tol > 0 && tol <= 0.5) || !(bin > 0))
+        return rwy_fail(err, errlen, RWY_EINVAL, "a mix in [0, 1], a tolerance in "
+                        "(0, 0.5] and a bin above 0");
+    if (s->counts)
+        return rwy_fail(err, errlen, RWY_EINPUT, "an atc sweep's axes are aircraft "
+                        "counts of a window, not a demand that grows");
+    /* the band's samples as (demand, share): binned as cells by demand and
+     * in one share bin, they give the curve's points and their mean share */
+    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal };
+    double most = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        const rwy_sample *x = &s->v[i];
+        double d = x->beta_si + x->beta_dw;
+        if (d > 0 && fabs(x->beta_dw / d - mix) <= tol) {
+            band.n++;
+            most = fmax(most, d);
+        }
+    }
+    if (band.n == 0)
+        return 0;
+    double nb = floor(most / bin) + 1;
+    if (!(nb <= RWY_ANALYZE_MAX_BINS))
+        return rwy_fail(err, errlen, RWY_EINVAL, "%.3g demand bins of %g; at most %g",
+                        nb, bin, RWY_ANALYZE_MAX_BINS);
+    band.v = malloc(band.n * sizeof *band.v);
+    double *edges = malloc(((size_t)nb + 1) * sizeof *edges);
+    if (!band.v || !edges) {
+        free(band.v);
+        free(edges);
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
+    size_t k = 0;
+    for (size_t i = 0; i < s->n; i++) {
+        rwy_sample x = s->v[i];
+        double d = x.beta_si + x.beta_dw;
+        if (!(d > 0 && fabs(x.beta_dw / d - mix) <= tol))
+            continue;
+        x.beta_dw /= d;
+        x.beta_si = d;
+        band.v[k++] = x;
+    }
+    for (size_t i = 0; i <= (size_t)nb; i++)
+        edges[i] = (double)i * bin;
+    int rc = rwy_analyze_cells(&band, edges, (size_t)nb + 1, 2, min_count, out, err, errlen);
+    /* the share bin is the mix band; the closed form at the cell's mean
+     * demand and share (the binning took it at (demand, share)) */
+    for (size_t i = 0; rc == 0 && i < out->n; i++) {
+        rwy_cell *c = &out->v[i];
+        c->dw_lo = mix - tol;
+        c->dw_hi = mix + tol;
+        c->theory = rwy_theory_throughput(c->si_mean * (1 - c->dw_mean),
+                                          c->si_mean * c->dw_mean, s->tsep);
+    }
+    free(band.v);
+    free(edges);
+    return rc;
+}
+
 void rwy_cells_free(rwy_cells *c)
 {
     free(c->v);

@@ -64,6 +64,22 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                       rwy_cells *out, char *err, size_t errlen);
 void rwy_cells_free(rwy_cells *c);
 
+/* The capacity-delay curve along a traffic mix: the samples whose
+ * downwind share of demand, beta_DW / (beta_SI + beta_DW), lies within
+ * [mix - tol, mix + tol], binned by demand beta_SI + beta_DW in bins of
+ * `bin` from 0.  The cells say, per (mode, P_A) and in the order of
+ * rwy_analyze_cells(): si_lo, si_hi the demand bin and si_mean its mean
+ * demand; dw_lo, dw_hi the mix band and dw_mean the mean share; the
+ * metrics as for any cell; theory the closed-form throughput at the mean demand and
+ * share.  Bins
+ * with fewer than min_count samples are dropped.  0 (no cells when no
+ * sample is within the band), or RWY_EINVAL (mix, tol or bin out of
+ * range, too many bins), RWY_EINPUT (counts data: a mix of aircraft
+ * counts is not a demand), RWY_ENOMEM or RWY_EGSL, with a reason in err. */
+int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, double bin,
+                               uint64_t min_count, rwy_cells *out, char *err,
+                               size_t errlen);
+
 typedef struct rwy_fit {
     size_t points;
     double a, rate;     /* hold = a exp(rate beta_DW): s and per (ac/h) */

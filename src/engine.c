@@ -505,25 +505,37 @@ static bool in(double x, double lo, double hi)
     return x > lo && x <= hi;
 }
 
+void rwy_metrics_count(rwy_metrics *m, const rwy_aircraft *a)
+{
+    if (a->stream == RWY_SI) {
+        m->n_si += in(a->t_merge, m->t_from, m->t_to);
+        return;
+    }
+    if (in(a->t_entry, m->t_from, m->t_to)) {
+        m->n_downwind++;
+        m->n_immediate += a->immediate;
+    }
+    if (a->merged && in(a->t_merge, m->t_from, m->t_to)) {
+        m->n_merged++;
+        m->sum_hold += a->t_hold;
+    }
+}
+
+void rwy_metrics_finish(rwy_metrics *m)
+{
+    m->throughput = (double)(m->n_si + m->n_merged) * 3600.0 / (m->t_to - m->t_from);
+    m->immediate_fraction =
+        m->n_downwind ? (double)m->n_immediate / (double)m->n_downwind : NAN;
+    m->mean_hold = m->n_merged ? m->sum_hold / (double)m->n_merged : NAN;
+}
+
 void rwy_engine_metrics(const rwy_engine *e, double t_from, double t_to,
                         rwy_metrics *m)
 {
     *m = (rwy_metrics){ .t_from = t_from, .t_to = t_to };
     for (size_t i = 0; i < e->si.ac.n; i++)
-        m->n_si += in(e->si.ac.v[i].t_merge, t_from, t_to);
-    for (size_t i = 0; i < e->dw.ac.n; i++) {
-        const rwy_aircraft *a = &e->dw.ac.v[i];
-        if (in(a->t_entry, t_from, t_to)) {
-            m->n_downwind++;
-            m->n_immediate += a->immediate;
-        }
-        if (a->merged && in(a->t_merge, t_from, t_to)) {
-            m->n_merged++;
-            m->sum_hold += a->t_hold;
-        }
-    }
-    m->throughput = (double)(m->n_si + m->n_merged) * 3600.0 / (t_to - t_from);
-    m->immediate_fraction =
-        m->n_downwind ? (double)m->n_immediate / (double)m->n_downwind : NAN;
-    m->mean_hold = m->n_merged ? m->sum_hold / (double)m->n_merged : NAN;
+        rwy_metrics_count(m, &e->si.ac.v[i]);
+    for (size_t i = 0; i < e->dw.ac.n; i++)
+        rwy_metrics_count(m, &e->dw.ac.v[i]);
+    rwy_metrics_finish(m);
 }

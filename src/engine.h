@@ -185,5 +185,9 @@ typedef struct rwy_metrics {
 
 void rwy_engine_metrics(const rwy_engine *e, double t_from, double t_to,
                         rwy_metrics *m);
+/* The same from aircraft one at a time (a trace's): m zeroed but for
+ * t_from, t_to; count each aircraft, then finish for the rates. */
+void rwy_metrics_count(rwy_metrics *m, const rwy_aircraft *a);
+void rwy_metrics_finish(rwy_metrics *m);
 
 #endif

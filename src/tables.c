@@ -73,7 +73,9 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
     if (rc != RWY_OK)
         return rc;
     if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_OK) {
-        if (rwy_csv_column(&r, "throughput_mean") >= 0)
+        if (rwy_csv_column(&r, "beta_max") >= 0 && rwy_csv_column(&r, "throughput") >= 0)
+            *kind = RWY_TABLE_THEORY;
+        else if (rwy_csv_column(&r, "throughput_mean") >= 0)
             *kind = RWY_TABLE_CELLS;
         else if (rwy_csv_column(&r, "rate_per_ac_h") >= 0)
             *kind = RWY_TABLE_SLOPES;
@@ -82,9 +84,9 @@ int rwy_table_kind_of(const char *path, rwy_table_kind *kind, char *err,
                   rwy_csv_column(&r, "mean_hold_km") >= 0))
             *kind = RWY_TABLE_SWEEP;
         else {
-            snprintf(err, errlen, "%s:%ld: not a sweep CSV nor a table of rwycap "
-                     "analyze (no throughput, throughput_mean or rate_per_ac_h "
-                     "column)", path, r.lineno);
+            snprintf(err, errlen, "%s:%ld: not a sweep CSV, a table of rwycap "
+                     "analyze nor of rwycap theory (no throughput, throughput_mean, "
+                     "rate_per_ac_h or beta_max column)", path, r.lineno);
             rc = RWY_EINPUT;
         }
     } else if (strstr(err, "no header")) {
@@ -122,15 +124,15 @@ static void note_counts(void *ctx, const char *line)
 
 static int read_table(const char *path, const colspec *cols, size_t ncols,
                       int (*row)(void *ctx, const double *v, const char *mode),
-                      void *ctx, bool *counts, char *err, size_t errlen)
+                      void *ctx, void (*on_comment)(void *, const char *), void *cctx,
+                      char *err, size_t errlen)
 {
     rwy_csv r;
     int rc = rwy_csv_open(&r, path, err, errlen);
     if (rc != RWY_OK)
         return rc;
-    bool dummy = false;
     int idx[32];
-    rc = rwy_csv_header(&r, note_counts, counts ? counts : &dummy, err, errlen);
+    rc = rwy_csv_header(&r, on_comment, cctx, err, errlen);
     for (size_t c = 0; rc == 0 && c < ncols; c++)
         if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
@@ -231,7 +233,7 @@ int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
     *c = (rwy_cells){ 0 };
     cells_ctx k = { c, 0 };
     int rc = read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
-                        cell_row, &k, &c->counts, err, errlen);
+                        cell_row, &k, note_counts, &c->counts, err, errlen);
     if (rc != RWY_OK)
         rwy_cells_free(c);
     return rc;
@@ -273,8 +275,140 @@ int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen)
     *s = (rwy_slopes){ 0 };
     slopes_ctx k = { s, 0 };
     int rc = read_table(path, slope_cols, sizeof slope_cols / sizeof slope_cols[0],
-                        slope_row, &k, NULL, err, errlen);
+                        slope_row, &k, NULL, NULL, err, errlen);
     if (rc != RWY_OK)
         rwy_slopes_free(s);
     return rc;
+}
+
+/* ---- theory ---------------------------------------------------------------- */
+
+static const colspec theory_cols[] = {
+    { "beta_si", false, false, 0, 1e5, false },
+    { "beta_dw", false, false, 0, 1e5, false },
+    { "throughput", false, false, 0, 1e5, false },
+    { "immediate_sparse", false, false, 0, 1, false },
+};
+
+typedef struct theory_ctx {
+    double *v;           /* rows x 4 */
+    size_t n, cap;
+} theory_ctx;
+
+static int theory_row(void *ctx, const double *v, const char *mode)
+{
+    theory_ctx *k = ctx;
+    if (k->n >= RWY_THEORY_MAX_POINTS)
+        return RWY_EINVAL;
+    if (RWY_GROW(k->v, 4 * (k->n + 1), k->cap) != 0)
+        return RWY_ENOMEM;
+    memcpy(k->v + 4 * k->n++, v, 4 * sizeof *v);
+    return 0;
+}
+
+/* "# rwycap theory: tsep=64, ..." */
+static void note_tsep(void *ctx, const char *line)
+{
+    const char *p = strstr(line, "tsep=");
+    double t;
+    char num[32];
+    if (!p)
+        return;
+    size_t n = strcspn(p + 5, ", \t\r\n");
+    if (n == 0 || n >= sizeof num)
+        return;
+    memcpy(num, p + 5, n);
+    num[n] = '\0';
+    if (rwy_parse_double(num, &t) == 0 && t > 0 && t <= 1e5)
+        *(double *)ctx = t;
+}
+
+static int dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The distinct values of column c of the rows, sorted: their count. */
+static size_t distinct(const double *rows, size_t n, int c, double *out)
+{
+    for (size_t i = 0; i < n; i++)
+        out[i] = rows[4 * i + c];
+    qsort(out, n, sizeof *out, dcmp);
+    size_t m = 0;
+    for (size_t i = 0; i < n; i++)
+        if (m == 0 || out[i] != out[m - 1])
+            out[m++] = out[i];
+    return m;
+}
+
+static long find(const double *v, size_t n, double x)
+{
+    const double *p = bsearch(&x, v, n, sizeof *v, dcmp);
+    return p ? (long)(p - v) : -1;
+}
+
+int rwy_theory_read(const char *path, rwy_theory_table *t, char *err, size_t errlen)
+{
+    *t = (rwy_theory_table){ .tsep = 64 };
+    theory_ctx k = { 0 };
+    int rc = read_table(path, theory_cols, sizeof theory_cols / sizeof theory_cols[0],
+                        theory_row, &k, note_tsep, &t->tsep, err, errlen);
+    if (rc != RWY_OK && k.n >= RWY_THEORY_MAX_POINTS)
+        rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: more than %d points; a theory grid "
+                      "has at most 1000 x 1000", path, RWY_THEORY_MAX_POINTS);
+    if (rc == RWY_OK && k.n == 0) {
+        snprintf(err, errlen, "%s: no rows", path);
+        rc = RWY_EINPUT;
+    }
+    if (rc == RWY_OK) {
+        t->si = malloc(k.n * sizeof *t->si);
+        t->dw = malloc(k.n * sizeof *t->dw);
+        if (!t->si || !t->dw)
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "%s: out of memory", path);
+    }
+    if (rc == RWY_OK) {
+        t->nsi = distinct(k.v, k.n, 0, t->si);
+        t->ndw = distinct(k.v, k.n, 1, t->dw);
+        /* a full grid, every node once: what a contour needs */
+        if (t->nsi * t->ndw != k.n || t->nsi < 2 || t->ndw < 2) {
+            snprintf(err, errlen, "%s: %zu points are not a grid of %zu beta_SI x %zu "
+                     "beta_DW values, each node once (at least 2 x 2)", path, k.n, t->nsi,
+                     t->ndw);
+            rc = RWY_EINPUT;
+        }
+    }
+    if (rc == RWY_OK) {
+        t->thr = malloc(k.n * sizeof *t->thr);
+        t->imm = malloc(k.n * sizeof *t->imm);
+        bool *seen = calloc(k.n, sizeof *seen);
+        if (!t->thr || !t->imm || !seen)
+            rc = rwy_fail(err, errlen, RWY_ENOMEM, "%s: out of memory", path);
+        for (size_t i = 0; rc == RWY_OK && i < k.n; i++) {
+            size_t q = (size_t)find(t->dw, t->ndw, k.v[4 * i + 1]) * t->nsi +
+                       (size_t)find(t->si, t->nsi, k.v[4 * i]);
+            if (seen[q]) {
+                snprintf(err, errlen, "%s: the node (%g, %g) twice", path, k.v[4 * i],
+                         k.v[4 * i + 1]);
+                rc = RWY_EINPUT;
+            }
+            seen[q] = true;
+            t->thr[q] = k.v[4 * i + 2];
+            t->imm[q] = k.v[4 * i + 3];
+        }
+        free(seen);
+    }
+    free(k.v);
+    if (rc != RWY_OK)
+        rwy_theory_free(t);
+    return rc;
+}
+
+void rwy_theory_free(rwy_theory_table *t)
+{
+    free(t->si);
+    free(t->dw);
+    free(t->thr);
+    free(t->imm);
+    *t = (rwy_theory_table){ 0 };
 }

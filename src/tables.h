@@ -26,7 +26,8 @@
 typedef enum rwy_table_kind {
     RWY_TABLE_SWEEP,   /* rows of `rwycap sweep` */
     RWY_TABLE_CELLS,   /* surfaces, curves or validation of `analyze` */
-    RWY_TABLE_SLOPES   /* slope table of `analyze` */
+    RWY_TABLE_SLOPES,  /* slope table of `analyze` */
+    RWY_TABLE_THEORY   /* the closed forms of `rwycap theory` */
 } rwy_table_kind;
 
 /* What the file holds, from its header line. */
@@ -37,5 +38,21 @@ void rwy_cells_write(FILE *f, const rwy_cells *c);
 void rwy_slopes_write(FILE *f, const rwy_slopes *s);
 int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen);
 int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen);
+
+/* The grid of `rwycap theory`: its distinct beta_SI and beta_DW values,
+ * ascending, and the closed forms at each node, [j * nsi + i] at (si[i],
+ * dw[j]); tsep from its "# rwycap theory: tsep=..." line, else 64.  The
+ * rows must make a full grid, every node once. */
+typedef struct rwy_theory_table {
+    size_t nsi, ndw;
+    double *si, *dw;
+    double *thr, *imm;
+    double tsep;
+} rwy_theory_table;
+
+#define RWY_THEORY_MAX_POINTS 1000000
+
+int rwy_theory_read(const char *path, rwy_theory_table *t, char *err, size_t errlen);
+void rwy_theory_free(rwy_theory_table *t);
 
 #endif

@@ -80,6 +80,8 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         }
     size_t alloc = 0;
     uint32_t next_id[2] = { 1, 1 };
+    t->horizon_lo = 0;
+    t->horizon_hi = INFINITY;
     while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         char **f = r.fld;
         rwy_aircraft a = { .t_clear = NAN };
@@ -111,6 +113,29 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             rc = RWY_EINPUT;
             break;
         }
+        /* the status, its stream's, and what it says of the horizon */
+        static const char *const statuses[2][3] = {
+            { "landed", "after-horizon", NULL },
+            { "merged", "turning-at-horizon", "unmerged" },
+        };
+        const char *stat = f[col[7]];
+        int which = -1;
+        for (int k = 0; k < 3; k++)
+            if (statuses[a.stream][k] && strcmp(stat, statuses[a.stream][k]) == 0)
+                which = k;
+        bool has_merge = !isnan(a.t_merge);
+        if (which < 0 || has_merge != (which < 2)) {
+            snprintf(err, errlen, "%s:%ld: status '%s' is not %s", path, r.lineno, stat,
+                     a.stream == RWY_SI ? "landed or after-horizon with a merge time"
+                                        : "merged or turning-at-horizon with a merge time, "
+                                          "or unmerged without");
+            rc = RWY_EINPUT;
+            break;
+        }
+        if (which == 0)
+            t->horizon_lo = fmax(t->horizon_lo, a.t_merge);
+        else if (which == 1)
+            t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
         a.immediate = strcmp(f[col[5]], "1") == 0;
         a.attempts = (uint32_t)att;
         a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
@@ -122,6 +147,11 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         t->v[t->n++] = a;
     }
     rwy_csv_close(&r);
+    if (rc == 0 && !(t->horizon_lo < t->horizon_hi)) {
+        snprintf(err, errlen, "%s: its statuses contradict: a landing or merge at %g s "
+                 "and one after the horizon at %g s", path, t->horizon_lo, t->horizon_hi);
+        rc = RWY_EINPUT;
+    }
     if (rc)
         rwy_trace_free(t);
     return rc;
@@ -131,4 +161,49 @@ void rwy_trace_free(rwy_trace *t)
 {
     free(t->v);
     *t = (rwy_trace){ 0 };
+}
+
+int rwy_trace_windows(const rwy_aircraft *v, size_t n, double horizon, double w,
+                      rwy_metrics **out, size_t *n_out)
+{
+    *out = NULL;
+    *n_out = 0;
+    if (!(w > 0) || !(horizon > 0) || !(horizon / w <= RWY_TRACE_MAX_WINDOWS))
+        return RWY_EINVAL;
+    size_t nw = (size_t)ceil(horizon / w - 1e-9);
+    if (nw == 0)
+        nw = 1;
+    rwy_metrics *m = calloc(nw, sizeof *m);
+    if (!m)
+        return RWY_ENOMEM;
+    for (size_t k = 0; k < nw; k++) {
+        m[k].t_from = (double)k * w;
+        m[k].t_to = k + 1 == nw ? horizon : (double)(k + 1) * w;
+    }
+    /* each aircraft's events fall in at most two windows: those of its
+     * entry and of its merge */
+    for (size_t i = 0; i < n; i++) {
+        const double t[2] = { v[i].t_entry, v[i].t_merge };
+        size_t seen = nw;
+        for (int j = 0; j < 2; j++) {
+            if (!(t[j] > 0 && t[j] <= horizon))
+                continue;
+            size_t k = (size_t)ceil(t[j] / w) - 1;
+            if (k >= nw)
+                k = nw - 1;
+            /* (k w, (k + 1) w]: rounding may put t on the next edge */
+            while (k > 0 && t[j] <= m[k].t_from)
+                k--;
+            while (k + 1 < nw && t[j] > m[k].t_to)
+                k++;
+            if (k != seen)
+                rwy_metrics_count(&m[k], &v[i]);
+            seen = k;
+        }
+    }
+    for (size_t k = 0; k < nw; k++)
+        rwy_metrics_finish(&m[k]);
+    *out = m;
+    *n_out = nw;
+    return 0;
 }

@@ -23,11 +23,27 @@ int rwy_trace_write(FILE *f, const rwy_engine *e);
 typedef struct rwy_trace {
     rwy_aircraft *v;   /* ids are the trace's own, per stream from 1 */
     size_t n;
+    /* what the statuses say of the run's horizon T: at or after every
+     * landing and merge (lo, 0 without any), before every slot or merge
+     * after it (hi, INFINITY without any) */
+    double horizon_lo, horizon_hi;
 } rwy_trace;
 
-/* 0, or RWY_EINPUT (missing, unreadable or malformed) or RWY_ENOMEM with
+/* 0, or RWY_EINPUT (missing, unreadable or malformed: a status that is
+ * not its stream's, or that its times contradict) or RWY_ENOMEM with
  * "PATH:LINE: what" in err. */
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen);
 void rwy_trace_free(rwy_trace *t);
+
+/* The most windows rwy_trace_windows() makes. */
+#define RWY_TRACE_MAX_WINDOWS 100000
+
+/* The metrics of successive windows (k w, (k + 1) w] of (0, horizon], the
+ * last cut at the horizon, each as rwy_engine_metrics() takes an interval:
+ * their counts add up to the whole run's.  *out is malloc'd.  0, or
+ * RWY_EINVAL (w or horizon not above 0, more than RWY_TRACE_MAX_WINDOWS)
+ * or RWY_ENOMEM. */
+int rwy_trace_windows(const rwy_aircraft *v, size_t n, double horizon, double w,
+                      rwy_metrics **out, size_t *n_out);
 
 #endif

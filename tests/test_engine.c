@@ -18,6 +18,7 @@
 #include "../src/engine.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
+#include "../src/trace.h"
 #include "testlib.h"
 
 static const rwy_engine_kind kinds[] = { RWY_ENGINE_STEP, RWY_ENGINE_EVENT };
@@ -472,9 +473,79 @@ static void test_error_codes(void)
           "rwy_fail: '%s'", err);
 }
 
+/* ---- the timeline's windows ------------------------------------------------ */
+
+/* Windows of a run partition (0, T]: their counts add up to the run's
+ * metrics, and hand-placed aircraft fall in the window of each event. */
+static void test_windows(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.horizon = 7200;
+    p.lambda_dw = 30;
+    char err[256];
+    rwy_engine *e = rwy_engine_new(&p, RWY_ENGINE_EVENT, 7, 0, err, sizeof err);
+    CHECK(e != NULL, "engine: %s", err);
+    if (!e)
+        return;
+    rwy_engine_advance(e, p.horizon);
+    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
+    rwy_aircraft *v = malloc((nsi + ndw) * sizeof *v);
+    for (size_t i = 0; v && i < nsi; i++)
+        v[i] = *rwy_engine_aircraft(e, RWY_SI, i);
+    for (size_t i = 0; v && i < ndw; i++)
+        v[nsi + i] = *rwy_engine_aircraft(e, RWY_DW, i);
+    rwy_metrics all, *w = NULL;
+    rwy_engine_metrics(e, 0, p.horizon, &all);
+    size_t nw = 0;
+    /* 7 windows of 1000 s and a last one of 200 s */
+    CHECK(v && rwy_trace_windows(v, nsi + ndw, p.horizon, 1000, &w, &nw) == 0 && nw == 8,
+          "windows: %zu, want 8", nw);
+    uint64_t si = 0, dw = 0, merged = 0, imm = 0;
+    double hold = 0;
+    for (size_t k = 0; k < nw; k++) {
+        si += w[k].n_si;
+        dw += w[k].n_downwind;
+        merged += w[k].n_merged;
+        imm += w[k].n_immediate;
+        hold += w[k].sum_hold;
+    }
+    CHECK(nw == 8 && w[7].t_from == 7000 && w[7].t_to == 7200 &&
+              w[7].throughput == (double)(w[7].n_si + w[7].n_merged) * 18,
+          "the last window is (7000, 7200], its rate per hour of 200 s");
+    CHECK(si == all.n_si && dw == all.n_downwind && merged == all.n_merged &&
+              imm == all.n_immediate && fabs(hold - all.sum_hold) < 1e-6 * (1 + all.sum_hold),
+          "windows add up to the run: si %llu/%llu dw %llu/%llu merged %llu/%llu",
+          (unsigned long long)si, (unsigned long long)all.n_si, (unsigned long long)dw,
+          (unsigned long long)all.n_downwind, (unsigned long long)merged,
+          (unsigned long long)all.n_merged);
+    free(w);
+    free(v);
+    rwy_engine_free(e);
+
+    /* by hand: a slot on a window's edge belongs to the window it closes;
+     * a downwind aircraft entering in one window and merging in the next
+     * counts in each for its own event */
+    rwy_aircraft h[3] = {
+        { .stream = RWY_SI, .t_entry = 600, .t_merge = 600, .merged = true },
+        { .stream = RWY_DW, .t_entry = 500, .t_turn = 650, .t_merge = 710, .t_hold = 150,
+          .merged = true },
+        { .stream = RWY_DW, .t_entry = 1150, .t_merge = NAN, .t_hold = NAN },
+    };
+    CHECK(rwy_trace_windows(h, 3, 1200, 600, &w, &nw) == 0 && nw == 2, "two windows");
+    CHECK(nw == 2 && w[0].n_si == 1 && w[0].n_downwind == 1 && w[0].n_merged == 0 &&
+              w[1].n_si == 0 && w[1].n_downwind == 1 && w[1].n_merged == 1 &&
+              w[1].sum_hold == 150 && w[1].mean_hold == 150 && w[0].throughput == 6,
+          "hand-placed events in their windows");
+    free(w);
+    CHECK(rwy_trace_windows(h, 3, 1200, 0, &w, &nw) == RWY_EINVAL, "a zero window refused");
+    CHECK(rwy_trace_windows(h, 3, 1e9, 1, &w, &nw) == RWY_EINVAL, "1e9 windows refused");
+}
+
 int main(void)
 {
     rwy_lib_init();
+    test_windows();
     test_error_codes();
     test_hand_worked();
     test_draw_for_draw();

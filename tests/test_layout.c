@@ -1,6 +1,8 @@
-/* test_layout.c: every figure of rwycap render, at one journal column
- * (700 px) and at a slide's width (1600 px), in PNG, with its layout
- * recorded (render/layout.h):
+/* test_layout.c: every figure of rwycap render at 600 px (the narrowest
+ * page it promises), one journal column (700 px), a slide's width
+ * (1600 px) and 3000 px, in PNG, with its layout recorded
+ * (render/layout.h), and the options that change a layout (--ci-mask,
+ * --swap-axes, delta --against voice) at 700 and 1600 px:
  *  - every text box lies inside the page;
  *  - no two text boxes overlap (by more than half a pixel either way);
  *  - no ink on the outermost pixels (nothing runs off the page).
@@ -96,7 +98,7 @@ static void inputs_for(const rwy_figure *fig, rwy_fig_opts *o)
         o->tracks = in_dir("demo.csv");
     } else if (strcmp(fig->name, "atc-groups") == 0)
         o->input = in_dir("eval.csv");
-    else if (strcmp(fig->name, "schematic") == 0)
+    else if (strcmp(fig->name, "schematic") == 0 || strcmp(fig->name, "timeline") == 0)
         o->trace = in_dir("trace.csv");
     else if (fig->needs_input)
         o->input = in_dir("s.csv");
@@ -123,11 +125,43 @@ static int border_ink(cairo_surface_t *s, int *where_x, int *where_y)
     return 0;
 }
 
-static void check_figure(const rwy_figure *fig, int width, bool verbose)
+/* Options beyond a figure's defaults that change its layout. */
+static void hatched(rwy_fig_opts *o)
+{
+    o->ci_mask = 0.05;
+}
+static void against_voice(rwy_fig_opts *o)
+{
+    o->against = RWY_DELTA_VOICE;
+    o->metric = RWY_METRIC_HOLDING;
+    o->ci_mask = 0.1;
+}
+static void swapped(rwy_fig_opts *o)
+{
+    o->swap_axes = true;
+    o->metric = RWY_METRIC_IMMEDIATE;
+}
+static const struct variant {
+    const char *figure, *what;
+    void (*set)(rwy_fig_opts *o);
+} variants[] = {
+    { .figure = "contours", .what = "--ci-mask 0.05", .set = hatched },
+    { .figure = "contours", .what = "--swap-axes --metric immediate", .set = swapped },
+    { .figure = "delta", .what = "--against voice --metric holding --ci-mask 0.1",
+      .set = against_voice },
+};
+
+static void check_figure(const rwy_figure *fig, int width, bool verbose,
+                         const struct variant *v)
 {
     rwy_fig_opts o;
     rwy_fig_opts_default(&o);
+    rwy_figure_defaults(fig, &o, NULL, NULL);
     inputs_for(fig, &o);
+    if (v)
+        v->set(&o);
+    char name[160];
+    snprintf(name, sizeof name, "%s%s%s", fig->name, v ? " " : "", v ? v->what : "");
     int height = (int)((double)fig->height * width / fig->width + 0.5);
     FILE *out = fopen("/dev/null", "w");
     rwy_canvas cv;
@@ -139,11 +173,11 @@ static void check_figure(const rwy_figure *fig, int width, bool verbose)
         rwy_layout_attach(cv.cr, &lay);
         rc = rwy_figure_draw(fig, &cv, &o, err, sizeof err);
     }
-    CHECK(rc == 0, "%s at %d px: drawn (%s)", fig->name, width, err);
+    CHECK(rc == 0, "%s at %d px: drawn (%s)", name, width, err);
     if (rc == 0) {
         int bx = 0, by = 0;
         CHECK(!border_ink(cv.surface, &bx, &by), "%s at %d px: no ink on the outermost "
-              "pixels (ink at %d,%d)", fig->name, width, bx, by);
+              "pixels (ink at %d,%d)", name, width, bx, by);
         size_t outside = 0, overlaps = 0;
         for (size_t i = 0; i < lay.n; i++) {
             const rwy_layout_item *a = &lay.v[i];
@@ -154,19 +188,19 @@ static void check_figure(const rwy_figure *fig, int width, bool verbose)
                 a->box[3] > height + 0.5) {
                 if (outside++ < 3)
                     printf("  %s at %d px: '%s' [%.1f %.1f %.1f %.1f] leaves the page\n",
-                           fig->name, width, a->text, a->box[0], a->box[1], a->box[2],
+                           name, width, a->text, a->box[0], a->box[1], a->box[2],
                            a->box[3]);
             }
             for (size_t j = 0; j < i; j++)
                 if (rwy_boxes_overlap(a->box, lay.v[j].box, 0.5) && overlaps++ < 5)
-                    printf("  %s at %d px: '%s' overlaps '%s'\n", fig->name, width, a->text,
+                    printf("  %s at %d px: '%s' overlaps '%s'\n", name, width, a->text,
                            lay.v[j].text);
         }
-        CHECK(lay.n > 0 && !lay.failed, "%s at %d px: %zu text items recorded", fig->name,
+        CHECK(lay.n > 0 && !lay.failed, "%s at %d px: %zu text items recorded", name,
               width, lay.n);
         CHECK(outside == 0, "%s at %d px: every text inside the page (%zu outside)",
-              fig->name, width, outside);
-        CHECK(overlaps == 0, "%s at %d px: no two texts overlap (%zu pairs do)", fig->name,
+              name, width, outside);
+        CHECK(overlaps == 0, "%s at %d px: no two texts overlap (%zu pairs do)", name,
               width, overlaps);
         rwy_layout_attach(cv.cr, NULL);
         rwy_canvas_discard(&cv);
@@ -202,11 +236,19 @@ int main(int argc, char **argv)
             if (argc > 1 && strcmp(argv[1], fig->name) != 0)
                 continue;
             if (argc > 2) {
-                check_figure(fig, atoi(argv[2]), true);
+                check_figure(fig, atoi(argv[2]), true, NULL);
                 continue;
             }
-            check_figure(fig, 700, false);
-            check_figure(fig, 1600, false);
+            /* the narrowest page the issue names, one journal column, the
+             * figures' own size, and the widest */
+            static const int widths[] = { 600, 700, 1600, 3000 };
+            for (size_t w = 0; w < sizeof widths / sizeof widths[0]; w++)
+                check_figure(fig, widths[w], false, NULL);
+        }
+        for (size_t i = 0; argc == 1 && i < sizeof variants / sizeof variants[0]; i++) {
+            const rwy_figure *fig = rwy_figure_find(variants[i].figure);
+            check_figure(fig, 700, false, &variants[i]);
+            check_figure(fig, 1600, false, &variants[i]);
         }
     }
     remove_dir();

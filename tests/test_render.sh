@@ -67,7 +67,7 @@ printf '# nothing\nmode,pa,beta_si_lo,beta_si_hi,beta_dw_lo,beta_dw_hi,beta_si_m
 expect_bad "'frobnicate' is not a figure" frobnicate
 expect_bad "no figure given" --width 300
 expect_bad "contours: needs \-\-input FILE" contours
-expect_bad "nocols.csv:1: not a sweep CSV nor a table" contours --input "$tmp/nocols.csv"
+expect_bad "nocols.csv:1: not a sweep CSV, a table of rwycap analyze nor of rwycap theory" contours --input "$tmp/nocols.csv"
 expect_bad "empty.csv: no data" contours --input "$tmp/empty.csv"
 expect_bad "missing.csv: No such file or directory" curves --input "$tmp/missing.csv"
 expect_bad "no cells at the P_A asked for" contours --input "$tmp/s.csv" --pa 0.55
@@ -107,6 +107,60 @@ expect_bad "\-\-instants: -5 is out of range" atc-tracks --input "$tmp/ap.csv" -
 expect_bad "\-\-tracks $tmp/missing.csv: No such file or directory" atc-entry --input "$tmp/af.csv" --tracks "$tmp/missing.csv"
 expect_bad "\-\-input $tmp/s.csv:[0-9]*: not a track CSV" atc-tracks --input "$tmp/s.csv"
 expect_bad "s.csv:[0-9]*: no column 'group'; give the CSV of atc eval" atc-groups --input "$tmp/s.csv"
+# beyond the paper: delta, capacity-delay, timeline, theory maps, --ci-mask
+for fig in delta capacity-delay timeline; do
+    case $fig in timeline) in="--trace $tmp/tr.csv" ;; *) in="--input $tmp/s.csv" ;; esac
+    for fmt in png pdf svg; do
+        "$RWYCAP" render $fig $in --width 600 -o "$tmp/$fig.$fmt" 2> "$tmp/err" ||
+            fail "$fig $fmt: $(cat "$tmp/err")"
+    done
+    check "$fig as PNG, PDF and SVG" sh -c "test \"\$(od -An -tx1 -N4 '$tmp/$fig.png' | tr -d ' ')\" = 89504e47 &&
+        head -c 7 '$tmp/$fig.pdf' | grep -q '^%PDF-1' && head -c 5 '$tmp/$fig.svg' | grep -q '<?xml'"
+done
+titles() { jq -r '[.items[] | select(.kind == "title") | .text] | join(" | ")' "$1"; }
+"$RWYCAP" render delta --input "$tmp/s.csv" -o "$tmp/d.png" --layout "$tmp/d.json" || fail "delta"
+check "delta: rows at P_A 0.9, 0.7, 0.5 against P_A 1 by default" sh -c \
+    "titles() { jq -r '[.items[] | select(.kind == \"title\") | .text] | join(\" | \")' \"\$1\"; }
+     t=\$(titles '$tmp/d.json'); case \$t in *'PA = 0.9 vs 1'*'PA = 0.7 vs 1'*'PA = 0.5 vs 1'*) exit 0 ;; *) exit 1 ;; esac"
+check "delta: the colour bar is symmetric about 0 (a level each side, no 0 level)" sh -c \
+    "jq -e '[.items[] | select(.kind == \"colorbar\") | .text | gsub(\"−\"; \"-\") | tonumber? ] as \$v | (\$v | min) == -(\$v | max) and (\$v | index(0)) == null' '$tmp/d.json' > /dev/null"
+"$RWYCAP" render delta --against voice --pa 1 --input "$tmp/s.csv" -o "$tmp/dv.png" --layout "$tmp/dv.json" ||
+    fail "delta --against voice"
+check "delta --against voice at P_A 1: the same by the model ($(titles "$tmp/dv.json"))" sh -c \
+    "jq -e 'any(.items[]; .kind == \"title\" and (.text | test(\"same by the model\")))' '$tmp/dv.json' > /dev/null"
+"$RWYCAP" render contours --input "$tmp/s.csv" --ci-mask 0.05 -o "$tmp/ci.png" --layout "$tmp/ci.json" ||
+    fail "contours --ci-mask"
+check "--ci-mask: the key names the share and its value" sh -c \
+    "jq -e 'any(.items[]; .kind == \"annotation\" and (.text | test(\"exceeds 5% of the colour scale \\\\(3 aircraft\")))' '$tmp/ci.json' > /dev/null"
+"$RWYCAP" render contours --input "$tmp/s.csv" -o "$tmp/noci.png" || fail "contours"
+check "--ci-mask: the hatching changes the picture" sh -c "! cmp -s '$tmp/ci.png' '$tmp/noci.png'"
+"$RWYCAP" render capacity-delay --input "$tmp/s.csv" -o "$tmp/cd.png" --layout "$tmp/cd.json" || fail "capacity-delay"
+check "capacity-delay: a key entry per mode and P_A, P_A 1 datalink the same as voice" sh -c \
+    "jq -e '[.items[] | select(.kind == \"legend\") | .text] | length == 6 and any(test(\"Datalink, PA = 1 \\\\(the same as voice\\\\)\"))' '$tmp/cd.json' > /dev/null"
+"$RWYCAP" theory --grid-si 2,56,2 --grid-dw 2,56,2 -o "$tmp/th.csv" &&
+"$RWYCAP" render contours --input "$tmp/th.csv" -o "$tmp/th.png" --layout "$tmp/th.json" || fail "contours of theory"
+check "contours of a theory table: one closed-form panel" sh -c \
+    "jq -e '[.items[] | select(.kind == \"title\")] | length == 1 and (.[0].text | test(\"Closed form\"))' '$tmp/th.json' > /dev/null"
+"$RWYCAP" render contours --metric immediate --input "$tmp/th.csv" -o "$tmp/th2.png" || fail "immediate of theory"
+"$RWYCAP" run --reps 1 --horizon 7200 --format csv --trace "$tmp/tr2.csv" > "$tmp/run2.csv" &&
+"$RWYCAP" render timeline --trace "$tmp/tr2.csv" -o "$tmp/tl.png" --layout "$tmp/tl.json" || fail "timeline of a 2 h trace"
+want=$(awk -F, 'NR == 2 { printf "%.1f aircraft/h over 2 h", $23 }' "$tmp/run2.csv")
+check "timeline: the run's throughput over its horizon, read off the trace ($want)" sh -c \
+    "jq -e --arg w '$want' 'any(.items[]; .kind == \"title\" and (.text | contains(\$w)))' '$tmp/tl.json' > /dev/null"
+awk -F, -v OFS=, 'NR == 3 { $9 = "lost" } { print }' "$tmp/tr.csv" > "$tmp/badst.csv"
+expect_bad "badst.csv:3: status 'lost' is not" timeline --trace "$tmp/badst.csv"
+expect_bad "\-\-horizon: 3600 s, but .*tr2.csv's statuses put" timeline --trace "$tmp/tr2.csv" --horizon 3600
+expect_bad "theory, which only contours draws" curves --input "$tmp/th.csv"
+expect_bad "\-\-metric holding: a table of rwycap theory has throughput and immediate" contours --input "$tmp/th.csv" --metric holding
+head -5 "$tmp/th.csv" > "$tmp/th-cut.csv"
+expect_bad "th-cut.csv: 3 points are not a grid" contours --input "$tmp/th-cut.csv"
+expect_bad "surfaces.csv: a table of rwycap analyze; the capacity-delay curve bins a sweep" capacity-delay --input "$tmp/surfaces.csv"
+expect_bad "as.csv: an atc sweep's axes are aircraft counts" capacity-delay --input "$tmp/as.csv"
+expect_bad "as.csv: \-\-against voice needs both modes" delta --against voice --input "$tmp/as.csv"
+expect_bad "\-\-ci-mask: '2' is out of range; allowed \[0, 1\]" contours --input "$tmp/s.csv" --ci-mask 2
+expect_bad "\-\-against: 'radio' is not" delta --input "$tmp/s.csv" --against radio
+expect_bad "no bin of 5 samples or more within 0.99" capacity-delay --input "$tmp/s.csv" --mix 0.99 --mix-width 0.001
+
 rm -f "$tmp/nodir"
 "$RWYCAP" render link -o "$tmp/nodir/x.png" 2> "$tmp/err"; st=$?
 check "unwritable path: exit 2 ($st)" test "$st" -eq 2

@@ -299,6 +299,50 @@ static void test_binning(void)
     free(s.v);
 }
 
+/* The capacity-delay curve: samples within the mix band, by demand. */
+static void test_capacity_delay(void)
+{
+    rwy_samples s = { .tsep = 64 };
+    /* share 0.3 at demand 10 and 11 (one bin of 4 /h: [8, 12)), 0.32 at
+     * 30 ([28, 32)), 0.5 outside the band */
+    add(&s, RWY_MODE_VOICE, 1, 7, 3, 10, 0.5, 100);
+    add(&s, RWY_MODE_VOICE, 1, 7.7, 3.3, 11, 0.5, 200);
+    add(&s, RWY_MODE_VOICE, 1, 20.4, 9.6, 28, 0.2, 900);
+    add(&s, RWY_MODE_VOICE, 1, 15, 15, 29, 0.2, 5000);
+    add(&s, RWY_MODE_DATALINK, 0.5, 14, 6, 19, NAN, NAN);
+    rwy_cells c;
+    char err[256];
+    CHECK(rwy_analyze_capacity_delay(&s, 0.3, 0.05, 4, 1, &c, err, sizeof err) == 0, "%s", err);
+    CHECK(c.n == 3, "%zu points, want 3", c.n);
+    if (c.n == 3) {
+        const rwy_cell *a = &c.v[0], *b = &c.v[1], *d = &c.v[2];
+        CHECK(a->mode == RWY_MODE_VOICE && a->si_lo == 8 && a->si_hi == 12 &&
+                  fabs(a->si_mean - 10.5) < 1e-12 && a->thr.n == 2 && a->thr.mean == 10.5 &&
+                  a->hold.mean == 150 && fabs(a->dw_mean - 0.3) < 1e-12 &&
+                  a->dw_lo == 0.25 && a->dw_hi == 0.35,
+              "bin [8, 12): demand %g thr %g hold %g share %g", a->si_mean, a->thr.mean,
+              a->hold.mean, a->dw_mean);
+        CHECK(b->si_lo == 28 && b->thr.mean == 28 && b->hold.mean == 900 &&
+                  fabs(b->dw_mean - 0.32) < 1e-12 &&
+                  fabs(b->theory - rwy_theory_throughput(20.4, 9.6, 64)) < 1e-9,
+              "bin [28, 32) without the 0.5 share: thr %g hold %g", b->thr.mean, b->hold.mean);
+        CHECK(d->mode == RWY_MODE_DATALINK && d->pa == 0.5 && d->si_lo == 20 &&
+                  d->hold.n == 0, "datalink after voice, undefined holding left out");
+    }
+    rwy_cells_free(&c);
+    CHECK(rwy_analyze_capacity_delay(&s, 0.3, 0.05, 4, 2, &c, err, sizeof err) == 0 && c.n == 1,
+          "min count 2 keeps the one bin of two");
+    rwy_cells_free(&c);
+    CHECK(rwy_analyze_capacity_delay(&s, 0.9, 0.01, 4, 1, &c, err, sizeof err) == 0 && c.n == 0,
+          "no sample in the band: no points");
+    CHECK(rwy_analyze_capacity_delay(&s, 1.5, 0.05, 4, 1, &c, err, sizeof err) == RWY_EINVAL,
+          "a mix beyond 1 refused");
+    s.counts = true;
+    CHECK(rwy_analyze_capacity_delay(&s, 0.3, 0.05, 4, 1, &c, err, sizeof err) == RWY_EINPUT,
+          "counts data refused");
+    free(s.v);
+}
+
 static void test_fits(void)
 {
     double x[20], y[20];
@@ -502,6 +546,7 @@ int main(void)
     test_crn();
     test_execute();
     test_binning();
+    test_capacity_delay();
     test_fits();
     test_reader();
     return tl_done();

@@ -70,9 +70,9 @@ static const rwy_opt render_options[] = {
       .arg = "LIST", .key = "pa", .distinct = true, .def = "1,0.8,0.6 (link: 0.8)",
       .help = "data figures: P_A of the panels' rows; link: its first value" },
     { .name = "bin", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.bin), .arg = "W",
-      .range = { 0.25, 28 }, .def = "2 /h, 1 aircraft",
+      .range = { 0.25, 28 }, .def = "2 /h, 1 aircraft; capacity-delay 4 /h",
       .help = "bin width in beta when analysing a sweep, per hour, or in aircraft "
-              "for an atc sweep" },
+              "for an atc sweep; capacity-delay: of demand" },
     { .name = "bands", .kind = RWY_OPT_LIST, RWY_LIST_AT(render_opts, f.bands, f.n_bands),
       .arg = "LIST", .min_n = 2, .ascending = true, .what = "band edges",
       .help = "curves and slope: beta_SI band edges" },
@@ -86,13 +86,29 @@ static const rwy_opt render_options[] = {
     { .name = "levels", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.levels),
       .arg = "LO,HI,STEP", .parse = parse_levels, .def = "nice steps over the data",
       .help = "contours: the levels" },
+    { .name = "ci-mask", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.ci_mask), .arg = "SHARE",
+      .range = { 0, 1 }, .def = "0, none",
+      .help = "contours and delta: hatch the bins whose mean's 95% confidence half-width "
+              "exceeds SHARE of the colour scale (0.05: 5%), and those of one sample" },
+    { .name = "against", .kind = RWY_OPT_ENUM, RWY_AT(render_opts, f.against),
+      .words = RWY_WORDS("pa1", "voice"),
+      .help = "delta: each panel against the same mode at P_A = 1 (pa1), or datalink "
+              "against voice at the same P_A (voice)" },
+    { .name = "mix", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.mix), .arg = "SHARE",
+      .range = { 0, 1 },
+      .help = "capacity-delay: the downwind share of demand, beta_DW / (beta_SI + "
+              "beta_DW), that the curves follow" },
+    { .name = "mix-width", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.mix_tol), .arg = "W",
+      .range = { 0.001, 0.5 },
+      .help = "capacity-delay: samples within +-W of --mix make the curves" },
     { .name = "trace", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.trace), .arg = "FILE",
       .io = RWY_IO_IN | RWY_IO_FILE_ONLY, .def = "a run of the model with these parameters",
-      .help = "schematic: aircraft from a trace of rwycap run" },
+      .help = "schematic and timeline: aircraft from a trace of rwycap run" },
     { .name = "at", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.at), .arg = "T",
       .range = { 0, 1e9 }, .unit = "s", .help = "schematic: the instant shown" },
     { .name = "window", .kind = RWY_OPT_REAL, RWY_AT(render_opts, f.window), .arg = "S",
-      .range = { 5, 3600 }, .unit = "s", .help = "link: seconds shown" },
+      .range = { 5, 3600 }, .unit = "s", .def = "link 90 s, timeline 600 s",
+      .help = "link: seconds shown; timeline: the width of a throughput bin" },
     { .name = "tracks", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.tracks), .arg = "FILE",
       .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
       .help = "atc-tracks: the demonstrations; atc-entry: the original tracks" },
@@ -175,6 +191,11 @@ static const char *input_option(const rwy_fig_opts *f, int rc, const char *err, 
     return "";
 }
 
+static bool option_given(void *parsed, const char *name)
+{
+    return rwy_parsed_given((const rwy_parsed *)parsed, name);
+}
+
 static int render_exec(const rwy_call *c)
 {
     render_opts *o = c->opts;
@@ -189,8 +210,8 @@ static int render_exec(const rwy_call *c)
     o->f.engine = c->s->engine;
     o->f.bin_given = rwy_parsed_given(c->parsed, "bin");
     o->f.levels_given = rwy_parsed_given(c->parsed, "levels");
-    if (strcmp(fig->name, "link") == 0)
-        o->f.p.pa = rwy_parsed_given(c->parsed, "pa") ? o->f.pa[0] : 0.8;
+    o->f.horizon_given = rwy_parsed_given(c->parsed, "horizon");
+    rwy_figure_defaults(fig, &o->f, option_given, (void *)c->parsed);
     char defname[64];
     int status = pick_format(c, o, fig, defname, sizeof defname);
     if (status != RWY_EXIT_OK)
