@@ -73,9 +73,9 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     if (rc != 0)
         return rc;
     if (kind != RWY_TABLE_SWEEP)
-        return rwy_fail(err, errlen, RWY_EINPUT, "%s: a table of rwycap analyze; the "
+        return rwy_fail(err, errlen, RWY_EINPUT, "%s: a table of rwycap %s; the "
                         "capacity-delay curve bins a sweep's samples by demand: give the "
-                        "sweep", o->input);
+                        "sweep", o->input, kind == RWY_TABLE_THEORY ? "theory" : "analyze");
     rwy_samples s = { .tsep = 64 };
     if ((rc = rwy_samples_read(&s, o->input, err, errlen)) != 0) {
         rwy_samples_free(&s);

@@ -113,6 +113,12 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             rc = RWY_EINPUT;
             break;
         }
+        if (!(a.t_entry >= 0) || (!isnan(a.t_merge) && !(a.t_merge >= a.t_entry))) {
+            snprintf(err, errlen, "%s:%ld: entry %s, merge %s: an entry at or after 0 and a "
+                     "merge not before it", path, r.lineno, f[col[1]], f[col[3]]);
+            rc = RWY_EINPUT;
+            break;
+        }
         /* the status, its stream's, and what it says of the horizon */
         static const char *const statuses[2][3] = {
             { "landed", "after-horizon", NULL },

@@ -149,6 +149,9 @@ check "timeline: the run's throughput over its horizon, read off the trace ($wan
     "jq -e --arg w '$want' 'any(.items[]; .kind == \"title\" and (.text | contains(\$w)))' '$tmp/tl.json' > /dev/null"
 awk -F, -v OFS=, 'NR == 3 { $9 = "lost" } { print }' "$tmp/tr.csv" > "$tmp/badst.csv"
 expect_bad "badst.csv:3: status 'lost' is not" timeline --trace "$tmp/badst.csv"
+awk -F, -v OFS=, 'NR == 2 { $3 = "-50" } { print }' "$tmp/tr.csv" > "$tmp/negent.csv"
+expect_bad "negent.csv:2: entry -50, merge .*: an entry at or after 0 and a merge not before it" timeline --trace "$tmp/negent.csv"
+expect_bad "th.csv: a table of rwycap theory; the capacity-delay curve bins a sweep" capacity-delay --input "$tmp/th.csv"
 expect_bad "\-\-horizon: 3600 s, but .*tr2.csv's statuses put" timeline --trace "$tmp/tr2.csv" --horizon 3600
 expect_bad "theory, which only contours draws" curves --input "$tmp/th.csv"
 expect_bad "\-\-metric holding: a table of rwycap theory has throughput and immediate" contours --input "$tmp/th.csv" --metric holding
