@@ -423,8 +423,8 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         free(g);
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
-    int corner = 2;
-    bool below = !rwy_legend_fits(cr, &ax[0], le, 4, f * 0.85);
+    /* each panel's data range */
+    double ytop[3];
     for (int p = 0; p < 3; p++) {
         int d = panels[p].demo;
         double top = 0;
@@ -433,40 +433,31 @@ int rwy_fig_atc_groups(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
                                  isfinite(g[i].v[d + 1]) ? g[i].v[d + 1] : 0));
         double tk[32], step;
         rwy_nice_ticks(0, top > 0 ? top : 1, 5, tk, 32, &step);
-        rwy_axes *a = &ax[p];
-        a->x0 = 0;
-        a->x1 = xmax + 1;
-        a->y0 = 0;
-        a->y1 = d == G_IMM0 ? 1.05 : ceil((top > 0 ? top : 1) / step - 1e-9) * step * 1.05;
+        ytop[p] = d == G_IMM0 ? 1.05 : ceil((top > 0 ? top : 1) / step - 1e-9) * step * 1.05;
     }
-    if (!below) {
-        size_t np = 0, covered = 0;
-        for (size_t i = 0; i < n; i++)
-            for (int k = 0; k < 2; k++)
-                if (isfinite(g[i].v[G_THR0 + k])) {
-                    px[np] = gx[i];
-                    py[np++] = g[i].v[G_THR0 + k];
-                }
-        corner = rwy_legend_corner(cr, &ax[0], le, 4, f * 0.85, px, py, np, &covered);
-        below = covered > 0;
-    }
+    size_t np = 0;
+    for (size_t i = 0; i < n; i++)
+        for (int k = 0; k < 2; k++)
+            if (isfinite(g[i].v[G_THR0 + k])) {
+                px[np] = gx[i];
+                py[np++] = g[i].v[G_THR0 + k];
+            }
+    int corner = 2;
+    rwy_axes a0 = { ax[0].x, ax[0].y, ax[0].w, ax[0].h, 0, xmax + 1, 0, ytop[0] };
+    bool below = !rwy_legend_inside(cr, &a0, le, 4, f * 0.85, px, py, np, &corner);
     if (below) {
         double lw = cv->width - ax[0].x - f;
-        rwy_axes keep[3];
-        memcpy(keep, ax, sizeof keep);
         pt.bottom = rwy_legend_below_height(cr, le, 4, lw, f * 0.85) + f * 0.5;
         rwy_panels_fit(cr, cv->width, cv->height, 3, 1, &pt, ax);
-        for (int p = 0; p < 3; p++) {
-            ax[p].x0 = keep[p].x0;
-            ax[p].x1 = keep[p].x1;
-            ax[p].y0 = keep[p].y0;
-            ax[p].y1 = keep[p].y1;
-        }
         rwy_legend_below(cr, ax[0].x, cv->height - pt.bottom, lw, le, 4, f * 0.85);
     }
     for (int p = 0; p < 3; p++) {
         int d = panels[p].demo;
         rwy_axes *a = &ax[p];
+        a->x0 = 0;
+        a->x1 = xmax + 1;
+        a->y0 = 0;
+        a->y1 = ytop[p];
         for (size_t i = 0; i < n; i++) {
             double x[2] = { gx[i], gx[i] }, y[2] = { g[i].v[d], g[i].v[d + 1] };
             if (!isfinite(y[0]) || !isfinite(y[1]))

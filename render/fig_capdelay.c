@@ -24,29 +24,6 @@ static rwy_style curve_style(rwy_mode m, size_t k)
                         .marker_size = 3.2 };
 }
 
-/* Whether two curves' cells hold the same means (voice and datalink at
- * P_A = 1, by the model). */
-static bool same_curve(const rwy_cells *c, double pa)
-{
-    size_t nv = 0, nd = 0;
-    const rwy_cell *v[RWY_FIG_MAX_BINS], *d[RWY_FIG_MAX_BINS];
-    for (size_t i = 0; i < c->n; i++)
-        if (c->v[i].pa == pa) {
-            if (c->v[i].mode == RWY_MODE_VOICE && nv < RWY_FIG_MAX_BINS)
-                v[nv++] = &c->v[i];
-            else if (c->v[i].mode == RWY_MODE_DATALINK && nd < RWY_FIG_MAX_BINS)
-                d[nd++] = &c->v[i];
-        }
-    if (nv == 0 || nv != nd)
-        return false;
-    for (size_t i = 0; i < nv; i++)
-        if (v[i]->thr.mean != d[i]->thr.mean || v[i]->thr.n != d[i]->thr.n ||
-            !(v[i]->hold.mean == d[i]->hold.mean ||
-              (isnan(v[i]->hold.mean) && isnan(d[i]->hold.mean))))
-            return false;
-    return true;
-}
-
 /* Draws the intervals: vertical (lo..hi at x) or horizontal. */
 static void error_bars(cairo_t *cr, const rwy_axes *a, const double *x, const double *y,
                        const double *ex, const double *ey, size_t n, rwy_rgb col)
@@ -137,7 +114,8 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
         for (int m = 0; m < 2; m++) {
             if (!have[m])
                 continue;
-            bool same = m == 1 && same_curve(&c, o->pa[k]);
+            bool same = m == 1 && rwy_cells_modes_alike(&c, o->pa[k], RWY_METRIC_THROUGHPUT) &&
+                        rwy_cells_modes_alike(&c, o->pa[k], RWY_METRIC_HOLDING);
             snprintf(labels[nkey], sizeof labels[nkey], "%s, P<sub>A</sub> = %g%s",
                      m == 0 ? "Voice" : "Datalink", o->pa[k],
                      same ? " (the same as voice)" : "");
@@ -186,7 +164,8 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
-    rwy_placer pl = { .n = 0 };
+    /* the points of each panel, for its annotation to keep clear of */
+    rwy_placer pl = { .n = 0 }, left = { .n = 0 };
     for (size_t k = 0; k < o->n_pa; k++)
         for (int m = 0; m < 2; m++) {
             size_t n = 0;
@@ -216,10 +195,14 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
             rwy_plot_line(cr, a, x, y, n, &st);
             error_bars(cr, b, y, h, ex, eh, n, st.color);
             rwy_plot_line(cr, b, y, h, n, &st);
-            for (size_t i = 0; i < n; i++)
+            for (size_t i = 0; i < n; i++) {
                 if (isfinite(y[i]) && isfinite(h[i]))
                     rwy_placer_block(&pl, rwy_px(b, y[i]) - 3, rwy_py(b, h[i]) - 3,
                                      rwy_px(b, y[i]) + 3, rwy_py(b, h[i]) + 3);
+                if (isfinite(x[i]) && isfinite(y[i]))
+                    rwy_placer_block(&left, rwy_px(a, x[i]) - 3, rwy_py(a, y[i]) - 3,
+                                     rwy_px(a, x[i]) + 3, rwy_py(a, y[i]) + 3);
+            }
         }
     rwy_axis_opts ao = { .xlabel = lp.xlabel, .ylabel = lp.ylabel, .title = ttl[0],
                          .title_size = lp.title_size, .font = f, .grid = true };
@@ -233,9 +216,8 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     rwy_place_text(cr, &pl, RWY_TEXT_ANNOTATION, bl, f * 0.8, rwy_px(b, cap) - f * 0.3,
                    b->y + f * 1.2, 2, b);
-    rwy_placer pa_ = { .n = 0 };
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
-    rwy_place_text(cr, &pa_, RWY_TEXT_ANNOTATION, bl, f * 0.8, a->x + a->w - f * 4,
+    rwy_place_text(cr, &left, RWY_TEXT_ANNOTATION, bl, f * 0.8, a->x + a->w * 0.25,
                    rwy_py(a, cap) - f * 0.2, 2, a);
 out:
     free(x);

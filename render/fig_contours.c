@@ -8,6 +8,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
 
 #include "../src/grow.h"
 #include "../src/tables.h"
@@ -100,6 +104,12 @@ static int map_draw(rwy_canvas *cv, const rwy_fig_opts *o, const map_page *pg, c
     double lv[64];
     size_t nl = pg->centred ? centred_levels(o, pg->hi, lv, 64)
                             : rwy_fig_levels(o, pg->lo, pg->hi, lv, 64);
+    /* a centred scale is clipped at its ends: what lies below it takes its
+     * lowest band (above, the highest, as on any scale) */
+    double fill_lv[64];
+    memcpy(fill_lv, lv, nl * sizeof *lv);
+    if (pg->centred)
+        fill_lv[0] = -DBL_MAX;
     cairo_t *cr = cv->cr;
     double f = o->font;
     rwy_axes *ax = calloc(np, sizeof *ax);
@@ -113,7 +123,7 @@ static int map_draw(rwy_canvas *cv, const rwy_fig_opts *o, const map_page *pg, c
     double limit = o->ci_mask * (lv[nl - 1] - lv[0]);
     char key[256];
     if (o->ci_mask > 0) {
-        rwy_hatch_key_text(o, limit, pg->unit, key, sizeof key);
+        rwy_hatch_key_text(o->ci_mask, limit, pg->unit, key, sizeof key);
         pt.bottom = rwy_hatch_key_height(cr, key, cv->width - 2 * f, f * 0.85) + f * 0.8;
     }
     rwy_panels_fit(cr, cv->width, cv->height, (int)rows, (int)cols, &pt, ax);
@@ -122,8 +132,8 @@ static int map_draw(rwy_canvas *cv, const rwy_fig_opts *o, const map_page *pg, c
                       cv->width - ax[0].x - f, f * 0.85);
     rwy_style line = { .color = { 0.1, 0.1, 0.1 }, .alpha = 0.55, .width = 0.5 };
     int rc = 0;
-    for (size_t r = 0; r < rows; r++)
-        for (size_t m = 0; m < cols; m++) {
+    for (size_t r = 0; r < rows && rc == 0; r++)
+        for (size_t m = 0; m < cols && rc == 0; m++) {
             rwy_axes *a = &ax[r * cols + m];
             a->x0 = pg->xr[0];
             a->x1 = pg->xr[1];
@@ -131,27 +141,13 @@ static int map_draw(rwy_canvas *cv, const rwy_fig_opts *o, const map_page *pg, c
             a->y1 = pg->yr[1];
             const rwy_grid *q = &pg->g[r * cols + m];
             if (q->cells > 0) {
-                /* a centred scale is clipped at its ends: what lies below it
-                 * takes its lowest band (above, the highest, as always) */
-                if (pg->centred) {
-                    cairo_save(cr);
-                    cairo_rectangle(cr, a->x, a->y, a->w, a->h);
-                    cairo_clip(cr);
-                    cairo_new_path(cr);
-                    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-                    rwy_contour_region_path(cr, a, &q->f, -DBL_MAX);
-                    rwy_set_color(cr, rwy_level_color(pg->cmap, 0, nl), 1);
-                    cairo_fill(cr);
-                    cairo_restore(cr);
-                }
-                rwy_contour_fill(cr, a, &q->f, lv, nl, pg->cmap);
+                rwy_contour_fill(cr, a, &q->f, fill_lv, nl, pg->cmap);
                 if (rwy_contour_draw_lines(cr, a, &q->f, lv, nl, &line, true, pg->cmap,
-                                           f * 0.78, NULL) != 0) {
+                                           f * 0.78, NULL) != 0 ||
+                    (o->ci_mask > 0 && rwy_grid_hatch(cr, a, q, limit) != 0)) {
                     rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
                     break;
                 }
-                if (o->ci_mask > 0)
-                    rwy_grid_hatch(cr, a, q, limit);
             } else {
                 rwy_text(cr, RWY_TEXT_ANNOTATION, "no data", f, a->x + a->w / 2, a->y + a->h / 2,
                          0.5, 0.5, 0);
@@ -332,12 +328,6 @@ out:
     return rc;
 }
 
-static int abs_cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
 /* a - b node by node into a (NaN where either is), the half-widths as of
  * independent means (common random numbers make the true one smaller). */
 static void grid_subtract(rwy_grid *a, const rwy_grid *b)
@@ -365,6 +355,10 @@ int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     rwy_mode modes[2];
     size_t nm = data_modes(&cells, modes);
     bool vs_voice = o->against == RWY_DELTA_VOICE;
+    rwy_grid base[2];
+    memset(base, 0, sizeof base);
+    size_t with_data = 0, nabs = 0, cap_abs = 0;
+    double *mag = NULL;   /* |difference| at every node, for the scale */
     if (vs_voice && nm < 2) {
         rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: --against voice needs both modes; the "
                       "data hold %s only", o->input, nm ? rwy_mode_name(modes[0]) : "neither");
@@ -387,21 +381,25 @@ int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     if ((rc = page_alloc(&pg, rows, cols, &titles, err, errlen)) != 0)
         goto out;
     map_axes(o, &cells, tsep, &pg);
-    size_t with_data = 0, nabs = 0, cap_abs = 0;
-    double *mag = NULL;   /* |difference| at every node, for the scale */
+    /* against P_A = 1 a column's baseline is one grid; against voice a
+     * row's */
+    for (size_t m = 0; !vs_voice && m < cols; m++)
+        if ((rc = panel_grid(o, &cells, modes[m], 1.0, &base[m], err, errlen)) != 0)
+            goto out;
     for (size_t r = 0; r < rows; r++)
         for (size_t m = 0; m < cols; m++) {
-            rwy_grid *q = &pg.g[r * cols + m], base;
+            rwy_grid *q = &pg.g[r * cols + m], *b = &base[m];
             rwy_mode mode = vs_voice ? RWY_MODE_DATALINK : modes[m];
             if ((rc = panel_grid(o, &cells, mode, o->pa[r], q, err, errlen)) != 0)
                 goto out;
-            if ((rc = panel_grid(o, &cells, vs_voice ? RWY_MODE_VOICE : mode,
-                                 vs_voice ? o->pa[r] : 1.0, &base, err, errlen)) != 0)
-                goto out;
-            bool no_base = base.cells == 0;
+            if (vs_voice) {
+                rwy_grid_free(b);
+                if ((rc = panel_grid(o, &cells, RWY_MODE_VOICE, o->pa[r], b, err, errlen)) != 0)
+                    goto out;
+            }
+            bool no_base = b->cells == 0;
             if (q->cells > 0)
-                grid_subtract(q, &base);
-            rwy_grid_free(&base);
+                grid_subtract(q, b);
             bool zero = q->cells > 0;
             if (q->cells > 0 && RWY_GROW(mag, nabs + q->f.nx * q->f.ny, cap_abs) != 0) {
                 rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
@@ -436,8 +434,8 @@ int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
      * extreme bands */
     double most = 0;
     if (nabs > 0) {
-        qsort(mag, nabs, sizeof *mag, abs_cmp);
-        most = mag[(size_t)floor(0.98 * (double)(nabs - 1))];
+        gsl_sort(mag, 1, nabs);
+        most = gsl_stats_quantile_from_sorted_data(mag, 1, nabs, 0.98);
     }
     if (!(most > 0))
         most = o->metric == RWY_METRIC_IMMEDIATE ? 0.01 : 1;
@@ -446,6 +444,8 @@ int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     pg.centred = true;
     rc = map_draw(cv, o, &pg, err, errlen);
 out:
+    rwy_grid_free(&base[0]);
+    rwy_grid_free(&base[1]);
     free(mag);
     page_free(&pg, titles);
     rwy_cells_free(&cells);

@@ -16,29 +16,6 @@ static rwy_rgb band_color(size_t k, size_t nb)
     return rwy_viridis(nb > 1 ? 0.92 * (double)k / (double)(nb - 1) : 0.5);
 }
 
-/* Whether voice and datalink cells at pa hold the same means of m.  The
- * cells are ordered by mode, P_A, beta_SI, beta_DW: the two modes' cells
- * at pa pair up in order. */
-static bool modes_alike(const rwy_cells *c, double pa, rwy_metric m)
-{
-    size_t v = 0, d = 0, pairs = 0;
-    for (;;) {
-        while (v < c->n && !(c->v[v].mode == RWY_MODE_VOICE && c->v[v].pa == pa))
-            v++;
-        while (d < c->n && !(c->v[d].mode == RWY_MODE_DATALINK && c->v[d].pa == pa))
-            d++;
-        if (v == c->n || d == c->n)
-            return v == c->n && d == c->n && pairs > 0;
-        const rwy_cell *x = &c->v[v++], *y = &c->v[d++];
-        uint64_t a, b;
-        double p = rwy_cell_value(x, m, &a), q = rwy_cell_value(y, m, &b);
-        if (x->si_lo != y->si_lo || x->dw_lo != y->dw_lo || a != b ||
-            !(p == q || (isnan(p) && isnan(q))))
-            return false;
-        pairs++;
-    }
-}
-
 /* Band k's points of one panel into x, y and its 95% interval lo, hi,
  * with a NaN break at each empty bin between two: their count. */
 static size_t band_points(const rwy_cells *c, const rwy_fig_opts *o, rwy_mode m, double pa,
@@ -105,7 +82,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
             /* at P_A = 1 no message time enters the timing: say so */
             snprintf(titles[r * 2 + (size_t)m], sizeof titles[0], "%s, P<sub>A</sub> = %g%s",
                      mode_titles[m], o->pa[r],
-                     m == 1 && modes_alike(&c, o->pa[r], o->metric) ? " (the same as voice)"
+                     m == 1 && rwy_cells_modes_alike(&c, o->pa[r], o->metric) ? " (the same as voice)"
                                                                    : "");
             tp[r * 2 + (size_t)m] = titles[r * 2 + (size_t)m];
         }
@@ -150,15 +127,10 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
                     }
             }
     }
-    size_t covered = 0;
+    /* no corner free of data: outside, below the panels */
     int corner = 0;
-    bool below = !rwy_legend_fits(cr, &ax[0], all, nb, f * 0.85);
-    if (!below) {
-        rwy_axes a0 = { ax[0].x, ax[0].y, ax[0].w, ax[0].h, 0, top, 0, y1 };
-        corner = rwy_legend_corner(cr, &a0, all, nb, f * 0.85, seen_x, seen_y, nseen, &covered);
-        /* no corner free of data: outside, below the panels */
-        below = covered > 0;
-    }
+    rwy_axes a0 = { ax[0].x, ax[0].y, ax[0].w, ax[0].h, 0, top, 0, y1 };
+    bool below = !rwy_legend_inside(cr, &a0, all, nb, f * 0.85, seen_x, seen_y, nseen, &corner);
     double legend_w = cv->width - ax[0].x - f;
     if (below) {
         pt.bottom = rwy_legend_below_height(cr, all, nb, legend_w, f * 0.85) + f * 0.5;

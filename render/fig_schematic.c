@@ -165,26 +165,7 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
     }
     rwy_params p = o->p;
     p.horizon = INFINITY;   /* the state at `at`, not a cut-off hour */
-    rwy_engine *e = rwy_engine_new(&p, o->engine, o->seed, 0, err, errlen);
-    if (!e)
-        return RWY_EINPUT;
-    int rc = rwy_engine_advance(e, o->at);
-    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
-    tr->v = malloc((nsi + ndw + 1) * sizeof *tr->v);
-    if (rc == RWY_OK && !tr->v)
-        rc = RWY_ENOMEM;
-    if (rc != RWY_OK) {
-        snprintf(err, errlen, "%s", rwy_strerror(rc));
-        rwy_engine_free(e);
-        return rc;
-    }
-    tr->n = 0;
-    for (size_t i = 0; i < nsi; i++)
-        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_SI, i);
-    for (size_t i = 0; i < ndw; i++)
-        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_DW, i);
-    rwy_engine_free(e);
-    return 0;
+    return rwy_fig_run(&p, o->engine, o->seed, o->at, tr, err, errlen);
 }
 
 /* How many aircraft are in each phase at s->t, as the scene draws them. */

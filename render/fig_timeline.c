@@ -16,25 +16,7 @@ static int timeline_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err, si
 {
     if (o->trace)
         return rwy_trace_read(o->trace, tr, err, errlen);
-    rwy_engine *e = rwy_engine_new(&o->p, o->engine, o->seed, 0, err, errlen);
-    if (!e)
-        return RWY_EINPUT;
-    int rc = rwy_engine_advance(e, o->p.horizon);
-    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
-    tr->v = malloc((nsi + ndw + 1) * sizeof *tr->v);
-    if (rc == RWY_OK && !tr->v)
-        rc = RWY_ENOMEM;
-    if (rc != RWY_OK) {
-        rwy_engine_free(e);
-        return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
-    }
-    tr->n = 0;
-    for (size_t i = 0; i < nsi; i++)
-        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_SI, i);
-    for (size_t i = 0; i < ndw; i++)
-        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_DW, i);
-    rwy_engine_free(e);
-    return 0;
+    return rwy_fig_run(&o->p, o->engine, o->seed, o->p.horizon, tr, err, errlen);
 }
 
 /* The run's horizon: --horizon for a run; for a trace, what its statuses

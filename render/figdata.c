@@ -54,6 +54,53 @@ double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n)
     return s->mean;
 }
 
+/* The cells are ordered by mode, P_A, beta_SI, beta_DW: the two modes' cells
+ * at pa pair up in order. */
+bool rwy_cells_modes_alike(const rwy_cells *c, double pa, rwy_metric m)
+{
+    size_t v = 0, d = 0, pairs = 0;
+    for (;;) {
+        while (v < c->n && !(c->v[v].mode == RWY_MODE_VOICE && c->v[v].pa == pa))
+            v++;
+        while (d < c->n && !(c->v[d].mode == RWY_MODE_DATALINK && c->v[d].pa == pa))
+            d++;
+        if (v == c->n || d == c->n)
+            return v == c->n && d == c->n && pairs > 0;
+        const rwy_cell *x = &c->v[v++], *y = &c->v[d++];
+        uint64_t a, b;
+        double p = rwy_cell_value(x, m, &a), q = rwy_cell_value(y, m, &b);
+        if (x->si_lo != y->si_lo || x->dw_lo != y->dw_lo || a != b ||
+            !(p == q || (isnan(p) && isnan(q))))
+            return false;
+        pairs++;
+    }
+}
+
+int rwy_fig_run(const rwy_params *p, rwy_engine_kind engine, uint64_t seed, double until,
+                rwy_trace *tr, char *err, size_t errlen)
+{
+    *tr = (rwy_trace){ 0 };
+    rwy_engine *e = rwy_engine_new(p, engine, seed, 0, err, errlen);
+    if (!e)
+        return RWY_EINPUT;
+    int rc = rwy_engine_advance(e, until);
+    size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
+    tr->v = malloc((nsi + ndw + 1) * sizeof *tr->v);
+    if (rc == RWY_OK && !tr->v)
+        rc = RWY_ENOMEM;
+    if (rc != RWY_OK) {
+        rwy_engine_free(e);
+        rwy_trace_free(tr);
+        return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
+    }
+    for (size_t i = 0; i < nsi; i++)
+        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_SI, i);
+    for (size_t i = 0; i < ndw; i++)
+        tr->v[tr->n++] = *rwy_engine_aircraft(e, RWY_DW, i);
+    rwy_engine_free(e);
+    return 0;
+}
+
 int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
                   bool *ideal, char *err, size_t errlen)
 {
@@ -255,6 +302,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
             }
             /* weighted sums of a plane's normal equations about the node */
             double s0 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0, vs = 0, vx = 0, vy = 0;
+            double zmin = INFINITY, zmax = -INFINITY;
             for (long b = (long)j - ry; b <= (long)j + ry; b++)
                 for (long a = (long)i - rx; a <= (long)i + rx; a++) {
                     if (a < 0 || b < 0 || (size_t)a >= nx || (size_t)b >= ny)
@@ -274,9 +322,16 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                     vs += w * zq;
                     vx += w * dx * zq;
                     vy += w * dy * zq;
+                    zmin = fmin(zmin, zq);
+                    zmax = fmax(zmax, zq);
                 }
             bool keep = cnt[k] > 0 || s0 >= 0.5;
-            g->z[k] = keep ? local_linear(s0, sx, sy, sxx, sxy, syy, vs, vx, vy, wdw, wsi) : NAN;
+            /* a plane through steep, sparse cells (at saturation) can
+             * overshoot them: no value beyond those it is made of (a
+             * holding time below 0, say) */
+            g->z[k] = keep ? fmin(zmax, fmax(zmin, local_linear(s0, sx, sy, sxx, sxy, syy, vs,
+                                                                 vx, vy, wdw, wsi)))
+                           : NAN;
             g->cells += keep;
         }
     free(pos);
@@ -295,11 +350,13 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
     x2[0] = x0;
-    x2[px - 1] = x0 + (double)nx * wdw;
+    /* to the cells' far edge, which a last narrower bin (to 1/T_sep) may
+     * put beyond the whole bins' */
+    x2[px - 1] = fmax(x0 + (double)nx * wdw, dw_max);
     for (size_t i = 0; i < nx; i++)
         x2[i + 1] = g->x[i];
     y2[0] = y0;
-    y2[py - 1] = y0 + (double)ny * wsi;
+    y2[py - 1] = fmax(y0 + (double)ny * wsi, si_max);
     for (size_t j = 0; j < ny; j++)
         y2[j + 1] = g->y[j];
     double zlo = INFINITY, zhi = -INFINITY;
@@ -405,32 +462,29 @@ int rwy_grid_transpose(rwy_grid *g, char *err, size_t errlen)
     return 0;
 }
 
-size_t rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit)
+int rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit)
 {
-    size_t nb = g->bx * g->by, hatched = 0;
+    size_t nb = g->bx * g->by;
     if (!g->ci || nb == 0)
         return 0;
     bool *mask = calloc(nb, sizeof *mask);
     if (!mask)
-        return 0;   /* a figure without its hatching, not a failure */
+        return RWY_ENOMEM;
+    bool any = false;
     for (size_t k = 0; k < nb; k++)
-        if (!isnan(g->ci[k]) && g->ci[k] > limit) {
-            mask[k] = true;
-            hatched++;
-        }
-    if (hatched)
+        any |= mask[k] = !isnan(g->ci[k]) && g->ci[k] > limit;
+    if (any)
         rwy_hatch_cells(cr, a, mask, g->bx, g->by, g->bx0, g->by0, g->bw, g->bh);
     free(mask);
-    return hatched;
+    return 0;
 }
 
-void rwy_hatch_key_text(const rwy_fig_opts *o, double limit, const char *unit, char *buf,
-                        size_t n)
+void rwy_hatch_key_text(double share, double limit, const char *unit, char *buf, size_t n)
 {
     char v[32];
     snprintf(v, sizeof v, "%.3g", limit);
     snprintf(buf, n, "Hatched: bins whose mean's 95%% confidence half-width exceeds %g%% of "
-             "the colour scale (%s%s%s), or that hold one sample", o->ci_mask * 100, v,
+             "the colour scale (%s%s%s), or that hold one sample", share * 100, v,
              unit[0] ? " " : "", unit);
 }
 

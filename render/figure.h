@@ -19,6 +19,7 @@
 #include "../src/analyze.h"
 #include "../src/atc/geo.h"
 #include "../src/engine.h"
+#include "../src/trace.h"
 #include "../src/error.h"
 #include "canvas.h"
 #include "contour.h"
@@ -125,6 +126,16 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n)
 int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
                   bool *ideal, char *err, size_t errlen);
 
+/* The aircraft of a run of the model with p to time `until` (as far as
+ * the engine has advanced them), straight-in then downwind, into tr.
+ * 0, or RWY_EINPUT (parameters refused) or another code with err. */
+int rwy_fig_run(const rwy_params *p, rwy_engine_kind engine, uint64_t seed, double until,
+                rwy_trace *tr, char *err, size_t errlen);
+
+/* Whether the voice and datalink cells at pa are the same in metric m,
+ * cell by cell (as the model makes them at P_A = 1). */
+bool rwy_cells_modes_alike(const rwy_cells *c, double pa, rwy_metric m);
+
 /* A field over (beta_DW, beta_SI) bin centres of one mode and P_A: the
  * metric's cell means, kernel-smoothed by `smooth` [1/h] (weights n times a
  * Gaussian), NaN where no data lie within about that width (0: where the
@@ -156,13 +167,12 @@ typedef struct rwy_grid {
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
                  double smooth, rwy_grid *g, char *err, size_t errlen);
 void rwy_grid_free(rwy_grid *g);
-/* Hatches g's bins whose half-width exceeds limit (rwy_hatch_cells), and
- * says how many there are. */
-size_t rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit);
-/* The hatching's key below the panels: the text, and the height it takes
- * across w [pt]. */
-void rwy_hatch_key_text(const rwy_fig_opts *o, double limit, const char *unit, char *buf,
-                        size_t n);
+/* Hatches g's bins whose half-width exceeds limit (rwy_hatch_cells):
+ * 0 or RWY_ENOMEM. */
+int rwy_grid_hatch(cairo_t *cr, const rwy_axes *a, const rwy_grid *g, double limit);
+/* The hatching's key below the panels: the text (for --ci-mask share,
+ * limit in unit), and the height it takes across w [pt]. */
+void rwy_hatch_key_text(double share, double limit, const char *unit, char *buf, size_t n);
 double rwy_hatch_key_height(cairo_t *cr, const char *text, double w, double font);
 void rwy_hatch_key(cairo_t *cr, const char *text, double x, double y, double w, double font);
 /* Swaps the grid's axes (its x becomes y): 0, or RWY_ENOMEM with err. */

@@ -672,3 +672,13 @@ int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
         *covered = fewest;
     return best;
 }
+
+bool rwy_legend_inside(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e, size_t ne,
+                       double font, const double *x, const double *y, size_t n, int *corner)
+{
+    size_t covered = 0;
+    if (!rwy_legend_fits(cr, a, e, ne, font))
+        return false;
+    *corner = rwy_legend_corner(cr, a, e, ne, font, x, y, n, &covered);
+    return covered == 0;
+}

@@ -90,6 +90,11 @@ void rwy_legend(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
 int rwy_legend_corner(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e,
                       size_t ne, double font, const double *x, const double *y, size_t n,
                       size_t *covered);
+/* Whether the legend goes inside the axes: it fits there (rwy_legend_fits)
+ * and a corner covers none of the n points; that corner in *corner.  Else
+ * it goes outside (rwy_legend_below). */
+bool rwy_legend_inside(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e, size_t ne,
+                       double font, const double *x, const double *y, size_t n, int *corner);
 /* The frame's width and height [pt]. */
 void rwy_legend_size(cairo_t *cr, const rwy_legend_entry *e, size_t n, double font,
                      double *bw, double *bh);

@@ -107,6 +107,17 @@ expect_bad "\-\-instants: -5 is out of range" atc-tracks --input "$tmp/ap.csv" -
 expect_bad "\-\-tracks $tmp/missing.csv: No such file or directory" atc-entry --input "$tmp/af.csv" --tracks "$tmp/missing.csv"
 expect_bad "\-\-input $tmp/s.csv:[0-9]*: not a track CSV" atc-tracks --input "$tmp/s.csv"
 expect_bad "s.csv:[0-9]*: no column 'group'; give the CSV of atc eval" atc-groups --input "$tmp/s.csv"
+# smoothing never makes a value its cells do not have (a holding time
+# below 0), and a level at a panel's extreme (immediate turns 1.0, a
+# plateau) gets no line
+"$RWYCAP" render contours --metric holding --input "$tmp/s.csv" -o "$tmp/ho.png" --layout "$tmp/ho.json" &&
+"$RWYCAP" render contours --metric immediate --input "$tmp/s.csv" -o "$tmp/im.png" --layout "$tmp/im.json" ||
+    fail "contours of holding and immediate turns"
+check "holding contours: the colour bar starts at 0" sh -c \
+    "jq -e '[.items[] | select(.kind == \"colorbar\") | .text | gsub(\"−\"; \"-\") | tonumber?] | min == 0' '$tmp/ho.json' > /dev/null"
+check "immediate contours: no line at the plateau level 1.0" sh -c \
+    "jq -e '[.items[] | select(.kind == \"contour-label\" and .text == \"1.0\")] | length == 0' '$tmp/im.json' > /dev/null"
+
 # beyond the paper: delta, capacity-delay, timeline, theory maps, --ci-mask
 for fig in delta capacity-delay timeline; do
     case $fig in timeline) in="--trace $tmp/tr.csv" ;; *) in="--input $tmp/s.csv" ;; esac
