@@ -81,7 +81,8 @@ ui_librwyui_a_SOURCES = \
 	ui/cmd/render.c ui/cmd/tui.c \
 	ui/cmd/atc.c ui/cmd/atc.h \
 	ui/cmd/atc_demo.c ui/cmd/atc_train.c ui/cmd/atc_eval.c ui/cmd/atc_sweep.c \
-	ui/tui/tui.h ui/tui/loop.c ui/tui/keys.c ui/tui/knobs.c ui/tui/draw.c
+	ui/tui/tui.h ui/tui/loop.c ui/tui/keys.c ui/tui/knobs.c ui/tui/draw.c \
+	ui/tui/estimate.c
 if HAVE_MPI
 ui_librwyui_a_CFLAGS += $(MPI_CFLAGS)
 endif
@@ -177,7 +178,7 @@ tests_bench_SOURCES = tests/bench.c
 tests_bench_LDADD = $(MODEL_LIBS)
 CLEANFILES = tests/bench
 
-bench: tests/bench$(EXEEXT)
+bench: tests/bench$(EXEEXT) rwycap$(EXEEXT)
 	./tests/bench$(EXEEXT)
 
 # Every figure of the paper into figures/ (see render/figures.sh).

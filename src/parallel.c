@@ -150,7 +150,7 @@ static int par_start(const rwy_par_spec *s, rwy_par **out, char *err, size_t err
     unsigned threads = s->threads;
     if (threads > s->n)
         threads = (unsigned)s->n;
-    if (threads < 2)
+    if (threads < 2 && !(threads == 1 && s->background))
         threads = 0;
     p->window = threads == 0 ? 1 : s->window ? s->window : 4 * (size_t)threads + 8;
     const size_t a = alignof(max_align_t);

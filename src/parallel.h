@@ -34,6 +34,7 @@
 #define RWY_PARALLEL_H
 
 #include <signal.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -60,6 +61,9 @@ typedef struct rwy_par_spec {
     /* Optional: frees what a result computed but never delivered owns. */
     void (*discard)(void *ctx, void *result);
     volatile sig_atomic_t *stop;  /* optional: once set, no new unit starts */
+    bool background;              /* rwy_par_start with threads 1: one worker
+                                     all the same, so that polls never
+                                     compute (a live view's frames) */
 } rwy_par_spec;
 
 /* Receives the results in unit order on the calling thread (also the

@@ -68,6 +68,66 @@ int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
     return rwy_par_map(&s, keep_rep, &j, err, errlen);
 }
 
+struct rwy_rep_stream {
+    rwy_params p;
+    job j;
+    rwy_par *par;
+};
+
+rwy_rep_stream *rwy_rep_stream_start(const rwy_params *p, rwy_engine_kind kind,
+                                     uint64_t seed, uint64_t first, uint64_t max_reps,
+                                     unsigned threads, char *err, size_t errlen)
+{
+    if (!isfinite(p->horizon)) {
+        rwy_fail(err, errlen, RWY_EINVAL, "horizon: replications need a finite horizon");
+        return NULL;
+    }
+    if (rwy_params_check(p, err, errlen, NULL) != 0)
+        return NULL;
+    rwy_rep_stream *s = calloc(1, sizeof *s);
+    if (!s) {
+        rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+        return NULL;
+    }
+    s->p = *p;
+    s->j = (job){ .p = &s->p, .kind = kind, .seed = seed, .first = first };
+    rwy_par_spec spec = { .n = max_reps, .threads = threads ? threads : 1,
+                          .result_size = sizeof(rwy_metrics), .ctx = &s->j,
+                          .run = run_rep, .state_new = engine_new,
+                          .state_free = engine_free, .background = true };
+    if (!(s->par = rwy_par_start(&spec, err, errlen))) {
+        free(s);
+        return NULL;
+    }
+    return s;
+}
+
+int rwy_rep_stream_take(rwy_rep_stream *s, rwy_metrics *out, size_t max, size_t *got,
+                        char *err, size_t errlen)
+{
+    *got = 0;
+    while (*got < max) {
+        uint64_t unit;
+        void *result;
+        int rc = rwy_par_poll(s->par, 0, &unit, &result, err, errlen);
+        if (rc == RWY_PAR_WAIT)
+            return 0;
+        if (rc != RWY_PAR_READY)
+            return rc;
+        out[(*got)++] = *(const rwy_metrics *)result;
+    }
+    return 0;
+}
+
+void rwy_rep_stream_stop(rwy_rep_stream *s)
+{
+    if (!s)
+        return;
+    rwy_par_cancel(s->par);
+    rwy_par_finish(s->par);
+    free(s);
+}
+
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
 {
     *b = (rwy_batch){ .reps = reps };

@@ -34,6 +34,25 @@ int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
  * a t quantile. */
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b);
 
+/* Replications without waiting for them: first, first + 1, ... up to
+ * first + max_reps - 1, run on `threads` background workers (at least one,
+ * parallel.h's background), their metrics taken as they finish, in
+ * replication order, so that the first n taken are those rwy_replicate()
+ * gives for n.  p is copied.  NULL with err (as rwy_replicate()'s) when it
+ * cannot start. */
+typedef struct rwy_rep_stream rwy_rep_stream;
+rwy_rep_stream *rwy_rep_stream_start(const rwy_params *p, rwy_engine_kind kind,
+                                     uint64_t seed, uint64_t first, uint64_t max_reps,
+                                     unsigned threads, char *err, size_t errlen);
+/* Takes up to max finished replications into out without waiting; *got
+ * says how many.  0 while more may come, RWY_PAR_DONE (parallel.h) when
+ * all max_reps were taken, or a failing replication's code with err. */
+int rwy_rep_stream_take(rwy_rep_stream *s, rwy_metrics *out, size_t max, size_t *got,
+                        char *err, size_t errlen);
+/* Stops the workers (a running replication finishes first) and frees s
+ * (NULL is allowed). */
+void rwy_rep_stream_stop(rwy_rep_stream *s);
+
 /* Online processors (at least 1). */
 unsigned rwy_online_cpus(void);
 

@@ -15,6 +15,12 @@
  *    40 synthetic flights against a trained model; one training epoch;
  *    one augmented scenario of the case study (atc sweep) at 8 + 8,
  *    16 + 16 and 24 + 24 aircraft in an hour, P_A 1: ms a flight.
+ * 5. The live view's frames (rwycap tui headless, 120x40, 2000 frames of
+ *    30 simulated seconds each, busy traffic): ms a frame with the
+ *    estimate's background replications running as they come
+ *    (--estimate-per-frame 0, as on a terminal) and without them
+ *    (--no-estimate), the median of 5 runs each; the estimate must not
+ *    slow the frames (the issue's bound: within 10%).
  */
 #include <math.h>
 #include <stdio.h>
@@ -249,6 +255,44 @@ static int bench_atc(void)
     return 0;
 }
 
+/* Seconds of one command's run. */
+static double run_seconds(const char *cmd)
+{
+    double t0 = now_s();
+    if (system(cmd) != 0)
+        return NAN;
+    return now_s() - t0;
+}
+
+static int dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static void bench_tui(void)
+{
+    enum { FRAMES = 2000, RUNS = 5 };
+    printf("\nthe live view, headless 120x40, %d frames of 30 simulated s (busy traffic)\n",
+           FRAMES);
+    const char *modes[2] = { "", " --no-estimate" };
+    double med[2];
+    for (int m = 0; m < 2; m++) {
+        double t[RUNS];
+        char cmd[256];
+        snprintf(cmd, sizeof cmd, "LC_ALL=C ./rwycap tui --size 120x40 --frames %d --speed 600 "
+                 "--lambda-dw 30 --estimate-per-frame 0%s", FRAMES, modes[m]);
+        for (int r = 0; r < RUNS; r++)
+            t[r] = run_seconds(cmd);
+        qsort(t, RUNS, sizeof t[0], dcmp);
+        med[m] = t[RUNS / 2];
+        printf("  %-24s %7.3f ms a frame (median of %d: %.2f s)\n",
+               m ? "without the estimate" : "with the estimate", 1e3 * med[m] / FRAMES, RUNS,
+               med[m]);
+    }
+    printf("  with / without: %.3f (bound 1.10)\n", med[0] / med[1]);
+}
+
 int main(void)
 {
     rwy_lib_init();
@@ -283,5 +327,7 @@ int main(void)
             fflush(stdout);
         }
     bench_sweeps();
-    return bench_atc() == 0 ? 0 : 1;
+    int rc = bench_atc() == 0 ? 0 : 1;
+    bench_tui();
+    return rc;
 }

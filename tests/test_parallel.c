@@ -8,6 +8,7 @@
  * out every unit in order, and cancelling it ends early with every result
  * freed (the sanitizer build checks the leaks). */
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdatomic.h>
 #include <stdio.h>
@@ -17,6 +18,7 @@
 #include <time.h>
 
 #include "../src/parallel.h"
+#include "../src/replicate.h"
 #include "../src/rng.h"
 #include "testlib.h"
 
@@ -370,9 +372,59 @@ static void test_poll(void)
     }
 }
 
+/* The live view's estimate: replications taken from a background stream
+ * as they finish are those rwy_replicate() gives, in order; the caller
+ * never computes one (a background worker even with threads 1); stopping
+ * mid-way returns. */
+#define REPS 40
+static void test_rep_stream(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.lambda_dw = 30;
+    rwy_metrics want[REPS], got[REPS];
+    char err[256];
+    CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 9, 0, REPS, 1, want, err, sizeof err) == 0,
+          "replicate: %s", err);
+    rwy_rep_stream *s = rwy_rep_stream_start(&p, RWY_ENGINE_EVENT, 9, 0, REPS, 1, err,
+                                             sizeof err);
+    CHECK(s != NULL, "stream: %s", err);
+    size_t n = 0;
+    int rc = 0, polls = 0;
+    double t0 = mono();
+    while (s && n < REPS && rc == 0 && mono() - t0 < 60) {
+        size_t k;
+        double a = mono();
+        rc = rwy_rep_stream_take(s, got + n, REPS - n, &k, err, sizeof err);
+        /* a take never computes: it returns at once */
+        CHECK(mono() - a < 0.05, "a take waited %.3f s", mono() - a);
+        n += k;
+        polls++;
+        struct timespec ts = { 0, 2000000 };
+        nanosleep(&ts, NULL);
+    }
+    CHECK(n == REPS && (rc == 0 || rc == RWY_PAR_DONE), "took %zu of %d (rc %d: %s)", n, REPS, rc,
+          rc ? err : "");
+    size_t same = 0;
+    for (size_t i = 0; i < n; i++)
+        same += memcmp(&got[i], &want[i], sizeof got[i]) == 0;
+    CHECK(same == REPS, "the stream's replications are rwy_replicate's: %zu of %d equal", same, REPS);
+    rwy_rep_stream_stop(s);
+    /* stopped early, it ends */
+    s = rwy_rep_stream_start(&p, RWY_ENGINE_EVENT, 9, 0, 1000000, 1, err, sizeof err);
+    double a = mono();
+    rwy_rep_stream_stop(s);
+    CHECK(mono() - a < 5, "stopping took %.2f s", mono() - a);
+    p.horizon = INFINITY;
+    CHECK(rwy_rep_stream_start(&p, RWY_ENGINE_EVENT, 9, 0, 10, 1, err, sizeof err) == NULL &&
+              strstr(err, "finite horizon"), "an open horizon refused: %s", err);
+    printf("rep stream: %d replications in %d takes\n", REPS, polls);
+}
+
 int main(void)
 {
     test_order();
+    test_rep_stream();
     test_stop_and_fail();
     test_signal_stop();
     test_poll();

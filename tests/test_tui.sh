@@ -49,6 +49,64 @@ check "a small terminal gets a message" grep -q "terminal too small: 60x20, need
 tui --frames 5 --engine event --dump "$tmp/e.txt" || fail "event engine"
 check "--engine event runs too" grep -q "event engine" "$tmp/e.txt"
 
+# 80x24, the smallest: every knob, the mode and the key line (ASCII)
+LC_ALL=C "$RWYCAP" tui --size 80x24 --frames 40 --dump "$tmp/small.txt" || fail "80x24"
+missing=""
+for k in Lambda_SI Lambda_DW P_A mu_on eps "tau mean" "tau sd" "tau min" "tau max" "eta mean" \
+         "eta shape" "mode      voice" "? help" "q quit"; do
+    grep -qF "$k" "$tmp/small.txt" || missing="$missing '$k'"
+done
+check "80x24: every knob, the mode and the key line are on screen (missing:$missing)" test -z "$missing"
+# the turn joins the downwind leg and the merge point, at every size: on
+# the leg's row no gap up to the turn's corner, down its side, and on
+# final no gap from the corner back to the merge marker
+joins() { awk '
+    /downwind >/ { dw = prev }
+    { rows[NR] = $0; prev = NR }
+    END {
+        line = rows[dw]; c = index(line, "+")
+        if (c == 0) exit 1
+        lead = substr(line, 1, c); sub(/^ +/, "", lead)
+        if (lead ~ / /) exit 2
+        for (r = dw + 1; r <= NR; r++) {
+            ch = substr(rows[r], c, 1)
+            if (ch == "+") { fin = r; break }
+            if (ch != "|" && ch !~ /[<@>]/) exit 3
+        }
+        if (!fin) exit 4
+        # the merge marker, or an aircraft on it: the column of the
+        # "merge" caption below, centred on it
+        line = rows[fin]; m = index(rows[fin + 1], "merge") + 2
+        if (m == 2 || m > c) exit 5
+        seg = substr(line, m, c - m + 1)
+        if (seg ~ / /) exit 6
+    }' "$1"; }
+for sz in 80x24 120x40 200x60; do
+    LC_ALL=C "$RWYCAP" tui --size $sz --frames 200 --seed 3 --lambda-dw 30 --dump "$tmp/j$sz.txt" || fail "$sz"
+    joins "$tmp/j$sz.txt"; st=$?
+    check "at $sz the turn's ends touch the downwind leg and the merge marker (awk $st)" test $st -eq 0
+done
+# the log in time order, outages (known when they end) included
+LC_ALL=C "$RWYCAP" tui --size 140x60 --frames 400 --seed 5 --pa 0.5 --dump "$tmp/log.txt" || fail "log run"
+awk '/- events -/ { on = 1; next } on && substr($0, 82, 8) ~ /^[0-9][0-9]:[0-9][0-9]:[0-9][0-9]$/ { print substr($0, 82, 8) }' \
+    "$tmp/log.txt" > "$tmp/times"
+check "the event log is in time order ($(wc -l < "$tmp/times") lines, an outage among them)" sh -c \
+    "sort -c '$tmp/times' && [ \$(wc -l < '$tmp/times') -ge 10 ] && grep -q 'link was down' '$tmp/log.txt'"
+check "the log says merge times as hh:mm:ss" grep -q "merges at [0-9][0-9]:[0-9][0-9]:[0-9][0-9]" "$tmp/j120x40.txt"
+# rates as beta: b, then a typed beta
+LC_ALL=C "$RWYCAP" tui --size 120x40 --frames 30 --keys "b{enter}25{enter}" --dump "$tmp/beta.txt" || fail "beta"
+check "b: the rate knobs take beta, a typed 25 /h applies" grep -q "beta_SI *25.0 /h *(Lambda 45)" "$tmp/beta.txt"
+check "refusals name the knob on screen" sh -c "LC_ALL=C '$RWYCAP' tui --size 120x40 --frames 10 --keys 'b{enter}60{enter}' --dump '$tmp/bref.txt' && grep -q 'beta_SI: .60. is out of range; allowed (0, 56.25)' '$tmp/bref.txt'"
+check "a refused P_A names P_A" grep -q "P_A: " "$tmp/r.txt"
+check "w saves the event engine" grep -q "^engine *= *event" "$tmp/rwycap-scenario.ini"
+# the estimate: what rwycap run gives for the same replications
+LC_ALL=C "$RWYCAP" tui --size 120x40 --frames 100 --seed 7 --lambda-dw 30 --dump "$tmp/est.txt" || fail "estimate"
+n=$(awk '/one-hour runs since/ { for (i = 1; i <= NF; i++) if ($(i + 1) == "one-hour") print $i }' "$tmp/est.txt" | head -1)
+thr=$(awk '/throughput .*\+- .* \/h/ { for (i = 1; i <= NF; i++) if ($i == "+-") { print $(i - 1); exit } }' "$tmp/est.txt")
+dec=$(echo "$thr" | awk -F. '{ print length($2) }')
+run=$("$RWYCAP" run --seed 7 --lambda-dw 30 --reps "${n:-1}" --format csv | awk -F, -v d="${dec:-1}" 'NR == 2 { printf "%.*f", d, $23 }')
+check "the estimate ($n replications: $thr /h) is rwycap run --reps $n ($run /h)" test -n "$n" -a "$thr" = "$run"
+
 # bad options
 bad() { pat=$1; shift
     "$RWYCAP" tui "$@" > /dev/null 2> "$tmp/err" < /dev/null; st=$?
@@ -81,6 +139,18 @@ if command -v tmux >/dev/null 2>&1; then
     check "tmux: too small a window gets a message" wait_for "terminal too small: 70x20"
     T resize-window -t rw -x 120 -y 40
     check "tmux: and the view comes back" wait_for "parameters"
+    # the estimate shows its half-widths soon, and restarts on a change
+    check "tmux: the estimate shows ± within 5 s" wait_for "throughput .*±"
+    clock() { T capture-pane -p -t rw | sed -n 's/.* t \([0-9][0-9]\):\([0-9][0-9]\):\([0-9][0-9]\) .*/\1 \2 \3/p' | head -1 | awk '{ print $1 * 3600 + $2 * 60 + $3 }'; }
+    since() { T capture-pane -p -t rw | sed -n 's/.*one-hour runs since t \([0-9:]*\).*/\1/p' | head -1; }
+    s0=$(since)
+    T send-keys -t rw -
+    i=0; while [ $i -lt 50 ] && [ "$(since)" = "$s0" ]; do sleep 0.1; i=$((i + 1)); done
+    check "tmux: a P_A change restarts the estimate within 5 s (since $s0 -> $(since))" test "$(since)" != "$s0"
+    # a pause stops the clock: 6 s paused add nothing
+    c1=$(clock); T send-keys -t rw Space; sleep 6; T send-keys -t rw Space; sleep 0.5; c2=$(clock)
+    check "tmux: 6 s of pause move the clock by at most the running time around it ($c1 -> $c2 s at 60x)" \
+        test "$c2" -ge "$c1" -a "$((c2 - c1))" -le 90
     T send-keys -t rw q
     check "tmux: q quits with status 0" wait_for "TUI-EXITED 0"
     check "tmux: the terminal is left as it was" test "$(T display -p -t rw '#{alternate_on}')" = 0

@@ -36,9 +36,16 @@ static const rwy_opt tui_options[] = {
       .help = "simulated seconds per real second" },
     { .name = "paused", .kind = RWY_OPT_FLAG, RWY_AT(tui_opts, paused),
       .help = "start paused" },
+    { .name = "no-estimate", .kind = RWY_OPT_FLAG, RWY_AT(tui_opts, no_estimate),
+      .help = "run no background replications for the estimate panel" },
     { .name = "frames", .kind = RWY_OPT_UINT, RWY_AT(tui_opts, frames), .arg = "N",
       .min = 1, .max = 1000000, .def = "",
       .help = "headless: draw N frames (1/20 s each) on a virtual terminal, then exit" },
+    { .name = "estimate-per-frame", .kind = RWY_OPT_UINT, RWY_AT(tui_opts, est_per_frame),
+      .arg = "N", .min = 0, .max = 1000,
+      .help = "headless: each frame takes exactly N of the estimate's replications, "
+              "waiting for them, so the screen is the same on any machine; 0: as they "
+              "come" },
     { .name = "keys", .kind = RWY_OPT_CUSTOM, RWY_AT(tui_opts, keys), .arg = "KEYS",
       .parse = tui_keys_parse, .def = "",
       .help = "headless: keys to press, one a frame; {up} {down} {left} {right} "
@@ -56,8 +63,10 @@ static const char *const tui_excluded[] = { "reps", "horizon", NULL };
 
 static void tui_init(void *opts, rwy_setup *s)
 {
-    *(tui_opts *)opts = (tui_opts){ .speed = 30, .size = { 120, 40 } };
-    s->engine = RWY_ENGINE_STEP;   /* the oracle: every message attempt shows */
+    *(tui_opts *)opts = (tui_opts){ .speed = 30, .size = { 120, 40 }, .est_per_frame = 5 };
+    /* the event engine: the same distribution as the step engine, far
+     * faster (--engine step shows every evaluation's message attempt) */
+    s->engine = RWY_ENGINE_EVENT;
 }
 
 /* The key table after the synopsis, so --help lists every key. */

@@ -111,7 +111,7 @@ static const char *sym(const tui *t, const char *utf8, const char *ascii)
     return t->utf8 ? utf8 : ascii;
 }
 
-static void clock_text(double s, char *buf, size_t n)
+void tui_clock_text(double s, char *buf, size_t n)
 {
     long v = (long)floor(s);
     int h = (int)(v / 3600 % 100000), m = (int)(v / 60 % 60), sec = (int)(v % 60);
@@ -126,11 +126,84 @@ static void rule(const tui *t, int y, int x, int w, const char *title)
     putf(y, x + 1, w - 2, attr_of(t, TUI_C_TITLE) | A_BOLD, " %s ", title);
 }
 
+/* ---- the layout ------------------------------------------------------------ */
+
+typedef struct region {
+    int y, x, h, w;
+} region;
+
+/* Where each panel goes: the knobs, the mode and the key line always (the
+ * parameters column, 13 rows, fits 80x24); then the approach and the link
+ * strip; the metrics and the estimate beside the knobs; what is left to
+ * the trend charts (below them) and the event log (at the right).  A
+ * panel that gets no room is not drawn. */
+typedef struct layout {
+    region approach, link, params, metrics, estimate, trends, curve, events;
+    bool legend;             /* the approach has a legend row */
+    bool link_msgs;          /* the link strip shows message attempts */
+    bool seed_line;          /* the parameters end with the seed and engine */
+} layout;
+
+#define PARAMS_W 36
+#define COL2_W 44
+#define PARAMS_H ((int)tui_n_knobs + 2)   /* rule, knobs, mode */
+#define METRICS_H 8
+#define ESTIMATE_H 5
+#define EVENTS_MIN_W 24
+
+static void layout_make(layout *L)
+{
+    *L = (layout){ 0 };
+    int H = LINES - 2;              /* between the title and the key line */
+    int low = PARAMS_H;             /* the knob block, at the least */
+    if (METRICS_H + ESTIMATE_H > low)
+        low = METRICS_H + ESTIMATE_H;
+    /* the approach and the link take ~45% of a tall screen, never less
+     * than 9 rows (7 for the picture, 2 for the link), at most 18 */
+    int mid = H * 40 / 100;
+    if (mid < 9)
+        mid = 9;
+    if (mid > 18)
+        mid = 18;   /* a taller picture shows nothing more */
+    if (mid > H - low)
+        mid = H - low;
+    int link_h = mid >= 12 ? 3 : 2;
+    L->link_msgs = link_h == 3;
+    L->approach = (region){ 1, 0, mid - link_h, COLS };
+    L->legend = L->approach.h >= 8;
+    L->link = (region){ 1 + mid - link_h, 0, link_h, COLS };
+    int y = 1 + mid, B = H - mid;
+    L->seed_line = B > PARAMS_H;
+    L->params = (region){ y, 0, PARAMS_H + (L->seed_line ? 1 : 0), PARAMS_W };
+    L->metrics = (region){ y, PARAMS_W, METRICS_H, COL2_W };
+    L->estimate = (region){ y + METRICS_H, PARAMS_W, ESTIMATE_H, COL2_W };
+    int used = PARAMS_H + 1 > METRICS_H + ESTIMATE_H ? PARAMS_H + 1 : METRICS_H + ESTIMATE_H;
+    if (B - used >= 6)
+        L->trends = (region){ y + used, 0, B - used, PARAMS_W + COL2_W };
+    int ew = COLS - PARAMS_W - COL2_W;
+    /* a wide terminal: the estimate's curve against beta_DW above the log */
+    int ch = TUI_CURVE_PTS + 2;
+    if (ew >= 60 && B >= ch + 8) {
+        L->curve = (region){ y, PARAMS_W + COL2_W, ch, ew };
+        y += ch;
+        B -= ch;
+    }
+    if (ew >= EVENTS_MIN_W)
+        L->events = (region){ y, PARAMS_W + COL2_W, B, ew };
+}
+
 /* ---- the approach -------------------------------------------------------- */
 
+/* One geometry for the picture: the final approach along a row, the merge
+ * point on it, the downwind leg a row above the turn's top, and the 180
+ * degree turn as the path from the downwind leg's end (at the merge
+ * point's column) right to the turn's far column, down it, and back along
+ * the final row to the merge point, so that its ends meet both.  Positions
+ * in nautical miles map to columns; the turn's rows are the panel's. */
 typedef struct scene {
     int top, left, w, h;      /* the panel */
     int row_final, row_dw;
+    int col_merge, col_far;   /* the turn spans these columns */
     double x_lo, x_hi;
 } scene;
 
@@ -139,36 +212,101 @@ static int col_of(const scene *s, double x)
     return s->left + (int)lround((x - s->x_lo) / (s->x_hi - s->x_lo) * (s->w - 1));
 }
 
+static bool in_panel(const scene *s, int y, int c)
+{
+    return c >= s->left && c < s->left + s->w && y >= s->top && y < s->top + s->h;
+}
+
 static void glyph(const tui *t, const scene *s, int y, double x, const char *g,
                   int color, const char *label, int label_dy)
 {
     int c = col_of(s, x);
-    if (c < s->left || c >= s->left + s->w || y < s->top || y >= s->top + s->h)
+    if (!in_panel(s, y, c))
         return;
     put(y, c, 1, attr_of(t, color) | A_BOLD, g);
     if (label && y + label_dy >= s->top && y + label_dy < s->top + s->h) {
-        int lw = (int)strlen(label);
+        int ly = y + label_dy, lw = (int)strlen(label);
         int lc = c - lw / 2;
         if (lc < s->left)
             lc = s->left;
-        put(y + label_dy, lc, lw, attr_of(t, color), label);
+        /* not over the turn's side: beside it, on the side of the aircraft */
+        if (ly > s->row_dw && ly < s->row_final && lc <= s->col_far && lc + lw > s->col_far)
+            lc = c < s->col_far ? s->col_far - lw : s->col_far + 1;
+        put(ly, lc, lw, attr_of(t, color), label);
     }
 }
 
-static void draw_approach(tui *t, int top, int h)
+/* The cell of the turn's path at fraction f of it (0 at the downwind
+ * leg's end, 1 at the merge point). */
+static void turn_cell(const scene *s, double f, int *y, int *c)
+{
+    int r = s->col_far - s->col_merge, v = s->row_final - s->row_dw;
+    double len = 2.0 * r + v, d = fmin(fmax(f, 0), 1) * len;
+    if (d <= r) {
+        *y = s->row_dw;
+        *c = s->col_merge + (int)lround(d);
+    } else if (d <= r + v) {
+        *y = s->row_dw + (int)lround(d - r);
+        *c = s->col_far;
+    } else {
+        *y = s->row_final;
+        *c = s->col_far - (int)lround(d - r - v);
+    }
+}
+
+static void draw_turn(const tui *t, const scene *s)
+{
+    attr_t a = attr_of(t, TUI_C_TURN);
+    for (int c = s->col_merge + 1; c < s->col_far; c++) {
+        put(s->row_dw, c, 1, a, sym(t, "─", "-"));
+        put(s->row_final, c, 1, a, sym(t, "─", "-"));
+    }
+    put(s->row_dw, s->col_far, 1, a, sym(t, "╮", "+"));
+    for (int y = s->row_dw + 1; y < s->row_final; y++)
+        put(y, s->col_far, 1, a, sym(t, "│", "|"));
+    put(s->row_final, s->col_far, 1, a, sym(t, "╯", "+"));
+}
+
+static void draw_legend(const tui *t, int y, int x, int w)
+{
+    static const struct { int color; const char *utf8, *ascii, *what; } items[] = {
+        { TUI_C_FINAL, "◀", "<", "on final" },   { TUI_C_ENTER, "▶", ">", "entering" },
+        { TUI_C_HOLD, "◀", "<", "holding" },     { TUI_C_TURN, "●", "@", "turning" },
+        { TUI_C_LANDED, "◀", "<", "past the merge" },
+    };
+    int c = x;
+    for (size_t i = 0; i < sizeof items / sizeof items[0]; i++) {
+        int len = (int)strlen(items[i].what) + 4;
+        if (c + len > x + w)
+            break;
+        put(y, c, 1, attr_of(t, items[i].color) | A_BOLD,
+            t->utf8 ? items[i].utf8 : items[i].ascii);
+        put(y, c + 2, len - 2, attr_of(t, TUI_C_DIM), items[i].what);
+        c += len;
+    }
+}
+
+static void draw_approach(tui *t, const layout *L)
 {
     const rwy_params *p = rwy_engine_params(t->e);
     double now = rwy_engine_now(t->e);
-    scene s = { .top = top, .left = 1, .w = COLS - 2, .h = h };
+    const region *b = &L->approach;
+    int rows = b->h - (L->legend ? 1 : 0);
+    scene s = { .top = b->y, .left = 1, .w = b->w - 2, .h = rows };
     double vis = p->tbase + 2 * p->tsep;
     s.x_lo = -1.9;
     s.x_hi = X_MERGE + V_NM_S * vis + 0.4;
-    s.row_final = top + h - 3;
-    s.row_dw = top + 2;
+    /* rows: holding labels, the racetrack, its caption, the downwind leg,
+     * the turn's rows, final, final's captions */
+    s.row_dw = b->y + 3;
+    s.row_final = b->y + rows - 2;
     if (s.row_final - s.row_dw < 2)
-        s.row_dw = s.row_final - 2;
+        s.row_final = s.row_dw + 2;
+    s.col_merge = col_of(&s, X_MERGE);
     double r = V_NM_S * p->tbase / M_PI;
-    int cm = col_of(&s, X_MERGE);
+    /* a terminal cell is about twice as tall as wide */
+    int rc = (int)lround(r / (s.x_hi - s.x_lo) * (s.w - 1) * 1.6);
+    s.col_far = s.col_merge + (rc < 2 ? 2 : rc);
     attr_t dim = attr_of(t, TUI_C_DIM);
     /* final and runway */
     for (int c = col_of(&s, 0); c < s.left + s.w; c++)
@@ -176,34 +314,26 @@ static void draw_approach(tui *t, int top, int h)
     for (int c = col_of(&s, -1.6); c < col_of(&s, 0); c++)
         put(s.row_final, c, 1, A_BOLD, sym(t, "█", "="));
     put(s.row_final + 1, col_of(&s, -1.6), 8, dim, "runway");
-    put(s.row_final, cm, 1, A_BOLD, sym(t, "◉", "O"));
-    put(s.row_final + 1, cm - 2, 12, dim, "merge");
-    putf(s.row_final + 1, col_of(&s, X_MERGE + 1.0), 40, dim, "final %s straight-in",
-         sym(t, "◀", "<"));
-    /* downwind leg, racetrack, turn */
+    putf(s.row_final + 1, s.col_far + 2, 40, dim, "final %s straight-in", sym(t, "◀", "<"));
+    /* downwind leg and racetrack, the turn joining them to the merge */
     double hold_x0 = X_MERGE - 2.2;
-    for (int c = s.left; c < cm; c++)
+    for (int c = s.left; c < s.col_merge; c++)
         put(s.row_dw, c, 1, dim, sym(t, "─", "-"));
     putf(s.row_dw + 1, s.left, 24, dim, "downwind %s", sym(t, "▶", ">"));
-    int c0 = col_of(&s, hold_x0);
+    int c0 = col_of(&s, hold_x0), cm = s.col_merge;
+    attr_t hold = attr_of(t, TUI_C_HOLD);
     for (int c = c0; c < cm; c++)
-        put(s.row_dw - 2, c, 1, attr_of(t, TUI_C_HOLD), sym(t, "─", "-"));
-    put(s.row_dw - 2, c0 - 1, 1, attr_of(t, TUI_C_HOLD), sym(t, "╭", "("));
-    put(s.row_dw - 1, c0 - 1, 1, attr_of(t, TUI_C_HOLD), sym(t, "│", "("));
-    put(s.row_dw - 2, cm, 1, attr_of(t, TUI_C_HOLD), sym(t, "╮", ")"));
-    put(s.row_dw - 1, cm, 1, attr_of(t, TUI_C_HOLD), sym(t, "│", ")"));
-    put(s.row_dw - 1, c0 + 1, 10, attr_of(t, TUI_C_HOLD), "holding");
-    double rc = r / (s.x_hi - s.x_lo) * (s.w - 1);   /* radius in columns */
-    for (int k = 0; k <= 24; k++) {
-        double phi = M_PI * k / 24;
-        int y = s.row_dw + (int)lround((s.row_final - s.row_dw) * (1 - cos(phi)) / 2);
-        int x = cm + (int)lround(rc * 1.6 * sin(phi));
-        if (y != s.row_dw && y != s.row_final)
-            put(y, x, 1, attr_of(t, TUI_C_TURN), sym(t, "·", "."));
-    }
-    putf((s.row_dw + s.row_final) / 2, cm + (int)lround(rc * 1.6) + 2, 30,
-         attr_of(t, TUI_C_TURN), "180%s turn, T_base %g s", sym(t, "°", " deg"),
-         p->tbase);
+        put(s.row_dw - 2, c, 1, hold, sym(t, "─", "-"));
+    put(s.row_dw - 2, c0 - 1, 1, hold, sym(t, "╭", "("));
+    put(s.row_dw - 1, c0 - 1, 1, hold, sym(t, "│", "("));
+    put(s.row_dw - 2, cm, 1, hold, sym(t, "╮", ")"));
+    put(s.row_dw - 1, cm, 1, hold, sym(t, "│", ")"));
+    draw_turn(t, &s);
+    put(s.row_dw, cm, 1, attr_of(t, TUI_C_TURN), sym(t, "─", "-"));
+    put(s.row_final, cm, 1, A_BOLD, sym(t, "◉", "O"));
+    put(s.row_final + 1, cm - 2, 6, dim, "merge");
+    putf(s.row_dw, s.col_far + 2, 30, attr_of(t, TUI_C_TURN), "180%s turn, T_base %g s",
+         sym(t, "°", " deg"), p->tbase);
 
     /* aircraft */
     char lab[16];
@@ -217,7 +347,9 @@ static void draw_approach(tui *t, int top, int h)
         glyph(t, &s, s.row_final, x, sym(t, "◀", "<"),
               a->t_merge > now ? TUI_C_FINAL : TUI_C_LANDED, lab, -1);
     }
-    int queue = 0;
+    /* holding aircraft along the racetrack, first in line nearest the
+     * turn, each labelled above while labels keep apart */
+    int queue = 0, slots = (cm - c0 - 1) / 4, last_label = cm + 8;
     size_t first = ndw > 200 ? ndw - 200 : 0;
     for (size_t i = first; i < ndw; i++) {
         const rwy_aircraft *a = rwy_engine_aircraft(t->e, RWY_DW, i);
@@ -226,38 +358,55 @@ static void draw_approach(tui *t, int top, int h)
             double x = hold_x0 - 0.4 - V_NM_S * (a->t_entry - now);
             glyph(t, &s, s.row_dw, x, sym(t, "▶", ">"), TUI_C_ENTER, lab, -1);
         } else if (!a->merged || now < a->t_turn) {
-            /* holding: along the racetrack's top, then its bottom */
-            int slots = cm - c0 - 2;
             int k = queue++;
-            if (k < slots / 4) {
-                double x = X_MERGE - 0.15 - (double)k * 4 / (cm - c0) * (X_MERGE - hold_x0);
-                glyph(t, &s, s.row_dw - 2, x, sym(t, "◀", "<"), TUI_C_HOLD, lab, -1);
+            if (k < slots) {
+                int c = cm - 1 - 4 * k;
+                put(s.row_dw - 2, c, 1, hold | A_BOLD, sym(t, "◀", "<"));
+                int lc = c - (int)strlen(lab) / 2;
+                if (s.row_dw - 3 >= s.top && lc + (int)strlen(lab) < last_label) {
+                    put(s.row_dw - 3, lc, (int)strlen(lab), hold, lab);
+                    last_label = lc - 1;
+                }
             }
         } else if (now < a->t_merge) {
-            double phi = M_PI * (now - a->t_turn) / p->tbase;
-            int y = s.row_dw + (int)lround((s.row_final - s.row_dw) * (1 - cos(phi)) / 2);
-            int x = cm + (int)lround(rc * 1.6 * sin(phi));
-            put(y, x, 1, attr_of(t, TUI_C_TURN) | A_BOLD, sym(t, "●", "@"));
-            put(y, x + 2, 6, attr_of(t, TUI_C_TURN), lab);
+            int y, c;
+            turn_cell(&s, (now - a->t_turn) / p->tbase, &y, &c);
+            put(y, c, 1, attr_of(t, TUI_C_TURN) | A_BOLD, sym(t, "●", "@"));
+            if (c + 2 + (int)strlen(lab) < s.left + s.w && y != s.row_final)
+                put(y, c + 2, 6, attr_of(t, TUI_C_TURN), lab);
         } else {
             double x = X_MERGE - V_NM_S * (now - a->t_merge);
             if (x > 0)
                 glyph(t, &s, s.row_final, x, sym(t, "◀", "<"), TUI_C_LANDED, lab, -1);
         }
     }
-    if (queue > 0)
-        putf(s.row_dw - 1, c0 + 9, 20, attr_of(t, TUI_C_HOLD) | A_BOLD, "(%d)", queue);
+    if (queue > slots)
+        putf(s.row_dw - 1, c0 + 1, cm - c0 - 1, hold, "holding %d (+%d)", queue, queue - slots);
+    else
+        putf(s.row_dw - 1, c0 + 1, cm - c0 - 1, hold, "holding %d", queue);
+    if (L->legend)
+        draw_legend(t, b->y + b->h - 1, 2, b->w - 3);
 }
 
 /* ---- the link strip --------------------------------------------------------- */
 
-static void draw_link(tui *t, int y)
+static void draw_link(tui *t, const layout *L)
 {
     double now = rwy_engine_now(t->e);
-    int x0 = 7, w = COLS - x0 - 1;
-    rule(t, y, 0, COLS, "link and messages, one column a second");
+    int y = L->link.y, x0 = 7, w = COLS - x0 - 1;
+    /* without an event log, its newest line heads the strip */
+    char title[160] = "link and messages, one column a second";
+    if (L->events.w == 0 && t->log_n > 0) {
+        const tui_log_line *l = &t->log[(t->log_head + TUI_LOG - 1) % TUI_LOG];
+        char clk[32];
+        tui_clock_text(l->t, clk, sizeof clk);
+        snprintf(title, sizeof title, "link %s last event %s %s", sym(t, "·", "|"), clk,
+                 l->text);
+    }
+    rule(t, y, 0, COLS, title);
     put(y + 1, 1, 5, A_NORMAL, "link");
-    put(y + 2, 1, 5, A_NORMAL, "msgs");
+    if (L->link_msgs)
+        put(y + 2, 1, 5, A_NORMAL, "msgs");
     for (int i = 0; i < w; i++) {
         double ts = now - (w - 1 - i) - 0.5;
         if (ts < 0)
@@ -267,7 +416,7 @@ static void draw_link(tui *t, int y)
             put(y + 1, x0 + i, 1, attr_of(t, up ? TUI_C_UP : TUI_C_DOWN),
                 up ? sym(t, "█", "#") : sym(t, "▁", "_"));
         long sec = (long)floor(ts);
-        if (sec > t->attempts_sec - TUI_LINK_SECONDS && sec <= t->attempts_sec) {
+        if (L->link_msgs && sec > t->attempts_sec - TUI_LINK_SECONDS && sec <= t->attempts_sec) {
             unsigned char m = t->attempts[sec % TUI_LINK_SECONDS];
             if (m & 2)
                 put(y + 2, x0 + i, 1, attr_of(t, TUI_C_OK), sym(t, "✓", "v"));
@@ -277,29 +426,37 @@ static void draw_link(tui *t, int y)
     }
 }
 
-/* ---- parameters, metrics, events ------------------------------------------------ */
+/* ---- parameters, metrics, estimate, trends, events ----------------------------- */
 
-static void draw_params(tui *t, int y, int x, int w, int h)
+/* Whether knob k does nothing in the current mode (tau in datalink). */
+static bool knob_idle(const rwy_params *p, size_t k)
+{
+    return p->mode == RWY_MODE_DATALINK && strncmp(tui_knobs[k].key, "tau-", 4) == 0;
+}
+
+static void draw_params(tui *t, const layout *L)
 {
     const rwy_params *p = rwy_engine_params(t->e);
-    rule(t, y, x, w, "parameters");
+    const region *b = &L->params;
+    int y = b->y, x = b->x, w = b->w;
+    rule(t, y, x, w, t->rates_beta ? "parameters (rates as β: b)" : "parameters");
     char val[96];
-    for (size_t k = 0; k < tui_n_knobs && (int)k + 1 < h - 1; k++) {
+    for (size_t k = 0; k < tui_n_knobs; k++) {
         bool sel = k == t->knob;
         tui_knob_value(t, k, val, sizeof val);
-        attr_t a = sel ? attr_of(t, TUI_C_SEL) : A_NORMAL;
+        attr_t a = sel ? attr_of(t, TUI_C_SEL) : knob_idle(p, k) ? attr_of(t, TUI_C_DIM) | A_DIM
+                                                                 : A_NORMAL;
+        const char *label = tui_knob_label(t, k);
         char line[160];
-        snprintf(line, sizeof line, "%s %-9s %s", sel ? sym(t, "▸", ">") : " ",
-                 t->utf8 ? tui_knobs[k].label : tui_knobs[k].ascii, val);
         if (sel && t->typing)
-            snprintf(line, sizeof line, "%s %-9s = %s_", sym(t, "▸", ">"),
-                     t->utf8 ? tui_knobs[k].label : tui_knobs[k].ascii, t->input);
+            snprintf(line, sizeof line, "%s %-9s = %s_", sym(t, "▸", ">"), label, t->input);
+        else
+            snprintf(line, sizeof line, "%s %-9s %s", sel ? sym(t, "▸", ">") : " ", label, val);
         putf(y + 1 + (int)k, x + 1, w - 2, a, "%-*s", w - 2, line);
     }
     int r = y + 1 + (int)tui_n_knobs;
-    if (r < y + h)
-        putf(r, x + 1, w - 2, A_BOLD, "  mode      %s  (v)", rwy_mode_name(p->mode));
-    if (r + 1 < y + h)
+    putf(r, x + 1, w - 2, A_BOLD, "  mode      %s  (v)", rwy_mode_name(p->mode));
+    if (L->seed_line)
         putf(r + 1, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  seed %llu, %s engine",
              (unsigned long long)t->seed, rwy_engine_kind_name(rwy_engine_kind_of(t->e)));
 }
@@ -313,29 +470,9 @@ static void fmt_metric(double v, int dec, char *buf, size_t n)
         snprintf(buf, n, "%.*f", dec, v);
 }
 
-static void draw_metrics(tui *t, int y, int x, int w, int h)
+/* Downwind aircraft holding at now. */
+static int holding_now(const tui *t, double now)
 {
-    const rwy_params *p = rwy_engine_params(t->e);
-    double now = rwy_engine_now(t->e);
-    rule(t, y, x, w, "metrics");
-    rwy_metrics all, hour;
-    rwy_engine_metrics(t->e, 0, fmax(now, 1e-9), &all);
-    rwy_engine_metrics(t->e, fmax(0, now - 3600), fmax(now, 1e-9), &hour);
-    double bsi = rwy_beta_from_lambda(p->lambda_si, p->tsep);
-    double bdw = rwy_beta_from_lambda(p->lambda_dw, p->tsep);
-    char a[32], b[32];
-    putf(y + 1, x + 1, w - 2, A_NORMAL, "%-15s %8s %8s", "", "so far", "last h");
-    fmt_metric(now > 0 ? all.throughput : NAN, 1, a, sizeof a);
-    fmt_metric(now > 0 ? hour.throughput : NAN, 1, b, sizeof b);
-    putf(y + 2, x + 1, w - 2, A_BOLD, "%-15s %8s %8s /h", "throughput", a, b);
-    putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
-         sym(t, "β", "beta"), rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), bsi + bdw);
-    fmt_metric(all.immediate_fraction, 3, a, sizeof a);
-    fmt_metric(hour.immediate_fraction, 3, b, sizeof b);
-    putf(y + 4, x + 1, w - 2, A_NORMAL, "%-15s %8s %8s", "immediate turns", a, b);
-    fmt_metric(all.mean_hold, 0, a, sizeof a);
-    fmt_metric(hour.mean_hold, 0, b, sizeof b);
-    putf(y + 5, x + 1, w - 2, A_NORMAL, "%-15s %8s %8s s", "mean holding", a, b);
     int queue = 0;
     size_t ndw = rwy_engine_count(t->e, RWY_DW);
     for (size_t i = ndw; i-- > 0;) {
@@ -344,41 +481,282 @@ static void draw_metrics(tui *t, int y, int x, int w, int h)
             break;
         queue += d->t_entry <= now;
     }
-    putf(y + 6, x + 1, w - 2, attr_of(t, TUI_C_HOLD), "%-15s %8d", "holding now", queue);
-    putf(y + 7, x + 1, w - 2, A_NORMAL, "%-15s %8llu", "landed",
+    return queue;
+}
+
+static void draw_metrics(tui *t, const layout *L)
+{
+    const rwy_params *p = rwy_engine_params(t->e);
+    double now = rwy_engine_now(t->e);
+    const region *bx = &L->metrics;
+    int y = bx->y, x = bx->x, w = bx->w;
+    rule(t, y, x, w, "metrics of this run");
+    rwy_metrics all, hour;
+    rwy_engine_metrics(t->e, 0, fmax(now, 1e-9), &all);
+    rwy_engine_metrics(t->e, fmax(0, now - 3600), fmax(now, 1e-9), &hour);
+    double bsi = rwy_beta_from_lambda(p->lambda_si, p->tsep);
+    double bdw = rwy_beta_from_lambda(p->lambda_dw, p->tsep);
+    char a[32], b[32];
+    putf(y + 1, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s", "", "so far", "last h");
+    fmt_metric(now > 0 ? all.throughput : NAN, 1, a, sizeof a);
+    fmt_metric(now > 0 ? hour.throughput : NAN, 1, b, sizeof b);
+    putf(y + 2, x + 1, w - 2, A_BOLD, "%-16s %8s %8s /h", "throughput", a, b);
+    putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
+         sym(t, "β", "beta"), rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), bsi + bdw);
+    fmt_metric(all.immediate_fraction, 3, a, sizeof a);
+    fmt_metric(hour.immediate_fraction, 3, b, sizeof b);
+    putf(y + 4, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s", "immediate turns", a, b);
+    fmt_metric(all.mean_hold, 0, a, sizeof a);
+    fmt_metric(hour.mean_hold, 0, b, sizeof b);
+    putf(y + 5, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s s", "mean holding", a, b);
+    putf(y + 6, x + 1, w - 2, attr_of(t, TUI_C_HOLD), "%-16s %8d aircraft", "holding now",
+         holding_now(t, now));
+    putf(y + 7, x + 1, w - 2, A_NORMAL, "%-16s %8llu aircraft", "landed",
          (unsigned long long)(all.n_si + all.n_merged));
-    /* sparkline: throughput per interval, newest on the right */
-    if (h > 9) {
-        static const char *const bars[8] = { "▁", "▂", "▃", "▄", "▅", "▆", "▇", "█" };
-        static const char *const abar[8] = { "_", ".", ":", "-", "=", "+", "*", "#" };
-        int n = w - 4;
-        double iv = t->spark_interval;
-        putf(y + 8, x + 1, w - 2, attr_of(t, TUI_C_DIM), "per %g min, up to 56 /h:",
-             iv / 60);
-        for (int i = 0; i < n; i++) {
-            double hi = floor(now / iv) * iv - (double)(n - 1 - i) * iv;
-            if (hi <= 0)
-                continue;
-            rwy_metrics m;
-            rwy_engine_metrics(t->e, hi - iv, hi, &m);
-            int lv = (int)floor(m.throughput / (3600.0 / p->tsep) * 8);
-            lv = lv < 0 ? 0 : lv > 7 ? 7 : lv;
-            put(y + 9, x + 2 + i, 1, attr_of(t, TUI_C_FINAL), t->utf8 ? bars[lv] : abar[lv]);
-        }
+}
+
+/* "41.2 ± 0.8" with the half-width's decimals, or "-" */
+static void fmt_pm(const tui *t, const rwy_stat *s, int dec, char *buf, size_t n)
+{
+    if (s->n == 0 || isnan(s->mean))
+        snprintf(buf, n, "-");
+    else if (isnan(s->ci95))
+        snprintf(buf, n, "%.*f %s ?", dec, s->mean, sym(t, "±", "+-"));
+    else {
+        /* enough decimals that the half-width shows (to 4) */
+        while (dec < 4 && s->ci95 < 0.5 * pow(10, -dec))
+            dec++;
+        snprintf(buf, n, "%.*f %s %.*f", dec, s->mean, sym(t, "±", "+-"), dec, s->ci95);
     }
 }
 
-static void draw_events(tui *t, int y, int x, int w, int h)
+static void draw_estimate(tui *t, const layout *L)
 {
-    rule(t, y, x, w, "events");
-    int rows = h - 1;
+    const region *b = &L->estimate;
+    int y = b->y, x = b->x, w = b->w;
+    rule(t, y, x, w, "estimate at these knobs");
+    const tui_estimate *e = &t->est;
+    if (e->off) {
+        put(y + 1, x + 2, w - 3, attr_of(t, TUI_C_DIM), "off (--no-estimate)");
+        return;
+    }
+    rwy_stat thr, imm, hold;
+    tui_estimate_stats(t, &thr, &imm, &hold);
+    char v[64];
+    char clk[32], state[32] = "";
+    tui_clock_text(e->since, clk, sizeof clk);
+    if (e->failed)
+        snprintf(state, sizeof state, " (failed)");
+    else if (e->stream && e->point >= 0)
+        snprintf(state, sizeof state, " (curve %d/%d)", e->point + 1, TUI_CURVE_PTS);
+    else if (!e->stream)
+        snprintf(state, sizeof state, " (done)");
+    putf(y + 1, x + 1, w - 2, attr_of(t, TUI_C_DIM), "%llu one-hour runs since t %s%s",
+         (unsigned long long)e->reps, clk, state);
+    fmt_pm(t, &thr, 1, v, sizeof v);
+    putf(y + 2, x + 1, w - 2, A_BOLD, "%-16s %16s /h", "throughput", v);
+    fmt_pm(t, &imm, 3, v, sizeof v);
+    putf(y + 3, x + 1, w - 2, A_NORMAL, "%-16s %16s", "immediate turns", v);
+    fmt_pm(t, &hold, 0, v, sizeof v);
+    putf(y + 4, x + 1, w - 2, A_NORMAL, "%-16s %16s s", "mean holding", v);
+}
+
+/* A horizontal bar of v / top over w cells, in eighths. */
+static void hbar(const tui *t, int y, int x, int w, double v, double top, int color)
+{
+    static const char *const part[8] = { "", "▏", "▎", "▍", "▌", "▋", "▊", "▉" };
+    if (!(v > 0) || !(top > 0))
+        return;
+    double e = fmin(v / top, 1) * w * 8;
+    int full = (int)(e / 8), rest = (int)e % 8;
+    for (int i = 0; i < full; i++)
+        put(y, x + i, 1, attr_of(t, color), sym(t, "█", "#"));
+    if (rest && full < w)
+        put(y, x + full, 1, attr_of(t, color), t->utf8 ? part[rest] : "");
+}
+
+/* The estimate's curve: throughput and mean holding against beta_DW at the
+ * current beta_SI, a row per point, the nearest to the current beta_DW
+ * marked. */
+static void draw_curve(tui *t, const layout *L)
+{
+    const region *b = &L->curve;
+    const tui_estimate *e = &t->est;
+    const rwy_params *p = &e->p;
+    char ttl[96];
+    snprintf(ttl, sizeof ttl, "estimate against %s_DW at %s_SI %.1f /h (%d runs a point)",
+             sym(t, "β", "beta"), sym(t, "β", "beta"), rwy_beta_from_lambda(p->lambda_si, p->tsep),
+             TUI_CURVE_REPS);
+    rule(t, b->y, b->x, b->w, ttl);
+    int bw = (b->w - 34) / 2;
+    putf(b->y + 1, b->x + 1, b->w - 2, attr_of(t, TUI_C_DIM), "%8s %*s  %*s",
+         sym(t, "β_DW /h", "beta_DW"), bw + 11, "throughput /h", bw + 11, "holding s");
+    double cur = rwy_beta_from_lambda(p->lambda_dw, p->tsep), top_h = 60;
+    int near = 0;
+    for (int k = 0; k < TUI_CURVE_PTS; k++) {
+        if (fabs(e->curve_bdw[k] - cur) < fabs(e->curve_bdw[near] - cur))
+            near = k;
+        if (e->curve_hold[k].n > 0)
+            top_h = fmax(top_h, e->curve_hold[k].mean);
+    }
+    for (int k = 0; k < TUI_CURVE_PTS && k + 2 < b->h; k++) {
+        int y = b->y + 2 + k, x = b->x + 1;
+        putf(y, x, 10, k == near ? A_BOLD : A_NORMAL, "%s%6.1f", k == near ? sym(t, "▸", ">") : " ",
+             e->curve_bdw[k]);
+        if (e->curve_thr[k].n == 0) {
+            put(y, x + 10, 8, attr_of(t, TUI_C_DIM), "...");
+            continue;
+        }
+        putf(y, x + 10, 6, A_NORMAL, "%5.1f", e->curve_thr[k].mean);
+        hbar(t, y, x + 16, bw, e->curve_thr[k].mean, 3600.0 / p->tsep, TUI_C_FINAL);
+        char hv[16];
+        fmt_metric(e->curve_hold[k].n > 0 ? e->curve_hold[k].mean : NAN, 0, hv, sizeof hv);
+        putf(y, x + 18 + bw, 6, A_NORMAL, "%5s", hv);
+        if (e->curve_hold[k].n > 0)
+            hbar(t, y, x + 24 + bw, bw, e->curve_hold[k].mean, top_h, TUI_C_HOLD);
+    }
+}
+
+/* Throughput and mean holding per bin of the last `span` simulated
+ * seconds, bins ending at now, as a replication counts an interval
+ * (slots and merges in it; holding of those merged in it).  Both streams
+ * land in order (slots and merges rise with the index), so the walk from
+ * the newest stops at the first one before the span. */
+static void trend_bins(const tui *t, double span, int n, double *thr, double *hold)
+{
+    double now = rwy_engine_now(t->e), iv = span / n, start = now - span;
+    double cnt[512] = { 0 }, sum[512] = { 0 }, merged[512] = { 0 };
+    for (int s = 0; s < 2; s++) {
+        rwy_stream st = s ? RWY_DW : RWY_SI;
+        for (size_t i = rwy_engine_count(t->e, st); i-- > 0;) {
+            const rwy_aircraft *a = rwy_engine_aircraft(t->e, st, i);
+            if (!a->merged || !(a->t_merge <= now))
+                continue;
+            if (a->t_merge <= start)
+                break;
+            int k = (int)floor((a->t_merge - start) / iv);
+            k = k < 0 ? 0 : k >= n ? n - 1 : k;
+            cnt[k]++;
+            if (st == RWY_DW) {
+                merged[k]++;
+                sum[k] += a->t_hold;
+            }
+        }
+    }
+    /* each column over the trailing 10 minutes (or its own bin, if
+     * longer): a landing a column would make the chart a comb */
+    int win = (int)ceil(600 / iv - 1e-9);
+    if (win < 1)
+        win = 1;
+    for (int k = 0; k < n; k++) {
+        double c = 0, m = 0, h = 0;
+        int from = k - win + 1 < 0 ? 0 : k - win + 1;
+        for (int j = from; j <= k; j++) {
+            c += cnt[j];
+            m += merged[j];
+            h += sum[j];
+        }
+        /* not before the run began */
+        double covered = fmin((double)(k - from + 1) * iv, start + (k + 1) * iv);
+        thr[k] = covered > 0 ? c * 3600.0 / covered : NAN;
+        hold[k] = covered > 0 && m > 0 ? h / m : NAN;
+    }
+}
+
+/* A bar chart of v[0..n) (NaN: nothing) in region b under a rule with title:
+ * a y axis of 0 and top, a time axis, marks where a knob changed. */
+static void draw_chart(const tui *t, const region *b, const char *title, const char *unit,
+                       const double *v, int n, double top, double span)
+{
+    static const char *const bars[8] = { "▁", "▂", "▃", "▄", "▅", "▆", "▇", "█" };
+    static const char *const abar[8] = { "_", ".", ":", "-", "=", "+", "*", "#" };
+    rule(t, b->y, b->x, b->w, title);
+    int ax = 7, rows = b->h - 2, x0 = b->x + ax;
+    if (rows < 1)
+        return;
+    putf(b->y + 1, b->x + 1, ax - 1, attr_of(t, TUI_C_DIM), "%5.0f", top);
+    putf(b->y + rows, b->x + 1, ax - 1, attr_of(t, TUI_C_DIM), "%5d", 0);
+    putf(b->y + 1 + (rows > 2 ? 1 : 0), b->x + 1, ax - 1, attr_of(t, TUI_C_DIM), "%5s",
+         rows > 2 ? unit : "");
+    double now = rwy_engine_now(t->e);
+    for (int i = 0; i < n; i++) {
+        if (isnan(v[i]))
+            continue;
+        double h = top > 0 ? fmin(v[i] / top, 1) * rows * 8 : 0;   /* eighths of a row */
+        for (int r = 0; r < rows; r++) {
+            double fill = h - r * 8;
+            if (fill <= 0)
+                break;
+            int lv = fill >= 8 ? 7 : (int)fill;
+            put(b->y + rows - r, x0 + i, 1, attr_of(t, TUI_C_FINAL),
+                t->utf8 ? bars[lv] : abar[lv]);
+        }
+    }
+    /* knob changes within the span, at the top */
+    for (size_t k = 0; k < t->n_changes; k++) {
+        double dt = now - t->changes[k];
+        if (dt < 0 || dt >= span)
+            continue;
+        int i = n - 1 - (int)floor(dt / (span / n));
+        put(b->y + 1, x0 + i, 1, attr_of(t, TUI_C_TITLE) | A_BOLD, sym(t, "▾", "v"));
+    }
+    /* the time axis: minutes (or hours) before now */
+    int ay = b->y + b->h - 1;
+    bool hours = span > 3 * 3600;
+    for (int q = 0; q <= 4; q++) {
+        int i = (n - 1) * q / 4;
+        double ago = span * (1 - (double)q / 4) / (hours ? 3600 : 60);
+        char lab[16];
+        if (q == 4)
+            snprintf(lab, sizeof lab, "now");
+        else
+            snprintf(lab, sizeof lab, "-%.0f%s", ago, hours ? "h" : "m");
+        int lc = x0 + i - (q == 4 ? 2 : 0);
+        put(ay, lc, (int)strlen(lab), attr_of(t, TUI_C_DIM), lab);
+    }
+}
+
+static void draw_trends(tui *t, const layout *L)
+{
+    const region *b = &L->trends;
+    /* side by side, or one above the other on a tall region */
+    bool stacked = b->h >= 16;
+    int half = stacked ? b->w : b->w / 2, hh = stacked ? b->h / 2 : b->h;
+    region tb = { b->y, b->x, hh, half };
+    region hb = stacked ? (region){ b->y + hh, b->x, b->h - hh, b->w }
+                        : (region){ b->y, b->x + half, b->h, b->w - half };
+    int n = half - 9;
+    if (n < 8)
+        return;
+    if (n > 512)
+        n = 512;
+    double thr[512], hold[512], top_h = 60;
+    trend_bins(t, t->trend_span, n, thr, hold);
+    for (int i = 0; i < n; i++)
+        if (!isnan(hold[i]))
+            top_h = fmax(top_h, hold[i]);
+    top_h = ceil(top_h / 60) * 60;
+    const rwy_params *p = rwy_engine_params(t->e);
+    char ttl[96];
+    snprintf(ttl, sizeof ttl, "throughput over 10 min, last %g %s (t)", t->trend_span / 3600 >= 1
+             ? t->trend_span / 3600 : t->trend_span / 60, t->trend_span >= 3600 ? "h" : "min");
+    draw_chart(t, &tb, ttl, "/h", thr, n, ceil(3600.0 / p->tsep / 10) * 10, t->trend_span);
+    draw_chart(t, &hb, "mean holding of the merges in 10 min", "s", hold, n, top_h, t->trend_span);
+}
+
+static void draw_events(tui *t, const layout *L)
+{
+    const region *b = &L->events;
+    rule(t, b->y, b->x, b->w, "events");
+    int rows = b->h - 1;
     size_t shown = t->log_n < (size_t)rows ? t->log_n : (size_t)rows;
     for (size_t i = 0; i < shown; i++) {
         size_t idx = (t->log_head + TUI_LOG - shown + i) % TUI_LOG;
         const tui_log_line *l = &t->log[idx];
         char clk[32];
-        clock_text(l->t, clk, sizeof clk);
-        putf(y + 1 + (int)i, x + 1, w - 2, attr_of(t, l->color), "%s %s", clk, l->text);
+        tui_clock_text(l->t, clk, sizeof clk);
+        putf(b->y + 1 + (int)i, b->x + 1, b->w - 2, attr_of(t, l->color), "%s %s", clk,
+             l->text);
     }
 }
 
@@ -413,23 +791,25 @@ void tui_draw(tui *t)
     const rwy_params *p = rwy_engine_params(t->e);
     double now = rwy_engine_now(t->e);
     char clk[32];
-    clock_text(now, clk, sizeof clk);
+    tui_clock_text(now, clk, sizeof clk);
     putf(0, 0, COLS, A_REVERSE | A_BOLD,
          " rwycap live %s %s %s P_A %g %s t %s %s %gx %s %s%-*s", sym(t, "·", "|"),
          rwy_mode_name(p->mode), sym(t, "·", "|"), p->pa, sym(t, "·", "|"), clk,
          sym(t, "·", "|"), t->speed, sym(t, "·", "|"),
          t->paused ? "paused" : t->behind ? "running (behind)" : "running", COLS, "");
-    int approach_h = (LINES - 2) * 2 / 5;
-    if (approach_h < 8)
-        approach_h = 8;
-    draw_approach(t, 1, approach_h);
-    int link_y = 1 + approach_h;
-    draw_link(t, link_y);
-    int py = link_y + 3, ph = LINES - 1 - py;
-    int pw = 38, mw = 36;
-    draw_params(t, py, 0, pw, ph);
-    draw_metrics(t, py, pw, mw, ph);
-    draw_events(t, py, pw + mw, COLS - pw - mw, ph);
+    layout L;
+    layout_make(&L);
+    draw_approach(t, &L);
+    draw_link(t, &L);
+    draw_params(t, &L);
+    draw_metrics(t, &L);
+    draw_estimate(t, &L);
+    if (L.trends.h > 0)
+        draw_trends(t, &L);
+    if (L.curve.w > 0)
+        draw_curve(t, &L);
+    if (L.events.w > 0)
+        draw_events(t, &L);
     /* status line */
     double real = tui_real_now();
     if (t->typing)
@@ -439,8 +819,8 @@ void tui_draw(tui *t)
         putf(LINES - 1, 0, COLS, A_BOLD, " %s", t->status);
     else
         putf(LINES - 1, 0, COLS, attr_of(t, TUI_C_DIM),
-             " ? help  %s%s select  +/- change  Enter type  Space pause  < > speed  "
-             "v voice/datalink  q quit", sym(t, "↑", "^"), sym(t, "↓", "v"));
+             " ? help  %s%s select  +- change  Enter type  Space pause  <> speed  "
+             "v mode  q quit", sym(t, "↑", "^"), sym(t, "↓", "v"));
     if (t->help)
         draw_help(t);
 }

@@ -98,6 +98,23 @@ static void act_mode(tui *t)
     tui_apply(t, &p, what);
 }
 
+static void act_rates(tui *t)
+{
+    t->rates_beta = !t->rates_beta;
+    tui_say(t, "the rate knobs take %s", t->rates_beta ? "beta, the effective rate"
+                                                     : "Lambda, the exponential part's rate");
+}
+
+static void act_span(tui *t)
+{
+    static const double spans[] = { 3600, 3 * 3600, 6 * 3600, 600 };
+    size_t i = 0;
+    while (i < 4 && spans[i] != t->trend_span)
+        i++;
+    t->trend_span = spans[(i + 1) % 4];
+    tui_say(t, "trends over the last %g min", t->trend_span / 60);
+}
+
 static void act_help(tui *t)
 {
     t->help = !t->help;
@@ -132,6 +149,8 @@ const tui_key tui_keys[] = {
     { .key = '<', .name = "<", .help = "slower", .fn = act_slower },
     { .key = '1', .name = "1", .help = "real time", .fn = act_realtime },
     { .key = 'v', .name = "v", .help = "switch voice and datalink", .fn = act_mode },
+    { .key = 'b', .name = "b", .help = "rate knobs as beta (effective) or Lambda", .fn = act_rates },
+    { .key = 't', .name = "t", .help = "trend charts over 1 h, 3 h, 6 h or 10 min", .fn = act_span },
     { .key = 'r', .name = "r", .help = "reset: start again with a new seed", .fn = tui_reset },
     { .key = 'w', .name = "w", .help = "write the parameters as a scenario file", .fn = tui_save },
     { .key = 'p', .name = "p", .help = "render the approach picture to PNG", .fn = tui_render },

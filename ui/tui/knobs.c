@@ -32,14 +32,31 @@ static double knob_get(const rwy_params *p, size_t k)
     return v;
 }
 
+/* Whether knob k is an arrival rate (Lambda, or beta when the view says). */
+static bool is_rate(size_t k)
+{
+    return strncmp(tui_knobs[k].key, "lambda-", 7) == 0;
+}
+
+const char *tui_knob_label(const tui *t, size_t k)
+{
+    if (is_rate(k) && t->rates_beta) {
+        bool si = strcmp(tui_knobs[k].key, "lambda-si") == 0;
+        return t->utf8 ? (si ? "β_SI" : "β_DW") : (si ? "beta_SI" : "beta_DW");
+    }
+    return t->utf8 ? tui_knobs[k].label : tui_knobs[k].ascii;
+}
+
 void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
 {
     const rwy_params *p = rwy_engine_params(t->e);
     int key = rwy_param_key_find(tui_knobs[k].key);
     const char *unit = rwy_param_keys[key].unit;
     double v = knob_get(p, k);
-    if (strcmp(tui_knobs[k].key, "lambda-si") == 0 ||
-        strcmp(tui_knobs[k].key, "lambda-dw") == 0)
+    if (is_rate(k) && t->rates_beta)
+        snprintf(buf, n, "%.1f /h  (%s %.4g)", rwy_beta_from_lambda(v, p->tsep),
+                 t->utf8 ? "Λ" : "Lambda", v);
+    else if (is_rate(k))
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
                  rwy_beta_from_lambda(v, p->tsep));
     else
@@ -54,7 +71,28 @@ int tui_apply(tui *t, const rwy_params *p, const char *what)
         return -1;
     }
     tui_log(t, TUI_C_TITLE, "%s (from now on)", what);
+    if (t->n_changes == sizeof t->changes / sizeof t->changes[0]) {
+        memmove(t->changes, t->changes + 1, sizeof t->changes - sizeof t->changes[0]);
+        t->n_changes--;
+    }
+    t->changes[t->n_changes++] = rwy_engine_now(t->e);
+    tui_estimate_restart(t);
     t->dirty = true;
+    return 0;
+}
+
+/* A typed beta as the Lambda it means: 0, or -1 with why in err (a beta
+ * at or beyond 1/T_sep has no Lambda). */
+static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t n,
+                     char *err, size_t errlen)
+{
+    double b, top = 3600.0 / p->tsep;
+    if (rwy_parse_double(text, &b) != 0 || !(b > 0 && b < top)) {
+        snprintf(err, errlen, "'%s' is out of range; allowed (0, %g) /h (below 3600 / T_sep)",
+                 text, top);
+        return -1;
+    }
+    snprintf(lambda, n, "%.10g", rwy_lambda_from_beta(b, p->tsep));
     return 0;
 }
 
@@ -62,21 +100,47 @@ static void set_text(tui *t, size_t k, const char *text)
 {
     rwy_params p = *rwy_engine_params(t->e);
     int key = rwy_param_key_find(tui_knobs[k].key);
-    char err[200], old[48], what[160];
-    rwy_param_key_format(&p, key, old, sizeof old);
-    if (rwy_param_key_set(&p, key, text, err, sizeof err) != 0) {
-        tui_say(t, "%s: %s", tui_knobs[k].key, err);
+    const char *label = tui_knob_label(t, k);
+    char err[200], old[48], what[160], lambda[48];
+    const char *value = text;
+    if (is_rate(k) && t->rates_beta) {
+        snprintf(old, sizeof old, "%.1f", rwy_beta_from_lambda(knob_get(&p, k), p.tsep));
+        if (beta_text(&p, text, lambda, sizeof lambda, err, sizeof err) != 0) {
+            tui_say(t, "%s: %s", label, err);
+            return;
+        }
+        value = lambda;
+    } else {
+        rwy_param_key_format(&p, key, old, sizeof old);
+    }
+    /* refusals name the knob as the screen shows it */
+    if (rwy_param_key_set(&p, key, value, err, sizeof err) != 0) {
+        tui_say(t, "%s: %s", label, err);
         return;
     }
-    snprintf(what, sizeof what, "%s %s -> %s", t->utf8 ? tui_knobs[k].label
-                                                      : tui_knobs[k].ascii, old, text);
+    snprintf(what, sizeof what, "%s %s -> %s", label, old, text);
     tui_apply(t, &p, what);
 }
 
 void tui_knob_step(tui *t, size_t k, int steps)
 {
     const tui_knob *kn = &tui_knobs[k];
-    double v = knob_get(rwy_engine_params(t->e), k), nv;
+    const rwy_params *p = rwy_engine_params(t->e);
+    if (is_rate(k) && t->rates_beta) {
+        /* beta in steps of 1 /h, kept below 1/T_sep */
+        double b = rwy_beta_from_lambda(knob_get(p, k), p->tsep);
+        double nb = round(b) + steps, top = 3600.0 / p->tsep;
+        if (nb <= 0 || nb >= top) {
+            tui_say(t, "%s: already at its %s step", tui_knob_label(t, k),
+                    nb <= 0 ? "smallest" : "largest");
+            return;
+        }
+        char text[48];
+        snprintf(text, sizeof text, "%.10g", nb);
+        set_text(t, k, text);
+        return;
+    }
+    double v = knob_get(p, k), nv;
     if (kn->mult) {
         nv = v * pow(kn->step, steps);
         /* three significant digits, so repeated steps stay readable */
@@ -90,7 +154,7 @@ void tui_knob_step(tui *t, size_t k, int steps)
     if (nv > pk->hi)
         nv = pk->hi;
     if (nv < pk->lo || (pk->lo_open && nv <= pk->lo)) {
-        tui_say(t, "%s: already at its smallest step", kn->key);
+        tui_say(t, "%s: already at its smallest step", tui_knob_label(t, k));
         return;
     }
     /* ten digits: 0.3, not 0.30000000000000004 */

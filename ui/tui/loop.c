@@ -9,8 +9,10 @@
  * CPU).  Every exit path, signals included, ends curses first.
  *
  * Headless (--frames N): the same view on a virtual terminal of --size,
- * N frames of 1/20 s of real time each, keys from --keys, the last screen
- * written to --dump; for tests and the sanitizer build.
+ * N frames of 1/20 s of real time each, keys from --keys, each frame
+ * taking exactly --estimate-per-frame of the estimate's replications, the last
+ * screen written to --dump: the same screen on any machine; for tests,
+ * the README and the sanitizer build.
  */
 #include <curses.h>
 #include <errno.h>
@@ -35,6 +37,7 @@
 #define FPS 20
 #define CHUNK_SIM 5.0       /* simulated seconds per advance */
 #define BUDGET 0.025        /* real seconds of work per frame */
+#define MAX_FRAME 0.25      /* real seconds a frame may account for at most */
 
 /* ---- the state's helpers ----------------------------------------------------------- */
 
@@ -62,13 +65,27 @@ static void log_v(tui *t, double when, int color, const char *fmt, va_list ap)
     __attribute__((format(printf, 4, 0)));
 static void log_v(tui *t, double when, int color, const char *fmt, va_list ap)
 {
-    tui_log_line *l = &t->log[t->log_head];
-    l->t = when;
-    l->color = color;
-    vsnprintf(l->text, sizeof l->text, fmt, ap);
+    /* in time order: an outage is known only when it ends, after events
+     * it preceded were logged; it moves back past the later ones (equal
+     * times keep their order) */
+    size_t pos = t->log_n < TUI_LOG ? t->log_n : TUI_LOG;
+    size_t at = (t->log_head + TUI_LOG - pos) % TUI_LOG;   /* the oldest */
+    tui_log_line nl = { .t = when, .color = color };
+    vsnprintf(nl.text, sizeof nl.text, fmt, ap);
+    size_t k = t->log_head;
     t->log_head = (t->log_head + 1) % TUI_LOG;
     if (t->log_n < TUI_LOG)
         t->log_n++;
+    else
+        at = (at + 1) % TUI_LOG;   /* the oldest was overwritten */
+    while (k != at) {
+        size_t prev = (k + TUI_LOG - 1) % TUI_LOG;
+        if (!(t->log[prev].t > when))
+            break;
+        t->log[k] = t->log[prev];
+        k = prev;
+    }
+    t->log[k] = nl;
 }
 
 void tui_log(tui *t, int color, const char *fmt, ...)
@@ -126,8 +143,11 @@ static void observe(void *ctx, const rwy_event *ev)
         log_at(t, ev->t, TUI_C_BAD, "D%u final check failed: holds on", ev->dw_id);
         break;
     case RWY_EV_MERGED:
-        log_at(t, ev->t, TUI_C_TURN, "D%u turns, merges at %.0f s", ev->dw_id,
-               ev->t_merge);
+        {
+            char clk[32];
+            tui_clock_text(ev->t_merge, clk, sizeof clk);
+            log_at(t, ev->t, TUI_C_TURN, "D%u turns, merges at %s", ev->dw_id, clk);
+        }
         break;
     }
 }
@@ -186,7 +206,9 @@ void tui_reset(tui *t)
     t->attempts_sec = 0;
     t->next_dw = 0;
     t->link_seen = 0;
+    t->n_changes = 0;
     tui_log(t, TUI_C_TITLE, "reset with seed %llu", (unsigned long long)t->seed);
+    tui_estimate_restart(t);
 }
 
 /* "NAME.EXT" or "NAME-2.EXT"... that does not exist yet. */
@@ -206,7 +228,8 @@ void tui_save(tui *t)
     s.p = *rwy_engine_params(t->e);
     s.p.horizon = 3600;      /* a scenario for run: one hour */
     s.seed = t->seed;
-    s.engine = rwy_engine_kind_of(t->e);
+    /* the engine does not change the distribution: a scenario runs fast */
+    s.engine = RWY_ENGINE_EVENT;
     rwy_outfile o;
     if (rwy_outfile_open(&o, path, err, sizeof err) != 0 ||
         rwy_setup_write_ini(o.f, &s) != 0 || rwy_outfile_commit(&o, err, sizeof err) != 0) {
@@ -369,7 +392,7 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
     t.seed = s.seed;
     t.speed = o.speed;
     t.paused = o.paused;
-    t.spark_interval = 300;
+    t.trend_span = 3600;
     t.dirty = true;
     rwy_engine_set_observer(e, observe, &t);
 
@@ -412,20 +435,27 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
     tui_log(&t, TUI_C_TITLE, "started: seed %llu, %s", (unsigned long long)t.seed,
             rwy_mode_name(p.mode));
 
+    t.est.off = o.no_estimate;
+    tui_estimate_restart(&t);
     const char *script = o.keys ? o.keys : "";
     double last_real = tui_real_now(), last_draw = 0;
     int status = RWY_EXIT_OK;
     for (long frame = 0; !t.quit && !quit_signal; frame++) {
         if (headless && frame >= o.frames)
             break;
+        /* the clock runs only while running: a pause, the wait for a key
+         * while paused and a slow frame add nothing; what a frame could not
+         * do is dropped, never replayed */
         double real = tui_real_now();
-        double elapsed = headless ? 1.0 / FPS : real - last_real;
+        double elapsed = headless ? 1.0 / FPS : fmin(real - last_real, MAX_FRAME);
         last_real = real;
         if (!t.paused && advance(&t, elapsed * t.speed,
                                  headless ? INFINITY : BUDGET) != RWY_OK) {
             status = RWY_EXIT_FAIL;
             break;
         }
+        if (tui_estimate_pump(&t, headless ? (size_t)o.est_per_frame : 0))
+            t.dirty = true;
         if (t.dirty && (headless || real - last_draw >= 1.0 / FPS)) {
             tui_draw(&t);
             refresh();
@@ -440,9 +470,13 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
                 resizeterm(o.size.rows, o.size.cols);
         } else {
             double wait = (last_draw + 1.0 / FPS - tui_real_now()) * 1000;
-            timeout(t.paused && !t.dirty ? -1 : wait > 1 ? (int)wait : 1);
+            /* paused, the wait is for a key, or for the estimate's next
+             * results while it runs */
+            bool idle = t.paused && !t.dirty && !t.est.stream;
+            timeout(idle ? -1 : t.paused && !t.dirty ? 250 : wait > 1 ? (int)wait : 1);
             key = getch();
         }
+        bool was_paused = t.paused;
         while (key != ERR && !t.quit) {
             tui_key_press(&t, key);
             if (headless)
@@ -450,6 +484,9 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
             timeout(0);
             key = getch();
         }
+        /* the time spent paused (or waiting while paused) is not run */
+        if (was_paused || t.paused)
+            last_real = tui_real_now();
     }
     if (headless && o.dump) {
         tui_draw(&t);
@@ -461,6 +498,7 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
             status = rc;
         }
     }
+    tui_estimate_stop(&t);
     curses_end();
     if (scr)
         delscreen(scr);

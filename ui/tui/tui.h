@@ -17,6 +17,8 @@
 #include <wchar.h>
 
 #include "../../src/engine.h"
+#include "../../src/replicate.h"
+#include "../../src/stats.h"
 #include "../cli/setup.h"
 
 /* ---- the command's options ------------------------------------------------ */
@@ -28,6 +30,9 @@ typedef struct tui_size {
 typedef struct tui_opts {
     double speed;            /* simulated seconds per real second */
     bool paused;
+    bool no_estimate;        /* no background replications */
+    long est_per_frame;      /* headless: estimate replications a frame takes
+                                (waiting for them); 0: as they come */
     long frames;             /* > 0: headless, that many frames */
     const char *keys;        /* headless: keys to press */
     tui_size size;           /* headless: the virtual terminal */
@@ -65,6 +70,33 @@ typedef struct tui_log_line {
     int color;               /* a tui color pair, 0 for plain */
 } tui_log_line;
 
+/* The live estimate: independent one-hour replications of the current
+ * settings (as `rwycap run` with the view's seed and engine makes them),
+ * run on a background worker and summarised as they come. */
+#define TUI_EST_MAX_REPS 100000
+/* The curve against beta_DW at the current beta_SI: points at beta_DW =
+ * k/10 of 3600/T_sep, k = 1..9, TUI_CURVE_REPS replications each, run on
+ * the same worker once the estimate has TUI_EST_FIRST. */
+#define TUI_CURVE_PTS 9
+#define TUI_CURVE_REPS 40
+#define TUI_EST_FIRST 200
+
+typedef struct tui_estimate {
+    rwy_rep_stream *stream;  /* NULL when stopped or failed */
+    rwy_params p;            /* what it estimates (horizon 3600 s) */
+    rwy_acc thr, imm, hold;
+    uint64_t reps;
+    int point;               /* -1: the stream is the estimate's; else the
+                                curve point it runs */
+    bool curve_done;
+    double curve_bdw[TUI_CURVE_PTS];
+    rwy_acc curve_thr[TUI_CURVE_PTS], curve_hold[TUI_CURVE_PTS];
+    double started;          /* real time */
+    double since;            /* the simulated time it (re)started at */
+    bool failed;
+    bool off;                /* --no-estimate */
+} tui_estimate;
+
 typedef struct tui {
     rwy_engine *e;
     rwy_setup setup;         /* start values and the scenario for saving */
@@ -88,14 +120,18 @@ typedef struct tui {
     /* message attempts per simulated second: bit 0 failed, bit 1 passed */
     unsigned char attempts[TUI_LINK_SECONDS];
     long attempts_sec;       /* the newest second recorded */
-    /* sparkline: throughput per interval */
-    double spark_interval;   /* [s] */
     /* redraw */
     bool dirty;
     int frames;              /* drawn so far */
     bool behind;             /* the simulation could not keep up */
     size_t next_dw;          /* downwind aircraft not yet announced */
     double link_seen;        /* link history logged up to here */
+    bool rates_beta;         /* the rate knobs take beta, not Lambda */
+    /* knob changes, for the trend charts' marks [simulated s] */
+    double changes[64];
+    size_t n_changes;
+    double trend_span;       /* the trend charts' span [simulated s] */
+    tui_estimate est;
 } tui;
 
 /* ---- keys.c ------------------------------------------------------------- */
@@ -117,6 +153,9 @@ void tui_keys_help(FILE *f);
 
 /* ---- knobs.c ------------------------------------------------------------- */
 
+/* The knob's label as the screen shows it ("Λ_SI", or "β_SI" while the
+ * rate knobs take beta; ASCII outside UTF-8). */
+const char *tui_knob_label(const tui *t, size_t k);
 /* The knob's current value as text ("0.9", "60 /h (β 29.0)"). */
 void tui_knob_value(const tui *t, size_t k, char *buf, size_t n);
 /* Moves the knob by steps (negative: down).  Applies it to the engine at
@@ -139,6 +178,19 @@ void tui_reset(tui *t);
 void tui_save(tui *t);
 void tui_render(tui *t);
 
+/* ---- estimate.c ------------------------------------------------------------ */
+
+/* (Re)starts the estimate at the engine's current parameters and seed. */
+void tui_estimate_restart(tui *t);
+/* Takes the replications finished since the last call, never waiting;
+ * or, with exactly > 0 (a headless run), exactly that many, waiting for
+ * them, so that its frames do not depend on the machine's speed.  True
+ * when there were any. */
+bool tui_estimate_pump(tui *t, size_t exactly);
+void tui_estimate_stop(tui *t);
+/* Its three summaries so far (n, mean, 95% half-width). */
+void tui_estimate_stats(const tui *t, rwy_stat *thr, rwy_stat *imm, rwy_stat *hold);
+
 /* ---- draw.c ---------------------------------------------------------------- */
 
 enum { TUI_C_FINAL = 1, TUI_C_HOLD, TUI_C_TURN, TUI_C_LANDED, TUI_C_ENTER,
@@ -146,6 +198,8 @@ enum { TUI_C_FINAL = 1, TUI_C_HOLD, TUI_C_TURN, TUI_C_LANDED, TUI_C_ENTER,
        TUI_C_DIM };
 
 void tui_colors_init(tui *t);
+/* hh:mm:ss of a simulated time. */
+void tui_clock_text(double s, char *buf, size_t n);
 /* Draws the whole screen into stdscr (the caller refreshes). */
 void tui_draw(tui *t);
 
