@@ -135,6 +135,11 @@ if command -v tmux >/dev/null 2>&1; then
     T resize-window -t rw -x 90 -y 30
     check "tmux: a resize redraws at the new size" wait_for "terminal too small: 90x30\|rwycap live"
     check "tmux: 90 columns" test "$(T display -p -t rw '#{pane_width}')" = 90
+    T resize-window -t rw -x 80 -y 24
+    # (a message shows on the key line for 4 s after a change)
+    wait_for "q quit"
+    check "tmux: at 80x24 the last knob, the mode and the key line show" sh -c \
+        "tmux -S '$sock' capture-pane -p -t rw > '$tmp/t80.txt'; grep -q 'η shape' '$tmp/t80.txt' && grep -q 'mode *voice' '$tmp/t80.txt' && grep -q 'q quit' '$tmp/t80.txt'"
     T resize-window -t rw -x 70 -y 20
     check "tmux: too small a window gets a message" wait_for "terminal too small: 70x20"
     T resize-window -t rw -x 120 -y 40

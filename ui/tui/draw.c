@@ -304,9 +304,10 @@ static void draw_approach(tui *t, const layout *L)
         s.row_final = s.row_dw + 2;
     s.col_merge = col_of(&s, X_MERGE);
     double r = V_NM_S * p->tbase / M_PI;
-    /* a terminal cell is about twice as tall as wide */
-    int rc = (int)lround(r / (s.x_hi - s.x_lo) * (s.w - 1) * 1.6);
-    s.col_far = s.col_merge + (rc < 2 ? 2 : rc);
+    int rc = (int)lround(r / (s.x_hi - s.x_lo) * (s.w - 1));
+    /* narrow, so that its foot on final sits by the merge marker (the
+     * turn's width in the model, 2r across, is the rows between) */
+    s.col_far = s.col_merge + (rc < 2 ? rc < 1 ? 1 : rc : 2);
     attr_t dim = attr_of(t, TUI_C_DIM);
     /* final and runway */
     for (int c = col_of(&s, 0); c < s.left + s.w; c++)
@@ -534,7 +535,7 @@ static void draw_estimate(tui *t, const layout *L)
 {
     const region *b = &L->estimate;
     int y = b->y, x = b->x, w = b->w;
-    rule(t, y, x, w, "estimate at these knobs");
+    rule(t, y, x, w, "estimate at these knobs, 1 h runs");
     const tui_estimate *e = &t->est;
     if (e->off) {
         put(y + 1, x + 2, w - 3, attr_of(t, TUI_C_DIM), "off (--no-estimate)");
@@ -769,8 +770,23 @@ static void draw_help(tui *t)
         n += tui_keys[i].help != NULL;
     int h = n + 4, w = 60;
     int y0 = (LINES - h) / 2, x0 = (COLS - w) / 2;
+    if (y0 < 0)
+        y0 = 0;
     for (int r = 0; r < h; r++)
         putf(y0 + r, x0, w, A_REVERSE, "%*s", w, "");
+    /* a frame, so that the view behind does not seem to run into it */
+    for (int c = 1; c < w - 1; c++) {
+        put(y0, x0 + c, 1, A_REVERSE, sym(t, "─", "-"));
+        put(y0 + h - 1, x0 + c, 1, A_REVERSE, sym(t, "─", "-"));
+    }
+    for (int r = 1; r < h - 1; r++) {
+        put(y0 + r, x0, 1, A_REVERSE, sym(t, "│", "|"));
+        put(y0 + r, x0 + w - 1, 1, A_REVERSE, sym(t, "│", "|"));
+    }
+    put(y0, x0, 1, A_REVERSE, sym(t, "┌", "+"));
+    put(y0, x0 + w - 1, 1, A_REVERSE, sym(t, "┐", "+"));
+    put(y0 + h - 1, x0, 1, A_REVERSE, sym(t, "└", "+"));
+    put(y0 + h - 1, x0 + w - 1, 1, A_REVERSE, sym(t, "┘", "+"));
     putf(y0 + 1, x0 + 2, w - 4, A_REVERSE | A_BOLD, "rwycap live view: keys");
     int r = y0 + 2;
     for (size_t i = 0; i < tui_n_keys; i++)

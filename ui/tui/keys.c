@@ -179,6 +179,8 @@ static void typing_key(tui *t, int key)
         t->typing = false;
         if (t->input_len > 0)
             tui_knob_set(t, t->knob, t->input);
+        else
+            tui_say(t, "nothing typed: unchanged");
     } else if (key == KEY_BACKSPACE || key == 127 || key == 8) {
         if (t->input_len > 0)
             t->input[--t->input_len] = '\0';

@@ -71,6 +71,8 @@ int tui_apply(tui *t, const rwy_params *p, const char *what)
         return -1;
     }
     tui_log(t, TUI_C_TITLE, "%s (from now on)", what);
+    /* on the key line too (a refusal shown there before is gone) */
+    tui_say(t, "%s (from now on)", what);
     if (t->n_changes == sizeof t->changes / sizeof t->changes[0]) {
         memmove(t->changes, t->changes + 1, sizeof t->changes - sizeof t->changes[0]);
         t->n_changes--;
@@ -87,7 +89,12 @@ static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t
                      char *err, size_t errlen)
 {
     double b, top = 3600.0 / p->tsep;
-    if (rwy_parse_double(text, &b) != 0 || !(b > 0 && b < top)) {
+    if (rwy_parse_double(text, &b) != 0) {
+        snprintf(err, errlen, "'%s' is not a finite decimal number; allowed (0, %g) /h", text,
+                 top);
+        return -1;
+    }
+    if (!(b > 0 && b < top)) {
         snprintf(err, errlen, "'%s' is out of range; allowed (0, %g) /h (below 3600 / T_sep)",
                  text, top);
         return -1;
@@ -118,7 +125,13 @@ static void set_text(tui *t, size_t k, const char *text)
         tui_say(t, "%s: %s", label, err);
         return;
     }
-    snprintf(what, sizeof what, "%s %s -> %s", label, old, text);
+    /* the new value as the old one is written, not as typed */
+    char now[48];
+    if (is_rate(k) && t->rates_beta)
+        snprintf(now, sizeof now, "%.1f", rwy_beta_from_lambda(knob_get(&p, k), p.tsep));
+    else
+        rwy_param_key_format(&p, key, now, sizeof now);
+    snprintf(what, sizeof what, "%s %s -> %s", label, old, now);
     tui_apply(t, &p, what);
 }
 

@@ -237,6 +237,7 @@ void tui_save(tui *t)
         return;
     }
     tui_log(t, TUI_C_TITLE, "wrote %s (rwycap run --config %s)", path, path);
+    tui_say(t, "wrote %s (rwycap run --config %s)", path, path);
 }
 
 void tui_render(tui *t)
@@ -266,8 +267,10 @@ void tui_render(tui *t)
     free(ac);
     if (rc != 0)
         tui_say(t, "cannot render: %s", err);
-    else
+    else {
         tui_log(t, TUI_C_TITLE, "rendered %s", path);
+        tui_say(t, "rendered %s", path);
+    }
 }
 
 /* ---- the terminal --------------------------------------------------------------------- */
