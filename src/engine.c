@@ -47,12 +47,30 @@ static int acvec_push(acvec *v, rwy_aircraft a)
     return RWY_OK;
 }
 
-/* Draws the next arrival of a stream.  1 stored, 0 none (past the cap or
- * the script's end: the stream is done), negative on error. */
-static int arrivals_next(arrivals *a, const gsl_rng *r, rwy_stream s,
-                         double tsep)
+/* Who the next arrival of a stream is: its class from the fleet's shares
+ * and its occupancy, each from its own stream (none drawn without them). */
+static rwy_lander draw_lander(rwy_engine *e, arrivals *a, rwy_stream s)
+{
+    rwy_lander who = { 0, 0 };
+    if (a->fleet) {
+        double u = gsl_rng_uniform(e->rng_x[s == RWY_SI ? RWY_RNG_X_CLASS_SI
+                                                        : RWY_RNG_X_CLASS_DW]);
+        while (who.cls + 1 < RWY_NCLASS && !(u < a->cum[who.cls]))
+            who.cls++;
+    }
+    if (e->rot_on)
+        who.rot = rwy_truncnorm_draw(&e->rot, e->rng_x[RWY_RNG_X_ROT]);
+    return who;
+}
+
+/* Draws the next arrival of a stream: H = sep(previous, next) + Exp, the
+ * pair's separation behind the previous arrival (T_sep without a fleet or
+ * occupancy).  1 stored, 0 none (past the cap or the script's end: the
+ * stream is done), negative on error. */
+static int arrivals_next(rwy_engine *e, arrivals *a, const gsl_rng *r, rwy_stream s)
 {
     double t;
+    rwy_lander who = a->scripted ? (rwy_lander){ 0, 0 } : draw_lander(e, a, s);
     if (a->scripted) {
         if (a->script_pos >= a->nscript) {
             a->done = true;
@@ -60,7 +78,10 @@ static int arrivals_next(arrivals *a, const gsl_rng *r, rwy_stream s,
         }
         t = a->script[a->script_pos++];
     } else {
-        t = rwy_rand_shifted_exp(r, fmax(a->last + tsep, a->floor), a->rate);
+        /* the first arrival behind a leader of its own kind */
+        rwy_lander prev = a->ac.n ? a->last_who : (rwy_lander){ who.cls, 0 };
+        t = rwy_rand_shifted_exp(r, fmax(a->last + rwy_sched_sep(&e->sched, prev, who),
+                                          a->floor), a->rate);
     }
     if (t > a->cap) {
         a->done = true;
@@ -69,21 +90,22 @@ static int arrivals_next(arrivals *a, const gsl_rng *r, rwy_stream s,
     rwy_aircraft ac = {
         .id = (uint32_t)a->ac.n + 1, .stream = s, .t_entry = t,
         .t_clear = NAN, .t_turn = NAN, .t_merge = s == RWY_SI ? t : NAN, .t_hold = NAN,
-        .merged = s == RWY_SI,
+        .merged = s == RWY_SI, .cls = who.cls, .rot = who.rot,
     };
     if (acvec_push(&a->ac, ac) != RWY_OK)
         return RWY_ENOMEM;
     a->last = t;
+    a->last_who = who;
     return 1;
 }
 
 int rwy_engine_si_ensure(rwy_engine *e, double x)
 {
     while (!e->si.done && e->si.last <= x) {
-        int rc = arrivals_next(&e->si, e->rng[RWY_RNG_SI], RWY_SI, e->p.tsep);
+        int rc = arrivals_next(e, &e->si, e->rng[RWY_RNG_SI], RWY_SI);
         if (rc < 0)
             return rc;
-        if (rc == 1 && rwy_sched_insert(&e->sched, e->si.last) != 0)
+        if (rc == 1 && rwy_sched_insert_as(&e->sched, e->si.last, e->si.last_who) != 0)
             return RWY_ENOMEM;
     }
     return RWY_OK;
@@ -93,7 +115,7 @@ int rwy_engine_si_ensure(rwy_engine *e, double x)
 static int dw_ensure(rwy_engine *e, double t)
 {
     while (!e->dw.done && e->dw.last <= t) {
-        int rc = arrivals_next(&e->dw, e->rng[RWY_RNG_DW], RWY_DW, e->p.tsep);
+        int rc = arrivals_next(e, &e->dw, e->rng[RWY_RNG_DW], RWY_DW);
         if (rc < 0)
             return rc;
     }
@@ -116,7 +138,31 @@ static void derive(rwy_engine *e)
         e->tau_hi = e->tau.constant ? e->tau.value : p->tau_max;
     }
     e->c_nom = p->latency + p->pilot_mean + p->tbase;
-    e->vis = p->tbase + 2 * p->tsep;
+    /* the pairs' separations, and the largest one a slot can impose */
+    double mu[RWY_NCLASS][RWY_NCLASS], widest = 0;
+    rwy_params_mu(p, mu);
+    rwy_sched_set_mu(&e->sched, mu);
+    for (int a = 0; a < RWY_NCLASS; a++)
+        for (int b = 0; b < RWY_NCLASS; b++)
+            widest = fmax(widest, mu[a][b]);
+    e->rot_on = p->rot[0] > 0;
+    if (e->rot_on) {
+        /* rwy_params_check() has made the interval valid */
+        (void)rwy_truncnorm_init(&e->rot, p->rot[0], p->rot[1], fmax(0, p->rot[0] - 4 * p->rot[1]),
+                                 p->rot[0] + 4 * p->rot[1]);
+        widest = fmax(widest, p->rot[0] + 4 * p->rot[1]);
+    }
+    const double *shares[2] = { p->fleet_si, p->fleet_dw };
+    arrivals *streams[2] = { &e->si, &e->dw };
+    for (int k = 0; k < 2; k++) {
+        arrivals *a = streams[k];
+        a->fleet = rwy_params_has_fleet(shares[k]);
+        double c = 0;
+        for (int i = 0; i < RWY_NCLASS; i++)
+            a->cum[i] = c += shares[k][i];
+    }
+    /* one class without occupancy: widest is T_sep, as the paper's */
+    e->vis = p->tbase + 2 * widest;
     e->si.rate = p->lambda_si / 3600.0;
     e->dw.rate = p->lambda_dw / 3600.0;
     /* [choice] straight-in slots run T_base + 2 T_sep past the horizon so
@@ -157,6 +203,12 @@ static rwy_engine *engine_alloc(const rwy_params *p, rwy_engine_kind kind,
     e->p = *p;
     e->kind = kind;
     e->script = script;
+    for (int i = 0; i < RWY_RNG_X_N; i++)
+        if (!(e->rng_x[i] = rwy_rng_new())) {
+            snprintf(err, errlen, "GSL could not allocate a random number generator");
+            rwy_engine_free(e);
+            return NULL;
+        }
     for (int i = 0; i < RWY_RNG_NSTREAMS; i++) {
         e->rng[i] = rwy_rng_new();
         if (!e->rng[i]) {
@@ -215,6 +267,9 @@ void rwy_engine_free(rwy_engine *e)
     for (int i = 0; i < RWY_RNG_NSTREAMS; i++)
         if (e->rng[i])
             gsl_rng_free(e->rng[i]);
+    for (int i = 0; i < RWY_RNG_X_N; i++)
+        if (e->rng_x[i])
+            gsl_rng_free(e->rng_x[i]);
     free(e->si.ac.v);
     free(e->dw.ac.v);
     rwy_sched_free(&e->sched);
@@ -235,6 +290,8 @@ int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
 {
     for (int i = 0; i < RWY_RNG_NSTREAMS; i++)
         gsl_rng_set(e->rng[i], rwy_rng_seed32(seed, rep, (rwy_rng_source)i));
+    for (int i = 0; i < RWY_RNG_X_N; i++)
+        gsl_rng_set(e->rng_x[i], rwy_rng_seed32_extra(seed, rep, i));
     arrivals_restart(&e->si);
     arrivals_restart(&e->dw);
     derive(e);
@@ -263,7 +320,6 @@ int rwy_engine_reset_params(rwy_engine *e, const rwy_params *p, uint64_t seed,
     if (check_params(p, err, errlen) != RWY_OK)
         return RWY_EINVAL;
     e->p = *p;
-    e->sched.tsep = p->tsep;
     return rwy_engine_reset(e, seed, rep);
 }
 
@@ -297,14 +353,14 @@ int rwy_engine_clear(rwy_engine *e, double t)
         return rc;
     rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_CLEARED, .t = t, .t_turn = turn,
                                     .t_merge = merge });
-    if (!rwy_sched_open(&e->sched, merge)) {
+    if (!rwy_sched_open_as(&e->sched, merge, rwy_lander_of(a))) {
         rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_FINAL_FAIL, .t = t,
                                         .t_turn = turn, .t_merge = merge });
         e->base = turn;
         e->n = 0;
         return 0;
     }
-    if (rwy_sched_insert(&e->sched, merge) != 0)
+    if (rwy_sched_insert_as(&e->sched, merge, rwy_lander_of(a)) != 0)
         return RWY_ENOMEM;
     a->t_clear = t;
     a->t_turn = turn;
@@ -384,16 +440,16 @@ static int sched_rebuild(rwy_engine *e)
     while (j < dw->n && dw->v[j].merged)
         j++;
     size_t nm = j;
-    if (dvec_reserve(&e->sched.s, si->n + nm) != 0)
-        return RWY_ENOMEM;
     j = 0;
+    /* in time order, each at the end: no insertion moves anything */
     while (i < si->n || j < nm) {
-        double x;
+        const rwy_aircraft *a;
         if (j == nm || (i < si->n && si->v[i].t_merge <= dw->v[j].t_merge))
-            x = si->v[i++].t_merge;
+            a = &si->v[i++];
         else
-            x = dw->v[j++].t_merge;
-        e->sched.s.v[e->sched.s.n++] = x;
+            a = &dw->v[j++];
+        if (rwy_sched_insert_as(&e->sched, a->t_merge, rwy_lander_of(a)) != 0)
+            return RWY_ENOMEM;
     }
     return RWY_OK;
 }

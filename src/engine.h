@@ -67,6 +67,8 @@ typedef struct rwy_aircraft {
     uint32_t attempts;  /* clearances issued (steps 1-2 passed), 0 for SI */
     bool immediate;     /* first evaluation at entry passed steps 1-4 */
     bool merged;        /* cleared: passed the final check; straight-in: always */
+    uint8_t cls;        /* wake class (params.h's rwy_class_names); 0 without a fleet */
+    double rot;         /* runway occupancy time [s]; 0 without --rot */
 } rwy_aircraft;
 
 /* The phase of a at time t (as far as the engine has advanced). */

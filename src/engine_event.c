@@ -67,8 +67,9 @@ int rwy_search_event(rwy_engine *e, double limit)
         double x = t + e->c_nom;
         if ((rc = rwy_engine_si_ensure(e, x)) != RWY_OK)
             return rc;
-        if (!rwy_sched_open(&e->sched, x)) {
-            jump(e, e->c_nom, rwy_sched_next_open(&e->sched, x), cap);
+        rwy_lander who = rwy_lander_of(&e->dw.ac.v[e->cur]);
+        if (!rwy_sched_open_as(&e->sched, x, who)) {
+            jump(e, e->c_nom, rwy_sched_next_open_as(&e->sched, x, who), cap);
             continue;
         }
         double tau = e->tau_hi;

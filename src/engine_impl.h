@@ -30,6 +30,10 @@ typedef struct arrivals {
     bool scripted;      /* arrivals come from script[], not the rate */
     const double *script;
     size_t nscript, script_pos;
+    /* a fleet: the classes' cumulative shares, the last arrival's lander */
+    bool fleet;
+    double cum[RWY_NCLASS];
+    rwy_lander last_who;
 } arrivals;
 
 struct rwy_engine {
@@ -38,6 +42,9 @@ struct rwy_engine {
     const rwy_script *script;
     size_t eta_pos;
     gsl_rng *rng[RWY_RNG_NSTREAMS];
+    gsl_rng *rng_x[RWY_RNG_X_N];   /* classes and occupancy, when used */
+    rwy_truncnorm rot;             /* occupancy's law, when rot_on */
+    bool rot_on;
 
     /* derived from p */
     rwy_truncnorm tau;
@@ -61,6 +68,12 @@ struct rwy_engine {
     rwy_observer observer;
     void *observer_ctx;
 };
+
+/* Who lands as an aircraft: its class and occupancy. */
+static inline rwy_lander rwy_lander_of(const rwy_aircraft *a)
+{
+    return (rwy_lander){ a->cls, a->rot };
+}
 
 /* Reports an event to the observer, if any. */
 static inline void rwy_engine_emit(rwy_engine *e, rwy_event ev)

@@ -21,7 +21,7 @@ int rwy_search_step(rwy_engine *e, double limit)
             double x = t + e->c_nom;
             if ((rc = rwy_engine_si_ensure(e, x)) != RWY_OK)
                 return rc;
-            ok = rwy_sched_open(&e->sched, x);
+            ok = rwy_sched_open_as(&e->sched, x, rwy_lander_of(&e->dw.ac.v[e->cur]));
         }
         if (!ok) {
             e->n++;

@@ -3,6 +3,9 @@
 
 #include "rng.h"
 
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_randist.h>
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -13,7 +16,9 @@
 #define FIELD(f) offsetof(rwy_params, f)
 
 /* Order is the order of help text and reports: traffic, geometry,
- * communication, human, simulation. */
+ * communication, human, simulation; then the extensions beyond the paper
+ * (at the end, so that the reports' columns of the paper's keys keep their
+ * places). */
 const rwy_param_key rwy_param_keys[] = {
     { .name = "lambda-si", .kind = RWY_KEY_REAL, .offset = FIELD(lambda_si),
       .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
@@ -78,6 +83,22 @@ const rwy_param_key rwy_param_keys[] = {
       .lo = 0, .hi = INFINITY, .lo_open = true, .hi_open = true,
       .unit = "s", .symbol = "T",
       .help = "simulated time of one replication" },
+    { .name = "fleet-si", .kind = RWY_KEY_FLEET, .offset = FIELD(fleet_si),
+      .unit = "", .symbol = "fleet_SI",
+      .help = "straight-in wake classes: CLASS=SHARE,... of small, large, b757, heavy "
+              "summing to 1 (none: one class, tsep apart)" },
+    { .name = "fleet-dw", .kind = RWY_KEY_FLEET, .offset = FIELD(fleet_dw),
+      .unit = "", .symbol = "fleet_DW",
+      .help = "downwind wake classes, as fleet-si" },
+    { .name = "vref", .kind = RWY_KEY_REAL, .offset = FIELD(vref),
+      .lo = 0, .hi = 1000, .lo_open = true, .hi_open = false,
+      .unit = "kt", .symbol = "V_ref",
+      .help = "approach speed at the threshold, converting the wake table's nm to s" },
+    { .name = "rot", .kind = RWY_KEY_PAIR, .offset = FIELD(rot),
+      .lo = 0, .hi = 600, .lo_open = false, .hi_open = false,
+      .unit = "s", .symbol = "T_nu",
+      .help = "runway occupancy MEAN,SD of each landing: a normal truncated to MEAN "
+              "+- 4 SD, not below 0 (0,0: none)" },
 };
 const size_t rwy_n_param_keys = sizeof rwy_param_keys / sizeof rwy_param_keys[0];
 
@@ -102,8 +123,37 @@ void rwy_params_default(rwy_params *p)
         .tau_sd = 1.0,
         .tau_min = 2.0,
         .tau_max = 7.0,
+        .vref = 140.0,
         .ideal = false,
     };
+}
+
+const char *const rwy_class_names[4] = { "small", "large", "b757", "heavy" };
+
+/* The paper's table 1 (IFR arrival-arrival separation on final, nm), as
+ * [leader][trailer]: the paper prints trailers down and leaders across. */
+const double rwy_wake_nm[4][4] = {
+    /* trailer: small large b757 heavy */
+    { 2.5, 2.5, 2.5, 2.5 },   /* leader small */
+    { 4.0, 2.5, 2.5, 2.5 },   /* leader large */
+    { 5.0, 4.0, 4.0, 4.0 },   /* leader b757 */
+    { 6.0, 5.0, 5.0, 4.0 },   /* leader heavy */
+};
+
+bool rwy_params_has_fleet(const double shares[4])
+{
+    for (int i = 0; i < 4; i++)
+        if (shares[i] != 0)
+            return true;
+    return false;
+}
+
+void rwy_params_mu(const rwy_params *p, double mu[4][4])
+{
+    bool fleet = rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw);
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++)
+            mu[a][b] = fleet ? rwy_wake_nm[a][b] / p->vref * 3600.0 : p->tsep;
 }
 
 void rwy_params_make_ideal(rwy_params *p)
@@ -130,6 +180,52 @@ double rwy_lambda_from_beta(double beta_per_h, double tsep)
 const char *rwy_mode_name(rwy_mode m)
 {
     return m == RWY_MODE_DATALINK ? "datalink" : "voice";
+}
+
+/* E[max(c, X)] for X the occupancy normal N(m, sd^2) truncated to
+ * [max(0, m - 4 sd), m + 4 sd] (the engine's draw). */
+static double mean_max_rot(double c, double m, double sd)
+{
+    if (!(m > 0))
+        return c;
+    if (!(sd > 0))
+        return fmax(c, m);
+    double a = fmax(0, m - 4 * sd), b = m + 4 * sd;
+    if (c >= b)
+        return c;
+    double lo = fmax(a, c);
+    double za = (a - m) / sd, zb = (b - m) / sd, zl = (lo - m) / sd;
+    double mass = gsl_cdf_ugaussian_P(zb) - gsl_cdf_ugaussian_P(za);
+    /* E[X; X > lo] over the truncated law, and c's share below lo */
+    double above = m * (gsl_cdf_ugaussian_P(zb) - gsl_cdf_ugaussian_P(zl)) +
+                   sd * (gsl_ran_ugaussian_pdf(zl) - gsl_ran_ugaussian_pdf(zb));
+    double below = c * (gsl_cdf_ugaussian_P(zl) - gsl_cdf_ugaussian_P(za));
+    return (above + below) / mass;
+}
+
+double rwy_params_sep_mean(const rwy_params *p)
+{
+    double mu[4][4];
+    rwy_params_mu(p, mu);
+    double w[4] = { 1, 0, 0, 0 };
+    if (rwy_params_has_fleet(p->fleet_si))
+        memcpy(w, p->fleet_si, sizeof w);
+    double e = 0;
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++)
+            if (w[a] > 0 && w[b] > 0)
+                e += w[a] * w[b] * mean_max_rot(mu[a][b], p->rot[0], p->rot[1]);
+    return e;
+}
+
+size_t rwy_param_key_size(int key)
+{
+    switch (rwy_param_keys[key].kind) {
+    case RWY_KEY_MODE: return sizeof(rwy_mode);
+    case RWY_KEY_FLEET: return 4 * sizeof(double);
+    case RWY_KEY_PAIR: return 2 * sizeof(double);
+    default: return sizeof(double);
+    }
 }
 
 static double *field(rwy_params *p, int key)
@@ -221,11 +317,78 @@ void rwy_param_key_range(int key, char *buf, size_t n)
         snprintf(buf, n, "voice|datalink");
         return;
     }
+    if (k->kind == RWY_KEY_FLEET) {
+        snprintf(buf, n, "CLASS=SHARE,... summing to 1, or none");
+        return;
+    }
     char lo[32], hi[32];
     rwy_format_double(k->lo, lo, sizeof lo);
     rwy_format_double(k->hi, hi, sizeof hi);
-    snprintf(buf, n, "%c%s, %s%c", k->lo_open ? '(' : '[', lo, hi,
-             k->hi_open ? ')' : ']');
+    snprintf(buf, n, "%s%c%s, %s%c", k->kind == RWY_KEY_PAIR ? "MEAN,SD each in " : "",
+             k->lo_open ? '(' : '[', lo, hi, k->hi_open ? ')' : ']');
+}
+
+/* The fleet in text: 'none', or CLASS=SHARE,... separated by ',' or ';'
+ * (reports write ';', which a CSV field keeps). */
+static int fleet_parse(const char *text, double out[4], char *err, size_t errlen)
+{
+    double v[4] = { 0, 0, 0, 0 };
+    if (strcasecmp(text, "none") == 0) {
+        memcpy(out, v, sizeof v);
+        return 0;
+    }
+    char buf[256];
+    if (strlen(text) >= sizeof buf) {
+        snprintf(err, errlen, "'%.40s...' is too long for a fleet", text);
+        return RWY_EINVAL;
+    }
+    snprintf(buf, sizeof buf, "%s", text);
+    double sum = 0;
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ",;", &save); tok; tok = strtok_r(NULL, ",;", &save)) {
+        char *eq = strchr(tok, '=');
+        int c = -1;
+        if (eq) {
+            *eq = '\0';
+            for (int i = 0; i < 4; i++)
+                if (strcasecmp(tok, rwy_class_names[i]) == 0)
+                    c = i;
+        }
+        double x;
+        if (c < 0 || rwy_parse_double(eq + 1, &x) != 0 || !(x >= 0 && x <= 1)) {
+            snprintf(err, errlen, "'%s' is not a fleet; allowed CLASS=SHARE,... with "
+                     "CLASS small, large, b757 or heavy and SHARE in [0, 1], or none", text);
+            return RWY_EINVAL;
+        }
+        if (v[c] != 0) {
+            snprintf(err, errlen, "'%s': %s twice", text, rwy_class_names[c]);
+            return RWY_EINVAL;
+        }
+        v[c] = x;
+        sum += x;
+    }
+    if (!(fabs(sum - 1) <= 1e-9)) {
+        snprintf(err, errlen, "'%s': the shares sum to %g; they must sum to 1", text, sum);
+        return RWY_EINVAL;
+    }
+    memcpy(out, v, sizeof v);
+    return 0;
+}
+
+static void fleet_format(const double v[4], char *buf, size_t n)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < 4; i++) {
+        if (v[i] == 0)
+            continue;
+        char x[32];
+        rwy_format_double(v[i], x, sizeof x);
+        used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=%s",
+                                 used ? ";" : "", rwy_class_names[i], x);
+    }
+    if (used == 0)
+        snprintf(buf, n, "none");
 }
 
 static bool in_range(const rwy_param_key *k, double v)
@@ -254,6 +417,30 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
         }
         return 0;
     }
+    if (k->kind == RWY_KEY_FLEET)
+        return fleet_parse(text, field(p, key), err, errlen);
+    if (k->kind == RWY_KEY_PAIR) {
+        char a[64], b[64];
+        size_t cut = strcspn(text, ",;");
+        double x, y;
+        if (text[cut] == '\0' || cut >= sizeof a || strlen(text + cut + 1) >= sizeof b) {
+            snprintf(err, errlen, "'%s' is not MEAN,SD; allowed %s%s%s", text, range,
+                     *k->unit ? " " : "", k->unit);
+            return RWY_EINVAL;
+        }
+        memcpy(a, text, cut);
+        a[cut] = '\0';
+        snprintf(b, sizeof b, "%s", text + cut + 1);
+        if (rwy_parse_double(a, &x) != 0 || rwy_parse_double(b, &y) != 0 || !in_range(k, x) ||
+            !in_range(k, y)) {
+            snprintf(err, errlen, "'%s' is not MEAN,SD in range; allowed %s%s%s", text,
+                     range, *k->unit ? " " : "", k->unit);
+            return RWY_EINVAL;
+        }
+        field(p, key)[0] = x;
+        field(p, key)[1] = y;
+        return 0;
+    }
     double v;
     if (rwy_parse_double(text, &v) != 0) {
         snprintf(err, errlen, "'%s' is not a finite decimal number; allowed %s%s%s",
@@ -271,10 +458,19 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
 
 void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n)
 {
-    if (rwy_param_keys[key].kind == RWY_KEY_MODE)
+    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
+    if (rwy_param_keys[key].kind == RWY_KEY_MODE) {
         snprintf(buf, n, "%s", rwy_mode_name(p->mode));
-    else
+    } else if (rwy_param_keys[key].kind == RWY_KEY_FLEET) {
+        fleet_format(f, buf, n);
+    } else if (rwy_param_keys[key].kind == RWY_KEY_PAIR) {
+        char a[32], b[32];
+        rwy_format_double(f[0], a, sizeof a);
+        rwy_format_double(f[1], b, sizeof b);
+        snprintf(buf, n, "%s;%s", a, b);
+    } else {
         rwy_format_double(field_get(p, key), buf, n);
+    }
 }
 
 static int blame(int *bad, const char *name, const char *other)
@@ -296,6 +492,16 @@ double rwy_params_expected_aircraft(const rwy_params *p)
 /* The work bounds of params.h; the key named first is the one to change. */
 static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
+    double mu[4][4], least = INFINITY;
+    rwy_params_mu(p, mu);
+    for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++)
+            least = fmin(least, mu[a][b]);
+    if (least < p->tsep && p->dt * RWY_DT_PER_TSEP > least) {
+        snprintf(err, errlen, "vref: %g kt makes the closest pair %g s apart; need dt "
+                 "%g s <= that / %d", p->vref, least, p->dt, RWY_DT_PER_TSEP);
+        return blame(bad, "vref", "dt");
+    }
     if (p->dt * RWY_DT_PER_TSEP > p->tsep) {
         snprintf(err, errlen, "dt: %g s is not well below tsep %g s; need dt <= "
                  "tsep / %d (evaluations dt apart step over the schedule's open "
@@ -356,6 +562,30 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
         if (k->kind == RWY_KEY_MODE) {
             if (p->mode != RWY_MODE_VOICE && p->mode != RWY_MODE_DATALINK) {
                 snprintf(err, errlen, "mode: not voice or datalink");
+                return blame(bad, k->name, NULL);
+            }
+            continue;
+        }
+        if (k->kind == RWY_KEY_FLEET) {
+            const double *f = (const double *)((const char *)p + k->offset);
+            double sum = 0;
+            bool ok = true;
+            for (int c = 0; c < 4; c++) {
+                ok = ok && f[c] >= 0 && f[c] <= 1;
+                sum += f[c];
+            }
+            if (!ok || (rwy_params_has_fleet(f) && !(fabs(sum - 1) <= 1e-9))) {
+                snprintf(err, errlen, "%s: shares in [0, 1] summing to 1, or none", k->name);
+                return blame(bad, k->name, NULL);
+            }
+            continue;
+        }
+        if (k->kind == RWY_KEY_PAIR) {
+            const double *f = (const double *)((const char *)p + k->offset);
+            if (!in_range(k, f[0]) || !in_range(k, f[1])) {
+                rwy_param_key_range((int)i, range, sizeof range);
+                snprintf(err, errlen, "%s: out of range; allowed %s %s", k->name, range,
+                         k->unit);
                 return blame(bad, k->name, NULL);
             }
             continue;

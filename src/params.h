@@ -37,8 +37,30 @@ typedef struct rwy_params {
     double tau_sd;      /* ... standard deviation [s]; 0 = constant tau_mean */
     double tau_min;     /* ... truncation bounds [s] */
     double tau_max;
+    /* a mixed fleet (all shares 0: one class, every pair T_sep apart):
+     * each aircraft's wake class drawn independently with these shares
+     * (small, large, B757, heavy; summing to 1), pairs T_mu apart as the
+     * paper's table says in nm at vref */
+    double fleet_si[4], fleet_dw[4];
+    double vref;        /* approach speed converting T_mu [kt] */
+    double rot[2];      /* runway occupancy: mean, sd [s]; mean 0 = none */
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
 } rwy_params;
+
+/* The classes' names, and the paper's table of T_mu [nm], [leader][trailer]. */
+extern const char *const rwy_class_names[4];
+extern const double rwy_wake_nm[4][4];
+
+/* Whether a stream's fleet is set (some share not 0). */
+bool rwy_params_has_fleet(const double shares[4]);
+/* T_mu of every pair [s]: the table at vref with a fleet in either stream,
+ * else T_sep throughout. */
+void rwy_params_mu(const rwy_params *p, double mu[4][4]);
+/* The expected separation behind a straight-in leader of the one after
+ * it, both of the straight-in fleet, with occupancy: E[max(T_mu, ROT)]
+ * over pairs [s] (T_sep without fleet and occupancy); the saturated
+ * straight-in throughput is then 3600 / (E + 3600 / Lambda_SI). */
+double rwy_params_sep_mean(const rwy_params *p);
 
 /* The model's defaults (doc/model.md, "Parameters and defaults"). */
 void rwy_params_default(rwy_params *p);
@@ -81,9 +103,14 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2]);
 /* ---- the key table ---------------------------------------------------- */
 
 typedef enum rwy_key_kind {
-    RWY_KEY_REAL, /* a double field with a range */
-    RWY_KEY_MODE  /* the rwy_mode field */
+    RWY_KEY_REAL,  /* a double field with a range */
+    RWY_KEY_MODE,  /* the rwy_mode field */
+    RWY_KEY_FLEET, /* double[4] shares: "large=0.5,heavy=0.5" or "none" */
+    RWY_KEY_PAIR   /* double[2] in the key's range each: "48,11" */
 } rwy_key_kind;
+
+/* The bytes of a key's field. */
+size_t rwy_param_key_size(int key);
 
 typedef struct rwy_param_key {
     const char *name;   /* option and scenario key: "lambda-si" (a scenario

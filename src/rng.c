@@ -38,6 +38,12 @@ unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src)
     return fmix32(base + k);
 }
 
+unsigned long rwy_rng_seed32_extra(uint64_t seed, uint64_t rep, int k)
+{
+    uint64_t h = rwy_splitmix64(seed ^ rwy_splitmix64(0x5eed0000ULL + (uint64_t)k));
+    return fmix32((uint32_t)rwy_splitmix64(h + rep));
+}
+
 unsigned long rwy_rng_seed32_design(uint64_t seed)
 {
     return fmix32((uint32_t)rwy_splitmix64(seed) + 0xffffffffU);

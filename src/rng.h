@@ -36,6 +36,12 @@ void rwy_lib_init(void);
 
 unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src);
 
+/* The sources a model extension adds (wake classes of each stream, runway
+ * occupancy), seeded apart from the five above so that a run without the
+ * extension draws exactly as before: a hash of (seed, replication, k). */
+enum { RWY_RNG_X_CLASS_SI, RWY_RNG_X_CLASS_DW, RWY_RNG_X_ROT, RWY_RNG_X_N };
+unsigned long rwy_rng_seed32_extra(uint64_t seed, uint64_t rep, int k);
+
 /* The seed of a sweep's design stream (its log-uniform samples): distinct
  * from every replication stream of the first 2^32 / RWY_RNG_NSTREAMS - 1
  * replications of the same seed. */

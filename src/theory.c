@@ -39,3 +39,8 @@ double rwy_theory_throughput_lambda(double lambda_si, double lambda_dw, double t
     return fmin(rwy_theory_beta_max_lambda(lambda_si, tsep),
                 rwy_beta_from_lambda(lambda_si, tsep) + rwy_beta_from_lambda(lambda_dw, tsep));
 }
+
+double rwy_theory_si_saturated(const rwy_params *p)
+{
+    return 3600.0 / (rwy_params_sep_mean(p) + 3600.0 / p->lambda_si);
+}

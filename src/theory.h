@@ -4,6 +4,8 @@
 #ifndef RWY_THEORY_H
 #define RWY_THEORY_H
 
+#include "params.h"
+
 /* Saturation throughput with no delays and P_A = 1:
  * beta_max = beta_SI / (1 - exp(-T_sep / (1/beta_SI - T_sep))).
  * NAN unless 0 < beta_SI < 3600 / T_sep. */
@@ -23,5 +25,11 @@ double rwy_theory_throughput_lambda(double lambda_si, double lambda_dw, double t
  * the fraction of time a slot is open, exp(-L T_sep) / (1 + L T_sep) with
  * L = Lambda_SI. */
 double rwy_theory_immediate_sparse(double lambda_si, double tsep);
+
+/* The saturated straight-in throughput of a run's parameters [1/h]: a
+ * stream H = sep(pair) + Exp(Lambda_SI) lands 3600 / (E[sep] + 1/Lambda_SI)
+ * an hour, E[sep] over the straight-in fleet's pairs with occupancy
+ * (params.h's rwy_params_sep_mean; T_sep without them: beta_SI). */
+double rwy_theory_si_saturated(const rwy_params *p);
 
 #endif

@@ -10,7 +10,7 @@
 #include <string.h>
 
 static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
-                      double horizon)
+                      double horizon, bool who)
 {
     fprintf(f, "%lu,%s,%.6f,", id, a->stream == RWY_SI ? "SI" : "DW", a->t_entry);
     const char *status;
@@ -25,24 +25,32 @@ static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
         fprintf(f, ",,,0,%u,", a->attempts);
         status = "unmerged";
     }
-    fprintf(f, "%s\n", status);
+    if (who)
+        fprintf(f, "%s,%s,%.6f\n", status, rwy_class_names[a->cls], a->rot);
+    else
+        fprintf(f, "%s\n", status);
 }
 
 int rwy_trace_write(FILE *f, const rwy_engine *e)
 {
-    double horizon = rwy_engine_params(e)->horizon;
+    const rwy_params *p = rwy_engine_params(e);
+    double horizon = p->horizon;
     size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
-    fputs(RWY_TRACE_COLUMNS "\n", f);
+    /* the class and occupancy only where a fleet or occupancy is set: a
+     * trace of the paper's model stays as it was */
+    bool who = rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw) ||
+               p->rot[0] > 0;
+    fputs(who ? RWY_TRACE_COLUMNS ",class,rot\n" : RWY_TRACE_COLUMNS "\n", f);
     size_t i = 0, j = 0;
     unsigned long id = 1;
     while (i < nsi || j < ndw) {
         const rwy_aircraft *s = i < nsi ? rwy_engine_aircraft(e, RWY_SI, i) : NULL;
         const rwy_aircraft *d = j < ndw ? rwy_engine_aircraft(e, RWY_DW, j) : NULL;
         if (s && (!d || s->t_entry <= d->t_entry)) {
-            trace_row(f, id++, s, horizon);
+            trace_row(f, id++, s, horizon, who);
             i++;
         } else {
-            trace_row(f, id++, d, horizon);
+            trace_row(f, id++, d, horizon, who);
             j++;
         }
     }
@@ -78,6 +86,9 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
                      RWY_TRACE_COLUMNS, path, r.lineno, want[k]);
             rc = RWY_EINPUT;
         }
+    /* optional: a fleet's class and the occupancy */
+    int col_cls = rc == 0 ? rwy_csv_column(&r, "class") : -1;
+    int col_rot = rc == 0 ? rwy_csv_column(&r, "rot") : -1;
     size_t alloc = 0;
     uint32_t next_id[2] = { 1, 1 };
     t->horizon_lo = 0;
@@ -142,6 +153,26 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             t->horizon_lo = fmax(t->horizon_lo, a.t_merge);
         else if (which == 1)
             t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
+        if (col_cls >= 0) {
+            int c = -1;
+            for (int k = 0; k < 4; k++)
+                if (strcmp(f[col_cls], rwy_class_names[k]) == 0)
+                    c = k;
+            if (c < 0) {
+                snprintf(err, errlen, "%s:%ld: class '%s' is not small, large, b757 or heavy",
+                         path, r.lineno, f[col_cls]);
+                rc = RWY_EINPUT;
+                break;
+            }
+            a.cls = (uint8_t)c;
+        }
+        if (col_rot >= 0 && (rwy_parse_double(f[col_rot], &a.rot) != 0 ||
+                             !(a.rot >= 0 && a.rot <= 1e4))) {
+            snprintf(err, errlen, "%s:%ld: rot '%s' is not a time from 0 to 1e4 s", path,
+                     r.lineno, f[col_rot]);
+            rc = RWY_EINPUT;
+            break;
+        }
         a.immediate = strcmp(f[col[5]], "1") == 0;
         a.attempts = (uint32_t)att;
         a.merged = a.stream == RWY_SI || !isnan(a.t_merge);

@@ -3,7 +3,8 @@
  * it).  Columns: id,stream,entry,turn,merge,hold,immediate,attempts,status;
  * times in seconds, empty where undefined; status is landed or
  * after-horizon (straight-in), merged, turning-at-horizon or unmerged
- * (downwind).
+ * (downwind).  With a fleet or runway occupancy, two columns more: class
+ * (small, large, b757, heavy) and rot [s].
  *
  * Ownership: rwy_trace owns its array; rwy_trace_free() releases it.
  */

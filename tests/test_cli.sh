@@ -39,8 +39,10 @@ check "thread count does not matter" cmp -s "$tmp/r1.json" "$tmp/r2.json"
 run --reps 30 --pa 0.7 --format json --seed 2 -o "$tmp/r4.json" || fail "r4"
 check "the seed matters" sh -c "! cmp -s '$tmp/r1.json' '$tmp/r4.json'"
 # the step oracle agrees exactly where nothing random differs (datalink)
-run --reps 10 --mode datalink --pa 0.6 --format csv --engine step | tail -1 | cut -d, -f22- > "$tmp/s.csv"
-run --reps 10 --mode datalink --pa 0.6 --format csv --engine event | tail -1 | cut -d, -f22- > "$tmp/e.csv"
+# (the columns from reps on: the engine's name comes before them)
+repcol=$(run --reps 1 --format csv | head -1 | tr , '\n' | grep -n '^reps$' | cut -d: -f1)
+run --reps 10 --mode datalink --pa 0.6 --format csv --engine step | tail -1 | cut -d, -f"$repcol"- > "$tmp/s.csv"
+run --reps 10 --mode datalink --pa 0.6 --format csv --engine event | tail -1 | cut -d, -f"$repcol"- > "$tmp/e.csv"
 check "step and event agree draw for draw in datalink mode" cmp -s "$tmp/s.csv" "$tmp/e.csv"
 
 # ---- effective rates, ideal, precedence ---------------------------------------

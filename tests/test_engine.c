@@ -18,6 +18,8 @@
 #include "../src/engine.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
+#include "../src/sched.h"
+#include "../src/theory.h"
 #include "../src/trace.h"
 #include "testlib.h"
 
@@ -204,6 +206,19 @@ static bool same_records(rwy_engine *a, rwy_engine *b, const char *what)
     return true;
 }
 
+/* One replication in both engines: whether their records are the same. */
+static bool engines_alike(const rwy_params *p, uint64_t seed, uint64_t rep, const char *what)
+{
+    rwy_engine *a = rwy_engine_new(p, RWY_ENGINE_STEP, seed, rep, NULL, 0);
+    rwy_engine *b = rwy_engine_new(p, RWY_ENGINE_EVENT, seed, rep, NULL, 0);
+    rwy_engine_advance(a, p->horizon);
+    rwy_engine_advance(b, p->horizon);
+    bool same = same_records(a, b, what);
+    rwy_engine_free(a);
+    rwy_engine_free(b);
+    return same;
+}
+
 static void test_draw_for_draw(void)
 {
     struct { rwy_mode mode; double pa, lsi, ldw, tau_sd, mu; } pts[] = {
@@ -224,20 +239,140 @@ static void test_draw_for_draw(void)
         p.tau_sd = pts[k].tau_sd;
         p.mu_on = pts[k].mu;
         for (uint64_t rep = 0; rep < 40; rep++) {
-            rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_STEP, 77, rep, NULL, 0);
-            rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 77, rep, NULL, 0);
-            rwy_engine_advance(a, p.horizon);
-            rwy_engine_advance(b, p.horizon);
             char what[96];
             snprintf(what, sizeof what, "point %zu rep %llu", k,
                      (unsigned long long)rep);
-            equal += same_records(a, b, what);
+            equal += engines_alike(&p, 77, rep, what);
             total++;
-            rwy_engine_free(a);
-            rwy_engine_free(b);
         }
     }
     printf("draw for draw: %d of %d replications identical\n", equal, total);
+}
+
+/* ---- a mixed fleet and runway occupancy ------------------------------------------ */
+
+/* Saturated straight-in throughput against 3600 / (E[sep] + 1/Lambda_SI),
+ * 20 ten-hour replications (a 1.5% bound; the first slot's offset costs
+ * about 1/40 of an hour's count, 0.25% of ten hours). */
+static void test_fleet_closed_form(void)
+{
+    static const struct { const char *fleet; double rot_m, rot_sd, want_sep; } cases[] = {
+        { "large=0.5,heavy=0.5", 0, 0, 90.0 },       /* (2.5 + 2.5 + 5 + 4) / 4 nm */
+        { "none", 90, 10, NAN },
+        { "small=0.3,large=0.4,heavy=0.3", 48, 11, NAN },
+    };
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        rwy_params p;
+        rwy_params_default(&p);
+        rwy_params_make_ideal(&p);
+        p.lambda_si = 3000;
+        p.lambda_dw = 0.01;
+        p.horizon = 36000;
+        char err[256];
+        int kf = rwy_param_key_find("fleet-si");
+        CHECK(rwy_param_key_set(&p, kf, cases[c].fleet, err, sizeof err) == 0, "%s", err);
+        memcpy(p.fleet_dw, p.fleet_si, sizeof p.fleet_dw);
+        p.rot[0] = cases[c].rot_m;
+        p.rot[1] = cases[c].rot_sd;
+        rwy_metrics m[20];
+        CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 3, 0, 20, 1, m, err, sizeof err) == 0, "%s",
+              err);
+        double sum = 0;
+        for (int i = 0; i < 20; i++)
+            sum += m[i].throughput;
+        double got = sum / 20, want = rwy_theory_si_saturated(&p);
+        if (!isnan(cases[c].want_sep))
+            CHECK(fabs(rwy_params_sep_mean(&p) - cases[c].want_sep) < 1e-9,
+                  "E[sep] %.6f s, want %.1f", rwy_params_sep_mean(&p), cases[c].want_sep);
+        CHECK(fabs(got / want - 1) < 0.015, "%s, rot %g,%g: saturated straight-in %.3f /h, "
+              "closed form %.3f /h", cases[c].fleet, cases[c].rot_m, cases[c].rot_sd, got, want);
+        printf("fleet %s, rot %g,%g: E[sep] %.2f s, saturated %.3f /h vs %.3f /h (%+.2f%%)\n",
+               cases[c].fleet, cases[c].rot_m, cases[c].rot_sd, rwy_params_sep_mean(&p), got,
+               want, 100 * (got / want - 1));
+    }
+}
+
+static int by_time(const void *a, const void *b)
+{
+    double x = ((const rwy_aircraft *)a)->t_merge, y = ((const rwy_aircraft *)b)->t_merge;
+    return (x > y) - (x < y);
+}
+
+/* Every landing, straight-in or merged, at least its pair's separation
+ * behind the one before (max of the wake table's T_mu at vref and the
+ * leader's occupancy), over long busy runs of both engines; and the two
+ * engines draw for draw alike with a fleet (datalink). */
+static void test_fleet_separation(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    p.lambda_si = 40;
+    p.lambda_dw = 40;
+    p.horizon = 72000;
+    p.pa = 0.8;
+    char err[256];
+    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-si"), "small=0.2,large=0.5,b757=0.1,"
+                            "heavy=0.2", err, sizeof err) == 0, "%s", err);
+    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-dw"), "large=0.7,heavy=0.3", err,
+                            sizeof err) == 0, "%s", err);
+    p.rot[0] = 48;
+    p.rot[1] = 11;
+    double mu[4][4];
+    rwy_params_mu(&p, mu);
+    rwy_sched sep;
+    rwy_sched_init(&sep, p.tsep);
+    rwy_sched_set_mu(&sep, mu);
+    for (int kind = 0; kind < 2; kind++) {
+        rwy_engine *e = rwy_engine_new(&p, kind ? RWY_ENGINE_STEP : RWY_ENGINE_EVENT, 11, 0, err,
+                                       sizeof err);
+        CHECK(e != NULL, "engine: %s", err);
+        if (!e)
+            continue;
+        rwy_engine_advance(e, p.horizon);
+        size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW), n = 0;
+        rwy_aircraft *v = malloc((nsi + ndw) * sizeof *v);
+        int classes[4] = { 0 };
+        for (size_t i = 0; v && i < nsi; i++)
+            v[n++] = *rwy_engine_aircraft(e, RWY_SI, i);
+        for (size_t i = 0; v && i < ndw; i++) {
+            const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
+            classes[a->cls]++;
+            if (a->merged)
+                v[n++] = *a;
+        }
+        qsort(v, n, sizeof *v, by_time);
+        size_t close = 0, merged = 0;
+        double worst = INFINITY;
+        for (size_t i = 1; i < n; i++) {
+            double need = rwy_sched_sep(&sep, (rwy_lander){ v[i - 1].cls, v[i - 1].rot },
+                                        (rwy_lander){ v[i].cls, v[i].rot });
+            double gap = v[i].t_merge - v[i - 1].t_merge;
+            worst = fmin(worst, gap - need);
+            close += gap < need - 1e-9;
+            merged += v[i].stream == RWY_DW;
+        }
+        CHECK(close == 0 && merged > 100, "%s engine: %zu of %zu landings closer than their "
+              "pair separation (least margin %.3f s), %zu merges", kind ? "step" : "event",
+              close, n, worst, merged);
+        CHECK(classes[0] == 0 && classes[1] > 0 && classes[3] > 0 && classes[2] == 0,
+              "downwind classes drawn from its own fleet: %d %d %d %d", classes[0], classes[1],
+              classes[2], classes[3]);
+        printf("fleet separation, %s engine: %zu landings, %zu merges, least margin %.3f s\n",
+               kind ? "step" : "event", n, merged, worst);
+        free(v);
+        rwy_engine_free(e);
+    }
+    rwy_sched_free(&sep);
+    /* the engines alike, draw for draw */
+    p.mode = RWY_MODE_DATALINK;
+    p.horizon = 3600;
+    int equal = 0;
+    for (uint64_t rep = 0; rep < 20; rep++) {
+        char what[64];
+        snprintf(what, sizeof what, "fleet rep %llu", (unsigned long long)rep);
+        equal += engines_alike(&p, 5, rep, what);
+    }
+    CHECK(equal == 20, "with a fleet, %d of 20 replications alike in both engines", equal);
 }
 
 /* ---- chunked advances ------------------------------------------------------- */
@@ -546,6 +681,8 @@ int main(void)
 {
     rwy_lib_init();
     test_windows();
+    test_fleet_closed_form();
+    test_fleet_separation();
     test_error_codes();
     test_hand_worked();
     test_draw_for_draw();

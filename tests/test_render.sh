@@ -155,7 +155,8 @@ check "contours of a theory table: one closed-form panel" sh -c \
 "$RWYCAP" render contours --metric immediate --input "$tmp/th.csv" -o "$tmp/th2.png" || fail "immediate of theory"
 "$RWYCAP" run --reps 1 --horizon 7200 --format csv --trace "$tmp/tr2.csv" > "$tmp/run2.csv" &&
 "$RWYCAP" render timeline --trace "$tmp/tr2.csv" -o "$tmp/tl.png" --layout "$tmp/tl.json" || fail "timeline of a 2 h trace"
-want=$(awk -F, 'NR == 2 { printf "%.1f aircraft/h over 2 h", $23 }' "$tmp/run2.csv")
+want=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "throughput_mean") c = i }
+                NR == 2 { printf "%.1f aircraft/h over 2 h", $c }' "$tmp/run2.csv")
 check "timeline: the run's throughput over its horizon, read off the trace ($want)" sh -c \
     "jq -e --arg w '$want' 'any(.items[]; .kind == \"title\" and (.text | contains(\$w)))' '$tmp/tl.json' > /dev/null"
 awk -F, -v OFS=, 'NR == 3 { $9 = "lost" } { print }' "$tmp/tr.csv" > "$tmp/badst.csv"

@@ -73,7 +73,7 @@ static bool oracle_open(const rwy_sched *s, double x)
 {
     for (size_t i = 0; i < s->s.n; i++) {
         double v = s->s.v[i];
-        if (v <= x ? !(v + s->tsep <= x) : !(x <= v - s->tsep))
+        if (v <= x ? !(v + s->mu[0][0] <= x) : !(x <= v - s->mu[0][0]))
             return false;
     }
     return true;

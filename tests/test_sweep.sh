@@ -26,7 +26,7 @@ sweep_in abbr --samples 400 --thr 2 --qui -o s.csv || fail "sweep, options abbre
 check "abbreviated --threads and --quiet are not recorded either" cmp -s "$tmp/t1/s.csv" "$tmp/abbr/s.csv"
 sweep_in nl --samples 3 --quiet -o "$(printf 'n\nl.csv')" || fail "a newline in the name"
 check "a newline in the file name stays in one header line" grep -q "^# command: rwycap sweep --samples 3 -o \$'n\\\\x0al.csv'$" "$tmp/nl/$(printf 'n\nl.csv')"
-check "header records the params" grep -q '^# params: tsep=64 .* horizon=3600 ideal=false$' "$tmp/t1/s.csv"
+check "header records the params" grep -q '^# params: tsep=64 .* horizon=3600 .*ideal=false$' "$tmp/t1/s.csv"
 check "columns" grep -q '^sample,rep,lambda_si,lambda_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_s,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate$' "$tmp/t1/s.csv"
 check "every row has 16 fields" awk -F, '!/^#/ && NF != 16 { bad = 1 } END { exit bad }' "$tmp/t1/s.csv"
 check "common random numbers: one arrival count per sample" awk -F, '

@@ -104,7 +104,9 @@ LC_ALL=C "$RWYCAP" tui --size 120x40 --frames 100 --seed 7 --lambda-dw 30 --dump
 n=$(awk '/one-hour runs since/ { for (i = 1; i <= NF; i++) if ($(i + 1) == "one-hour") print $i }' "$tmp/est.txt" | head -1)
 thr=$(awk '/throughput .*\+- .* \/h/ { for (i = 1; i <= NF; i++) if ($i == "+-") { print $(i - 1); exit } }' "$tmp/est.txt")
 dec=$(echo "$thr" | awk -F. '{ print length($2) }')
-run=$("$RWYCAP" run --seed 7 --lambda-dw 30 --reps "${n:-1}" --format csv | awk -F, -v d="${dec:-1}" 'NR == 2 { printf "%.*f", d, $23 }')
+run=$("$RWYCAP" run --seed 7 --lambda-dw 30 --reps "${n:-1}" --format csv | awk -F, -v d="${dec:-1}" '
+    NR == 1 { for (i = 1; i <= NF; i++) if ($i == "throughput_mean") c = i }
+    NR == 2 { printf "%.*f", d, $c }')
 check "the estimate ($n replications: $thr /h) is rwycap run --reps $n ($run /h)" test -n "$n" -a "$thr" = "$run"
 
 # bad options

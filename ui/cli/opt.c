@@ -821,8 +821,7 @@ static int check_entry(const rwy_opt *o, char *err, size_t n)
     case RWY_OPT_PATH: why = o->size == sizeof(char *) ? NULL : "a text's field is not a pointer"; break;
     case RWY_OPT_KEY: {
         int k = rwy_param_key_find(o->key ? o->key : o->name);
-        size_t want = k >= 0 && rwy_param_keys[k].kind == RWY_KEY_MODE ? sizeof(rwy_mode)
-                                                                        : sizeof(double);
+        size_t want = k >= 0 ? rwy_param_key_size(k) : 0;
         why = k < 0 ? "an unknown scenario key" : o->size != want ? "a key's field size" : NULL;
         break;
     }

@@ -52,7 +52,7 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     for (size_t k = 0; k < rwy_n_param_keys; k++) {
         key_ident(rwy_param_keys[k].name, id, sizeof id);
         rwy_param_key_format(p, (int)k, val, sizeof val);
-        if (rwy_param_keys[k].kind == RWY_KEY_MODE)
+        if (rwy_param_keys[k].kind != RWY_KEY_REAL)
             fprintf(f, "\"%s\": \"%s\", ", id, val);
         else
             fprintf(f, "\"%s\": %s, ", id, val);
@@ -79,6 +79,10 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     num(f, rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), "null");
     fputs(", \"throughput_bound\": ", f);
     num(f, rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep), "null");
+    fputs(", \"si_saturated\": ", f);
+    num(f, rwy_theory_si_saturated(p), "null");
+    fputs(", \"sep_mean_s\": ", f);
+    num(f, rwy_params_sep_mean(p), "null");
     fputs("}\n}\n", f);
 }
 
@@ -178,6 +182,10 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",
             rwy_theory_beta_max_lambda(p->lambda_si, p->tsep),
             rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep));
+    if (rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw) || p->rot[0] > 0)
+        fprintf(f, "  mixed fleet / occupancy: E[separation] %.2f s; saturated straight-in "
+                   "3600 / (E + 1/Lambda_SI) = %.2f /h\n",
+                rwy_params_sep_mean(p), rwy_theory_si_saturated(p));
 }
 
 int rwy_report_write(FILE *f, rwy_format fmt, const rwy_setup *s,

@@ -14,6 +14,27 @@
 
 /* ---- the keys beyond the model's parameters ---------------------------------- */
 
+/* --fleet: the model's own reading of a fleet (into the shares, the flag
+ * beside them says it was given). */
+static int parse_fleet(void *field, const char *arg, char *err, size_t n)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    if (rwy_param_key_set(&p, rwy_param_key_find("fleet-si"), arg, err, n) != 0)
+        return -1;
+    memcpy(field, p.fleet_si, sizeof p.fleet_si);
+    ((rwy_setup *)((char *)field - offsetof(rwy_setup, fleet)))->fleet_given = true;
+    return 0;
+}
+
+static void format_fleet(const void *field, char *buf, size_t n)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    memcpy(p.fleet_si, field, sizeof p.fleet_si);
+    rwy_param_key_format(&p, rwy_param_key_find("fleet-si"), buf, n);
+}
+
 static const rwy_opt extra_keys[] = {
     { .name = "beta-si", .kind = RWY_OPT_REAL, RWY_AT(rwy_setup, beta_si),
       .arg = "RATE", .unit = "/h", .range = { 0, INFINITY, true, true },
@@ -23,6 +44,9 @@ static const rwy_opt extra_keys[] = {
       .arg = "RATE", .unit = "/h", .range = { 0, INFINITY, true, true },
       .def = "(from lambda)",
       .help = "downwind effective rate [/h], instead of --lambda-dw" },
+    { .name = "fleet", .kind = RWY_OPT_CUSTOM, RWY_AT(rwy_setup, fleet), .arg = "FLEET",
+      .parse = parse_fleet, .format = format_fleet, .def = "none",
+      .help = "wake classes of both streams, as --fleet-si" },
     { .name = "ideal", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, ideal),
       .help = "the appendix's setting: P_A = 1, no latency, no pilot delay, "
               "no message time" },
@@ -71,6 +95,15 @@ static const char *key_name(size_t k)
                                 : extra_keys[k - rwy_n_param_keys].name;
 }
 
+/* A key's argument as help shows it. */
+static const char *key_arg(const rwy_param_key *pk)
+{
+    return pk->kind == RWY_KEY_MODE    ? "MODE"
+         : pk->kind == RWY_KEY_FLEET   ? "FLEET"
+         : pk->kind == RWY_KEY_PAIR    ? "MEAN,SD"
+                                       : "X";
+}
+
 void rwy_setup_key_opt(size_t k, rwy_opt *o)
 {
     if (k >= rwy_n_param_keys) {
@@ -78,12 +111,11 @@ void rwy_setup_key_opt(size_t k, rwy_opt *o)
         return;
     }
     const rwy_param_key *pk = &rwy_param_keys[k];
-    bool mode = pk->kind == RWY_KEY_MODE;
     *o = (rwy_opt){
         .name = pk->name, .kind = RWY_OPT_KEY,
         .offset = offsetof(rwy_setup, p) + pk->offset,
-        .size = mode ? sizeof(rwy_mode) : sizeof(double),
-        .arg = mode ? "MODE" : "X",
+        .size = rwy_param_key_size((int)k),
+        .arg = key_arg(pk),
     };
 }
 
@@ -385,11 +417,23 @@ static int finish_rates(rwy_setup *s, const char *cmd)
     return RWY_EXIT_OK;
 }
 
+/* --fleet into each stream whose own key was not given. */
+static void finish_fleet(rwy_setup *s)
+{
+    if (!s->fleet_given)
+        return;
+    if (!s->origin[rwy_setup_key("fleet-si")][0])
+        memcpy(s->p.fleet_si, s->fleet, sizeof s->fleet);
+    if (!s->origin[rwy_setup_key("fleet-dw")][0])
+        memcpy(s->p.fleet_dw, s->fleet, sizeof s->fleet);
+}
+
 static int hook_finish(void *ctx)
 {
     rwy_setup_parse *sp = ctx;
     rwy_setup *s = sp->s;
     int rc;
+    finish_fleet(s);
     if (s->ideal && (rc = finish_ideal(s, sp->cmd)) != RWY_EXIT_OK)
         return rc;
     if ((rc = finish_rates(s, sp->cmd)) != RWY_EXIT_OK)
@@ -432,8 +476,7 @@ void rwy_setup_help(FILE *f, const rwy_setup *s, const char *const *ex)
         const rwy_param_key *pk = &rwy_param_keys[k];
         rwy_param_key_format(&s->p, (int)k, val, sizeof val);
         rwy_param_key_range((int)k, range, sizeof range);
-        snprintf(opt, sizeof opt, "--%s %s", pk->name,
-                 pk->kind == RWY_KEY_MODE ? "MODE" : "X");
+        snprintf(opt, sizeof opt, "--%s %s", pk->name, key_arg(pk));
         snprintf(text, sizeof text, "%s [%s%s%s; %s]", pk->help, val,
                  *pk->unit ? " " : "", pk->unit, range);
         rwy_help_item(f, opt, 28, text);

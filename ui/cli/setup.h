@@ -34,6 +34,8 @@ typedef struct rwy_setup {
     rwy_engine_kind engine;
     bool ideal;
     double beta_si, beta_dw;   /* requested effective rates [1/h], or NAN */
+    double fleet[4];           /* --fleet: both streams' shares; fleet_given */
+    bool fleet_given;
     /* where each scenario key was last set: "--pa", "file.ini:3: pa", or
      * "" for its default; indexed by rwy_setup_key() */
     char origin[RWY_MAX_KEYS][RWY_MAX_ORIGIN];
