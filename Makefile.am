@@ -22,6 +22,7 @@ src_librwymodel_a_SOURCES = \
 	src/stats.c src/stats.h \
 	src/replicate.c src/replicate.h \
 	src/theory.c src/theory.h \
+	src/capacity.c src/capacity.h \
 	src/sweep.c src/sweep.h \
 	src/sweep_csv.c src/sweep_csv.h \
 	src/analyze.c src/analyze.h \
@@ -78,7 +79,7 @@ ui_librwyui_a_SOURCES = \
 	ui/cli/mpi.c ui/cli/mpi.h \
 	ui/cmd/common.c ui/cmd/common.h \
 	ui/cmd/run.c ui/cmd/sweep.c ui/cmd/theory.c ui/cmd/analyze.c \
-	ui/cmd/render.c ui/cmd/tui.c \
+	ui/cmd/render.c ui/cmd/tui.c ui/cmd/capacity.c \
 	ui/cmd/atc.c ui/cmd/atc.h \
 	ui/cmd/atc_demo.c ui/cmd/atc_train.c ui/cmd/atc_eval.c ui/cmd/atc_sweep.c \
 	ui/tui/tui.h ui/tui/loop.c ui/tui/keys.c ui/tui/knobs.c ui/tui/draw.c \
@@ -156,7 +157,7 @@ tests_test_fuzz_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh \
-	tests/test_hostile.sh
+	tests/test_hostile.sh tests/test_capacity.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \

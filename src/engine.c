@@ -570,6 +570,12 @@ void rwy_metrics_count(rwy_metrics *m, const rwy_aircraft *a)
     if (in(a->t_entry, m->t_from, m->t_to)) {
         m->n_downwind++;
         m->n_immediate += a->immediate;
+        /* still holding at the end: what it has held so far (its turn, if
+         * it was cleared to merge after the end, bounds it) */
+        if (!a->merged || a->t_merge > m->t_to) {
+            m->n_open++;
+            m->sum_open += fmin(m->t_to, a->merged ? a->t_turn : m->t_to) - a->t_entry;
+        }
     }
     if (a->merged && in(a->t_merge, m->t_from, m->t_to)) {
         m->n_merged++;

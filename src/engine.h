@@ -180,6 +180,9 @@ typedef struct rwy_metrics {
     uint64_t n_merged;     /* downwind merges in the interval */
     uint64_t n_immediate;  /* immediate turns among those entries */
     double sum_hold;       /* of the merged */
+    uint64_t n_open;       /* downwind entries in the interval still holding at
+                              its end (not merged, or merging after it) */
+    double sum_open;       /* their holding so far at the interval's end */
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
     double mean_hold;          /* NAN when none merged */

@@ -6,6 +6,7 @@ const rwy_cmd *const rwy_commands[] = {
     &rwy_cmd_run_entry,
     &rwy_cmd_sweep_entry,
     &rwy_cmd_theory_entry,
+    &rwy_cmd_capacity_entry,
     &rwy_cmd_analyze_entry,
     &rwy_cmd_render_entry,
     &rwy_cmd_tui_entry,

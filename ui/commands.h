@@ -8,6 +8,7 @@
 extern const rwy_cmd rwy_cmd_run_entry;
 extern const rwy_cmd rwy_cmd_sweep_entry;
 extern const rwy_cmd rwy_cmd_theory_entry;
+extern const rwy_cmd rwy_cmd_capacity_entry;
 extern const rwy_cmd rwy_cmd_analyze_entry;
 extern const rwy_cmd rwy_cmd_render_entry;
 extern const rwy_cmd rwy_cmd_tui_entry;

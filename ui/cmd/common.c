@@ -45,3 +45,42 @@ static const rwy_opt grid_opts[] = {
       .help = "the grid's beta_DW values per hour" },
 };
 const rwy_opt_group rwy_beta_grid_group = { grid_opts, RWY_NOPTS(grid_opts) };
+
+int rwy_modes_parse(void *field, const char *a, char *err, size_t n)
+{
+    rwy_mode_list *m = field, got = { 0 };
+    char buf[64];
+    snprintf(buf, sizeof buf, "%s", a);
+    for (char *tok = buf, *next; tok; tok = next) {
+        if ((next = strchr(tok, ',')))
+            *next++ = '\0';
+        rwy_mode mode;
+        if (strcmp(tok, "voice") == 0)
+            mode = RWY_MODE_VOICE;
+        else if (strcmp(tok, "datalink") == 0)
+            mode = RWY_MODE_DATALINK;
+        else {
+            snprintf(err, n, "'%s' is not a mode; allowed voice and datalink, one or both, "
+                     "comma-separated", tok);
+            return -1;
+        }
+        if (got.n == 2 || (got.n == 1 && got.v[0] == mode)) {
+            snprintf(err, n, "'%s' names a mode twice", a);
+            return -1;
+        }
+        got.v[got.n++] = mode;
+    }
+    if (got.n == 0) {
+        snprintf(err, n, "'%s' names no mode", a);
+        return -1;
+    }
+    *m = got;
+    return 0;
+}
+
+void rwy_modes_format(const void *field, char *buf, size_t n)
+{
+    const rwy_mode_list *m = field;
+    snprintf(buf, n, "%s%s%s", rwy_mode_name(m->v[0]), m->n > 1 ? "," : "",
+             m->n > 1 ? rwy_mode_name(m->v[1]) : "");
+}

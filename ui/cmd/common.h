@@ -5,6 +5,7 @@
 
 #include <stddef.h>
 
+#include "../../src/params.h"
 #include "../cli/opt.h"
 
 /* A grid in (beta_SI, beta_DW), per hour, as LO, HI, STEP each:
@@ -19,5 +20,14 @@ extern const rwy_opt_group rwy_beta_grid_group;
 /* Values of one axis of such a grid at most (a sweep or theory file of
  * a few hundred MB at the most). */
 #define RWY_GRID_MAX_VALUES 1000
+
+/* A list of modes, voice and datalink, one or both (--modes). */
+typedef struct rwy_mode_list {
+    size_t n;
+    rwy_mode v[2];
+} rwy_mode_list;
+/* "voice,datalink" into a rwy_mode_list (RWY_OPT_CUSTOM). */
+int rwy_modes_parse(void *field, const char *a, char *err, size_t n);
+void rwy_modes_format(const void *field, char *buf, size_t n);
 
 #endif

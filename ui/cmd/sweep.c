@@ -23,16 +23,12 @@
 #include "common.h"
 #include "config.h"
 
-typedef struct mode_list {
-    size_t n;
-    rwy_mode v[2];
-} mode_list;
 
 typedef struct sweep_opts {
     rwy_design d;
     double lambda_range[2];
     rwy_beta_grid grid;
-    mode_list modes;
+    rwy_mode_list modes;
     const char *output;
     bool resume, quiet;
     unsigned threads;
@@ -63,44 +59,6 @@ static void format_lambda_range(const void *field, char *buf, size_t n)
     snprintf(buf, n, "%s,%s", a, b);
 }
 
-static int parse_modes(void *field, const char *a, char *err, size_t n)
-{
-    mode_list *m = field, got = { 0 };
-    char buf[64];
-    snprintf(buf, sizeof buf, "%s", a);
-    for (char *tok = buf, *next; tok; tok = next) {
-        if ((next = strchr(tok, ',')))
-            *next++ = '\0';
-        rwy_mode mode;
-        if (strcmp(tok, "voice") == 0)
-            mode = RWY_MODE_VOICE;
-        else if (strcmp(tok, "datalink") == 0)
-            mode = RWY_MODE_DATALINK;
-        else {
-            snprintf(err, n, "'%s' is not a mode; allowed voice and datalink, one or both, "
-                     "comma-separated", tok);
-            return -1;
-        }
-        if (got.n == 2 || (got.n == 1 && got.v[0] == mode)) {
-            snprintf(err, n, "'%s' names a mode twice", a);
-            return -1;
-        }
-        got.v[got.n++] = mode;
-    }
-    if (got.n == 0) {
-        snprintf(err, n, "'%s' names no mode", a);
-        return -1;
-    }
-    *m = got;
-    return 0;
-}
-
-static void format_modes(const void *field, char *buf, size_t n)
-{
-    const mode_list *m = field;
-    snprintf(buf, n, "%s%s%s", rwy_mode_name(m->v[0]), m->n > 1 ? "," : "",
-             m->n > 1 ? rwy_mode_name(m->v[1]) : "");
-}
 
 static const char synopsis[] =
     "Runs the merging model over many operating points: every sample (or grid\n"
@@ -121,7 +79,7 @@ static const rwy_opt sweep_options[] = {
     { .name = "pa", .kind = RWY_OPT_LIST, RWY_LIST_AT(sweep_opts, d.pa, d.n_pa),
       .arg = "LIST", .key = "pa", .distinct = true, .help = "link availabilities, each in (0, 1]" },
     { .name = "modes", .kind = RWY_OPT_CUSTOM, RWY_AT(sweep_opts, modes), .arg = "LIST",
-      .parse = parse_modes, .format = format_modes, .help = "voice, datalink or both" },
+      .parse = rwy_modes_parse, .format = rwy_modes_format, .help = "voice, datalink or both" },
     RWY_OPT_OUTPUT(sweep_opts, output, "the CSV"),
     { .name = "resume", .kind = RWY_OPT_FLAG, RWY_AT(sweep_opts, resume),
       .help = "continue the partial FILE of an interrupted sweep with the same "
