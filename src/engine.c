@@ -138,6 +138,10 @@ static void derive(rwy_engine *e)
         e->tau_hi = e->tau.constant ? e->tau.value : p->tau_max;
     }
     e->c_nom = p->latency + p->pilot_mean + p->tbase;
+    /* [choice] the controller's proposal counts the expected message time(s)
+     * the clearance waits for */
+    if (p->clearance != RWY_CLEAR_PAPER)
+        e->c_nom += (p->clearance == RWY_CLEAR_READBACK ? 2 : 1) * rwy_truncnorm_mean(&e->tau);
     /* the pairs' separations, and the largest one a slot can impose */
     double mu[RWY_NCLASS][RWY_NCLASS], widest = 0;
     rwy_params_mu(p, mu);
@@ -338,15 +342,22 @@ static int draw_eta(rwy_engine *e, double *eta)
     return RWY_OK;
 }
 
-int rwy_engine_clear(rwy_engine *e, double t)
+int rwy_engine_clear(rwy_engine *e, double t, double tau)
 {
     rwy_aircraft *a = &e->dw.ac.v[e->cur];
+    /* the clearance waits for its message, and for a read-back of its own */
+    double wait = 0;
+    if (e->p.clearance != RWY_CLEAR_PAPER) {
+        wait = isnan(tau) ? rwy_engine_draw_tau(e) : tau;
+        if (e->p.clearance == RWY_CLEAR_READBACK)
+            wait += rwy_engine_draw_tau(e);
+    }
     double eta;
     int rc = draw_eta(e, &eta);
     if (rc != RWY_OK)
         return rc;
     /* [choice] the latency is constant: its draw is its value. */
-    double turn = t + e->p.latency + eta;
+    double turn = t + wait + e->p.latency + eta;
     double merge = turn + e->p.tbase;
     a->attempts++;
     if ((rc = rwy_engine_si_ensure(e, merge)) != RWY_OK)

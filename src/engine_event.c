@@ -72,10 +72,10 @@ int rwy_search_event(rwy_engine *e, double limit)
             jump(e, e->c_nom, rwy_sched_next_open_as(&e->sched, x, who), cap);
             continue;
         }
-        double tau = e->tau_hi;
+        double tau = e->tau_hi, drawn = NAN;
         bool ok = t + tau < end;
         if (!ok) {
-            tau = rwy_engine_draw_tau(e);
+            tau = drawn = rwy_engine_draw_tau(e);
             ok = t + tau < end;
         }
         rwy_engine_emit(e, (rwy_event){ .kind = RWY_EV_MESSAGE, .t = t, .tau = tau,
@@ -84,7 +84,7 @@ int rwy_search_event(rwy_engine *e, double limit)
             e->n++;
             continue;
         }
-        rc = rwy_engine_clear(e, t);
+        rc = rwy_engine_clear(e, t, drawn);
         if (rc != 0)
             return rc;
         cap = first_after_limit(e, limit);

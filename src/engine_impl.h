@@ -98,10 +98,12 @@ int rwy_engine_si_ensure(rwy_engine *e, double x);
 /* Message time of one evaluation (0 for datalink). */
 double rwy_engine_draw_tau(rwy_engine *e);
 
-/* Steps 3-4 for the current aircraft at evaluation time t: draws the pilot
- * delay, turns, checks the merge.  1 merged; 0 final check failed (the
+/* Steps 3-4 for the current aircraft at evaluation time t, whose message
+ * took tau (NaN: not drawn, as the event engine skips the draw where any
+ * tau would pass; drawn here when the clearance waits for it): draws the
+ * pilot delay, turns, checks the merge.  1 merged; 0 final check failed (the
  * grid restarts at the turn time); negative on error. */
-int rwy_engine_clear(rwy_engine *e, double t);
+int rwy_engine_clear(rwy_engine *e, double t, double tau);
 
 /* The searches: evaluate the current aircraft up to time limit.
  * 1 cleared and merged, 0 next evaluation lies after limit, negative on

@@ -27,7 +27,7 @@ int rwy_search_step(rwy_engine *e, double limit)
             e->n++;
             continue;
         }
-        if ((rc = rwy_engine_clear(e, t)) != 0)
+        if ((rc = rwy_engine_clear(e, t, tau)) != 0)
             return rc;
     }
 }

@@ -15,6 +15,8 @@
 
 #define FIELD(f) offsetof(rwy_params, f)
 
+static const char *const clearance_words[] = { "paper", "message", "readback", NULL };
+
 /* Order is the order of help text and reports: traffic, geometry,
  * communication, human, simulation; then the extensions beyond the paper
  * (at the end, so that the reports' columns of the paper's keys keep their
@@ -94,6 +96,11 @@ const rwy_param_key rwy_param_keys[] = {
       .lo = 0, .hi = 1000, .lo_open = true, .hi_open = false,
       .unit = "kt", .symbol = "V_ref",
       .help = "approach speed at the threshold, converting the wake table's nm to s" },
+    { .name = "clearance", .kind = RWY_KEY_ENUM, .offset = FIELD(clearance),
+      .unit = "", .symbol = "clearance", .words = clearance_words,
+      .help = "when a clearance takes effect: paper (tau_msg only gates the link "
+              "check), message (the turn waits for it) or readback (and for a "
+              "read-back of its own tau_msg)" },
     { .name = "rot", .kind = RWY_KEY_PAIR, .offset = FIELD(rot),
       .lo = 0, .hi = 600, .lo_open = false, .hi_open = false,
       .unit = "s", .symbol = "T_nu",
@@ -222,6 +229,7 @@ size_t rwy_param_key_size(int key)
 {
     switch (rwy_param_keys[key].kind) {
     case RWY_KEY_MODE: return sizeof(rwy_mode);
+    case RWY_KEY_ENUM: return sizeof(int);
     case RWY_KEY_FLEET: return 4 * sizeof(double);
     case RWY_KEY_PAIR: return 2 * sizeof(double);
     default: return sizeof(double);
@@ -319,6 +327,14 @@ void rwy_param_key_range(int key, char *buf, size_t n)
     }
     if (k->kind == RWY_KEY_FLEET) {
         snprintf(buf, n, "CLASS=SHARE,... summing to 1, or none");
+        return;
+    }
+    if (k->kind == RWY_KEY_ENUM) {
+        size_t used = 0;
+        buf[0] = '\0';
+        for (int i = 0; k->words[i]; i++)
+            used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s",
+                                     i ? "|" : "", k->words[i]);
         return;
     }
     char lo[32], hi[32];
@@ -419,6 +435,15 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
     }
     if (k->kind == RWY_KEY_FLEET)
         return fleet_parse(text, field(p, key), err, errlen);
+    if (k->kind == RWY_KEY_ENUM) {
+        for (int i = 0; k->words[i]; i++)
+            if (strcasecmp(text, k->words[i]) == 0) {
+                *(int *)(void *)((char *)p + k->offset) = i;
+                return 0;
+            }
+        snprintf(err, errlen, "'%s' is not one of %s", text, range);
+        return RWY_EINVAL;
+    }
     if (k->kind == RWY_KEY_PAIR) {
         char a[64], b[64];
         size_t cut = strcspn(text, ",;");
@@ -461,6 +486,12 @@ void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n)
     const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
     if (rwy_param_keys[key].kind == RWY_KEY_MODE) {
         snprintf(buf, n, "%s", rwy_mode_name(p->mode));
+    } else if (rwy_param_keys[key].kind == RWY_KEY_ENUM) {
+        int v = *(const int *)(const void *)((const char *)p + rwy_param_keys[key].offset);
+        int nw = 0;
+        while (rwy_param_keys[key].words[nw])
+            nw++;
+        snprintf(buf, n, "%s", v >= 0 && v < nw ? rwy_param_keys[key].words[v] : "?");
     } else if (rwy_param_keys[key].kind == RWY_KEY_FLEET) {
         fleet_format(f, buf, n);
     } else if (rwy_param_keys[key].kind == RWY_KEY_PAIR) {
@@ -576,6 +607,16 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
             }
             if (!ok || (rwy_params_has_fleet(f) && !(fabs(sum - 1) <= 1e-9))) {
                 snprintf(err, errlen, "%s: shares in [0, 1] summing to 1, or none", k->name);
+                return blame(bad, k->name, NULL);
+            }
+            continue;
+        }
+        if (k->kind == RWY_KEY_ENUM) {
+            int v = *(const int *)(const void *)((const char *)p + k->offset), nw = 0;
+            while (k->words[nw])
+                nw++;
+            if (v < 0 || v >= nw) {
+                snprintf(err, errlen, "%s: not one of its words", k->name);
                 return blame(bad, k->name, NULL);
             }
             continue;

@@ -20,6 +20,14 @@ typedef enum rwy_mode {
     RWY_MODE_DATALINK = 1 /* RPAS/CPDLC datalink: tau_msg = 0 */
 } rwy_mode;
 
+/* When a clearance takes effect (beyond the paper; default its model). */
+typedef enum rwy_clearance {
+    RWY_CLEAR_PAPER = 0,  /* the message time only gates the link check:
+                             t_turn = t + eps + eta */
+    RWY_CLEAR_MESSAGE,    /* the turn waits for the message: + tau_msg */
+    RWY_CLEAR_READBACK    /* and for the pilot's read-back, a second tau_msg */
+} rwy_clearance;
+
 typedef struct rwy_params {
     double horizon;     /* T [s]; INFINITY = open horizon (live view only) */
     double dt;          /* evaluation step [s] */
@@ -44,6 +52,7 @@ typedef struct rwy_params {
     double fleet_si[4], fleet_dw[4];
     double vref;        /* approach speed converting T_mu [kt] */
     double rot[2];      /* runway occupancy: mean, sd [s]; mean 0 = none */
+    rwy_clearance clearance;
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
 } rwy_params;
 
@@ -106,7 +115,8 @@ typedef enum rwy_key_kind {
     RWY_KEY_REAL,  /* a double field with a range */
     RWY_KEY_MODE,  /* the rwy_mode field */
     RWY_KEY_FLEET, /* double[4] shares: "large=0.5,heavy=0.5" or "none" */
-    RWY_KEY_PAIR   /* double[2] in the key's range each: "48,11" */
+    RWY_KEY_PAIR,  /* double[2] in the key's range each: "48,11" */
+    RWY_KEY_ENUM   /* an int-sized enum field, one of the key's words */
 } rwy_key_kind;
 
 /* The bytes of a key's field. */
@@ -122,6 +132,7 @@ typedef struct rwy_param_key {
     const char *unit;   /* "s", "/h", "/s" or "" */
     const char *symbol; /* the model's symbol, for help and reports */
     const char *help;
+    const char *const *words;  /* RWY_KEY_ENUM: NULL-terminated, in enum order */
 } rwy_param_key;
 
 extern const rwy_param_key rwy_param_keys[];

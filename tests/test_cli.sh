@@ -30,6 +30,18 @@ r=$(tail -1 "$tmp/a.csv" | awk -F, '{print NF}')
 check "csv header and row have the same fields ($h, $r)" test "$h" -eq "$r"
 check "csv reps column" sh -c "awk -F, 'NR==1{for(i=1;i<=NF;i++) if(\$i==\"reps\") c=i} NR==2{exit !(\$c==7)}' '$tmp/a.csv'"
 
+# ---- when a clearance takes effect ---------------------------------------------------
+clr() { run --reps 200 --format json "$@" | jq -c '[.throughput.mean, .mean_hold_s.mean]'; }
+check "--clearance paper (the default): voice is datalink at P_A 1" \
+    test "$(clr --mode voice)" = "$(clr --mode datalink)"
+check "--clearance message: voice is no longer datalink at P_A 1" \
+    test "$(clr --mode voice --clearance message)" != "$(clr --mode datalink --clearance message)"
+check "--clearance message in datalink changes nothing (tau_msg 0)" \
+    test "$(clr --mode datalink --clearance message)" = "$(clr --mode datalink)"
+check "--tau-delays and --readback name the words" sh -c \
+    "'$RWYCAP' run --reps 2 --tau-delays --format json | grep -q '\"clearance\": \"message\"' &&
+     '$RWYCAP' run --reps 2 --readback --format json | grep -q '\"clearance\": \"readback\"'"
+
 # ---- reproducibility -------------------------------------------------------------
 run --reps 30 --pa 0.7 --format json --threads 1 -o "$tmp/r1.json" || fail "r1"
 run --reps 30 --pa 0.7 --format json --threads 2 -o "$tmp/r2.json" || fail "r2"

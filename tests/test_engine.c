@@ -72,6 +72,33 @@ static void run_case(const char *name, const rwy_params *p, const rwy_script *sc
     }
 }
 
+/* When the clearance waits for its message (and read-back), by hand:
+ * voice with tau_msg 4 s exactly, latency 0.5 s, no pilot delay, dt 1 s.
+ * DW at 50 alone: the turn at 50 + 0.5 (paper), + 4 (message), + 8
+ * (read-back).  With a slot at 180 and the read-back: the proposal
+ * t + 68.5 must reach 180 + 64 = 244, so t = 176 on the grid: turn 184.5,
+ * merge 244.5, hold 134.5. */
+static void test_clearance(void)
+{
+    rwy_params p = hand_params();
+    p.mode = RWY_MODE_VOICE;
+    p.tau_mean = 4;
+    p.tau_sd = 0;
+    p.latency = 0.5;
+    static const double dw[] = { 50 }, si[] = { 180 };
+    rwy_script alone = { .dw = dw, .n_dw = 1 }, blocked = { .si = si, .n_si = 1, .dw = dw,
+                                                             .n_dw = 1 };
+    expect paper[] = { { 50.5, 110.5, 0.5, 1, 1 } }, message[] = { { 54.5, 114.5, 4.5, 1, 1 } };
+    expect readback[] = { { 58.5, 118.5, 8.5, 1, 1 } }, late[] = { { 184.5, 244.5, 134.5, 0, 1 } };
+    p.clearance = RWY_CLEAR_PAPER;
+    run_case("clearance paper", &p, &alone, paper, 1);
+    p.clearance = RWY_CLEAR_MESSAGE;
+    run_case("clearance message", &p, &alone, message, 1);
+    p.clearance = RWY_CLEAR_READBACK;
+    run_case("clearance readback", &p, &alone, readback, 1);
+    run_case("clearance readback, a slot at 180", &p, &blocked, late, 1);
+}
+
 static void test_hand_worked(void)
 {
     rwy_params p = hand_params();
@@ -681,6 +708,7 @@ int main(void)
 {
     rwy_lib_init();
     test_windows();
+    test_clearance();
     test_fleet_closed_form();
     test_fleet_separation();
     test_error_codes();

@@ -47,6 +47,10 @@ static const rwy_opt extra_keys[] = {
     { .name = "fleet", .kind = RWY_OPT_CUSTOM, RWY_AT(rwy_setup, fleet), .arg = "FLEET",
       .parse = parse_fleet, .format = format_fleet, .def = "none",
       .help = "wake classes of both streams, as --fleet-si" },
+    { .name = "tau-delays", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, tau_delays),
+      .help = "voice clearances take effect after their message: --clearance message" },
+    { .name = "readback", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, readback),
+      .help = "and after the pilot's read-back: --clearance readback" },
     { .name = "ideal", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, ideal),
       .help = "the appendix's setting: P_A = 1, no latency, no pilot delay, "
               "no message time" },
@@ -101,6 +105,7 @@ static const char *key_arg(const rwy_param_key *pk)
     return pk->kind == RWY_KEY_MODE    ? "MODE"
          : pk->kind == RWY_KEY_FLEET   ? "FLEET"
          : pk->kind == RWY_KEY_PAIR    ? "MEAN,SD"
+         : pk->kind == RWY_KEY_ENUM    ? "WORD"
                                        : "X";
 }
 
@@ -434,6 +439,9 @@ static int hook_finish(void *ctx)
     rwy_setup *s = sp->s;
     int rc;
     finish_fleet(s);
+    /* the flags name the clearance's words; a given --clearance wins */
+    if ((s->tau_delays || s->readback) && !s->origin[rwy_setup_key("clearance")][0])
+        s->p.clearance = s->readback ? RWY_CLEAR_READBACK : RWY_CLEAR_MESSAGE;
     if (s->ideal && (rc = finish_ideal(s, sp->cmd)) != RWY_EXIT_OK)
         return rc;
     if ((rc = finish_rates(s, sp->cmd)) != RWY_EXIT_OK)

@@ -25,7 +25,7 @@
 #include "opt.h"
 
 #define RWY_MAX_ORIGIN 160
-#define RWY_MAX_KEYS 32
+#define RWY_MAX_KEYS 48
 
 typedef struct rwy_setup {
     rwy_params p;
@@ -36,6 +36,7 @@ typedef struct rwy_setup {
     double beta_si, beta_dw;   /* requested effective rates [1/h], or NAN */
     double fleet[4];           /* --fleet: both streams' shares; fleet_given */
     bool fleet_given;
+    bool tau_delays, readback; /* --tau-delays, --readback: clearance words */
     /* where each scenario key was last set: "--pa", "file.ini:3: pa", or
      * "" for its default; indexed by rwy_setup_key() */
     char origin[RWY_MAX_KEYS][RWY_MAX_ORIGIN];
