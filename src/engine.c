@@ -171,7 +171,8 @@ static void derive(rwy_engine *e)
     e->dw.rate = p->lambda_dw / 3600.0;
     /* [choice] straight-in slots run T_base + 2 T_sep past the horizon so
      * the gaps near its end are real. */
-    e->si.cap = e->si.scripted ? INFINITY : p->horizon + e->vis;
+    /* with a drain the straight-in stream goes on until the queue is gone */
+    e->si.cap = e->si.scripted || p->drain ? INFINITY : p->horizon + e->vis;
     e->dw.cap = p->horizon;
 }
 
@@ -396,7 +397,8 @@ int rwy_engine_advance(rwy_engine *e, double t)
 {
     if (!isfinite(t) || t < e->now)
         return RWY_EINVAL;
-    double limit = fmin(t, e->p.horizon);
+    /* evaluations end at the horizon, or go on through a drain */
+    double limit = e->p.drain ? t : fmin(t, e->p.horizon);
     /* Straight-in slots are drawn as the evaluations reach them, so a merge
      * lands near the end of S; drawing them all first would make every
      * insertion move most of S (quadratic in the horizon). */

@@ -183,6 +183,13 @@ typedef struct rwy_metrics {
     uint64_t n_open;       /* downwind entries in the interval still holding at
                               its end (not merged, or merging after it) */
     double sum_open;       /* their holding so far at the interval's end */
+    /* steady state (replicate.h, with a warmup or drain; NAN otherwise):
+     * holding of the downwind aircraft entering in the interval that have
+     * merged, their mean and quantiles, and the means of those entering in
+     * its first and second halves (a growing queue shows as a rise) */
+    bool ss_on;            /* computed: a warmup or drain was asked for */
+    uint64_t ss_n;
+    double ss_hold, ss_p50, ss_p90, ss_p95, ss_max, ss_first, ss_second;
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
     double mean_hold;          /* NAN when none merged */

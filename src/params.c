@@ -101,6 +101,11 @@ const rwy_param_key rwy_param_keys[] = {
       .help = "when a clearance takes effect: paper (tau_msg only gates the link "
               "check), message (the turn waits for it) or readback (and for a "
               "read-back of its own tau_msg)" },
+    { .name = "warmup", .kind = RWY_KEY_REAL, .offset = FIELD(warmup),
+      .lo = 0, .hi = INFINITY, .lo_open = false, .hi_open = true,
+      .unit = "s", .symbol = "T_warmup",
+      .help = "steady state: the metrics count only what happens, and the downwind "
+              "aircraft that enter, after it (below the horizon)" },
     { .name = "rot", .kind = RWY_KEY_PAIR, .offset = FIELD(rot),
       .lo = 0, .hi = 600, .lo_open = false, .hi_open = false,
       .unit = "s", .symbol = "T_nu",
@@ -667,6 +672,11 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                  "probability of N(%g, %g^2); move it towards tau-mean", p->tau_min, p->tau_max,
                  p->tau_mean, p->tau_sd);
         return blame(bad, "tau-min", "tau-max");
+    }
+    if (p->warmup > 0 && !(p->warmup < p->horizon)) {
+        snprintf(err, errlen, "warmup: %g s is not below the horizon %g s", p->warmup,
+                 p->horizon);
+        return blame(bad, "warmup", "horizon");
     }
     if (p->dt > p->horizon) {
         snprintf(err, errlen, "dt: dt %g is longer than the horizon %g; need "

@@ -53,6 +53,11 @@ typedef struct rwy_params {
     double vref;        /* approach speed converting T_mu [kt] */
     double rot[2];      /* runway occupancy: mean, sd [s]; mean 0 = none */
     rwy_clearance clearance;
+    double warmup;      /* steady state: metrics over (warmup, T] [s]; 0 none */
+    bool drain;         /* steady state: after T no downwind entry, the
+                           straight-in stream goes on until every downwind
+                           aircraft that entered has merged (set by run's
+                           --drain; not a scenario key) */
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
 } rwy_params;
 

@@ -8,6 +8,8 @@
 
 #include "parallel.h"
 
+#include <gsl/gsl_statistics_double.h>
+
 typedef struct job {
     const rwy_params *p;
     rwy_engine_kind kind;
@@ -31,17 +33,87 @@ static void engine_free(void *ctx, void *state)
     rwy_engine_free(state);
 }
 
+/* Whether every downwind aircraft that entered by T has merged. */
+static bool drained(const rwy_engine *e, double T)
+{
+    for (size_t i = rwy_engine_count(e, RWY_DW); i-- > 0;) {
+        const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
+        if (a->t_entry <= T && (!a->merged || a->t_merge > rwy_engine_now(e)))
+            return false;
+        if (a->merged && a->t_merge <= rwy_engine_now(e) && a->t_entry <= T)
+            return true;   /* they merge in order: the earlier ones too */
+    }
+    return true;
+}
+
+static int dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* The steady-state figures of rwy_metrics over (W, T]. */
+static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
+{
+    size_t n = rwy_engine_count(e, RWY_DW), k = 0;
+    double *h = malloc((n ? n : 1) * sizeof *h), mid = 0.5 * (W + T);
+    if (!h)
+        return RWY_ENOMEM;
+    double s1 = 0, s2 = 0;
+    uint64_t n1 = 0, n2 = 0;
+    for (size_t i = 0; i < n; i++) {
+        const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
+        if (!(a->t_entry > W && a->t_entry <= T) || !a->merged)
+            continue;
+        h[k++] = a->t_hold;
+        if (a->t_entry <= mid) {
+            s1 += a->t_hold;
+            n1++;
+        } else {
+            s2 += a->t_hold;
+            n2++;
+        }
+    }
+    qsort(h, k, sizeof *h, dcmp);
+    m->ss_n = k;
+    double sum = 0;
+    for (size_t i = 0; i < k; i++)
+        sum += h[i];
+    m->ss_hold = k ? sum / (double)k : NAN;
+    m->ss_p50 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.5) : NAN;
+    m->ss_p90 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.9) : NAN;
+    m->ss_p95 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.95) : NAN;
+    m->ss_max = k ? h[k - 1] : NAN;
+    m->ss_first = n1 ? s1 / (double)n1 : NAN;
+    m->ss_second = n2 ? s2 / (double)n2 : NAN;
+    free(h);
+    return RWY_OK;
+}
+
 static int run_rep(void *ctx, void *state, uint64_t i, void *result, char *err,
                    size_t errlen)
 {
     const job *j = ctx;
     rwy_engine *e = state;
+    const rwy_params *p = j->p;
     int rc = rwy_engine_reset(e, j->seed, j->first + i);
     if (rc == RWY_OK)
-        rc = rwy_engine_advance(e, j->p->horizon);
+        rc = rwy_engine_advance(e, p->horizon);
+    /* the drain: on, a horizon at a time, until the queue is gone (at
+     * most RWY_DRAIN_HORIZONS more) */
+    for (int k = 0; rc == RWY_OK && p->drain && !drained(e, p->horizon) &&
+                    k < RWY_DRAIN_HORIZONS; k++)
+        rc = rwy_engine_advance(e, rwy_engine_now(e) + p->horizon);
     if (rc != RWY_OK)
         return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
-    rwy_engine_metrics(e, 0, j->p->horizon, result);
+    rwy_metrics *m = result;
+    rwy_engine_metrics(e, p->warmup, p->horizon, m);
+    m->ss_n = 0;
+    m->ss_hold = m->ss_p50 = m->ss_p90 = m->ss_p95 = m->ss_max = NAN;
+    m->ss_first = m->ss_second = NAN;
+    m->ss_on = p->warmup > 0 || p->drain;
+    if (m->ss_on && (rc = steady(e, p->warmup, p->horizon, m)) != RWY_OK)
+        return rwy_fail(err, errlen, rc, "out of memory");
     return RWY_OK;
 }
 
@@ -128,6 +200,48 @@ void rwy_rep_stream_stop(rwy_rep_stream *s)
     free(s);
 }
 
+/* Whether the replications carry steady-state figures. */
+static bool steady_asked(const rwy_metrics *m, uint64_t reps)
+{
+    return reps > 0 && m[0].ss_on;
+}
+
+static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
+{
+    double *v = malloc(reps * 6 * sizeof *v);
+    if (!v)
+        return RWY_ENOMEM;
+    double *x[6] = { v, v + reps, v + 2 * reps, v + 3 * reps, v + 4 * reps, v + 5 * reps };
+    double first = 0;
+    uint64_t nf = 0;
+    for (uint64_t i = 0; i < reps; i++) {
+        x[0][i] = m[i].ss_hold;
+        x[1][i] = m[i].ss_p50;
+        x[2][i] = m[i].ss_p90;
+        x[3][i] = m[i].ss_p95;
+        x[4][i] = m[i].ss_max;
+        /* a half without merges: no evidence of growth */
+        bool both = !isnan(m[i].ss_first) && !isnan(m[i].ss_second);
+        x[5][i] = both ? m[i].ss_second - m[i].ss_first : 0;
+        if (!isnan(m[i].ss_first)) {
+            first += m[i].ss_first;
+            nf++;
+        }
+    }
+    rwy_stat *st[6] = { &b->ss_hold, &b->ss_p50, &b->ss_p90, &b->ss_p95, &b->ss_max,
+                        &b->ss_growth };
+    int rc = 0;
+    for (int k = 0; k < 6; k++)
+        if (rwy_stat_compute(x[k], reps, st[k]) != 0)
+            rc = RWY_EGSL;
+    free(v);
+    b->steady = true;
+    b->ss_first = nf ? first / (double)nf : NAN;
+    double lower = b->ss_growth.mean - (isfinite(b->ss_growth.ci95) ? b->ss_growth.ci95 : 0);
+    b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (nf ? b->ss_first : 0));
+    return rc;
+}
+
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
 {
     *b = (rwy_batch){ .reps = reps };
@@ -149,7 +263,10 @@ int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
                   rwy_stat_compute(imm, reps, &b->immediate),
                   rwy_stat_compute(hold, reps, &b->hold) };
     free(v);
-    return rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
+    int r = rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
+    if (r == 0 && steady_asked(m, reps))
+        r = steady_summary(m, reps, b);
+    return r;
 }
 
 unsigned rwy_online_cpus(void)

@@ -13,12 +13,24 @@
 #include "engine.h"
 #include "stats.h"
 
+/* A drain runs at most this many horizons past the horizon. */
+#define RWY_DRAIN_HORIZONS 20
+
 typedef struct rwy_batch {
     uint64_t reps;
     rwy_stat throughput;    /* aircraft per hour */
     rwy_stat immediate;     /* fraction of downwind aircraft */
     rwy_stat hold;          /* mean holding time of merged aircraft [s] */
     uint64_t n_si, n_downwind, n_merged, n_immediate; /* summed */
+    /* steady state (a warmup or drain): the replications' mean holding of
+     * the downwind aircraft entering after the warmup, its quantiles, and
+     * its growth, the second half's mean less the first's; stable unless
+     * that growth is both significant (its 95% interval above 0) and
+     * material (above 10% of the first half's mean): a queue that grows
+     * with the horizon */
+    bool steady, stable;
+    rwy_stat ss_hold, ss_p50, ss_p90, ss_p95, ss_max, ss_growth;
+    double ss_first;         /* the first half's mean over replications */
 } rwy_batch;
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to

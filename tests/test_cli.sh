@@ -42,6 +42,22 @@ check "--tau-delays and --readback name the words" sh -c \
     "'$RWYCAP' run --reps 2 --tau-delays --format json | grep -q '\"clearance\": \"message\"' &&
      '$RWYCAP' run --reps 2 --readback --format json | grep -q '\"clearance\": \"readback\"'"
 
+# ---- steady state ------------------------------------------------------------------
+ss() { run --warmup 3600 --horizon 36000 --drain --reps 20 --format json "$@"; }
+ss --lambda-si 10 --lambda-dw 5 > "$tmp/light.json" && ss --beta-si 40 --beta-dw 30 > "$tmp/over.json" ||
+    fail "steady-state runs"
+check "--warmup --drain: stable at a light point" jq -e '.stable == true' "$tmp/light.json"
+check "and not stable at an overloaded one (beta_SI 40, beta_DW 30)" jq -e '.stable == false' "$tmp/over.json"
+check "drained: the holding quantiles rise p50 <= p90 <= p95 <= max" \
+    jq -e '.steady | .hold_p50_s.mean <= .hold_p90_s.mean and .hold_p90_s.mean <= .hold_p95_s.mean and .hold_p95_s.mean <= .hold_max_s.mean' "$tmp/over.json"
+run --warmup 3600 --horizon 36000 --drain --reps 40 --beta-si 25 --beta-dw 10 --format json > "$tmp/busy.json" &&
+run --reps 200 --beta-si 25 --beta-dw 10 --format json > "$tmp/hour.json" || fail "busy runs"
+check "at a busy stable point the steady holding lies above the one-hour figure (which starts empty and censors)" \
+    jq -n -e --slurpfile a "$tmp/busy.json" --slurpfile b "$tmp/hour.json" \
+    '$a[0].stable and ($a[0].steady.mean_hold_s.mean - $a[0].steady.mean_hold_s.ci95 > $b[0].mean_hold_s.mean + $b[0].mean_hold_s.ci95)'
+check "without --warmup or --drain no stable key" sh -c "run() { '$RWYCAP' run \"\$@\"; }; ! run --reps 3 --format json | jq -e 'has(\"stable\")' > /dev/null"
+bad_input "$tmp/ss.json" "warmup: 7200 s is not below the horizon 3600 s" "$RWYCAP" run --warmup 7200 -o "$tmp/ss.json"
+
 # ---- reproducibility -------------------------------------------------------------
 run --reps 30 --pa 0.7 --format json --threads 1 -o "$tmp/r1.json" || fail "r1"
 run --reps 30 --pa 0.7 --format json --threads 2 -o "$tmp/r2.json" || fail "r2"

@@ -83,7 +83,25 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     num(f, rwy_theory_si_saturated(p), "null");
     fputs(", \"sep_mean_s\": ", f);
     num(f, rwy_params_sep_mean(p), "null");
-    fputs("}\n}\n", f);
+    fputs("}", f);
+    if (b->steady) {
+        /* steady state: the verdict at the top, the figures beside it */
+        fprintf(f, ",\n  \"stable\": %s,\n  \"steady\": {\"warmup_s\": %.10g, \"drain\": %s,\n",
+                b->stable ? "true" : "false", p->warmup, p->drain ? "true" : "false");
+        const struct { const char *name; const rwy_stat *st; } ss[] = {
+            { "mean_hold_s", &b->ss_hold }, { "hold_p50_s", &b->ss_p50 },
+            { "hold_p90_s", &b->ss_p90 }, { "hold_p95_s", &b->ss_p95 },
+            { "hold_max_s", &b->ss_max }, { "hold_growth_s", &b->ss_growth },
+        };
+        for (size_t i = 0; i < sizeof ss / sizeof ss[0]; i++) {
+            fputs("  ", f);
+            json_stat(f, ss[i].name, ss[i].st);
+        }
+        fputs("    \"first_half_hold_s\": ", f);
+        num(f, b->ss_first, "null");
+        fputs("}", f);
+    }
+    fputs("\n}\n", f);
 }
 
 /* ---- CSV ----------------------------------------------------------------- */
@@ -186,6 +204,20 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         fprintf(f, "  mixed fleet / occupancy: E[separation] %.2f s; saturated straight-in "
                    "3600 / (E + 1/Lambda_SI) = %.2f /h\n",
                 rwy_params_sep_mean(p), rwy_theory_si_saturated(p));
+    if (b->steady) {
+        fprintf(f, "\n  steady state: warmup %g s%s; downwind aircraft entering after it\n",
+                p->warmup, p->drain ? ", drained (no holding censored)" : "");
+        text_stat(f, "holding [s]", &b->ss_hold, 1);
+        text_stat(f, "  p50 [s]", &b->ss_p50, 1);
+        text_stat(f, "  p90 [s]", &b->ss_p90, 1);
+        text_stat(f, "  p95 [s]", &b->ss_p95, 1);
+        text_stat(f, "  max [s]", &b->ss_max, 1);
+        text_stat(f, "growth, 2nd - 1st half [s]", &b->ss_growth, 1);
+        fprintf(f, "  %s: %s\n", b->stable ? "stable" : "not stable",
+                b->stable ? "holding does not grow over the horizon"
+                          : "holding grows over the horizon (significantly, by more than "
+                            "10% of the first half's): the queue does not settle");
+    }
 }
 
 int rwy_report_write(FILE *f, rwy_format fmt, const rwy_setup *s,

@@ -51,6 +51,9 @@ static const rwy_opt extra_keys[] = {
       .help = "voice clearances take effect after their message: --clearance message" },
     { .name = "readback", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, readback),
       .help = "and after the pilot's read-back: --clearance readback" },
+    { .name = "drain", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, drain),
+      .help = "steady state: after the horizon the straight-in stream goes on until "
+              "every downwind aircraft that entered has merged" },
     { .name = "ideal", .kind = RWY_OPT_FLAG, RWY_AT(rwy_setup, ideal),
       .help = "the appendix's setting: P_A = 1, no latency, no pilot delay, "
               "no message time" },
@@ -439,6 +442,7 @@ static int hook_finish(void *ctx)
     rwy_setup *s = sp->s;
     int rc;
     finish_fleet(s);
+    s->p.drain = s->drain;
     /* the flags name the clearance's words; a given --clearance wins */
     if ((s->tau_delays || s->readback) && !s->origin[rwy_setup_key("clearance")][0])
         s->p.clearance = s->readback ? RWY_CLEAR_READBACK : RWY_CLEAR_MESSAGE;

@@ -37,6 +37,7 @@ typedef struct rwy_setup {
     double fleet[4];           /* --fleet: both streams' shares; fleet_given */
     bool fleet_given;
     bool tau_delays, readback; /* --tau-delays, --readback: clearance words */
+    bool drain;                /* --drain: rwy_params.drain */
     /* where each scenario key was last set: "--pa", "file.ini:3: pa", or
      * "" for its default; indexed by rwy_setup_key() */
     char origin[RWY_MAX_KEYS][RWY_MAX_ORIGIN];
