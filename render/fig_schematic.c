@@ -39,6 +39,19 @@ static void to_page(const scene *s, double x, double y, double *px, double *py)
 }
 
 /* A small aircraft pointing along heading (radians, 0 = +x) with its label. */
+/* A wake class's colour (viridis, light to heavy). */
+static rwy_rgb class_color(int c)
+{
+    return rwy_viridis(0.1 + 0.27 * c);
+}
+
+/* The colour an aircraft is drawn in: its class's with a fleet, else its
+ * phase's. */
+static rwy_rgb pick(bool by_class, const rwy_aircraft *a, rwy_rgb phase)
+{
+    return by_class ? class_color(a->cls) : phase;
+}
+
 static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg,
                      rwy_rgb c, const char *label, double font, rwy_placer *pl)
 {
@@ -197,7 +210,8 @@ static void count_phases(const rwy_trace *tr, const scene *s, double x_far, int 
 
 /* The scene's names and dimensions, before any aircraft's label. */
 static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
-                         double hold_x0, double x_far, double hold_lx, double hold_ly)
+                         double hold_x0, double x_far, double hold_lx, double hold_ly,
+                         const rwy_params *p, bool fleet)
 {
     double px, py;
     to_page(s, -RUNWAY / 2, -0.12, &px, &py);
@@ -216,8 +230,23 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     fixed_label(cr, pl, "downwind leg →", f * 0.85, px, py, 1, 0);
     fixed_label(cr, pl, "holding", f * 0.85, hold_lx, hold_ly, 1, 0.5);
     char ts[96];
-    snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s->tsep, V_NM_S * s->tsep);
-    dimension(cr, s, X_MERGE, X_MERGE + V_NM_S * s->tsep, -0.62, ts, f * 0.8, pl);
+    double span = V_NM_S * s->tsep;
+    if (fleet) {
+        /* a mixed fleet: the table's closest pair drawn, the range said */
+        double mu[4][4], lo = INFINITY, hi = 0;
+        rwy_params_mu(p, mu);
+        for (int a = 0; a < 4; a++)
+            for (int b = 0; b < 4; b++) {
+                lo = fmin(lo, mu[a][b]);
+                hi = fmax(hi, mu[a][b]);
+            }
+        snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (%g kt)", lo, hi,
+                 p->vref);
+        span = V_NM_S * lo;
+    } else {
+        snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s->tsep, span);
+    }
+    dimension(cr, s, X_MERGE, X_MERGE + span, -0.62, ts, f * 0.8, pl);
     dimension(cr, s, s->a.x1 - 1.3, s->a.x1 - 0.3, s->a.y0 + 0.25, "1 nm", f * 0.75, pl);
 }
 
@@ -256,11 +285,29 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         { "past the merge point", { .color = c_landing, .marker = RWY_TRIANGLE,
                                     .marker_size = 6 }, false },
     };
+    /* a mixed fleet: aircraft coloured by wake class (their phase shows by
+     * where they are), the key the classes present */
+    bool by_class = rwy_params_has_fleet(o->p.fleet_si) || rwy_params_has_fleet(o->p.fleet_dw);
+    bool present[4] = { false, false, false, false };
+    for (size_t i = 0; i < tr.n; i++) {
+        present[tr.v[i].cls] = true;
+        by_class = by_class || tr.v[i].cls != 0;
+    }
+    static const char *const class_labels[4] = { "small", "large", "B757", "heavy" };
+    size_t nle = 5;
+    if (by_class) {
+        nle = 0;
+        for (int c = 0; c < 4; c++)
+            if (present[c])
+                le[nle++] = (rwy_legend_entry){ class_labels[c], { .color = class_color(c),
+                                                .marker = RWY_TRIANGLE, .marker_size = 6 },
+                                                false };
+    }
     /* title above, the key below, the scene at equal scale between */
     double pad = f * 0.6, tw, th;
     double title_size = rwy_text_fit_size(cr, title, f * 1.05, f * 0.8, cv->width - 2 * pad);
     rwy_text_fit_extent(cr, title, title_size, title_size, cv->width - 2 * pad, &tw, &th);
-    double key_h = rwy_legend_below_height(cr, le, 5, cv->width - 2 * pad, f * 0.8);
+    double key_h = rwy_legend_below_height(cr, le, nle, cv->width - 2 * pad, f * 0.8);
     double top_y = pad + th + pad, bot = key_h + pad * 1.5;
     double bw = cv->width - 2 * pad, bh = cv->height - top_y - bot;
     double scale = fmin(bw / (x_hi - x_lo), bh / (y_hi - y_lo));
@@ -270,7 +317,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_set_color(cr, INK, 1);
     rwy_text_fit(cr, RWY_TEXT_TITLE, title, title_size, title_size, cv->width / 2, pad, 0.5,
                  0, cv->width - 2 * pad);
-    rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, le, 5,
+    rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, le, nle,
                      f * 0.8);
     rwy_placer placer = { .n = 0 };
     /* the title and the key are taken */
@@ -334,7 +381,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_set_color(cr, INK, 1);
     double hold_lx, hold_ly;
     to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &hold_lx, &hold_ly);
-    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly);
+    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly, &o->p, by_class);
     double t = s.t;
     char lab[32];
     size_t queue = 0;
@@ -347,15 +394,16 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             if (x > x_far)
                 continue;
             snprintf(lab, sizeof lab, "S%u", ac->id);
-            aircraft(cr, &s, x, 0, M_PI, ac->t_merge > t ? c_final : c_landing, lab,
-                     f * 0.7, &placer);
+            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ac, ac->t_merge > t ? c_final : c_landing),
+                     lab, f * 0.7, &placer);
             continue;
         }
         snprintf(lab, sizeof lab, "D%u", ac->id);
         if (t < ac->t_entry) {
             double x = X_MERGE - 2.4 - V_NM_S * (ac->t_entry - t);
             if (x > x_lo + 0.3)
-                aircraft(cr, &s, x, 2 * s.r, 0, c_enter, lab, f * 0.7, &placer);
+                aircraft(cr, &s, x, 2 * s.r, 0, pick(by_class, ac, c_enter), lab, f * 0.7,
+                         &placer);
             continue;
         }
         if (!ac->merged || t < ac->t_turn) {
@@ -364,19 +412,19 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r,
                          0.98 - 0.11 * (double)queue, &x, &y, &hdg);
             if (queue < 9)
-                aircraft(cr, &s, x, y, hdg, c_hold, lab, f * 0.7, &placer);
+                aircraft(cr, &s, x, y, hdg, pick(by_class, ac, c_hold), lab, f * 0.7, &placer);
             queue++;
             continue;
         }
         if (t < ac->t_merge) {
             double phi = M_PI * (t - ac->t_turn) / s.tbase;
-            aircraft(cr, &s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), -phi, c_turn,
-                     lab, f * 0.7, &placer);
+            aircraft(cr, &s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), -phi,
+                     pick(by_class, ac, c_turn), lab, f * 0.7, &placer);
             continue;
         }
         double x = X_MERGE - V_NM_S * (t - ac->t_merge);
         if (x > 0)
-            aircraft(cr, &s, x, 0, M_PI, c_landing, lab, f * 0.7, &placer);
+            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ac, c_landing), lab, f * 0.7, &placer);
     }
     if (queue > 9) {
         char more[48];

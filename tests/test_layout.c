@@ -141,6 +141,16 @@ static void swapped(rwy_fig_opts *o)
     o->swap_axes = true;
     o->metric = RWY_METRIC_IMMEDIATE;
 }
+static void fleet(rwy_fig_opts *o)
+{
+    char err[128];
+    rwy_param_key_set(&o->p, rwy_param_key_find("fleet-si"), "small=0.1,large=0.6,heavy=0.3",
+                      err, sizeof err);
+    memcpy(o->p.fleet_dw, o->p.fleet_si, sizeof o->p.fleet_dw);
+    o->trace = NULL;   /* a run of the model with the fleet */
+    o->p.lambda_dw = 40;
+    o->at = 2400;
+}
 static const struct variant {
     const char *figure, *what;
     void (*set)(rwy_fig_opts *o);
@@ -149,6 +159,7 @@ static const struct variant {
     { .figure = "contours", .what = "--swap-axes --metric immediate", .set = swapped },
     { .figure = "delta", .what = "--against voice --metric holding --ci-mask 0.1",
       .set = against_voice },
+    { .figure = "schematic", .what = "--fleet small=0.1,large=0.6,heavy=0.3", .set = fleet },
 };
 
 static void check_figure(const rwy_figure *fig, int width, bool verbose,

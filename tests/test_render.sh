@@ -118,6 +118,13 @@ check "holding contours: the colour bar starts at 0" sh -c \
 check "immediate contours: no line at the plateau level 1.0" sh -c \
     "jq -e '[.items[] | select(.kind == \"contour-label\" and .text == \"1.0\")] | length == 0' '$tmp/im.json' > /dev/null"
 
+# a mixed fleet: aircraft coloured by wake class, the key says the classes
+"$RWYCAP" render schematic --fleet small=0.1,large=0.6,heavy=0.3 --lambda-dw 40 --at 2400 \
+    -o "$tmp/sfl.png" --layout "$tmp/sfl.json" || fail "schematic with a fleet"
+check "schematic with a fleet: a key of the classes and the pairs' separation range" sh -c \
+    "jq -e '[.items[] | select(.kind == \"legend\") | .text] == [\"small\", \"large\", \"heavy\"]' '$tmp/sfl.json' > /dev/null &&
+     jq -e 'any(.items[]; .text | test(\"64–154 s by wake pair\"))' '$tmp/sfl.json' > /dev/null"
+
 # beyond the paper: delta, capacity-delay, timeline, theory maps, --ci-mask
 for fig in delta capacity-delay timeline; do
     case $fig in timeline) in="--trace $tmp/tr.csv" ;; *) in="--input $tmp/s.csv" ;; esac
