@@ -237,9 +237,11 @@ static int theory_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
         goto out;
     rwy_cells none = { 0 };
     map_axes(o, &none, t.tsep, &pg);
-    snprintf(titles[0], sizeof titles[0], "%s, appendix A: no delays, P<sub>A</sub> = 1",
+    /* no-break spaces keep "P_A = 1" on one line when the title wraps */
+    snprintf(titles[0], sizeof titles[0], "%s%s: no delays, P<sub>A</sub>\u00a0=\u00a01",
              o->metric == RWY_METRIC_IMMEDIATE ? "Sparse-traffic closed form"
-                                               : "Closed form");
+                                               : "Closed form",
+             t.pairs ? ", fleet's pairs" : ", appendix A");
     /* the grid takes the table's arrays */
     rwy_grid *g = &pg.g[0];
     bool imm = o->metric == RWY_METRIC_IMMEDIATE;

@@ -215,19 +215,25 @@ static double mean_max_rot(double c, double m, double sd)
     return (above + below) / mass;
 }
 
-double rwy_params_sep_mean(const rwy_params *p)
+double rwy_params_sep_mean_stream(const rwy_params *p, bool dw)
 {
     double mu[4][4];
     rwy_params_mu(p, mu);
+    const double *f = dw ? p->fleet_dw : p->fleet_si;
     double w[4] = { 1, 0, 0, 0 };
-    if (rwy_params_has_fleet(p->fleet_si))
-        memcpy(w, p->fleet_si, sizeof w);
+    if (rwy_params_has_fleet(f))
+        memcpy(w, f, sizeof w);
     double e = 0;
     for (int a = 0; a < 4; a++)
         for (int b = 0; b < 4; b++)
             if (w[a] > 0 && w[b] > 0)
                 e += w[a] * w[b] * mean_max_rot(mu[a][b], p->rot[0], p->rot[1]);
     return e;
+}
+
+double rwy_params_sep_mean(const rwy_params *p)
+{
+    return rwy_params_sep_mean_stream(p, false);
 }
 
 size_t rwy_param_key_size(int key)
@@ -424,6 +430,10 @@ static bool in_range(const rwy_param_key *k, double v)
 int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
                       size_t errlen)
 {
+    if (key < 0 || (size_t)key >= rwy_n_param_keys) {
+        snprintf(err, errlen, "no such scenario key");
+        return RWY_EINVAL;
+    }
     const rwy_param_key *k = &rwy_param_keys[key];
     char range[64];
     rwy_param_key_range(key, range, sizeof range);

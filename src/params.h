@@ -75,6 +75,8 @@ void rwy_params_mu(const rwy_params *p, double mu[4][4]);
  * over pairs [s] (T_sep without fleet and occupancy); the saturated
  * straight-in throughput is then 3600 / (E + 3600 / Lambda_SI). */
 double rwy_params_sep_mean(const rwy_params *p);
+/* The same within either stream (dw: the downwind one's pairs). */
+double rwy_params_sep_mean_stream(const rwy_params *p, bool dw);
 
 /* The model's defaults (doc/model.md, "Parameters and defaults"). */
 void rwy_params_default(rwy_params *p);

@@ -309,6 +309,10 @@ static int theory_row(void *ctx, const double *v, const char *mode)
 /* "# rwycap theory: tsep=64, ..." */
 static void note_tsep(void *ctx, const char *line)
 {
+    rwy_theory_table *tt = ctx;
+    /* written by rwycap theory with a fleet or occupancy */
+    if (strstr(line, "fleet-si=") || strstr(line, "rot="))
+        tt->pairs = true;
     const char *p = strstr(line, "tsep=");
     double t;
     char num[32];
@@ -320,7 +324,7 @@ static void note_tsep(void *ctx, const char *line)
     memcpy(num, p + 5, n);
     num[n] = '\0';
     if (rwy_parse_double(num, &t) == 0 && t > 0 && t <= 1e5)
-        *(double *)ctx = t;
+        tt->tsep = t;
 }
 
 static int dcmp(const void *a, const void *b)
@@ -353,7 +357,7 @@ int rwy_theory_read(const char *path, rwy_theory_table *t, char *err, size_t err
     *t = (rwy_theory_table){ .tsep = 64 };
     theory_ctx k = { 0 };
     int rc = read_table(path, theory_cols, sizeof theory_cols / sizeof theory_cols[0],
-                        theory_row, &k, note_tsep, &t->tsep, err, errlen);
+                        theory_row, &k, note_tsep, t, err, errlen);
     if (rc != RWY_OK && k.n >= RWY_THEORY_MAX_POINTS)
         rc = rwy_fail(err, errlen, RWY_EINPUT, "%s: more than %d points; a theory grid "
                       "has at most 1000 x 1000", path, RWY_THEORY_MAX_POINTS);

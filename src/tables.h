@@ -11,6 +11,7 @@
 #ifndef RWY_TABLES_H
 #define RWY_TABLES_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "analyze.h"
@@ -41,13 +42,15 @@ int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen);
 
 /* The grid of `rwycap theory`: its distinct beta_SI and beta_DW values,
  * ascending, and the closed forms at each node, [j * nsi + i] at (si[i],
- * dw[j]); tsep from its "# rwycap theory: tsep=..." line, else 64.  The
+ * dw[j]); tsep from its "# rwycap theory: tsep=..." line, else 64, and
+ * pairs when that line gives a fleet or occupancy.  The
  * rows must make a full grid, every node once. */
 typedef struct rwy_theory_table {
     size_t nsi, ndw;
     double *si, *dw;
     double *thr, *imm;
     double tsep;
+    bool pairs;     /* the header names a fleet or occupancy */
 } rwy_theory_table;
 
 #define RWY_THEORY_MAX_POINTS 1000000

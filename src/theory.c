@@ -3,7 +3,14 @@
 
 #include "params.h"
 
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_randist.h>
+#include <float.h>
 #include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
 
 double rwy_theory_beta_max(double beta_si, double tsep)
 {
@@ -43,4 +50,348 @@ double rwy_theory_throughput_lambda(double lambda_si, double lambda_dw, double t
 double rwy_theory_si_saturated(const rwy_params *p)
 {
     return 3600.0 / (rwy_params_sep_mean(p) + 3600.0 / p->lambda_si);
+}
+
+/* ---- beta_max with a mixed fleet and runway occupancy ---------------------- */
+
+/* The appendix's argument with the pairs' separations (doc/model.md,
+ * "A mixed fleet..."): a saturated downwind queue fills each straight-in
+ * gap greedily, first come first served.  Behind an inserted aircraft p and
+ * before the straight-in trailer N, inserting d raises the gap the sequence
+ * needs by delta = sep(p, d) + sep(d, N) - sep(p, N) >= 0 (the table keeps
+ * the triangle inequality), so by the exponential's memorylessness d fits
+ * with probability exp(-Lambda delta) given that p did.  The aircraft that
+ * does not fit heads the queue at the next gap, keeping its class and
+ * occupancy; the straight-in leader's occupancy is fresh.  The gaps form a
+ * Markov chain on (leader class, head class, head occupancy node); the
+ * throughput is its reward rate (one straight-in aircraft plus the merges)
+ * over the gap's mean length.  Occupancy is integrated by Gauss-Legendre
+ * nodes on the pieces between the separations, where the integrand is
+ * smooth. */
+
+#define BM_GL 6           /* nodes per sub-piece */
+#define BM_MAXQ 72
+
+typedef struct bm {
+    double mu[4][4];
+    double fsi[4], fdw[4];
+    double r[BM_MAXQ], w[BM_MAXQ]; /* occupancy nodes and weights (sum 1) */
+    int q;
+    double lam;                    /* Lambda_SI [1/s] */
+} bm;
+
+static double bm_sep(const bm *b, int a, double ra, int c)
+{
+    return fmax(b->mu[a][c], ra);
+}
+
+static int cmp_double(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
+/* Occupancy nodes: one at 0 without occupancy; else Gauss-Legendre on each
+ * piece of the truncated normal's support between the separations. */
+static int bm_nodes(bm *b, const rwy_params *p)
+{
+    if (!(p->rot[0] > 0)) {
+        b->q = 1;
+        b->r[0] = 0;
+        b->w[0] = 1;
+        return 0;
+    }
+    double m = p->rot[0], sd = p->rot[1];
+    if (!(sd > 0)) {
+        b->q = 1;
+        b->r[0] = m;
+        b->w[0] = 1;
+        return 0;
+    }
+    double lo = fmax(0, m - 4 * sd), hi = m + 4 * sd;
+    double cut[18];
+    int nc = 0;
+    cut[nc++] = lo;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            if (b->mu[i][j] > lo && b->mu[i][j] < hi && nc < 17)
+                cut[nc++] = b->mu[i][j];
+    cut[nc++] = hi;
+    qsort(cut, (size_t)nc, sizeof cut[0], cmp_double);
+    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BM_GL);
+    if (!t)
+        return -1;
+    /* Above a separation c the weight is exp(-Lambda r) times the normal's
+     * density, which falls at the scale 1/Lambda from c: sub-pieces start
+     * that wide and double, none wider than the density's own scale (all
+     * twice as wide while there would be too many nodes). */
+    double w0 = fmin(1 / b->lam, sd), cap = 2 * sd, sum = 0;
+    for (;;) {
+        int np = 0;
+        for (int k = 0; k + 1 < nc; k++)
+            for (double x0 = cut[k], w = w0; x0 < cut[k + 1]; w = fmin(2 * w, cap), np++)
+                x0 = cut[k + 1] - (x0 + w) < 0.25 * w ? cut[k + 1] : x0 + w;
+        if (np * BM_GL <= BM_MAXQ)
+            break;
+        w0 *= 2;
+        cap *= 2;
+    }
+    b->q = 0;
+    for (int k = 0; k + 1 < nc; k++)
+        for (double x0 = cut[k], w = w0; x0 < cut[k + 1]; w = fmin(2 * w, cap)) {
+            double x1 = cut[k + 1] - (x0 + w) < 0.25 * w ? cut[k + 1] : x0 + w;
+            for (size_t i = 0; i < BM_GL; i++) {
+                double x, wt;
+                gsl_integration_glfixed_point(x0, x1, i, &x, &wt, t);
+                b->r[b->q] = x;
+                b->w[b->q] = wt * gsl_ran_gaussian_pdf(x - m, sd);
+                sum += b->w[b->q++];
+            }
+            x0 = x1;
+        }
+    gsl_integration_glfixed_table_free(t);
+    for (int i = 0; i < b->q; i++)
+        b->w[i] /= sum;
+    return sum > 0 ? 0 : -1;
+}
+
+/* The stationary law x of the row-stochastic n x n matrix p (destroyed)
+ * by Grassmann, Taksar and Heyman's state reduction: no subtraction, so a
+ * head that seldom fits (dense straight-in traffic, a nearly decomposable
+ * chain) keeps its precision where solving with P - I would not. */
+static void bm_stationary(double *p, size_t n, double *x)
+{
+    for (size_t k = n - 1; k > 0; k--) {
+        double s = 0;
+        for (size_t j = 0; j < k; j++)
+            s += p[k * n + j];
+        /* a state that cannot be left: beyond double precision, the
+         * rarest fit; any law on its class is as good */
+        s = fmax(s, DBL_MIN);
+        for (size_t i = 0; i < k; i++)
+            p[i * n + k] /= s;
+        for (size_t i = 0; i < k; i++) {
+            double pik = p[i * n + k];
+            if (pik == 0)
+                continue;
+            for (size_t j = 0; j < k; j++)
+                p[i * n + j] += pik * p[k * n + j];
+        }
+    }
+    double tot = x[0] = 1;
+    for (size_t k = 1; k < n; k++) {
+        double v = 0;
+        for (size_t i = 0; i < k; i++)
+            v += x[i] * p[i * n + k];
+        tot += x[k] = v;
+    }
+    for (size_t k = 0; k < n; k++)
+        x[k] /= tot;
+}
+
+/* (I - M)^-1 applied to the columns of B, in place; 0 or -1. */
+static int bm_solve(gsl_matrix *im, gsl_matrix *rhs)
+{
+    gsl_permutation *perm = gsl_permutation_alloc(im->size1);
+    if (!perm)
+        return -1;
+    int sign, rc = gsl_linalg_LU_decomp(im, perm, &sign);
+    for (size_t j = 0; rc == 0 && j < rhs->size2; j++) {
+        gsl_vector_view col = gsl_matrix_column(rhs, j);
+        rc = gsl_linalg_LU_svx(im, perm, &col.vector);
+    }
+    gsl_permutation_free(perm);
+    return rc == 0 ? 0 : -1;
+}
+
+/* The model's fleets, separations and occupancy nodes; 0, or -1 where the
+ * pair argument does not apply (see theory.h). */
+static int bm_init(bm *b, const rwy_params *p)
+{
+    if (!(p->lambda_si > 0) || !isfinite(p->lambda_si))
+        return -1;
+    *b = (bm){ .lam = p->lambda_si / 3600.0 };
+    rwy_params_mu(p, b->mu);
+    double one[4] = { 1, 0, 0, 0 };
+    memcpy(b->fsi, rwy_params_has_fleet(p->fleet_si) ? p->fleet_si : one, sizeof b->fsi);
+    memcpy(b->fdw, rwy_params_has_fleet(p->fleet_dw) ? p->fleet_dw : one, sizeof b->fdw);
+    /* the memoryless argument needs the triangle inequality (occupancy
+     * keeps it: max(mu, r) is subadditive along a sequence) */
+    for (int x = 0; x < 4; x++)
+        for (int y = 0; y < 4; y++)
+            for (int z = 0; z < 4; z++)
+                if (b->mu[x][y] + b->mu[y][z] < b->mu[x][z] - 1e-9)
+                    return -1;
+    return bm_nodes(b, p);
+}
+
+static bool bm_plain(const rwy_params *p)
+{
+    return !rwy_params_has_fleet(p->fleet_si) && !rwy_params_has_fleet(p->fleet_dw) &&
+           !(p->rot[0] > 0);
+}
+
+double rwy_theory_immediate_sparse_params(const rwy_params *p)
+{
+    if (bm_plain(p))
+        return rwy_theory_immediate_sparse(p->lambda_si, p->tsep);
+    bm b;
+    if (bm_init(&b, p) != 0)
+        return NAN;
+    /* a downwind aircraft c at a uniform time in the gap behind L finds it
+     * open over (X - delta)+, delta = sep(L, c) + sep(c, N) - sep(L, N):
+     * E = exp(-Lambda delta) / Lambda; over the gap's mean length */
+    double open = 0, len = 0;
+    for (int l = 0; l < 4; l++)
+        for (int n = 0; n < 4; n++) {
+            double pln = b.fsi[l] * b.fsi[n];
+            if (!(pln > 0))
+                continue;
+            for (int ql = 0; ql < b.q; ql++) {
+                double rl = b.r[ql], wl = pln * b.w[ql];
+                len += wl * (bm_sep(&b, l, rl, n) + 1 / b.lam);
+                for (int c = 0; c < 4; c++)
+                    for (int qc = 0; b.fdw[c] > 0 && qc < b.q; qc++) {
+                        double delta = bm_sep(&b, l, rl, c) + bm_sep(&b, c, b.r[qc], n) -
+                                       bm_sep(&b, l, rl, n);
+                        open += wl * b.fdw[c] * b.w[qc] * exp(-b.lam * fmax(delta, 0)) / b.lam;
+                    }
+            }
+        }
+    return open / len;
+}
+
+double rwy_theory_beta_max_params(const rwy_params *p)
+{
+    if (bm_plain(p))
+        return rwy_theory_beta_max_lambda(p->lambda_si, p->tsep);
+    bm b;
+    if (bm_init(&b, p) != 0)
+        return NAN;
+    /* inner states (class d, node q) over the downwind classes present */
+    int cls[4], nd = 0;
+    for (int c = 0; c < 4; c++)
+        if (b.fdw[c] > 0)
+            cls[nd++] = c;
+    int k = nd * b.q;
+    /* per straight-in trailer N: u = (I-M)^-1 M 1 (merges after p) and
+     * G = (I-M)^-1 F (who heads the queue next) */
+    double *u = calloc((size_t)4 * (size_t)k, sizeof *u);
+    double *g = calloc((size_t)4 * (size_t)k * (size_t)k, sizeof *g);
+    gsl_matrix *im = gsl_matrix_alloc((size_t)k, (size_t)k);
+    gsl_matrix *rhs = gsl_matrix_alloc((size_t)k, (size_t)k + 1);
+    double result = NAN;
+    if (!u || !g || !im || !rhs)
+        goto out;
+    for (int n = 0; n < 4; n++) {
+        if (!(b.fsi[n] > 0))
+            continue;
+        gsl_matrix_set_identity(im);
+        gsl_matrix_set_zero(rhs);
+        for (int i = 0; i < k; i++) {
+            int pc = cls[i / b.q];
+            double pr = b.r[i % b.q];
+            double msum = 0;
+            for (int j = 0; j < k; j++) {
+                int dc = cls[j / b.q];
+                double dr = b.r[j % b.q];
+                double delta = bm_sep(&b, pc, pr, dc) + bm_sep(&b, dc, dr, n) -
+                               bm_sep(&b, pc, pr, n);
+                double fit = exp(-b.lam * fmax(delta, 0));
+                double pj = b.fdw[dc] * b.w[j % b.q];
+                gsl_matrix_set(im, (size_t)i, (size_t)j, -pj * fit + (i == j));
+                gsl_matrix_set(rhs, (size_t)i, (size_t)j, pj * (1 - fit));
+                msum += pj * fit;
+            }
+            gsl_matrix_set(rhs, (size_t)i, (size_t)k, msum);
+        }
+        if (bm_solve(im, rhs) != 0)
+            goto out;
+        for (int i = 0; i < k; i++) {
+            u[n * k + i] = gsl_matrix_get(rhs, (size_t)i, (size_t)k);
+            for (int j = 0; j < k; j++)
+                g[((size_t)n * (size_t)k + (size_t)i) * (size_t)k + (size_t)j] =
+                    gsl_matrix_get(rhs, (size_t)i, (size_t)j);
+        }
+    }
+    /* the outer chain on (leader class L, head state h) */
+    int sl[4], nl = 0;
+    for (int c = 0; c < 4; c++)
+        if (b.fsi[c] > 0)
+            sl[nl++] = c;
+    size_t ns = (size_t)nl * (size_t)k;
+    double *pi = calloc((size_t)4 * (size_t)k, sizeof *pi);
+    double *abar = calloc((size_t)4 * 4 * (size_t)k, sizeof *abar);
+    double *pm = calloc(ns * ns, sizeof *pm), *x = calloc(ns, sizeof *x);
+    if (!pi || !abar || !pm || !x) {
+        free(pi), free(abar), free(pm), free(x);
+        goto out;
+    }
+    /* abar[L][N][h]: the head fits behind L (occupancy averaged), before N */
+    for (int l = 0; l < 4; l++)
+        for (int n = 0; n < 4; n++)
+            for (int h = 0; h < k; h++) {
+                int hc = cls[h / b.q];
+                double hr = b.r[h % b.q], s = 0;
+                for (int ql = 0; ql < b.q; ql++) {
+                    double rl = b.r[ql];
+                    double delta = bm_sep(&b, l, rl, hc) + bm_sep(&b, hc, hr, n) -
+                                   bm_sep(&b, l, rl, n);
+                    s += b.w[ql] * exp(-b.lam * fmax(delta, 0));
+                }
+                abar[(l * 4 + n) * k + h] = s;
+            }
+    for (int il = 0; il < nl; il++)
+        for (int h = 0; h < k; h++) {
+            double *row = pm + (size_t)(il * k + h) * ns;
+            for (int in = 0; in < nl; in++) {
+                int l = sl[il], n = sl[in];
+                double a = abar[(l * 4 + n) * k + h], pn = b.fsi[n];
+                const double *gr = g + ((size_t)n * (size_t)k + (size_t)h) * (size_t)k;
+                row[in * k + h] += pn * (1 - a);
+                for (int j = 0; j < k; j++)
+                    row[in * k + j] += pn * a * gr[j];
+            }
+        }
+    bm_stationary(pm, ns, x);
+    for (int il = 0; il < nl; il++)
+        for (int h = 0; h < k; h++)
+            pi[sl[il] * k + h] = x[(size_t)(il * k + h)];
+    free(pm), free(x);
+    double reward = 0, len = 0;
+    for (int l = 0; l < 4; l++)
+        for (int h = 0; h < k; h++) {
+            double ph = pi[l * k + h];
+            if (ph == 0)
+                continue;
+            for (int n = 0; n < 4; n++) {
+                if (!(b.fsi[n] > 0))
+                    continue;
+                double pn = ph * b.fsi[n], gap = 1 / b.lam;
+                for (int ql = 0; ql < b.q; ql++)
+                    gap += b.w[ql] * bm_sep(&b, l, b.r[ql], n);
+                reward += pn * (1 + abar[(l * 4 + n) * k + h] * (1 + u[n * k + h]));
+                len += pn * gap;
+            }
+        }
+    result = 3600.0 * reward / len;
+    free(pi), free(abar);
+out:
+    free(u), free(g);
+    gsl_matrix_free(im);
+    gsl_matrix_free(rhs);
+    return result;
+}
+
+double rwy_theory_demand_params(const rwy_params *p)
+{
+    return 3600.0 / (rwy_params_sep_mean_stream(p, false) + 3600.0 / p->lambda_si) +
+           3600.0 / (rwy_params_sep_mean_stream(p, true) + 3600.0 / p->lambda_dw);
+}
+
+double rwy_theory_throughput_params(const rwy_params *p)
+{
+    if (bm_plain(p))
+        return rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep);
+    return fmin(rwy_theory_beta_max_params(p), rwy_theory_demand_params(p));
 }

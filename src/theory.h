@@ -32,4 +32,21 @@ double rwy_theory_immediate_sparse(double lambda_si, double tsep);
  * (params.h's rwy_params_sep_mean; T_sep without them: beta_SI). */
 double rwy_theory_si_saturated(const rwy_params *p);
 
+/* beta_max of a run's parameters [1/h]: the saturation throughput with no
+ * delays and P_A = 1 (the appendix's setting) with the pairs' separations
+ * of a mixed fleet and the leaders' occupancy; the appendix's formula
+ * without them.  NAN where it does not apply: Lambda_SI not positive and
+ * finite, or a wake table without the triangle inequality (there an
+ * inserted aircraft can need less room than the pair it splits). */
+double rwy_theory_beta_max_params(const rwy_params *p);
+/* The demand beta_SI + beta_DW, each stream's rate 3600 / (E[sep within
+ * it] + 1/Lambda) [1/h], and the throughput bound min(beta_max, demand). */
+double rwy_theory_demand_params(const rwy_params *p);
+double rwy_theory_throughput_params(const rwy_params *p);
+/* The immediate-turn fraction for sparse downwind traffic with the pairs'
+ * separations: the share of time a downwind aircraft of the downwind
+ * fleet finds open, E[exp(-Lambda delta)] / Lambda over the mean gap,
+ * delta the room it needs beyond its leader's pair; NAN as above. */
+double rwy_theory_immediate_sparse_params(const rwy_params *p);
+
 #endif

@@ -17,6 +17,16 @@ for b in 10 20 30; do
         awk -v g="$got" -v w="$want" 'BEGIN { exit !(g > 0 && (g - w < 0 ? w - g : g - w) <= 0.02 * w) }'
 done
 
+got=$(cap --ideal --fleet large=0.5,heavy=0.5 --rot 48,11 --beta-si 20 --horizon 36000 --reps 20 --batches 2 --format json)
+check "ideal, large/heavy 50/50 with occupancy: saturation capacity within 2% of its closed form" \
+    jq -e '.beta_max_ideal > 0 and ((.saturation.mean - .beta_max_ideal) | fabs) <= 0.02 * .beta_max_ideal' <<EOF
+$got
+EOF
+want=$("$RWYCAP" theory --fleet large=0.5,heavy=0.5 --rot 48,11 --grid-si 20,20,1 --grid-dw 56,56,1 | awk -F, 'END { print $5 }')
+check "and that closed form is theory's ($want /h)" jq -e --argjson w "$want" '((.beta_max_ideal - $w) | fabs) < 1e-6' <<EOF
+$got
+EOF
+
 cap --modes voice,datalink --sweep-pa 1,0.5 --format json -o "$tmp/t.json" || fail "table"
 check "a table: an array of four rows, each with mode, pa, saturation and practical" \
     jq -e 'length == 4 and all(.[]; has("mode") and has("pa") and (.saturation | has("mean") and has("ci95")) and (.practical | has("mean") and has("ci95")))' "$tmp/t.json"

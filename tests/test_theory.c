@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "../src/params.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
 #include "../src/theory.h"
@@ -130,11 +131,133 @@ static void test_immediate(void)
     }
 }
 
+/* ---- beta_max with a mixed fleet and occupancy ----------------------------------- */
+
+static void set_fleet(rwy_params *p, const char *key, const char *v)
+{
+    char err[256];
+    CHECK(rwy_param_key_set(p, rwy_param_key_find(key), v, err, sizeof err) == 0, "%s", err);
+}
+
+/* 3. The pair-distribution beta_max (theory.h) against worked values and
+ *    saturated runs: (a) one class at vref 140.625 kt (2.5 nm = 64 s) is
+ *    the appendix's formula at T_sep 64 through the general computation,
+ *    to 1e-9; (b) large straight-in, heavy downwind by hand: the first
+ *    heavy behind a large needs 2.5 + 5 - 2.5 = 5 nm more gap, each next
+ *    one 4 + 5 - 5 = 4 nm, so beta_max = (1 + e^-L a / (1 - e^-L b)) /
+ *    (2.5 nm + 1/L); (c) saturated runs (Lambda_DW 1e6 /h, 20 ten-hour
+ *    replications) within 1.5%, and within 4 standard errors plus 0.3%
+ *    (the horizon's edges); the single-class formula at E[sep] misses
+ *    some of them by more than 3%, so the test tells the pairs apart. */
+static void test_fleet_beta_max(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    p.vref = 140.625;
+    set_fleet(&p, "fleet-si", "large=1");
+    set_fleet(&p, "fleet-dw", "large=1");
+    for (double bsi = 5; bsi < 56; bsi += 10) {
+        p.lambda_si = rwy_lambda_from_beta(bsi, 64);
+        double got = rwy_theory_beta_max_params(&p), want = rwy_theory_beta_max(bsi, 64);
+        CHECK(fabs(got / want - 1) < 1e-9, "one class: %.12g vs %.12g", got, want);
+    }
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    set_fleet(&p, "fleet-si", "large=1");
+    set_fleet(&p, "fleet-dw", "heavy=1");
+    p.lambda_si = 120;
+    {
+        double nm = 3600.0 / 140, lam = 120 / 3600.0;
+        double want = 3600 * (1 + exp(-lam * 5 * nm) / -expm1(-lam * 4 * nm)) /
+                      (2.5 * nm + 1 / lam);
+        double got = rwy_theory_beta_max_params(&p);
+        CHECK(fabs(got / want - 1) < 1e-9, "large/heavy by hand: %.12g vs %.12g", got, want);
+    }
+    static const struct { const char *si, *dw; double rot_m, rot_sd, lsi; } cases[] = {
+        { "large=1", "heavy=1", 0, 0, 120 },
+        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 30 },
+        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 600 },
+        { "small=0.3,large=0.4,heavy=0.3", "small=0.3,large=0.4,heavy=0.3", 48, 11, 120 },
+        { "none", "none", 90, 10, 600 },
+        { "small=0.25,large=0.25,b757=0.25,heavy=0.25",
+          "small=0.25,large=0.25,b757=0.25,heavy=0.25", 70, 15, 30 },
+        { "heavy=1", "small=1", 0, 0, 60 },
+        { "small=0.5,heavy=0.5", "heavy=1", 0, 0, 240 },
+        { "large=1", "small=0.5,heavy=0.5", 100, 5, 60 },
+    };
+    int told = 0;
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        rwy_params_default(&p);
+        rwy_params_make_ideal(&p);
+        set_fleet(&p, "fleet-si", cases[c].si);
+        set_fleet(&p, "fleet-dw", cases[c].dw);
+        p.rot[0] = cases[c].rot_m;
+        p.rot[1] = cases[c].rot_sd;
+        p.lambda_si = cases[c].lsi;
+        p.lambda_dw = 1e6;
+        p.horizon = 36000;
+        rwy_batch b;
+        batch(&p, 41 + c, 20, &b);
+        double want = rwy_theory_beta_max_params(&p);
+        double naive = rwy_theory_beta_max_lambda(p.lambda_si, rwy_params_sep_mean(&p));
+        double se = b.throughput.sd / sqrt(20.0);
+        printf("fleet %s / %s, rot %g,%g, Lambda_SI %g: saturated %.3f +- %.3f /h, "
+               "beta_max %.3f (%+.2f%%), one class at E[sep] %.3f\n", cases[c].si,
+               cases[c].dw, cases[c].rot_m, cases[c].rot_sd, cases[c].lsi,
+               b.throughput.mean, 1.96 * se, want, 100 * (b.throughput.mean / want - 1), naive);
+        CHECK(fabs(b.throughput.mean / want - 1) < 0.015 &&
+                  fabs(b.throughput.mean - want) < 4 * se + 0.003 * want,
+              "case %zu: %.3f /h against beta_max %.3f", c, b.throughput.mean, want);
+        told += fabs(b.throughput.mean / naive - 1) > 0.03;
+    }
+    CHECK(told >= 2, "only %d cases tell the pairs from one class at E[sep]", told);
+}
+
+/* 4. Immediate turns at sparse downwind traffic with a mixed fleet and
+ *    occupancy: as 2, against rwy_theory_immediate_sparse_params; the
+ *    bias bound takes the widest pair (5 nm at most here) for T_sep.  The
+ *    one-class formula at E[sep] must fail somewhere. */
+static void test_fleet_immediate(void)
+{
+    static const struct { const char *si, *dw; double rot_m, rot_sd, lsi; } cases[] = {
+        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 30 },
+        { "large=1", "heavy=1", 0, 0, 30 },
+        { "small=0.3,large=0.4,heavy=0.3", "small=1", 70, 15, 20 },
+    };
+    int told = 0;
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        rwy_params p = ideal(1, 0.05, 2000 * 3600.0);
+        set_fleet(&p, "fleet-si", cases[c].si);
+        set_fleet(&p, "fleet-dw", cases[c].dw);
+        p.rot[0] = cases[c].rot_m;
+        p.rot[1] = cases[c].rot_sd;
+        p.lambda_si = cases[c].lsi;
+        rwy_batch b;
+        batch(&p, 800 + c, 400, &b);
+        double f = (double)b.n_immediate / (double)b.n_downwind;
+        double want = rwy_theory_immediate_sparse_params(&p);
+        double se = sqrt(want * (1 - want) / (double)b.n_downwind);
+        double wide = 5 * 3600.0 / 140;
+        double bias = 0.05 / 3600.0 * 2 * wide * want;
+        double naive = rwy_theory_immediate_sparse(p.lambda_si, rwy_params_sep_mean(&p));
+        printf("immediate, fleet %s / %s, rot %g,%g, Lambda_SI %g: %.4f of %llu, closed "
+               "form %.4f (se %.4f), one class at E[sep] %.4f\n", cases[c].si, cases[c].dw,
+               cases[c].rot_m, cases[c].rot_sd, cases[c].lsi, f,
+               (unsigned long long)b.n_downwind, want, se, naive);
+        CHECK(fabs(f - want) < 4 * se + bias, "case %zu: immediate %.4f vs %.4f", c, f, want);
+        told += fabs(f - naive) > 4 * se + bias;
+    }
+    CHECK(told >= 1, "the one-class formula passes every case");
+}
+
 int main(void)
 {
     rwy_lib_init();
     test_closed_forms();
     test_saturation();
+    test_fleet_beta_max();
     test_immediate();
+    test_fleet_immediate();
     return tl_done();
 }

@@ -76,9 +76,9 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
             (unsigned long long)(b->n_downwind - b->n_merged),
             (unsigned long long)b->n_immediate);
     fputs("  \"theory\": {\"beta_max\": ", f);
-    num(f, rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), "null");
+    num(f, rwy_theory_beta_max_params(p), "null");
     fputs(", \"throughput_bound\": ", f);
-    num(f, rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep), "null");
+    num(f, rwy_theory_throughput_params(p), "null");
     fputs(", \"si_saturated\": ", f);
     num(f, rwy_theory_si_saturated(p), "null");
     fputs(", \"sep_mean_s\": ", f);
@@ -198,8 +198,7 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
             (unsigned long long)b->n_immediate, (unsigned long long)b->n_si);
     fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",
-            rwy_theory_beta_max_lambda(p->lambda_si, p->tsep),
-            rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep));
+            rwy_theory_beta_max_params(p), rwy_theory_throughput_params(p));
     if (rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw) || p->rot[0] > 0)
         fprintf(f, "  mixed fleet / occupancy: E[separation] %.2f s; saturated straight-in "
                    "3600 / (E + 1/Lambda_SI) = %.2f /h\n",

@@ -6,6 +6,8 @@
 #include <string.h>
 
 #include "../../src/capacity.h"
+#include "../../src/csv.h"
+#include "../../src/theory.h"
 #include "../../src/replicate.h"
 #include "../cli/outfile.h"
 #include "../cli/report.h"
@@ -71,7 +73,7 @@ typedef struct row {
     rwy_capacity c;
 } row;
 
-static void json_row(FILE *f, const row *r, const capacity_opts *o)
+static void json_row(FILE *f, const row *r, const capacity_opts *o, double bmax)
 {
     fprintf(f, "{\"mode\": \"%s\", \"pa\": %.10g, \"delay_s\": %.10g, ", rwy_mode_name(r->mode),
             r->pa, o->delay);
@@ -82,32 +84,43 @@ static void json_row(FILE *f, const row *r, const capacity_opts *o)
             r->c.practical, isfinite(r->c.practical_ci95) ? r->c.practical_ci95 : 0,
             r->c.reached ? "true" : "false");
     fprintf(f, "\"at\": {\"beta_si\": %.10g, \"beta_dw\": %.10g, \"delay_all_s\": %.10g, "
-               "\"delay_downwind_s\": %.10g}}", r->c.beta_si, r->c.beta_dw, r->c.delay_all,
+               "\"delay_downwind_s\": %.10g}, ", r->c.beta_si, r->c.beta_dw, r->c.delay_all,
             isfinite(r->c.delay_dw) ? r->c.delay_dw : 0);
+    fputs("\"beta_max_ideal\": ", f);
+    if (isfinite(bmax))
+        fprintf(f, "%.10g}", bmax);
+    else
+        fputs("null}", f);
 }
 
 static int write_rows(FILE *f, const row *v, size_t n, const capacity_opts *o,
                       const rwy_setup *s)
 {
+    /* the saturation capacity's closed form in the appendix's setting
+     * (no delays, P_A = 1), with the scenario's fleet and occupancy */
+    double bmax = rwy_theory_beta_max_params(&s->p);
     if (o->format == RWY_FMT_JSON) {
         /* one object for one row, an array for a table */
         if (n > 1)
             fputs("[\n", f);
         for (size_t i = 0; i < n; i++) {
-            json_row(f, &v[i], o);
+            json_row(f, &v[i], o, bmax);
             fputs(i + 1 < n ? ",\n" : "\n", f);
         }
         if (n > 1)
             fputs("]\n", f);
     } else if (o->format == RWY_FMT_CSV) {
         fputs("mode,pa,delay_s,saturation_mean,saturation_ci95,practical_mean,practical_ci95,"
-              "reached,beta_si,beta_dw,delay_all_s,delay_downwind_s\n", f);
-        for (size_t i = 0; i < n; i++)
-            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.10g,%.10g,%.10g,%.10g\n",
+              "reached,beta_si,beta_dw,delay_all_s,delay_downwind_s,beta_max_ideal\n", f);
+        for (size_t i = 0; i < n; i++) {
+            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.10g,%.10g,%.10g,%.10g,",
                     rwy_mode_name(v[i].mode), v[i].pa, o->delay, v[i].c.saturation.mean,
                     v[i].c.saturation.ci95, v[i].c.practical, v[i].c.practical_ci95,
                     v[i].c.reached, v[i].c.beta_si, v[i].c.beta_dw, v[i].c.delay_all,
                     v[i].c.delay_dw);
+            rwy_csv_num(f, bmax, 0);
+            fputc('\n', f);
+        }
     } else {
         fprintf(f, "rwycap capacity: %llu replications of %g s a point, %u batches, seed %llu; "
                    "practical at %g s mean delay per arrival%s\n\n",
@@ -122,6 +135,8 @@ static int write_rows(FILE *f, const row *v, size_t n, const capacity_opts *o,
                     v[i].c.saturation.ci95, v[i].c.practical, v[i].c.practical_ci95,
                     v[i].c.beta_si, v[i].c.beta_dw, v[i].c.delay_dw,
                     v[i].c.reached ? "" : " (target not reached: at the largest demand)");
+        if (isfinite(bmax))
+            fprintf(f, "\n  closed form (no delays, P_A = 1): beta_max %.2f /h\n", bmax);
     }
     return ferror(f) ? RWY_EIO : 0;
 }

@@ -6,9 +6,15 @@
 #include "../commands.h"
 #include "common.h"
 
+#include <math.h>
+#include <string.h>
+
 typedef struct theory_opts {
     rwy_beta_grid grid;
     double tsep;
+    double fleet_si[4], fleet_dw[4], fleet[4];
+    double vref;
+    double rot[2];
     const char *output;
 } theory_opts;
 
@@ -17,12 +23,26 @@ static const char synopsis[] =
     "beta_max = beta_SI / (1 - exp(-T_sep / (1/beta_SI - T_sep))), the\n"
     "throughput min(beta_max, beta_SI + beta_DW), and the immediate-turn\n"
     "fraction for sparse downwind traffic exp(-L T_sep) / (1 + L T_sep),\n"
-    "L = Lambda_SI.  No delays, P_A = 1.";
+    "L = Lambda_SI.  No delays, P_A = 1.  With a mixed fleet or runway\n"
+    "occupancy (--fleet-si, --fleet-dw, --fleet, --rot) the same quantities\n"
+    "with the pairs' separations: a Markov chain over the straight-in gaps\n"
+    "(doc/model.md, \"A mixed fleet and runway occupancy\"); beta stays\n"
+    "1 / (T_sep + 1/Lambda) with --tsep, as the other commands read it.";
 
 static const rwy_opt theory_options[] = {
     { .kind = RWY_OPT_GROUP, .group = &rwy_beta_grid_group, RWY_AT(theory_opts, grid) },
     { .name = "tsep", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, tsep), .arg = "X",
       .help = "minimum separation T_sep" },
+    { .name = "fleet-si", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, fleet_si), .arg = "FLEET",
+      .help = "the straight-in stream's wake classes, CLASS=SHARE,..." },
+    { .name = "fleet-dw", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, fleet_dw), .arg = "FLEET",
+      .help = "the downwind stream's wake classes" },
+    { .name = "fleet", .key = "fleet-si", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, fleet),
+      .arg = "FLEET", .help = "both streams' classes, where --fleet-si or --fleet-dw gives none" },
+    { .name = "vref", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, vref), .arg = "KT",
+      .help = "approach speed turning the wake table's nm into seconds" },
+    { .name = "rot", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, rot), .arg = "MEAN,SD",
+      .help = "runway occupancy, a truncated normal [s]" },
     RWY_OPT_OUTPUT(theory_opts, output, "the CSV"),
 };
 
@@ -31,32 +51,69 @@ static void theory_init(void *opts, rwy_setup *s)
     rwy_params p;
     rwy_params_default(&p);
     *(theory_opts *)opts = (theory_opts){ .grid = { { 2, 56, 2 }, { 2, 56, 2 } },
-                                          .tsep = p.tsep };
+                                          .tsep = p.tsep, .vref = p.vref };
+}
+
+/* The model's parameters the closed forms read. */
+static rwy_params theory_params(const theory_opts *o)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    p.tsep = o->tsep;
+    p.vref = o->vref;
+    memcpy(p.rot, o->rot, sizeof p.rot);
+    memcpy(p.fleet_si, rwy_params_has_fleet(o->fleet_si) ? o->fleet_si : o->fleet,
+           sizeof p.fleet_si);
+    memcpy(p.fleet_dw, rwy_params_has_fleet(o->fleet_dw) ? o->fleet_dw : o->fleet,
+           sizeof p.fleet_dw);
+    return p;
 }
 
 static int fill(FILE *f, void *ctx, char *err, size_t n)
 {
     const theory_opts *o = ctx;
-    fprintf(f, "# rwycap theory: tsep=%g, no delays, P_A = 1\n"
-               "beta_si,beta_dw,lambda_si,lambda_dw,beta_max,throughput,"
-               "immediate_sparse\n", o->tsep);
+    rwy_params p = theory_params(o);
+    fprintf(f, "# rwycap theory: tsep=%g, no delays, P_A = 1", o->tsep);
+    if (rwy_params_has_fleet(p.fleet_si) || rwy_params_has_fleet(p.fleet_dw) || p.rot[0] > 0) {
+        static const char *const keys[] = { "fleet-si", "fleet-dw", "vref", "rot" };
+        for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+            char v[128];
+            rwy_param_key_format(&p, rwy_param_key_find(keys[k]), v, sizeof v);
+            fprintf(f, ", %s=%s", keys[k], v);
+        }
+    }
+    fputs("\nbeta_si,beta_dw,lambda_si,lambda_dw,beta_max,throughput,immediate_sparse\n", f);
     /* counted like the sweep's grid, so the two line up */
     long nsi = (long)((o->grid.si[1] - o->grid.si[0]) / o->grid.si[2] + 1e-9) + 1;
     long ndw = (long)((o->grid.dw[1] - o->grid.dw[0]) / o->grid.dw[2] + 1e-9) + 1;
-    for (long i = 0; i < nsi; i++)
+    /* bm: the appendix's own forms without a fleet, bit for bit */
+    bool plain = !rwy_params_has_fleet(p.fleet_si) && !rwy_params_has_fleet(p.fleet_dw) &&
+                 !(p.rot[0] > 0);
+    for (long i = 0; i < nsi; i++) {
+        double bsi = o->grid.si[0] + (double)i * o->grid.si[2];
+        double lsi = rwy_lambda_from_beta(bsi, o->tsep);
+        p.lambda_si = lsi;
+        /* the pairs' forms depend on Lambda_SI alone: once a row of the grid */
+        double bmax = plain ? rwy_theory_beta_max(bsi, o->tsep) : rwy_theory_beta_max_params(&p);
+        double imm = rwy_theory_immediate_sparse_params(&p);
+        if (isnan(bmax)) {
+            snprintf(err, n, "the pairs' closed forms need a wake table with the "
+                             "triangle inequality");
+            return -1;
+        }
         for (long j = 0; j < ndw; j++) {
-            double bsi = o->grid.si[0] + (double)i * o->grid.si[2];
             double bdw = o->grid.dw[0] + (double)j * o->grid.dw[2];
-            double lsi = rwy_lambda_from_beta(bsi, o->tsep);
-            const double v[] = { bsi, bdw, lsi, rwy_lambda_from_beta(bdw, o->tsep),
-                                 rwy_theory_beta_max(bsi, o->tsep),
-                                 rwy_theory_throughput(bsi, bdw, o->tsep),
-                                 rwy_theory_immediate_sparse(lsi, o->tsep) };
+            p.lambda_dw = rwy_lambda_from_beta(bdw, o->tsep);
+            double bound = plain ? rwy_theory_throughput(bsi, bdw, o->tsep)
+                                 : fmin(bmax, rwy_theory_demand_params(&p));
+            const double v[] = { bsi, bdw, lsi, p.lambda_dw, bmax, bound, imm };
             for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
                 rwy_csv_num(f, v[k], 0);
                 fputc(k + 1 < sizeof v / sizeof v[0] ? ',' : '\n', f);
             }
         }
+    }
     return 0;
 }
 
