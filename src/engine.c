@@ -493,8 +493,15 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
         }
     }
     int rc;
-    bool si_change = np->lambda_si != e->p.lambda_si && !e->si.scripted;
-    bool dw_change = np->lambda_dw != e->p.lambda_dw && !e->dw.scripted;
+    /* a new fleet or occupancy redraws the arrivals not yet fixed, as a
+     * new rate does, so that it holds from now on rather than later */
+    bool rot_change = memcmp(np->rot, e->p.rot, sizeof np->rot) != 0;
+    bool si_change = (np->lambda_si != e->p.lambda_si || rot_change ||
+                      memcmp(np->fleet_si, e->p.fleet_si, sizeof np->fleet_si) != 0) &&
+                     !e->si.scripted;
+    bool dw_change = (np->lambda_dw != e->p.lambda_dw || rot_change ||
+                      memcmp(np->fleet_dw, e->p.fleet_dw, sizeof np->fleet_dw) != 0) &&
+                     !e->dw.scripted;
     bool link_change = (np->pa != e->p.pa || np->mu_on != e->p.mu_on) &&
                        !(e->script && e->script->link_scripted);
     double fixed_until = e->now + e->vis;
@@ -507,6 +514,9 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
         while (v->n > 0 && v->v[v->n - 1].t_entry > fixed_until)
             v->n--;
         e->si.last = v->n ? v->v[v->n - 1].t_entry : 0;
+        /* the next one is drawn behind the last kept, not a dropped one */
+        if (v->n)
+            e->si.last_who = (rwy_lander){ v->v[v->n - 1].cls, v->v[v->n - 1].rot };
         e->si.floor = fixed_until;
         e->si.done = false;
     }
@@ -517,6 +527,8 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
         if (e->cur >= v->n)
             e->cur_started = false;
         e->dw.last = v->n ? v->v[v->n - 1].t_entry : 0;
+        if (v->n)
+            e->dw.last_who = (rwy_lander){ v->v[v->n - 1].cls, v->v[v->n - 1].rot };
         e->dw.floor = e->now;
         e->dw.done = false;
     }

@@ -147,6 +147,9 @@ typedef struct layout {
 #define PARAMS_W 36
 #define COL2_W 44
 #define PARAMS_H ((int)tui_n_knobs + 2)   /* rule, knobs, mode */
+/* the least the knob block takes: it scrolls to the selected knob when the
+ * screen has fewer rows (80x24 shows 11 of them) */
+#define PARAMS_MIN_H 13
 #define METRICS_H 8
 #define ESTIMATE_H 5
 #define EVENTS_MIN_W 24
@@ -155,7 +158,7 @@ static void layout_make(layout *L)
 {
     *L = (layout){ 0 };
     int H = LINES - 2;              /* between the title and the key line */
-    int low = PARAMS_H;             /* the knob block, at the least */
+    int low = PARAMS_MIN_H;         /* the knob block, at the least */
     if (METRICS_H + ESTIMATE_H > low)
         low = METRICS_H + ESTIMATE_H;
     /* the approach and the link take ~45% of a tall screen, never less
@@ -174,10 +177,11 @@ static void layout_make(layout *L)
     L->link = (region){ 1 + mid - link_h, 0, link_h, COLS };
     int y = 1 + mid, B = H - mid;
     L->seed_line = B > PARAMS_H;
-    L->params = (region){ y, 0, PARAMS_H + (L->seed_line ? 1 : 0), PARAMS_W };
+    L->params = (region){ y, 0, L->seed_line ? PARAMS_H + 1 : B < PARAMS_H ? B : PARAMS_H,
+                          PARAMS_W };
     L->metrics = (region){ y, PARAMS_W, METRICS_H, COL2_W };
     L->estimate = (region){ y + METRICS_H, PARAMS_W, ESTIMATE_H, COL2_W };
-    int used = PARAMS_H + 1 > METRICS_H + ESTIMATE_H ? PARAMS_H + 1 : METRICS_H + ESTIMATE_H;
+    int used = L->params.h > METRICS_H + ESTIMATE_H ? L->params.h : METRICS_H + ESTIMATE_H;
     if (B - used >= 6)
         L->trends = (region){ y + used, 0, B - used, PARAMS_W + COL2_W };
     int ew = COLS - PARAMS_W - COL2_W;
@@ -442,20 +446,39 @@ static void draw_params(tui *t, const layout *L)
     int y = b->y, x = b->x, w = b->w;
     rule(t, y, x, w, t->rates_beta ? "parameters (rates as β: b)" : "parameters");
     char val[96];
-    for (size_t k = 0; k < tui_n_knobs; k++) {
+    /* the knobs that fit, a window that keeps the selected one in it */
+    int rows = b->h - 2 - (L->seed_line ? 1 : 0), n = (int)tui_n_knobs;
+    if (rows > n)
+        rows = n;
+    int first = (int)t->knob - rows / 2;
+    if (first > n - rows)
+        first = n - rows;
+    if (first < 0)
+        first = 0;
+    for (int i = 0; i < rows; i++) {
+        size_t k = (size_t)(first + i);
         bool sel = k == t->knob;
         tui_knob_value(t, k, val, sizeof val);
         attr_t a = sel ? attr_of(t, TUI_C_SEL) : knob_idle(p, k) ? attr_of(t, TUI_C_DIM) | A_DIM
                                                                  : A_NORMAL;
         const char *label = tui_knob_label(t, k);
         char line[160];
+        /* padded to 9 columns, not bytes: "Λ_SI" is 5 bytes wide 4 */
+        int pad = 9;
+        for (const char *c = label; *c; c++)
+            pad += ((unsigned char)*c & 0xC0) == 0x80;
         if (sel && t->typing)
-            snprintf(line, sizeof line, "%s %-9s = %s_", sym(t, "▸", ">"), label, t->input);
+            snprintf(line, sizeof line, "%s %-*s = %s_", sym(t, "▸", ">"), pad, label, t->input);
         else
-            snprintf(line, sizeof line, "%s %-9s %s", sel ? sym(t, "▸", ">") : " ", label, val);
-        putf(y + 1 + (int)k, x + 1, w - 2, a, "%-*s", w - 2, line);
+            snprintf(line, sizeof line, "%s %-*s %s", sel ? sym(t, "▸", ">") : " ", pad, label,
+                     val);
+        putf(y + 1 + i, x + 1, w - 2, a, "%-*s", w - 2, line);
+        /* more above or below */
+        if ((i == 0 && first > 0) || (i == rows - 1 && first + rows < n))
+            put(y + 1 + i, x + w - 2, 1, attr_of(t, TUI_C_DIM),
+                i == 0 && first > 0 ? sym(t, "↑", "^") : sym(t, "↓", "v"));
     }
-    int r = y + 1 + (int)tui_n_knobs;
+    int r = y + 1 + rows;
     putf(r, x + 1, w - 2, A_BOLD, "  mode      %s  (v)", rwy_mode_name(p->mode));
     if (L->seed_line)
         putf(r + 1, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  seed %llu, %s engine",
@@ -495,15 +518,20 @@ static void draw_metrics(tui *t, const layout *L)
     rwy_metrics all, hour;
     rwy_engine_metrics(t->e, 0, fmax(now, 1e-9), &all);
     rwy_engine_metrics(t->e, fmax(0, now - 3600), fmax(now, 1e-9), &hour);
-    double bsi = rwy_beta_from_lambda(p->lambda_si, p->tsep);
-    double bdw = rwy_beta_from_lambda(p->lambda_dw, p->tsep);
+    /* the closed forms with the fleet's pairs take a few ms: once a change */
+    if (!t->theory_valid || memcmp(&t->theory_for, p, sizeof *p) != 0) {
+        t->theory_for = *p;
+        t->theory_valid = true;
+        t->theory_bmax = rwy_theory_beta_max_params(p);
+        t->theory_demand = rwy_theory_demand_params(p);
+    }
     char a[32], b[32];
     putf(y + 1, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s", "", "so far", "last h");
     fmt_metric(now > 0 ? all.throughput : NAN, 1, a, sizeof a);
     fmt_metric(now > 0 ? hour.throughput : NAN, 1, b, sizeof b);
     putf(y + 2, x + 1, w - 2, A_BOLD, "%-16s %8s %8s /h", "throughput", a, b);
     putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
-         sym(t, "β", "beta"), rwy_theory_beta_max_lambda(p->lambda_si, p->tsep), bsi + bdw);
+         sym(t, "β", "beta"), t->theory_bmax, t->theory_demand);
     fmt_metric(all.immediate_fraction, 3, a, sizeof a);
     fmt_metric(hour.immediate_fraction, 3, b, sizeof b);
     putf(y + 4, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s", "immediate turns", a, b);

@@ -5,6 +5,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
+
+#include "../../src/sched.h"
 
 #include "tui.h"
 
@@ -20,16 +23,59 @@ const tui_knob tui_knobs[] = {
     { .key = "tau-max", .label = "τ max", .ascii = "tau max", .step = 0.25 },
     { .key = "pilot-mean", .label = "η mean", .ascii = "eta mean", .step = 0.5 },
     { .key = "pilot-shape", .label = "η shape", .ascii = "eta shape", .step = 0.5 },
+    /* beyond the paper (doc/model.md): runway occupancy and the heavy share */
+    { .key = "rot", .label = "ROT mean", .ascii = "ROT mean", .step = 2, .part = 0 },
+    { .key = "rot", .label = "ROT sd", .ascii = "ROT sd", .step = 1, .part = 1 },
+    { .key = "fleet-si", .label = "SI heavy", .ascii = "SI heavy", .step = 0.05, .part = 3 },
+    { .key = "fleet-dw", .label = "DW heavy", .ascii = "DW heavy", .step = 0.05, .part = 3 },
 };
 const size_t tui_n_knobs = sizeof tui_knobs / sizeof tui_knobs[0];
 
+static rwy_key_kind knob_kind(size_t k)
+{
+    return rwy_param_keys[rwy_param_key_find(tui_knobs[k].key)].kind;
+}
+
 static double knob_get(const rwy_params *p, size_t k)
 {
+    int key = rwy_param_key_find(tui_knobs[k].key);
+    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
+    if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
+        return f[tui_knobs[k].part];
     char buf[48];
     double v = NAN;
-    rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), buf, sizeof buf);
+    rwy_param_key_format(p, key, buf, sizeof buf);
     rwy_parse_double(buf, &v);
     return v;
+}
+
+/* The key's text with knob k's part at v (the whole key goes through the
+ * model's parser, so its checks decide): a pair with one element
+ * replaced; a fleet with one share set, the others scaled to the rest. */
+static void knob_text(const rwy_params *p, size_t k, double v, char *buf, size_t n)
+{
+    int key = rwy_param_key_find(tui_knobs[k].key), part = tui_knobs[k].part;
+    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
+    if (knob_kind(k) == RWY_KEY_PAIR) {
+        snprintf(buf, n, "%.10g,%.10g", part == 0 ? v : f[0], part == 1 ? v : f[1]);
+        return;
+    }
+    if (knob_kind(k) != RWY_KEY_FLEET) {
+        snprintf(buf, n, "%.10g", v);
+        return;
+    }
+    double s[RWY_NCLASS], rest = 0;
+    for (int c = 0; c < RWY_NCLASS; c++)
+        rest += c == part ? 0 : f[c];
+    for (int c = 0; c < RWY_NCLASS; c++)
+        s[c] = c == part ? v : rest > 0 ? f[c] / rest * (1 - v) : (c == 1) * (1 - v);
+    size_t used = 0;
+    for (int c = 0; c < RWY_NCLASS && used < n; c++)
+        if (s[c] > 0)
+            used += (size_t)snprintf(buf + used, n - used, "%s%s=%.10g", used ? "," : "",
+                                     rwy_class_names[c], s[c]);
+    if (used == 0)
+        snprintf(buf, n, "none");
 }
 
 /* Whether knob k is an arrival rate (Lambda, or beta when the view says). */
@@ -59,6 +105,13 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
     else if (is_rate(k))
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
                  rwy_beta_from_lambda(v, p->tsep));
+    else if (knob_kind(k) == RWY_KEY_FLEET)
+        /* a share: and the fleet it is part of */
+        snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? p->fleet_si
+                                                                          : p->fleet_dw)
+                             ? "%.2f" : "%.2f (no fleet)", v);
+    else if (knob_kind(k) == RWY_KEY_PAIR && tui_knobs[k].part == 0 && v == 0)
+        snprintf(buf, n, "0 s (off)");
     else
         snprintf(buf, n, "%.4g%s%s", v, *unit ? " " : "", unit);
 }
@@ -103,36 +156,79 @@ static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t
     return 0;
 }
 
-static void set_text(tui *t, size_t k, const char *text)
+/* Sets key k's whole text (value) and says what changed from old. */
+static void set_whole_from(tui *t, size_t k, const char *value, const char *old)
 {
     rwy_params p = *rwy_engine_params(t->e);
     int key = rwy_param_key_find(tui_knobs[k].key);
     const char *label = tui_knob_label(t, k);
-    char err[200], old[48], what[160], lambda[48];
-    const char *value = text;
-    if (is_rate(k) && t->rates_beta) {
-        snprintf(old, sizeof old, "%.1f", rwy_beta_from_lambda(knob_get(&p, k), p.tsep));
-        if (beta_text(&p, text, lambda, sizeof lambda, err, sizeof err) != 0) {
-            tui_say(t, "%s: %s", label, err);
-            return;
-        }
-        value = lambda;
-    } else {
-        rwy_param_key_format(&p, key, old, sizeof old);
-    }
+    char err[200], what[200], now[48];
     /* refusals name the knob as the screen shows it */
     if (rwy_param_key_set(&p, key, value, err, sizeof err) != 0) {
         tui_say(t, "%s: %s", label, err);
         return;
     }
     /* the new value as the old one is written, not as typed */
-    char now[48];
     if (is_rate(k) && t->rates_beta)
         snprintf(now, sizeof now, "%.1f", rwy_beta_from_lambda(knob_get(&p, k), p.tsep));
+    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
+        snprintf(now, sizeof now, "%.4g", knob_get(&p, k));
     else
         rwy_param_key_format(&p, key, now, sizeof now);
     snprintf(what, sizeof what, "%s %s -> %s", label, old, now);
     tui_apply(t, &p, what);
+}
+
+/* The knob's current value, written as set_whole_from() says it. */
+static void old_text(const tui *t, size_t k, char *old, size_t n)
+{
+    const rwy_params *p = rwy_engine_params(t->e);
+    if (is_rate(k) && t->rates_beta)
+        snprintf(old, n, "%.1f", rwy_beta_from_lambda(knob_get(p, k), p->tsep));
+    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
+        snprintf(old, n, "%.4g", knob_get(p, k));
+    else
+        rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), old, n);
+}
+
+static void set_whole(tui *t, size_t k, const char *value)
+{
+    char old[48];
+    old_text(t, k, old, sizeof old);
+    set_whole_from(t, k, value, old);
+}
+
+/* Typed text: a beta as its Lambda, a part (one occupancy figure, one
+ * share) within its key's whole text; anything else as it is. */
+static void set_text(tui *t, size_t k, const char *text)
+{
+    const rwy_params *p = rwy_engine_params(t->e);
+    const char *label = tui_knob_label(t, k);
+    char err[200], whole[160];
+    const char *value = text;
+    if (is_rate(k) && t->rates_beta) {
+        if (beta_text(p, text, whole, sizeof whole, err, sizeof err) != 0) {
+            tui_say(t, "%s: %s", label, err);
+            return;
+        }
+        value = whole;
+    } else if ((knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) &&
+               !strchr(text, '=') && strcasecmp(text, "none") != 0) {
+        /* a whole fleet, CLASS=SHARE,..., or none goes as it is */
+        double v;
+        if (rwy_parse_double(text, &v) != 0) {
+            tui_say(t, "%s: '%s' is not a finite decimal number", label, text);
+            return;
+        }
+        if (knob_kind(k) == RWY_KEY_FLEET && !(v >= 0 && v <= 1)) {
+            tui_say(t, "%s: '%s' is out of range; allowed a share in [0, 1], or a fleet "
+                    "CLASS=SHARE,...", label, text);
+            return;
+        }
+        knob_text(p, k, v, whole, sizeof whole);
+        value = whole;
+    }
+    set_whole(t, k, value);
 }
 
 void tui_knob_step(tui *t, size_t k, int steps)
@@ -164,10 +260,24 @@ void tui_knob_step(tui *t, size_t k, int steps)
     }
     /* stop at the edge of the allowed range rather than refuse */
     const rwy_param_key *pk = &rwy_param_keys[rwy_param_key_find(kn->key)];
-    if (nv > pk->hi)
-        nv = pk->hi;
-    if (nv < pk->lo || (pk->lo_open && nv <= pk->lo)) {
+    double hi = knob_kind(k) == RWY_KEY_FLEET ? 1 : pk->hi;
+    double lo = knob_kind(k) == RWY_KEY_FLEET ? 0 : pk->lo;
+    bool lo_open = knob_kind(k) != RWY_KEY_FLEET && pk->lo_open;
+    if (nv > hi) {
+        if (v >= hi) {
+            tui_say(t, "%s: already at its largest step", tui_knob_label(t, k));
+            return;
+        }
+        nv = hi;
+    }
+    if (nv < lo || (lo_open && nv <= lo)) {
         tui_say(t, "%s: already at its smallest step", tui_knob_label(t, k));
+        return;
+    }
+    if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) {
+        char text[160];
+        knob_text(p, k, nv, text, sizeof text);
+        set_whole(t, k, text);
         return;
     }
     /* ten digits: 0.3, not 0.30000000000000004 */

@@ -54,6 +54,10 @@ typedef struct tui_knob {
     const char *ascii;   /* the same in ASCII */
     double step;         /* additive step, or the factor when mult */
     bool mult;
+    /* of a MEAN,SD key: the element; of a fleet: the class whose share it
+     * turns (the others keep their proportions; with none of them, the
+     * rest is large) */
+    int part;
 } tui_knob;
 
 extern const tui_knob tui_knobs[];
@@ -127,6 +131,10 @@ typedef struct tui {
     size_t next_dw;          /* downwind aircraft not yet announced */
     double link_seen;        /* link history logged up to here */
     bool rates_beta;         /* the rate knobs take beta, not Lambda */
+    /* beta_max and the demand at theory_for (draw.c's cache) */
+    rwy_params theory_for;
+    bool theory_valid;
+    double theory_bmax, theory_demand;
     /* knob changes, for the trend charts' marks [simulated s] */
     double changes[64];
     size_t n_changes;
