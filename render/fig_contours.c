@@ -273,7 +273,7 @@ int rwy_fig_contours(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
     rwy_mode modes[2];
     size_t nm = data_modes(&cells, modes);
     map_page pg = { .cmap = RWY_CMAP_VIRIDIS,
-                    .bar_label = rwy_metric_label(o->metric, cells.counts),
+                    .bar_label = rwy_metric_label_of(o->metric, &cells),
                     .unit = metric_unit(o->metric, cells.counts) };
     char (*titles)[160] = NULL;
     size_t rows = o->n_pa, cols = nm ? nm : 1;
@@ -371,7 +371,9 @@ int rwy_fig_delta(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     static char bar[160];
     const char *name = o->metric == RWY_METRIC_IMMEDIATE ? "immediate-turn fraction"
                      : o->metric == RWY_METRIC_HOLDING
-                         ? (cells.counts ? "mean holding distance [km]" : "mean holding time [s]")
+                         ? (cells.counts   ? "mean holding distance [km]"
+                            : cells.steady ? "mean holding time, steady state [s]"
+                                           : "mean holding time [s]")
                          : "throughput [aircraft/h]";
     snprintf(bar, sizeof bar, "Δ %s; red: %s", name,
              o->metric == RWY_METRIC_HOLDING ? "more holding" : "a loss");

@@ -87,7 +87,7 @@ int rwy_fig_curves(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errl
             tp[r * 2 + (size_t)m] = titles[r * 2 + (size_t)m];
         }
     const char *xlabel = c.counts ? "N<sub>DW</sub> [aircraft]" : "β<sub>DW</sub> [aircraft/h]";
-    const char *ylabel = rwy_metric_label(o->metric, c.counts);
+    const char *ylabel = rwy_metric_label_of(o->metric, &c);
     rwy_panel_text pt = { .font = f, .xlabel = xlabel, .ylabel = ylabel, .titles = tp,
                           .ylo = 0, .yhi = y1 };
     rwy_panels_fit(cr, cv->width, cv->height, (int)rows, 2, &pt, ax);

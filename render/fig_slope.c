@@ -17,6 +17,23 @@ static rwy_rgb band_color(size_t k, size_t nb)
     return rwy_viridis(nb > 1 ? 0.92 * (double)k / (double)(nb - 1) : 0.5);
 }
 
+/* How far a band's fit is drawn: over the axis, or for a steady-state
+ * sweep only as far as its stable cells go (beyond them the queue grows
+ * with the horizon and no holding is steady; the fit would be a guess). */
+static double fit_reach(const rwy_cells *c, rwy_mode m, double pa, double band_lo, double top)
+{
+    if (!c->steady)
+        return top;
+    double reach = 0;
+    for (size_t i = 0; i < c->n; i++) {
+        const rwy_cell *q = &c->v[i];
+        if (q->mode == m && q->pa == pa && q->hold.n > 0 && q->stable &&
+            fabs(q->si_lo - band_lo) < 1e-9)
+            reach = fmax(reach, q->dw_mean);
+    }
+    return reach;
+}
+
 int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     rwy_cells c = { 0 };
@@ -49,11 +66,13 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     size_t nb = o->n_bands - 1, found = 0;
     double hmax = 0;
     for (size_t i = 0; i < c.n; i++)
-        if (c.v[i].pa == pa && c.v[i].hold.n > 0)
+        if (c.v[i].pa == pa && c.v[i].hold.n > 0 && c.v[i].stable)
             hmax = fmax(hmax, c.v[i].hold.mean);
     for (size_t i = 0; i < sl.n; i++)
         if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.a))
-            hmax = fmax(hmax, sl.v[i].fit.a * exp(sl.v[i].fit.rate * top));
+            hmax = fmax(hmax, sl.v[i].fit.a *
+                                  exp(sl.v[i].fit.rate *
+                                      fit_reach(&c, sl.v[i].mode, pa, sl.v[i].si_lo, top)));
     double t[32], step;
     rwy_nice_ticks(0, hmax > 0 ? hmax : 1, 6, t, 32, &step);
     double ytop = hmax > 0 ? ceil(hmax / step - 1e-9) * step : 1;
@@ -69,8 +88,8 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     char fit_titles[2][160], rate_title[160];
     const char *ft[2], *rt[2];
     for (int m = 0; m < 2; m++) {
-        snprintf(fit_titles[m], sizeof fit_titles[m], "%s, P<sub>A</sub> = %g: fits",
-                 mode_titles[m], pa);
+        snprintf(fit_titles[m], sizeof fit_titles[m], "%s, P<sub>A</sub> = %g: fits%s",
+                 mode_titles[m], pa, c.steady ? ", steady state" : "");
         ft[m] = fit_titles[m];
     }
     snprintf(rate_title, sizeof rate_title,
@@ -78,7 +97,8 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     rt[0] = rt[1] = rate_title;
     double split = cv->width * 0.6;
     rwy_panel_text fp = { .font = f, .xlabel = "β<sub>DW</sub> [aircraft/h]",
-                          .ylabel = "Mean holding time [s]", .titles = ft, .ylo = 0,
+                          .ylabel = rwy_metric_label_of(RWY_METRIC_HOLDING, &c),
+                          .titles = ft, .ylo = 0,
                           .yhi = ytop, .right = f * 1.6 };
     rwy_panel_text rp = { .font = f, .xlabel = "β<sub>SI</sub> band [aircraft/h]",
                           .ylabel = "k [per aircraft/h]", .titles = rt, .ylo = 0, .yhi = ktop,
@@ -136,7 +156,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
             size_t n = 0;
             for (size_t i = 0; i < c.n && n < 128; i++) {
                 const rwy_cell *q = &c.v[i];
-                if (q->mode == (rwy_mode)m && q->pa == pa && q->hold.n > 0 &&
+                if (q->mode == (rwy_mode)m && q->pa == pa && q->hold.n > 0 && q->stable &&
                     fabs(q->si_lo - o->bands[k]) < 1e-9) {
                     x[n] = q->dw_mean;
                     y[n++] = q->hold.mean;
@@ -154,9 +174,9 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
             if (!s)
                 continue;
             found++;
-            double fx[101], fy[101];
+            double fx[101], fy[101], reach = fit_reach(&c, (rwy_mode)m, pa, o->bands[k], top);
             for (int i = 0; i <= 100; i++) {
-                fx[i] = top * i / 100.0;
+                fx[i] = reach * i / 100.0;
                 fy[i] = s->fit.a * exp(s->fit.rate * fx[i]);
             }
             rwy_style fit = { .color = col, .width = 1.3 };

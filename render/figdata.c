@@ -30,6 +30,13 @@ const char *rwy_metric_name(rwy_metric m)
                                      : "throughput";
 }
 
+const char *rwy_metric_label_of(rwy_metric m, const rwy_cells *c)
+{
+    if (m == RWY_METRIC_HOLDING && c->steady && !c->counts)
+        return "Mean holding time, steady state [s]";
+    return rwy_metric_label(m, c->counts);
+}
+
 const char *rwy_metric_label(rwy_metric m, bool counts)
 {
     return m == RWY_METRIC_IMMEDIATE ? "Immediate-turn fraction"
@@ -47,6 +54,11 @@ double rwy_cell_ci(const rwy_cell *c, rwy_metric m)
 
 double rwy_cell_value(const rwy_cell *c, rwy_metric m, uint64_t *n)
 {
+    /* a growing queue's holding depends on the horizon: no steady value */
+    if (m == RWY_METRIC_HOLDING && !c->stable) {
+        *n = 0;
+        return NAN;
+    }
     const rwy_stat *s = m == RWY_METRIC_IMMEDIATE ? &c->imm
                       : m == RWY_METRIC_HOLDING   ? &c->hold
                                                   : &c->thr;

@@ -102,6 +102,8 @@ const rwy_figure *rwy_figure_find(const char *name);
 const char *rwy_metric_name(rwy_metric m);   /* "throughput", ... */
 /* Markup with unit; holding is a distance for counts (atc sweep) data. */
 const char *rwy_metric_label(rwy_metric m, bool counts);
+/* The same for cells: a steady-state sweep's holding says so. */
+const char *rwy_metric_label_of(rwy_metric m, const rwy_cells *c);
 
 /* The figures (one file each). */
 int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t n);

@@ -27,7 +27,7 @@ static int group_cmp(const void *a, const void *b)
 }
 
 typedef struct acc_cell {
-    rwy_acc thr, imm, hold;
+    rwy_acc thr, imm, hold, p95, growth;
     double si_sum, dw_sum, theory_sum;
     uint64_t n;
 } acc_cell;
@@ -69,6 +69,19 @@ int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *
     for (size_t i = 0; i < *n; i++)
         (*edges)[i] = (double)i * bin - off;
     return 0;
+}
+
+bool rwy_cell_steady(const rwy_cell *c)
+{
+    if (c->growth.n == 0)
+        return true;
+    double first = c->hold.mean - 0.5 * c->growth.mean;
+    /* growth by half or more is overload whatever the interval says (a
+     * cell mixes the samples of a bin: few, and not alike) */
+    if (c->growth.mean > 0.5 * first)
+        return false;
+    return !(c->growth.n >= 2 && isfinite(c->growth.ci95) &&
+             c->growth.mean - c->growth.ci95 > 0 && c->growth.mean > 0.1 * first);
 }
 
 int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
@@ -139,6 +152,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         rwy_acc_add(&c->thr, x->throughput);
         rwy_acc_add(&c->imm, x->immediate);
         rwy_acc_add(&c->hold, x->hold);
+        rwy_acc_add(&c->p95, x->ss_p95);
+        rwy_acc_add(&c->growth, x->ss_growth);
     }
     size_t total = 0;
     for (size_t i = 0; i < ng * nsi * ndw; i++)
@@ -162,17 +177,22 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                     .si_mean = c->si_sum / (double)c->n,
                     .dw_mean = c->dw_sum / (double)c->n,
                     .theory = c->theory_sum / (double)c->n,
+                    .stable = true,
                 };
                 if (rwy_acc_stat(&c->thr, &o->thr) || rwy_acc_stat(&c->imm, &o->imm) ||
-                    rwy_acc_stat(&c->hold, &o->hold)) {
+                    rwy_acc_stat(&c->hold, &o->hold) || rwy_acc_stat(&c->p95, &o->p95) ||
+                    rwy_acc_stat(&c->growth, &o->growth)) {
                     rc = rwy_fail(err, errlen, RWY_EGSL,
                                   "GSL failed on a t quantile");
                     break;
                 }
+                if (s->steady)
+                    o->stable = rwy_cell_steady(o);
             }
     free(acc);
     free(g);
     out->counts = s->counts;
+    out->steady = s->steady;
     if (rc != 0)
         rwy_cells_free(out);
     return rc;
@@ -191,7 +211,7 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
                         "counts of a window, not a demand that grows");
     /* the band's samples as (demand, share): binned as cells by demand and
      * in one share bin, they give the curve's points and their mean share */
-    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal };
+    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady };
     double most = 0;
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -389,7 +409,7 @@ int rwy_analyze_slopes(const rwy_cells *c, rwy_slopes *out, char *err,
         for (; j < c->n && c->v[j].mode == h->mode && c->v[j].pa == h->pa &&
                c->v[j].si_lo == h->si_lo;
              j++)
-            if (c->v[j].hold.n > 0) {
+            if (c->v[j].hold.n > 0 && c->v[j].stable) {
                 x[m] = c->v[j].dw_mean;
                 y[m++] = c->v[j].hold.mean;
             }

@@ -30,6 +30,16 @@ typedef struct rwy_cell {
     double si_lo, si_hi, dw_lo, dw_hi;    /* bin edges [1/h] */
     double si_mean, dw_mean;              /* mean beta of its samples */
     rwy_stat thr, imm, hold;
+    /* steady-state cells (rwy_cells.steady; n 0 otherwise): the samples'
+     * holding p95 and growth (second half's mean less the first's) [s] */
+    rwy_stat p95, growth;
+    /* false when steady and the cell's holding grows with the horizon: the
+     * growth significant (its 95% interval above 0, over two samples at
+     * least) and material (above 10% of the first half's mean), as
+     * replicate.h's verdict, or above half the first half's mean at all;
+     * its holding has no steady value then, and figures and fits leave it
+     * out (rwy_cell_value, rwy_analyze_slopes) */
+    bool stable;
     double theory;                        /* mean closed-form throughput */
 } rwy_cell;
 
@@ -39,6 +49,8 @@ typedef struct rwy_cells {
     bool counts;    /* from an atc sweep: the betas are aircraft counts and
                        holding is in km; bins are centred on multiples of
                        the width, theory is NAN */
+    bool steady;    /* from a steady-state sweep: hold is its steady-state
+                       holding (sweep_csv.h), p95 and growth are set */
 } rwy_cells;
 
 /* Bounds on what an analysis holds, so that no file or bin width can
@@ -53,6 +65,10 @@ typedef struct rwy_cells {
  * largest count.  *edges is malloc'd.  0, RWY_EINVAL (more than
  * RWY_ANALYZE_MAX_BINS edges) or RWY_ENOMEM. */
 int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n);
+
+/* The verdict of a steady-state cell (rwy_cell.stable) from its hold and
+ * growth. */
+bool rwy_cell_steady(const rwy_cell *c);
 
 /* Bins s.  si_edges (ascending, n_edges >= 2) cut beta_SI; samples outside
  * [si_edges[0], si_edges[n_edges-1]) are left out.  Cells with fewer than

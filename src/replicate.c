@@ -90,30 +90,34 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     return RWY_OK;
 }
 
-static int run_rep(void *ctx, void *state, uint64_t i, void *result, char *err,
-                   size_t errlen)
+int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m)
 {
-    const job *j = ctx;
-    rwy_engine *e = state;
-    const rwy_params *p = j->p;
-    int rc = rwy_engine_reset(e, j->seed, j->first + i);
-    if (rc == RWY_OK)
-        rc = rwy_engine_advance(e, p->horizon);
+    int rc = rwy_engine_advance(e, p->horizon);
     /* the drain: on, a horizon at a time, until the queue is gone (at
      * most RWY_DRAIN_HORIZONS more) */
     for (int k = 0; rc == RWY_OK && p->drain && !drained(e, p->horizon) &&
                     k < RWY_DRAIN_HORIZONS; k++)
         rc = rwy_engine_advance(e, rwy_engine_now(e) + p->horizon);
     if (rc != RWY_OK)
-        return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
-    rwy_metrics *m = result;
+        return rc;
     rwy_engine_metrics(e, p->warmup, p->horizon, m);
     m->ss_n = 0;
     m->ss_hold = m->ss_p50 = m->ss_p90 = m->ss_p95 = m->ss_max = NAN;
     m->ss_first = m->ss_second = NAN;
     m->ss_on = p->warmup > 0 || p->drain;
-    if (m->ss_on && (rc = steady(e, p->warmup, p->horizon, m)) != RWY_OK)
-        return rwy_fail(err, errlen, rc, "out of memory");
+    return m->ss_on ? steady(e, p->warmup, p->horizon, m) : RWY_OK;
+}
+
+static int run_rep(void *ctx, void *state, uint64_t i, void *result, char *err,
+                   size_t errlen)
+{
+    const job *j = ctx;
+    rwy_engine *e = state;
+    int rc = rwy_engine_reset(e, j->seed, j->first + i);
+    if (rc == RWY_OK)
+        rc = rwy_replication_run(e, j->p, result);
+    if (rc != RWY_OK)
+        return rwy_fail(err, errlen, rc, "%s", rwy_strerror(rc));
     return RWY_OK;
 }
 
@@ -253,6 +257,7 @@ int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
         b->n_si += m[i].n_si;
         b->n_downwind += m[i].n_downwind;
         b->n_merged += m[i].n_merged;
+        b->n_open += m[i].n_open;
         b->n_immediate += m[i].n_immediate;
         thr[i] = m[i].throughput;
         imm[i] = m[i].immediate_fraction;

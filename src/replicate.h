@@ -22,6 +22,10 @@ typedef struct rwy_batch {
     rwy_stat immediate;     /* fraction of downwind aircraft */
     rwy_stat hold;          /* mean holding time of merged aircraft [s] */
     uint64_t n_si, n_downwind, n_merged, n_immediate; /* summed */
+    /* summed: downwind aircraft entering in the counted interval still
+     * holding at its end (n_downwind - n_merged without a warmup, when
+     * every merge counted entered in it too) */
+    uint64_t n_open;
     /* steady state (a warmup or drain): the replications' mean holding of
      * the downwind aircraft entering after the warmup, its quantiles, and
      * its growth, the second half's mean less the first's; stable unless
@@ -41,6 +45,14 @@ typedef struct rwy_batch {
 int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
                   uint64_t first, uint64_t reps, unsigned threads,
                   rwy_metrics *out, char *err, size_t errlen);
+
+/* One replication on an engine just reset to its streams: runs it to the
+ * horizon (with --drain on until the downwind queue is gone, at most
+ * RWY_DRAIN_HORIZONS more) and takes its metrics over (warmup, T], with
+ * the steady-state figures when a warmup or drain is set.  What every
+ * command that replicates runs, so run, sweep and capacity agree.  0, or
+ * the engine's error (RWY_ENOMEM, ...). */
+int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m);
 
 /* Summary of reps results.  0, RWY_ENOMEM, or RWY_EGSL when GSL fails on
  * a t quantile. */

@@ -1,6 +1,8 @@
 /* sweep.c: designs, units and their ordered parallel execution. */
 #include "sweep.h"
 
+#include "replicate.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -201,8 +203,6 @@ int rwy_sweep_unit(const rwy_sweep *s, uint64_t u, rwy_engine **e,
         } else {
             rc = rwy_engine_reset_params(*e, &p, s->seed, u, NULL, 0);
         }
-        if (rc == RWY_OK)
-            rc = rwy_engine_advance(*e, p.horizon);
         if (rc != RWY_OK)
             return rc;
         out[r] = (rwy_sweep_row){
@@ -212,7 +212,9 @@ int rwy_sweep_unit(const rwy_sweep *s, uint64_t u, rwy_engine **e,
             .beta_dw = s->beta_dw[u / s->d.reps],
             .mode = p.mode, .pa = p.pa,
         };
-        rwy_engine_metrics(*e, 0, p.horizon, &out[r].m);
+        /* as every replication runs: warmup and drain included */
+        if ((rc = rwy_replication_run(*e, &p, &out[r].m)) != RWY_OK)
+            return rc;
     }
     return RWY_OK;
 }

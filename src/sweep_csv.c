@@ -9,6 +9,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+bool rwy_sweep_steady(const rwy_params *p)
+{
+    return p->warmup > 0 || p->drain;
+}
+
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
 {
     fprintf(f, "%llu,%llu,", (unsigned long long)r->point,
@@ -28,10 +33,20 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
     rwy_csv_num(f, r->m.immediate_fraction, 0);
     fputc(',', f);
     rwy_csv_num(f, r->m.mean_hold, 0);
-    fprintf(f, ",%llu,%llu,%llu,%llu,%llu\n", (unsigned long long)r->m.n_si,
+    fprintf(f, ",%llu,%llu,%llu,%llu,%llu", (unsigned long long)r->m.n_si,
             (unsigned long long)r->m.n_downwind, (unsigned long long)r->m.n_merged,
-            (unsigned long long)(r->m.n_downwind - r->m.n_merged),
+            (unsigned long long)r->m.n_open,
             (unsigned long long)r->m.n_immediate);
+    if (rwy_sweep_steady(&sw->base)) {
+        const double v[] = { r->m.ss_hold, r->m.ss_p50, r->m.ss_p90, r->m.ss_p95,
+                             r->m.ss_max, r->m.ss_second - r->m.ss_first };
+        fprintf(f, ",%llu", (unsigned long long)r->m.ss_n);
+        for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
+            fputc(',', f);
+            rwy_csv_num(f, v[k], 0);
+        }
+    }
+    fputc('\n', f);
 }
 
 /* Field k of row `index` as the writer writes it, when it follows from the
@@ -125,15 +140,17 @@ static bool count_field(const char *t, uint64_t *out)
 int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, char *why,
                          size_t n)
 {
-    char buf[1024], *f[17], want[40];
+    char buf[1024], *f[24], want[40];
     if (strlen(line) >= sizeof buf)
         return rwy_fail(why, n, RWY_EINPUT, "a row of more than %zu characters",
                         sizeof buf - 1);
     snprintf(buf, sizeof buf, "%s", line);
     buf[strcspn(buf, "\r\n")] = '\0';
-    size_t nf = rwy_csv_split(buf, f, 17);
-    if (nf != 16)
-        return rwy_fail(why, n, RWY_EINPUT, "%zu fields, a sweep row has 16", nf);
+    bool steady = rwy_sweep_steady(&sw->base);
+    size_t nf = rwy_csv_split(buf, f, 24), want_nf = steady ? 23 : 16;
+    if (nf != want_nf)
+        return rwy_fail(why, n, RWY_EINPUT, "%zu fields, a%s sweep row has %zu", nf,
+                        steady ? " steady-state" : "", want_nf);
     static const char *const names[] = { "sample", "rep", "lambda_si", "lambda_dw",
                                          "beta_si", "beta_dw", "mode", "pa" };
     for (int k = 0; k < 8; k++) {
@@ -150,11 +167,32 @@ int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, 
     for (int k = 0; ok && k < 5; k++)
         ok = count_field(f[11 + k], &c[k]);
     /* n_merged + n_unmerged = n_downwind >= n_immediate (an immediate turn
-     * late in the horizon merges after it) */
-    if (!ok || c[2] + c[3] != c[1] || c[4] > c[1] || (!*f[9]) != (c[1] == 0) ||
+     * late in the horizon merges after it); after a warmup the merges also
+     * count aircraft that entered before it */
+    bool adds = sw->base.warmup > 0 ? c[2] + c[3] >= c[1] && c[3] <= c[1]
+                                    : c[2] + c[3] == c[1];
+    if (!ok || !adds || c[4] > c[1] || (!*f[9]) != (c[1] == 0) ||
         (!*f[10]) != (c[2] == 0))
         return rwy_fail(why, n, RWY_EINPUT, "its metrics are not a sweep's (a number out "
                         "of range, or counts that do not add up)");
+    if (steady) {
+        /* ss_n of the merged; every holding figure defined with it, in range */
+        uint64_t ssn;
+        ok = count_field(f[16], &ssn) && ssn <= c[1];
+        for (int k = 17; ok && k < 23; k++) {
+            /* empty with no aircraft; the growth also when a half has none */
+            bool growth = k == 22, empty = !*f[k];
+            double v;
+            if (empty)
+                ok = ssn == 0 || growth;
+            else
+                ok = ssn > 0 && rwy_parse_double(f[k], &v) == 0 && fabs(v) <= 1e12 &&
+                     (growth || v >= 0);
+        }
+        if (!ok)
+            return rwy_fail(why, n, RWY_EINPUT, "its steady-state columns are not a sweep's "
+                            "(a number out of range, or figures without aircraft)");
+    }
     return 0;
 }
 
@@ -183,10 +221,10 @@ static int num_field(const char *text, bool empty_ok, double *out)
     return rwy_parse_double(text, out);
 }
 
-/* "# params: ... tsep=64 ... ideal=true" */
+/* "# params: ... tsep=64 ... warmup=0 ... ideal=true drain=true" */
 typedef struct header_info {
-    double tsep;
-    bool ideal;
+    double tsep, warmup;
+    bool ideal, drain;
 } header_info;
 
 static void read_params_line(void *ctx, const char *line)
@@ -204,7 +242,28 @@ static void read_params_line(void *ctx, const char *line)
     const char *i = strstr(line, " ideal=");
     if (i)
         h->ideal = strncmp(i + 7, "true", 4) == 0;
+    const char *w = strstr(line, " warmup=");
+    if (w) {
+        double v;
+        char num[32];
+        size_t n = strcspn(w + 8, " \t\r\n");
+        if (n < sizeof num) {
+            memcpy(num, w + 8, n);
+            num[n] = '\0';
+            if (rwy_parse_double(num, &v) == 0 && v >= 0)
+                h->warmup = v;
+        }
+    }
+    const char *d = strstr(line, " drain=");
+    if (d)
+        h->drain = strncmp(d + 7, "true", 4) == 0;
 }
+
+/* The steady-state columns a reader takes, when a file has them all. */
+enum { S_HOLD, S_P95, S_GROWTH, N_STEADY };
+static const char *const steady_columns[N_STEADY] = {
+    [S_HOLD] = "ss_hold_s", [S_P95] = "hold_p95_s", [S_GROWTH] = "hold_growth_s",
+};
 
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
 {
@@ -219,6 +278,10 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         strstr(err, "no header"))
         snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
     bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
+    int scol[N_STEADY];
+    bool steady = rc == 0 && !counts;
+    for (int c = 0; steady && c < N_STEADY; c++)
+        steady = (scol[c] = rwy_csv_column(&r, steady_columns[c])) >= 0;
     const char *const *required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
         if ((col[c] = rwy_csv_column(&r, required[c])) < 0) {
@@ -227,6 +290,12 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                      counts ? ATC_SWEEP_COLUMNS : RWY_SWEEP_COLUMNS);
             rc = RWY_EINPUT;
         }
+    if (rc == 0 && s->files > 0 && steady != s->steady) {
+        snprintf(err, errlen, "%s: %s, the other files %s; analyse them apart", path,
+                 steady ? "a steady-state sweep (warmup or drain)" : "a sweep of one horizon",
+                 s->steady ? "steady-state ones" : "not");
+        rc = RWY_EINPUT;
+    }
     if (rc == 0 && s->files > 0 && counts != s->counts) {
         snprintf(err, errlen, "%s: %s, the other files %s; analyse them apart", path,
                  counts ? "aircraft counts (atc sweep)" : "arrival rates (sweep)",
@@ -284,6 +353,25 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
             rc = RWY_EINPUT;
             break;
         }
+        x.ss_hold = x.ss_p95 = x.ss_growth = NAN;
+        for (int c = 0; steady && c < N_STEADY; c++) {
+            double *dst = c == S_HOLD ? &x.ss_hold : c == S_P95 ? &x.ss_p95 : &x.ss_growth;
+            if (num_field(fld[scol[c]], true, dst) != 0 || fabs(*dst) > 1e12 ||
+                (c != S_GROWTH && *dst < 0)) {
+                snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
+                         "allowed a number from %s to 1e12, or empty", path, r.lineno,
+                         steady_columns[c], fld[scol[c]], c == S_GROWTH ? "-1e12" : "0");
+                rc = RWY_EINPUT;
+                break;
+            }
+        }
+        if (rc != 0)
+            break;
+        /* a steady-state sweep's holding is that of the aircraft entering
+         * after the warmup (none censored when drained): what every table
+         * and figure of it shows */
+        if (steady)
+            x.hold = x.ss_hold;
         const char *m = fld[col[C_MODE]];
         if (strcmp(m, "voice") == 0)
             x.mode = RWY_MODE_VOICE;
@@ -313,6 +401,9 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         return rc;
     }
     s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
+    s->steady = s->files == 0 ? steady : s->steady && steady;
+    s->warmup = s->files == 0 ? h.warmup : fmax(s->warmup, h.warmup);
+    s->drain = s->files == 0 ? h.drain : s->drain && h.drain;
     s->counts = counts;
     s->tsep = h.tsep;
     s->files++;

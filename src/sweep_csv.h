@@ -23,6 +23,15 @@
     "immediate_fraction,mean_hold_s,n_straight_in,n_downwind,n_merged,"      \
     "n_unmerged,n_immediate"
 
+/* A steady-state sweep's (a warmup or --drain; doc/model.md, "Steady
+ * state") columns after those: of the downwind aircraft entering in
+ * (warmup, T] that merged, their count, mean holding, p50, p90, p95 and
+ * maximum, and the growth (the second half's mean less the first's). */
+#define RWY_SWEEP_STEADY_COLUMNS                                             \
+    "ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s"
+/* Whether a sweep of these parameters writes them. */
+bool rwy_sweep_steady(const rwy_params *p);
+
 /* The rows of `rwycap atc sweep` (the planner's case study): the axes
  * are aircraft counts, not rates, and holding is a distance.  beta_si
  * and beta_dw are the counts over the window, per hour; mean_delivery_s
@@ -67,6 +76,10 @@ typedef struct rwy_sample {
     double throughput;         /* [1/h] */
     double immediate;          /* NAN when undefined */
     double hold;               /* [s], in a counts file [km]; NAN when undefined */
+    /* a steady-state file's (rwy_samples.steady): the mean holding of the
+     * downwind aircraft entering after the warmup, its p95 and growth
+     * [s]; NAN when undefined or not a steady-state file */
+    double ss_hold, ss_p95, ss_growth;
 } rwy_sample;
 
 typedef struct rwy_samples {
@@ -76,6 +89,10 @@ typedef struct rwy_samples {
     bool ideal;                /* "# params: ... ideal=true" in every file */
     bool counts;               /* atc sweep files (ATC_SWEEP_COLUMNS); all
                                   files of one set must agree */
+    bool steady;               /* every file has the steady-state columns;
+                                  then each sample's hold is its ss_hold */
+    double warmup;             /* from "# params: ... warmup=" (0 without) */
+    bool drain;                /* "# params: ... drain=true" */
     int files;
 } rwy_samples;
 

@@ -21,7 +21,8 @@ static void stat_cols(FILE *f, const rwy_stat *s)
 
 void rwy_cells_write(FILE *f, const rwy_cells *c)
 {
-    fputs(RWY_CELLS_COLUMNS "\n", f);
+    fputs(c->steady ? RWY_CELLS_COLUMNS "," RWY_CELLS_STEADY_COLUMNS "\n"
+                    : RWY_CELLS_COLUMNS "\n", f);
     for (size_t i = 0; i < c->n; i++) {
         const rwy_cell *x = &c->v[i];
         double v[] = { x->pa, x->si_lo, x->si_hi, x->dw_lo, x->dw_hi, x->si_mean,
@@ -36,6 +37,11 @@ void rwy_cells_write(FILE *f, const rwy_cells *c)
         stat_cols(f, &x->hold);
         fputc(',', f);
         rwy_csv_num(f, x->theory, 0);
+        if (c->steady) {
+            stat_cols(f, &x->p95);
+            stat_cols(f, &x->growth);
+            fprintf(f, ",%d", x->stable ? 1 : 0);
+        }
         fputc('\n', f);
     }
 }
@@ -106,6 +112,7 @@ typedef struct colspec {
     bool allow_empty;
     double lo, hi;
     bool whole;
+    bool optional;      /* a file without it reads NAN there */
 } colspec;
 
 /* the ranges of the columns: P_A, bin edges (rates per hour, or counts
@@ -122,6 +129,15 @@ static void note_counts(void *ctx, const char *line)
         *(bool *)ctx = true;
 }
 
+/* and " hold=steady" for a steady-state sweep's */
+static void note_cells(void *ctx, const char *line)
+{
+    rwy_cells *c = ctx;
+    note_counts(&c->counts, line);
+    if (strstr(line, " hold=steady"))
+        c->steady = true;
+}
+
 static int read_table(const char *path, const colspec *cols, size_t ncols,
                       int (*row)(void *ctx, const double *v, const char *mode),
                       void *ctx, void (*on_comment)(void *, const char *), void *cctx,
@@ -134,7 +150,7 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
     int idx[32];
     rc = rwy_csv_header(&r, on_comment, cctx, err, errlen);
     for (size_t c = 0; rc == 0 && c < ncols; c++)
-        if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0) {
+        if ((idx[c] = rwy_csv_column(&r, cols[c].name)) < 0 && !cols[c].optional) {
             snprintf(err, errlen, "%s:%ld: no column '%s'", path, r.lineno,
                      cols[c].name);
             rc = RWY_EINPUT;
@@ -143,8 +159,10 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
     while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
         const char *mode = NULL;
         for (size_t c = 0; c < ncols && rc == 0; c++) {
-            const char *t = r.fld[idx[c]];
             v[c] = NAN;
+            if (idx[c] < 0)
+                continue;
+            const char *t = r.fld[idx[c]];
             if (cols[c].text) {
                 mode = t;
                 if (strcmp(t, "voice") != 0 && strcmp(t, "datalink") != 0) {
@@ -179,27 +197,37 @@ static int read_table(const char *path, const colspec *cols, size_t ncols,
 }
 
 static const colspec cell_cols[] = {
-    { "mode", true, false, 0, 0, false },
-    { "pa", false, false, PA_RANGE, false },
-    { "beta_si_lo", false, false, EDGE_RANGE, false },
-    { "beta_si_hi", false, false, EDGE_RANGE, false },
-    { "beta_dw_lo", false, false, EDGE_RANGE, false },
-    { "beta_dw_hi", false, false, EDGE_RANGE, false },
-    { "beta_si_mean", false, false, EDGE_RANGE, false },
-    { "beta_dw_mean", false, false, EDGE_RANGE, false },
-    { "throughput_n", false, false, COUNT_RANGE },
-    { "throughput_mean", false, true, VALUE_RANGE, false },
-    { "throughput_sd", false, true, VALUE_RANGE, false },
-    { "throughput_ci95", false, true, VALUE_RANGE, false },
-    { "immediate_n", false, false, COUNT_RANGE },
-    { "immediate_mean", false, true, VALUE_RANGE, false },
-    { "immediate_sd", false, true, VALUE_RANGE, false },
-    { "immediate_ci95", false, true, VALUE_RANGE, false },
-    { "hold_n", false, false, COUNT_RANGE },
-    { "hold_mean", false, true, VALUE_RANGE, false },
-    { "hold_sd", false, true, VALUE_RANGE, false },
-    { "hold_ci95", false, true, VALUE_RANGE, false },
-    { "theory_throughput", false, true, VALUE_RANGE, false },
+    { "mode", true, false, 0, 0, false, false },
+    { "pa", false, false, PA_RANGE, false, false },
+    { "beta_si_lo", false, false, EDGE_RANGE, false, false },
+    { "beta_si_hi", false, false, EDGE_RANGE, false, false },
+    { "beta_dw_lo", false, false, EDGE_RANGE, false, false },
+    { "beta_dw_hi", false, false, EDGE_RANGE, false, false },
+    { "beta_si_mean", false, false, EDGE_RANGE, false, false },
+    { "beta_dw_mean", false, false, EDGE_RANGE, false, false },
+    { "throughput_n", false, false, COUNT_RANGE, false },
+    { "throughput_mean", false, true, VALUE_RANGE, false, false },
+    { "throughput_sd", false, true, VALUE_RANGE, false, false },
+    { "throughput_ci95", false, true, VALUE_RANGE, false, false },
+    { "immediate_n", false, false, COUNT_RANGE, false },
+    { "immediate_mean", false, true, VALUE_RANGE, false, false },
+    { "immediate_sd", false, true, VALUE_RANGE, false, false },
+    { "immediate_ci95", false, true, VALUE_RANGE, false, false },
+    { "hold_n", false, false, COUNT_RANGE, false },
+    { "hold_mean", false, true, VALUE_RANGE, false, false },
+    { "hold_sd", false, true, VALUE_RANGE, false, false },
+    { "hold_ci95", false, true, VALUE_RANGE, false, false },
+    { "theory_throughput", false, true, VALUE_RANGE, false, false },
+    /* a steady-state table's */
+    { "p95_n", false, true, COUNT_RANGE, true },
+    { "p95_mean", false, true, VALUE_RANGE, false, true },
+    { "p95_sd", false, true, VALUE_RANGE, false, true },
+    { "p95_ci95", false, true, VALUE_RANGE, false, true },
+    { "growth_n", false, true, COUNT_RANGE, true },
+    { "growth_mean", false, true, VALUE_RANGE, false, true },
+    { "growth_sd", false, true, VALUE_RANGE, false, true },
+    { "growth_ci95", false, true, VALUE_RANGE, false, true },
+    { "stable", false, true, 0, 1, true, true },
 };
 
 typedef struct cells_ctx {
@@ -224,6 +252,9 @@ static int cell_row(void *ctx, const double *v, const char *mode)
         .pa = v[1], .si_lo = v[2], .si_hi = v[3], .dw_lo = v[4], .dw_hi = v[5],
         .si_mean = v[6], .dw_mean = v[7], .thr = stat_of(v + 8),
         .imm = stat_of(v + 12), .hold = stat_of(v + 16), .theory = v[20],
+        .p95 = isnan(v[21]) ? (rwy_stat){ .mean = NAN } : stat_of(v + 21),
+        .growth = isnan(v[25]) ? (rwy_stat){ .mean = NAN } : stat_of(v + 25),
+        .stable = !(v[29] == 0),
     };
     return 0;
 }
@@ -233,22 +264,22 @@ int rwy_cells_read(const char *path, rwy_cells *c, char *err, size_t errlen)
     *c = (rwy_cells){ 0 };
     cells_ctx k = { c, 0 };
     int rc = read_table(path, cell_cols, sizeof cell_cols / sizeof cell_cols[0],
-                        cell_row, &k, note_counts, &c->counts, err, errlen);
+                        cell_row, &k, note_cells, c, err, errlen);
     if (rc != RWY_OK)
         rwy_cells_free(c);
     return rc;
 }
 
 static const colspec slope_cols[] = {
-    { "mode", true, false, 0, 0, false },
-    { "pa", false, false, PA_RANGE, false },
-    { "beta_si_lo", false, false, EDGE_RANGE, false },
-    { "beta_si_hi", false, false, EDGE_RANGE, false },
-    { "points", false, false, COUNT_RANGE },
-    { "a_s", false, true, VALUE_RANGE, false },
-    { "rate_per_ac_h", false, true, VALUE_RANGE, false },
-    { "rate_se", false, true, VALUE_RANGE, false },
-    { "r2", false, true, VALUE_RANGE, false },
+    { "mode", true, false, 0, 0, false, false },
+    { "pa", false, false, PA_RANGE, false, false },
+    { "beta_si_lo", false, false, EDGE_RANGE, false, false },
+    { "beta_si_hi", false, false, EDGE_RANGE, false, false },
+    { "points", false, false, COUNT_RANGE, false },
+    { "a_s", false, true, VALUE_RANGE, false, false },
+    { "rate_per_ac_h", false, true, VALUE_RANGE, false, false },
+    { "rate_se", false, true, VALUE_RANGE, false, false },
+    { "r2", false, true, VALUE_RANGE, false, false },
 };
 
 typedef struct slopes_ctx {
@@ -284,10 +315,10 @@ int rwy_slopes_read(const char *path, rwy_slopes *s, char *err, size_t errlen)
 /* ---- theory ---------------------------------------------------------------- */
 
 static const colspec theory_cols[] = {
-    { "beta_si", false, false, 0, 1e5, false },
-    { "beta_dw", false, false, 0, 1e5, false },
-    { "throughput", false, false, 0, 1e5, false },
-    { "immediate_sparse", false, false, 0, 1, false },
+    { "beta_si", false, false, 0, 1e5, false, false },
+    { "beta_dw", false, false, 0, 1e5, false, false },
+    { "throughput", false, false, 0, 1e5, false, false },
+    { "immediate_sparse", false, false, 0, 1, false, false },
 };
 
 typedef struct theory_ctx {

@@ -21,6 +21,9 @@
     "beta_dw_mean,throughput_n,throughput_mean,throughput_sd,"              \
     "throughput_ci95,immediate_n,immediate_mean,immediate_sd,"              \
     "immediate_ci95,hold_n,hold_mean,hold_sd,hold_ci95,theory_throughput"
+/* after those in a steady-state table (rwy_cells.steady) */
+#define RWY_CELLS_STEADY_COLUMNS                                            \
+    "p95_n,p95_mean,p95_sd,p95_ci95,growth_n,growth_mean,growth_sd,growth_ci95,stable"
 #define RWY_SLOPES_COLUMNS                                                  \
     "mode,pa,beta_si_lo,beta_si_hi,points,a_s,rate_per_ac_h,rate_se,r2,method"
 

@@ -93,6 +93,43 @@ check "validation: rms < 0.6 and max < 2.5 aircraft per hour" awk '{ split($1, a
 check "validation table written with its summary" grep -q '^# rms=' "$tmp/val.csv"
 check "validation covers the 169 grid nodes" test "$(grep -vc '^#' "$tmp/val.csv")" -eq 170
 
+# ---- steady state: warmup and drain in every row, their columns, analyze ---------------
+ss="--design grid --grid-si 20,40,20 --grid-dw 10,30,20 --reps 2 --pa 1 --modes voice --horizon 36000 --warmup 3600 --drain --quiet"
+sweep_in ss $ss -o s.csv || fail "steady sweep"
+f=$tmp/ss/s.csv
+check "steady sweep: drain=true in its params" grep -q '^# params: .* warmup=3600 .*ideal=false drain=true$' "$f"
+check "and the steady-state columns after the others" grep -q '^sample,.*,n_immediate,ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s$' "$f"
+check "every row has 23 fields" awk -F, '!/^#/ && NF != 23 { bad = 1 } END { exit bad }' "$f"
+# a sweep row is the replication run gives: the unit's streams are run's rep 0
+one=$(cd "$tmp" && "$RWYCAP" sweep --design grid --grid-si 20,20,1 --grid-dw 10,10,1 --reps 1 --pa 1 --modes voice --horizon 36000 --warmup 3600 --drain --quiet | awk -F, '/^0,0,/ { print $9, $11, $18, $21 }')
+want=$("$RWYCAP" run --beta-si 20 --beta-dw 10 --horizon 36000 --warmup 3600 --drain --reps 1 --format json | jq -r '"\(.throughput.mean) \(.mean_hold_s.mean) \(.steady.mean_hold_s.mean) \(.steady.hold_p95_s.mean)"')
+check "a steady sweep's row is run's replication: throughput, holding, ss holding, p95 ($one; $want)" \
+    awk -v a="$one" -v b="$want" 'BEGIN { n = split(a, x, " "); split(b, y, " "); if (n != 4) exit 1
+        for (i = 1; i <= 4; i++) if ((x[i] - y[i])^2 > 1e-12 * y[i]^2) exit 1 }'
+check "n_unmerged counts those still holding at the horizon, not entries less merges" \
+    awk -F, '/^[0-9]/ && ($15 < 0 || $15 > $13) { bad = 1 } END { exit bad }' "$f"
+cp "$f" "$tmp/ss/torn.csv"
+head -c -40 "$f" > "$tmp/ss/torn.csv"
+(cd "$tmp/ss" && "$RWYCAP" sweep $ss -o torn.csv --resume) || fail "steady resume"
+check "a steady sweep resumes to the same file" cmp -s "$f" "$tmp/ss/torn.csv"
+sed 's/^\(1,0,.*\),[^,]*$/\1,x/' "$f" > "$tmp/ss/bad.csv"
+check "a garbled steady-state field is refused on --resume" sh -c \
+    "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o bad.csv --resume 2>&1 | grep -q 'bad.csv:1[0-9]: not row .* steady-state columns'"
+"$RWYCAP" analyze --table curves --bands 0,30,60 "$f" -o "$tmp/ss/curves.csv" || fail "analyze steady"
+check "analyze says the holding is the steady state's" grep -q 'hold=steady' "$tmp/ss/curves.csv"
+check "and carries p95, growth and the verdict" grep -q ',theory_throughput,p95_n,p95_mean,p95_sd,p95_ci95,growth_n,growth_mean,growth_sd,growth_ci95,stable$' "$tmp/ss/curves.csv"
+# the cell at beta_SI 20, beta_DW 10 (band 0-30, bin 10-12): the mean of its rows' ss_hold_s
+want=$(awk -F, '/^[0-9]/ && $5 == 20 && $6 == 10 { s += $18; n++ } END { printf "%.10g", s / n }' "$f")
+check "a cell's holding is the mean of its rows' ss_hold_s ($want)" awk -F, -v w="$want" '
+    NR > 2 && $3 == 0 && $5 == 10 { found = 1; if (($18 - w)^2 > 1e-18 + 1e-18 * w^2) bad = 1 }
+    END { exit bad || !found }' "$tmp/ss/curves.csv"
+check "the light cell is stable, the overloaded one (beta_SI 40, beta_DW 30) not" awk -F, '
+    NR > 2 && $3 == 0 && $5 == 10 { a = $NF } NR > 2 && $3 == 30 && $5 == 30 { b = $NF }
+    END { exit !(a == 1 && b == 0) }' "$tmp/ss/curves.csv"
+cat "$tmp/t1/s.csv" > "$tmp/ss/mixed1.csv"
+check "a steady and a one-hour sweep are not analysed together" sh -c \
+    "'$RWYCAP' analyze '$f' '$tmp/t1/s.csv' 2>&1 | grep -q 'a sweep of one horizon, the other files steady-state ones'"
+
 # ---- theory ---------------------------------------------------------------------------
 "$RWYCAP" theory --grid-si 28,28,1 --grid-dw 10,20,10 -o "$tmp/th.csv" || fail "theory"
 check "theory: beta_max(28) = 44.5257" awk -F, '$1 == 28 && $2 == 10 { exit !(($5 - 44.5257)^2 < 1e-8 && $6 == 38) }' "$tmp/th.csv"

@@ -73,7 +73,7 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
                "  \"n_immediate\": %llu,\n",
             (unsigned long long)b->n_si, (unsigned long long)b->n_downwind,
             (unsigned long long)b->n_merged,
-            (unsigned long long)(b->n_downwind - b->n_merged),
+            (unsigned long long)b->n_open,
             (unsigned long long)b->n_immediate);
     fputs("  \"theory\": {\"beta_max\": ", f);
     num(f, rwy_theory_beta_max_params(p), "null");
@@ -144,7 +144,7 @@ static void csv_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     }
     fprintf(f, ",%llu,%llu,%llu,%llu,%llu\n", (unsigned long long)b->n_si,
             (unsigned long long)b->n_downwind, (unsigned long long)b->n_merged,
-            (unsigned long long)(b->n_downwind - b->n_merged),
+            (unsigned long long)b->n_open,
             (unsigned long long)b->n_immediate);
 }
 
@@ -194,7 +194,7 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     fprintf(f, "\n  downwind aircraft %llu: merged %llu, not merged %llu, "
                "immediate %llu; straight-in %llu (summed)\n",
             (unsigned long long)b->n_downwind, (unsigned long long)b->n_merged,
-            (unsigned long long)(b->n_downwind - b->n_merged),
+            (unsigned long long)b->n_open,
             (unsigned long long)b->n_immediate, (unsigned long long)b->n_si);
     fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",

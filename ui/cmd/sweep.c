@@ -169,8 +169,11 @@ static char *settings_text(const rwy_sweep *sw, const rwy_setup *s)
         rwy_param_key_format(&s->p, (int)k, a, sizeof a);
         n += (size_t)snprintf(t + n, cap - n, " %s=%s", name, a);
     }
-    snprintf(t + n, cap - n, " ideal=%s\n%s\n", s->p.ideal ? "true" : "false",
-             RWY_SWEEP_COLUMNS);
+    /* drain is not a scenario key: said only when set, so older headers
+     * stay as they were */
+    snprintf(t + n, cap - n, " ideal=%s%s\n%s%s\n", s->p.ideal ? "true" : "false",
+             s->p.drain ? " drain=true" : "", RWY_SWEEP_COLUMNS,
+             rwy_sweep_steady(&s->p) ? "," RWY_SWEEP_STEADY_COLUMNS : "");
     return t;
 }
 
