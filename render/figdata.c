@@ -33,7 +33,7 @@ const char *rwy_metric_name(rwy_metric m)
 const char *rwy_metric_label_of(rwy_metric m, const rwy_cells *c)
 {
     if (m == RWY_METRIC_HOLDING && c->steady && !c->counts)
-        return "Mean holding time, steady state [s]";
+        return "Steady-state holding [s]";
     return rwy_metric_label(m, c->counts);
 }
 

@@ -6,7 +6,7 @@
 # the second case study's from a planner trained on the synthetic
 # demonstrations and its atc sweep (about 3 minutes on 2 cores).
 #   render/figures.sh RWYCAP OUTDIR
-# The sweeps are kept (OUTDIR/paper.csv, OUTDIR/ideal.csv) and reused when
+# The sweeps are kept (OUTDIR/paper.csv, ideal.csv, steady.csv) and reused when
 # present, as are the planner's model and sweep (OUTDIR/atc-*.csv); the
 # analysis tables go to OUTDIR/tables.
 set -eu
@@ -15,6 +15,10 @@ out=$2
 mkdir -p "$out/tables"
 [ -s "$out/paper.csv" ] || "$rwycap" sweep --samples 20000 --seed 1 -o "$out/paper.csv"
 [ -s "$out/ideal.csv" ] || "$rwycap" sweep --ideal --samples 20000 --seed 1 --quiet -o "$out/ideal.csv"
+# the steady state (beyond the paper): ten hours after a one-hour warmup,
+# drained, on a grid at P_A 0.8 (about 20 s)
+[ -s "$out/steady.csv" ] || "$rwycap" sweep --design grid --grid-si 2,54,2 --grid-dw 2,54,2 \
+    --pa 0.8 --reps 4 --horizon 36000 --warmup 3600 --drain --seed 1 --quiet -o "$out/steady.csv"
 "$rwycap" analyze --outdir "$out/tables" "$out/paper.csv"
 "$rwycap" analyze --validation "$out/ideal.csv" -o "$out/tables/validation.csv"
 
@@ -34,6 +38,7 @@ for m in throughput immediate holding; do
     fig "curves-$m" curves --metric $m --pa 1,0.6 --input "$out/paper.csv"
 done
 fig slope slope --pa 0.8 --input "$out/paper.csv"
+fig slope-steady slope --pa 0.8 --input "$out/steady.csv"
 fig validation validation --input "$out/ideal.csv"
 
 # beyond the paper: what the link costs, capacity against delay, one run

@@ -28,6 +28,7 @@ static int group_cmp(const void *a, const void *b)
 
 typedef struct acc_cell {
     rwy_acc thr, imm, hold, p95, growth;
+    uint64_t undrained;
     double si_sum, dw_sum, theory_sum;
     uint64_t n;
 } acc_cell;
@@ -154,6 +155,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         rwy_acc_add(&c->hold, x->hold);
         rwy_acc_add(&c->p95, x->ss_p95);
         rwy_acc_add(&c->growth, x->ss_growth);
+        c->undrained += x->undrained;
     }
     size_t total = 0;
     for (size_t i = 0; i < ng * nsi * ndw; i++)
@@ -187,7 +189,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
                     break;
                 }
                 if (s->steady)
-                    o->stable = rwy_cell_steady(o);
+                    o->stable = c->undrained == 0 && rwy_cell_steady(o);
             }
     free(acc);
     free(g);

@@ -36,7 +36,8 @@ typedef struct rwy_cell {
     /* false when steady and the cell's holding grows with the horizon: the
      * growth significant (its 95% interval above 0, over two samples at
      * least) and material (above 10% of the first half's mean), as
-     * replicate.h's verdict, or above half the first half's mean at all;
+     * replicate.h's verdict, or above half the first half's mean at all,
+     * or a drained sample whose queue did not empty;
      * its holding has no steady value then, and figures and fits leave it
      * out (rwy_cell_value, rwy_analyze_slopes) */
     bool stable;

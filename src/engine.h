@@ -190,6 +190,10 @@ typedef struct rwy_metrics {
     bool ss_on;            /* computed: a warmup or drain was asked for */
     uint64_t ss_n;
     double ss_hold, ss_p50, ss_p90, ss_p95, ss_max, ss_first, ss_second;
+    bool ss_drain;         /* the run was drained */
+    uint64_t ss_open;      /* of those entering in the interval, not merged
+                              at the run's end (with a drain: its cap of
+                              horizons reached, the queue never emptied) */
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
     double mean_hold;          /* NAN when none merged */

@@ -61,11 +61,17 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
         return RWY_ENOMEM;
     double s1 = 0, s2 = 0;
     uint64_t n1 = 0, n2 = 0;
+    m->ss_open = 0;
     for (size_t i = 0; i < n; i++) {
         const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
-        if (!(a->t_entry > W && a->t_entry <= T) || !a->merged)
+        if (!(a->t_entry > W && a->t_entry <= T))
             continue;
+        if (!a->merged) {
+            m->ss_open++;
+            continue;
+        }
         h[k++] = a->t_hold;
+
         if (a->t_entry <= mid) {
             s1 += a->t_hold;
             n1++;
@@ -105,6 +111,8 @@ int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m)
     m->ss_hold = m->ss_p50 = m->ss_p90 = m->ss_p95 = m->ss_max = NAN;
     m->ss_first = m->ss_second = NAN;
     m->ss_on = p->warmup > 0 || p->drain;
+    m->ss_drain = p->drain;
+    m->ss_open = 0;
     return m->ss_on ? steady(e, p->warmup, p->horizon, m) : RWY_OK;
 }
 
@@ -242,7 +250,12 @@ static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
     b->steady = true;
     b->ss_first = nf ? first / (double)nf : NAN;
     double lower = b->ss_growth.mean - (isfinite(b->ss_growth.ci95) ? b->ss_growth.ci95 : 0);
-    b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (nf ? b->ss_first : 0));
+    b->ss_undrained = 0;
+    for (uint64_t i = 0; i < reps; i++)
+        b->ss_undrained += m[i].ss_drain ? m[i].ss_open : 0;
+    /* a drain that did not empty the queue in its horizons: unbounded */
+    b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (nf ? b->ss_first : 0)) &&
+                b->ss_undrained == 0;
     return rc;
 }
 

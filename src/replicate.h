@@ -30,11 +30,15 @@ typedef struct rwy_batch {
      * the downwind aircraft entering after the warmup, its quantiles, and
      * its growth, the second half's mean less the first's; stable unless
      * that growth is both significant (its 95% interval above 0) and
-     * material (above 10% of the first half's mean): a queue that grows
-     * with the horizon */
+     * material (above 10% of the first half's mean), or when a drain did not
+     * empty the queue: a queue that grows with the horizon */
     bool steady, stable;
     rwy_stat ss_hold, ss_p50, ss_p90, ss_p95, ss_max, ss_growth;
     double ss_first;         /* the first half's mean over replications */
+    /* drained replications' downwind aircraft (entering after the warmup)
+     * still holding when the drain's RWY_DRAIN_HORIZONS ran out, summed:
+     * any makes the verdict not stable */
+    uint64_t ss_undrained;
 } rwy_batch;
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to

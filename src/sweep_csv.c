@@ -282,6 +282,9 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     bool steady = rc == 0 && !counts;
     for (int c = 0; steady && c < N_STEADY; c++)
         steady = (scol[c] = rwy_csv_column(&r, steady_columns[c])) >= 0;
+    /* a drained row whose queue did not empty: ss_n below n_downwind */
+    int c_ssn = steady ? rwy_csv_column(&r, "ss_n") : -1;
+    int c_ndw = steady ? rwy_csv_column(&r, "n_downwind") : -1;
     const char *const *required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
         if ((col[c] = rwy_csv_column(&r, required[c])) < 0) {
@@ -372,6 +375,18 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
          * and figure of it shows */
         if (steady)
             x.hold = x.ss_hold;
+        x.undrained = false;
+        if (steady && h.drain && c_ssn >= 0 && c_ndw >= 0) {
+            double ssn, ndw;
+            if (num_field(fld[c_ssn], false, &ssn) != 0 || num_field(fld[c_ndw], false, &ndw) != 0 ||
+                !(ssn >= 0 && ndw >= 0 && ssn <= 1e15 && ndw <= 1e15)) {
+                snprintf(err, errlen, "%s:%ld: columns 'ss_n' and 'n_downwind': '%s' and '%s' "
+                         "are not counts", path, r.lineno, fld[c_ssn], fld[c_ndw]);
+                rc = RWY_EINPUT;
+                break;
+            }
+            x.undrained = ssn < ndw;
+        }
         const char *m = fld[col[C_MODE]];
         if (strcmp(m, "voice") == 0)
             x.mode = RWY_MODE_VOICE;

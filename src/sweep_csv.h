@@ -80,6 +80,8 @@ typedef struct rwy_sample {
      * downwind aircraft entering after the warmup, its p95 and growth
      * [s]; NAN when undefined or not a steady-state file */
     double ss_hold, ss_p95, ss_growth;
+    bool undrained;            /* drained, yet some still holding at the end
+                                  (ss_n < n_downwind): no steady state */
 } rwy_sample;
 
 typedef struct rwy_samples {

@@ -55,6 +55,9 @@ run --reps 200 --beta-si 25 --beta-dw 10 --format json > "$tmp/hour.json" || fai
 check "at a busy stable point the steady holding lies above the one-hour figure (which starts empty and censors)" \
     jq -n -e --slurpfile a "$tmp/busy.json" --slurpfile b "$tmp/hour.json" \
     '$a[0].stable and ($a[0].steady.mean_hold_s.mean - $a[0].steady.mean_hold_s.ci95 > $b[0].mean_hold_s.mean + $b[0].mean_hold_s.ci95)'
+"$RWYCAP" run --beta-si 55 --beta-dw 30 --horizon 3600 --drain --reps 3 --format json > "$tmp/undrained.json" || fail "undrained"
+check "a drain that does not empty the queue is not stable, though no half shows growth" \
+    jq -e '.stable == false and .steady.undrained > 0 and .steady.hold_growth_s.mean == 0' "$tmp/undrained.json"
 check "without --warmup or --drain no stable key" sh -c "run() { '$RWYCAP' run \"\$@\"; }; ! run --reps 3 --format json | jq -e 'has(\"stable\")' > /dev/null"
 bad_input "$tmp/ss.json" "warmup: 7200 s is not below the horizon 3600 s" "$RWYCAP" run --warmup 7200 -o "$tmp/ss.json"
 

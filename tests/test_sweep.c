@@ -230,7 +230,7 @@ static void add(rwy_samples *s, rwy_mode m, double pa, double bsi, double bdw,
 {
     if (RWY_GROW(s->v, s->n + 1, s->cap) != 0)
         abort();
-    s->v[s->n++] = (rwy_sample){ bsi, bdw, m, pa, thr, imm, hold, NAN, NAN, NAN };
+    s->v[s->n++] = (rwy_sample){ bsi, bdw, m, pa, thr, imm, hold, NAN, NAN, NAN, false };
 }
 
 static const rwy_cell *find_cell(const rwy_cells *c, rwy_mode m, double pa,

@@ -99,6 +99,7 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         }
         fputs("    \"first_half_hold_s\": ", f);
         num(f, b->ss_first, "null");
+        fprintf(f, ", \"undrained\": %llu", (unsigned long long)b->ss_undrained);
         fputs("}", f);
     }
     fputs("\n}\n", f);
@@ -212,10 +213,15 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         text_stat(f, "  p95 [s]", &b->ss_p95, 1);
         text_stat(f, "  max [s]", &b->ss_max, 1);
         text_stat(f, "growth, 2nd - 1st half [s]", &b->ss_growth, 1);
-        fprintf(f, "  %s: %s\n", b->stable ? "stable" : "not stable",
-                b->stable ? "holding does not grow over the horizon"
-                          : "holding grows over the horizon (significantly, by more than "
-                            "10% of the first half's): the queue does not settle");
+        if (b->ss_undrained > 0)
+            fprintf(f, "  not stable: %llu downwind aircraft still holding after the "
+                       "drain's %d horizons (left out above): the queue does not empty\n",
+                    (unsigned long long)b->ss_undrained, RWY_DRAIN_HORIZONS);
+        else
+            fprintf(f, "  %s: %s\n", b->stable ? "stable" : "not stable",
+                    b->stable ? "holding does not grow over the horizon"
+                              : "holding grows over the horizon (significantly, by more than "
+                                "10% of the first half's): the queue does not settle");
     }
 }
 
