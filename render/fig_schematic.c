@@ -40,16 +40,16 @@ static void to_page(const scene *s, double x, double y, double *px, double *py)
 
 /* A small aircraft pointing along heading (radians, 0 = +x) with its label. */
 /* A wake class's colour (viridis, light to heavy). */
-static rwy_rgb class_color(int c)
+static rwy_rgb class_color(int c, int n)
 {
-    return rwy_viridis(0.1 + 0.27 * c);
+    return rwy_viridis(n > 1 ? 0.1 + 0.81 * c / (n - 1) : 0.5);
 }
 
 /* The colour an aircraft is drawn in: its class's with a fleet, else its
  * phase's. */
-static rwy_rgb pick(bool by_class, const rwy_aircraft *a, rwy_rgb phase)
+static rwy_rgb pick(bool by_class, int nclass, const rwy_aircraft *a, rwy_rgb phase)
 {
-    return by_class ? class_color(a->cls) : phase;
+    return by_class ? class_color(a->cls, nclass) : phase;
 }
 
 static void aircraft(cairo_t *cr, const scene *s, double x, double y, double hdg,
@@ -168,6 +168,7 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
 {
     if (o->trace)
         return rwy_trace_read(o->trace, tr, err, errlen);
+    tr->wake = o->p.wake;
     if (o->aircraft) {
         tr->v = malloc((o->n_aircraft + 1) * sizeof *tr->v);
         if (!tr->v)
@@ -178,7 +179,9 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
     }
     rwy_params p = o->p;
     p.horizon = INFINITY;   /* the state at `at`, not a cut-off hour */
-    return rwy_fig_run(&p, o->engine, o->seed, o->at, tr, err, errlen);
+    int rc = rwy_fig_run(&p, o->engine, o->seed, o->at, tr, err, errlen);
+    tr->wake = o->p.wake;
+    return rc;
 }
 
 /* How many aircraft are in each phase at s->t, as the scene draws them. */
@@ -233,10 +236,10 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     double span = V_NM_S * s->tsep;
     if (fleet) {
         /* a mixed fleet: the table's closest pair drawn, the range said */
-        double mu[4][4], lo = INFINITY, hi = 0;
+        double mu[RWY_NCLASS][RWY_NCLASS], lo = INFINITY, hi = 0;
         rwy_params_mu(p, mu);
-        for (int a = 0; a < 4; a++)
-            for (int b = 0; b < 4; b++) {
+        for (int a = 0; a < p->wake.n; a++)
+            for (int b = 0; b < p->wake.n; b++) {
                 lo = fmin(lo, mu[a][b]);
                 hi = fmax(hi, mu[a][b]);
             }
@@ -287,27 +290,36 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     };
     /* a mixed fleet: aircraft coloured by wake class (their phase shows by
      * where they are), the key the classes present */
-    bool by_class = rwy_params_has_fleet(o->p.fleet_si) || rwy_params_has_fleet(o->p.fleet_dw);
-    bool present[4] = { false, false, false, false };
+    bool by_class = rwy_params_any_fleet(&o->p);
+    bool present[RWY_NCLASS] = { false };
     for (size_t i = 0; i < tr.n; i++) {
-        present[tr.v[i].cls] = true;
+        if (tr.v[i].cls < RWY_NCLASS)
+            present[tr.v[i].cls] = true;
         by_class = by_class || tr.v[i].cls != 0;
     }
-    static const char *const class_labels[4] = { "small", "large", "B757", "heavy" };
+    int ncls = tr.wake.n;
+    /* the paper's own spelling of its classes; a scenario's as given */
+    static char class_labels[RWY_NCLASS][RWY_CLASS_NAME];
+    for (int c = 0; c < ncls; c++)
+        snprintf(class_labels[c], sizeof class_labels[c], "%s",
+                 strcmp(tr.wake.names[c], "b757") == 0 ? "B757" : tr.wake.names[c]);
+    rwy_legend_entry cle[RWY_NCLASS];
     size_t nle = 5;
     if (by_class) {
         nle = 0;
-        for (int c = 0; c < 4; c++)
+        for (int c = 0; c < ncls; c++)
             if (present[c])
-                le[nle++] = (rwy_legend_entry){ class_labels[c], { .color = class_color(c),
-                                                .marker = RWY_TRIANGLE, .marker_size = 6 },
-                                                false };
+                cle[nle++] = (rwy_legend_entry){ class_labels[c],
+                                                 { .color = class_color(c, ncls),
+                                                   .marker = RWY_TRIANGLE, .marker_size = 6 },
+                                                 false };
     }
     /* title above, the key below, the scene at equal scale between */
     double pad = f * 0.6, tw, th;
     double title_size = rwy_text_fit_size(cr, title, f * 1.05, f * 0.8, cv->width - 2 * pad);
     rwy_text_fit_extent(cr, title, title_size, title_size, cv->width - 2 * pad, &tw, &th);
-    double key_h = rwy_legend_below_height(cr, le, nle, cv->width - 2 * pad, f * 0.8);
+    const rwy_legend_entry *key = by_class ? cle : le;
+    double key_h = rwy_legend_below_height(cr, key, nle, cv->width - 2 * pad, f * 0.8);
     double top_y = pad + th + pad, bot = key_h + pad * 1.5;
     double bw = cv->width - 2 * pad, bh = cv->height - top_y - bot;
     double scale = fmin(bw / (x_hi - x_lo), bh / (y_hi - y_lo));
@@ -317,7 +329,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_set_color(cr, INK, 1);
     rwy_text_fit(cr, RWY_TEXT_TITLE, title, title_size, title_size, cv->width / 2, pad, 0.5,
                  0, cv->width - 2 * pad);
-    rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, le, nle,
+    rwy_legend_below(cr, pad, cv->height - bot + pad * 0.5, cv->width - 2 * pad, key, nle,
                      f * 0.8);
     rwy_placer placer = { .n = 0 };
     /* the title and the key are taken */
@@ -394,7 +406,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             if (x > x_far)
                 continue;
             snprintf(lab, sizeof lab, "S%u", ac->id);
-            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ac, ac->t_merge > t ? c_final : c_landing),
+            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ncls, ac, ac->t_merge > t ? c_final : c_landing),
                      lab, f * 0.7, &placer);
             continue;
         }
@@ -402,7 +414,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         if (t < ac->t_entry) {
             double x = X_MERGE - 2.4 - V_NM_S * (ac->t_entry - t);
             if (x > x_lo + 0.3)
-                aircraft(cr, &s, x, 2 * s.r, 0, pick(by_class, ac, c_enter), lab, f * 0.7,
+                aircraft(cr, &s, x, 2 * s.r, 0, pick(by_class, ncls, ac, c_enter), lab, f * 0.7,
                          &placer);
             continue;
         }
@@ -412,19 +424,19 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r,
                          0.98 - 0.11 * (double)queue, &x, &y, &hdg);
             if (queue < 9)
-                aircraft(cr, &s, x, y, hdg, pick(by_class, ac, c_hold), lab, f * 0.7, &placer);
+                aircraft(cr, &s, x, y, hdg, pick(by_class, ncls, ac, c_hold), lab, f * 0.7, &placer);
             queue++;
             continue;
         }
         if (t < ac->t_merge) {
             double phi = M_PI * (t - ac->t_turn) / s.tbase;
             aircraft(cr, &s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), -phi,
-                     pick(by_class, ac, c_turn), lab, f * 0.7, &placer);
+                     pick(by_class, ncls, ac, c_turn), lab, f * 0.7, &placer);
             continue;
         }
         double x = X_MERGE - V_NM_S * (t - ac->t_merge);
         if (x > 0)
-            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ac, c_landing), lab, f * 0.7, &placer);
+            aircraft(cr, &s, x, 0, M_PI, pick(by_class, ncls, ac, c_landing), lab, f * 0.7, &placer);
     }
     if (queue > 9) {
         char more[48];

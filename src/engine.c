@@ -55,7 +55,7 @@ static rwy_lander draw_lander(rwy_engine *e, arrivals *a, rwy_stream s)
     if (a->fleet) {
         double u = gsl_rng_uniform(e->rng_x[s == RWY_SI ? RWY_RNG_X_CLASS_SI
                                                         : RWY_RNG_X_CLASS_DW]);
-        while (who.cls + 1 < RWY_NCLASS && !(u < a->cum[who.cls]))
+        while (who.cls + 1 < a->ncls && !(u < a->cum[who.cls]))
             who.cls++;
     }
     if (e->rot_on)
@@ -156,14 +156,18 @@ static void derive(rwy_engine *e)
                                  p->rot[0] + 4 * p->rot[1]);
         widest = fmax(widest, p->rot[0] + 4 * p->rot[1]);
     }
-    const double *shares[2] = { p->fleet_si, p->fleet_dw };
+    const rwy_fleet *fleets[2] = { &p->fleet_si, &p->fleet_dw };
     arrivals *streams[2] = { &e->si, &e->dw };
     for (int k = 0; k < 2; k++) {
         arrivals *a = streams[k];
-        a->fleet = rwy_params_has_fleet(shares[k]);
+        double shares[RWY_NCLASS];
+        /* rwy_params_check() has matched every class to the table */
+        (void)rwy_params_shares(p, fleets[k], shares);
+        a->fleet = rwy_params_has_fleet(fleets[k]);
+        a->ncls = p->wake.n;
         double c = 0;
         for (int i = 0; i < RWY_NCLASS; i++)
-            a->cum[i] = c += shares[k][i];
+            a->cum[i] = c += shares[i];
     }
     /* one class without occupancy: widest is T_sep, as the paper's */
     e->vis = p->tbase + 2 * widest;
@@ -497,10 +501,12 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
      * new rate does, so that it holds from now on rather than later */
     bool rot_change = memcmp(np->rot, e->p.rot, sizeof np->rot) != 0;
     bool si_change = (np->lambda_si != e->p.lambda_si || rot_change ||
-                      memcmp(np->fleet_si, e->p.fleet_si, sizeof np->fleet_si) != 0) &&
+                      memcmp(&np->fleet_si, &e->p.fleet_si, sizeof np->fleet_si) != 0 ||
+                      memcmp(&np->wake, &e->p.wake, sizeof np->wake) != 0) &&
                      !e->si.scripted;
     bool dw_change = (np->lambda_dw != e->p.lambda_dw || rot_change ||
-                      memcmp(np->fleet_dw, e->p.fleet_dw, sizeof np->fleet_dw) != 0) &&
+                      memcmp(&np->fleet_dw, &e->p.fleet_dw, sizeof np->fleet_dw) != 0 ||
+                      memcmp(&np->wake, &e->p.wake, sizeof np->wake) != 0) &&
                      !e->dw.scripted;
     bool link_change = (np->pa != e->p.pa || np->mu_on != e->p.mu_on) &&
                        !(e->script && e->script->link_scripted);

@@ -33,6 +33,7 @@ typedef struct arrivals {
     /* a fleet: the classes' cumulative shares, the last arrival's lander */
     bool fleet;
     double cum[RWY_NCLASS];
+    int ncls;                      /* the wake table's classes */
     rwy_lander last_who;
 } arrivals;
 

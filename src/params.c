@@ -87,8 +87,9 @@ const rwy_param_key rwy_param_keys[] = {
       .help = "simulated time of one replication" },
     { .name = "fleet-si", .kind = RWY_KEY_FLEET, .offset = FIELD(fleet_si),
       .unit = "", .symbol = "fleet_SI",
-      .help = "straight-in wake classes: CLASS=SHARE,... of small, large, b757, heavy "
-              "summing to 1 (none: one class, tsep apart)" },
+      .help = "straight-in wake classes: CLASS=SHARE,... of the wake table's classes "
+              "(small, large, b757, heavy in the paper's) summing to 1 (none: one class, "
+              "tsep apart)" },
     { .name = "fleet-dw", .kind = RWY_KEY_FLEET, .offset = FIELD(fleet_dw),
       .unit = "", .symbol = "fleet_DW",
       .help = "downwind wake classes, as fleet-si" },
@@ -111,6 +112,12 @@ const rwy_param_key rwy_param_keys[] = {
       .unit = "s", .symbol = "T_nu",
       .help = "runway occupancy MEAN,SD of each landing: a normal truncated to MEAN "
               "+- 4 SD, not below 0 (0,0: none)" },
+    { .name = "wake", .kind = RWY_KEY_WAKE, .offset = FIELD(wake),
+      .unit = "", .symbol = "wake",
+      .help = "the wake table a fleet's pairs are apart by: paper (its table 1: small, "
+              "large, b757, heavy), or NAME=NM,...;... a row a leader, one figure in nm "
+              "a trailer in the rows' order, up to 6 classes (or a scenario file's wake "
+              "section, a line a row)" },
 };
 const size_t rwy_n_param_keys = sizeof rwy_param_keys / sizeof rwy_param_keys[0];
 
@@ -138,34 +145,74 @@ void rwy_params_default(rwy_params *p)
         .vref = 140.0,
         .ideal = false,
     };
+    p->wake = rwy_wake_paper;
 }
-
-const char *const rwy_class_names[4] = { "small", "large", "b757", "heavy" };
 
 /* The paper's table 1 (IFR arrival-arrival separation on final, nm), as
  * [leader][trailer]: the paper prints trailers down and leaders across. */
-const double rwy_wake_nm[4][4] = {
-    /* trailer: small large b757 heavy */
-    { 2.5, 2.5, 2.5, 2.5 },   /* leader small */
-    { 4.0, 2.5, 2.5, 2.5 },   /* leader large */
-    { 5.0, 4.0, 4.0, 4.0 },   /* leader b757 */
-    { 6.0, 5.0, 5.0, 4.0 },   /* leader heavy */
+const rwy_wake rwy_wake_paper = {
+    .n = 4,
+    .names = { "small", "large", "b757", "heavy" },
+    .nm = {
+        /* trailer: small large b757 heavy */
+        { 2.5, 2.5, 2.5, 2.5 },   /* leader small */
+        { 4.0, 2.5, 2.5, 2.5 },   /* leader large */
+        { 5.0, 4.0, 4.0, 4.0 },   /* leader b757 */
+        { 6.0, 5.0, 5.0, 4.0 },   /* leader heavy */
+    },
 };
 
-bool rwy_params_has_fleet(const double shares[4])
+bool rwy_params_has_fleet(const rwy_fleet *f)
 {
-    for (int i = 0; i < 4; i++)
-        if (shares[i] != 0)
-            return true;
-    return false;
+    return f->n > 0;
 }
 
-void rwy_params_mu(const rwy_params *p, double mu[4][4])
+bool rwy_params_any_fleet(const rwy_params *p)
 {
-    bool fleet = rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw);
-    for (int a = 0; a < 4; a++)
-        for (int b = 0; b < 4; b++)
-            mu[a][b] = fleet ? rwy_wake_nm[a][b] / p->vref * 3600.0 : p->tsep;
+    return p->fleet_si.n > 0 || p->fleet_dw.n > 0;
+}
+
+static int wake_index(const rwy_wake *w, const char *name)
+{
+    for (int i = 0; i < w->n; i++)
+        if (strcmp(w->names[i], name) == 0)
+            return i;
+    return -1;
+}
+
+int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NCLASS])
+{
+    for (int i = 0; i < RWY_NCLASS; i++)
+        out[i] = 0;
+    if (f->n == 0) {
+        out[0] = 1;
+        return 0;
+    }
+    for (int i = 0; i < f->n; i++) {
+        int c = wake_index(&p->wake, f->names[i]);
+        if (c < 0)
+            return -1;
+        out[c] = f->share[i];
+    }
+    return 0;
+}
+
+double rwy_fleet_share(const rwy_fleet *f, const char *name)
+{
+    for (int i = 0; i < f->n; i++)
+        if (strcmp(f->names[i], name) == 0)
+            return f->share[i];
+    return 0;
+}
+
+void rwy_params_mu(const rwy_params *p, double mu[RWY_NCLASS][RWY_NCLASS])
+{
+    bool fleet = rwy_params_any_fleet(p);
+    for (int a = 0; a < RWY_NCLASS; a++)
+        for (int b = 0; b < RWY_NCLASS; b++)
+            mu[a][b] = !fleet                          ? p->tsep
+                       : a < p->wake.n && b < p->wake.n ? p->wake.nm[a][b] / p->vref * 3600.0
+                                                        : 0;
 }
 
 void rwy_params_make_ideal(rwy_params *p)
@@ -217,15 +264,13 @@ static double mean_max_rot(double c, double m, double sd)
 
 double rwy_params_sep_mean_stream(const rwy_params *p, bool dw)
 {
-    double mu[4][4];
+    double mu[RWY_NCLASS][RWY_NCLASS], w[RWY_NCLASS];
     rwy_params_mu(p, mu);
-    const double *f = dw ? p->fleet_dw : p->fleet_si;
-    double w[4] = { 1, 0, 0, 0 };
-    if (rwy_params_has_fleet(f))
-        memcpy(w, f, sizeof w);
+    if (rwy_params_shares(p, dw ? &p->fleet_dw : &p->fleet_si, w) != 0)
+        return NAN;
     double e = 0;
-    for (int a = 0; a < 4; a++)
-        for (int b = 0; b < 4; b++)
+    for (int a = 0; a < RWY_NCLASS; a++)
+        for (int b = 0; b < RWY_NCLASS; b++)
             if (w[a] > 0 && w[b] > 0)
                 e += w[a] * w[b] * mean_max_rot(mu[a][b], p->rot[0], p->rot[1]);
     return e;
@@ -241,7 +286,8 @@ size_t rwy_param_key_size(int key)
     switch (rwy_param_keys[key].kind) {
     case RWY_KEY_MODE: return sizeof(rwy_mode);
     case RWY_KEY_ENUM: return sizeof(int);
-    case RWY_KEY_FLEET: return 4 * sizeof(double);
+    case RWY_KEY_FLEET: return sizeof(rwy_fleet);
+    case RWY_KEY_WAKE: return sizeof(rwy_wake);
     case RWY_KEY_PAIR: return 2 * sizeof(double);
     default: return sizeof(double);
     }
@@ -340,6 +386,11 @@ void rwy_param_key_range(int key, char *buf, size_t n)
         snprintf(buf, n, "CLASS=SHARE,... summing to 1, or none");
         return;
     }
+    if (k->kind == RWY_KEY_WAKE) {
+        snprintf(buf, n, "paper, or NAME=NM,...;... (up to %d classes, NM in (0, 50])",
+                 RWY_NCLASS);
+        return;
+    }
     if (k->kind == RWY_KEY_ENUM) {
         size_t used = 0;
         buf[0] = '\0';
@@ -357,11 +408,23 @@ void rwy_param_key_range(int key, char *buf, size_t n)
 
 /* The fleet in text: 'none', or CLASS=SHARE,... separated by ',' or ';'
  * (reports write ';', which a CSV field keeps). */
-static int fleet_parse(const char *text, double out[4], char *err, size_t errlen)
+/* A class name: 1 to 15 of [a-z0-9_-], not "none" or "paper". */
+static bool class_name_ok(const char *t, size_t len)
 {
-    double v[4] = { 0, 0, 0, 0 };
+    if (len == 0 || len >= RWY_CLASS_NAME)
+        return false;
+    for (size_t i = 0; i < len; i++)
+        if (!((t[i] >= 'a' && t[i] <= 'z') || (t[i] >= '0' && t[i] <= '9') || t[i] == '_' ||
+              t[i] == '-'))
+            return false;
+    return !(len == 4 && memcmp(t, "none", 4) == 0) && !(len == 5 && memcmp(t, "paper", 5) == 0);
+}
+
+static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errlen)
+{
+    rwy_fleet v = { 0 };
     if (strcasecmp(text, "none") == 0) {
-        memcpy(out, v, sizeof v);
+        *out = v;
         return 0;
     }
     char buf[256];
@@ -374,48 +437,143 @@ static int fleet_parse(const char *text, double out[4], char *err, size_t errlen
     char *save = NULL;
     for (char *tok = strtok_r(buf, ",;", &save); tok; tok = strtok_r(NULL, ",;", &save)) {
         char *eq = strchr(tok, '=');
-        int c = -1;
-        if (eq) {
-            *eq = '\0';
-            for (int i = 0; i < 4; i++)
-                if (strcasecmp(tok, rwy_class_names[i]) == 0)
-                    c = i;
-        }
         double x;
-        if (c < 0 || rwy_parse_double(eq + 1, &x) != 0 || !(x >= 0 && x <= 1)) {
+        if (!eq || !class_name_ok(tok, (size_t)(eq - tok)) ||
+            rwy_parse_double(eq + 1, &x) != 0 || !(x >= 0 && x <= 1)) {
             snprintf(err, errlen, "'%s' is not a fleet; allowed CLASS=SHARE,... with "
-                     "CLASS small, large, b757 or heavy and SHARE in [0, 1], or none", text);
+                     "CLASS a class of the wake table (small, large, b757 or heavy in the "
+                     "paper's) and SHARE in [0, 1], or none", text);
             return RWY_EINVAL;
         }
-        if (v[c] != 0) {
-            snprintf(err, errlen, "'%s': %s twice", text, rwy_class_names[c]);
+        *eq = '\0';
+        for (int i = 0; i < v.n; i++)
+            if (strcmp(v.names[i], tok) == 0) {
+                snprintf(err, errlen, "'%s': %s twice", text, tok);
+                return RWY_EINVAL;
+            }
+        if (v.n == RWY_NCLASS) {
+            snprintf(err, errlen, "'%s': more than %d classes", text, RWY_NCLASS);
             return RWY_EINVAL;
         }
-        v[c] = x;
+        if (x == 0)
+            continue;   /* a class of no share is none of the fleet */
+        snprintf(v.names[v.n], RWY_CLASS_NAME, "%s", tok);
+        v.share[v.n++] = x;
         sum += x;
     }
     if (!(fabs(sum - 1) <= 1e-9)) {
         snprintf(err, errlen, "'%s': the shares sum to %g; they must sum to 1", text, sum);
         return RWY_EINVAL;
     }
-    memcpy(out, v, sizeof v);
+    *out = v;
     return 0;
 }
 
-static void fleet_format(const double v[4], char *buf, size_t n)
+static void fleet_format(const rwy_fleet *v, char *buf, size_t n)
 {
     size_t used = 0;
     buf[0] = '\0';
-    for (int i = 0; i < 4; i++) {
-        if (v[i] == 0)
-            continue;
+    for (int i = 0; i < v->n; i++) {
         char x[32];
-        rwy_format_double(v[i], x, sizeof x);
+        rwy_format_double(v->share[i], x, sizeof x);
         used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=%s",
-                                 used ? ";" : "", rwy_class_names[i], x);
+                                 used ? ";" : "", v->names[i], x);
     }
     if (used == 0)
         snprintf(buf, n, "none");
+}
+
+/* The wake table in text: "paper", or a row a leader, NAME=NM,NM,... with
+ * one figure a trailer in the rows' order, rows apart by ';' (a scenario
+ * file's [wake] section writes the same, a line a row). */
+static int wake_parse(const char *text, rwy_wake *out, char *err, size_t errlen)
+{
+    if (strcasecmp(text, "paper") == 0) {
+        *out = rwy_wake_paper;
+        return 0;
+    }
+    char buf[1024];
+    if (strlen(text) >= sizeof buf) {
+        snprintf(err, errlen, "'%.40s...' is too long for a wake table", text);
+        return RWY_EINVAL;
+    }
+    snprintf(buf, sizeof buf, "%s", text);
+    rwy_wake w = { 0 };
+    char *rows[RWY_NCLASS + 1], *save = NULL;
+    int nr = 0;
+    for (char *r = strtok_r(buf, ";", &save); r; r = strtok_r(NULL, ";", &save))
+        if (nr <= RWY_NCLASS)
+            rows[nr++] = r;
+    if (nr == 0 || nr > RWY_NCLASS) {
+        snprintf(err, errlen, "'%.60s': a wake table has 1 to %d rows NAME=NM,... apart by "
+                 "';', or is paper", text, RWY_NCLASS);
+        return RWY_EINVAL;
+    }
+    for (int i = 0; i < nr; i++) {
+        char *r = rows[i];
+        while (*r == ' ')
+            r++;
+        char *eq = strchr(r, '=');
+        size_t len = eq ? (size_t)(eq - r) : 0;
+        while (len > 0 && r[len - 1] == ' ')
+            len--;
+        if (!eq || !class_name_ok(r, len)) {
+            snprintf(err, errlen, "'%.60s': row %d is not NAME=NM,... with NAME 1 to %d of "
+                     "a-z, 0-9, _ and -", text, i + 1, RWY_CLASS_NAME - 1);
+            return RWY_EINVAL;
+        }
+        memcpy(w.names[i], r, len);
+        w.names[i][len] = '\0';
+        for (int j = 0; j < i; j++)
+            if (strcmp(w.names[j], w.names[i]) == 0) {
+                snprintf(err, errlen, "'%.60s': class %s twice", text, w.names[i]);
+                return RWY_EINVAL;
+            }
+        int nv = 0;
+        char *vs = NULL;
+        for (char *t = strtok_r(eq + 1, ",", &vs); t; t = strtok_r(NULL, ",", &vs)) {
+            while (*t == ' ')
+                t++;
+            size_t tl = strlen(t);
+            while (tl > 0 && t[tl - 1] == ' ')
+                t[--tl] = '\0';
+            double x;
+            if (nv >= nr || rwy_parse_double(t, &x) != 0 || !(x > 0 && x <= 50)) {
+                snprintf(err, errlen, "'%.60s': row %s needs %d separations in nm, each in "
+                         "(0, 50], one a trailer in the rows' order", text, w.names[i], nr);
+                return RWY_EINVAL;
+            }
+            w.nm[i][nv++] = x;
+        }
+        if (nv != nr) {
+            snprintf(err, errlen, "'%.60s': row %s has %d separations; %d classes need %d",
+                     text, w.names[i], nv, nr, nr);
+            return RWY_EINVAL;
+        }
+    }
+    w.n = nr;
+    *out = w;
+    return 0;
+}
+
+static void wake_format(const rwy_wake *w, char *buf, size_t n)
+{
+    if (memcmp(w, &rwy_wake_paper, sizeof *w) == 0) {
+        snprintf(buf, n, "paper");
+        return;
+    }
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < w->n; i++) {
+        used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=", i ? ";" : "",
+                                 w->names[i]);
+        for (int j = 0; j < w->n; j++) {
+            char x[32];
+            rwy_format_double(w->nm[i][j], x, sizeof x);
+            used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s", j ? "," : "",
+                                     x);
+        }
+    }
 }
 
 static bool in_range(const rwy_param_key *k, double v)
@@ -449,7 +607,9 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
         return 0;
     }
     if (k->kind == RWY_KEY_FLEET)
-        return fleet_parse(text, field(p, key), err, errlen);
+        return fleet_parse(text, (rwy_fleet *)(void *)((char *)p + k->offset), err, errlen);
+    if (k->kind == RWY_KEY_WAKE)
+        return wake_parse(text, &p->wake, err, errlen);
     if (k->kind == RWY_KEY_ENUM) {
         for (int i = 0; k->words[i]; i++)
             if (strcasecmp(text, k->words[i]) == 0) {
@@ -508,7 +668,9 @@ void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n)
             nw++;
         snprintf(buf, n, "%s", v >= 0 && v < nw ? rwy_param_keys[key].words[v] : "?");
     } else if (rwy_param_keys[key].kind == RWY_KEY_FLEET) {
-        fleet_format(f, buf, n);
+        fleet_format((const rwy_fleet *)(const void *)f, buf, n);
+    } else if (rwy_param_keys[key].kind == RWY_KEY_WAKE) {
+        wake_format(&p->wake, buf, n);
     } else if (rwy_param_keys[key].kind == RWY_KEY_PAIR) {
         char a[32], b[32];
         rwy_format_double(f[0], a, sizeof a);
@@ -538,10 +700,11 @@ double rwy_params_expected_aircraft(const rwy_params *p)
 /* The work bounds of params.h; the key named first is the one to change. */
 static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
-    double mu[4][4], least = INFINITY;
+    double mu[RWY_NCLASS][RWY_NCLASS], least = INFINITY;
     rwy_params_mu(p, mu);
-    for (int a = 0; a < 4; a++)
-        for (int b = 0; b < 4; b++)
+    int ncls = rwy_params_any_fleet(p) ? p->wake.n : 1;
+    for (int a = 0; a < ncls; a++)
+        for (int b = 0; b < ncls; b++)
             least = fmin(least, mu[a][b]);
     if (least < p->tsep && p->dt * RWY_DT_PER_TSEP > least) {
         snprintf(err, errlen, "vref: %g kt makes the closest pair %g s apart; need dt "
@@ -613,15 +776,44 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
             continue;
         }
         if (k->kind == RWY_KEY_FLEET) {
-            const double *f = (const double *)((const char *)p + k->offset);
-            double sum = 0;
-            bool ok = true;
-            for (int c = 0; c < 4; c++) {
-                ok = ok && f[c] >= 0 && f[c] <= 1;
-                sum += f[c];
+            const rwy_fleet *f = (const rwy_fleet *)(const void *)((const char *)p + k->offset);
+            double sum = 0, shares[RWY_NCLASS];
+            bool ok = f->n >= 0 && f->n <= RWY_NCLASS;
+            for (int c = 0; ok && c < f->n; c++) {
+                ok = f->share[c] > 0 && f->share[c] <= 1;
+                sum += f->share[c];
             }
-            if (!ok || (rwy_params_has_fleet(f) && !(fabs(sum - 1) <= 1e-9))) {
-                snprintf(err, errlen, "%s: shares in [0, 1] summing to 1, or none", k->name);
+            if (!ok || (f->n > 0 && !(fabs(sum - 1) <= 1e-9))) {
+                snprintf(err, errlen, "%s: shares in (0, 1] summing to 1, or none", k->name);
+                return blame(bad, k->name, NULL);
+            }
+            if (rwy_params_shares(p, f, shares) != 0) {
+                char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
+                size_t used = 0;
+                for (int c = 0; c < p->wake.n; c++)
+                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                             c ? ", " : "", p->wake.names[c]);
+                int miss = 0;
+                while (miss < f->n && wake_index(&p->wake, f->names[miss]) >= 0)
+                    miss++;
+                snprintf(err, errlen, "%s: class '%s' is not in the wake table (%s)", k->name,
+                         miss < f->n ? f->names[miss] : "?", names);
+                return blame(bad, k->name, "wake");
+            }
+            continue;
+        }
+        if (k->kind == RWY_KEY_WAKE) {
+            /* what the parser allows; a table from code is checked alike */
+            const rwy_wake *w = &p->wake;
+            bool ok = w->n >= 1 && w->n <= RWY_NCLASS;
+            for (int a = 0; ok && a < w->n; a++) {
+                ok = class_name_ok(w->names[a], strnlen(w->names[a], RWY_CLASS_NAME));
+                for (int b = 0; ok && b < w->n; b++)
+                    ok = w->nm[a][b] > 0 && w->nm[a][b] <= 50;
+            }
+            if (!ok) {
+                snprintf(err, errlen, "wake: 1 to %d named classes, separations in (0, 50] nm",
+                         RWY_NCLASS);
                 return blame(bad, k->name, NULL);
             }
             continue;

@@ -28,6 +28,30 @@ typedef enum rwy_clearance {
     RWY_CLEAR_READBACK    /* and for the pilot's read-back, a second tau_msg */
 } rwy_clearance;
 
+/* Wake classes: the paper's table's four (small, large, B757, heavy) by
+ * default; a scenario's own table (key wake, a scenario file's [wake]) may
+ * name up to six, RECAT style. */
+#define RWY_NCLASS 6
+#define RWY_CLASS_NAME 16   /* a name's bytes with its terminator */
+
+/* A wake table: n classes, their names ([a-z0-9_-], unique) and the
+ * arrival separations T_mu [nm] by [leader][trailer]. */
+typedef struct rwy_wake {
+    int n;
+    char names[RWY_NCLASS][RWY_CLASS_NAME];
+    double nm[RWY_NCLASS][RWY_NCLASS];
+} rwy_wake;
+
+/* A stream's fleet: classes by name with their shares (summing to 1); n 0
+ * for none.  Names, not indices, so a fleet means the same whichever wake
+ * table is given with it, and in whatever order; rwy_params_check()
+ * refuses a name the table lacks. */
+typedef struct rwy_fleet {
+    int n;
+    char names[RWY_NCLASS][RWY_CLASS_NAME];
+    double share[RWY_NCLASS];
+} rwy_fleet;
+
 typedef struct rwy_params {
     double horizon;     /* T [s]; INFINITY = open horizon (live view only) */
     double dt;          /* evaluation step [s] */
@@ -45,11 +69,11 @@ typedef struct rwy_params {
     double tau_sd;      /* ... standard deviation [s]; 0 = constant tau_mean */
     double tau_min;     /* ... truncation bounds [s] */
     double tau_max;
-    /* a mixed fleet (all shares 0: one class, every pair T_sep apart):
-     * each aircraft's wake class drawn independently with these shares
-     * (small, large, B757, heavy; summing to 1), pairs T_mu apart as the
-     * paper's table says in nm at vref */
-    double fleet_si[4], fleet_dw[4];
+    /* a mixed fleet (none: one class, every pair T_sep apart): each
+     * aircraft's wake class drawn independently with these shares, pairs
+     * T_mu apart as the wake table says in nm at vref */
+    rwy_fleet fleet_si, fleet_dw;
+    rwy_wake wake;      /* the paper's table 1 by default */
     double vref;        /* approach speed converting T_mu [kt] */
     double rot[2];      /* runway occupancy: mean, sd [s]; mean 0 = none */
     rwy_clearance clearance;
@@ -61,15 +85,22 @@ typedef struct rwy_params {
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
 } rwy_params;
 
-/* The classes' names, and the paper's table of T_mu [nm], [leader][trailer]. */
-extern const char *const rwy_class_names[4];
-extern const double rwy_wake_nm[4][4];
+/* The paper's table 1: small, large, b757, heavy. */
+extern const rwy_wake rwy_wake_paper;
 
-/* Whether a stream's fleet is set (some share not 0). */
-bool rwy_params_has_fleet(const double shares[4]);
+/* Whether a stream's fleet is set. */
+bool rwy_params_has_fleet(const rwy_fleet *f);
+/* Whether either stream has one (the wake table then applies). */
+bool rwy_params_any_fleet(const rwy_params *p);
+/* A fleet's shares by the class index of p's wake table (0 elsewhere); a
+ * stream without a fleet is all of class 0.  0, or -1 when the fleet
+ * names a class the table lacks (rwy_params_check() refuses that). */
+int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NCLASS]);
+/* The share of the class called name in f (0 when absent). */
+double rwy_fleet_share(const rwy_fleet *f, const char *name);
 /* T_mu of every pair [s]: the table at vref with a fleet in either stream,
  * else T_sep throughout. */
-void rwy_params_mu(const rwy_params *p, double mu[4][4]);
+void rwy_params_mu(const rwy_params *p, double mu[RWY_NCLASS][RWY_NCLASS]);
 /* The expected separation behind a straight-in leader of the one after
  * it, both of the straight-in fleet, with occupancy: E[max(T_mu, ROT)]
  * over pairs [s] (T_sep without fleet and occupancy); the saturated
@@ -121,7 +152,9 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2]);
 typedef enum rwy_key_kind {
     RWY_KEY_REAL,  /* a double field with a range */
     RWY_KEY_MODE,  /* the rwy_mode field */
-    RWY_KEY_FLEET, /* double[4] shares: "large=0.5,heavy=0.5" or "none" */
+    RWY_KEY_FLEET, /* rwy_fleet: "large=0.5,heavy=0.5" or "none" */
+    RWY_KEY_WAKE,  /* rwy_wake: "paper", or NAME=nm,nm,...;NAME=... a row a
+                      leader, its trailers in the rows' order */
     RWY_KEY_PAIR,  /* double[2] in the key's range each: "48,11" */
     RWY_KEY_ENUM   /* an int-sized enum field, one of the key's words */
 } rwy_key_kind;
@@ -153,6 +186,10 @@ int rwy_param_key_find(const char *name);
  * from). */
 int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
                       size_t errlen);
+
+/* Room for the longest text a key formats to (a six-class wake table),
+ * with its terminator. */
+#define RWY_KEY_TEXT 1024
 
 /* Formats the field's value (shortest text that reads back exactly). */
 void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n);

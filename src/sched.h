@@ -21,8 +21,7 @@
 #include "dvec.h"
 #include "error.h"
 
-/* Wake classes: the paper's table's (small, large, B757, heavy). */
-#define RWY_NCLASS 4
+#include "params.h"
 
 /* Who lands in a slot. */
 typedef struct rwy_lander {

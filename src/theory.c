@@ -73,8 +73,8 @@ double rwy_theory_si_saturated(const rwy_params *p)
 #define BM_MAXQ 72
 
 typedef struct bm {
-    double mu[4][4];
-    double fsi[4], fdw[4];
+    double mu[RWY_NCLASS][RWY_NCLASS];
+    double fsi[RWY_NCLASS], fdw[RWY_NCLASS];
     double r[BM_MAXQ], w[BM_MAXQ]; /* occupancy nodes and weights (sum 1) */
     int q;
     double lam;                    /* Lambda_SI [1/s] */
@@ -109,12 +109,12 @@ static int bm_nodes(bm *b, const rwy_params *p)
         return 0;
     }
     double lo = fmax(0, m - 4 * sd), hi = m + 4 * sd;
-    double cut[18];
+    double cut[RWY_NCLASS * RWY_NCLASS + 2];
     int nc = 0;
     cut[nc++] = lo;
-    for (int i = 0; i < 4; i++)
-        for (int j = 0; j < 4; j++)
-            if (b->mu[i][j] > lo && b->mu[i][j] < hi && nc < 17)
+    for (int i = 0; i < RWY_NCLASS; i++)
+        for (int j = 0; j < RWY_NCLASS; j++)
+            if (b->mu[i][j] > lo && b->mu[i][j] < hi && nc < RWY_NCLASS * RWY_NCLASS + 1)
                 cut[nc++] = b->mu[i][j];
     cut[nc++] = hi;
     qsort(cut, (size_t)nc, sizeof cut[0], cmp_double);
@@ -212,14 +212,15 @@ static int bm_init(bm *b, const rwy_params *p)
         return -1;
     *b = (bm){ .lam = p->lambda_si / 3600.0 };
     rwy_params_mu(p, b->mu);
-    double one[4] = { 1, 0, 0, 0 };
-    memcpy(b->fsi, rwy_params_has_fleet(p->fleet_si) ? p->fleet_si : one, sizeof b->fsi);
-    memcpy(b->fdw, rwy_params_has_fleet(p->fleet_dw) ? p->fleet_dw : one, sizeof b->fdw);
+    if (rwy_params_shares(p, &p->fleet_si, b->fsi) != 0 ||
+        rwy_params_shares(p, &p->fleet_dw, b->fdw) != 0)
+        return -1;
     /* the memoryless argument needs the triangle inequality (occupancy
      * keeps it: max(mu, r) is subadditive along a sequence) */
-    for (int x = 0; x < 4; x++)
-        for (int y = 0; y < 4; y++)
-            for (int z = 0; z < 4; z++)
+    int nc = rwy_params_any_fleet(p) ? p->wake.n : 1;
+    for (int x = 0; x < nc; x++)
+        for (int y = 0; y < nc; y++)
+            for (int z = 0; z < nc; z++)
                 if (b->mu[x][y] + b->mu[y][z] < b->mu[x][z] - 1e-9)
                     return -1;
     return bm_nodes(b, p);
@@ -227,8 +228,7 @@ static int bm_init(bm *b, const rwy_params *p)
 
 static bool bm_plain(const rwy_params *p)
 {
-    return !rwy_params_has_fleet(p->fleet_si) && !rwy_params_has_fleet(p->fleet_dw) &&
-           !(p->rot[0] > 0);
+    return !rwy_params_any_fleet(p) && !(p->rot[0] > 0);
 }
 
 double rwy_theory_immediate_sparse_params(const rwy_params *p)
@@ -242,15 +242,15 @@ double rwy_theory_immediate_sparse_params(const rwy_params *p)
      * open over (X - delta)+, delta = sep(L, c) + sep(c, N) - sep(L, N):
      * E = exp(-Lambda delta) / Lambda; over the gap's mean length */
     double open = 0, len = 0;
-    for (int l = 0; l < 4; l++)
-        for (int n = 0; n < 4; n++) {
+    for (int l = 0; l < RWY_NCLASS; l++)
+        for (int n = 0; n < RWY_NCLASS; n++) {
             double pln = b.fsi[l] * b.fsi[n];
             if (!(pln > 0))
                 continue;
             for (int ql = 0; ql < b.q; ql++) {
                 double rl = b.r[ql], wl = pln * b.w[ql];
                 len += wl * (bm_sep(&b, l, rl, n) + 1 / b.lam);
-                for (int c = 0; c < 4; c++)
+                for (int c = 0; c < RWY_NCLASS; c++)
                     for (int qc = 0; b.fdw[c] > 0 && qc < b.q; qc++) {
                         double delta = bm_sep(&b, l, rl, c) + bm_sep(&b, c, b.r[qc], n) -
                                        bm_sep(&b, l, rl, n);
@@ -269,21 +269,21 @@ double rwy_theory_beta_max_params(const rwy_params *p)
     if (bm_init(&b, p) != 0)
         return NAN;
     /* inner states (class d, node q) over the downwind classes present */
-    int cls[4], nd = 0;
-    for (int c = 0; c < 4; c++)
+    int cls[RWY_NCLASS], nd = 0;
+    for (int c = 0; c < RWY_NCLASS; c++)
         if (b.fdw[c] > 0)
             cls[nd++] = c;
     int k = nd * b.q;
     /* per straight-in trailer N: u = (I-M)^-1 M 1 (merges after p) and
      * G = (I-M)^-1 F (who heads the queue next) */
-    double *u = calloc((size_t)4 * (size_t)k, sizeof *u);
-    double *g = calloc((size_t)4 * (size_t)k * (size_t)k, sizeof *g);
+    double *u = calloc((size_t)RWY_NCLASS * (size_t)k, sizeof *u);
+    double *g = calloc((size_t)RWY_NCLASS * (size_t)k * (size_t)k, sizeof *g);
     gsl_matrix *im = gsl_matrix_alloc((size_t)k, (size_t)k);
     gsl_matrix *rhs = gsl_matrix_alloc((size_t)k, (size_t)k + 1);
     double result = NAN;
     if (!u || !g || !im || !rhs)
         goto out;
-    for (int n = 0; n < 4; n++) {
+    for (int n = 0; n < RWY_NCLASS; n++) {
         if (!(b.fsi[n] > 0))
             continue;
         gsl_matrix_set_identity(im);
@@ -315,21 +315,21 @@ double rwy_theory_beta_max_params(const rwy_params *p)
         }
     }
     /* the outer chain on (leader class L, head state h) */
-    int sl[4], nl = 0;
-    for (int c = 0; c < 4; c++)
+    int sl[RWY_NCLASS], nl = 0;
+    for (int c = 0; c < RWY_NCLASS; c++)
         if (b.fsi[c] > 0)
             sl[nl++] = c;
     size_t ns = (size_t)nl * (size_t)k;
-    double *pi = calloc((size_t)4 * (size_t)k, sizeof *pi);
-    double *abar = calloc((size_t)4 * 4 * (size_t)k, sizeof *abar);
+    double *pi = calloc((size_t)RWY_NCLASS * (size_t)k, sizeof *pi);
+    double *abar = calloc((size_t)RWY_NCLASS * RWY_NCLASS * (size_t)k, sizeof *abar);
     double *pm = calloc(ns * ns, sizeof *pm), *x = calloc(ns, sizeof *x);
     if (!pi || !abar || !pm || !x) {
         free(pi), free(abar), free(pm), free(x);
         goto out;
     }
     /* abar[L][N][h]: the head fits behind L (occupancy averaged), before N */
-    for (int l = 0; l < 4; l++)
-        for (int n = 0; n < 4; n++)
+    for (int l = 0; l < RWY_NCLASS; l++)
+        for (int n = 0; n < RWY_NCLASS; n++)
             for (int h = 0; h < k; h++) {
                 int hc = cls[h / b.q];
                 double hr = b.r[h % b.q], s = 0;
@@ -339,14 +339,14 @@ double rwy_theory_beta_max_params(const rwy_params *p)
                                    bm_sep(&b, l, rl, n);
                     s += b.w[ql] * exp(-b.lam * fmax(delta, 0));
                 }
-                abar[(l * 4 + n) * k + h] = s;
+                abar[(l * RWY_NCLASS + n) * k + h] = s;
             }
     for (int il = 0; il < nl; il++)
         for (int h = 0; h < k; h++) {
             double *row = pm + (size_t)(il * k + h) * ns;
             for (int in = 0; in < nl; in++) {
                 int l = sl[il], n = sl[in];
-                double a = abar[(l * 4 + n) * k + h], pn = b.fsi[n];
+                double a = abar[(l * RWY_NCLASS + n) * k + h], pn = b.fsi[n];
                 const double *gr = g + ((size_t)n * (size_t)k + (size_t)h) * (size_t)k;
                 row[in * k + h] += pn * (1 - a);
                 for (int j = 0; j < k; j++)
@@ -359,18 +359,18 @@ double rwy_theory_beta_max_params(const rwy_params *p)
             pi[sl[il] * k + h] = x[(size_t)(il * k + h)];
     free(pm), free(x);
     double reward = 0, len = 0;
-    for (int l = 0; l < 4; l++)
+    for (int l = 0; l < RWY_NCLASS; l++)
         for (int h = 0; h < k; h++) {
             double ph = pi[l * k + h];
             if (ph == 0)
                 continue;
-            for (int n = 0; n < 4; n++) {
+            for (int n = 0; n < RWY_NCLASS; n++) {
                 if (!(b.fsi[n] > 0))
                     continue;
                 double pn = ph * b.fsi[n], gap = 1 / b.lam;
                 for (int ql = 0; ql < b.q; ql++)
                     gap += b.w[ql] * bm_sep(&b, l, b.r[ql], n);
-                reward += pn * (1 + abar[(l * 4 + n) * k + h] * (1 + u[n * k + h]));
+                reward += pn * (1 + abar[(l * RWY_NCLASS + n) * k + h] * (1 + u[n * k + h]));
                 len += pn * gap;
             }
         }

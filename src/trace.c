@@ -10,7 +10,7 @@
 #include <string.h>
 
 static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
-                      double horizon, bool who)
+                      double horizon, bool who, const rwy_wake *w)
 {
     fprintf(f, "%lu,%s,%.6f,", id, a->stream == RWY_SI ? "SI" : "DW", a->t_entry);
     const char *status;
@@ -26,7 +26,7 @@ static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
         status = "unmerged";
     }
     if (who)
-        fprintf(f, "%s,%s,%.6f\n", status, rwy_class_names[a->cls], a->rot);
+        fprintf(f, "%s,%s,%.6f\n", status, a->cls < w->n ? w->names[a->cls] : "?", a->rot);
     else
         fprintf(f, "%s\n", status);
 }
@@ -38,8 +38,13 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
     size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
     /* the class and occupancy only where a fleet or occupancy is set: a
      * trace of the paper's model stays as it was */
-    bool who = rwy_params_has_fleet(p->fleet_si) || rwy_params_has_fleet(p->fleet_dw) ||
-               p->rot[0] > 0;
+    bool who = rwy_params_any_fleet(p) || p->rot[0] > 0;
+    /* a table of the scenario's own: its classes, so a reader knows them */
+    if (who && memcmp(&p->wake, &rwy_wake_paper, sizeof p->wake) != 0) {
+        char w[RWY_KEY_TEXT];
+        rwy_param_key_format(p, rwy_param_key_find("wake"), w, sizeof w);
+        fprintf(f, "# wake: %s\n", w);
+    }
     fputs(who ? RWY_TRACE_COLUMNS ",class,rot\n" : RWY_TRACE_COLUMNS "\n", f);
     size_t i = 0, j = 0;
     unsigned long id = 1;
@@ -47,10 +52,10 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
         const rwy_aircraft *s = i < nsi ? rwy_engine_aircraft(e, RWY_SI, i) : NULL;
         const rwy_aircraft *d = j < ndw ? rwy_engine_aircraft(e, RWY_DW, j) : NULL;
         if (s && (!d || s->t_entry <= d->t_entry)) {
-            trace_row(f, id++, s, horizon, who);
+            trace_row(f, id++, s, horizon, who, &p->wake);
             i++;
         } else {
-            trace_row(f, id++, d, horizon, who);
+            trace_row(f, id++, d, horizon, who, &p->wake);
             j++;
         }
     }
@@ -68,9 +73,30 @@ static int time_field(const char *s, double *v)
     return rwy_parse_double(s, v);
 }
 
+/* "# wake: TABLE", the classes of a trace of a scenario's own table */
+typedef struct wake_note {
+    rwy_wake *w;
+    char bad[300];
+} wake_note;
+
+static void note_wake(void *ctx, const char *line)
+{
+    wake_note *k = ctx;
+    if (strncmp(line, "# wake: ", 8) != 0)
+        return;
+    char text[1100];
+    snprintf(text, sizeof text, "%s", line + 8);
+    text[strcspn(text, "\r\n")] = '\0';
+    rwy_params p;
+    rwy_params_default(&p);
+    if (rwy_param_key_set(&p, rwy_param_key_find("wake"), text, k->bad, sizeof k->bad) == 0)
+        *k->w = p.wake;
+}
+
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
 {
-    *t = (rwy_trace){ 0 };
+    *t = (rwy_trace){ .wake = rwy_wake_paper };
+    wake_note wn = { .w = &t->wake };
     rwy_csv r;
     int rc = rwy_csv_open(&r, path, err, errlen);
     if (rc != RWY_OK)
@@ -78,8 +104,12 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
     static const char *const want[] = { "stream", "entry", "turn", "merge", "hold",
                                         "immediate", "attempts", "status" };
     int col[8];
-    if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) == RWY_EINPUT && !r.why[0])
+    if ((rc = rwy_csv_header(&r, note_wake, &wn, err, errlen)) == RWY_EINPUT && !r.why[0])
         snprintf(err, errlen, "%s: empty; not a trace", path);
+    if (rc == 0 && wn.bad[0]) {
+        snprintf(err, errlen, "%s: its '# wake:' line: %s", path, wn.bad);
+        rc = RWY_EINPUT;
+    }
     for (int k = 0; rc == 0 && k < 8; k++)
         if ((col[k] = rwy_csv_column(&r, want[k])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
@@ -155,12 +185,17 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
             t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
         if (col_cls >= 0) {
             int c = -1;
-            for (int k = 0; k < 4; k++)
-                if (strcmp(f[col_cls], rwy_class_names[k]) == 0)
+            for (int k = 0; k < t->wake.n; k++)
+                if (strcmp(f[col_cls], t->wake.names[k]) == 0)
                     c = k;
             if (c < 0) {
-                snprintf(err, errlen, "%s:%ld: class '%s' is not small, large, b757 or heavy",
-                         path, r.lineno, f[col_cls]);
+                char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
+                size_t used = 0;
+                for (int k = 0; k < t->wake.n; k++)
+                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
+                                             k ? ", " : "", t->wake.names[k]);
+                snprintf(err, errlen, "%s:%ld: class '%s' is not one of the wake table's "
+                         "(%s)", path, r.lineno, f[col_cls], names);
                 rc = RWY_EINPUT;
                 break;
             }

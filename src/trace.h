@@ -28,6 +28,8 @@ typedef struct rwy_trace {
      * landing and merge (lo, 0 without any), before every slot or merge
      * after it (hi, INFINITY without any) */
     double horizon_lo, horizon_hi;
+    /* the classes: a "# wake: TABLE" line's, else the paper's */
+    rwy_wake wake;
 } rwy_trace;
 
 /* 0, or RWY_EINPUT (missing, unreadable or malformed: a status that is

@@ -143,9 +143,44 @@ expect_bad "$tmp/v.ini:4: lambda-si: -2 is out of range" --config "$tmp/v.ini"
 printf '# ok\npa = 0.5\nthis line has no equals sign\n' > "$tmp/m.ini"
 expect_bad "$tmp/m.ini:3: malformed line" --config "$tmp/m.ini"
 printf '[traffic]\npa = 0.5\n' > "$tmp/s2.ini"
-expect_bad "$tmp/s2.ini:1: \[traffic\]: unknown section" --config "$tmp/s2.ini"
+expect_bad "$tmp/s2.ini:1: \[traffic\]: unknown section; allowed \[scenario\], \[wake\] or none" --config "$tmp/s2.ini"
 printf 'tau_min = 6\ntau_max = 5\n' > "$tmp/r.ini"
 expect_bad "$tmp/r.ini:2: tau_max: tau-max 5 is below tau-min 6" --config "$tmp/r.ini"
+
+# ---- a wake table of the scenario's own: [wake], --wake, RECAT-style names ----
+cat > "$tmp/six.ini" <<'EOF'
+[scenario]
+# the fleet names classes the table below defines: order does not matter
+fleet-si = b=0.5,d=0.5
+fleet-dw = a=0.2,c=0.3,f=0.5
+[wake]
+; leader = its trailers a, b, c, d, e, f in nm
+a = 3, 4, 5, 5, 6, 8
+b = 3, 3, 4, 4, 5, 7
+c = 3, 3, 3, 3, 4, 6
+d = 3, 3, 3, 3, 3, 5
+e = 3, 3, 3, 3, 3, 4
+f = 3, 3, 3, 3, 3, 3
+EOF
+six="a=3,4,5,5,6,8;b=3,3,4,4,5,7;c=3,3,3,3,4,6;d=3,3,3,3,3,5;e=3,3,3,3,3,4;f=3,3,3,3,3,3"
+"$RWYCAP" run --config "$tmp/six.ini" --reps 3 --format json --trace "$tmp/six-trace.csv" -o "$tmp/six.json" || fail "[wake] run"
+check "[wake]: the table in the report" jq -e --arg w "$six" '.params.wake == $w and .params.fleet_si == "b=0.5;d=0.5"' "$tmp/six.json"
+check "its E[sep] by hand: (3 + 4 + 3 + 3) / 4 nm at 140 kt" jq -e '(.theory.sep_mean_s - 3.25 * 3600 / 140 | fabs) < 1e-9' "$tmp/six.json"
+check "the trace names its table and its classes" sh -c "grep -q '^# wake: $six\$' '$tmp/six-trace.csv' && awk -F, '/^[0-9]/ { print \$10 }' '$tmp/six-trace.csv' | sort -u | tr '\n' ' ' | grep -q '^a b c d f \$'"
+"$RWYCAP" run --wake "$six" --fleet-si b=0.5,d=0.5 --fleet-dw a=0.2,c=0.3,f=0.5 --reps 3 --format json -o "$tmp/six2.json" || fail "--wake"
+check "--wake on the command line: the same numbers as [wake]" sh -c "jq -S 'del(.params)' '$tmp/six.json' > '$tmp/a.j' && jq -S 'del(.params)' '$tmp/six2.json' > '$tmp/b.j' && cmp -s '$tmp/a.j' '$tmp/b.j'"
+"$RWYCAP" render timeline --trace "$tmp/six-trace.csv" -o "$tmp/six-tl.png" || fail "timeline of a six-class trace"
+"$RWYCAP" render schematic --trace "$tmp/six-trace.csv" --at 1800 -o "$tmp/six-sch.png" --layout "$tmp/six-sch.json" || fail "schematic of a six-class trace"
+check "the schematic's key names the trace's classes" jq -e '[.items[] | select(.kind == "legend") | .text] | index("a") != null and index("f") != null' "$tmp/six-sch.json"
+expect_bad "\-\-fleet-si: class 'heavy' is not in the wake table (a, b, c, d, e, f)" --config "$tmp/six.ini" --fleet-si heavy=1
+printf '[wake]\na = 3, 4\nb = 3\n' > "$tmp/w1.ini"
+expect_bad "$tmp/w1.ini:2: \[wake\] (rows from line 2 on): .*row a has 2 separations; 2 classes need 2\|row b has 1 separations" --config "$tmp/w1.ini"
+printf '[scenario]\nwake = paper\n[wake]\nx = 3\n' > "$tmp/w2.ini"
+expect_bad "$tmp/w2.ini:4: \[wake\]: the table is given twice" --config "$tmp/w2.ini"
+printf '[wake]\nX = 3\n' > "$tmp/w3.ini"
+expect_bad "$tmp/w3.ini:2: \[wake\] (rows from line 2 on): .*NAME 1 to 15 of a-z" --config "$tmp/w3.ini"
+expect_bad "\-\-wake: 'a=3,4;b=3,x'" --wake "a=3,4;b=3,x"
+expect_bad "\-\-wake: .*more\|1 to 6 rows" --wake "a=1;b=1;c=1;d=1;e=1;f=1;g=1"
 expect_bad "\-o $tmp/nodir/x.json: No such file or directory" -o "$tmp/nodir/x.json"
 expect_bad "\-\-trace $tmp/nodir/t.csv: No such file or directory" --trace "$tmp/nodir/t.csv"
 

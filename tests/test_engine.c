@@ -298,7 +298,7 @@ static void test_fleet_closed_form(void)
         char err[256];
         int kf = rwy_param_key_find("fleet-si");
         CHECK(rwy_param_key_set(&p, kf, cases[c].fleet, err, sizeof err) == 0, "%s", err);
-        memcpy(p.fleet_dw, p.fleet_si, sizeof p.fleet_dw);
+        p.fleet_dw = p.fleet_si;
         p.rot[0] = cases[c].rot_m;
         p.rot[1] = cases[c].rot_sd;
         rwy_metrics m[20];
@@ -329,7 +329,11 @@ static int by_time(const void *a, const void *b)
  * behind the one before (max of the wake table's T_mu at vref and the
  * leader's occupancy), over long busy runs of both engines; and the two
  * engines draw for draw alike with a fleet (datalink). */
-static void test_fleet_separation(void)
+/* A six-class table of the RECAT kind (test_theory's too). */
+#define SIX_WAKE "a=3,4,5,5,6,8;b=3,3,4,4,5,7;c=3,3,3,3,4,6;d=3,3,3,3,3,5;e=3,3,3,3,3,4;" \
+                 "f=3,3,3,3,3,3"
+
+static void fleet_separation(const char *wake, const char *fsi, const char *fdw)
 {
     rwy_params p;
     rwy_params_default(&p);
@@ -338,13 +342,18 @@ static void test_fleet_separation(void)
     p.horizon = 72000;
     p.pa = 0.8;
     char err[256];
-    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-si"), "small=0.2,large=0.5,b757=0.1,"
-                            "heavy=0.2", err, sizeof err) == 0, "%s", err);
-    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-dw"), "large=0.7,heavy=0.3", err,
-                            sizeof err) == 0, "%s", err);
+    CHECK(rwy_param_key_set(&p, rwy_param_key_find("wake"), wake, err, sizeof err) == 0, "%s",
+          err);
+    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-si"), fsi, err, sizeof err) == 0,
+          "%s", err);
+    CHECK(rwy_param_key_set(&p, rwy_param_key_find("fleet-dw"), fdw, err, sizeof err) == 0,
+          "%s", err);
+    CHECK(rwy_params_check(&p, err, sizeof err, NULL) == 0, "%s", err);
+    double want_dw[RWY_NCLASS];
+    CHECK(rwy_params_shares(&p, &p.fleet_dw, want_dw) == 0, "downwind shares");
     p.rot[0] = 48;
     p.rot[1] = 11;
-    double mu[4][4];
+    double mu[RWY_NCLASS][RWY_NCLASS];
     rwy_params_mu(&p, mu);
     rwy_sched sep;
     rwy_sched_init(&sep, p.tsep);
@@ -358,7 +367,7 @@ static void test_fleet_separation(void)
         rwy_engine_advance(e, p.horizon);
         size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW), n = 0;
         rwy_aircraft *v = malloc((nsi + ndw) * sizeof *v);
-        int classes[4] = { 0 };
+        int classes[RWY_NCLASS] = { 0 };
         for (size_t i = 0; v && i < nsi; i++)
             v[n++] = *rwy_engine_aircraft(e, RWY_SI, i);
         for (size_t i = 0; v && i < ndw; i++) {
@@ -381,11 +390,13 @@ static void test_fleet_separation(void)
         CHECK(close == 0 && merged > 100, "%s engine: %zu of %zu landings closer than their "
               "pair separation (least margin %.3f s), %zu merges", kind ? "step" : "event",
               close, n, worst, merged);
-        CHECK(classes[0] == 0 && classes[1] > 0 && classes[3] > 0 && classes[2] == 0,
-              "downwind classes drawn from its own fleet: %d %d %d %d", classes[0], classes[1],
-              classes[2], classes[3]);
-        printf("fleet separation, %s engine: %zu landings, %zu merges, least margin %.3f s\n",
-               kind ? "step" : "event", n, merged, worst);
+        bool own = true;
+        for (int c = 0; c < RWY_NCLASS; c++)
+            own = own && (classes[c] > 0) == (want_dw[c] > 0);
+        CHECK(own, "%s: downwind classes drawn from its own fleet: %d %d %d %d %d %d", wake,
+              classes[0], classes[1], classes[2], classes[3], classes[4], classes[5]);
+        printf("fleet separation (%.20s...), %s engine: %zu landings, %zu merges, least margin "
+               "%.3f s\n", wake, kind ? "step" : "event", n, merged, worst);
         free(v);
         rwy_engine_free(e);
     }
@@ -400,6 +411,57 @@ static void test_fleet_separation(void)
         equal += engines_alike(&p, 5, rep, what);
     }
     CHECK(equal == 20, "with a fleet, %d of 20 replications alike in both engines", equal);
+}
+
+static void test_fleet_separation(void)
+{
+    fleet_separation("paper", "small=0.2,large=0.5,b757=0.1,heavy=0.2", "large=0.7,heavy=0.3");
+    fleet_separation(SIX_WAKE, "a=0.1,b=0.2,c=0.2,d=0.3,e=0.1,f=0.1", "b=0.5,f=0.5");
+}
+
+/* A wake table of the scenario's own that is the paper's, written out: the
+ * same draws and numbers as the built-in one (classes by name, in order). */
+static void test_wake_written_out(void)
+{
+    rwy_params a, b;
+    rwy_params_default(&a);
+    char err[256];
+    CHECK(rwy_param_key_set(&a, rwy_param_key_find("fleet-si"), "large=0.6,heavy=0.4", err,
+                            sizeof err) == 0, "%s", err);
+    a.fleet_dw = a.fleet_si;
+    a.rot[0] = 48;
+    a.rot[1] = 11;
+    b = a;
+    /* set the table last: the fleet names it before it exists */
+    CHECK(rwy_param_key_set(&b, rwy_param_key_find("wake"), "small=2.5,2.5,2.5,2.5;"
+                            "large=4,2.5,2.5,2.5;b757=5,4,4,4;heavy=6,5,5,4", err,
+                            sizeof err) == 0, "%s", err);
+    char text[RWY_KEY_TEXT];
+    rwy_param_key_format(&b, rwy_param_key_find("wake"), text, sizeof text);
+    CHECK(strcmp(text, "paper") == 0, "the paper's table written out reads back as '%s'", text);
+    rwy_metrics ma[4], mb[4];
+    CHECK(rwy_replicate(&a, RWY_ENGINE_EVENT, 9, 0, 4, 1, ma, err, sizeof err) == 0, "%s", err);
+    CHECK(rwy_replicate(&b, RWY_ENGINE_EVENT, 9, 0, 4, 1, mb, err, sizeof err) == 0, "%s", err);
+    bool same = true;
+    for (int i = 0; i < 4; i++)
+        same = same && ma[i].n_si == mb[i].n_si && ma[i].n_merged == mb[i].n_merged &&
+               ma[i].sum_hold == mb[i].sum_hold;
+    CHECK(same, "the paper's table written out: the same numbers");
+    /* a fleet naming a class the table lacks is refused, naming both */
+    CHECK(rwy_param_key_set(&b, rwy_param_key_find("wake"), SIX_WAKE, err, sizeof err) == 0,
+          "%s", err);
+    int bad[2];
+    CHECK(rwy_params_check(&b, err, sizeof err, bad) != 0 && strstr(err, "'large'") &&
+              strstr(err, "(a, b, c, d, e, f)"),
+          "a fleet of classes the table lacks: '%s'", err);
+    static const char *const refused[] = {
+        "a=3,4;b=3", "a=3;a=3", "A=3", "a=0", "a=51", "a=3,4;b=3,4;c", "none=3",
+        "a=3;b=3,3", "a=3,3;b=3,x", "a=1,1,1,1,1,1,1;b=1;c=1;d=1;e=1;f=1;g=1",
+    };
+    for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)
+        CHECK(rwy_param_key_set(&b, rwy_param_key_find("wake"), refused[i], err,
+                                sizeof err) != 0,
+              "wake '%s' accepted", refused[i]);
 }
 
 /* ---- chunked advances ------------------------------------------------------- */
@@ -711,6 +773,7 @@ int main(void)
     test_clearance();
     test_fleet_closed_form();
     test_fleet_separation();
+    test_wake_written_out();
     test_error_codes();
     test_hand_worked();
     test_draw_for_draw();

@@ -146,7 +146,7 @@ static void fleet(rwy_fig_opts *o)
     char err[128];
     rwy_param_key_set(&o->p, rwy_param_key_find("fleet-si"), "small=0.1,large=0.6,heavy=0.3",
                       err, sizeof err);
-    memcpy(o->p.fleet_dw, o->p.fleet_si, sizeof o->p.fleet_dw);
+    o->p.fleet_dw = o->p.fleet_si;
     o->trace = NULL;   /* a run of the model with the fleet */
     o->p.lambda_dw = 40;
     o->at = 2400;

@@ -133,6 +133,10 @@ static void test_immediate(void)
 
 /* ---- beta_max with a mixed fleet and occupancy ----------------------------------- */
 
+/* A six-class table of the RECAT kind, as test_engine's. */
+#define SIX_WAKE "a=3,4,5,5,6,8;b=3,3,4,4,5,7;c=3,3,3,3,4,6;d=3,3,3,3,3,5;e=3,3,3,3,3,4;" \
+                 "f=3,3,3,3,3,3"
+
 static void set_fleet(rwy_params *p, const char *key, const char *v)
 {
     char err[256];
@@ -174,22 +178,38 @@ static void test_fleet_beta_max(void)
         double got = rwy_theory_beta_max_params(&p);
         CHECK(fabs(got / want - 1) < 1e-9, "large/heavy by hand: %.12g vs %.12g", got, want);
     }
-    static const struct { const char *si, *dw; double rot_m, rot_sd, lsi; } cases[] = {
-        { "large=1", "heavy=1", 0, 0, 120 },
-        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 30 },
-        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 600 },
-        { "small=0.3,large=0.4,heavy=0.3", "small=0.3,large=0.4,heavy=0.3", 48, 11, 120 },
-        { "none", "none", 90, 10, 600 },
+    {
+        /* its E[sep] by hand: b-b 3, b-d 4, d-b 3, d-d 3 nm, a quarter each */
+        rwy_params_default(&p);
+        set_fleet(&p, "wake", SIX_WAKE);
+        set_fleet(&p, "fleet-si", "b=0.5,d=0.5");
+        double want = 3.25 * 3600 / 140;
+        CHECK(fabs(rwy_params_sep_mean(&p) - want) < 1e-9, "six classes: E[sep] %.9f, want %.9f",
+              rwy_params_sep_mean(&p), want);
+    }
+    static const struct { const char *si, *dw; double rot_m, rot_sd, lsi; const char *wake; }
+        cases[] = {
+        { "large=1", "heavy=1", 0, 0, 120, NULL },
+        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 30, NULL },
+        { "large=0.5,heavy=0.5", "large=0.5,heavy=0.5", 0, 0, 600, NULL },
+        { "small=0.3,large=0.4,heavy=0.3", "small=0.3,large=0.4,heavy=0.3", 48, 11, 120, NULL },
+        { "none", "none", 90, 10, 600, NULL },
         { "small=0.25,large=0.25,b757=0.25,heavy=0.25",
-          "small=0.25,large=0.25,b757=0.25,heavy=0.25", 70, 15, 30 },
-        { "heavy=1", "small=1", 0, 0, 60 },
-        { "small=0.5,heavy=0.5", "heavy=1", 0, 0, 240 },
-        { "large=1", "small=0.5,heavy=0.5", 100, 5, 60 },
+          "small=0.25,large=0.25,b757=0.25,heavy=0.25", 70, 15, 30, NULL },
+        { "heavy=1", "small=1", 0, 0, 60, NULL },
+        { "small=0.5,heavy=0.5", "heavy=1", 0, 0, 240, NULL },
+        { "large=1", "small=0.5,heavy=0.5", 100, 5, 60, NULL },
+        /* a six-class table of the RECAT kind */
+        { "b=0.5,d=0.5", "a=0.2,c=0.3,f=0.5", 0, 0, 120, SIX_WAKE },
+        { "a=0.1,b=0.2,c=0.2,d=0.3,e=0.1,f=0.1", "a=0.1,b=0.2,c=0.2,d=0.3,e=0.1,f=0.1", 48,
+          11, 60, SIX_WAKE },
     };
     int told = 0;
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
         rwy_params_default(&p);
         rwy_params_make_ideal(&p);
+        if (cases[c].wake)
+            set_fleet(&p, "wake", cases[c].wake);
         set_fleet(&p, "fleet-si", cases[c].si);
         set_fleet(&p, "fleet-dw", cases[c].dw);
         p.rot[0] = cases[c].rot_m;

@@ -403,7 +403,7 @@ void rwy_opt_default(const rwy_opt *o, const void *base, char *buf, size_t n)
         return;
     }
     const void *src = cfield(o, base);
-    char v[64];
+    char v[RWY_KEY_TEXT];
     switch (o->kind) {
     case RWY_OPT_UINT:
         snprintf(buf, n, "%llu%s%s", (unsigned long long)load_uint(src, o->size),

@@ -22,7 +22,7 @@ static int parse_fleet(void *field, const char *arg, char *err, size_t n)
     rwy_params_default(&p);
     if (rwy_param_key_set(&p, rwy_param_key_find("fleet-si"), arg, err, n) != 0)
         return -1;
-    memcpy(field, p.fleet_si, sizeof p.fleet_si);
+    memcpy(field, &p.fleet_si, sizeof p.fleet_si);
     ((rwy_setup *)((char *)field - offsetof(rwy_setup, fleet)))->fleet_given = true;
     return 0;
 }
@@ -31,7 +31,7 @@ static void format_fleet(const void *field, char *buf, size_t n)
 {
     rwy_params p;
     rwy_params_default(&p);
-    memcpy(p.fleet_si, field, sizeof p.fleet_si);
+    memcpy(&p.fleet_si, field, sizeof p.fleet_si);
     rwy_param_key_format(&p, rwy_param_key_find("fleet-si"), buf, n);
 }
 
@@ -108,6 +108,7 @@ static const char *key_arg(const rwy_param_key *pk)
     return pk->kind == RWY_KEY_MODE    ? "MODE"
          : pk->kind == RWY_KEY_FLEET   ? "FLEET"
          : pk->kind == RWY_KEY_PAIR    ? "MEAN,SD"
+         : pk->kind == RWY_KEY_WAKE    ? "TABLE"
          : pk->kind == RWY_KEY_ENUM    ? "WORD"
                                        : "X";
 }
@@ -173,6 +174,9 @@ typedef struct ini_ctx {
     int line;          /* lines read so far: the handler's line */
     int err_line;      /* first error, 0 if none */
     char err[RWY_ERRLEN];
+    /* a [wake] section's rows, NAME=NM,...;... as the key takes them */
+    char wake[1100];
+    int wake_line;     /* its first row's line, 0 without */
 } ini_ctx;
 
 static int ini_fail(ini_ctx *c)
@@ -218,10 +222,10 @@ static char *ini_read_line(char *str, int num, void *stream)
         *hash = '\0';
     if (*p == '[') {
         const char *close = strchr(p, ']');
-        if (!close || strncasecmp(p, "[scenario]", 10) != 0 ||
+        if (!close || (strncasecmp(p, "[scenario]", 10) != 0 && strncasecmp(p, "[wake]", 6) != 0) ||
             close[1 + strspn(close + 1, " \t")] != '\0') {
             snprintf(c->err, sizeof c->err, "%.*s: unknown section; allowed "
-                     "[scenario] or none", close ? (int)(close - p + 1) : 40, p);
+                     "[scenario], [wake] or none", close ? (int)(close - p + 1) : 40, p);
             ini_fail(c);
             return NULL;
         }
@@ -241,9 +245,23 @@ static int scenario_line(void *user, const char *section, const char *name,
     ini_ctx *c = user;
     if (c->err_line)
         return 1;
+    if (strcasecmp(section, "wake") == 0) {
+        /* a row of the wake table: its leader and its trailers' nm */
+        size_t used = strlen(c->wake);
+        if (!name[0] || used + strlen(name) + strlen(value) + 3 >= sizeof c->wake) {
+            snprintf(c->err, sizeof c->err, "[wake]: %s", name[0] ? "too long a table"
+                     : "a row needs its class: NAME = NM, NM, ...");
+            return ini_fail(c);
+        }
+        snprintf(c->wake + used, sizeof c->wake - used, "%s%s=%s", used ? ";" : "", name,
+                 value);
+        if (!c->wake_line)
+            c->wake_line = c->line;
+        return 1;
+    }
     if (section[0] && strcasecmp(section, "scenario") != 0) {
         snprintf(c->err, sizeof c->err, "[%s]: unknown section; allowed "
-                 "[scenario] or none", section);
+                 "[scenario], [wake] or none", section);
         return ini_fail(c);
     }
     int k = rwy_setup_key(name);
@@ -287,6 +305,23 @@ int rwy_setup_read_ini(rwy_setup *s, const char *cmd, const char *path)
         rwy_error(cmd, "--config %s: read error", path);
         return RWY_EXIT_USAGE;
     }
+    int wk = rwy_setup_key("wake");
+    if (rc == 0 && !c.err_line && c.wake_line) {
+        /* the section is the key written a line a row */
+        char why[600];
+        if (s->origin[wk][0] && strncmp(s->origin[wk], path, strlen(path)) == 0 &&
+            s->origin[wk][strlen(path)] == ':') {
+            snprintf(c.err, sizeof c.err, "[wake]: the table is given twice (also %s)",
+                     s->origin[wk]);
+            c.err_line = c.wake_line;
+        } else if (key_set(s, (size_t)wk, c.wake, why, sizeof why) != 0) {
+            snprintf(c.err, sizeof c.err, "[wake] (rows from line %d on): %s", c.wake_line,
+                     why);
+            c.err_line = c.wake_line;
+        } else {
+            snprintf(s->origin[wk], RWY_MAX_ORIGIN, "%s:%d: [wake]", path, c.wake_line);
+        }
+    }
     if (c.err_line && (rc == 0 || c.err_line <= rc))
         rwy_error(cmd, "%s:%d: %s", path, c.err_line, c.err);
     else if (rc == 0)
@@ -322,7 +357,7 @@ static void key_value(const rwy_setup *s, size_t k, char *buf, size_t n)
 
 int rwy_setup_write_ini(FILE *f, const rwy_setup *s)
 {
-    char buf[64];
+    char buf[1100];
     fprintf(f, "# rwycap scenario (rwycap run --config FILE)\n[scenario]\n");
     for (size_t k = 0; k < rwy_setup_n_keys(); k++) {
         /* effective rates are written as the lambdas they became */
@@ -431,9 +466,9 @@ static void finish_fleet(rwy_setup *s)
     if (!s->fleet_given)
         return;
     if (!s->origin[rwy_setup_key("fleet-si")][0])
-        memcpy(s->p.fleet_si, s->fleet, sizeof s->fleet);
+        s->p.fleet_si = s->fleet;
     if (!s->origin[rwy_setup_key("fleet-dw")][0])
-        memcpy(s->p.fleet_dw, s->fleet, sizeof s->fleet);
+        s->p.fleet_dw = s->fleet;
 }
 
 static int hook_finish(void *ctx)
@@ -480,7 +515,7 @@ rwy_parse_hooks rwy_setup_hooks(rwy_setup_parse *sp)
 
 void rwy_setup_help(FILE *f, const rwy_setup *s, const char *const *ex)
 {
-    char opt[96], text[400], val[64], range[64];
+    char opt[96], text[RWY_KEY_TEXT + 600], val[RWY_KEY_TEXT], range[96];
     fprintf(f, "\nModel parameters (scenario keys; default, range):\n");
     for (size_t k = 0; k < rwy_n_param_keys; k++) {
         if (excluded(ex, k))

@@ -34,7 +34,7 @@ typedef struct rwy_setup {
     rwy_engine_kind engine;
     bool ideal;
     double beta_si, beta_dw;   /* requested effective rates [1/h], or NAN */
-    double fleet[4];           /* --fleet: both streams' shares; fleet_given */
+    rwy_fleet fleet;           /* --fleet: both streams' classes; fleet_given */
     bool fleet_given;
     bool tau_delays, readback; /* --tau-delays, --readback: clearance words */
     bool drain;                /* --drain: rwy_params.drain */

@@ -128,8 +128,8 @@ static void list_doubles(char *buf, size_t n, const double *v, size_t k)
 static char *settings_text(const rwy_sweep *sw, const rwy_setup *s)
 {
     const rwy_design *d = &sw->d;
-    char a[64], b[64], c[64], list[512];
-    size_t cap = 4096;
+    char a[RWY_KEY_TEXT], b[64], c[64], list[512];
+    size_t cap = 8192;
     char *t = malloc(cap);
     if (!t)
         return NULL;

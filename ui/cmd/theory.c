@@ -12,7 +12,8 @@
 typedef struct theory_opts {
     rwy_beta_grid grid;
     double tsep;
-    double fleet_si[4], fleet_dw[4], fleet[4];
+    rwy_fleet fleet_si, fleet_dw, fleet;
+    rwy_wake wake;
     double vref;
     double rot[2];
     const char *output;
@@ -43,6 +44,8 @@ static const rwy_opt theory_options[] = {
       .help = "approach speed turning the wake table's nm into seconds" },
     { .name = "rot", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, rot), .arg = "MEAN,SD",
       .help = "runway occupancy, a truncated normal [s]" },
+    { .name = "wake", .kind = RWY_OPT_KEY, RWY_AT(theory_opts, wake), .arg = "TABLE",
+      .help = "the wake table: paper, or NAME=NM,...;... a row a leader" },
     RWY_OPT_OUTPUT(theory_opts, output, "the CSV"),
 };
 
@@ -51,7 +54,8 @@ static void theory_init(void *opts, rwy_setup *s)
     rwy_params p;
     rwy_params_default(&p);
     *(theory_opts *)opts = (theory_opts){ .grid = { { 2, 56, 2 }, { 2, 56, 2 } },
-                                          .tsep = p.tsep, .vref = p.vref };
+                                          .tsep = p.tsep, .vref = p.vref,
+                                          .wake = p.wake };
 }
 
 /* The model's parameters the closed forms read. */
@@ -63,10 +67,9 @@ static rwy_params theory_params(const theory_opts *o)
     p.tsep = o->tsep;
     p.vref = o->vref;
     memcpy(p.rot, o->rot, sizeof p.rot);
-    memcpy(p.fleet_si, rwy_params_has_fleet(o->fleet_si) ? o->fleet_si : o->fleet,
-           sizeof p.fleet_si);
-    memcpy(p.fleet_dw, rwy_params_has_fleet(o->fleet_dw) ? o->fleet_dw : o->fleet,
-           sizeof p.fleet_dw);
+    p.fleet_si = rwy_params_has_fleet(&o->fleet_si) ? o->fleet_si : o->fleet;
+    p.fleet_dw = rwy_params_has_fleet(&o->fleet_dw) ? o->fleet_dw : o->fleet;
+    p.wake = o->wake;
     return p;
 }
 
@@ -75,10 +78,10 @@ static int fill(FILE *f, void *ctx, char *err, size_t n)
     const theory_opts *o = ctx;
     rwy_params p = theory_params(o);
     fprintf(f, "# rwycap theory: tsep=%g, no delays, P_A = 1", o->tsep);
-    if (rwy_params_has_fleet(p.fleet_si) || rwy_params_has_fleet(p.fleet_dw) || p.rot[0] > 0) {
-        static const char *const keys[] = { "fleet-si", "fleet-dw", "vref", "rot" };
+    if (rwy_params_any_fleet(&p) || p.rot[0] > 0) {
+        static const char *const keys[] = { "fleet-si", "fleet-dw", "vref", "rot", "wake" };
         for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
-            char v[128];
+            char v[RWY_KEY_TEXT];
             rwy_param_key_format(&p, rwy_param_key_find(keys[k]), v, sizeof v);
             fprintf(f, ", %s=%s", keys[k], v);
         }
@@ -88,8 +91,7 @@ static int fill(FILE *f, void *ctx, char *err, size_t n)
     long nsi = (long)((o->grid.si[1] - o->grid.si[0]) / o->grid.si[2] + 1e-9) + 1;
     long ndw = (long)((o->grid.dw[1] - o->grid.dw[0]) / o->grid.dw[2] + 1e-9) + 1;
     /* bm: the appendix's own forms without a fleet, bit for bit */
-    bool plain = !rwy_params_has_fleet(p.fleet_si) && !rwy_params_has_fleet(p.fleet_dw) &&
-                 !(p.rot[0] > 0);
+    bool plain = !rwy_params_any_fleet(&p) && !(p.rot[0] > 0);
     for (long i = 0; i < nsi; i++) {
         double bsi = o->grid.si[0] + (double)i * o->grid.si[2];
         double lsi = rwy_lambda_from_beta(bsi, o->tsep);

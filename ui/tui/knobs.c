@@ -26,8 +26,8 @@ const tui_knob tui_knobs[] = {
     /* beyond the paper (doc/model.md): runway occupancy and the heavy share */
     { .key = "rot", .label = "ROT mean", .ascii = "ROT mean", .step = 2, .part = 0 },
     { .key = "rot", .label = "ROT sd", .ascii = "ROT sd", .step = 1, .part = 1 },
-    { .key = "fleet-si", .label = "SI heavy", .ascii = "SI heavy", .step = 0.05, .part = 3 },
-    { .key = "fleet-dw", .label = "DW heavy", .ascii = "DW heavy", .step = 0.05, .part = 3 },
+    { .key = "fleet-si", .label = "SI heavy", .ascii = "SI heavy", .step = 0.05, .cls = "heavy" },
+    { .key = "fleet-dw", .label = "DW heavy", .ascii = "DW heavy", .step = 0.05, .cls = "heavy" },
 };
 const size_t tui_n_knobs = sizeof tui_knobs / sizeof tui_knobs[0];
 
@@ -39,9 +39,11 @@ static rwy_key_kind knob_kind(size_t k)
 static double knob_get(const rwy_params *p, size_t k)
 {
     int key = rwy_param_key_find(tui_knobs[k].key);
-    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
-    if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
-        return f[tui_knobs[k].part];
+    const void *f = (const char *)p + rwy_param_keys[key].offset;
+    if (knob_kind(k) == RWY_KEY_PAIR)
+        return ((const double *)f)[tui_knobs[k].part];
+    if (knob_kind(k) == RWY_KEY_FLEET)
+        return rwy_fleet_share(f, tui_knobs[k].cls);
     char buf[48];
     double v = NAN;
     rwy_param_key_format(p, key, buf, sizeof buf);
@@ -55,8 +57,9 @@ static double knob_get(const rwy_params *p, size_t k)
 static void knob_text(const rwy_params *p, size_t k, double v, char *buf, size_t n)
 {
     int key = rwy_param_key_find(tui_knobs[k].key), part = tui_knobs[k].part;
-    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
+    const void *fp = (const char *)p + rwy_param_keys[key].offset;
     if (knob_kind(k) == RWY_KEY_PAIR) {
+        const double *f = fp;
         snprintf(buf, n, "%.10g,%.10g", part == 0 ? v : f[0], part == 1 ? v : f[1]);
         return;
     }
@@ -64,16 +67,27 @@ static void knob_text(const rwy_params *p, size_t k, double v, char *buf, size_t
         snprintf(buf, n, "%.10g", v);
         return;
     }
-    double s[RWY_NCLASS], rest = 0;
-    for (int c = 0; c < RWY_NCLASS; c++)
-        rest += c == part ? 0 : f[c];
-    for (int c = 0; c < RWY_NCLASS; c++)
-        s[c] = c == part ? v : rest > 0 ? f[c] / rest * (1 - v) : (c == 1) * (1 - v);
+    const rwy_fleet *f = fp;
+    const char *cls = tui_knobs[k].cls;
+    double rest = 0;
+    for (int c = 0; c < f->n; c++)
+        rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
+    /* the rest: the others in their proportions, or the table's first
+     * other class ("large" after "small" in the paper's, so its second) */
+    const char *fill = NULL;
+    for (int c = 0; c < p->wake.n && !fill; c++)
+        if (strcmp(p->wake.names[c], cls) != 0 && (c > 0 || p->wake.n < 2))
+            fill = p->wake.names[c];
     size_t used = 0;
-    for (int c = 0; c < RWY_NCLASS && used < n; c++)
-        if (s[c] > 0)
+    if (v > 0)
+        used += (size_t)snprintf(buf, n, "%s=%.10g", cls, v);
+    for (int c = 0; c < f->n && rest > 0 && used < n; c++)
+        if (strcmp(f->names[c], cls) != 0)
             used += (size_t)snprintf(buf + used, n - used, "%s%s=%.10g", used ? "," : "",
-                                     rwy_class_names[c], s[c]);
+                                     f->names[c], f->share[c] / rest * (1 - v));
+    if (!(rest > 0) && v < 1 && fill && used < n)
+        used += (size_t)snprintf(buf + used, n - used, "%s%s=%.10g", used ? "," : "", fill,
+                                 1 - v);
     if (used == 0)
         snprintf(buf, n, "none");
 }
@@ -107,8 +121,8 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
                  rwy_beta_from_lambda(v, p->tsep));
     else if (knob_kind(k) == RWY_KEY_FLEET)
         /* a share: and the fleet it is part of */
-        snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? p->fleet_si
-                                                                          : p->fleet_dw)
+        snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? &p->fleet_si
+                                                                          : &p->fleet_dw)
                              ? "%.2f" : "%.2f (no fleet)", v);
     else if (knob_kind(k) == RWY_KEY_PAIR && tui_knobs[k].part == 0 && v == 0)
         snprintf(buf, n, "0 s (off)");

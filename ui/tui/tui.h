@@ -54,10 +54,11 @@ typedef struct tui_knob {
     const char *ascii;   /* the same in ASCII */
     double step;         /* additive step, or the factor when mult */
     bool mult;
-    /* of a MEAN,SD key: the element; of a fleet: the class whose share it
-     * turns (the others keep their proportions; with none of them, the
-     * rest is large) */
-    int part;
+    int part;            /* of a MEAN,SD key: the element */
+    /* of a fleet: the class whose share it turns (the others keep their
+     * proportions; with none of them, the rest goes to the table's second
+     * class, large in the paper's) */
+    const char *cls;
 } tui_knob;
 
 extern const tui_knob tui_knobs[];
