@@ -31,6 +31,14 @@ const tui_knob tui_knobs[] = {
 };
 const size_t tui_n_knobs = sizeof tui_knobs / sizeof tui_knobs[0];
 
+static bool has_class(const rwy_params *p, const char *cls)
+{
+    for (int c = 0; c < p->wake.n; c++)
+        if (strcmp(p->wake.names[c], cls) == 0)
+            return true;
+    return false;
+}
+
 static rwy_key_kind knob_kind(size_t k)
 {
     return rwy_param_keys[rwy_param_key_find(tui_knobs[k].key)].kind;
@@ -119,6 +127,8 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
     else if (is_rate(k))
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
                  rwy_beta_from_lambda(v, p->tsep));
+    else if (knob_kind(k) == RWY_KEY_FLEET && !has_class(p, tui_knobs[k].cls))
+        snprintf(buf, n, "- (no %s in the table)", tui_knobs[k].cls);
     else if (knob_kind(k) == RWY_KEY_FLEET)
         /* a share: and the fleet it is part of */
         snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? &p->fleet_si
