@@ -60,11 +60,24 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     static double tx[N], ty[N], tz[N * N];
     for (int i = 0; i < N; i++)
         tx[i] = ty[i] = top * (i + 0.5) / N;
+    /* a fleet's or occupancy's closed form: the sweep's pairs, tabulated */
+    rwy_theory_curve curve = { .plain = true };
+    curve.p.tsep = tsep;
+    if (c.pairs && (!c.params.tsep || rwy_theory_curve_init(&curve, &c.params) != 0)) {
+        snprintf(err, errlen, "%s: %s", o->input, !c.params.tsep
+                 ? "a table of a sweep with a fleet or occupancy; draw its validation from "
+                   "the sweep, whose header gives them"
+                 : "its wake table lacks the triangle inequality: no closed form");
+        rwy_grid_free(&g);
+        rwy_cells_free(&c);
+        return RWY_EINPUT;
+    }
     /* beta_SI across (the paper's), or up with --swap-axes */
     for (int j = 0; j < N; j++)
         for (int i = 0; i < N; i++)
-            tz[j * N + i] = o->swap_axes ? rwy_theory_throughput(ty[j], tx[i], tsep)
-                                         : rwy_theory_throughput(tx[i], ty[j], tsep);
+            tz[j * N + i] = o->swap_axes ? rwy_theory_curve_throughput(&curve, ty[j], tx[i])
+                                         : rwy_theory_curve_throughput(&curve, tx[i], ty[j]);
+    rwy_theory_curve_free(&curve);
     if (!o->swap_axes && (grc = rwy_grid_transpose(&g, err, errlen)) != 0) {
         rwy_grid_free(&g);
         rwy_cells_free(&c);
@@ -87,6 +100,13 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
             c.v[ideal_cells.n++] = c.v[i];
     double rms, max;
     rwy_analyze_validation(&ideal_cells, &rms, &max);
+    if (ideal_cells.n == 0) {
+        snprintf(err, errlen, "%s: no datalink cell at P_A 1 holds 5 samples; validation "
+                 "needs a larger sweep or a wider --bin", o->input);
+        rwy_grid_free(&g);
+        rwy_cells_free(&c);
+        return RWY_EINPUT;
+    }
     cairo_t *cr = cv->cr;
     double f = o->font;
     char title[200];
@@ -95,7 +115,7 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_style th = { .color = rwy_palette(3), .width = 1.2 };
     rwy_style sim = { .color = rwy_palette(0), .width = 1.0, .dash = RWY_DASHED };
     rwy_legend_entry le[2] = {
-        { "closed form (appendix A)", th, false },
+        { c.pairs ? "closed form (the fleet's pairs)" : "closed form (appendix A)", th, false },
         { ideal ? "simulation (ideal sweep)" : "simulation", sim, false },
     };
     const char *tp[1] = { title };

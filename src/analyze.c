@@ -135,6 +135,11 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         free(g);
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
+    /* a fleet's or occupancy's closed form, tabulated once */
+    rwy_theory_curve curve = { .plain = true, .p = s->params };
+    curve.p.tsep = s->tsep;
+    if (s->pairs && rwy_theory_curve_init(&curve, &curve.p) != RWY_OK)
+        curve = (rwy_theory_curve){ .plain = false };   /* NAN: no closed form */
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
         long bs = edge_bin(si_edges, n_edges, x->beta_si);
@@ -149,7 +154,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         c->si_sum += x->beta_si;
         c->dw_sum += x->beta_dw;
         c->theory_sum += s->counts ? NAN
-                                   : rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
+                         : s->pairs ? rwy_theory_curve_throughput(&curve, x->beta_si, x->beta_dw)
+                                    : rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
         rwy_acc_add(&c->thr, x->throughput);
         rwy_acc_add(&c->imm, x->immediate);
         rwy_acc_add(&c->hold, x->hold);
@@ -193,7 +199,11 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
             }
     free(acc);
     free(g);
+    rwy_theory_curve_free(&curve);
     out->counts = s->counts;
+    out->params = s->params;
+    out->params.tsep = s->tsep;
+    out->pairs = s->pairs;
     out->steady = s->steady;
     if (rc != 0)
         rwy_cells_free(out);
@@ -213,7 +223,8 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
                         "counts of a window, not a demand that grows");
     /* the band's samples as (demand, share): binned as cells by demand and
      * in one share bin, they give the curve's points and their mean share */
-    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady };
+    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady,
+                         .params = s->params, .pairs = s->pairs };
     double most = 0;
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -251,13 +262,18 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
     int rc = rwy_analyze_cells(&band, edges, (size_t)nb + 1, 2, min_count, out, err, errlen);
     /* the share bin is the mix band; the closed form at the cell's mean
      * demand and share (the binning took it at (demand, share)) */
+    rwy_theory_curve curve = { .plain = true, .p = s->params };
+    curve.p.tsep = s->tsep;
+    if (rc == 0 && s->pairs && rwy_theory_curve_init(&curve, &curve.p) != RWY_OK)
+        curve = (rwy_theory_curve){ .plain = false };
     for (size_t i = 0; rc == 0 && i < out->n; i++) {
         rwy_cell *c = &out->v[i];
         c->dw_lo = mix - tol;
         c->dw_hi = mix + tol;
-        c->theory = rwy_theory_throughput(c->si_mean * (1 - c->dw_mean),
-                                          c->si_mean * c->dw_mean, s->tsep);
+        c->theory = rwy_theory_curve_throughput(&curve, c->si_mean * (1 - c->dw_mean),
+                                                c->si_mean * c->dw_mean);
     }
+    rwy_theory_curve_free(&curve);
     free(band.v);
     free(edges);
     return rc;

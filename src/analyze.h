@@ -52,6 +52,8 @@ typedef struct rwy_cells {
                        the width, theory is NAN */
     bool steady;    /* from a steady-state sweep: hold is its steady-state
                        holding (sweep_csv.h), p95 and growth are set */
+    rwy_params params;  /* the samples' (rwy_samples.params, with tsep) */
+    bool pairs;         /* with a fleet or occupancy: theory takes the pairs */
 } rwy_cells;
 
 /* Bounds on what an analysis holds, so that no file or bin width can

@@ -461,10 +461,14 @@ static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errle
         v.share[v.n++] = x;
         sum += x;
     }
-    if (!(fabs(sum - 1) <= 1e-9)) {
-        snprintf(err, errlen, "'%s': the shares sum to %g; they must sum to 1", text, sum);
+    /* shares typed to 7 digits (thirds) are the fleet meant: scaled to 1 */
+    if (!(fabs(sum - 1) <= 1e-6)) {
+        snprintf(err, errlen, "'%s': the shares sum to %.10g; they must sum to 1 (within "
+                 "1e-6)", text, sum);
         return RWY_EINVAL;
     }
+    for (int i = 0; i < v.n; i++)
+        v.share[i] /= sum;
     *out = v;
     return 0;
 }
@@ -834,6 +838,12 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                 rwy_param_key_range((int)i, range, sizeof range);
                 snprintf(err, errlen, "%s: out of range; allowed %s %s", k->name, range,
                          k->unit);
+                return blame(bad, k->name, NULL);
+            }
+            /* MEAN 0 is none: an SD beside it would be silently dropped */
+            if (f[0] == 0 && f[1] != 0) {
+                snprintf(err, errlen, "%s: MEAN 0 means no occupancy, yet SD is %g; give "
+                         "0,0 for none or a MEAN above 0", k->name, f[1]);
                 return blame(bad, k->name, NULL);
             }
             continue;

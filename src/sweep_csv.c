@@ -225,6 +225,8 @@ static int num_field(const char *text, bool empty_ok, double *out)
 typedef struct header_info {
     double tsep, warmup;
     bool ideal, drain;
+    rwy_params params;         /* the keys the closed forms need */
+    char bad[300];             /* one of them not readable */
 } header_info;
 
 static void read_params_line(void *ctx, const char *line)
@@ -257,6 +259,42 @@ static void read_params_line(void *ctx, const char *line)
     const char *d = strstr(line, " drain=");
     if (d)
         h->drain = strncmp(d + 7, "true", 4) == 0;
+    static const char *const pair_keys[] = { "fleet-si", "fleet-dw", "rot", "vref", "wake",
+                                             "tsep" };
+    for (size_t k = 0; k < sizeof pair_keys / sizeof pair_keys[0] && !h->bad[0]; k++) {
+        char pat[32], val[RWY_KEY_TEXT];
+        snprintf(pat, sizeof pat, " %s=", pair_keys[k]);
+        const char *at = strstr(line, pat);
+        if (!at)
+            continue;
+        at += strlen(pat);
+        size_t n = strcspn(at, " \t\r\n");
+        if (n >= sizeof val) {
+            snprintf(h->bad, sizeof h->bad, "its %s is too long", pair_keys[k]);
+            break;
+        }
+        memcpy(val, at, n);
+        val[n] = '\0';
+        char why[240];
+        if (rwy_param_key_set(&h->params, rwy_param_key_find(pair_keys[k]), val, why,
+                              sizeof why) != 0)
+            snprintf(h->bad, sizeof h->bad, "its %s: %s", pair_keys[k], why);
+    }
+}
+
+static bool pairs_of(const rwy_params *p)
+{
+    return rwy_params_any_fleet(p) || p->rot[0] > 0;
+}
+
+/* Whether two files' closed forms are the same: fleets, occupancy, table,
+ * vref. */
+static bool pairs_alike(const rwy_params *a, const rwy_params *b)
+{
+    return memcmp(&a->fleet_si, &b->fleet_si, sizeof a->fleet_si) == 0 &&
+           memcmp(&a->fleet_dw, &b->fleet_dw, sizeof a->fleet_dw) == 0 &&
+           memcmp(a->rot, b->rot, sizeof a->rot) == 0 && a->vref == b->vref &&
+           memcmp(&a->wake, &b->wake, sizeof a->wake) == 0;
 }
 
 /* The steady-state columns a reader takes, when a file has them all. */
@@ -273,10 +311,27 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         return rc;
     size_t keep = s->n;
     header_info h = { .tsep = 64 };
+    rwy_params_default(&h.params);
     int col[N_REQUIRED];
     if ((rc = rwy_csv_header(&r, read_params_line, &h, err, errlen)) != RWY_OK &&
         strstr(err, "no header"))
         snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
+    if (rc == 0 && h.bad[0]) {
+        snprintf(err, errlen, "%s: its '# params:' line: %s", path, h.bad);
+        rc = RWY_EINPUT;
+    }
+    if (rc == 0 && (!(h.params.vref > 0) ||
+                    rwy_params_check(&h.params, err, errlen, NULL) != 0)) {
+        char why[RWY_ERRLEN];
+        snprintf(why, sizeof why, "%s", err);
+        snprintf(err, errlen, "%s: its '# params:' line: %s", path, why);
+        rc = RWY_EINPUT;
+    }
+    if (rc == 0 && s->files > 0 && !pairs_alike(&h.params, &s->params)) {
+        snprintf(err, errlen, "%s: its fleets, occupancy or wake table differ from the "
+                 "other files'; analyse them apart", path);
+        rc = RWY_EINPUT;
+    }
     bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
     int scol[N_STEADY];
     bool steady = rc == 0 && !counts;
@@ -417,6 +472,8 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     }
     s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
     s->steady = s->files == 0 ? steady : s->steady && steady;
+    s->params = h.params;
+    s->pairs = !counts && pairs_of(&h.params);
     s->warmup = s->files == 0 ? h.warmup : fmax(s->warmup, h.warmup);
     s->drain = s->files == 0 ? h.drain : s->drain && h.drain;
     s->counts = counts;

@@ -91,6 +91,11 @@ typedef struct rwy_samples {
     bool ideal;                /* "# params: ... ideal=true" in every file */
     bool counts;               /* atc sweep files (ATC_SWEEP_COLUMNS); all
                                   files of one set must agree */
+    /* "# params:"'s fleets, occupancy, wake table and vref (defaults
+     * where it says none), and whether any is set: the closed forms then
+     * take the pairs (theory.h); all files of a set must agree */
+    rwy_params params;
+    bool pairs;
     bool steady;               /* every file has the steady-state columns;
                                   then each sample's hold is its ss_hold */
     double warmup;             /* from "# params: ... warmup=" (0 without) */

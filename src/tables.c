@@ -136,6 +136,8 @@ static void note_cells(void *ctx, const char *line)
     note_counts(&c->counts, line);
     if (strstr(line, " hold=steady"))
         c->steady = true;
+    if (strstr(line, " pairs=fleet"))
+        c->pairs = true;   /* its params are not in the table */
 }
 
 static int read_table(const char *path, const colspec *cols, size_t ncols,

@@ -4,6 +4,7 @@
 #include "params.h"
 
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_interp.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_randist.h>
 #include <float.h>
@@ -394,4 +395,77 @@ double rwy_theory_throughput_params(const rwy_params *p)
     if (bm_plain(p))
         return rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep);
     return fmin(rwy_theory_beta_max_params(p), rwy_theory_demand_params(p));
+}
+
+/* ---- the tabulated curve ------------------------------------------------------- */
+
+#define CURVE_NODES 97
+
+int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
+{
+    *c = (rwy_theory_curve){ .p = *p, .plain = bm_plain(p) };
+    if (c->plain)
+        return RWY_OK;
+    double top = 3600.0 / p->tsep;
+    c->n = CURVE_NODES;
+    c->beta = malloc(c->n * sizeof *c->beta);
+    c->bmax = malloc(c->n * sizeof *c->bmax);
+    if (!c->beta || !c->bmax) {
+        rwy_theory_curve_free(c);
+        return RWY_ENOMEM;
+    }
+    /* nodes denser toward 1/T_sep, where Lambda grows without bound */
+    for (size_t i = 0; i < c->n; i++) {
+        double u = (double)(i + 1) / (double)(c->n + 1);
+        c->beta[i] = top * (1 - (1 - u) * (1 - u));
+        rwy_params q = *p;
+        q.lambda_si = rwy_lambda_from_beta(c->beta[i], p->tsep);
+        c->bmax[i] = rwy_theory_beta_max_params(&q);
+        if (!isfinite(c->bmax[i])) {
+            rwy_theory_curve_free(c);
+            return RWY_EINVAL;
+        }
+    }
+    gsl_interp *it = gsl_interp_alloc(gsl_interp_steffen, c->n);
+    gsl_interp_accel *acc = gsl_interp_accel_alloc();
+    c->interp = it;
+    c->accel = acc;
+    if (!it || !acc || gsl_interp_init(it, c->beta, c->bmax, c->n) != 0) {
+        rwy_theory_curve_free(c);
+        return RWY_ENOMEM;
+    }
+    return RWY_OK;
+}
+
+double rwy_theory_curve_throughput(const rwy_theory_curve *c, double beta_si, double beta_dw)
+{
+    if (c->plain)
+        return rwy_theory_throughput(beta_si, beta_dw, c->p.tsep);
+    if (!c->interp || !(beta_si > 0) || !(beta_dw > 0) || !(beta_si < 3600.0 / c->p.tsep))
+        return NAN;
+    double x = fmin(fmax(beta_si, c->beta[0]), c->beta[c->n - 1]), bmax;
+    if (x != beta_si) {
+        /* beyond the nodes: exact */
+        rwy_params q = c->p;
+        q.lambda_si = rwy_lambda_from_beta(beta_si, c->p.tsep);
+        bmax = rwy_theory_beta_max_params(&q);
+    } else if (gsl_interp_eval_e(c->interp, c->beta, c->bmax, x, c->accel, &bmax) != 0) {
+        return NAN;
+    }
+    rwy_params q = c->p;
+    q.lambda_si = rwy_lambda_from_beta(beta_si, c->p.tsep);
+    q.lambda_dw = rwy_lambda_from_beta(beta_dw, c->p.tsep);
+    return fmin(bmax, rwy_theory_demand_params(&q));
+}
+
+void rwy_theory_curve_free(rwy_theory_curve *c)
+{
+    if (c->interp)
+        gsl_interp_free(c->interp);
+    if (c->accel)
+        gsl_interp_accel_free(c->accel);
+    free(c->beta);
+    free(c->bmax);
+    c->interp = c->accel = NULL;
+    c->beta = c->bmax = NULL;
 }

@@ -203,9 +203,10 @@ static int analyze_exec(const rwy_call *c)
                  (unsigned long long)o.min_count);
     else
         snprintf(t.prov, sizeof t.prov, "%zu rows from %d file%s, bin %g /h, at least "
-                 "%llu per cell, tsep %g%s", s.n, s.files, plural, o.bin,
+                 "%llu per cell, tsep %g%s%s", s.n, s.files, plural, o.bin,
                  (unsigned long long)o.min_count, s.tsep,
-                 s.steady ? " hold=steady (entering after the warmup; see ss_hold_s)" : "");
+                 s.steady ? " hold=steady (entering after the warmup; see ss_hold_s)" : "",
+                 s.pairs ? " pairs=fleet (theory with the fleet's pairs)" : "");
     bool need_surf = o.outdir || o.validation || o.table == T_SURFACES;
     bool need_curves = o.outdir || o.table != T_SURFACES;
     int arc = 0;
