@@ -194,6 +194,8 @@ typedef struct rwy_metrics {
     uint64_t ss_open;      /* of those entering in the interval, not merged
                               at the run's end (with a drain: its cap of
                               horizons reached, the queue never emptied) */
+    uint64_t ss_stuck;     /* of those entering in its first half, still
+                              holding at T: each waited over half of it */
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
     double mean_hold;          /* NAN when none merged */

@@ -62,10 +62,13 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     double s1 = 0, s2 = 0;
     uint64_t n1 = 0, n2 = 0;
     m->ss_open = 0;
+    m->ss_stuck = 0;
     for (size_t i = 0; i < n; i++) {
         const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
         if (!(a->t_entry > W && a->t_entry <= T))
             continue;
+        if (a->t_entry <= mid && (!a->merged || a->t_merge > T))
+            m->ss_stuck++;
         if (!a->merged) {
             m->ss_open++;
             continue;
@@ -113,6 +116,7 @@ int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m)
     m->ss_on = p->warmup > 0 || p->drain;
     m->ss_drain = p->drain;
     m->ss_open = 0;
+    m->ss_stuck = 0;
     return m->ss_on ? steady(e, p->warmup, p->horizon, m) : RWY_OK;
 }
 
@@ -250,12 +254,16 @@ static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
     b->steady = true;
     b->ss_first = nf ? first / (double)nf : NAN;
     double lower = b->ss_growth.mean - (isfinite(b->ss_growth.ci95) ? b->ss_growth.ci95 : 0);
-    b->ss_undrained = 0;
-    for (uint64_t i = 0; i < reps; i++)
+    b->ss_undrained = b->ss_stuck = 0;
+    for (uint64_t i = 0; i < reps; i++) {
         b->ss_undrained += m[i].ss_drain ? m[i].ss_open : 0;
-    /* a drain that did not empty the queue in its horizons: unbounded */
+        b->ss_stuck += m[i].ss_stuck;
+    }
+    /* a drain that did not empty the queue in its horizons, or an aircraft
+     * of the first half still holding at T (it waited over half of it,
+     * where a half without merges shows no growth): a growing queue */
     b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (nf ? b->ss_first : 0)) &&
-                b->ss_undrained == 0;
+                b->ss_undrained == 0 && b->ss_stuck == 0;
     return rc;
 }
 

@@ -39,6 +39,9 @@ typedef struct rwy_batch {
      * still holding when the drain's RWY_DRAIN_HORIZONS ran out, summed:
      * any makes the verdict not stable */
     uint64_t ss_undrained;
+    /* summed: downwind aircraft entering in the first half of (warmup, T]
+     * still holding at T; any makes the verdict not stable */
+    uint64_t ss_stuck;
 } rwy_batch;
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to

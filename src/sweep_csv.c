@@ -45,6 +45,7 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r)
             fputc(',', f);
             rwy_csv_num(f, v[k], 0);
         }
+        fprintf(f, ",%llu", (unsigned long long)r->m.ss_stuck);
     }
     fputc('\n', f);
 }
@@ -140,14 +141,14 @@ static bool count_field(const char *t, uint64_t *out)
 int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, char *why,
                          size_t n)
 {
-    char buf[1024], *f[24], want[40];
+    char buf[1024], *f[25], want[40];
     if (strlen(line) >= sizeof buf)
         return rwy_fail(why, n, RWY_EINPUT, "a row of more than %zu characters",
                         sizeof buf - 1);
     snprintf(buf, sizeof buf, "%s", line);
     buf[strcspn(buf, "\r\n")] = '\0';
     bool steady = rwy_sweep_steady(&sw->base);
-    size_t nf = rwy_csv_split(buf, f, 24), want_nf = steady ? 23 : 16;
+    size_t nf = rwy_csv_split(buf, f, 25), want_nf = steady ? 24 : 16;
     if (nf != want_nf)
         return rwy_fail(why, n, RWY_EINPUT, "%zu fields, a%s sweep row has %zu", nf,
                         steady ? " steady-state" : "", want_nf);
@@ -189,9 +190,18 @@ int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, 
                 ok = ssn > 0 && rwy_parse_double(f[k], &v) == 0 && fabs(v) <= 1e12 &&
                      (growth || v >= 0);
         }
+        /* quantiles in order, the mean within them, the stuck among entries */
+        double q[5];
+        uint64_t stuck;
+        for (int k = 0; ok && ssn > 0 && k < 5; k++)
+            ok = rwy_parse_double(f[17 + k], &q[k]) == 0;
+        if (ok && ssn > 0)
+            ok = q[1] <= q[2] && q[2] <= q[3] && q[3] <= q[4] && q[0] <= q[4];
+        ok = ok && count_field(f[23], &stuck) && stuck <= c[1];
         if (!ok)
             return rwy_fail(why, n, RWY_EINPUT, "its steady-state columns are not a sweep's "
-                            "(a number out of range, or figures without aircraft)");
+                            "(a number out of range, quantiles out of order, or figures "
+                            "without aircraft)");
     }
     return 0;
 }
@@ -337,8 +347,15 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     bool steady = rc == 0 && !counts;
     for (int c = 0; steady && c < N_STEADY; c++)
         steady = (scol[c] = rwy_csv_column(&r, steady_columns[c])) >= 0;
+    if (rc == 0 && !counts && !steady && (h.warmup > 0 || h.drain)) {
+        snprintf(err, errlen, "%s:%ld: its header says warmup=%g%s, yet the steady-state "
+                 "columns (" RWY_SWEEP_STEADY_COLUMNS ") are not all there", path, r.lineno,
+                 h.warmup, h.drain ? " drain=true" : "");
+        rc = RWY_EINPUT;
+    }
     /* a drained row whose queue did not empty: ss_n below n_downwind */
     int c_ssn = steady ? rwy_csv_column(&r, "ss_n") : -1;
+    int c_stuck = steady ? rwy_csv_column(&r, "ss_stuck") : -1;
     int c_ndw = steady ? rwy_csv_column(&r, "n_downwind") : -1;
     const char *const *required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
@@ -441,6 +458,17 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                 break;
             }
             x.undrained = ssn < ndw;
+        }
+        if (steady && c_stuck >= 0) {
+            double st;
+            if (num_field(fld[c_stuck], false, &st) != 0 || !(st >= 0 && st <= 1e15)) {
+                snprintf(err, errlen, "%s:%ld: column 'ss_stuck': '%s' is not a count", path,
+                         r.lineno, fld[c_stuck]);
+                rc = RWY_EINPUT;
+                break;
+            }
+            /* one of the first half still holding at T: a growing queue */
+            x.undrained = x.undrained || st > 0;
         }
         const char *m = fld[col[C_MODE]];
         if (strcmp(m, "voice") == 0)

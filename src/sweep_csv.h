@@ -26,9 +26,10 @@
 /* A steady-state sweep's (a warmup or --drain; doc/model.md, "Steady
  * state") columns after those: of the downwind aircraft entering in
  * (warmup, T] that merged, their count, mean holding, p50, p90, p95 and
- * maximum, and the growth (the second half's mean less the first's). */
+ * maximum, the growth (the second half's mean less the first's), and of
+ * those entering in the first half the number still holding at T. */
 #define RWY_SWEEP_STEADY_COLUMNS                                             \
-    "ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s"
+    "ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s,ss_stuck"
 /* Whether a sweep of these parameters writes them. */
 bool rwy_sweep_steady(const rwy_params *p);
 
@@ -80,8 +81,10 @@ typedef struct rwy_sample {
      * downwind aircraft entering after the warmup, its p95 and growth
      * [s]; NAN when undefined or not a steady-state file */
     double ss_hold, ss_p95, ss_growth;
-    bool undrained;            /* drained, yet some still holding at the end
-                                  (ss_n < n_downwind): no steady state */
+    bool undrained;            /* drained yet some still holding at the end
+                                  (ss_n < n_downwind), or one entering in the
+                                  first half still holding at T (ss_stuck):
+                                  no steady state */
 } rwy_sample;
 
 typedef struct rwy_samples {

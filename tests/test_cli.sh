@@ -58,6 +58,9 @@ check "at a busy stable point the steady holding lies above the one-hour figure 
 "$RWYCAP" run --beta-si 55 --beta-dw 30 --horizon 3600 --drain --reps 3 --format json > "$tmp/undrained.json" || fail "undrained"
 check "a drain that does not empty the queue is not stable, though no half shows growth" \
     jq -e '.stable == false and .steady.undrained > 0 and .steady.hold_growth_s.mean == 0' "$tmp/undrained.json"
+"$RWYCAP" run --beta-si 40 --beta-dw 30 --warmup 3600 --horizon 36000 --reps 10 --format json > "$tmp/nodrain.json" || fail "overload, no drain"
+check "overloaded, warmup without drain: not stable, though no half's merges show growth" \
+    jq -e '.stable == false and .steady.stuck > 0' "$tmp/nodrain.json"
 check "without --warmup or --drain no stable key" sh -c "run() { '$RWYCAP' run \"\$@\"; }; ! run --reps 3 --format json | jq -e 'has(\"stable\")' > /dev/null"
 bad_input "$tmp/ss.json" "warmup: 7200 s is not below the horizon 3600 s" "$RWYCAP" run --warmup 7200 -o "$tmp/ss.json"
 

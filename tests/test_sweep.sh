@@ -98,8 +98,8 @@ ss="--design grid --grid-si 20,40,20 --grid-dw 10,30,20 --reps 2 --pa 1 --modes 
 sweep_in ss $ss -o s.csv || fail "steady sweep"
 f=$tmp/ss/s.csv
 check "steady sweep: drain=true in its params" grep -q '^# params: .* warmup=3600 .*ideal=false drain=true$' "$f"
-check "and the steady-state columns after the others" grep -q '^sample,.*,n_immediate,ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s$' "$f"
-check "every row has 23 fields" awk -F, '!/^#/ && NF != 23 { bad = 1 } END { exit bad }' "$f"
+check "and the steady-state columns after the others" grep -q '^sample,.*,n_immediate,ss_n,ss_hold_s,hold_p50_s,hold_p90_s,hold_p95_s,hold_max_s,hold_growth_s,ss_stuck$' "$f"
+check "every row has 24 fields" awk -F, '!/^#/ && NF != 24 { bad = 1 } END { exit bad }' "$f"
 # a sweep row is the replication run gives: the unit's streams are run's rep 0
 one=$(cd "$tmp" && "$RWYCAP" sweep --design grid --grid-si 20,20,1 --grid-dw 10,10,1 --reps 1 --pa 1 --modes voice --horizon 36000 --warmup 3600 --drain --quiet | awk -F, '/^0,0,/ { print $9, $11, $18, $21 }')
 want=$("$RWYCAP" run --beta-si 20 --beta-dw 10 --horizon 36000 --warmup 3600 --drain --reps 1 --format json | jq -r '"\(.throughput.mean) \(.mean_hold_s.mean) \(.steady.mean_hold_s.mean) \(.steady.hold_p95_s.mean)"')
@@ -115,6 +115,12 @@ check "a steady sweep resumes to the same file" cmp -s "$f" "$tmp/ss/torn.csv"
 sed 's/^\(1,0,.*\),[^,]*$/\1,x/' "$f" > "$tmp/ss/bad.csv"
 check "a garbled steady-state field is refused on --resume" sh -c \
     "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o bad.csv --resume 2>&1 | grep -q 'bad.csv:1[0-9]: not row .* steady-state columns'"
+cut -d, -f1-16 "$f" > "$tmp/ss/cut.csv"
+check "a header that says warmup and drain without the steady-state columns is refused" sh -c \
+    "'$RWYCAP' analyze '$tmp/ss/cut.csv' 2>&1 | grep -q 'cut.csv:9: its header says warmup=3600 drain=true, yet the steady-state columns'"
+awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { t = $21; $21 = $19; $19 = t; done = 1 } { print }' "$f" > "$tmp/ss/order.csv"
+check "quantiles out of order are refused on --resume" sh -c \
+    "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o order.csv --resume 2>&1 | grep -q 'quantiles out of order'"
 "$RWYCAP" analyze --table curves --bands 0,30,60 "$f" -o "$tmp/ss/curves.csv" || fail "analyze steady"
 check "analyze says the holding is the steady state's" grep -q 'hold=steady' "$tmp/ss/curves.csv"
 check "and carries p95, growth and the verdict" grep -q ',theory_throughput,p95_n,p95_mean,p95_sd,p95_ci95,growth_n,growth_mean,growth_sd,growth_ci95,stable$' "$tmp/ss/curves.csv"

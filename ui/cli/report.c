@@ -99,7 +99,8 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         }
         fputs("    \"first_half_hold_s\": ", f);
         num(f, b->ss_first, "null");
-        fprintf(f, ", \"undrained\": %llu", (unsigned long long)b->ss_undrained);
+        fprintf(f, ", \"undrained\": %llu, \"stuck\": %llu", (unsigned long long)b->ss_undrained,
+                (unsigned long long)b->ss_stuck);
         fputs("}", f);
     }
     fputs("\n}\n", f);
@@ -208,11 +209,20 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     text_stat(f, "throughput [ac/h]", &b->throughput, 2);
     text_stat(f, "immediate-turn fraction", &b->immediate, 4);
     text_stat(f, "mean holding [s]", &b->hold, 1);
-    fprintf(f, "\n  downwind aircraft %llu: merged %llu, not merged %llu, "
-               "immediate %llu; straight-in %llu (summed)\n",
-            (unsigned long long)b->n_downwind, (unsigned long long)b->n_merged,
-            (unsigned long long)b->n_open,
-            (unsigned long long)b->n_immediate, (unsigned long long)b->n_si);
+    if (p->warmup > 0 || p->drain)
+        /* the counts of (warmup, T]: merges there include earlier entrants,
+         * and a drain merges the rest after T (the steady section's) */
+        fprintf(f, "\n  in (%g, %g] s: downwind entries %llu, of them still holding at %g s "
+                   "%llu, immediate %llu; merges %llu, straight-in %llu (summed)\n",
+                p->warmup, p->horizon, (unsigned long long)b->n_downwind, p->horizon,
+                (unsigned long long)b->n_open, (unsigned long long)b->n_immediate,
+                (unsigned long long)b->n_merged, (unsigned long long)b->n_si);
+    else
+        fprintf(f, "\n  downwind aircraft %llu: merged %llu, not merged %llu, "
+                   "immediate %llu; straight-in %llu (summed)\n",
+                (unsigned long long)b->n_downwind, (unsigned long long)b->n_merged,
+                (unsigned long long)b->n_open,
+                (unsigned long long)b->n_immediate, (unsigned long long)b->n_si);
     fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",
             rwy_theory_beta_max_params(p), rwy_theory_throughput_params(p));
@@ -229,7 +239,11 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         text_stat(f, "  p95 [s]", &b->ss_p95, 1);
         text_stat(f, "  max [s]", &b->ss_max, 1);
         text_stat(f, "growth, 2nd - 1st half [s]", &b->ss_growth, 1);
-        if (b->ss_undrained > 0)
+        if (b->ss_stuck > 0 && b->ss_undrained == 0)
+            fprintf(f, "  not stable: %llu downwind aircraft of the first half still holding "
+                       "at the horizon (each waited over half of it): the queue grows\n",
+                    (unsigned long long)b->ss_stuck);
+        else if (b->ss_undrained > 0)
             fprintf(f, "  not stable: %llu downwind aircraft still holding after the "
                        "drain's %d horizons (left out above): the queue does not empty\n",
                     (unsigned long long)b->ss_undrained, RWY_DRAIN_HORIZONS);

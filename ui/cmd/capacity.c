@@ -83,9 +83,13 @@ static void json_row(FILE *f, const row *r, const capacity_opts *o, double bmax)
     fprintf(f, "\"practical\": {\"mean\": %.10g, \"ci95\": %.10g, \"reached\": %s}, ",
             r->c.practical, isfinite(r->c.practical_ci95) ? r->c.practical_ci95 : 0,
             r->c.reached ? "true" : "false");
+    /* the downwind-only delay is undefined when no downwind aircraft came */
     fprintf(f, "\"at\": {\"beta_si\": %.10g, \"beta_dw\": %.10g, \"delay_all_s\": %.10g, "
-               "\"delay_downwind_s\": %.10g}, ", r->c.beta_si, r->c.beta_dw, r->c.delay_all,
-            isfinite(r->c.delay_dw) ? r->c.delay_dw : 0);
+               "\"delay_downwind_s\": ", r->c.beta_si, r->c.beta_dw, r->c.delay_all);
+    if (isfinite(r->c.delay_dw))
+        fprintf(f, "%.10g}, ", r->c.delay_dw);
+    else
+        fputs("null}, ", f);
     fputs("\"beta_max_ideal\": ", f);
     if (isfinite(bmax))
         fprintf(f, "%.10g}", bmax);
@@ -113,11 +117,12 @@ static int write_rows(FILE *f, const row *v, size_t n, const capacity_opts *o,
         fputs("mode,pa,delay_s,saturation_mean,saturation_ci95,practical_mean,practical_ci95,"
               "reached,beta_si,beta_dw,delay_all_s,delay_downwind_s,beta_max_ideal\n", f);
         for (size_t i = 0; i < n; i++) {
-            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.10g,%.10g,%.10g,%.10g,",
+            fprintf(f, "%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%d,%.10g,%.10g,%.10g,",
                     rwy_mode_name(v[i].mode), v[i].pa, o->delay, v[i].c.saturation.mean,
                     v[i].c.saturation.ci95, v[i].c.practical, v[i].c.practical_ci95,
-                    v[i].c.reached, v[i].c.beta_si, v[i].c.beta_dw, v[i].c.delay_all,
-                    v[i].c.delay_dw);
+                    v[i].c.reached, v[i].c.beta_si, v[i].c.beta_dw, v[i].c.delay_all);
+            rwy_csv_num(f, v[i].c.delay_dw, 0);   /* empty when undefined */
+            fputc(',', f);
             rwy_csv_num(f, bmax, 0);
             fputc('\n', f);
         }
@@ -129,12 +134,18 @@ static int write_rows(FILE *f, const row *v, size_t n, const capacity_opts *o,
                 o->mix > 0 ? " along beta_DW = mix beta_SI" : " at the scenario's beta_SI");
         fprintf(f, "  %-8s %5s  %18s  %18s  %s\n", "mode", "P_A", "saturation [ac/h]",
                 "practical [ac/h]", "at beta_SI, beta_DW; downwind delay");
-        for (size_t i = 0; i < n; i++)
-            fprintf(f, "  %-8s %5g  %9.2f +- %5.2f  %9.2f +- %5.2f  %.1f, %.1f /h; %.0f s%s\n",
+        for (size_t i = 0; i < n; i++) {
+            char dd[32];
+            if (isfinite(v[i].c.delay_dw))
+                snprintf(dd, sizeof dd, "%.0f s", v[i].c.delay_dw);
+            else
+                snprintf(dd, sizeof dd, "- (no downwind merge)");
+            fprintf(f, "  %-8s %5g  %9.2f +- %5.2f  %9.2f +- %5.2f  %.1f, %.1f /h; %s%s\n",
                     rwy_mode_name(v[i].mode), v[i].pa, v[i].c.saturation.mean,
                     v[i].c.saturation.ci95, v[i].c.practical, v[i].c.practical_ci95,
-                    v[i].c.beta_si, v[i].c.beta_dw, v[i].c.delay_dw,
+                    v[i].c.beta_si, v[i].c.beta_dw, dd,
                     v[i].c.reached ? "" : " (target not reached: at the largest demand)");
+        }
         if (isfinite(bmax))
             fprintf(f, "\n  closed form (no delays, P_A = 1): beta_max %.2f /h\n", bmax);
     }
