@@ -37,7 +37,7 @@ tui --frames 60 --seed 3 --keys "{up}{up}++" --dump "$tmp/fl.txt" || fail "fleet
 check "SI heavy steps by 0.05 from no fleet (the rest large)" grep -q "SI heavy 0.05 -> 0.1 (from now on)" "$tmp/fl.txt"
 check "the closed form takes the pairs (beta_max no longer the one-class 44.3)" sh -c "grep -q 'β_max' '$tmp/fl.txt' && ! grep -q 'β_max 44.3 /h' '$tmp/fl.txt'"
 tui --frames 60 --keys "{up}{enter}large=0.5,heavy=0.5{enter}" --dump "$tmp/fl2.txt" || fail "fleet typed"
-check "a whole fleet typed into a share knob" grep -q "DW heavy 0 -> 0.5 (from now on)" "$tmp/fl2.txt"
+check "a whole fleet typed into a share knob, logged as the fleet" grep -q "DW fleet none -> large=0.5;heavy=0.5 (from now on)" "$tmp/fl2.txt"
 tui --frames 20 --keys "{up}{enter}1.5{enter}" --dump "$tmp/fl3.txt" || fail "share refused"
 check "a share beyond 1 is refused" grep -q "DW heavy: '1.5' is out of range; allowed a share in \[0, 1\]" "$tmp/fl3.txt"
 tui --frames 10 --size 80x24 --keys "{up}" --dump "$tmp/scroll.txt" || fail "80x24 scroll"

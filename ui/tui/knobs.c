@@ -181,7 +181,7 @@ static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t
 }
 
 /* Sets key k's whole text (value) and says what changed from old. */
-static void set_whole_from(tui *t, size_t k, const char *value, const char *old)
+static void set_whole_from(tui *t, size_t k, const char *value, const char *old, bool typed)
 {
     rwy_params p = *rwy_engine_params(t->e);
     int key = rwy_param_key_find(tui_knobs[k].key);
@@ -200,6 +200,17 @@ static void set_whole_from(tui *t, size_t k, const char *value, const char *old)
     else
         rwy_param_key_format(&p, key, now, sizeof now);
     snprintf(what, sizeof what, "%s %s -> %s", label, old, now);
+    /* a whole fleet typed: the fleet, not just the knob's share, changed */
+    if (typed && knob_kind(k) == RWY_KEY_FLEET &&
+        (strchr(value, '=') || strcasecmp(value, "none") == 0)) {
+        char was[RWY_KEY_TEXT], is[RWY_KEY_TEXT];
+        rwy_param_key_format(rwy_engine_params(t->e), key, was, sizeof was);
+        rwy_param_key_format(&p, key, is, sizeof is);
+        if (strncmp(tui_knobs[k].key + 6, "si", 2) == 0)
+            snprintf(what, sizeof what, "SI fleet %.80s -> %.80s", was, is);
+        else
+            snprintf(what, sizeof what, "DW fleet %.80s -> %.80s", was, is);
+    }
     tui_apply(t, &p, what);
 }
 
@@ -215,11 +226,11 @@ static void old_text(const tui *t, size_t k, char *old, size_t n)
         rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), old, n);
 }
 
-static void set_whole(tui *t, size_t k, const char *value)
+static void set_whole(tui *t, size_t k, const char *value, bool typed)
 {
     char old[48];
     old_text(t, k, old, sizeof old);
-    set_whole_from(t, k, value, old);
+    set_whole_from(t, k, value, old, typed);
 }
 
 /* Typed text: a beta as its Lambda, a part (one occupancy figure, one
@@ -252,7 +263,7 @@ static void set_text(tui *t, size_t k, const char *text)
         knob_text(p, k, v, whole, sizeof whole);
         value = whole;
     }
-    set_whole(t, k, value);
+    set_whole(t, k, value, value == text);
 }
 
 void tui_knob_step(tui *t, size_t k, int steps)
@@ -301,7 +312,7 @@ void tui_knob_step(tui *t, size_t k, int steps)
     if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) {
         char text[160];
         knob_text(p, k, nv, text, sizeof text);
-        set_whole(t, k, text);
+        set_whole(t, k, text, false);
         return;
     }
     /* ten digits: 0.3, not 0.30000000000000004 */
