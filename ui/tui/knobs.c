@@ -128,7 +128,7 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
                  rwy_beta_from_lambda(v, p->tsep));
     else if (knob_kind(k) == RWY_KEY_FLEET && !has_class(p, tui_knobs[k].cls))
-        snprintf(buf, n, "- (no %s in the table)", tui_knobs[k].cls);
+        snprintf(buf, n, "- (not in the table)");
     else if (knob_kind(k) == RWY_KEY_FLEET)
         /* a share: and the fleet it is part of */
         snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? &p->fleet_si
