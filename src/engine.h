@@ -169,6 +169,9 @@ typedef void (*rwy_observer)(void *ctx, const rwy_event *ev);
  * engine back. */
 void rwy_engine_set_observer(rwy_engine *e, rwy_observer fn, void *ctx);
 
+/* Batches of one long steady-state replication (replicate.h). */
+#define RWY_SS_BATCHES 10
+
 /* Metrics of doc/model.md over (t_from, t_to]: throughput counts straight-in
  * slots and downwind merges in the interval, the immediate-turn fraction
  * and mean holding time take downwind aircraft that entered, or merged, in
@@ -196,6 +199,10 @@ typedef struct rwy_metrics {
                               horizons reached, the queue never emptied) */
     uint64_t ss_stuck;     /* of those entering in its first half, still
                               holding at T: each waited over half of it */
+    /* the mean holding of the merged among those entering in each tenth
+     * of the interval (NAN where none merged): one long replication's
+     * batch means (replicate.h) */
+    double ss_bm[RWY_SS_BATCHES];
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
     double mean_hold;          /* NAN when none merged */

@@ -8,6 +8,7 @@
 
 #include "parallel.h"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_statistics_double.h>
 
 typedef struct job {
@@ -63,6 +64,8 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     uint64_t n1 = 0, n2 = 0;
     m->ss_open = 0;
     m->ss_stuck = 0;
+    double bs[RWY_SS_BATCHES] = { 0 };
+    uint64_t bn[RWY_SS_BATCHES] = { 0 };
     for (size_t i = 0; i < n; i++) {
         const rwy_aircraft *a = rwy_engine_aircraft(e, RWY_DW, i);
         if (!(a->t_entry > W && a->t_entry <= T))
@@ -74,6 +77,11 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
             continue;
         }
         h[k++] = a->t_hold;
+        /* its batch by entry time: the tenths of (W, T] */
+        int bi = (int)((a->t_entry - W) / (T - W) * RWY_SS_BATCHES);
+        bi = bi < 0 ? 0 : bi >= RWY_SS_BATCHES ? RWY_SS_BATCHES - 1 : bi;
+        bs[bi] += a->t_hold;
+        bn[bi]++;
 
         if (a->t_entry <= mid) {
             s1 += a->t_hold;
@@ -95,6 +103,8 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     m->ss_max = k ? h[k - 1] : NAN;
     m->ss_first = n1 ? s1 / (double)n1 : NAN;
     m->ss_second = n2 ? s2 / (double)n2 : NAN;
+    for (int i = 0; i < RWY_SS_BATCHES; i++)
+        m->ss_bm[i] = bn[i] ? bs[i] / (double)bn[i] : NAN;
     free(h);
     return RWY_OK;
 }
@@ -117,6 +127,8 @@ int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m)
     m->ss_drain = p->drain;
     m->ss_open = 0;
     m->ss_stuck = 0;
+    for (int i = 0; i < RWY_SS_BATCHES; i++)
+        m->ss_bm[i] = NAN;
     return m->ss_on ? steady(e, p->warmup, p->horizon, m) : RWY_OK;
 }
 
@@ -253,6 +265,31 @@ static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
     free(v);
     b->steady = true;
     b->ss_first = nf ? first / (double)nf : NAN;
+    /* one replication: intervals from its batch means, when every tenth
+     * has merges (the batches of a long run are nearly independent) */
+    b->ss_batched = false;
+    if (reps == 1 && rc == 0) {
+        bool all = true;
+        for (int i = 0; i < RWY_SS_BATCHES; i++)
+            all = all && isfinite(m[0].ss_bm[i]);
+        rwy_stat bm, lo, hi;
+        enum { H = RWY_SS_BATCHES / 2 };
+        if (all && rwy_stat_compute(m[0].ss_bm, RWY_SS_BATCHES, &bm) == 0 &&
+            rwy_stat_compute(m[0].ss_bm, H, &lo) == 0 &&
+            rwy_stat_compute(m[0].ss_bm + H, H, &hi) == 0) {
+            b->ss_batched = true;
+            b->ss_hold.sd = bm.sd;   /* the batch means' */
+            b->ss_hold.ci95 = bm.ci95;
+            b->ss_hold.n = RWY_SS_BATCHES;
+            /* the halves' difference: pooled variance, 2 (H - 1) degrees */
+            double sp = sqrt(0.5 * (lo.sd * lo.sd + hi.sd * hi.sd));
+            double se = sp * sqrt(2.0 / H);
+            b->ss_growth.mean = hi.mean - lo.mean;
+            b->ss_growth.sd = se;
+            b->ss_growth.ci95 = gsl_cdf_tdist_Pinv(0.975, 2.0 * (H - 1)) * se;
+            b->ss_growth.n = RWY_SS_BATCHES;
+        }
+    }
     double lower = b->ss_growth.mean - (isfinite(b->ss_growth.ci95) ? b->ss_growth.ci95 : 0);
     b->ss_undrained = b->ss_stuck = 0;
     for (uint64_t i = 0; i < reps; i++) {

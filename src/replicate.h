@@ -42,6 +42,10 @@ typedef struct rwy_batch {
     /* summed: downwind aircraft entering in the first half of (warmup, T]
      * still holding at T; any makes the verdict not stable */
     uint64_t ss_stuck;
+    /* one replication whose intervals (ss_hold's, ss_growth's) come from
+     * its RWY_SS_BATCHES batch means by entry time: their n then counts
+     * batches */
+    bool ss_batched;
 } rwy_batch;
 
 /* Runs replications first .. first + reps - 1 of a finite horizon on up to

@@ -61,6 +61,15 @@ check "a drain that does not empty the queue is not stable, though no half shows
 "$RWYCAP" run --beta-si 40 --beta-dw 30 --warmup 3600 --horizon 36000 --reps 10 --format json > "$tmp/nodrain.json" || fail "overload, no drain"
 check "overloaded, warmup without drain: not stable, though no half's merges show growth" \
     jq -e '.stable == false and .steady.stuck > 0' "$tmp/nodrain.json"
+# one long replication: intervals from its 10 batch means, holding the
+# replications' mean (200 ten-hour runs, busy.json's point) within both
+"$RWYCAP" run --beta-si 25 --beta-dw 10 --warmup 3600 --horizon 3600000 --drain --reps 1 --format json > "$tmp/long.json" || fail "one long run"
+"$RWYCAP" run --beta-si 25 --beta-dw 10 --warmup 3600 --horizon 36000 --drain --reps 200 --format json > "$tmp/many.json" || fail "many runs"
+check "one 1000 h replication: a stable verdict and intervals from batch means" \
+    jq -e '.stable and .steady.intervals == "batch means" and .steady.mean_hold_s.n == 10 and .steady.mean_hold_s.ci95 > 0' "$tmp/long.json"
+check "its interval meets the replications' ($(jq -r '.steady.mean_hold_s | "\(.mean) +- \(.ci95)"' "$tmp/long.json") against $(jq -r '.steady.mean_hold_s | "\(.mean) +- \(.ci95)"' "$tmp/many.json"))" \
+    jq -n -e --slurpfile a "$tmp/long.json" --slurpfile b "$tmp/many.json" \
+    '($a[0].steady.mean_hold_s.mean - $b[0].steady.mean_hold_s.mean | fabs) < $a[0].steady.mean_hold_s.ci95 + $b[0].steady.mean_hold_s.ci95'
 check "without --warmup or --drain no stable key" sh -c "run() { '$RWYCAP' run \"\$@\"; }; ! run --reps 3 --format json | jq -e 'has(\"stable\")' > /dev/null"
 bad_input "$tmp/ss.json" "warmup: 7200 s is not below the horizon 3600 s" "$RWYCAP" run --warmup 7200 -o "$tmp/ss.json"
 

@@ -99,8 +99,9 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         }
         fputs("    \"first_half_hold_s\": ", f);
         num(f, b->ss_first, "null");
-        fprintf(f, ", \"undrained\": %llu, \"stuck\": %llu", (unsigned long long)b->ss_undrained,
-                (unsigned long long)b->ss_stuck);
+        fprintf(f, ", \"undrained\": %llu, \"stuck\": %llu, \"intervals\": \"%s\"",
+                (unsigned long long)b->ss_undrained, (unsigned long long)b->ss_stuck,
+                b->ss_batched ? "batch means" : "replications");
         fputs("}", f);
     }
     fputs("\n}\n", f);
@@ -231,8 +232,10 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
                    "3600 / (E + 1/Lambda_SI) = %.2f /h\n",
                 rwy_params_sep_mean(p), rwy_theory_si_saturated(p));
     if (b->steady) {
-        fprintf(f, "\n  steady state: warmup %g s%s; downwind aircraft entering after it\n",
-                p->warmup, p->drain ? ", drained (no holding censored)" : "");
+        fprintf(f, "\n  steady state: warmup %g s%s; downwind aircraft entering after it%s\n",
+                p->warmup, p->drain ? ", drained (no holding censored)" : "",
+                b->ss_batched ? "\n  (one replication: holding and growth intervals from its "
+                                "10 batch means by entry time)" : "");
         text_stat(f, "holding [s]", &b->ss_hold, 1);
         text_stat(f, "  p50 [s]", &b->ss_p50, 1);
         text_stat(f, "  p90 [s]", &b->ss_p90, 1);
