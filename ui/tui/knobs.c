@@ -62,7 +62,8 @@ static double knob_get(const rwy_params *p, size_t k)
 /* The key's text with knob k's part at v (the whole key goes through the
  * model's parser, so its checks decide): a pair with one element
  * replaced; a fleet with one share set, the others scaled to the rest. */
-static void knob_text(const rwy_params *p, size_t k, double v, char *buf, size_t n)
+static void knob_text(const tui *t, const rwy_params *p, size_t k, double v, char *buf,
+                      size_t n)
 {
     int key = rwy_param_key_find(tui_knobs[k].key), part = tui_knobs[k].part;
     const void *fp = (const char *)p + rwy_param_keys[key].offset;
@@ -80,6 +81,13 @@ static void knob_text(const rwy_params *p, size_t k, double v, char *buf, size_t
     double rest = 0;
     for (int c = 0; c < f->n; c++)
         rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
+    /* all of one class now: the others as they were before */
+    const rwy_fleet *memo = &t->fleet_memo[tui_knobs[k].key[6] == 'd'];
+    if (!(rest > 0) && memo->n > 0) {
+        f = memo;
+        for (int c = 0; c < f->n; c++)
+            rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
+    }
     /* the rest: the others in their proportions, or the table's first
      * other class ("large" after "small" in the paper's, so its second) */
     const char *fill = NULL;
@@ -211,7 +219,22 @@ static void set_whole_from(tui *t, size_t k, const char *value, const char *old,
         else
             snprintf(what, sizeof what, "DW fleet %.80s -> %.80s", was, is);
     }
-    tui_apply(t, &p, what);
+    /* the fleet before and after, whichever has other classes: the memo */
+    rwy_params before = *rwy_engine_params(t->e);
+    if (tui_apply(t, &p, what) == 0 && knob_kind(k) == RWY_KEY_FLEET) {
+        const rwy_params *pp[2] = { &p, &before };
+        for (int w = 0; w < 2; w++) {
+            const rwy_fleet *nf = (const rwy_fleet *)(const void *)(
+                (const char *)pp[w] + rwy_param_keys[key].offset);
+            bool others = false;
+            for (int c = 0; c < nf->n; c++)
+                others = others || strcmp(nf->names[c], tui_knobs[k].cls) != 0;
+            if (others) {
+                t->fleet_memo[tui_knobs[k].key[6] == 'd'] = *nf;
+                break;
+            }
+        }
+    }
 }
 
 /* The knob's current value, written as set_whole_from() says it. */
@@ -260,7 +283,7 @@ static void set_text(tui *t, size_t k, const char *text)
                     "CLASS=SHARE,...", label, text);
             return;
         }
-        knob_text(p, k, v, whole, sizeof whole);
+        knob_text(t, p, k, v, whole, sizeof whole);
         value = whole;
     }
     set_whole(t, k, value, value == text);
@@ -311,7 +334,7 @@ void tui_knob_step(tui *t, size_t k, int steps)
     }
     if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) {
         char text[160];
-        knob_text(p, k, nv, text, sizeof text);
+        knob_text(t, p, k, nv, text, sizeof text);
         set_whole(t, k, text, false);
         return;
     }

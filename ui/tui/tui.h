@@ -136,6 +136,9 @@ typedef struct tui {
     rwy_params theory_for;
     bool theory_valid;
     double theory_bmax, theory_demand;
+    /* each stream's last fleet with classes besides the share knobs' own:
+     * a share turned to 1 and back restores their proportions */
+    rwy_fleet fleet_memo[2];
     /* knob changes, for the trend charts' marks [simulated s] */
     double changes[64];
     size_t n_changes;
