@@ -4,7 +4,8 @@
 # from one paper-size sweep (20,000 log-uniform samples x 2
 # modes x 6 P_A, seed 1; about 8 s on 2 cores) and one ideal sweep; and
 # the second case study's from a planner trained on the synthetic
-# demonstrations and its atc sweep (about 3 minutes on 2 cores).
+# demonstrations and its atc sweep (16 minutes on 2 cores from scratch,
+# 42 s with the sweeps and model kept).
 #   render/figures.sh RWYCAP OUTDIR
 # The sweeps are kept (OUTDIR/paper.csv, ideal.csv, steady.csv) and reused when
 # present, as are the planner's model and sweep (OUTDIR/atc-*.csv); the
