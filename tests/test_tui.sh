@@ -46,6 +46,11 @@ check "a share beyond 1 is refused" grep -q "DW heavy: '1.5' is out of range; al
 tui --frames 10 --size 80x24 --keys "{up}" --dump "$tmp/scroll.txt" || fail "80x24 scroll"
 check "at 80x24 the knob block scrolls to the selected knob" grep -q "▸ DW heavy" "$tmp/scroll.txt"
 check "and marks the knobs above it" grep -q "↑" "$tmp/scroll.txt"
+# a queue longer than any screen: the racetrack counts all of it, head first
+tui --frames 200 --speed 10000 --lambda-dw 1e6 --lambda-si 1e6 --no-estimate --size 120x40 --dump "$tmp/q.txt" || fail "long queue"
+check "the racetrack's count is the metrics' holding now ($(grep -o 'holding [0-9]*' "$tmp/q.txt" | head -1))" sh -c \
+    "a=\$(grep -o '│ holding [0-9]*' '$tmp/q.txt' | grep -o '[0-9]*\$'); b=\$(grep -o 'holding now *[0-9]*' '$tmp/q.txt' | grep -o '[0-9]*\$'); [ -n \"\$a\" ] && [ \"\$a\" = \"\$b\" ] && [ \"\$a\" -gt 200 ]"
+check "and draws its head, D1, nearest the turn" grep -q "D4  D3  D2  D1" "$tmp/q.txt"
 tui --frames 20 --keys "v" --dump "$tmp/v.txt" || fail "mode"
 check "v switches to datalink" grep -q "rwycap live · datalink" "$tmp/v.txt"
 tui --frames 100 --keys " " --dump "$tmp/p.txt" || fail "pause"

@@ -355,7 +355,17 @@ static void draw_approach(tui *t, const layout *L)
     /* holding aircraft along the racetrack, first in line nearest the
      * turn, each labelled above while labels keep apart */
     int queue = 0, slots = (cm - c0 - 1) / 4, last_label = cm + 8;
-    size_t first = ndw > 200 ? ndw - 200 : 0;
+    /* from a little before the first still holding (they turn in entry
+     * order): however long the queue, its head is drawn nearest the turn
+     * and the count is the whole of it */
+    size_t q0 = ndw;
+    while (q0 > 0) {
+        const rwy_aircraft *a = rwy_engine_aircraft(t->e, RWY_DW, q0 - 1);
+        if (a->merged && a->t_turn <= now)
+            break;
+        q0--;
+    }
+    size_t first = q0 > 40 ? q0 - 40 : 0;
     for (size_t i = first; i < ndw; i++) {
         const rwy_aircraft *a = rwy_engine_aircraft(t->e, RWY_DW, i);
         snprintf(lab, sizeof lab, "D%u", a->id);
@@ -385,10 +395,12 @@ static void draw_approach(tui *t, const layout *L)
                 glyph(t, &s, s.row_final, x, sym(t, "◀", "<"), TUI_C_LANDED, lab, -1);
         }
     }
-    if (queue > slots)
-        putf(s.row_dw - 1, c0 + 1, cm - c0 - 1, hold, "holding %d (+%d)", queue, queue - slots);
-    else
-        putf(s.row_dw - 1, c0 + 1, cm - c0 - 1, hold, "holding %d", queue);
+    /* the ones beyond the drawn, where the racetrack has room to say so */
+    char qt[48];
+    snprintf(qt, sizeof qt, "holding %d (+%d)", queue, queue - slots);
+    if (queue <= slots || (int)strlen(qt) > cm - c0 - 1)
+        snprintf(qt, sizeof qt, "holding %d", queue);
+    putf(s.row_dw - 1, c0 + 1, cm - c0 - 1, hold, "%s", qt);
     if (L->legend)
         draw_legend(t, b->y + b->h - 1, 2, b->w - 3);
 }
