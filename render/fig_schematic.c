@@ -158,6 +158,8 @@ static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double 
     cairo_line_to(cr, a1, b1 + 3);
     cairo_stroke(cr);
     cairo_restore(cr);
+    /* the bar too, so that no aircraft's label is set on it */
+    rwy_placer_block(pl, fmin(a0, a1), fmin(b0, b1) - 3, fmax(a0, a1), fmax(b0, b1) + 3);
     rwy_set_color(cr, INK, 1);
     fixed_label(cr, pl, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0);
 }
@@ -214,7 +216,7 @@ static void count_phases(const rwy_trace *tr, const scene *s, double x_far, int 
 /* The scene's names and dimensions, before any aircraft's label. */
 static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
                          double hold_x0, double x_far, double hold_lx, double hold_ly,
-                         const rwy_params *p, bool fleet)
+                         const rwy_params *p, const rwy_wake *w, bool fleet)
 {
     double px, py;
     to_page(s, -RUNWAY / 2, -0.12, &px, &py);
@@ -236,12 +238,12 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     double span = V_NM_S * s->tsep;
     if (fleet) {
         /* a mixed fleet: the table's closest pair drawn, the range said */
-        double mu[RWY_NCLASS][RWY_NCLASS], lo = INFINITY, hi = 0;
-        rwy_params_mu(p, mu);
-        for (int a = 0; a < p->wake.n; a++)
-            for (int b = 0; b < p->wake.n; b++) {
-                lo = fmin(lo, mu[a][b]);
-                hi = fmax(hi, mu[a][b]);
+        /* the table of the aircraft drawn: a trace's own, or the run's */
+        double lo = INFINITY, hi = 0;
+        for (int a = 0; a < w->n; a++)
+            for (int b = 0; b < w->n; b++) {
+                lo = fmin(lo, w->nm[a][b] / p->vref * 3600.0);
+                hi = fmax(hi, w->nm[a][b] / p->vref * 3600.0);
             }
         snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (%g kt)", lo, hi,
                  p->vref);
@@ -275,7 +277,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     count_phases(&tr, &s, x_far, &on_final, &holding, &turning, &landed);
     char title[256];
     snprintf(title, sizeof title, "Merging on final at t = %.0f s (%s): %d on final, "
-             "%d holding, %d turning, %d landed; V = 140 kt", s.t,
+             "%d holding, %d turning, %d landed; V\u00a0=\u00a0140\u00a0kt", s.t,
              o->trace ? "trace" : o->aircraft ? "live view" : "model run", on_final, holding,
              turning, landed);
     rwy_legend_entry le[5] = {
@@ -393,7 +395,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_set_color(cr, INK, 1);
     double hold_lx, hold_ly;
     to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &hold_lx, &hold_ly);
-    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly, &o->p, by_class);
+    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly, &o->p, &tr.wake, by_class);
     double t = s.t;
     char lab[32];
     size_t queue = 0;
