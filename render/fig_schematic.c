@@ -158,10 +158,10 @@ static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double 
     cairo_line_to(cr, a1, b1 + 3);
     cairo_stroke(cr);
     cairo_restore(cr);
-    /* the bar too, so that no aircraft's label is set on it */
-    rwy_placer_block(pl, fmin(a0, a1), fmin(b0, b1) - 3, fmax(a0, a1), fmax(b0, b1) + 3);
     rwy_set_color(cr, INK, 1);
     fixed_label(cr, pl, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0);
+    /* then the bar, so that no aircraft's label is set on it */
+    rwy_placer_block(pl, fmin(a0, a1), fmin(b0, b1) - 3, fmax(a0, a1), fmax(b0, b1) + 3);
 }
 
 /* Aircraft from a trace, or from a run of the model to o->at. */
