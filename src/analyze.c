@@ -72,6 +72,15 @@ int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *
     return 0;
 }
 
+/* The samples' closed form (theory.h): the appendix's, or tabulated with
+ * their fleet's pairs; one that cannot be made reads NAN. */
+static void theory_curve(const rwy_samples *s, rwy_theory_curve *c)
+{
+    rwy_params p = s->params;
+    p.tsep = s->tsep;
+    (void)rwy_theory_curve_init(c, &p);
+}
+
 bool rwy_cell_steady(const rwy_cell *c)
 {
     if (c->growth.n == 0)
@@ -135,11 +144,8 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         free(g);
         return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
     }
-    /* a fleet's or occupancy's closed form, tabulated once */
-    rwy_theory_curve curve = { .plain = true, .p = s->params };
-    curve.p.tsep = s->tsep;
-    if (s->pairs && rwy_theory_curve_init(&curve, &curve.p) != RWY_OK)
-        curve = (rwy_theory_curve){ .plain = false };   /* NAN: no closed form */
+    rwy_theory_curve curve;
+    theory_curve(s, &curve);
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
         long bs = edge_bin(si_edges, n_edges, x->beta_si);
@@ -154,8 +160,7 @@ int rwy_analyze_cells(const rwy_samples *s, const double *si_edges,
         c->si_sum += x->beta_si;
         c->dw_sum += x->beta_dw;
         c->theory_sum += s->counts ? NAN
-                         : s->pairs ? rwy_theory_curve_throughput(&curve, x->beta_si, x->beta_dw)
-                                    : rwy_theory_throughput(x->beta_si, x->beta_dw, s->tsep);
+                                   : rwy_theory_curve_throughput(&curve, x->beta_si, x->beta_dw);
         rwy_acc_add(&c->thr, x->throughput);
         rwy_acc_add(&c->imm, x->immediate);
         rwy_acc_add(&c->hold, x->hold);
@@ -223,8 +228,9 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
                         "counts of a window, not a demand that grows");
     /* the band's samples as (demand, share): binned as cells by demand and
      * in one share bin, they give the curve's points and their mean share */
-    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady,
-                         .params = s->params, .pairs = s->pairs };
+    /* the inner binning's closed form is replaced below: it takes none */
+    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady };
+    rwy_params_default(&band.params);
     double most = 0;
     for (size_t i = 0; i < s->n; i++) {
         const rwy_sample *x = &s->v[i];
@@ -262,10 +268,8 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
     int rc = rwy_analyze_cells(&band, edges, (size_t)nb + 1, 2, min_count, out, err, errlen);
     /* the share bin is the mix band; the closed form at the cell's mean
      * demand and share (the binning took it at (demand, share)) */
-    rwy_theory_curve curve = { .plain = true, .p = s->params };
-    curve.p.tsep = s->tsep;
-    if (rc == 0 && s->pairs && rwy_theory_curve_init(&curve, &curve.p) != RWY_OK)
-        curve = (rwy_theory_curve){ .plain = false };
+    rwy_theory_curve curve;
+    theory_curve(s, &curve);
     for (size_t i = 0; rc == 0 && i < out->n; i++) {
         rwy_cell *c = &out->v[i];
         c->dw_lo = mix - tol;
@@ -274,6 +278,9 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
                                                 c->si_mean * c->dw_mean);
     }
     rwy_theory_curve_free(&curve);
+    out->params = s->params;
+    out->params.tsep = s->tsep;
+    out->pairs = s->pairs;
     free(band.v);
     free(edges);
     return rc;

@@ -172,12 +172,25 @@ bool rwy_params_any_fleet(const rwy_params *p)
     return p->fleet_si.n > 0 || p->fleet_dw.n > 0;
 }
 
-static int wake_index(const rwy_wake *w, const char *name)
+bool rwy_params_pairs(const rwy_params *p)
+{
+    return rwy_params_any_fleet(p) || p->rot[0] > 0;
+}
+
+int rwy_wake_find(const rwy_wake *w, const char *name)
 {
     for (int i = 0; i < w->n; i++)
         if (strcmp(w->names[i], name) == 0)
             return i;
     return -1;
+}
+
+void rwy_wake_names(const rwy_wake *w, char *buf, size_t n)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int c = 0; c < w->n && used < n; c++)
+        used += (size_t)snprintf(buf + used, n - used, "%s%s", c ? ", " : "", w->names[c]);
 }
 
 int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NCLASS])
@@ -189,7 +202,7 @@ int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NC
         return 0;
     }
     for (int i = 0; i < f->n; i++) {
-        int c = wake_index(&p->wake, f->names[i]);
+        int c = rwy_wake_find(&p->wake, f->names[i]);
         if (c < 0)
             return -1;
         out[c] = f->share[i];
@@ -793,12 +806,9 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
             }
             if (rwy_params_shares(p, f, shares) != 0) {
                 char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
-                size_t used = 0;
-                for (int c = 0; c < p->wake.n; c++)
-                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
-                                             c ? ", " : "", p->wake.names[c]);
+                rwy_wake_names(&p->wake, names, sizeof names);
                 int miss = 0;
-                while (miss < f->n && wake_index(&p->wake, f->names[miss]) >= 0)
+                while (miss < f->n && rwy_wake_find(&p->wake, f->names[miss]) >= 0)
                     miss++;
                 snprintf(err, errlen, "%s: class '%s' is not in the wake table (%s)", k->name,
                          miss < f->n ? f->names[miss] : "?", names);

@@ -92,6 +92,13 @@ extern const rwy_wake rwy_wake_paper;
 bool rwy_params_has_fleet(const rwy_fleet *f);
 /* Whether either stream has one (the wake table then applies). */
 bool rwy_params_any_fleet(const rwy_params *p);
+/* Whether pairs are apart by anything but T_sep: a fleet or occupancy
+ * (the paper's model otherwise, its closed forms and outputs as they were). */
+bool rwy_params_pairs(const rwy_params *p);
+/* The index of the class called name in w, or -1. */
+int rwy_wake_find(const rwy_wake *w, const char *name);
+/* w's class names, ", " apart, into buf (for messages and reports). */
+void rwy_wake_names(const rwy_wake *w, char *buf, size_t n);
 /* A fleet's shares by the class index of p's wake table (0 elsewhere); a
  * stream without a fleet is all of class 0.  0, or -1 when the fleet
  * names a class the table lacks (rwy_params_check() refuses that). */

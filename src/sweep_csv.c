@@ -292,11 +292,6 @@ static void read_params_line(void *ctx, const char *line)
     }
 }
 
-static bool pairs_of(const rwy_params *p)
-{
-    return rwy_params_any_fleet(p) || p->rot[0] > 0;
-}
-
 /* Whether two files' closed forms are the same: fleets, occupancy, table,
  * vref. */
 static bool pairs_alike(const rwy_params *a, const rwy_params *b)
@@ -501,7 +496,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
     s->steady = s->files == 0 ? steady : s->steady && steady;
     s->params = h.params;
-    s->pairs = !counts && pairs_of(&h.params);
+    s->pairs = !counts && rwy_params_pairs(&h.params);
     s->warmup = s->files == 0 ? h.warmup : fmax(s->warmup, h.warmup);
     s->drain = s->files == 0 ? h.drain : s->drain && h.drain;
     s->counts = counts;

@@ -229,7 +229,7 @@ static int bm_init(bm *b, const rwy_params *p)
 
 static bool bm_plain(const rwy_params *p)
 {
-    return !rwy_params_any_fleet(p) && !(p->rot[0] > 0);
+    return !rwy_params_pairs(p);
 }
 
 double rwy_theory_immediate_sparse_params(const rwy_params *p)

@@ -63,7 +63,8 @@ typedef struct rwy_theory_curve {
 } rwy_theory_curve;
 
 /* 0, or RWY_ENOMEM / RWY_EINVAL (the pairs' forms do not apply: a table
- * without the triangle inequality). */
+ * without the triangle inequality); after a failure c gives NAN (and is
+ * still freed). */
 int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p);
 /* min(beta_max, demand) at these effective rates [1/h] (T_sep's), each
  * stream's demand 3600 / (E[sep within it] + 1/Lambda). */

@@ -38,7 +38,7 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
     size_t nsi = rwy_engine_count(e, RWY_SI), ndw = rwy_engine_count(e, RWY_DW);
     /* the class and occupancy only where a fleet or occupancy is set: a
      * trace of the paper's model stays as it was */
-    bool who = rwy_params_any_fleet(p) || p->rot[0] > 0;
+    bool who = rwy_params_pairs(p);
     /* a table of the scenario's own: its classes, so a reader knows them */
     if (who && memcmp(&p->wake, &rwy_wake_paper, sizeof p->wake) != 0) {
         char w[RWY_KEY_TEXT];
@@ -184,16 +184,10 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         else if (which == 1)
             t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
         if (col_cls >= 0) {
-            int c = -1;
-            for (int k = 0; k < t->wake.n; k++)
-                if (strcmp(f[col_cls], t->wake.names[k]) == 0)
-                    c = k;
+            int c = rwy_wake_find(&t->wake, f[col_cls]);
             if (c < 0) {
                 char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
-                size_t used = 0;
-                for (int k = 0; k < t->wake.n; k++)
-                    used += (size_t)snprintf(names + used, sizeof names - used, "%s%s",
-                                             k ? ", " : "", t->wake.names[k]);
+                rwy_wake_names(&t->wake, names, sizeof names);
                 snprintf(err, errlen, "%s:%ld: class '%s' is not one of the wake table's "
                          "(%s)", path, r.lineno, f[col_cls], names);
                 rc = RWY_EINPUT;

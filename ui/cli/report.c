@@ -190,15 +190,12 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     fprintf(f, "  pilot     eta Gamma(mean %g s, shape %g), dt %g s%s\n",
             p->pilot_mean, p->pilot_shape, p->dt,
             p->ideal ? "  [ideal: the appendix's setting]" : "");
-    if (rwy_params_any_fleet(p) || p->rot[0] > 0) {
+    if (rwy_params_pairs(p)) {
         /* beyond the paper: who lands, and how far apart */
-        char si[RWY_KEY_TEXT], dw[RWY_KEY_TEXT], cls[RWY_NCLASS * RWY_CLASS_NAME + 8] = "";
+        char si[RWY_KEY_TEXT], dw[RWY_KEY_TEXT], cls[RWY_NCLASS * RWY_CLASS_NAME + 16];
         rwy_param_key_format(p, rwy_param_key_find("fleet-si"), si, sizeof si);
         rwy_param_key_format(p, rwy_param_key_find("fleet-dw"), dw, sizeof dw);
-        size_t used = 0;
-        for (int c = 0; c < p->wake.n; c++)
-            used += (size_t)snprintf(cls + used, sizeof cls - used, "%s%s", c ? ", " : "",
-                                     p->wake.names[c]);
+        rwy_wake_names(&p->wake, cls, sizeof cls);
         bool own = memcmp(&p->wake, &rwy_wake_paper, sizeof p->wake) != 0;
         fprintf(f, "  fleet     SI %s, DW %s; wake table %s (%s) at %g kt", si, dw,
                 own ? "of the scenario" : "of the paper", cls, p->vref);
@@ -227,7 +224,7 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                "min(beta_max, beta_SI + beta_DW) %.2f /h\n",
             rwy_theory_beta_max_params(p), rwy_theory_throughput_params(p));
-    if (rwy_params_any_fleet(p) || p->rot[0] > 0)
+    if (rwy_params_pairs(p))
         fprintf(f, "  mixed fleet / occupancy: E[separation] %.2f s; saturated straight-in "
                    "3600 / (E + 1/Lambda_SI) = %.2f /h\n",
                 rwy_params_sep_mean(p), rwy_theory_si_saturated(p));

@@ -78,7 +78,7 @@ static int fill(FILE *f, void *ctx, char *err, size_t n)
     const theory_opts *o = ctx;
     rwy_params p = theory_params(o);
     fprintf(f, "# rwycap theory: tsep=%g, no delays, P_A = 1", o->tsep);
-    if (rwy_params_any_fleet(&p) || p.rot[0] > 0) {
+    if (rwy_params_pairs(&p)) {
         static const char *const keys[] = { "fleet-si", "fleet-dw", "vref", "rot", "wake" };
         for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
             char v[RWY_KEY_TEXT];
@@ -91,7 +91,7 @@ static int fill(FILE *f, void *ctx, char *err, size_t n)
     long nsi = (long)((o->grid.si[1] - o->grid.si[0]) / o->grid.si[2] + 1e-9) + 1;
     long ndw = (long)((o->grid.dw[1] - o->grid.dw[0]) / o->grid.dw[2] + 1e-9) + 1;
     /* bm: the appendix's own forms without a fleet, bit for bit */
-    bool plain = !rwy_params_any_fleet(&p) && !(p.rot[0] > 0);
+    bool plain = !rwy_params_pairs(&p);
     for (long i = 0; i < nsi; i++) {
         double bsi = o->grid.si[0] + (double)i * o->grid.si[2];
         double lsi = rwy_lambda_from_beta(bsi, o->tsep);

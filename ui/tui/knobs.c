@@ -31,12 +31,10 @@ const tui_knob tui_knobs[] = {
 };
 const size_t tui_n_knobs = sizeof tui_knobs / sizeof tui_knobs[0];
 
-static bool has_class(const rwy_params *p, const char *cls)
+/* A fleet knob's stream: 0 straight-in, 1 downwind. */
+static int knob_stream(size_t k)
 {
-    for (int c = 0; c < p->wake.n; c++)
-        if (strcmp(p->wake.names[c], cls) == 0)
-            return true;
-    return false;
+    return strcmp(tui_knobs[k].key, "fleet-dw") == 0;
 }
 
 static rwy_key_kind knob_kind(size_t k)
@@ -82,7 +80,7 @@ static void knob_text(const tui *t, const rwy_params *p, size_t k, double v, cha
     for (int c = 0; c < f->n; c++)
         rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
     /* all of one class now: the others as they were before */
-    const rwy_fleet *memo = &t->fleet_memo[tui_knobs[k].key[6] == 'd'];
+    const rwy_fleet *memo = &t->fleet_memo[knob_stream(k)];
     if (!(rest > 0) && memo->n > 0) {
         f = memo;
         for (int c = 0; c < f->n; c++)
@@ -135,12 +133,11 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
     else if (is_rate(k))
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
                  rwy_beta_from_lambda(v, p->tsep));
-    else if (knob_kind(k) == RWY_KEY_FLEET && !has_class(p, tui_knobs[k].cls))
+    else if (knob_kind(k) == RWY_KEY_FLEET && rwy_wake_find(&p->wake, tui_knobs[k].cls) < 0)
         snprintf(buf, n, "- (not in the table)");
     else if (knob_kind(k) == RWY_KEY_FLEET)
         /* a share: and the fleet it is part of */
-        snprintf(buf, n, rwy_params_has_fleet(tui_knobs[k].key[6] == 's' ? &p->fleet_si
-                                                                          : &p->fleet_dw)
+        snprintf(buf, n, rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw : &p->fleet_si)
                              ? "%.2f" : "%.2f (no fleet)", v);
     else if (knob_kind(k) == RWY_KEY_PAIR && tui_knobs[k].part == 0 && v == 0)
         snprintf(buf, n, "0 s (off)");
@@ -189,71 +186,66 @@ static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t
 }
 
 /* Sets key k's whole text (value) and says what changed from old. */
-static void set_whole_from(tui *t, size_t k, const char *value, const char *old, bool typed)
+/* Knob k's value in p as the log writes it: beta or a part to 4 digits,
+ * else the key's own text. */
+static void knob_log_value(const tui *t, const rwy_params *p, size_t k, char *buf, size_t n)
 {
-    rwy_params p = *rwy_engine_params(t->e);
+    if (is_rate(k) && t->rates_beta)
+        snprintf(buf, n, "%.1f", rwy_beta_from_lambda(knob_get(p, k), p->tsep));
+    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
+        snprintf(buf, n, "%.4g", knob_get(p, k));
+    else
+        rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), buf, n);
+}
+
+/* Whether a fleet has a class other than share knob k's own. */
+static bool has_others(const rwy_fleet *f, size_t k)
+{
+    for (int c = 0; c < f->n; c++)
+        if (strcmp(f->names[c], tui_knobs[k].cls) != 0)
+            return true;
+    return false;
+}
+
+/* Sets key k's whole text (value) and logs what changed; typed: as the
+ * person typed it (a whole fleet is logged as the fleet). */
+static void set_whole(tui *t, size_t k, const char *value, bool typed)
+{
+    const rwy_params *before = rwy_engine_params(t->e);
+    rwy_params p = *before;
     int key = rwy_param_key_find(tui_knobs[k].key);
     const char *label = tui_knob_label(t, k);
-    char err[200], what[200], now[48];
+    char err[200], what[200], old[48], now[48];
     /* refusals name the knob as the screen shows it */
     if (rwy_param_key_set(&p, key, value, err, sizeof err) != 0) {
         tui_say(t, "%s: %s", label, err);
         return;
     }
     /* the new value as the old one is written, not as typed */
-    if (is_rate(k) && t->rates_beta)
-        snprintf(now, sizeof now, "%.1f", rwy_beta_from_lambda(knob_get(&p, k), p.tsep));
-    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
-        snprintf(now, sizeof now, "%.4g", knob_get(&p, k));
-    else
-        rwy_param_key_format(&p, key, now, sizeof now);
+    knob_log_value(t, before, k, old, sizeof old);
+    knob_log_value(t, &p, k, now, sizeof now);
     snprintf(what, sizeof what, "%s %s -> %s", label, old, now);
+    /* fleet keys only: other fields are not fleets */
+    bool fleet = knob_kind(k) == RWY_KEY_FLEET;
+    const rwy_fleet *was = fleet ? (const void *)((const char *)before +
+                                                   rwy_param_keys[key].offset) : NULL;
+    const rwy_fleet *is = fleet ? (const void *)((const char *)&p + rwy_param_keys[key].offset)
+                                : NULL;
     /* a whole fleet typed: the fleet, not just the knob's share, changed */
-    if (typed && knob_kind(k) == RWY_KEY_FLEET &&
-        (strchr(value, '=') || strcasecmp(value, "none") == 0)) {
-        char was[RWY_KEY_TEXT], is[RWY_KEY_TEXT];
-        rwy_param_key_format(rwy_engine_params(t->e), key, was, sizeof was);
-        rwy_param_key_format(&p, key, is, sizeof is);
-        if (strncmp(tui_knobs[k].key + 6, "si", 2) == 0)
-            snprintf(what, sizeof what, "SI fleet %.80s -> %.80s", was, is);
-        else
-            snprintf(what, sizeof what, "DW fleet %.80s -> %.80s", was, is);
+    if (typed && fleet && (strchr(value, '=') || strcasecmp(value, "none") == 0)) {
+        char a[RWY_KEY_TEXT], b[RWY_KEY_TEXT];
+        rwy_param_key_format(before, key, a, sizeof a);
+        rwy_param_key_format(&p, key, b, sizeof b);
+        snprintf(what, sizeof what, "%s fleet %.80s -> %.80s", knob_stream(k) ? "DW" : "SI",
+                 a, b);
     }
-    /* the fleet before and after, whichever has other classes: the memo */
-    rwy_params before = *rwy_engine_params(t->e);
-    if (tui_apply(t, &p, what) == 0 && knob_kind(k) == RWY_KEY_FLEET) {
-        const rwy_params *pp[2] = { &p, &before };
-        for (int w = 0; w < 2; w++) {
-            const rwy_fleet *nf = (const rwy_fleet *)(const void *)(
-                (const char *)pp[w] + rwy_param_keys[key].offset);
-            bool others = false;
-            for (int c = 0; c < nf->n; c++)
-                others = others || strcmp(nf->names[c], tui_knobs[k].cls) != 0;
-            if (others) {
-                t->fleet_memo[tui_knobs[k].key[6] == 'd'] = *nf;
-                break;
-            }
-        }
-    }
-}
-
-/* The knob's current value, written as set_whole_from() says it. */
-static void old_text(const tui *t, size_t k, char *old, size_t n)
-{
-    const rwy_params *p = rwy_engine_params(t->e);
-    if (is_rate(k) && t->rates_beta)
-        snprintf(old, n, "%.1f", rwy_beta_from_lambda(knob_get(p, k), p->tsep));
-    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
-        snprintf(old, n, "%.4g", knob_get(p, k));
-    else
-        rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), old, n);
-}
-
-static void set_whole(tui *t, size_t k, const char *value, bool typed)
-{
-    char old[48];
-    old_text(t, k, old, sizeof old);
-    set_whole_from(t, k, value, old, typed);
+    /* the fleet after or before, whichever has other classes: the memo */
+    bool remember = fleet && (has_others(is, k) || has_others(was, k));
+    rwy_fleet keep = { 0 };
+    if (remember)
+        keep = has_others(is, k) ? *is : *was;
+    if (tui_apply(t, &p, what) == 0 && remember)
+        t->fleet_memo[knob_stream(k)] = keep;
 }
 
 /* Typed text: a beta as its Lambda, a part (one occupancy figure, one
