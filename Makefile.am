@@ -14,6 +14,7 @@ src_librwymodel_a_SOURCES = \
 	src/dvec.c src/dvec.h \
 	src/csv.c src/csv.h \
 	src/params.c src/params.h \
+	src/numfmt.c src/numfmt.h \
 	src/rng.c src/rng.h \
 	src/link.c src/link.h \
 	src/sched.c src/sched.h \
@@ -102,6 +103,7 @@ dist_man_MANS = man/rwycap.1
 TEST_LIB = tests/testlib.c tests/testlib.h
 check_PROGRAMS = \
 	tests/test_rng \
+	tests/test_numfmt \
 	tests/test_parallel \
 	tests/test_link \
 	tests/test_sched \
@@ -119,6 +121,8 @@ check_PROGRAMS = \
 	tests/test_layout
 tests_test_rng_SOURCES = tests/test_rng.c $(TEST_LIB)
 tests_test_rng_LDADD = $(MODEL_LIBS)
+tests_test_numfmt_SOURCES = tests/test_numfmt.c $(TEST_LIB)
+tests_test_numfmt_LDADD = $(MODEL_LIBS)
 tests_test_parallel_SOURCES = tests/test_parallel.c $(TEST_LIB)
 tests_test_parallel_LDADD = $(MODEL_LIBS)
 tests_test_link_SOURCES = tests/test_link.c $(TEST_LIB)
@@ -171,7 +175,8 @@ AM_TESTS_ENVIRONMENT = \
 if HAVE_MPI
 README_TEST_FLAGS = --mpi
 endif
-EXTRA_DIST = README.md doc examples .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery
+EXTRA_DIST = README.md doc examples .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery \
+	tests/bench_baseline.sh
 
 # ---- benchmark (figures, not a test) -----------------------------------------------
 EXTRA_PROGRAMS = tests/bench
@@ -181,6 +186,7 @@ CLEANFILES = tests/bench
 
 bench: tests/bench$(EXEEXT) rwycap$(EXEEXT)
 	./tests/bench$(EXEEXT)
+	$(SHELL) $(srcdir)/tests/bench_baseline.sh
 
 # Every figure of the paper into figures/ (see render/figures.sh).
 figures: rwycap$(EXEEXT)

@@ -33,8 +33,8 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
         rc = rwy_fail(err, errlen, RWY_EFAIL, "tau: the truncation interval has no mass");
         goto fail;
     }
-    gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_LINK));
-    gsl_rng_set(rt, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
+    rwy_rng_key(r, o->seed, 0, RWY_RNG_LINK);
+    rwy_rng_key(rt, o->seed, 0, RWY_RNG_TAU);
     if ((rc = rwy_link_init(&l, p->pa, p->mu_on, r)) != RWY_OK) {
         snprintf(err, errlen, "out of memory");
         goto fail;
@@ -130,7 +130,8 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
         cairo_rectangle(cr, x0, rwy_py(&a, y) - 2.5, fmax(x1 - x0, 1.2), 5);
         cairo_fill(cr);
         cairo_restore(cr);
-        if (ok && !annotated && voice && ts > T * 0.15) {
+        /* a message of the upper row, so its dimension sits above every bar */
+        if (ok && !annotated && voice && ts > T * 0.15 && (int)(ts / 4) % 2 == 1) {
             /* dimension this message: tau_msg above, eps after it */
             annotated = true;
             double ya = rwy_py(&a, y) - 7;

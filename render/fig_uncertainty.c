@@ -53,7 +53,7 @@ int rwy_fig_uncertainty(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     char title[2][200];
 
     /* pilot response: Gamma(shape k, mean m), seed's ETA stream */
-    gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_ETA));
+    rwy_rng_key(r, o->seed, 0, RWY_RNG_ETA);
     double k = p->pilot_shape, m = p->pilot_mean > 0 ? p->pilot_mean : 5;
     double theta = m / k, top = m + 5 * sqrt(k) * theta;
     for (size_t i = 0; i < DRAWS; i++)
@@ -72,7 +72,7 @@ int rwy_fig_uncertainty(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         snprintf(err, errlen, "tau: the truncation interval has no mass");
         return RWY_EINPUT;
     }
-    gsl_rng_set(r, rwy_rng_seed32(o->seed, 0, RWY_RNG_TAU));
+    rwy_rng_key(r, o->seed, 0, RWY_RNG_TAU);
     for (size_t i = 0; i < DRAWS; i++)
         x[i] = rwy_truncnorm_draw(&tn, r);
     double lo = fmax(0, p->tau_min - 1), hi = p->tau_max + 1;

@@ -39,14 +39,6 @@ rwy_phase rwy_aircraft_phase(const rwy_aircraft *a, double t)
 
 /* ---- arrivals ------------------------------------------------------------ */
 
-static int acvec_push(acvec *v, rwy_aircraft a)
-{
-    if (RWY_GROW(v->v, v->n + 1, v->cap) != 0)
-        return RWY_ENOMEM;
-    v->v[v->n++] = a;
-    return RWY_OK;
-}
-
 /* Who the next arrival of a stream is: its class from the fleet's shares
  * and its occupancy, each from its own stream (none drawn without them). */
 static rwy_lander draw_lander(rwy_engine *e, arrivals *a, rwy_stream s)
@@ -80,20 +72,29 @@ static int arrivals_next(rwy_engine *e, arrivals *a, const gsl_rng *r, rwy_strea
     } else {
         /* the first arrival behind a leader of its own kind */
         rwy_lander prev = a->ac.n ? a->last_who : (rwy_lander){ who.cls, 0 };
-        t = rwy_rand_shifted_exp(r, fmax(a->last + rwy_sched_sep(&e->sched, prev, who),
-                                          a->floor), a->rate);
+        /* a comparison, not fmax(): the floor is -INF or a time, never NaN,
+         * and this is the hottest line of a replication */
+        double behind = a->last + rwy_sched_sep(&e->sched, prev, who);
+        t = rwy_rand_shifted_exp(r, behind > a->floor ? behind : a->floor, a->rate);
     }
     if (t > a->cap) {
         a->done = true;
         return 0;
     }
-    rwy_aircraft ac = {
-        .id = (uint32_t)a->ac.n + 1, .stream = s, .t_entry = t,
-        .t_clear = NAN, .t_turn = NAN, .t_merge = s == RWY_SI ? t : NAN, .t_hold = NAN,
-        .merged = s == RWY_SI, .cls = who.cls, .rot = who.rot,
-    };
-    if (acvec_push(&a->ac, ac) != RWY_OK)
+    /* built in place: a struct assembled on the stack and copied stalled
+     * on store forwarding, a fifth of a replication's time */
+    if (RWY_GROW(a->ac.v, a->ac.n + 1, a->ac.cap) != 0)
         return RWY_ENOMEM;
+    rwy_aircraft *ac = &a->ac.v[a->ac.n++];
+    memset(ac, 0, sizeof *ac);
+    ac->id = (uint32_t)a->ac.n;
+    ac->stream = s;
+    ac->t_entry = t;
+    ac->t_clear = ac->t_turn = ac->t_hold = NAN;
+    ac->t_merge = s == RWY_SI ? t : NAN;
+    ac->merged = s == RWY_SI;
+    ac->cls = who.cls;
+    ac->rot = who.rot;
     a->last = t;
     a->last_who = who;
     return 1;
@@ -138,6 +139,7 @@ static void derive(rwy_engine *e)
         e->tau_hi = e->tau.constant ? e->tau.value : p->tau_max;
     }
     e->c_nom = p->latency + p->pilot_mean + p->tbase;
+    e->inv_dt = 1 / p->dt;
     /* [choice] the controller's proposal counts the expected message time(s)
      * the clearance waits for */
     if (p->clearance != RWY_CLEAR_PAPER)
@@ -212,6 +214,7 @@ static rwy_engine *engine_alloc(const rwy_params *p, rwy_engine_kind kind,
     e->p = *p;
     e->kind = kind;
     e->script = script;
+    e->link_full = kind == RWY_ENGINE_STEP;
     for (int i = 0; i < RWY_RNG_X_N; i++)
         if (!(e->rng_x[i] = rwy_rng_new())) {
             snprintf(err, errlen, "GSL could not allocate a random number generator");
@@ -295,12 +298,31 @@ static void arrivals_restart(arrivals *a)
     a->script_pos = 0;
 }
 
+static int link_init(rwy_engine *e)
+{
+    if (e->script && e->script->link_scripted)
+        return rwy_link_init_script(&e->link, e->script->link_up0, e->script->link_sw,
+                                    e->script->n_link_sw);
+    gsl_rng *r = e->rng[RWY_RNG_LINK];
+    return e->link_full ? rwy_link_init(&e->link, e->p.pa, e->p.mu_on, r)
+                        : rwy_link_init_lazy(&e->link, e->p.pa, e->p.mu_on, r);
+}
+
+int rwy_engine_set_link_history(rwy_engine *e, bool full)
+{
+    if (e->now > 0)
+        return RWY_EINVAL;
+    e->link_full = full;
+    rwy_rng_key(e->rng[RWY_RNG_LINK], e->seed, e->rep, RWY_RNG_LINK);
+    return link_init(e);
+}
+
 int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
 {
     for (int i = 0; i < RWY_RNG_NSTREAMS; i++)
-        gsl_rng_set(e->rng[i], rwy_rng_seed32(seed, rep, (rwy_rng_source)i));
+        rwy_rng_key(e->rng[i], seed, rep, (unsigned)i);
     for (int i = 0; i < RWY_RNG_X_N; i++)
-        gsl_rng_set(e->rng_x[i], rwy_rng_seed32_extra(seed, rep, i));
+        rwy_rng_key(e->rng_x[i], seed, rep, RWY_RNG_NSTREAMS + (unsigned)i);
     arrivals_restart(&e->si);
     arrivals_restart(&e->dw);
     derive(e);
@@ -310,12 +332,9 @@ int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
     e->cur_started = false;
     e->prev_turn = -INFINITY;
     e->eta_pos = 0;
-    int rc;
-    if (e->script && e->script->link_scripted)
-        rc = rwy_link_init_script(&e->link, e->script->link_up0,
-                                  e->script->link_sw, e->script->n_link_sw);
-    else
-        rc = rwy_link_init(&e->link, e->p.pa, e->p.mu_on, e->rng[RWY_RNG_LINK]);
+    e->seed = seed;
+    e->rep = rep;
+    int rc = link_init(e);
     if (rc != RWY_OK)
         return rc;
     if ((rc = dw_ensure(e, 0)) != RWY_OK)
@@ -431,10 +450,13 @@ int rwy_engine_advance(rwy_engine *e, double t)
         e->cur++;
         e->cur_started = false;
         rwy_link_forget(&e->link, e->prev_turn - LINK_RETAIN);
+        /* the next aircraft is evaluated from its predecessor's turn on */
+        rwy_sched_forget(&e->sched, e->prev_turn);
     }
     /* Evaluations resume at the current grid point, never before it. */
     double next_eval = e->cur_started ? rwy_grid_time(e, e->n) : t;
     rwy_link_forget(&e->link, fmin(t, next_eval) - LINK_RETAIN);
+    rwy_sched_forget(&e->sched, fmin(t, next_eval));
     e->now = t;
     /* what is on the visible part of final by now */
     return rwy_engine_si_ensure(e, t + e->vis);

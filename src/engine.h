@@ -106,6 +106,14 @@ void rwy_engine_free(rwy_engine *e);
  * memory.  A scripted engine replays its script. */
 int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep);
 
+/* How the link is realised (link.h): the event engine draws it lazily,
+ * only where it evaluates; the stepped oracle keeps its full history.
+ * Full history lets rwy_engine_link_up() look back (the live view's strip)
+ * and makes the two engines draw alike (tests).  Both have the same law.
+ * Set before the first advance (the link is drawn again from its stream);
+ * 0, or RWY_EINVAL after an advance. */
+int rwy_engine_set_link_history(rwy_engine *e, bool full);
+
 /* The same with new parameters (any of them), e.g. the next point of a
  * sweep on the same memory.  RWY_EINVAL with the reason in err when p is
  * not valid; the engine keeps its old parameters then. */
@@ -134,8 +142,9 @@ const rwy_aircraft *rwy_engine_aircraft(const rwy_engine *e, rwy_stream s,
                                         size_t i);
 
 /* Link state at t, for t within the last 600 s before now or later
- * (generating as needed).  1 up, 0 down, or RWY_ENOMEM, or RWY_EINVAL for
- * a t before that. */
+ * (generating as needed) with full history; with a lazy link for t at or
+ * after the last time asked (by the engine or here), and each query is a
+ * draw.  1 up, 0 down, or RWY_ENOMEM, or RWY_EINVAL for a t before that. */
 int rwy_engine_link_up(rwy_engine *e, double t);
 /* The same with the end of the period holding t (INFINITY if none): 0 or
  * one of those codes. */

@@ -24,7 +24,7 @@
 static uint64_t first_at_or_after(const rwy_engine *e, double off, double x,
                                   uint64_t lo, uint64_t cap)
 {
-    double d = ceil((x - off - e->base) / e->p.dt);
+    double d = ceil((x - off - e->base) * e->inv_dt);
     uint64_t n = !(d > (double)lo) ? lo : d >= (double)cap ? cap : (uint64_t)d;
     while (n > lo && rwy_grid_time(e, n - 1) + off >= x)
         n--;
@@ -36,7 +36,7 @@ static uint64_t first_at_or_after(const rwy_engine *e, double off, double x,
 /* The first n with grid_time(n) > limit. */
 static uint64_t first_after_limit(const rwy_engine *e, double limit)
 {
-    double d = floor((limit - e->base) / e->p.dt) + 1;
+    double d = floor((limit - e->base) * e->inv_dt) + 1;
     uint64_t n = d > 0 ? (uint64_t)d : 0;
     while (n > 0 && rwy_grid_time(e, n - 1) > limit)
         n--;
@@ -61,7 +61,18 @@ int rwy_search_event(rwy_engine *e, double limit)
         if (rc != RWY_OK)
             return rc;
         if (!up || t + e->tau_lo >= end) {
-            jump(e, 0, end, cap);
+            /* Walk the periods after this one, at their switch times, to the
+             * first up period that a message of tau_min may fit at its first
+             * evaluation, without grid arithmetic where the answer is sure:
+             * a down period, or an up one no longer than tau_min, fits none.
+             * Only switches up to limit are looked at. */
+            double s;
+            if (end > limit)
+                s = end;
+            else if ((rc = rwy_link_seek_up(&e->link, end, e->tau_lo, limit, &s, &end)) !=
+                     RWY_OK)
+                return rc;
+            jump(e, 0, s, cap);
             continue;
         }
         double x = t + e->c_nom;

@@ -52,6 +52,8 @@ struct rwy_engine {
     double tau_lo, tau_hi; /* support of tau_msg */
     double c_nom;          /* E[eps] + E[eta] + T_base */
     double vis;            /* visible part of final: T_base + 2 T_sep */
+    double inv_dt;         /* 1 / dt: estimates only, the grid's own
+                              expression decides */
 
     double now;
     rwy_sched sched;
@@ -68,6 +70,9 @@ struct rwy_engine {
 
     rwy_observer observer;
     void *observer_ctx;
+
+    uint64_t seed, rep;    /* the streams' key */
+    bool link_full;        /* the link's full history, not lazy */
 };
 
 /* Who lands as an aircraft: its class and occupancy. */

@@ -370,24 +370,6 @@ int rwy_parse_double(const char *text, double *out)
     return 0;
 }
 
-void rwy_format_double(double x, char *buf, size_t n)
-{
-    if (isnan(x)) {
-        snprintf(buf, n, "nan");
-        return;
-    }
-    if (isinf(x)) {
-        snprintf(buf, n, x > 0 ? "inf" : "-inf");
-        return;
-    }
-    /* Most values read back at 15 digits; 17 always do. */
-    for (int prec = 15; prec <= 17; prec++) {
-        snprintf(buf, n, "%.*g", prec, x);
-        if (strtod(buf, NULL) == x)
-            return;
-    }
-}
-
 void rwy_param_key_range(int key, char *buf, size_t n)
 {
     const rwy_param_key *k = &rwy_param_keys[key];

@@ -16,6 +16,9 @@ typedef struct job {
     rwy_engine_kind kind;
     uint64_t seed, first;
     rwy_metrics *out;
+    int (*fn)(void *ctx, uint64_t i, const rwy_metrics *m);   /* or this */
+    void *fn_ctx;
+    uint64_t reps, block;    /* a map unit is a block of replications */
 } job;
 
 /* A worker's engine, reset for each replication. */
@@ -148,24 +151,78 @@ static int run_rep(void *ctx, void *state, uint64_t i, void *result, char *err,
 static int keep_rep(void *ctx, uint64_t i, const void *result)
 {
     const job *j = ctx;
+    if (j->fn)
+        return j->fn(j->fn_ctx, i, result);
     j->out[i] = *(const rwy_metrics *)result;
     return 0;
+}
+
+static int run_block(void *ctx, void *state, uint64_t unit, void *result, char *err,
+                     size_t errlen)
+{
+    const job *j = ctx;
+    rwy_metrics *m = result;
+    for (uint64_t i = unit * j->block; i < j->reps && i < (unit + 1) * j->block; i++) {
+        int rc = run_rep(ctx, state, i, m++, err, errlen);
+        if (rc != RWY_OK)
+            return rc;
+    }
+    return RWY_OK;
+}
+
+static int keep_block(void *ctx, uint64_t unit, const void *result)
+{
+    const job *j = ctx;
+    const rwy_metrics *m = result;
+    for (uint64_t i = unit * j->block; i < j->reps && i < (unit + 1) * j->block; i++) {
+        int rc = keep_rep(ctx, i, m++);
+        if (rc != 0)
+            return rc;
+    }
+    return 0;
+}
+
+/* Replications handed to the workers in blocks of about a millisecond (a
+ * one-hour replication takes ~3 us, less than waking a thread), one for
+ * horizons of 300 h and more. */
+static uint64_t block_size(const rwy_params *p)
+{
+    double b = ceil(300.0 * 3600.0 / p->horizon);
+    return b >= 256 ? 256 : (uint64_t)b;
+}
+
+static int replicate(job *j, uint64_t reps, unsigned threads, char *err, size_t errlen)
+{
+    const rwy_params *p = j->p;
+    if (!isfinite(p->horizon))
+        return rwy_fail(err, errlen, RWY_EINVAL,
+                        "horizon: replications need a finite horizon");
+    if (rwy_params_check(p, err, errlen, NULL) != 0)
+        return RWY_EINVAL;
+    j->reps = reps;
+    j->block = block_size(p);
+    rwy_par_spec s = { .n = (reps + j->block - 1) / j->block, .threads = threads,
+                       .result_size = j->block * sizeof(rwy_metrics), .ctx = j,
+                       .run = run_block, .state_new = engine_new,
+                       .state_free = engine_free };
+    return rwy_par_map(&s, keep_block, j, err, errlen);
+}
+
+int rwy_replicate_each(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
+                       uint64_t first, uint64_t reps, unsigned threads,
+                       int (*fn)(void *ctx, uint64_t i, const rwy_metrics *m), void *ctx,
+                       char *err, size_t errlen)
+{
+    job j = { .p = p, .kind = kind, .seed = seed, .first = first, .fn = fn, .fn_ctx = ctx };
+    return replicate(&j, reps, threads, err, errlen);
 }
 
 int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
                   uint64_t first, uint64_t reps, unsigned threads,
                   rwy_metrics *out, char *err, size_t errlen)
 {
-    if (!isfinite(p->horizon))
-        return rwy_fail(err, errlen, RWY_EINVAL,
-                        "horizon: replications need a finite horizon");
-    if (rwy_params_check(p, err, errlen, NULL) != 0)
-        return RWY_EINVAL;
     job j = { .p = p, .kind = kind, .seed = seed, .first = first, .out = out };
-    rwy_par_spec s = { .n = reps, .threads = threads, .result_size = sizeof *out,
-                       .ctx = &j, .run = run_rep, .state_new = engine_new,
-                       .state_free = engine_free };
-    return rwy_par_map(&s, keep_rep, &j, err, errlen);
+    return replicate(&j, reps, threads, err, errlen);
 }
 
 struct rwy_rep_stream {
@@ -228,55 +285,66 @@ void rwy_rep_stream_stop(rwy_rep_stream *s)
     free(s);
 }
 
-/* Whether the replications carry steady-state figures. */
-static bool steady_asked(const rwy_metrics *m, uint64_t reps)
+void rwy_batch_acc_init(rwy_batch_acc *a)
 {
-    return reps > 0 && m[0].ss_on;
+    *a = (rwy_batch_acc){ .b = { .reps = 0 } };
 }
 
-static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
+void rwy_batch_acc_add(rwy_batch_acc *a, const rwy_metrics *m)
 {
-    double *v = malloc(reps * 6 * sizeof *v);
-    if (!v)
-        return RWY_ENOMEM;
-    double *x[6] = { v, v + reps, v + 2 * reps, v + 3 * reps, v + 4 * reps, v + 5 * reps };
-    double first = 0;
-    uint64_t nf = 0;
-    for (uint64_t i = 0; i < reps; i++) {
-        x[0][i] = m[i].ss_hold;
-        x[1][i] = m[i].ss_p50;
-        x[2][i] = m[i].ss_p90;
-        x[3][i] = m[i].ss_p95;
-        x[4][i] = m[i].ss_max;
-        /* a half without merges: no evidence of growth */
-        bool both = !isnan(m[i].ss_first) && !isnan(m[i].ss_second);
-        x[5][i] = both ? m[i].ss_second - m[i].ss_first : 0;
-        if (!isnan(m[i].ss_first)) {
-            first += m[i].ss_first;
-            nf++;
-        }
+    rwy_batch *b = &a->b;
+    if (b->reps++ == 0) {
+        a->m0 = *m;
+        b->steady = m->ss_on;
     }
+    b->n_si += m->n_si;
+    b->n_downwind += m->n_downwind;
+    b->n_merged += m->n_merged;
+    b->n_open += m->n_open;
+    b->n_immediate += m->n_immediate;
+    rwy_acc_add(&a->thr, m->throughput);
+    rwy_acc_add(&a->imm, m->immediate_fraction);
+    rwy_acc_add(&a->hold, m->mean_hold);
+    if (!b->steady)
+        return;
+    /* a half without merges: no evidence of growth */
+    bool both = !isnan(m->ss_first) && !isnan(m->ss_second);
+    const double x[6] = { m->ss_hold, m->ss_p50, m->ss_p90, m->ss_p95, m->ss_max,
+                          both ? m->ss_second - m->ss_first : 0 };
+    for (int k = 0; k < 6; k++)
+        rwy_acc_add(&a->ss[k], x[k]);
+    if (!isnan(m->ss_first)) {
+        a->first += m->ss_first;
+        a->nf++;
+    }
+    b->ss_undrained += m->ss_drain ? m->ss_open : 0;
+    b->ss_stuck += m->ss_stuck;
+}
+
+/* The steady-state verdict and, for one replication, its batch means'
+ * intervals. */
+static int steady_finish(rwy_batch_acc *a, rwy_batch *b)
+{
     rwy_stat *st[6] = { &b->ss_hold, &b->ss_p50, &b->ss_p90, &b->ss_p95, &b->ss_max,
                         &b->ss_growth };
     int rc = 0;
     for (int k = 0; k < 6; k++)
-        if (rwy_stat_compute(x[k], reps, st[k]) != 0)
+        if (rwy_acc_stat(&a->ss[k], st[k]) != 0)
             rc = RWY_EGSL;
-    free(v);
-    b->steady = true;
-    b->ss_first = nf ? first / (double)nf : NAN;
+    b->ss_first = a->nf ? a->first / (double)a->nf : NAN;
     /* one replication: intervals from its batch means, when every tenth
      * has merges (the batches of a long run are nearly independent) */
     b->ss_batched = false;
-    if (reps == 1 && rc == 0) {
+    const rwy_metrics *m0 = &a->m0;
+    if (b->reps == 1 && rc == 0) {
         bool all = true;
         for (int i = 0; i < RWY_SS_BATCHES; i++)
-            all = all && isfinite(m[0].ss_bm[i]);
+            all = all && isfinite(m0->ss_bm[i]);
         rwy_stat bm, lo, hi;
         enum { H = RWY_SS_BATCHES / 2 };
-        if (all && rwy_stat_compute(m[0].ss_bm, RWY_SS_BATCHES, &bm) == 0 &&
-            rwy_stat_compute(m[0].ss_bm, H, &lo) == 0 &&
-            rwy_stat_compute(m[0].ss_bm + H, H, &hi) == 0) {
+        if (all && rwy_stat_compute(m0->ss_bm, RWY_SS_BATCHES, &bm) == 0 &&
+            rwy_stat_compute(m0->ss_bm, H, &lo) == 0 &&
+            rwy_stat_compute(m0->ss_bm + H, H, &hi) == 0) {
             b->ss_batched = true;
             b->ss_hold.sd = bm.sd;   /* the batch means' */
             b->ss_hold.ci95 = bm.ci95;
@@ -291,45 +359,35 @@ static int steady_summary(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
         }
     }
     double lower = b->ss_growth.mean - (isfinite(b->ss_growth.ci95) ? b->ss_growth.ci95 : 0);
-    b->ss_undrained = b->ss_stuck = 0;
-    for (uint64_t i = 0; i < reps; i++) {
-        b->ss_undrained += m[i].ss_drain ? m[i].ss_open : 0;
-        b->ss_stuck += m[i].ss_stuck;
-    }
     /* a drain that did not empty the queue in its horizons, or an aircraft
      * of the first half still holding at T (it waited over half of it,
      * where a half without merges shows no growth): a growing queue */
-    b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (nf ? b->ss_first : 0)) &&
+    b->stable = !(lower > 0 && b->ss_growth.mean > 0.1 * (a->nf ? b->ss_first : 0)) &&
                 b->ss_undrained == 0 && b->ss_stuck == 0;
     return rc;
 }
 
+int rwy_batch_acc_finish(rwy_batch_acc *a, rwy_batch *b)
+{
+    *b = a->b;
+    /* all three, even when one fails */
+    int rc[3] = { rwy_acc_stat(&a->thr, &b->throughput), rwy_acc_stat(&a->imm, &b->immediate),
+                  rwy_acc_stat(&a->hold, &b->hold) };
+    int r = rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
+    if (r == 0 && b->steady && b->reps > 0)
+        r = steady_finish(a, b);
+    else
+        b->steady = false;
+    return r;
+}
+
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b)
 {
-    *b = (rwy_batch){ .reps = reps };
-    double *v = malloc((reps ? reps : 1) * 3 * sizeof *v);
-    if (!v)
-        return RWY_ENOMEM;
-    double *thr = v, *imm = v + reps, *hold = v + 2 * reps;
-    for (uint64_t i = 0; i < reps; i++) {
-        b->n_si += m[i].n_si;
-        b->n_downwind += m[i].n_downwind;
-        b->n_merged += m[i].n_merged;
-        b->n_open += m[i].n_open;
-        b->n_immediate += m[i].n_immediate;
-        thr[i] = m[i].throughput;
-        imm[i] = m[i].immediate_fraction;
-        hold[i] = m[i].mean_hold;
-    }
-    /* all three, even when one fails */
-    int rc[3] = { rwy_stat_compute(thr, reps, &b->throughput),
-                  rwy_stat_compute(imm, reps, &b->immediate),
-                  rwy_stat_compute(hold, reps, &b->hold) };
-    free(v);
-    int r = rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
-    if (r == 0 && steady_asked(m, reps))
-        r = steady_summary(m, reps, b);
-    return r;
+    rwy_batch_acc a;
+    rwy_batch_acc_init(&a);
+    for (uint64_t i = 0; i < reps; i++)
+        rwy_batch_acc_add(&a, &m[i]);
+    return rwy_batch_acc_finish(&a, b);
 }
 
 unsigned rwy_online_cpus(void)

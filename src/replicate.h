@@ -65,9 +65,33 @@ int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
  * the engine's error (RWY_ENOMEM, ...). */
 int rwy_replication_run(rwy_engine *e, const rwy_params *p, rwy_metrics *m);
 
+/* The same, each replication's metrics handed to fn(ctx, r - first, m) in
+ * replication order as they finish, none kept: memory stays flat in reps.
+ * A non-zero return from fn stops the run and is returned. */
+int rwy_replicate_each(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
+                       uint64_t first, uint64_t reps, unsigned threads,
+                       int (*fn)(void *ctx, uint64_t i, const rwy_metrics *m), void *ctx,
+                       char *err, size_t errlen);
+
 /* Summary of reps results.  0, RWY_ENOMEM, or RWY_EGSL when GSL fails on
  * a t quantile. */
 int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b);
+
+/* The same summary built one replication at a time (in replication
+ * order, the same numbers to the last bit): init, add each, finish.  The
+ * accumulator owns no memory. */
+typedef struct rwy_batch_acc {
+    rwy_batch b;
+    rwy_acc thr, imm, hold;
+    rwy_acc ss[6];           /* hold, p50, p90, p95, max, growth */
+    double first;            /* the first halves' sum, over nf */
+    uint64_t nf;
+    rwy_metrics m0;          /* the first: one replication's batch means */
+} rwy_batch_acc;
+void rwy_batch_acc_init(rwy_batch_acc *a);
+void rwy_batch_acc_add(rwy_batch_acc *a, const rwy_metrics *m);
+/* 0, or RWY_EGSL when GSL fails on a t quantile. */
+int rwy_batch_acc_finish(rwy_batch_acc *a, rwy_batch *b);
 
 /* Replications without waiting for them: first, first + 1, ... up to
  * first + max_reps - 1, run on `threads` background workers (at least one,

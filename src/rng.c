@@ -6,9 +6,12 @@
 #include <gsl/gsl_randist.h>
 #include <math.h>
 
+static void zig_init(void);
+
 void rwy_lib_init(void)
 {
     gsl_set_error_handler_off();
+    zig_init();
 }
 
 uint64_t rwy_splitmix64(uint64_t x)
@@ -17,6 +20,63 @@ uint64_t rwy_splitmix64(uint64_t x)
     x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
     x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
     return x ^ (x >> 31);
+}
+
+/* ---- xoshiro256**, as a GSL generator -------------------------------------- */
+
+typedef rwy_xoshiro xoshiro;
+
+static inline uint64_t xoshiro_next(xoshiro *x)
+{
+    return rwy_xoshiro_next(x);
+}
+
+/* The state from a SplitMix64 generator started at z, as the authors
+ * advise: never all zero, since SplitMix64's outputs are a bijection of
+ * its state and s[0] == 0 forces s[1] != 0. */
+static void xoshiro_fill(xoshiro *x, uint64_t z)
+{
+    for (int i = 0; i < 4; i++)
+        x->s[i] = rwy_splitmix64(z + (uint64_t)i * 0x9e3779b97f4a7c15ULL);
+}
+
+static void xoshiro_set(void *state, unsigned long seed)
+{
+    xoshiro_fill(state, (uint64_t)seed);
+}
+
+/* 32 bits: GSL's samplers (the ziggurat among them) take a range of
+ * 2^32 as the full word. */
+static unsigned long xoshiro_get(void *state)
+{
+    return (unsigned long)(xoshiro_next(state) >> 32);
+}
+
+/* 53 bits, the whole of a double's mantissa, in [0, 1). */
+static double xoshiro_get_double(void *state)
+{
+    return (double)(xoshiro_next(state) >> 11) * 0x1.0p-53;
+}
+
+static const gsl_rng_type xoshiro_type = {
+    .name = RWY_RNG_NAME,
+    .max = 0xffffffffUL,
+    .min = 0,
+    .size = sizeof(xoshiro),
+    .set = xoshiro_set,
+    .get = xoshiro_get,
+    .get_double = xoshiro_get_double,
+};
+
+const gsl_rng_type *rwy_rng_xoshiro = &xoshiro_type;
+
+void rwy_rng_key(gsl_rng *r, uint64_t seed, uint64_t rep, unsigned src)
+{
+    /* splitmix64 is a bijection, so distinct (rep, src) of one seed get
+     * distinct starting states; their streams are then 2^256-periodic
+     * runs from unrelated points, which cannot overlap in practice */
+    uint64_t base = rwy_splitmix64(seed);
+    xoshiro_fill(r->state, rwy_splitmix64(base + rep * RWY_RNG_MAX_SOURCE + src));
 }
 
 /* MurmurHash3's finaliser: a bijection on 32 bits, so distinct inputs give
@@ -38,25 +98,75 @@ unsigned long rwy_rng_seed32(uint64_t seed, uint64_t rep, rwy_rng_source src)
     return fmix32(base + k);
 }
 
-unsigned long rwy_rng_seed32_extra(uint64_t seed, uint64_t rep, int k)
-{
-    uint64_t h = rwy_splitmix64(seed ^ rwy_splitmix64(0x5eed0000ULL + (uint64_t)k));
-    return fmix32((uint32_t)rwy_splitmix64(h + rep));
-}
-
-unsigned long rwy_rng_seed32_design(uint64_t seed)
-{
-    return fmix32((uint32_t)rwy_splitmix64(seed) + 0xffffffffU);
-}
-
-gsl_rng *rwy_rng_new(void)
+gsl_rng *rwy_rng_new_mt(void)
 {
     return gsl_rng_alloc(gsl_rng_mt19937);
 }
 
+gsl_rng *rwy_rng_new(void)
+{
+    return gsl_rng_alloc(rwy_rng_xoshiro);
+}
+
+/* ---- Exp(1) by the ziggurat ---------------------------------------------------
+ *
+ * Marsaglia and Tsang's 256 layers (J. Stat. Softw. 5(8), 2000), with a
+ * 64-bit word split into the layer (low 8 bits) and a 53-bit abscissa (high
+ * bits), so the two are independent.  Exact: a point under the layer's
+ * rectangle is accepted at once (98.9%), the wedge by a uniform against the
+ * density, and the tail beyond R by memorylessness (R + a fresh Exp(1)). */
+
+#define ZIG_R 7.69711747013104972
+#define ZIG_V 3.949659822581572e-3   /* each layer's area */
+
+struct rwy_zig rwy_zig;
+#define zig rwy_zig
+
+/* Called once from rwy_lib_init() (before any thread): the tables. */
+static void zig_init(void)
+{
+    const double m = 0x1.0p53;
+    double de = ZIG_R, te = ZIG_R;
+    double q = ZIG_V / exp(-de);
+    zig.k[0] = (uint64_t)(de / q * m);
+    zig.k[1] = 0;
+    zig.w[0] = q / m;
+    zig.w[255] = de / m;
+    zig.f[0] = 1;
+    zig.f[255] = exp(-de);
+    for (int i = 254; i >= 1; i--) {
+        de = -log(ZIG_V / de + exp(-de));
+        zig.k[i + 1] = (uint64_t)(de / te * m);
+        te = de;
+        zig.f[i] = exp(-de);
+        zig.w[i] = de / m;
+    }
+    zig.ready = 1;
+}
+
+double rwy_rand_exp1_rest(const gsl_rng *r, uint64_t u)
+{
+    if (r->type != &xoshiro_type || !zig.ready)
+        return -log1p(-gsl_rng_uniform(r));
+    double shift = 0;
+    for (;;) {
+        unsigned i = (unsigned)(u & 0xff);
+        uint64_t j = u >> 11;
+        double x = (double)j * zig.w[i];
+        if (j < zig.k[i])
+            return shift + x;
+        if (i == 0)
+            shift += ZIG_R;   /* the tail: R + a fresh Exp(1) */
+        else if (zig.f[i] + xoshiro_get_double(r->state) * (zig.f[i - 1] - zig.f[i]) <
+                 exp(-x))
+            return shift + x;
+        u = xoshiro_next(r->state);
+    }
+}
+
 double rwy_rand_shifted_exp(const gsl_rng *r, double shift, double rate)
 {
-    return shift + gsl_ran_exponential(r, 1.0 / rate);
+    return shift + rwy_rand_exp1(r) / rate;
 }
 
 double rwy_rand_gamma_mean(const gsl_rng *r, double mean, double shape)

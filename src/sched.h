@@ -33,6 +33,9 @@ typedef struct rwy_sched {
     dvec s;
     rwy_lander *who;    /* aligned with s */
     size_t who_cap;
+    size_t head;        /* slots before it are forgotten */
+    size_t hint;        /* where the last search ended: query times mostly
+                           creep forward, so the next one starts there */
     double mu[RWY_NCLASS][RWY_NCLASS];   /* T_mu [leader][trailer] [s] */
 } rwy_sched;
 
@@ -45,22 +48,28 @@ void rwy_sched_clear(rwy_sched *s);
 /* The separation behind leader a of trailer b [s]. */
 double rwy_sched_sep(const rwy_sched *s, rwy_lander a, rwy_lander b);
 
-/* 0 or RWY_ENOMEM.  Equal times keep their order of insertion. */
+/* 0 or RWY_ENOMEM.  Equal times keep their order of insertion.  t must
+ * not lie before the last forget point. */
 int rwy_sched_insert_as(rwy_sched *s, double t, rwy_lander who);
 int rwy_sched_insert(rwy_sched *s, double t);
 
-/* The gap rule at x for who. */
-bool rwy_sched_open_as(const rwy_sched *s, double x, rwy_lander who);
-bool rwy_sched_open(const rwy_sched *s, double x);
+/* The gap rule at x for who.  (Searches move the hint: not const.) */
+bool rwy_sched_open_as(rwy_sched *s, double x, rwy_lander who);
+bool rwy_sched_open(rwy_sched *s, double x);
 
 /* For x not open: the start of the first window after x, i.e. a y > x such
  * that no time in (x, y) is open.  When the slots end first, the window
  * after the last slot: exact if no slot is added later, a lower bound
  * otherwise.  For x open, x itself. */
-double rwy_sched_next_open_as(const rwy_sched *s, double x, rwy_lander who);
-double rwy_sched_next_open(const rwy_sched *s, double x);
+double rwy_sched_next_open_as(rwy_sched *s, double x, rwy_lander who);
+double rwy_sched_next_open(rwy_sched *s, double x);
 
-/* Slots at or before t. */
-size_t rwy_sched_count_le(const rwy_sched *s, double t);
+/* Slots at or before t, of those not forgotten. */
+size_t rwy_sched_count_le(rwy_sched *s, double t);
+
+/* No query, insertion or window will lie before t again: every slot
+ * before the last one at or before t is dropped, so that searches and
+ * insertions cost the same at any horizon. */
+void rwy_sched_forget(rwy_sched *s, double t);
 
 #endif

@@ -111,7 +111,7 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
             return rwy_fail(err, errlen, RWY_EGSL,
                             "GSL could not allocate a random number generator");
         }
-        gsl_rng_set(r, rwy_rng_seed32_design(seed));
+        rwy_rng_key(r, seed, 0, RWY_RNG_DESIGN);
         double a = log(d->lambda_lo), b = log(d->lambda_hi);
         for (uint64_t i = 0; i < s->n_points; i++) {
             s->lambda_si[i] = exp(a + (b - a) * gsl_rng_uniform(r));

@@ -92,6 +92,15 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
         if (!whole && (!header || strncmp(line, w, (size_t)len) == 0))
             break;               /* a torn last line: left out */
         if (header) {
+            if (((size_t)len != wl || memcmp(line, w, wl) != 0) &&
+                strncmp(w, "# generator:", 12) == 0) {
+                rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: drawn from other random "
+                              "streams ('%.*s' here, '%.*s' now; an older rwycap wrote no "
+                              "generator line): its rows cannot be continued, start a new "
+                              "file", path, (unsigned long long)lineno,
+                              (int)strcspn(line, "\n"), line, (int)strcspn(w, "\n"), w);
+                break;
+            }
             if ((size_t)len != wl || memcmp(line, w, wl) != 0) {
                 rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: written with other "
                               "settings, or not a sweep ('%.*s' here, '%.*s' now)", path,

@@ -5,8 +5,14 @@
  *    until at least 0.5 s has passed; simulated hours per second,
  *    nanoseconds per aircraft (straight-in slots and downwind entries) and
  *    the event engine's speed-up over the stepped oracle.
- * 2. Cost per simulated hour against the horizon (1 to 1000 h): it must
- *    stay flat.
+ * 2. Cost per simulated hour against the horizon (1 to 1000 h), both
+ *    engines: it must stay flat (within 20%).
+ * 2b. The draw floor: the whole `rwycap run --threads 1 --reps 100000
+ *    --format json` at the defaults against the random draws an hour of it
+ *    needs (its exponential inter-arrivals and Gamma pilot delays, counted
+ *    from the engine's records) made with GSL's MT19937 and GSL's samplers:
+ *    the ratio must be at most 3.  And the same command at voice P_A 0.5
+ *    against P_A 1: at most 3.  Medians of 5.
  * 3. The paper-size sweep, 2 modes x 6 P_A x 20,000 samples (240,000
  *    simulated hours), rows formatted as the CSV writer does (to
  *    /dev/null), on 1 thread and on every online processor.
@@ -22,6 +28,7 @@
  *    (--no-estimate), the median of 5 runs each; the estimate must not
  *    slow the frames (the issue's bound: within 10%).
  */
+#include <gsl/gsl_randist.h>
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
@@ -87,13 +94,13 @@ static int measure(const rwy_params *p, rwy_engine_kind k, figure *f)
 }
 
 /* Microseconds per simulated hour at one horizon. */
-static double cost_per_hour(double hours)
+static double cost_per_hour(double hours, rwy_engine_kind k)
 {
     rwy_params p;
     rwy_params_default(&p);
     p.pa = 0.8;
     p.horizon = hours * 3600;
-    rwy_engine *e = rwy_engine_new(&p, RWY_ENGINE_EVENT, 1, 0, NULL, 0);
+    rwy_engine *e = rwy_engine_new(&p, k, 1, 0, NULL, 0);
     double t0 = now_s(), t = t0, simulated = 0;
     for (uint64_t r = 0; t - t0 < 1.0; r++) {
         rwy_engine_reset(e, 1, r);
@@ -103,6 +110,93 @@ static double cost_per_hour(double hours)
     }
     rwy_engine_free(e);
     return (t - t0) * 1e6 / simulated;
+}
+
+/* Seconds of one command's run. */
+static double run_seconds(const char *cmd);
+
+static int dcmp(const void *a, const void *b);
+
+/* The median of n runs of a command. */
+static double median_seconds(const char *cmd, int n)
+{
+    double t[9];
+    n = n > 9 ? 9 : n;
+    for (int i = 0; i < n; i++)
+        t[i] = run_seconds(cmd);
+    qsort(t, (size_t)n, sizeof t[0], dcmp);
+    return t[n / 2];
+}
+
+/* The draws an hour of the defaults makes: exponential inter-arrivals
+ * (every arrival drawn, the one past the cap included) and Gamma pilot
+ * delays (one per clearance attempt), over 20,000 replications. */
+static void draws_per_hour(double *n_exp, double *n_gamma)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_engine *e = rwy_engine_new(&p, RWY_ENGINE_EVENT, 1, 0, NULL, 0);
+    double ex = 0, ga = 0;
+    const int reps = 20000;
+    for (int r = 0; r < reps; r++) {
+        rwy_engine_reset(e, 1, (uint64_t)r);
+        rwy_engine_advance(e, p.horizon);
+        ex += (double)(rwy_engine_count(e, RWY_SI) + rwy_engine_count(e, RWY_DW) + 2);
+        for (size_t i = 0; i < rwy_engine_count(e, RWY_DW); i++)
+            ga += rwy_engine_aircraft(e, RWY_DW, i)->attempts;
+    }
+    rwy_engine_free(e);
+    *n_exp = ex / reps;
+    *n_gamma = ga / reps;
+}
+
+/* Microseconds for those draws with GSL's MT19937 (seeded once) and GSL's
+ * exponential and Gamma samplers: the floor. */
+static double floor_us(double n_exp, double n_gamma, const rwy_params *p)
+{
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    const int hours = 200000;
+    long ne = lround(n_exp * hours), ng = lround(n_gamma * hours);
+    volatile double sink = 0;
+    double t0 = now_s();
+    double s = 0;
+    for (long i = 0; i < ne; i++)
+        s += gsl_ran_exponential(r, 60);
+    for (long i = 0; i < ng; i++)
+        s += gsl_ran_gamma(r, p->pilot_shape, p->pilot_mean / p->pilot_shape);
+    double t = now_s() - t0;
+    sink = s;
+    (void)sink;
+    gsl_rng_free(r);
+    return t * 1e6 / hours;
+}
+
+static void bench_floor(void)
+{
+    enum { REPS = 100000, RUNS = 5 };
+    rwy_params p;
+    rwy_params_default(&p);
+    double ne, ng;
+    draws_per_hour(&ne, &ng);
+    double fl = floor_us(ne, ng, &p);
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "./rwycap run --threads 1 --reps %d --format json > /dev/null",
+             REPS);
+    double t1 = median_seconds(cmd, RUNS);
+    snprintf(cmd, sizeof cmd,
+             "./rwycap run --threads 1 --reps %d --pa 0.5 --format json > /dev/null", REPS);
+    double t5 = median_seconds(cmd, RUNS);
+    double per = t1 * 1e6 / REPS;
+    printf("\nthe draw floor (defaults: busy point, voice, P_A 1, event engine, one-hour "
+           "replications)\n");
+    printf("  an hour draws %.1f exponentials and %.1f Gamma pilot delays: %.2f us with "
+           "GSL's MT19937\n", ne, ng, fl);
+    printf("  rwycap run --threads 1 --reps %d --format json: %.3f s, %.2f us a "
+           "replication\n", REPS, t1, per);
+    printf("  against the floor: %.2fx (target at most 3)%s\n", per / fl,
+           per / fl <= 3 ? "" : "  ABOVE 3");
+    printf("  the same at voice P_A 0.5: %.3f s, %.2fx the P_A 1 run (target at most 3)%s\n",
+           t5, t5 / t1, t5 / t1 <= 3 ? "" : "  ABOVE 3");
 }
 
 typedef struct sink {
@@ -134,15 +228,20 @@ static double paper_sweep(unsigned threads, const rwy_sweep *s)
 static void bench_sweeps(void)
 {
     printf("\ncost per simulated hour against the horizon (busy point, voice, "
-           "P_A 0.8, event engine)\n");
+           "P_A 0.8; target: flat within 20%%)\n");
     static const double hours[] = { 1, 10, 100, 1000 };
-    double c1 = 0;
-    for (size_t i = 0; i < 4; i++) {
-        double c = cost_per_hour(hours[i]);
-        if (i == 0)
-            c1 = c;
-        printf("  horizon %5.0f h: %7.1f us per simulated hour (%.2fx the 1-h cost)\n",
-               hours[i], c, c / c1);
+    for (int k = 0; k < 2; k++) {
+        rwy_engine_kind kind = k ? RWY_ENGINE_STEP : RWY_ENGINE_EVENT;
+        double c[4], lo = INFINITY, hi = 0;
+        for (size_t i = 0; i < 4; i++) {
+            c[i] = cost_per_hour(hours[i], kind);
+            lo = fmin(lo, c[i]);
+            hi = fmax(hi, c[i]);
+            printf("  %-5s horizon %5.0f h: %8.1f us per simulated hour (%.2fx the 1-h cost)\n",
+                   rwy_engine_kind_name(kind), hours[i], c[i], c[i] / c[0]);
+        }
+        printf("  %-5s spread (max / min over the horizons): %.2f%s\n",
+               rwy_engine_kind_name(kind), hi / lo, hi / lo <= 1.2 ? "" : "  ABOVE 1.20");
     }
     rwy_design d;
     rwy_design_default(&d);
@@ -326,6 +425,7 @@ int main(void)
                    e.hours_per_s / s.hours_per_s);
             fflush(stdout);
         }
+    bench_floor();
     bench_sweeps();
     int rc = bench_atc() == 0 ? 0 : 1;
     bench_tui();

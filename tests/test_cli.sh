@@ -81,12 +81,15 @@ check "same seed, same output" cmp -s "$tmp/r2.json" "$tmp/r3.json"
 check "thread count does not matter" cmp -s "$tmp/r1.json" "$tmp/r2.json"
 run --reps 30 --pa 0.7 --format json --seed 2 -o "$tmp/r4.json" || fail "r4"
 check "the seed matters" sh -c "! cmp -s '$tmp/r1.json' '$tmp/r4.json'"
-# the step oracle agrees exactly where nothing random differs (datalink)
+# the step oracle agrees exactly where nothing random differs: datalink
+# with the link always up (below P_A 1 the event engine's link is drawn
+# lazily, the oracle's in full: same law, other draws; tests/test_engine
+# compares them draw for draw with the full history on both)
 # (the columns from reps on: the engine's name comes before them)
 repcol=$(run --reps 1 --format csv | head -1 | tr , '\n' | grep -n '^reps$' | cut -d: -f1)
-run --reps 10 --mode datalink --pa 0.6 --format csv --engine step | tail -1 | cut -d, -f"$repcol"- > "$tmp/s.csv"
-run --reps 10 --mode datalink --pa 0.6 --format csv --engine event | tail -1 | cut -d, -f"$repcol"- > "$tmp/e.csv"
-check "step and event agree draw for draw in datalink mode" cmp -s "$tmp/s.csv" "$tmp/e.csv"
+run --reps 10 --mode datalink --pa 1 --lambda-dw 40 --format csv --engine step | tail -1 | cut -d, -f"$repcol"- > "$tmp/s.csv"
+run --reps 10 --mode datalink --pa 1 --lambda-dw 40 --format csv --engine event | tail -1 | cut -d, -f"$repcol"- > "$tmp/e.csv"
+check "step and event agree draw for draw in datalink mode at P_A 1" cmp -s "$tmp/s.csv" "$tmp/e.csv"
 
 # ---- effective rates, ideal, precedence ---------------------------------------
 run --reps 2 --beta-si 30 --beta-dw 10 --format json -o "$tmp/b.json" || fail "beta run"

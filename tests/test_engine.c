@@ -238,6 +238,9 @@ static bool engines_alike(const rwy_params *p, uint64_t seed, uint64_t rep, cons
 {
     rwy_engine *a = rwy_engine_new(p, RWY_ENGINE_STEP, seed, rep, NULL, 0);
     rwy_engine *b = rwy_engine_new(p, RWY_ENGINE_EVENT, seed, rep, NULL, 0);
+    /* the oracle's link, switch for switch (a lazy one has the same law
+     * but other draws) */
+    CHECK(rwy_engine_set_link_history(b, true) == RWY_OK, "link history");
     rwy_engine_advance(a, p->horizon);
     rwy_engine_advance(b, p->horizon);
     bool same = same_records(a, b, what);
@@ -480,6 +483,11 @@ static void test_chunks(void)
         for (int k = 0; k < 2; k++) {
             rwy_engine *a = rwy_engine_new(&q, kinds[k], 5, 3, NULL, 0);
             rwy_engine *b = rwy_engine_new(&q, kinds[k], 5, 3, NULL, 0);
+            /* a lazy link draws where it is asked, and a chunk's end moves
+             * where that is (same law, other draws): chunks leave the
+             * realisation alone with the full history, as the live view's */
+            rwy_engine_set_link_history(a, true);
+            rwy_engine_set_link_history(b, true);
             rwy_engine_advance(a, end);
             /* uneven chunks, some shorter than dt */
             double t = 0;
@@ -529,6 +537,10 @@ static void test_param_change(void)
     for (int r = 0; r < reps; r++) {
         rwy_engine *a = rwy_engine_new(&p, RWY_ENGINE_EVENT, 9, (uint64_t)r, NULL, 0);
         rwy_engine *b = rwy_engine_new(&p, RWY_ENGINE_EVENT, 9, (uint64_t)r, NULL, 0);
+        /* b's link is looked at ahead of its evaluations, as the live view
+         * does: both keep the full history, so they draw alike */
+        rwy_engine_set_link_history(a, true);
+        rwy_engine_set_link_history(b, true);
         rwy_engine_advance(a, p.horizon);
         rwy_engine_advance(b, t0);
         rwy_params q = p;

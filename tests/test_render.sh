@@ -119,7 +119,7 @@ check "immediate contours: no line at the plateau level 1.0" sh -c \
     "jq -e '[.items[] | select(.kind == \"contour-label\" and .text == \"1.0\")] | length == 0' '$tmp/im.json' > /dev/null"
 
 # a mixed fleet: aircraft coloured by wake class, the key says the classes
-"$RWYCAP" render schematic --fleet small=0.1,large=0.6,heavy=0.3 --lambda-dw 40 --at 2400 \
+"$RWYCAP" render schematic --fleet small=0.3,large=0.4,heavy=0.3 --lambda-dw 40 --at 2400 \
     -o "$tmp/sfl.png" --layout "$tmp/sfl.json" || fail "schematic with a fleet"
 check "schematic with a fleet: a key of the classes and the pairs' separation range" sh -c \
     "jq -e '[.items[] | select(.kind == \"legend\") | .text] == [\"small\", \"large\", \"heavy\"]' '$tmp/sfl.json' > /dev/null &&

@@ -225,30 +225,91 @@ static void test_truncnorm(void)
     gsl_rng_free(r);
 }
 
-static int cmp_ul(const void *a, const void *b)
+static int cmp_u64(const void *a, const void *b)
 {
-    unsigned long u = *(const unsigned long *)a, v = *(const unsigned long *)b;
+    uint64_t u = *(const uint64_t *)a, v = *(const uint64_t *)b;
     return (u > v) - (u < v);
+}
+
+/* The generator against its authors' published outputs: xoshiro256** from
+ * the state {1, 2, 3, 4} (as in the reference implementation's and Rust
+ * rand_xoshiro's tests), SplitMix64 from 1234567. */
+static void test_known_answers(void)
+{
+    static const uint64_t want[] = { 11520ULL, 0ULL, 1509978240ULL, 1215971899390074240ULL,
+                                     1216172134540287360ULL, 607988272756665600ULL,
+                                     16172922978634559625ULL, 8476171486693032832ULL };
+    gsl_rng *r = rwy_rng_new();
+    CHECK(strcmp(gsl_rng_name(r), RWY_RNG_NAME) == 0, "generator %s", gsl_rng_name(r));
+    uint64_t *s = r->state;
+    s[0] = 1, s[1] = 2, s[2] = 3, s[3] = 4;
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        unsigned long g = gsl_rng_get(r);
+        CHECK(g == (unsigned long)(want[i] >> 32), "output %zu: %lu, want %llu >> 32", i, g,
+              (unsigned long long)want[i]);
+    }
+    s[0] = 1, s[1] = 2, s[2] = 3, s[3] = 4;
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        double u = gsl_rng_uniform(r);
+        CHECK(u == (double)(want[i] >> 11) * 0x1.0p-53, "uniform %zu: %.17g", i, u);
+    }
+    static const uint64_t sm[] = { 6457827717110365317ULL, 3203168211198807973ULL,
+                                   9817491932198370423ULL, 4593380528125082431ULL };
+    for (uint64_t i = 0; i < 4; i++)
+        CHECK(rwy_splitmix64(1234567 + i * 0x9e3779b97f4a7c15ULL) == sm[i],
+              "splitmix64 output %llu", (unsigned long long)i);
+    gsl_rng_free(r);
 }
 
 static void test_seeds(void)
 {
-    /* distinct 32-bit seeds for every (rep, source) of a run */
-    const size_t reps = 200000, n = reps * RWY_RNG_NSTREAMS;
-    unsigned long *s = malloc(n * sizeof *s);
-    for (size_t r = 0; r < reps; r++)
-        for (int k = 0; k < RWY_RNG_NSTREAMS; k++)
-            s[r * RWY_RNG_NSTREAMS + k] = rwy_rng_seed32(42, r, (rwy_rng_source)k);
-    qsort(s, n, sizeof *s, cmp_ul);
+    /* every (rep, source) of a run starts its own stream: the first 64 bits
+     * of 1.6 million streams all differ (a chance repeat: p ~ 1e-7) */
+    const size_t reps = 200000, ns = RWY_RNG_NSTREAMS + RWY_RNG_X_N, n = reps * ns;
+    uint64_t *s = malloc(n * sizeof *s);
+    gsl_rng *r = rwy_rng_new();
+    for (size_t i = 0; i < reps; i++)
+        for (unsigned k = 0; k < ns; k++) {
+            rwy_rng_key(r, 42, i, k);
+            uint64_t hi = gsl_rng_get(r);
+            s[i * ns + k] = hi << 32 | gsl_rng_get(r);
+        }
+    qsort(s, n, sizeof *s, cmp_u64);
     size_t dup = 0;
     for (size_t i = 1; i < n; i++)
         dup += s[i] == s[i - 1];
-    CHECK(dup == 0, "%zu repeated stream seeds among %zu", dup, n);
-    CHECK(s[n - 1] <= 0xffffffffUL, "seed wider than 32 bits");
-    CHECK(rwy_rng_seed32(7, 3, RWY_RNG_TAU) == rwy_rng_seed32(7, 3, RWY_RNG_TAU),
-          "seeding is not a function");
-    CHECK(rwy_rng_seed32(7, 3, RWY_RNG_TAU) != rwy_rng_seed32(8, 3, RWY_RNG_TAU),
-          "the user seed does not matter");
+    CHECK(dup == 0, "%zu repeated stream starts among %zu", dup, n);
+    /* a function of its key, and of the seed */
+    rwy_rng_key(r, 7, 3, RWY_RNG_TAU);
+    unsigned long a = gsl_rng_get(r);
+    rwy_rng_key(r, 7, 3, RWY_RNG_TAU);
+    CHECK(gsl_rng_get(r) == a, "keying is not a function");
+    rwy_rng_key(r, 8, 3, RWY_RNG_TAU);
+    CHECK(gsl_rng_get(r) != a, "the user seed does not matter");
+    /* neighbouring keys are uncorrelated: the mean product of centred
+     * uniforms of replication i and i + 1 (and of sources k, k + 1) is
+     * 0 with sd 1 / (12 sqrt(n)); within 5 sd */
+    gsl_rng *q = rwy_rng_new();
+    const int m = 20000, per = 50;
+    double sum_rep = 0, sum_src = 0;
+    for (int i = 0; i < m; i++) {
+        gsl_rng *pair[2] = { r, q };
+        for (int kind = 0; kind < 2; kind++) {
+            rwy_rng_key(pair[0], 9, (uint64_t)i, kind ? 1u : 2u);
+            rwy_rng_key(pair[1], 9, (uint64_t)i + (kind ? 0 : 1), kind ? 2u : 2u);
+            double acc = 0;
+            for (int j = 0; j < per; j++)
+                acc += (gsl_rng_uniform(pair[0]) - 0.5) * (gsl_rng_uniform(pair[1]) - 0.5);
+            *(kind ? &sum_src : &sum_rep) += acc;
+        }
+    }
+    double sd = 1 / (12 * sqrt((double)m * per));
+    CHECK(fabs(sum_rep / (m * per)) < 5 * sd, "replications i, i+1 correlate: %.3g (sd %.2g)",
+          sum_rep / (m * per), sd);
+    CHECK(fabs(sum_src / (m * per)) < 5 * sd, "sources 1, 2 correlate: %.3g (sd %.2g)",
+          sum_src / (m * per), sd);
+    gsl_rng_free(q);
+    gsl_rng_free(r);
     free(s);
 }
 
@@ -266,6 +327,7 @@ int main(void)
     test_shifted_exponential();
     test_gamma();
     test_truncnorm();
+    test_known_answers();
     test_seeds();
     return tl_done();
 }

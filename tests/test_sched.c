@@ -12,7 +12,7 @@
 #include "../src/sched.h"
 #include "testlib.h"
 
-static void expect_open(const rwy_sched *s, double x, bool want)
+static void expect_open(rwy_sched *s, double x, bool want)
 {
     CHECK(rwy_sched_open(s, x) == want, "open(%g) should be %d", x, want);
 }

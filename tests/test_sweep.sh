@@ -53,12 +53,15 @@ else
 fi
 
 # ---- interruption and resume ----------------------------------------------------
-sweep_in full --samples 6000 --threads 2 -o s.csv || fail "full sweep"
+# ten-hour rows, so that the sweep still runs when the signal comes (about
+# 2 s on 2 threads; one-hour rows took 0.3 s)
+big="--samples 6000 --horizon 36000"
+sweep_in full $big --threads 2 -o s.csv || fail "full sweep"
 rows_full=$(grep -vc '^#' "$tmp/full/s.csv")
 for sig in INT TERM KILL; do
     d=$tmp/r$sig
     mkdir -p "$d"
-    (cd "$d" && exec env --default-signal=INT "$RWYCAP" sweep --samples 6000 --threads 2 -o s.csv) 2>/dev/null &
+    (cd "$d" && exec env --default-signal=INT "$RWYCAP" sweep $big --threads 2 -o s.csv) 2>/dev/null &
     pid=$!
     sleep 0.4
     kill -$sig "$pid" 2>/dev/null
@@ -72,12 +75,12 @@ for sig in INT TERM KILL; do
     if [ "$sig" != KILL ]; then
         check "SIG$sig: only whole rows" awk -F, '!/^#/ && NF != 16 { bad = 1 } END { exit bad }' "$d/s.csv"
     fi
-    (cd "$d" && "$RWYCAP" sweep --samples 6000 --threads 1 -o s.csv --resume) || fail "resume after SIG$sig"
+    (cd "$d" && "$RWYCAP" sweep $big --threads 1 -o s.csv --resume) || fail "resume after SIG$sig"
     check "SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/full/s.csv" "$d/s.csv"
 done
-(cd "$tmp/rINT" && "$RWYCAP" sweep --samples 6000 -o s.csv --resume 2>"$tmp/err")
+(cd "$tmp/rINT" && "$RWYCAP" sweep $big -o s.csv --resume 2>"$tmp/err")
 check "resuming a complete file changes nothing" cmp -s "$tmp/full/s.csv" "$tmp/rINT/s.csv"
-(cd "$tmp/rINT" && "$RWYCAP" sweep --samples 6000 --pa 0.5 -o s.csv --resume 2>"$tmp/err"); st=$?
+(cd "$tmp/rINT" && "$RWYCAP" sweep $big --pa 0.5 -o s.csv --resume 2>"$tmp/err"); st=$?
 check "resume with other settings: exit 2 ($st)" test "$st" -eq 2
 check "resume with other settings: says which line" grep -q "s.csv:5: written with other settings" "$tmp/err"
 check "resume with other settings leaves the file" cmp -s "$tmp/full/s.csv" "$tmp/rINT/s.csv"
@@ -94,7 +97,11 @@ check "validation table written with its summary" grep -q '^# rms=' "$tmp/val.cs
 check "validation covers the 169 grid nodes" test "$(grep -vc '^#' "$tmp/val.csv")" -eq 170
 
 # ---- steady state: warmup and drain in every row, their columns, analyze ---------------
-ss="--design grid --grid-si 20,40,20 --grid-dw 10,30,20 --reps 2 --pa 1 --modes voice --horizon 36000 --warmup 3600 --drain --quiet"
+# (4 replications: the verdict calls growth by half of the first half's
+# holding overload whatever the interval says, and at 2 the light cell's
+# growth, sd ~40 s against a first half of ~135 s, crosses that in ~5% of
+# seeds)
+ss="--design grid --grid-si 20,40,20 --grid-dw 10,30,20 --reps 4 --pa 1 --modes voice --horizon 36000 --warmup 3600 --drain --quiet"
 sweep_in ss $ss -o s.csv || fail "steady sweep"
 f=$tmp/ss/s.csv
 check "steady sweep: drain=true in its params" grep -q '^# params: .* warmup=3600 .*ideal=false drain=true$' "$f"
@@ -117,7 +124,7 @@ check "a garbled steady-state field is refused on --resume" sh -c \
     "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o bad.csv --resume 2>&1 | grep -q 'bad.csv:1[0-9]: not row .* steady-state columns'"
 cut -d, -f1-16 "$f" > "$tmp/ss/cut.csv"
 check "a header that says warmup and drain without the steady-state columns is refused" sh -c \
-    "'$RWYCAP' analyze '$tmp/ss/cut.csv' 2>&1 | grep -q 'cut.csv:9: its header says warmup=3600 drain=true, yet the steady-state columns'"
+    "'$RWYCAP' analyze '$tmp/ss/cut.csv' 2>&1 | grep -q 'cut.csv:10: its header says warmup=3600 drain=true, yet the steady-state columns'"
 awk -F, 'BEGIN { OFS = "," } /^[0-9]/ && !done { t = $21; $21 = $19; $19 = t; done = 1 } { print }' "$f" > "$tmp/ss/order.csv"
 check "quantiles out of order are refused on --resume" sh -c \
     "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o order.csv --resume 2>&1 | grep -q 'quantiles out of order'"

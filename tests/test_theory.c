@@ -9,8 +9,9 @@
  *    within 2% of beta_max at beta_SI 10, 20, 30, 40 /h; below saturation it
  *    must be within 2% of beta_SI + beta_DW.
  * 2. Immediate turns at sparse downwind traffic (Lambda_DW 0.05 /h): the
- *    pooled fraction over 400 replications of 2000 h (about 40,000 downwind
- *    aircraft) must be within 4 binomial standard errors plus the bias
+ *    pooled fraction over 1600 replications of 2000 h (about 160,000 downwind
+ *    aircraft; at 40,000 the 4-se band at 20 /h was wider than half the
+ *    distance to the T_sep 67 s control, so the control held by luck) must be within 4 binomial standard errors plus the bias
  *    bound of the interaction between downwind aircraft,
  *    beta_DW * 2 T_sep * f, of exp(-L T_sep) / (1 + L T_sep).
  * Sensitivity: the same data must fail against the closed forms at
@@ -113,7 +114,7 @@ static void test_immediate(void)
         rwy_params p = ideal(1, ldw, 2000 * 3600.0);
         p.lambda_si = lsi[i];
         rwy_batch b;
-        batch(&p, 700 + i, 400, &b);
+        batch(&p, 700 + i, 1600, &b);
         double f = (double)b.n_immediate / (double)b.n_downwind;
         double want = rwy_theory_immediate_sparse(lsi[i], tsep);
         double se = sqrt(want * (1 - want) / (double)b.n_downwind);

@@ -108,7 +108,7 @@ static int join_course(const atc_point *entry, double t_d, double dt, atc_track 
 static int draw_entries(uint64_t seed, uint64_t rep, rwy_rng_source src, size_t n,
                         const atc_aug_opts *o, double *t, char *err, size_t errlen)
 {
-    gsl_rng *r = rwy_rng_new();
+    gsl_rng *r = rwy_rng_new_mt();
     if (!r)
         return rwy_fail(err, errlen, RWY_EGSL,
                         "GSL could not allocate a random number generator");
@@ -275,7 +275,7 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         (rc = draw_entries(seed, rep, RWY_RNG_DW, o->n_dw, o, t + o->n_si, err, errlen)) != 0)
         goto done;
     if (o->link == ATC_LINK_MARKOV && o->pa < 1) {
-        if (!(lr = rwy_rng_new())) {
+        if (!(lr = rwy_rng_new_mt())) {
             rc = rwy_fail(err, errlen, RWY_EGSL,
                           "GSL could not allocate a random number generator");
             goto done;

@@ -64,7 +64,7 @@ static void path_at(const flight *f, double s, double *x, double *y, double *z)
 int atc_demo_generate(const atc_demo_opts *o, atc_tracks *out, double **y_turn)
 {
     *out = (atc_tracks){ 0 };
-    gsl_rng *r = rwy_rng_new();
+    gsl_rng *r = rwy_rng_new_mt();
     flight *fl = calloc(o->flights ? o->flights : 1, sizeof *fl);
     double *landing = calloc(o->flights ? o->flights : 1, sizeof *landing);
     out->v = calloc(o->flights ? o->flights : 1, sizeof *out->v);

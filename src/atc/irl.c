@@ -161,7 +161,7 @@ static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t 
     t->plan = calloc(n ? n : 1, sizeof *t->plan);
     t->prev_plan = malloc((n ? n : 1) * sizeof *t->prev_plan);
     t->prev_expert = malloc((n ? n : 1) * sizeof *t->prev_expert);
-    t->r = rwy_rng_new();
+    t->r = rwy_rng_new_mt();
     if (!t->expert.v || !t->order || !t->group || !t->plan || !t->prev_plan ||
         !t->prev_expert || !t->r)
         goto oom;

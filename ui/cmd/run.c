@@ -60,6 +60,13 @@ static int write_trace(const rwy_setup *s, FILE *f, char *err, size_t n)
     return rc;
 }
 
+static int summarise(void *ctx, uint64_t i, const rwy_metrics *m)
+{
+    (void)i;
+    rwy_batch_acc_add(ctx, m);
+    return 0;
+}
+
 static int run_exec(const rwy_call *c)
 {
     const run_opts *o = c->opts;
@@ -85,22 +92,18 @@ static int run_exec(const rwy_call *c)
         return RWY_EXIT_USAGE;
     }
     rwy_batch b;
-    rwy_metrics *m = calloc(s->reps, sizeof *m);
-    int rc = m ? RWY_OK : RWY_ENOMEM;
-    if (!m)
-        snprintf(err, sizeof err, "out of memory for %llu replications",
-                 (unsigned long long)s->reps);
-    if (rc == RWY_OK)
-        rc = rwy_replicate(&s->p, s->engine, s->seed, 0, s->reps, o->threads, m, err,
-                           sizeof err);
-    if (rc == RWY_OK && (rc = rwy_batch_summarise(m, s->reps, &b)) != RWY_OK)
+    /* summarised as they finish: memory does not grow with --reps */
+    rwy_batch_acc acc;
+    rwy_batch_acc_init(&acc);
+    int rc = rwy_replicate_each(&s->p, s->engine, s->seed, 0, s->reps, o->threads, summarise,
+                                &acc, err, sizeof err);
+    if (rc == RWY_OK && (rc = rwy_batch_acc_finish(&acc, &b)) != RWY_OK)
         snprintf(err, sizeof err, "GSL failed on the t quantile");
     if (rc == RWY_OK && trace)
         rc = write_trace(s, trace, err, sizeof err);
     if (rc == RWY_OK && (rc = rwy_report_write(report, o->format, s, &b)) != RWY_OK)
         snprintf(err, sizeof err, "%s: write error",
                  o->output ? o->output : "standard output");
-    free(m);
     return rwy_outputs_end(&out, rc, err);
 }
 

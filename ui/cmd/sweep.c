@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "../../src/replicate.h"
+#include "../../src/rng.h"
 #include "../../src/sweep.h"
 #include "../../src/sweep_csv.h"
 #include "../cli/mpi.h"
@@ -155,9 +156,11 @@ static char *settings_text(const rwy_sweep *sw, const rwy_setup *s)
                           rwy_mode_name(d->modes[0]), d->n_modes > 1 ? "," : "",
                           d->n_modes > 1 ? rwy_mode_name(d->modes[1]) : "");
     list_doubles(list, sizeof list, d->pa, d->n_pa);
-    n += (size_t)snprintf(t + n, cap - n, "# pa: %s\n# engine: %s\n# seed: %llu\n",
+    n += (size_t)snprintf(t + n, cap - n, "# pa: %s\n# engine: %s\n# seed: %llu\n"
+                          "# generator: %s, link %s\n",
                           list, rwy_engine_kind_name(sw->engine),
-                          (unsigned long long)sw->seed);
+                          (unsigned long long)sw->seed, RWY_RNG_STREAMS,
+                          sw->engine == RWY_ENGINE_EVENT ? "drawn lazily" : "in full");
     n += (size_t)snprintf(t + n, cap - n, "# params:");
     for (size_t k = 0; k < rwy_n_param_keys; k++) {
         const char *name = rwy_param_keys[k].name;

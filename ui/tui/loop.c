@@ -388,6 +388,12 @@ int tui_main(const char *cmd, const tui_opts *opts, const rwy_setup *setup)
         rwy_error(cmd, "%s", err);
         return RWY_EXIT_USAGE;
     }
+    /* the strip draws the link's past: its full history, not a lazy one */
+    if (rwy_engine_set_link_history(e, true) != RWY_OK) {
+        rwy_engine_free(e);
+        rwy_error(cmd, "could not draw the link");
+        return RWY_EXIT_USAGE;
+    }
     static tui t;
     memset(&t, 0, sizeof t);
     t.e = e;

@@ -1,0 +1,49 @@
+#!/bin/sh
+# bench_baseline.sh: `make bench`'s side-by-side sweep against an older build.
+#
+# The paper-size sweep (20,000 samples x 2 modes x 6 P_A, 240,000 simulated
+# hours) on 2 threads, by this build's rwycap and by one built from commit
+# $BENCH_BASE (default dae900b, the main of before the fast streams), each
+# the median of 3 runs of the whole command writing its CSV.  The old build
+# is made once from git (git archive, autoreconf, configure, make rwycap)
+# into bench-baseline/ and kept; without a git checkout holding the commit,
+# the comparison is skipped with a note.
+set -u
+base=${BENCH_BASE:-dae900b}
+srcdir=$(cd "$(dirname "$0")/.." && pwd)
+dir=$(pwd)/bench-baseline
+new=$(pwd)/rwycap
+runs=3
+
+if [ ! -x "$dir/rwycap" ]; then
+    if ! git -C "$srcdir" rev-parse --verify -q "$base^{commit}" > /dev/null 2>&1; then
+        echo "sweep against $base: no git checkout holding $base here; not compared"
+        exit 0
+    fi
+    echo "building $base into $dir (once; about 2 minutes) ..."
+    rm -rf "$dir" && mkdir -p "$dir" &&
+        git -C "$srcdir" archive "$base" | tar -x -C "$dir" &&
+        (cd "$dir" && autoreconf -fi && ./configure && make -j2 rwycap) > "$dir.log" 2>&1 || {
+        echo "sweep against $base: the build failed (see $dir.log); not compared"
+        exit 0
+    }
+fi
+
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+median() {   # median of $runs wall times of "$@", in seconds
+    i=0
+    while [ $i -lt $runs ]; do
+        s=$(date +%s.%N)
+        "$@" > /dev/null 2>&1 || { echo nan; return; }
+        e=$(date +%s.%N)
+        awk -v s="$s" -v e="$e" 'BEGIN { print e - s }'
+        i=$((i + 1))
+    done | sort -n | sed -n "$(( (runs + 1) / 2 ))p"
+}
+echo
+echo "paper-size sweep, 2 threads, whole command (median of $runs): this build against $base"
+t_old=$(median "$dir/rwycap" sweep --threads 2 -o "$tmp/old.csv")
+t_new=$(median "$new" sweep --threads 2 -o "$tmp/new.csv")
+printf '  %s: %.2f s\n  this build: %.2f s\n' "$base" "$t_old" "$t_new"
+awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 4)%s\n", r, r >= 4 ? "" : "  BELOW 4" }'
