@@ -151,6 +151,30 @@ static void test_shifted_exponential(void)
     gsl_rng_free(r);
 }
 
+/* The ziggurat's tail (beyond R = 7.697, drawn as R + a fresh Exp(1)) and
+ * its far tail: P(X > R) = e^-R, P(X > 12) = e^-12, binomial 5 se over 4e6
+ * draws (about 1,810 and 25 expected). */
+static void test_exp_tail(void)
+{
+    gsl_rng *r = rwy_rng_new();
+    rwy_rng_key(r, 11, 0, 0);
+    const long n = 4000000;
+    long over_r = 0, over_12 = 0;
+    for (long i = 0; i < n; i++) {
+        double v = rwy_rand_exp1(r);
+        over_r += v > 7.69711747013104972;
+        over_12 += v > 12;
+    }
+    const double th[2] = { 7.69711747013104972, 12 };
+    const long got[2] = { over_r, over_12 };
+    for (int k = 0; k < 2; k++) {
+        double p = exp(-th[k]), se = sqrt(p * (1 - p) / (double)n);
+        CHECK(fabs((double)got[k] / (double)n - p) < 5 * se,
+              "Exp(1) tail beyond %g: %ld of %ld, expected %.1f", th[k], got[k], n, p * n);
+    }
+    gsl_rng_free(r);
+}
+
 static void test_gamma(void)
 {
     /* eta ~ Gamma(shape 4, mean 5 s): seed 12 */
@@ -328,6 +352,7 @@ int main(void)
     test_gamma();
     test_truncnorm();
     test_known_answers();
+    test_exp_tail();
     test_seeds();
     return tl_done();
 }

@@ -84,6 +84,13 @@ check "resuming a complete file changes nothing" cmp -s "$tmp/full/s.csv" "$tmp/
 check "resume with other settings: exit 2 ($st)" test "$st" -eq 2
 check "resume with other settings: says which line" grep -q "s.csv:5: written with other settings" "$tmp/err"
 check "resume with other settings leaves the file" cmp -s "$tmp/full/s.csv" "$tmp/rINT/s.csv"
+# a file of other random streams (an older rwycap wrote no generator line)
+grep -v '^# generator:' "$tmp/full/s.csv" > "$tmp/rINT/old.csv"
+(cd "$tmp/rINT" && "$RWYCAP" sweep $big -o old.csv --resume 2>"$tmp/err"); st=$?
+check "resume of a file without the generator line: exit 2 ($st)" test "$st" -eq 2
+check "and says it was drawn from other streams, with its line" \
+    grep -q "old.csv:8: drawn from other random streams ('# params: .*' here, '# generator: xoshiro256\*\* .*' now" "$tmp/err"
+check "and is one line" test "$(wc -l < "$tmp/err")" -eq 1
 
 # ---- the ideal sweep against the closed form ---------------------------------------
 sweep_in ideal --ideal --design grid --grid-si 3,51,4 --grid-dw 3,51,4 --reps 10 \
