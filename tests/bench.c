@@ -99,6 +99,10 @@ static double cost_per_hour(double hours, rwy_engine_kind k)
     rwy_params p;
     rwy_params_default(&p);
     p.pa = 0.8;
+    /* a stable point: at the default Lambda_DW 15 and P_A 0.8 the queue
+     * grows without bound, so an hour late in a long run holds more
+     * waiting aircraft, and more work, than an early one */
+    p.lambda_dw = 5;
     p.horizon = hours * 3600;
     rwy_engine *e = rwy_engine_new(&p, k, 1, 0, NULL, 0);
     double t0 = now_s(), t = t0, simulated = 0;
@@ -227,8 +231,8 @@ static double paper_sweep(unsigned threads, const rwy_sweep *s)
 
 static void bench_sweeps(void)
 {
-    printf("\ncost per simulated hour against the horizon (busy point, voice, "
-           "P_A 0.8; target: flat within 20%%)\n");
+    printf("\ncost per simulated hour against the horizon (Lambda 60 + 5 /h, voice, "
+           "P_A 0.8, a stable point; target: flat within 20%%)\n");
     static const double hours[] = { 1, 10, 100, 1000 };
     for (int k = 0; k < 2; k++) {
         rwy_engine_kind kind = k ? RWY_ENGINE_STEP : RWY_ENGINE_EVENT;

@@ -46,4 +46,4 @@ echo "paper-size sweep, 2 threads, whole command (median of $runs): this build a
 t_old=$(median "$dir/rwycap" sweep --threads 2 -o "$tmp/old.csv")
 t_new=$(median "$new" sweep --threads 2 -o "$tmp/new.csv")
 printf '  %s: %.2f s\n  this build: %.2f s\n' "$base" "$t_old" "$t_new"
-awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 4)%s\n", r, r >= 4 ? "" : "  BELOW 4" }'
+awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 4)%s\n", r, (r >= 4 ? "" : "  BELOW 4") }'
