@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "parallel.h"
@@ -225,10 +226,17 @@ int rwy_replicate(const rwy_params *p, rwy_engine_kind kind, uint64_t seed,
     return replicate(&j, reps, threads, err, errlen);
 }
 
+/* Replications in blocks here too: one result at a time meant a lock and
+ * a wake-up per 3 us replication, which cost a live view's frames more
+ * than the replications themselves. */
+#define STREAM_BLOCK 32
+
 struct rwy_rep_stream {
     rwy_params p;
     job j;
     rwy_par *par;
+    rwy_metrics buf[STREAM_BLOCK];   /* the block being taken from */
+    size_t buf_n, buf_i;
 };
 
 rwy_rep_stream *rwy_rep_stream_start(const rwy_params *p, rwy_engine_kind kind,
@@ -247,10 +255,13 @@ rwy_rep_stream *rwy_rep_stream_start(const rwy_params *p, rwy_engine_kind kind,
         return NULL;
     }
     s->p = *p;
-    s->j = (job){ .p = &s->p, .kind = kind, .seed = seed, .first = first };
-    rwy_par_spec spec = { .n = max_reps, .threads = threads ? threads : 1,
-                          .result_size = sizeof(rwy_metrics), .ctx = &s->j,
-                          .run = run_rep, .state_new = engine_new,
+    uint64_t block = block_size(p);
+    block = block < STREAM_BLOCK ? block : STREAM_BLOCK;
+    s->j = (job){ .p = &s->p, .kind = kind, .seed = seed, .first = first, .reps = max_reps,
+                  .block = block };
+    rwy_par_spec spec = { .n = (max_reps + block - 1) / block, .threads = threads ? threads : 1,
+                          .result_size = block * sizeof(rwy_metrics), .ctx = &s->j,
+                          .run = run_block, .state_new = engine_new,
                           .state_free = engine_free, .background = true };
     if (!(s->par = rwy_par_start(&spec, err, errlen))) {
         free(s);
@@ -264,6 +275,10 @@ int rwy_rep_stream_take(rwy_rep_stream *s, rwy_metrics *out, size_t max, size_t 
 {
     *got = 0;
     while (*got < max) {
+        if (s->buf_i < s->buf_n) {
+            out[(*got)++] = s->buf[s->buf_i++];
+            continue;
+        }
         uint64_t unit;
         void *result;
         int rc = rwy_par_poll(s->par, 0, &unit, &result, err, errlen);
@@ -271,7 +286,10 @@ int rwy_rep_stream_take(rwy_rep_stream *s, rwy_metrics *out, size_t max, size_t 
             return 0;
         if (rc != RWY_PAR_READY)
             return rc;
-        out[(*got)++] = *(const rwy_metrics *)result;
+        uint64_t from = unit * s->j.block;
+        s->buf_n = (size_t)(s->j.reps - from < s->j.block ? s->j.reps - from : s->j.block);
+        s->buf_i = 0;
+        memcpy(s->buf, result, s->buf_n * sizeof *s->buf);
     }
     return 0;
 }

@@ -226,9 +226,12 @@ int rwy_sweep_unit(const rwy_sweep *s, uint64_t u, rwy_engine **e,
 typedef struct exec_job {
     const rwy_sweep_exec *x;
     uint64_t stride;
+    uint64_t n;             /* this call's units */
+    uint64_t block;         /* units a map unit runs */
     int emit_rc;            /* the caller's emit's, when it stopped the map */
 } exec_job;
 
+/* The sweep unit of this call's k-th unit. */
 static uint64_t unit_of(const exec_job *j, uint64_t k)
 {
     return j->x->first + j->x->offset + k * j->stride;
@@ -249,22 +252,65 @@ static void holder_free(void *ctx, void *state)
     free(e);
 }
 
-static int run_unit(void *ctx, void *state, uint64_t k, void *rows, char *err,
-                    size_t errlen)
+/* A map unit's result: how many of its units ran (fewer when a stop came
+ * within it), then their rows. */
+typedef struct block_head {
+    uint64_t done;
+    uint64_t pad;       /* keeps the rows 16-byte aligned */
+} block_head;
+
+static bool stopped(const exec_job *j)
+{
+    return j->x->stop && *j->x->stop;
+}
+
+/* Map unit b: units b block .. (b + 1) block - 1 of this call, stopping
+ * before a unit once a stop is asked for, as the map does. */
+static int run_block(void *ctx, void *state, uint64_t b, void *result, char *err,
+                     size_t errlen)
 {
     const exec_job *j = ctx;
-    uint64_t u = unit_of(j, k);
-    int rc = rwy_sweep_unit(j->x->s, u, state, rows);
-    if (rc != RWY_OK)
-        return rwy_fail(err, errlen, rc, "sweep: unit %llu: %s", (unsigned long long)u,
-                        rwy_strerror(rc));
+    block_head *h = result;
+    rwy_sweep_row *r = (rwy_sweep_row *)(h + 1);
+    for (uint64_t k = b * j->block; k < j->n && k < (b + 1) * j->block; k++) {
+        if (k > b * j->block && stopped(j))
+            break;
+        uint64_t u = unit_of(j, k);
+        int rc = rwy_sweep_unit(j->x->s, u, state, r);
+        if (rc != RWY_OK)
+            return rwy_fail(err, errlen, rc, "sweep: unit %llu: %s", (unsigned long long)u,
+                            rwy_strerror(rc));
+        r += j->x->s->rows_per_unit;
+        h->done++;
+    }
     return RWY_OK;
 }
 
-static int emit_unit(void *ctx, uint64_t k, const void *rows)
+static int emit_block(void *ctx, uint64_t b, const void *result)
 {
     exec_job *j = ctx;
-    return j->emit_rc = j->x->emit(j->x->ctx, unit_of(j, k), rows);
+    const block_head *h = result;
+    const rwy_sweep_row *r = (const rwy_sweep_row *)(h + 1);
+    uint64_t first = b * j->block, want = j->n - first < j->block ? j->n - first : j->block;
+    for (uint64_t k = 0; k < h->done; k++) {
+        if ((j->emit_rc = j->x->emit(j->x->ctx, unit_of(j, first + k), r)) != 0)
+            return j->emit_rc;
+        r += j->x->s->rows_per_unit;
+    }
+    /* a block cut short by a stop: nothing after it may come out */
+    return h->done < want ? RWY_ESTOP : 0;
+}
+
+/* Units handed to a worker at a time: about a millisecond of work (a
+ * one-hour row takes a few microseconds, less than a hand-off between
+ * threads), one for rows of 25 h and more, and at least 16 blocks a
+ * worker so that the work stays spread and a stop comes soon. */
+static uint64_t block_units(const rwy_sweep *s, uint64_t n, unsigned threads)
+{
+    double b = ceil(300.0 * 3600.0 / (s->base.horizon * (double)s->rows_per_unit));
+    double spread = floor((double)n / (16.0 * (threads ? threads : 1)));
+    b = fmin(fmin(b, spread), 64);
+    return b >= 1 ? (uint64_t)b : 1;
 }
 
 int rwy_sweep_execute(const rwy_sweep_exec *x, char *err, size_t errlen)
@@ -272,13 +318,16 @@ int rwy_sweep_execute(const rwy_sweep_exec *x, char *err, size_t errlen)
     const rwy_sweep *s = x->s;
     exec_job j = { .x = x, .stride = x->stride ? x->stride : 1 };
     uint64_t start = x->first + x->offset;
+    j.n = start < s->n_units ? (s->n_units - start + j.stride - 1) / j.stride : 0;
+    j.block = block_units(s, j.n, x->threads);
     rwy_par_spec spec = {
-        .n = start < s->n_units ? (s->n_units - start + j.stride - 1) / j.stride : 0,
-        .threads = x->threads, .result_size = s->rows_per_unit * sizeof(rwy_sweep_row),
-        .ctx = &j, .run = run_unit, .state_new = holder_new, .state_free = holder_free,
+        .n = (j.n + j.block - 1) / j.block,
+        .threads = x->threads,
+        .result_size = sizeof(block_head) + j.block * s->rows_per_unit * sizeof(rwy_sweep_row),
+        .ctx = &j, .run = run_block, .state_new = holder_new, .state_free = holder_free,
         .stop = x->stop,
     };
-    int rc = rwy_par_map(&spec, emit_unit, &j, err, errlen);
+    int rc = rwy_par_map(&spec, emit_block, &j, err, errlen);
     if (j.emit_rc != 0)
         return j.emit_rc;
     return rc == RWY_ESTOP ? 1 : rc;

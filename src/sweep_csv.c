@@ -94,11 +94,17 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
         if (header) {
             if (((size_t)len != wl || memcmp(line, w, wl) != 0) &&
                 strncmp(w, "# generator:", 12) == 0) {
-                rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: drawn from other random "
-                              "streams ('%.*s' here, '%.*s' now; an older rwycap wrote no "
-                              "generator line): its rows cannot be continued, start a new "
-                              "file", path, (unsigned long long)lineno,
-                              (int)strcspn(line, "\n"), line, (int)strcspn(w, "\n"), w);
+                if (strncmp(line, "# generator:", 12) != 0)
+                    rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: no '# generator:' line: "
+                                  "written by an older rwycap, whose random streams "
+                                  "(MT19937) differ; its rows cannot be continued, start a "
+                                  "new file", path, (unsigned long long)lineno);
+                else
+                    rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: drawn from other random "
+                                  "streams ('%.*s' here, '%.*s' now); its rows cannot be "
+                                  "continued, start a new file", path,
+                                  (unsigned long long)lineno, (int)strcspn(line + 13, "\n"),
+                                  line + 13, (int)strcspn(w + 13, "\n"), w + 13);
                 break;
             }
             if ((size_t)len != wl || memcmp(line, w, wl) != 0) {

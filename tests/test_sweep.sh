@@ -88,9 +88,13 @@ check "resume with other settings leaves the file" cmp -s "$tmp/full/s.csv" "$tm
 grep -v '^# generator:' "$tmp/full/s.csv" > "$tmp/rINT/old.csv"
 (cd "$tmp/rINT" && "$RWYCAP" sweep $big -o old.csv --resume 2>"$tmp/err"); st=$?
 check "resume of a file without the generator line: exit 2 ($st)" test "$st" -eq 2
-check "and says it was drawn from other streams, with its line" \
-    grep -q "old.csv:8: drawn from other random streams ('# params: .*' here, '# generator: xoshiro256\*\* .*' now" "$tmp/err"
+check "and says an older rwycap wrote it, with its line" \
+    grep -q "old.csv:8: no '# generator:' line: written by an older rwycap, whose random streams (MT19937) differ" "$tmp/err"
 check "and is one line" test "$(wc -l < "$tmp/err")" -eq 1
+sed 's/^# generator: xoshiro256\*\*/# generator: mt19937/' "$tmp/full/s.csv" > "$tmp/rINT/other.csv"
+(cd "$tmp/rINT" && "$RWYCAP" sweep $big -o other.csv --resume 2>"$tmp/err"); st=$?
+check "a generator line of other streams: exit 2, both named ($st)" sh -c \
+    "test $st -eq 2 && grep -q \"other.csv:8: drawn from other random streams ('mt19937 keyed .*' here, 'xoshiro256\*\* keyed .*' now)\" '$tmp/err'"
 
 # ---- the ideal sweep against the closed form ---------------------------------------
 sweep_in ideal --ideal --design grid --grid-si 3,51,4 --grid-dw 3,51,4 --reps 10 \
