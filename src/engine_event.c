@@ -6,9 +6,10 @@
  * the law of the first clearance: it is STEP's in distribution, and STEP's
  * draw for draw when message times are not random.  Skipped, because they
  * fail whatever tau is:
- *   - the link is down at t: jump to the end of the outage;
- *   - t + tau_min reaches the end of the up period: every later evaluation
- *     of the period is cut too, jump to its end;
+ *   - the link is down at t, or t + tau_min reaches the end of the up
+ *     period (every later evaluation of the period is cut too): jump to
+ *     the first later period that is up for longer than tau_min from its
+ *     start (the periods between fit no message), walked at switch times;
  *   - t + c is not open: jump to the next window of the schedule.
  * A message is drawn only when it may be cut (t + tau_max reaches the end of
  * the up period).  No jump passes limit, so parameters changed between

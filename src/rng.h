@@ -4,9 +4,10 @@
  * (straight-in arrivals, downwind arrivals, link, message time, pilot delay),
  * seeded from (seed, replication, source).  Results therefore never depend on
  * the order replications run in, on threads, or on how one source is
- * consumed: the two engines consume message times differently, yet see the
- * same arrivals and link, and a sweep sees the same ones for every mode and
- * P_A (common random numbers).
+ * consumed: the two engines consume message times (and, the event engine's
+ * link being lazy, link draws) differently, yet see the same arrivals, and
+ * a sweep sees the same ones for every mode and P_A (common random
+ * numbers).
  *
  * The generator is xoshiro256** (Blackman and Vigna), wrapped as a GSL
  * generator type so that GSL's samplers draw from it.  A stream is keyed:
