@@ -87,7 +87,8 @@ expect_bad() { pat=$1; shift; bad_input "$tmp/out.csv" "$pat" "$RWYCAP" atc "$@"
 expect_bad "train: \-\-strict.*\|train: \-\-tracks $tmp/bad.csv:10: " train --tracks "$tmp/bad.csv" --strict
 expect_bad "\-\-tracks $tmp/none.csv: No such file or directory" train --tracks "$tmp/none.csv"
 printf 'id,time,lat,lon,alt\nX,0,10,10,100\nX,10,10.01,10,100\n' > "$tmp/far.csv"
-expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival" train --tracks "$tmp/far.csv"
+expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival within 25 km of the threshold at 47.4502,-122.3088 and below 3 km (the default, Seattle-Tacoma: give --airport)" train --tracks "$tmp/far.csv"
+expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival within 25 km of the threshold at 10.0000,10.0000 and below 3 km$" train --tracks "$tmp/far.csv" --airport 10,10,0
 printf 'a,b\n1,2\n' > "$tmp/notracks.csv"
 expect_bad "\-\-tracks $tmp/notracks.csv:1: not a track CSV" train --tracks "$tmp/notracks.csv"
 expect_bad "\-\-epochs: '0' is not an integer in \[1, 1000\]" train --epochs 0

@@ -111,8 +111,15 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
     size_t read = out->n;
     size_t dropped = atc_tracks_cut(out, s->cut[0], s->cut[1], s->cut[2]);
     if (out->n == 0) {
-        rwy_error(cmd, "--tracks %s: none of its %zu tracks is an arrival within %g km and "
-                  "below %g km", s->tracks, read, s->cut[0], s->cut[1]);
+        /* say where from: a file of another airport against the default
+         * threshold reads as no arrivals at all */
+        rwy_error(cmd, "--tracks %s: none of its %zu tracks is an arrival within %g km of "
+                  "the threshold at %.4f,%.4f and below %g km%s", s->tracks, read, s->cut[0],
+                  s->airport.lat, s->airport.lon, s->cut[1],
+                  s->airport.lat == ATC_DEFAULT_AIRPORT.lat &&
+                          s->airport.lon == ATC_DEFAULT_AIRPORT.lon
+                      ? " (the default, Seattle-Tacoma: give --airport)"
+                      : "");
         atc_tracks_free(out);
         return RWY_EXIT_USAGE;
     }
