@@ -175,7 +175,7 @@ AM_TESTS_ENVIRONMENT = \
 if HAVE_MPI
 README_TEST_FLAGS = --mpi
 endif
-EXTRA_DIST = README.md doc examples .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery \
+EXTRA_DIST = README.md doc examples data .ci/run tests/data tests/lsan.supp tests/lib.sh render/figures.sh render/gallery \
 	tests/bench_baseline.sh
 
 # ---- benchmark (figures, not a test) -----------------------------------------------

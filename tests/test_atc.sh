@@ -81,6 +81,24 @@ st=$?
 check "bad row skipped ($st)" test "$st" -eq 0 -a -s "$tmp/m3.csv"
 check "bad row reported with its line" grep -q "skipped $tmp/bad.csv:10: " "$tmp/err3"
 
+# real tracks: trained on half of the shared Heathrow 27L hour (data/egll,
+# EUROCONTROL PRU, MIT licence), evaluated on the other half
+egll=${srcdir:-.}/data/egll/egll-27L.csv
+ids=$(awk -F, 'NR > 2 { print $1 }' "$egll" | uniq | head -12 | tr '\n' ' ')
+awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
+    NR <= 2 || ($1 in k)' "$egll" > "$tmp/egll-a.csv"
+awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
+    NR <= 2 || !($1 in k)' "$egll" > "$tmp/egll-b.csv"
+lhr="--airport 51.465,-0.434,23.5 --expansions 20000"
+"$RWYCAP" atc train --tracks "$tmp/egll-a.csv" $lhr --epochs 2 -q -o "$tmp/egll-m.csv" ||
+    fail "atc train on Heathrow"
+check "Heathrow: the learned spacing stays above 0.5 km in both directions (it fell to 0 before)" \
+    awk '/^# spacing / { ok = $3 > 0.5 && $4 > 0.5 } END { exit !ok }' "$tmp/egll-m.csv"
+"$RWYCAP" atc eval -m "$tmp/egll-m.csv" --tracks "$tmp/egll-b.csv" $lhr --format csv \
+    -o "$tmp/egll-e.csv" || fail "atc eval on Heathrow"
+check "Heathrow: evaluated on the other half, 10 or more of its 12 arrivals planned" \
+    awk -F, '$1 == "all" { ok = $2 == 12 && $3 >= 10 } END { exit !ok }' "$tmp/egll-e.csv"
+
 # expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
 # no model file or temporary left behind.
 expect_bad() { pat=$1; shift; bad_input "$tmp/out.csv" "$pat" "$RWYCAP" atc "$@" -o "$tmp/out.csv"; }

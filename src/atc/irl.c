@@ -231,8 +231,13 @@ static int train_flight(trainer *t, size_t k, size_t first, atc_epoch_report *re
     atc_irl_space_grad(t->m, ex, t->prev_expert, n, ge);
     if ((rc = atc_irl_route_step(t->m, &t->plan[i], ex, t->step, t->o, t->r)) != 0)
         return rwy_fail(err, errlen, rc, "out of memory");
-    t->m->l_xy = fmax(0, t->m->l_xy + t->o->rate * clip(gp[0] - ge[0], t->o->clip));
-    t->m->l_z = fmax(0, t->m->l_z + t->o->rate * clip(gp[1] - ge[1], t->o->clip));
+    /* held at the separation minima: at 0 the spacing cost and its gradient
+     * both vanish and it never comes back (Heathrow's L_z fell from 3 km to
+     * 0 in the first epoch) */
+    t->m->l_xy = fmax(ATC_SPACING_MIN_XY,
+                      t->m->l_xy + t->o->rate * clip(gp[0] - ge[0], t->o->clip));
+    t->m->l_z = fmax(ATC_SPACING_MIN_Z,
+                     t->m->l_z + t->o->rate * clip(gp[1] - ge[1], t->o->clip));
     return 0;
 }
 

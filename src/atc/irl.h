@@ -15,7 +15,8 @@
  *   J_route(c) += alpha (visits of c by the plan - jittered visits by the
  *                 demonstration), then clamp at 0;
  *   L_xy, L_z  += rate clip(dJ_space/dL along the plan - along the
- *                 demonstration, +-clip), clamped at 0,
+ *                 demonstration, +-clip), held at ATC_SPACING_MIN_XY and
+ *                 ATC_SPACING_MIN_Z,
  * the demonstration's gradient taken against the group's earlier
  * demonstrations, the plan's against the earlier plans (a flight that
  * found no plan stands in by its demonstration).
@@ -31,6 +32,15 @@
  */
 #ifndef ATC_IRL_H
 #define ATC_IRL_H
+
+/* The least spacing thresholds training keeps [km].  The cost is
+ * u max(L_xy - d_xy, 0) max(L_z - |dz|, 0): at L = 0 it and its gradient
+ * vanish, so a threshold that reaches 0 never recovers.  Horizontally the
+ * radar separation minimum, 3 NM; vertically twice the 1,000 ft minimum,
+ * so that an aircraft at the minimum still costs half the term's peak
+ * (at L_z = 1,000 ft it would cost nothing). */
+#define ATC_SPACING_MIN_XY 5.556
+#define ATC_SPACING_MIN_Z 0.6096
 
 #include <gsl/gsl_rng.h>
 #include <stdint.h>
