@@ -3,12 +3,51 @@
  * and one message's tau_msg and latency eps dimensioned (the paper's
  * figure of communication reliability). */
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "../src/link.h"
 #include "../src/rng.h"
 #include "figure.h"
 #include "text.h"
+
+/* One message's dimension: tau_msg above its bar, the latency eps after. */
+typedef struct dimension {
+    bool on;
+    double x0, x1, xe, ya;  /* the bar's ends, eps's end, the line's height [px] */
+    double tau;
+} dimension;
+
+static void draw_dimension(cairo_t *cr, const dimension *d, double latency, double f)
+{
+    double x0 = d->x0, x1 = d->x1, xe = d->xe, ya = d->ya;
+    cairo_save(cr);
+    rwy_set_color(cr, (rwy_rgb){ 0.1, 0.1, 0.1 }, 1);
+    cairo_set_line_width(cr, 0.7);
+    rwy_path_dimension(cr, x0, x1, ya, 3);
+    cairo_move_to(cr, x1, ya + 9);
+    cairo_line_to(cr, xe, ya + 9);
+    cairo_stroke(cr);
+    cairo_move_to(cr, xe, ya + 9);
+    cairo_line_to(cr, xe - 3, ya + 7);
+    cairo_line_to(cr, xe - 3, ya + 11);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    char lab[64];
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    snprintf(lab, sizeof lab, "τ<sub>msg</sub> = %.1f s", d->tau);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
+    snprintf(lab, sizeof lab, "ε = %g s", latency);
+    /* on a light backing: it sits among the message bars */
+    double lw, lh;
+    rwy_text_extent(cr, lab, f * 0.85, &lw, &lh);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_rectangle(cr, xe + 2, ya + 9 - lh / 2, lw + 2, lh);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
+}
 
 int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
@@ -115,7 +154,7 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
     rwy_plot_line(cr, &a, sx, sy, n, &state);
     /* message attempts: sent every 4 s, through (green) or cut (red) */
     int through = 0, cut = 0;
-    bool annotated = false;
+    dimension dim = { .on = false };
     for (double ts = 1; ts < T - 1; ts += 4) {
         double tau = voice ? rwy_truncnorm_draw(&tn, rt) : 0;
         bool ok;
@@ -131,44 +170,13 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
         cairo_fill(cr);
         cairo_restore(cr);
         /* a message of the upper row, so its dimension sits above every bar */
-        if (ok && !annotated && voice && ts > T * 0.15 && (int)(ts / 4) % 2 == 1) {
-            /* dimension this message: tau_msg above, eps after it */
-            annotated = true;
-            double ya = rwy_py(&a, y) - 7;
-            cairo_save(cr);
-            rwy_set_color(cr, (rwy_rgb){ 0.1, 0.1, 0.1 }, 1);
-            cairo_set_line_width(cr, 0.7);
-            cairo_move_to(cr, x0, ya);
-            cairo_line_to(cr, x1, ya);
-            cairo_move_to(cr, x0, ya - 3);
-            cairo_line_to(cr, x0, ya + 3);
-            cairo_move_to(cr, x1, ya - 3);
-            cairo_line_to(cr, x1, ya + 3);
-            double xe = rwy_px(&a, ts + tau + p->latency);
-            cairo_move_to(cr, x1, ya + 9);
-            cairo_line_to(cr, xe, ya + 9);
-            cairo_stroke(cr);
-            cairo_move_to(cr, xe, ya + 9);
-            cairo_line_to(cr, xe - 3, ya + 7);
-            cairo_line_to(cr, xe - 3, ya + 11);
-            cairo_close_path(cr);
-            cairo_fill(cr);
-            cairo_restore(cr);
-            char lab[64];
-            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-            snprintf(lab, sizeof lab, "τ<sub>msg</sub> = %.1f s", tau);
-            rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, (x0 + x1) / 2, ya - 3, 0.5, 1, 0);
-            snprintf(lab, sizeof lab, "ε = %g s", p->latency);
-            /* on a light backing: it sits among the message bars */
-            double lw, lh;
-            rwy_text_extent(cr, lab, f * 0.85, &lw, &lh);
-            cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-            cairo_rectangle(cr, xe + 2, ya + 9 - lh / 2, lw + 2, lh);
-            cairo_fill(cr);
-            cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-            rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
-        }
+        if (ok && !dim.on && voice && ts > T * 0.15 && (int)(ts / 4) % 2 == 1)
+            dim = (dimension){ .on = true, .x0 = x0, .x1 = x1, .ya = rwy_py(&a, y) - 7,
+                               .xe = rwy_px(&a, ts + tau + p->latency), .tau = tau };
     }
+    /* after every bar, so that none is drawn over its labels */
+    if (dim.on)
+        draw_dimension(cr, &dim, p->latency, f);
     char title[256];
     snprintf(title, sizeof title,
              "Link: P<sub>A</sub> = %g, μ<sub>on</sub> = %g /s, λ<sub>off</sub> = %.3g /s "

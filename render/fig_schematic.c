@@ -142,26 +142,22 @@ static void fixed_label(cairo_t *cr, rwy_placer *pl, const char *markup, double 
 }
 
 static void dimension(cairo_t *cr, const scene *s, double x0, double x1, double y,
-                      const char *label, double font, rwy_placer *pl)
+                      const char *label, double font, bool above, rwy_placer *pl)
 {
-    double a0, b0, a1, b1;
+    double a0, b0, a1 = rwy_px(&s->a, x1);
     to_page(s, x0, y, &a0, &b0);
-    to_page(s, x1, y, &a1, &b1);
     cairo_save(cr);
     rwy_set_color(cr, INK, 1);
     cairo_set_line_width(cr, 0.6);
-    cairo_move_to(cr, a0, b0);
-    cairo_line_to(cr, a1, b1);
-    cairo_move_to(cr, a0, b0 - 3);
-    cairo_line_to(cr, a0, b0 + 3);
-    cairo_move_to(cr, a1, b1 - 3);
-    cairo_line_to(cr, a1, b1 + 3);
+    rwy_path_dimension(cr, a0, a1, b0, 3);
     cairo_stroke(cr);
     cairo_restore(cr);
+    /* the bar first, so that neither its own label, when crowded out of
+     * its place, nor an aircraft's is set on it (the label's place, just
+     * below or above, only touches it) */
+    rwy_placer_block(pl, fmin(a0, a1), b0 - 3, fmax(a0, a1), b0 + 3);
     rwy_set_color(cr, INK, 1);
-    fixed_label(cr, pl, label, font, (a0 + a1) / 2, b0 + 3, 0.5, 0);
-    /* then the bar, so that no aircraft's label is set on it */
-    rwy_placer_block(pl, fmin(a0, a1), fmin(b0, b1) - 3, fmax(a0, a1), fmax(b0, b1) + 3);
+    fixed_label(cr, pl, label, font, (a0 + a1) / 2, above ? b0 - 3 : b0 + 3, 0.5, above);
 }
 
 /* Aircraft from a trace, or from a run of the model to o->at. */
@@ -251,8 +247,9 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     } else {
         snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s->tsep, span);
     }
-    dimension(cr, s, X_MERGE, X_MERGE + span, -0.62, ts, f * 0.8, pl);
-    dimension(cr, s, s->a.x1 - 1.3, s->a.x1 - 0.3, s->a.y0 + 0.25, "1 nm", f * 0.75, pl);
+    dimension(cr, s, X_MERGE, X_MERGE + span, -0.62, ts, f * 0.8, false, pl);
+    /* the scale's label above its bar: below it is the legend */
+    dimension(cr, s, s->a.x1 - 1.3, s->a.x1 - 0.3, s->a.y0 + 0.25, "1 nm", f * 0.75, true, pl);
 }
 
 int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,

@@ -209,6 +209,16 @@ static void apply_style(cairo_t *cr, const rwy_style *s)
         cairo_set_dash(cr, NULL, 0, 0);
 }
 
+void rwy_path_dimension(cairo_t *cr, double x0, double x1, double y, double tick)
+{
+    cairo_move_to(cr, x0, y);
+    cairo_line_to(cr, x1, y);
+    cairo_move_to(cr, x0, y - tick);
+    cairo_line_to(cr, x0, y + tick);
+    cairo_move_to(cr, x1, y - tick);
+    cairo_line_to(cr, x1, y + tick);
+}
+
 void rwy_plot_line(cairo_t *cr, const rwy_axes *a, const double *x,
                    const double *y, size_t n, const rwy_style *s)
 {

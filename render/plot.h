@@ -60,6 +60,11 @@ typedef struct rwy_style {
     double marker_size;
 } rwy_style;
 
+/* Adds a dimension bar to the path, page coordinates: a line from x0 to
+ * x1 at y with a tick of half-height `tick` at each end (the caller sets
+ * colour and width, and strokes). */
+void rwy_path_dimension(cairo_t *cr, double x0, double x1, double y, double tick);
+
 /* A polyline; NaN points break it. */
 void rwy_plot_line(cairo_t *cr, const rwy_axes *a, const double *x,
                    const double *y, size_t n, const rwy_style *s);
