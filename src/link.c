@@ -88,6 +88,14 @@ static bool chain_up_after(bool up, double x, double pa, double u)
  * depends only on the past (the strong Markov property at the switch). */
 #define LAZY_WALK 4.0
 
+/* The period after the known one: one Exp(1), the path itself. */
+static inline void lazy_step(rwy_link *l)
+{
+    l->lazy_from = l->lazy_end;
+    l->lazy_up = !l->lazy_up;
+    l->lazy_end = lazy_residual(l, l->lazy_up, l->lazy_from);
+}
+
 /* Makes the known period hold t (t >= lazy_from). */
 static inline void lazy_reach(rwy_link *l, double t)
 {
@@ -95,11 +103,9 @@ static inline void lazy_reach(rwy_link *l, double t)
         return;
     double q = l->lambda_off + l->mu_on, x = q * (t - l->lazy_end);
     if (x < LAZY_WALK) {
-        do {
-            l->lazy_from = l->lazy_end;
-            l->lazy_up = !l->lazy_up;
-            l->lazy_end = lazy_residual(l, l->lazy_up, l->lazy_from);
-        } while (l->lazy_end <= t);
+        do
+            lazy_step(l);
+        while (l->lazy_end <= t);
         return;
     }
     l->lazy_up = chain_up_after(!l->lazy_up, x, l->mu_on / q, gsl_rng_uniform(l->r));
@@ -199,15 +205,12 @@ int rwy_link_seek_up(rwy_link *l, double s, double len, double limit, double *fr
         if (s < l->lazy_from)
             return RWY_EINVAL;
         lazy_reach(l, s);
-        /* the walk, inline: s is the switch itself, so the next period is
-         * one Exp(1) (what lazy_reach() would draw there) */
+        /* s is then each switch itself: the next period is one step */
         while (!(l->lazy_up && s + len < l->lazy_end)) {
             s = l->lazy_end;
             if (s > limit)
                 break;
-            l->lazy_from = s;
-            l->lazy_up = !l->lazy_up;
-            l->lazy_end = lazy_residual(l, l->lazy_up, s);
+            lazy_step(l);
         }
         *from = s;
         *end = l->lazy_end;

@@ -57,17 +57,12 @@ static const u128 p10_table[24] = {
     (u128)10000000000000000000ULL * 10000ULL,
 };
 
-static u128 pow10_u128(int k)
-{
-    return p10_table[k];
-}
-
 /* Whether m 2^-s >= 10^k, exactly (0 <= s <= 70, -22 <= k <= 16). */
 static int at_least_pow10(uint64_t m, int s, int k)
 {
     if (k >= 0)
-        return ((u128)m) >= (pow10_u128(k) << s);
-    return (u128)m * pow10_u128(-k) >= ((u128)1 << s);
+        return ((u128)m) >= (p10_table[k] << s);
+    return (u128)m * p10_table[-k] >= ((u128)1 << s);
 }
 
 /* D (prec digits, no leading zero) times 10^(X - prec + 1) as %.{prec}g
@@ -157,7 +152,7 @@ static int format_fast(double x, char *out, size_t n)
     bool pow2 = m == (1ULL << 52);
     for (int prec = 15; prec <= 17; prec++) {
         int j = prec - 1 - e;              /* 0 <= j <= 22 */
-        u128 p10 = pow10_u128(j);
+        u128 p10 = p10_table[j];
         u128 num = (u128)m * p10;          /* x 10^j 2^s, < 2^127 */
         uint64_t d = (uint64_t)(num >> s);
         u128 rem = num & (((u128)1 << s) - 1), half = (u128)1 << (s - 1);
@@ -177,7 +172,7 @@ static int format_fast(double x, char *out, size_t n)
         if (!ok)
             continue;
         int xe = e;
-        uint64_t top = (uint64_t)pow10_u128(prec);
+        uint64_t top = (uint64_t)p10_table[prec];
         if (d == top) {          /* rounded up to the next power of ten */
             d = top / 10;
             xe++;

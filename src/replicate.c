@@ -183,13 +183,10 @@ static int keep_block(void *ctx, uint64_t unit, const void *result)
     return 0;
 }
 
-/* Replications handed to the workers in blocks of about a millisecond (a
- * one-hour replication takes ~3 us, less than waking a thread), one for
- * horizons of 300 h and more. */
-static uint64_t block_size(const rwy_params *p)
+uint64_t rwy_block_items(double seconds, uint64_t cap)
 {
-    double b = ceil(300.0 * 3600.0 / p->horizon);
-    return b >= 256 ? 256 : (uint64_t)b;
+    double b = ceil(300.0 * 3600.0 / seconds);
+    return b >= (double)cap ? cap : b >= 1 ? (uint64_t)b : 1;
 }
 
 static int replicate(job *j, uint64_t reps, unsigned threads, char *err, size_t errlen)
@@ -201,7 +198,7 @@ static int replicate(job *j, uint64_t reps, unsigned threads, char *err, size_t 
     if (rwy_params_check(p, err, errlen, NULL) != 0)
         return RWY_EINVAL;
     j->reps = reps;
-    j->block = block_size(p);
+    j->block = rwy_block_items(p->horizon, 256);
     rwy_par_spec s = { .n = (reps + j->block - 1) / j->block, .threads = threads,
                        .result_size = j->block * sizeof(rwy_metrics), .ctx = j,
                        .run = run_block, .state_new = engine_new,
@@ -255,8 +252,7 @@ rwy_rep_stream *rwy_rep_stream_start(const rwy_params *p, rwy_engine_kind kind,
         return NULL;
     }
     s->p = *p;
-    uint64_t block = block_size(p);
-    block = block < STREAM_BLOCK ? block : STREAM_BLOCK;
+    uint64_t block = rwy_block_items(p->horizon, STREAM_BLOCK);
     s->j = (job){ .p = &s->p, .kind = kind, .seed = seed, .first = first, .reps = max_reps,
                   .block = block };
     rwy_par_spec spec = { .n = (max_reps + block - 1) / block, .threads = threads ? threads : 1,

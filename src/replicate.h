@@ -112,6 +112,11 @@ int rwy_rep_stream_take(rwy_rep_stream *s, rwy_metrics *out, size_t max, size_t 
  * (NULL is allowed). */
 void rwy_rep_stream_stop(rwy_rep_stream *s);
 
+/* How many items of `seconds` simulated each to hand a worker at once:
+ * about a millisecond of work (300 simulated hours; a one-hour replication
+ * takes ~3 us, less than a hand-off between threads), between 1 and cap. */
+uint64_t rwy_block_items(double seconds, uint64_t cap);
+
 /* Online processors (at least 1). */
 unsigned rwy_online_cpus(void);
 

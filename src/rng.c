@@ -24,17 +24,10 @@ uint64_t rwy_splitmix64(uint64_t x)
 
 /* ---- xoshiro256**, as a GSL generator -------------------------------------- */
 
-typedef rwy_xoshiro xoshiro;
-
-static inline uint64_t xoshiro_next(xoshiro *x)
-{
-    return rwy_xoshiro_next(x);
-}
-
 /* The state from a SplitMix64 generator started at z, as the authors
  * advise: never all zero, since SplitMix64's outputs are a bijection of
  * its state and s[0] == 0 forces s[1] != 0. */
-static void xoshiro_fill(xoshiro *x, uint64_t z)
+static void xoshiro_fill(rwy_xoshiro *x, uint64_t z)
 {
     for (int i = 0; i < 4; i++)
         x->s[i] = rwy_splitmix64(z + (uint64_t)i * 0x9e3779b97f4a7c15ULL);
@@ -49,20 +42,20 @@ static void xoshiro_set(void *state, unsigned long seed)
  * 2^32 as the full word. */
 static unsigned long xoshiro_get(void *state)
 {
-    return (unsigned long)(xoshiro_next(state) >> 32);
+    return (unsigned long)(rwy_xoshiro_next(state) >> 32);
 }
 
 /* 53 bits, the whole of a double's mantissa, in [0, 1). */
 static double xoshiro_get_double(void *state)
 {
-    return (double)(xoshiro_next(state) >> 11) * 0x1.0p-53;
+    return (double)(rwy_xoshiro_next(state) >> 11) * 0x1.0p-53;
 }
 
 static const gsl_rng_type xoshiro_type = {
     .name = RWY_RNG_NAME,
     .max = 0xffffffffUL,
     .min = 0,
-    .size = sizeof(xoshiro),
+    .size = sizeof(rwy_xoshiro),
     .set = xoshiro_set,
     .get = xoshiro_get,
     .get_double = xoshiro_get_double,
@@ -120,7 +113,6 @@ gsl_rng *rwy_rng_new(void)
 #define ZIG_V 3.949659822581572e-3   /* each layer's area */
 
 struct rwy_zig rwy_zig;
-#define zig rwy_zig
 
 /* Called once from rwy_lib_init() (before any thread): the tables. */
 static void zig_init(void)
@@ -128,39 +120,39 @@ static void zig_init(void)
     const double m = 0x1.0p53;
     double de = ZIG_R, te = ZIG_R;
     double q = ZIG_V / exp(-de);
-    zig.k[0] = (uint64_t)(de / q * m);
-    zig.k[1] = 0;
-    zig.w[0] = q / m;
-    zig.w[255] = de / m;
-    zig.f[0] = 1;
-    zig.f[255] = exp(-de);
+    rwy_zig.k[0] = (uint64_t)(de / q * m);
+    rwy_zig.k[1] = 0;
+    rwy_zig.w[0] = q / m;
+    rwy_zig.w[255] = de / m;
+    rwy_zig.f[0] = 1;
+    rwy_zig.f[255] = exp(-de);
     for (int i = 254; i >= 1; i--) {
         de = -log(ZIG_V / de + exp(-de));
-        zig.k[i + 1] = (uint64_t)(de / te * m);
+        rwy_zig.k[i + 1] = (uint64_t)(de / te * m);
         te = de;
-        zig.f[i] = exp(-de);
-        zig.w[i] = de / m;
+        rwy_zig.f[i] = exp(-de);
+        rwy_zig.w[i] = de / m;
     }
-    zig.ready = 1;
+    rwy_zig.ready = 1;
 }
 
 double rwy_rand_exp1_rest(const gsl_rng *r, uint64_t u)
 {
-    if (r->type != &xoshiro_type || !zig.ready)
+    if (r->type != &xoshiro_type || !rwy_zig.ready)
         return -log1p(-gsl_rng_uniform(r));
     double shift = 0;
     for (;;) {
         unsigned i = (unsigned)(u & 0xff);
         uint64_t j = u >> 11;
-        double x = (double)j * zig.w[i];
-        if (j < zig.k[i])
+        double x = (double)j * rwy_zig.w[i];
+        if (j < rwy_zig.k[i])
             return shift + x;
         if (i == 0)
             shift += ZIG_R;   /* the tail: R + a fresh Exp(1) */
-        else if (zig.f[i] + xoshiro_get_double(r->state) * (zig.f[i - 1] - zig.f[i]) <
+        else if (rwy_zig.f[i] + xoshiro_get_double(r->state) * (rwy_zig.f[i - 1] - rwy_zig.f[i]) <
                  exp(-x))
             return shift + x;
-        u = xoshiro_next(r->state);
+        u = rwy_xoshiro_next(r->state);
     }
 }
 

@@ -301,16 +301,13 @@ static int emit_block(void *ctx, uint64_t b, const void *result)
     return h->done < want ? RWY_ESTOP : 0;
 }
 
-/* Units handed to a worker at a time: about a millisecond of work (a
- * one-hour row takes a few microseconds, less than a hand-off between
- * threads), one for rows of 25 h and more, and at least 16 blocks a
- * worker so that the work stays spread and a stop comes soon. */
+/* Units handed to a worker at a time (rwy_block_items), and at least 16
+ * blocks a worker, so that the work stays spread and a stop comes soon. */
 static uint64_t block_units(const rwy_sweep *s, uint64_t n, unsigned threads)
 {
-    double b = ceil(300.0 * 3600.0 / (s->base.horizon * (double)s->rows_per_unit));
-    double spread = floor((double)n / (16.0 * (threads ? threads : 1)));
-    b = fmin(fmin(b, spread), 64);
-    return b >= 1 ? (uint64_t)b : 1;
+    uint64_t b = rwy_block_items(s->base.horizon * (double)s->rows_per_unit, 64);
+    uint64_t spread = n / (16 * (uint64_t)(threads ? threads : 1));
+    return spread < 1 ? 1 : b < spread ? b : spread;
 }
 
 int rwy_sweep_execute(const rwy_sweep_exec *x, char *err, size_t errlen)

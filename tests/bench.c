@@ -117,9 +117,19 @@ static double cost_per_hour(double hours, rwy_engine_kind k)
 }
 
 /* Seconds of one command's run. */
-static double run_seconds(const char *cmd);
+static double run_seconds(const char *cmd)
+{
+    double t0 = now_s();
+    if (system(cmd) != 0)
+        return NAN;
+    return now_s() - t0;
+}
 
-static int dcmp(const void *a, const void *b);
+static int dcmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
 
 /* The median of n runs of a command. */
 static double median_seconds(const char *cmd, int n)
@@ -356,21 +366,6 @@ static int bench_atc(void)
     atc_tracks_free(&demos);
     free(L);
     return 0;
-}
-
-/* Seconds of one command's run. */
-static double run_seconds(const char *cmd)
-{
-    double t0 = now_s();
-    if (system(cmd) != 0)
-        return NAN;
-    return now_s() - t0;
-}
-
-static int dcmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
 }
 
 static void bench_tui(void)
