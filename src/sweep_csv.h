@@ -37,7 +37,8 @@ bool rwy_sweep_steady(const rwy_params *p);
  * are aircraft counts, not rates, and holding is a distance.  beta_si
  * and beta_dw are the counts over the window, per hour; mean_delivery_s
  * is the mean wait of an advisory, n_close the landings less than the
- * separation after the one before, min_interval_s the least interval.  A reader that finds count_si takes
+ * separation after the one before, min_interval_s the least interval, n_los
+ * the pairs that came within 3 NM and 1,000 ft in the air.  A reader that finds count_si takes
  * the file as counts (rwy_samples.counts). */
 /* The most aircraft of one stream an atc sweep holds. */
 #define ATC_MAX_COUNT 1000
@@ -45,7 +46,7 @@ bool rwy_sweep_steady(const rwy_params *p);
 #define ATC_SWEEP_COLUMNS                                                    \
     "sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,"       \
     "immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,"     \
-    "n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s"
+    "n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s,n_los"
 
 /* Writes one row (with its newline). */
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);

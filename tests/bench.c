@@ -330,7 +330,7 @@ static int bench_atc(void)
         atc_plan info;
         if (atc_track_densify(&demos.v[i], 1, &ex) != 0)
             return -1;
-        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 1, &out, &info) == RWY_OK;
+        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 0, 1, &out, &info) == RWY_OK;
         exps += info.expansions;
         free(ex.p);
         free(out.p);

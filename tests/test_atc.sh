@@ -31,13 +31,18 @@ check "train: the same seed, the same model" cmp -s "$tmp/m1.csv" "$tmp/m2.csv"
 # eval: the report, its CSV, the flights and the plans
 "$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 > "$tmp/ev.txt" ||
     fail "atc eval"
-check "eval: a table ending in the all row" sh -c "grep -q '^planner ($tmp/m1.csv) against $tmp/demo.csv: 6 arrivals' '$tmp/ev.txt' &&
-    tail -1 '$tmp/ev.txt' | grep -q '^ *all  *6  *6 '"
+check "eval: a table with the all row" sh -c "grep -q '^planner ($tmp/m1.csv) against $tmp/demo.csv: 6 arrivals' '$tmp/ev.txt' &&
+    grep -q '^ *all  *6  *6 ' '$tmp/ev.txt'"
 "$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 --format csv \
     --per-flight "$tmp/pf.csv" --plans "$tmp/plans.csv" -o "$tmp/ev.csv" || fail "atc eval --format csv"
-check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,immediate_plan,holding_demo,holding_plan,gap$' &&
+check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,immediate_plan,holding_demo,holding_plan,gap,closest_demo,closest_plan,n_close_demo,n_close_plan$' &&
     tail -1 '$tmp/ev.csv' | grep -q '^all,6,6,3,'"
 check "eval: a row per flight" test "$(tail -n +2 "$tmp/pf.csv" | wc -l)" -eq 6
+check "eval: no two planned landings under 64 s, by the report and by the flights" sh -c "
+    awk -F, '\$1 == \"all\" { ok = \$13 >= 64 && \$15 == 0 } END { exit !ok }' '$tmp/ev.csv' &&
+    awk -F, 'NR > 1 && \$4 == 1 { print \$7 }' '$tmp/pf.csv' | sort -g |
+        awk 'NR > 1 && \$1 - last < 64 { bad = 1 } { last = \$1 } END { exit bad }' &&
+    grep -q '; under 64 s: 0 planned, ' '$tmp/ev.txt'"
 check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks '$tmp/plans.csv' --epochs 1 --expansions 5000 -q > /dev/null"
 
 # sweep: the case study's CSV, read by analyze and render; the same file
@@ -46,9 +51,11 @@ check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks 
     --reps 2 --window 900 --expansions 20000 --threads 1 -o "$tmp/sw1.csv" \
     --per-flight "$tmp/swf.csv" || fail "atc sweep"
 check "sweep: header and columns" sh -c "grep -q '^# params: seed=1 window=900 ' '$tmp/sw1.csv' &&
-    grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s'"
+    grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s,n_los'"
 check "sweep: 2 pairs x 2 reps x 2 P_A rows, datalink, every flight landed" test \
     "$(awk -F, '!/^#/ && NR > 3 && $7 == "datalink" && $14 == $4 && $12 == $3 { n++ } END { print n }' "$tmp/sw1.csv")" -eq 8
+check "sweep: no landings under --sep 64 s in any row" test \
+    "$(awk -F, '!/^#/ && NR > 3 && ($18 != 0 || $19 < 64) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
 check "sweep: effective rates are counts per hour of window" test \
     "$(awk -F, '!/^#/ && NR > 3 && ($5 != $3 * 4 || $6 != $4 * 4) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
 "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1 --dw 2 --pa 1 --reps 1 \

@@ -285,6 +285,72 @@ static void test_field(void)
     atc_model_free(&m);
 }
 
+/* ---- landing slots ------------------------------------------------------------ */
+
+/* Hand-worked: busy landings 100, 150 and 400 s, 64 s apart. */
+static void test_slot_rule(void)
+{
+    const double busy[] = { 100, 150, 400 };
+    const double t[] = { 90, 300, 350, 36, 164, 463.9 }, want[] = { 214, 300, 464, 36, 214, 464 };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        double got = atc_fleet_slot(busy, 3, 64, t[i]);
+        CHECK(got == want[i], "slot for %g s: %g, not %g", t[i], got, want[i]);
+    }
+    CHECK(atc_fleet_slot(busy, 3, 0, 100) == 100, "sep 0 moved a landing");
+}
+
+/* A flight alone lands at `alone`'s time; with that slot taken by a flight
+ * 1000 km away (no spacing cost), it must hold exactly sep at its start
+ * and then fly the same path, sep later; a flight already flying is
+ * refused the slot instead. */
+static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_opts *po,
+                       const atc_track *ex, const atc_track *alone)
+{
+    double land = alone->p[alone->n - 1].t;
+    atc_point far[2] = { { land - 100, 1000, 1000, 1, 0 }, { land, 1000.1, 1000, 0, 0 } };
+    atc_track other = { .id = "far", .p = far, .n = 2 };
+    const atc_track *others[] = { &other };
+    atc_plan_opts o = *po;
+    atc_track held;
+    atc_plan info;
+    int rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    CHECK(rc == 0 && held.n == alone->n + 1, "held plan: rc %d, %zu points (alone %zu)", rc,
+          held.n, alone->n);
+    if (rc == 0 && held.n == alone->n + 1) {
+        CHECK(held.p[held.n - 1].t == land + 60, "lands at %.9g s, not %.9g",
+              held.p[held.n - 1].t, land + 60);
+        CHECK(fabs(held.held[0] - ex->p[0].t) < 1e-9 && fabs(held.held[1] - held.held[0] - 60) < 1e-9,
+              "hold from %g to %g s", held.held[0], held.held[1]);
+        CHECK(held.p[0].t == ex->p[0].t && held.p[0].x == ex->p[0].x && held.p[0].y == ex->p[0].y,
+              "the hold is not at the start");
+        double worst = 0;
+        for (size_t i = 0; i < alone->n; i++)
+            worst = fmax(worst, fabs(held.p[i + 1].t - alone->p[i].t - 60) +
+                                    hypot(held.p[i + 1].x - alone->p[i].x,
+                                          held.p[i + 1].y - alone->p[i].y));
+        CHECK(worst < 1e-6, "the held path is not the path alone, 60 s later: %g", worst);
+        double x, y, z;
+        CHECK(!atc_track_at(&held, held.held[0] + 30, &x, &y, &z) &&
+                  atc_track_at(&held, held.held[0], &x, &y, &z),
+              "a holding aircraft is in the airspace");
+    }
+    free(held.p);
+    /* a slot 60 s away is free: nothing changes */
+    far[1].t = land + 60;
+    rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    CHECK(rc == 0 && held.n == alone->n && held.p[held.n - 1].t == land &&
+              held.held[1] == held.held[0],
+          "a free slot moved the landing: rc %d, %g s", rc, rc == 0 ? held.p[held.n - 1].t : NAN);
+    free(held.p);
+    far[1].t = land;
+    atc_point a, b;
+    atc_fleet_ends(ex, &a, &b);
+    held = (atc_track){ .id = "x" };
+    rc = atc_fleet_plan(L, m, &a, &b, others, 1, &o, 60, false, 1, &held, &info);
+    CHECK(rc == RWY_EFAIL && held.n == 0, "a flight on its way took a taken slot: rc %d", rc);
+    free(held.p);
+}
+
 static void on_epoch(void *ctx, const atc_epoch_report *r)
 {
     int *ok = ctx;
@@ -352,12 +418,13 @@ static void test_train(void)
         si++;
     atc_track_densify(&demos.v[si], 1, &ex);
     atc_plan i1, i2;
-    int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p1, &i1);
-    int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 1, &p2, &i2);
+    int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p1, &i1);
+    int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p2, &i2);
     CHECK(r1 == 0 && r2 == 0 && i1.cost == i2.cost && p1.n == p2.n &&
               atc_track_gap(&p1, &ex) < 0.5,
           "plans from the read model: %d %d, cost %g %g, gap %g", r1, r2, i1.cost, i2.cost,
           r1 == 0 ? atc_track_gap(&p1, &ex) : NAN);
+    test_slots(L, &m, &o.plan, &ex, &p1);
     free(p1.p);
     free(p2.p);
     free(ex.p);
@@ -401,7 +468,7 @@ static double known_gap(learning *k, const atc_model *m)
         atc_track ex, out;
         atc_plan info;
         atc_track_densify(&k->demos->v[i], 1, &ex);
-        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 1, &out, &info) == RWY_OK)
+        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 0, 1, &out, &info) == RWY_OK)
             sum += cost_known(&out) - cost_known(&ex);
         else
             k->failed++;
@@ -553,6 +620,7 @@ static void test_eval(void)
 
 int main(void)
 {
+    test_slot_rule();
     rwy_lib_init();
     test_tracks();
     test_space();

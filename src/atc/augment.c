@@ -144,6 +144,31 @@ static int landing_intervals(atc_aug_result *out, const atc_aug_opts *o)
     return 0;
 }
 
+/* Losses of separation: pairs of aircraft both in the airspace (entry to
+ * landing, out of their holds) that come within ATC_LOS_XY_KM
+ * horizontally and ATC_LOS_Z_KM vertically at once, looked at every second
+ * of the time they share. */
+static size_t losses(const atc_tracks *flown)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < flown->n; i++)
+        for (size_t j = i + 1; j < flown->n; j++) {
+            const atc_track *a = &flown->v[i], *b = &flown->v[j];
+            if (a->n == 0 || b->n == 0)
+                continue;
+            double t0 = fmax(a->p[0].t, b->p[0].t), t1 = fmin(a->p[a->n - 1].t, b->p[b->n - 1].t);
+            for (double t = ceil(t0); t <= t1; t += 1) {
+                double xa, ya, za, xb, yb, zb;
+                if (atc_track_at(a, t, &xa, &ya, &za) && atc_track_at(b, t, &xb, &yb, &zb) &&
+                    hypot(xa - xb, ya - yb) < ATC_LOS_XY_KM && fabs(za - zb) < ATC_LOS_Z_KM) {
+                    n++;
+                    break;
+                }
+            }
+        }
+    return n;
+}
+
 static void summarise(atc_aug_result *out, const atc_aug_opts *o)
 {
     double first = INFINITY, last = -INFINITY, hold = 0, delay = 0;
@@ -210,8 +235,10 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
     atc_track plan = { .stream = tr->stream };
     memcpy(plan.id, tr->id, sizeof plan.id);
     atc_plan info;
-    int r = atc_fleet_plan(L, m, &start, &goal, others, n, &o->eval.plan, o->eval.dt, &plan,
-                           &info);
+    /* landings sequenced: the first advisory may hold the flight where it
+     * reaches it; a later one whose slot is taken is not sent */
+    int r = atc_fleet_plan(L, m, &start, &goal, others, n, &o->eval.plan, o->sep, tr->n == 0,
+                           o->eval.dt, &plan, &info);
     f->expansions += info.expansions;
     f->advisories++;
     if (r != RWY_OK && r != RWY_EFAIL) {
@@ -238,6 +265,9 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
             memcpy(p, tr->p, keep * sizeof *p);
             plan.p = p;
             plan.n += keep;
+            /* a hold left early ends at `at` */
+            plan.held[0] = tr->held[0];
+            plan.held[1] = fmin(tr->held[1], at);
         }
     }
     if (rc != 0) {
@@ -368,6 +398,7 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
             f->holding = fmax(0, f->length - atc_eval_shortest(tr, o->eval.final_km));
     }
     summarise(out, o);
+    out->los = losses(&out->flown);
     if ((rc = landing_intervals(out, o)) != 0)
         snprintf(err, errlen, "out of memory");
 done:

@@ -33,8 +33,13 @@
  * immediate = downwind flights with holding < immediate_km over all
  * downwind flights; holding = mean over landed downwind flights [km].
  * A flight the search finds no path for within its bounds has not
- * landed.  The spacing the planner keeps is a learned cost, not a rule,
- * so landings closer than `sep` are counted, not prevented.
+ * landed.  Landings are sequenced (fleet.h): the first advisory may
+ * hold a flight where it reaches it until its landing slot, at least `sep`
+ * from every other landing, is free; a later advisory whose slot is taken
+ * is not sent.  So no two landings are closer than `sep` (`close` counts
+ * them all the same, as a check and for sep 0).  Spacing in the air stays
+ * the learned cost; `los` counts the pairs that came within 3 NM and
+ * 1,000 ft of each other.
  *
  * Ownership: atc_aug_result owns its flights and tracks;
  * atc_aug_free() releases them.
@@ -73,7 +78,7 @@ typedef struct atc_aug_opts {
     double tau_msg;         /* s: 0 (datalink) */
     double latency;         /* s: 0.5 */
     double replan;          /* s between a flight's advisories; 0: one */
-    double sep;             /* s: landings closer than this are counted: 64 */
+    double sep;             /* s between landings, a rule (0: none): 64 */
     atc_eval_opts eval;     /* search bounds, dt, final_km, immediate_km */
 } atc_aug_opts;
 
@@ -101,7 +106,13 @@ typedef struct atc_aug_result {
     double delay;               /* mean wait of an advisory [s] */
     size_t close;               /* landings less than sep after the one before */
     double min_interval;        /* s between landings; NAN with fewer than 2 */
+    size_t los;                 /* pairs that lost separation in the air */
 } atc_aug_result;
+
+/* Separation in the air (a terminal area's radar minimum): 3 NM
+ * horizontally, 1,000 ft vertically. */
+#define ATC_LOS_XY_KM 5.556
+#define ATC_LOS_Z_KM 0.3048
 
 /* Entry times: n sorted times in [0, window) at least min_gap apart, from
  * the uniforms u[0..n) (which it sorts).  false when they cannot fit:

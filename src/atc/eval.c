@@ -16,6 +16,7 @@ void atc_eval_default(atc_eval_opts *o)
     atc_plan_default(&o->plan);
     o->plan.time_budget_s = 0;
     o->plan.max_expansions = 50000;
+    o->sep = 64;
 }
 
 atc_stream atc_eval_stream(const atc_track *t)
@@ -74,14 +75,40 @@ static void measure(const atc_track *t, const atc_eval_opts *o, atc_stream s, do
                     double *length, double *holding)
 {
     *landing = t->p[t->n - 1].t;
-    *length = atc_track_length(t);
+    /* a hold in a stack flies its time at the planner's speed */
+    *length = atc_track_length(t) + (t->held[1] - t->held[0]) * ATC_SPEED;
     /* a turn a little tighter than 4 km, or a heading read off the noise,
      * can make a flight look shorter than the shortest: that is 0 */
     *holding = s == ATC_DW ? fmax(0, *length - atc_eval_shortest(t, o->final_km)) : NAN;
 }
 
+static int by_time(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* The least interval between the landings of flights [a, b) (demo or
+ * plan), and how many neighbours are under sep; t has room for b - a. */
+static void intervals(const atc_eval *e, size_t a, size_t b, int k, double sep, double *t,
+                      double *closest, size_t *close)
+{
+    size_t n = 0;
+    for (size_t i = a; i < b; i++)
+        if (k == 0 || e->flight[i].planned)
+            t[n++] = e->flight[i].landing[k];
+    qsort(t, n, sizeof *t, by_time);
+    *closest = NAN;
+    *close = 0;
+    for (size_t i = 1; i < n; i++) {
+        double d = t[i] - t[i - 1];
+        *closest = i == 1 ? d : fmin(*closest, d);
+        *close += d < sep;
+    }
+}
+
 static void group_means(atc_eval *e, const atc_eval_opts *o, size_t g, size_t a, size_t b,
-                        atc_eval_group *r)
+                        double *scratch, atc_eval_group *r)
 {
     *r = (atc_eval_group){ .group = g, .flights = b - a };
     double entry = INFINITY, last[2] = { -INFINITY, -INFINITY };
@@ -113,8 +140,10 @@ static void group_means(atc_eval *e, const atc_eval_opts *o, size_t g, size_t a,
     r->immediate[1] = dwp ? (double)imm[1] / (double)dwp : NAN;
     r->window[0] = last[0] - entry;
     r->window[1] = r->planned == r->flights ? last[1] - entry : NAN;
-    for (int k = 0; k < 2; k++)
+    for (int k = 0; k < 2; k++) {
         r->throughput[k] = r->window[k] > 0 ? 3600.0 * (double)r->flights / r->window[k] : NAN;
+        intervals(e, a, b, k, o->sep, scratch, &r->closest[k], &r->close[k]);
+    }
 }
 
 int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opts *o,
@@ -126,10 +155,11 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
     atc_tracks ex = { calloc(n ? n : 1, sizeof(atc_track)), 0 };
     size_t *order = malloc((n ? n : 1) * sizeof *order), *group = malloc((n ? n : 1) * sizeof *group);
     const atc_track **prev = malloc((n ? n : 1) * sizeof *prev);
+    double *scratch = malloc((n ? n : 1) * sizeof *scratch);
     out->flight = calloc(n ? n : 1, sizeof *out->flight);
     out->plans.v = calloc(n ? n : 1, sizeof(atc_track));
     int rc = RWY_ENOMEM;
-    if (!L || !ex.v || !order || !group || !prev || !out->flight || !out->plans.v)
+    if (!L || !ex.v || !order || !group || !prev || !scratch || !out->flight || !out->plans.v)
         goto oom;
     atc_lattice_init(L);
     for (size_t i = 0; i < n; i++) {
@@ -158,7 +188,8 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         for (size_t j = first; j < k; j++)
             prev[np++] = out->plans.v[j].n ? &out->plans.v[j] : &ex.v[order[j]];
         atc_plan info;
-        int r = atc_fleet_fly(L, m, d, prev, np, &o->plan, o->dt, &out->plans.v[k], &info);
+        int r = atc_fleet_fly(L, m, d, prev, np, &o->plan, o->sep, o->dt, &out->plans.v[k],
+                              &info);
         out->plans.n++;
         f->expansions = info.expansions;
         if (r != RWY_OK && r != RWY_EFAIL) {
@@ -169,7 +200,9 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         f->planned = r == RWY_OK && out->plans.v[k].n > 0;
         f->gap = NAN;
         f->landing[1] = f->length[1] = f->holding[1] = NAN;
+        f->held = 0;
         if (f->planned) {
+            f->held = out->plans.v[k].held[1] - out->plans.v[k].held[0];
             measure(&out->plans.v[k], o, f->stream, &f->landing[1], &f->length[1],
                     &f->holding[1]);
             f->gap = atc_track_gap(&out->plans.v[k], d);
@@ -180,11 +213,11 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         size_t b = a;
         while (b < n && group[b] == g)
             b++;
-        group_means(out, o, g, a, b, &out->group[g]);
+        group_means(out, o, g, a, b, scratch, &out->group[g]);
         a = b;
     }
     atc_eval_group *all = &out->group[out->ngroups];
-    group_means(out, o, out->ngroups, 0, n, all);
+    group_means(out, o, out->ngroups, 0, n, scratch, all);
     /* over all flights: the groups' windows, not the idle time between */
     for (int k = 0; k < 2; k++) {
         all->window[k] = 0;
@@ -204,5 +237,6 @@ done:
     free(order);
     free(group);
     free(prev);
+    free(scratch);
     return rc;
 }

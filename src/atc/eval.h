@@ -2,9 +2,12 @@
  * group by group (the paper's per-group comparison).
  *
  * Each group of overlapping flights is planned as training plans it (in
- * start order, each against the plans before it), with a fixed model.
+ * start order, each against the plans before it), with a fixed model,
+ * and its landings sequenced `sep` apart (a flight holding at its start
+ * until its slot is free; fleet.h).
  * Per flight, for the demonstration and the plan alike:
  *   landing   the time of the last point;
+ *   length    the path flown, and a hold's time at the planner's speed;
  *   holding   (downwind flights) the length flown beyond the shortest
  *             downwind-to-final path: the Dubins path at the 4 km radius
  *             from the first pose to the pose `final_km` before the end
@@ -33,6 +36,8 @@ typedef struct atc_eval_opts {
     double dt;              /* plans flown every dt s: 1 */
     double final_km;        /* 3 */
     double immediate_km;    /* 1 */
+    double sep;             /* s between the group's landings, a rule (fleet.h);
+                               0 for none: 64 */
 } atc_eval_opts;
 
 void atc_eval_default(atc_eval_opts *o);
@@ -46,6 +51,7 @@ typedef struct atc_eval_flight {
     double landing[2];                  /* demonstration, plan */
     double length[2], holding[2];       /* km; holding NAN for straight-in */
     double gap;                         /* km, NAN when not planned */
+    double held;                        /* s the plan holds at its start */
     size_t expansions;
 } atc_eval_flight;
 
@@ -56,6 +62,9 @@ typedef struct atc_eval_group {
     double immediate[2];                /* fraction of downwind flights */
     double holding[2];                  /* mean km over downwind flights */
     double gap;                         /* mean km */
+    double closest[2];                  /* s between landings, least; NAN
+                                           with fewer than 2 */
+    size_t close[2];                    /* pairs of landings under sep */
 } atc_eval_group;
 
 typedef struct atc_eval {

@@ -66,32 +66,125 @@ static double chord_heading(const atc_track *t, bool first)
     return psi < 0 ? psi + 2 * M_PI : psi;
 }
 
+double atc_fleet_slot(const double *busy, size_t n, double sep, double t)
+{
+    /* each move is past a landing, so this ends within n moves */
+    for (bool moved = true; moved;) {
+        moved = false;
+        for (size_t k = 0; k < n; k++)
+            if (fabs(t - busy[k]) < sep) {
+                t = busy[k] + sep;
+                moved = true;
+            }
+    }
+    return t;
+}
+
+/* The flown plan from its hold: the track starts at the fix at `from`,
+ * shifted by `shift`, its landing put at exactly `land` (unless NAN). */
+static int fly_held(const atc_lattice *L, const atc_plan *p, const atc_point *fix, double from,
+                    double shift, double land, double dt, const char *id, atc_track *out)
+{
+    int rc = atc_plan_track(L, p, dt, id, out);
+    if (rc != 0 || out->n == 0)
+        return rc;
+    for (size_t i = 0; shift > 0 && i < out->n; i++)
+        out->p[i].t += shift;
+    /* the slot exactly, not as the flown steps round it */
+    if (isfinite(land))
+        out->p[out->n - 1].t = land;
+    double until = out->p[0].t;
+    if (until <= from)
+        return 0;
+    atc_point *q = realloc(out->p, (out->n + 1) * sizeof *q);
+    if (!q)
+        return RWY_ENOMEM;
+    memmove(q + 1, q, out->n * sizeof *q);
+    q[0] = *fix;
+    q[0].t = from;
+    out->p = q;
+    out->n++;
+    out->held[0] = from;
+    out->held[1] = until;
+    return 0;
+}
+
 int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
                    const atc_point *b, const atc_track *const *others, size_t n,
-                   const atc_plan_opts *o, double dt, atc_track *out, atc_plan *info)
+                   const atc_plan_opts *o, double sep, bool may_hold, double dt,
+                   atc_track *out, atc_plan *info)
 {
+    if (info)
+        *info = (atc_plan){ 0 };
     atc_field field;
     int rc = atc_field_build(&field, m, a, b, o, ATC_FIELD_MARGIN);
-    if (rc != RWY_OK) {
-        if (info)
-            *info = (atc_plan){ 0 };
+    if (rc != RWY_OK)
         return rc;
+    double *busy = malloc((n ? n : 1) * sizeof *busy);
+    if (!busy) {
+        atc_field_free(&field);
+        return RWY_ENOMEM;
     }
+    size_t nb = 0;
+    for (size_t i = 0; sep > 0 && i < n; i++)
+        if (others[i]->n > 0)
+            busy[nb++] = others[i]->p[others[i]->n - 1].t;
     atc_cost_ctx ctx = { .m = m, .others = others, .n_others = n, .field = &field };
     atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx };
-    atc_plan p;
-    rc = atc_plan_find(L, a, b, o, &cost, &p);
+    atc_point start = *a;
+    atc_plan p = { 0 }, last = { 0 };
+    size_t expansions = 0;
+    double shift = 0, land = NAN;
+    for (int tries = 0;; tries++) {
+        rc = atc_plan_find(L, &start, b, o, &cost, &p);
+        expansions += p.expansions;
+        if (rc == RWY_EFAIL && tries > 0) {
+            /* no path from the later start: the one before, flown later */
+            atc_plan_free(&p);
+            p = last;
+            last = (atc_plan){ 0 };
+            shift = land - p.t1;
+            rc = RWY_OK;
+            break;
+        }
+        if (rc != RWY_OK || nb == 0)
+            break;
+        land = atc_fleet_slot(busy, nb, sep, p.t1);
+        if (land == p.t1)
+            break;
+        if (!may_hold) {
+            rc = RWY_EFAIL;
+            break;
+        }
+        if (tries == ATC_SLOT_REPLANS) {
+            shift = land - p.t1;
+            break;
+        }
+        start.t += land - p.t1;
+        atc_plan_free(&last);
+        last = p;
+        p = (atc_plan){ 0 };
+    }
+    atc_plan_free(&last);
+    free(busy);
     atc_field_free(&field);
     atc_stream stream = out->stream;
     char id[sizeof out->id];
     memcpy(id, out->id, sizeof id);
+    *out = (atc_track){ .stream = stream };
+    memcpy(out->id, id, sizeof id);
     if (rc == RWY_OK)
-        rc = atc_plan_track(L, &p, dt, id, out);
-    out->stream = stream;
+        rc = fly_held(L, &p, a, a->t, shift, land, dt, id, out);
+    if (rc != RWY_OK) {
+        free(out->p);
+        *out = (atc_track){ .stream = stream };
+        memcpy(out->id, id, sizeof id);
+    }
     if (info) {
         *info = p;
         info->cell = NULL;
         info->prim = NULL;
+        info->expansions = expansions;
     }
     atc_plan_free(&p);
     return rc;
@@ -99,7 +192,7 @@ int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
 
 int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
                   const atc_track *const *others, size_t n, const atc_plan_opts *o,
-                  double dt, atc_track *out, atc_plan *info)
+                  double sep, double dt, atc_track *out, atc_plan *info)
 {
     *out = (atc_track){ .stream = track->stream };
     snprintf(out->id, sizeof out->id, "%s", track->id);
@@ -110,7 +203,7 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
     }
     atc_point a, b;
     atc_fleet_ends(track, &a, &b);
-    return atc_fleet_plan(L, m, &a, &b, others, n, o, dt, out, info);
+    return atc_fleet_plan(L, m, &a, &b, others, n, o, sep, true, dt, out, info);
 }
 
 void atc_fleet_ends(const atc_track *track, atc_point *a, atc_point *b)

@@ -8,6 +8,7 @@
 #ifndef ATC_FLEET_H
 #define ATC_FLEET_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "lattice.h"
@@ -31,19 +32,37 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
 /* Plans from the first to the last point of `track` (start pose and time,
  * goal pose) against the model and the tracks others[0..n), and flies the
  * plan every dt seconds into *out (id and stream copied; free out->p).
+ * With sep > 0 the landings are sequenced as atc_fleet_plan() says, the
+ * flight holding at its start when its slot is taken.
  * info (may be NULL) gets the search's figures.  Returns as
  * atc_plan_find() (RWY_EFAIL also for a track without points); *out is
  * empty unless 0. */
 int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
                   const atc_track *const *others, size_t n, const atc_plan_opts *o,
-                  double dt, atc_track *out, atc_plan *info);
+                  double sep, double dt, atc_track *out, atc_plan *info);
+
+/* Landing slots.  The others' last points are their landings; a plan must
+ * land at least sep seconds from each (sep 0: no rule).  When the search's
+ * landing is in a taken slot, the flight holds at pose a (in a stack above
+ * it: out->held, outside the airspace) until the landing would fall in the
+ * first free slot after it, and is planned again from there, against the
+ * others as they are then; after ATC_SLOT_REPLANS such plans the last is
+ * flown later by what is still missing.  So each search is the paper's,
+ * and the rule holds by construction.  With may_hold false (a flight
+ * already on its way) a taken slot is RWY_EFAIL: it keeps what it had. */
+#define ATC_SLOT_REPLANS 1
 
 /* Plans from pose a (at its time) to the goal box around b, as
  * atc_fleet_fly does; out->id and out->stream are kept from the caller
- * (set them first), the rest is the plan flown.  Same returns. */
+ * (set them first), the rest is the plan flown.  info->expansions counts
+ * every search.  Same returns. */
 int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
                    const atc_point *b, const atc_track *const *others, size_t n,
-                   const atc_plan_opts *o, double dt, atc_track *out, atc_plan *info);
+                   const atc_plan_opts *o, double sep, bool may_hold, double dt,
+                   atc_track *out, atc_plan *info);
+
+/* The first time at or after t at least sep from each busy[0..n). */
+double atc_fleet_slot(const double *busy, size_t n, double sep, double t);
 
 /* A track's start and goal poses as the planner takes them: its first
  * and last points, headed along the chords of ATC_CHORD_KM.  n >= 1. */

@@ -216,7 +216,8 @@ static int train_flight(trainer *t, size_t k, size_t first, atc_epoch_report *re
     free(t->plan[i].p);
     t->plan[i] = (atc_track){ 0 };
     atc_plan info;
-    int rc = atc_fleet_fly(&t->L, t->m, ex, t->prev_plan, n, &t->o->plan, t->o->dt,
+    /* learned as the demonstrations flew: their landings are not re-sequenced */
+    int rc = atc_fleet_fly(&t->L, t->m, ex, t->prev_plan, n, &t->o->plan, 0, t->o->dt,
                            &t->plan[i], &info);
     rep->expansions += info.expansions;
     if (rc != RWY_OK && rc != RWY_EFAIL)

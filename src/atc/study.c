@@ -70,7 +70,7 @@ static void row(FILE *f, const atc_study_opts *o, size_t point, size_t rep, size
     put(f, r->delay);
     fprintf(f, ",%zu", r->close);
     put(f, r->min_interval);
-    fputc('\n', f);
+    fprintf(f, ",%zu\n", r->los);
 }
 
 void atc_study_unit_free(atc_study_unit *r)

@@ -336,7 +336,8 @@ done:
 
 bool atc_track_at(const atc_track *t, double time, double *x, double *y, double *z)
 {
-    if (t->n == 0 || time < t->p[0].t || time > t->p[t->n - 1].t)
+    if (t->n == 0 || time < t->p[0].t || time > t->p[t->n - 1].t ||
+        (time > t->held[0] && time < t->held[1]))
         return false;
     size_t lo = 0, hi = t->n - 1;
     while (hi - lo > 1) {

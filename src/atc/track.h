@@ -38,6 +38,10 @@ typedef struct atc_track {
     atc_stream stream; /* from an id starting "SI" or "DW" (the demos') */
     atc_point *p;
     size_t n;
+    /* A hold in a stack [s], from held[0] to held[1] (equal: none): the
+     * aircraft is above its fix, outside the planner's airspace, vertically
+     * separated by the stack's levels; the points bracket it. */
+    double held[2];
 } atc_track;
 
 typedef struct atc_tracks {
@@ -79,7 +83,8 @@ int atc_track_resample(const atc_track *in, double dt, atc_track *out);
 int atc_track_densify(const atc_track *in, double dt, atc_track *out);
 
 /* The position at time t, interpolated linearly; false outside the
- * track's time span. */
+ * track's time span and inside its hold (strictly between held[0] and
+ * held[1]). */
 bool atc_track_at(const atc_track *t, double time, double *x, double *y, double *z);
 
 /* Mean horizontal distance [km] from the points of a to the polyline b,

@@ -43,6 +43,11 @@ static const rwy_opt eval_options[] = {
       .help = "synthetic demonstrations when no --tracks" },
     { .name = "seed", .kind = RWY_OPT_KEY, RWY_AT(eval_opts, src.seed),
       .help = "seed of the synthetic demonstrations" },
+    { .name = "sep", .kind = RWY_OPT_REAL, RWY_AT(eval_opts, e.sep), .arg = "S",
+      .range = { 0, 3600 }, .unit = "s",
+      .help = "landing separation, a rule: a plan lands at least S seconds from the "
+              "group's earlier flights, holding at its start until its slot is free "
+              "(0: none)" },
     { .kind = RWY_OPT_GROUP, .group = &atc_measure_group, RWY_AT(eval_opts, e) },
     { .kind = RWY_OPT_GROUP, .group = &atc_plan_group, RWY_AT(eval_opts, e.plan) },
 };
@@ -56,10 +61,11 @@ static void eval_init(void *opts, rwy_setup *s)
 
 #define GROUP_COLUMNS                                                                  \
     "group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,"    \
-    "immediate_plan,holding_demo,holding_plan,gap"
+    "immediate_plan,holding_demo,holding_plan,gap,closest_demo,closest_plan,n_close_demo,"  \
+    "n_close_plan"
 #define FLIGHT_COLUMNS                                                                 \
     "id,stream,group,planned,entry,landing_demo,landing_plan,length_demo,length_plan,"  \
-    "holding_demo,holding_plan,gap,expansions"
+    "holding_demo,holding_plan,gap,held,expansions"
 
 /* ",v,v,v" each as the shortest text that reads back exactly (times of
  * real tracks are Unix seconds, 1.5e9: six digits would lose minutes),
@@ -92,13 +98,15 @@ static void write_csv(FILE *f, const atc_eval *e)
             fputs("all,", f);
         fprintf(f, "%zu,%zu,%zu", r->flights, r->planned, r->downwind);
         const double v[] = { r->throughput[0], r->throughput[1], r->immediate[0],
-                             r->immediate[1], r->holding[0], r->holding[1], r->gap };
+                             r->immediate[1], r->holding[0], r->holding[1], r->gap,
+                             r->closest[0],   r->closest[1] };
         csv_nums(f, v, sizeof v / sizeof v[0]);
-        fputc('\n', f);
+        fprintf(f, ",%zu,%zu\n", r->close[0], r->close[1]);
     }
 }
 
-static void write_text(FILE *f, const atc_eval *e, const char *model, const char *what)
+static void write_text(FILE *f, const atc_eval *e, const atc_eval_opts *o, const char *model,
+                       const char *what)
 {
     fprintf(f, "planner (%s) against %s\n\n", model, what);
     fprintf(f, "%6s %7s %7s   %-15s  %-13s  %-15s  %6s\n", "group", "flights", "planned",
@@ -120,6 +128,23 @@ static void write_text(FILE *f, const atc_eval *e, const char *model, const char
         text_num(f, 7, 2, r->holding[1], "  ");
         text_num(f, 6, 3, r->gap, "\n");
     }
+    const atc_eval_group *all = &e->group[e->ngroups];
+    size_t held = 0;
+    double wait = 0;
+    for (size_t i = 0; i < e->n; i++)
+        if (e->flight[i].held > 0) {
+            held++;
+            wait += e->flight[i].held;
+        }
+    fprintf(f, "\nlandings %g s apart at least (--sep): closest ", o->sep);
+    text_num(f, 0, 1, all->closest[1], " s planned, ");
+    text_num(f, 0, 1, all->closest[0], " s demonstrated");
+    fprintf(f, "; under %g s: %zu planned, %zu demonstrated\n", o->sep, all->close[1],
+            all->close[0]);
+    fprintf(f, "held for a landing slot: %zu of %zu planned flights", held, all->planned);
+    if (held > 0)
+        fprintf(f, ", %.1f s on average", wait / (double)held);
+    fputc('\n', f);
 }
 
 static void write_flights(FILE *f, const atc_eval *e)
@@ -130,7 +155,7 @@ static void write_flights(FILE *f, const atc_eval *e)
         fprintf(f, "%s,%s,%zu,%d", r->id, r->stream == ATC_DW ? "DW" : "SI", r->group + 1,
                 r->planned);
         const double v[] = { r->entry,      r->landing[0], r->landing[1], r->length[0],
-                             r->length[1],  r->holding[0], r->holding[1], r->gap };
+                             r->length[1],  r->holding[0], r->holding[1], r->gap, r->held };
         csv_nums(f, v, sizeof v / sizeof v[0]);
         fprintf(f, ",%zu\n", r->expansions);
     }
@@ -173,7 +198,7 @@ static int eval_exec(const rwy_call *c)
     if (o->format == EVAL_CSV)
         write_csv(report, &e);
     else
-        write_text(report, &e, o->model, what);
+        write_text(report, &e, &o->e, o->model, what);
     if (flights)
         write_flights(flights, &e);
     int rc = 0;

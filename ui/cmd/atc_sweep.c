@@ -161,7 +161,9 @@ static const rwy_opt sweep_options[] = {
               "0 for one at entry" },
     { .name = "sep", .kind = RWY_OPT_REAL, RWY_AT(sweep_opts, a.sep), .arg = "S",
       .range = { 0, 3600 }, .unit = "s",
-      .help = "landings closer than S seconds are counted in n_close" },
+      .help = "landing separation, a rule: a flight lands at least S seconds from every "
+              "other, holding where its first advisory reaches it until its slot is free "
+              "(0: none; closer landings are counted in n_close)" },
     { .name = "tau-msg", .kind = RWY_OPT_REAL, RWY_AT(sweep_opts, a.tau_msg), .arg = "S",
       .range = { 0, 600 }, .unit = "s",
       .help = "message time the link must stay up for, markov link only; rows say "
