@@ -31,6 +31,7 @@ src_librwymodel_a_SOURCES = \
 	src/trace.c src/trace.h \
 	src/atc/geo.c src/atc/geo.h \
 	src/atc/track.c src/atc/track.h \
+	src/atc/runway.c src/atc/runway.h \
 	src/atc/demo.c src/atc/demo.h \
 	src/atc/dubins.c src/atc/dubins.h \
 	src/atc/lattice.c src/atc/lattice.h \

@@ -26,6 +26,11 @@ int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen)
     return 0;
 }
 
+void rwy_csv_open_stream(rwy_csv *r, FILE *f, const char *name)
+{
+    *r = (rwy_csv){ .path = name, .f = f };
+}
+
 void rwy_csv_close(rwy_csv *r)
 {
     if (r->f)

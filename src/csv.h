@@ -51,6 +51,9 @@ size_t rwy_csv_split(char *line, char **fld, size_t max);
 
 /* 0, or RWY_EINPUT with "PATH: reason" in err. */
 int rwy_csv_open(rwy_csv *r, const char *path, char *err, size_t errlen);
+/* Reads the open stream f, called name in messages; rwy_csv_close()
+ * closes f. */
+void rwy_csv_open_stream(rwy_csv *r, FILE *f, const char *name);
 void rwy_csv_close(rwy_csv *r);
 
 /* The next line: RWY_CSV_ROW (fields in fld), RWY_CSV_COMMENT (the line,

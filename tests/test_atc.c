@@ -21,6 +21,7 @@
 
 #include "../src/atc/demo.h"
 #include "../src/atc/geo.h"
+#include "../src/atc/runway.h"
 #include "../src/atc/track.h"
 #include "../src/rng.h"
 #include "testlib.h"
@@ -120,8 +121,14 @@ static void test_cut_resample(void)
     t.v[0] = line_track("ARR", 0, 40, 2.5, 0, -0.1, -0.00625, 0, 10, 41);
     /* a departure climbing away */
     t.v[1] = line_track("DEP", 0, 0, 0, 0, 0.1, 0.01, 0, 10, 40);
-    size_t dropped = atc_tracks_cut(&t, 25, 3, 1500);
-    CHECK(dropped == 1 && t.n == 1 && !strcmp(t.v[0].id, "ARR"), "cut: %zu dropped", dropped);
+    atc_runway rw = { { 47.4502, -122.3088, 131 }, 180 };
+    atc_prep_report rep;
+    char err[200];
+    const double cut[3] = { 25, 3, 1500 };
+    int rc = atc_tracks_prepare(&t, &rw, 1, cut, &rep, err, sizeof err);
+    CHECK(rc == 0 && rep.not_arrival == 1 && t.n == 1 && !strcmp(t.v[0].id, "ARR") &&
+              t.v[0].stream == ATC_SI,
+          "cut: rc %d, %zu not arrivals, %zu kept", rc, rep.not_arrival, t.n);
     if (t.n == 1) {
         const atc_track *a = &t.v[0];
         CHECK(a->p[0].y <= 25 + 1e-9 && a->p[0].y > 24, "cut starts at %g km", a->p[0].y);
@@ -133,7 +140,8 @@ static void test_cut_resample(void)
             worst = fmax(worst, fabs(r.p[i].y - want));
             worst = fmax(worst, fabs(r.p[i].psi + M_PI / 2));
         }
-        CHECK(worst < 1e-12, "resample off by %g", worst);
+        /* 1e-9: the runway frame goes through geodetic coordinates and back */
+        CHECK(worst < 1e-9, "resample off by %g", worst);
         CHECK(fabs(atc_track_length(&r) - atc_track_length(a)) < 1e-9, "length kept");
         free(r.p);
     }

@@ -27,6 +27,15 @@ check "train: thousands of cells" test "$(wc -l < "$tmp/m1.csv")" -gt 1000
     fail "atc train -q to stdout"
 check "train -q: silent" test ! -s "$tmp/err2"
 check "train: the same seed, the same model" cmp -s "$tmp/m1.csv" "$tmp/m2.csv"
+# the same flights from the file atc demo writes and from memory: the same
+# model byte for byte, but for the line that says where they came from
+"$RWYCAP" atc train --flights 6 --seed 3 --epochs 2 --expansions 20000 -q -o "$tmp/mm.csv" ||
+    fail "atc train in memory"
+"$RWYCAP" atc train --tracks "$tmp/demo.csv" --seed 3 --epochs 2 --expansions 20000 -q \
+    -o "$tmp/mf.csv" || fail "atc train from the file"
+check "train: from the file as from memory" sh -c "test \$(grep -c '^# trained' '$tmp/mm.csv') -eq 1 &&
+    grep -v '^# trained' '$tmp/mm.csv' > '$tmp/mm.body' && grep -v '^# trained' '$tmp/mf.csv' > '$tmp/mf.body' &&
+    cmp -s '$tmp/mm.body' '$tmp/mf.body'"
 
 # eval: the report, its CSV, the flights and the plans
 "$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 > "$tmp/ev.txt" ||
@@ -89,22 +98,35 @@ check "bad row skipped ($st)" test "$st" -eq 0 -a -s "$tmp/m3.csv"
 check "bad row reported with its line" grep -q "skipped $tmp/bad.csv:10: " "$tmp/err3"
 
 # real tracks: trained on half of the shared Heathrow 27L hour (data/egll,
-# EUROCONTROL PRU, MIT licence), evaluated on the other half
+# EUROCONTROL PRU, MIT licence), untrimmed, only the runway given, and
+# evaluated on the other half: arrivals cut at the threshold, the radius
+# derived (30 km), nearly all planned, the downwind ones seen as downwind,
+# no two landings closer than 64 s
 egll=${srcdir:-.}/data/egll/egll-27L.csv
 ids=$(awk -F, 'NR > 2 { print $1 }' "$egll" | uniq | head -12 | tr '\n' ' ')
 awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
     NR <= 2 || ($1 in k)' "$egll" > "$tmp/egll-a.csv"
 awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
     NR <= 2 || !($1 in k)' "$egll" > "$tmp/egll-b.csv"
-lhr="--airport 51.465,-0.434,23.5 --expansions 20000"
-"$RWYCAP" atc train --tracks "$tmp/egll-a.csv" $lhr --epochs 2 -q -o "$tmp/egll-m.csv" ||
+lhr="--runway 51.465,-0.434,23.5,269.7 --expansions 20000"
+"$RWYCAP" atc train --tracks "$tmp/egll-a.csv" $lhr --epochs 2 -o "$tmp/egll-m.csv" 2> "$tmp/egll-err" ||
     fail "atc train on Heathrow"
+check "Heathrow: the cut radius derived from where the arrivals join final" \
+    awk '/^rwycap atc train: --cut: radius .* km, derived/ { ok = $6 >= 28 && $6 <= 33 } END { exit !ok }' "$tmp/egll-err"
+check "Heathrow: every track of the first half is an arrival on 27L" \
+    grep -q "^# trained $tmp/egll-a.csv: 12 arrivals, " "$tmp/egll-m.csv"
 check "Heathrow: the learned spacing stays above 0.5 km in both directions (it fell to 0 before)" \
     awk '/^# spacing / { ok = $3 > 0.5 && $4 > 0.5 } END { exit !ok }' "$tmp/egll-m.csv"
 "$RWYCAP" atc eval -m "$tmp/egll-m.csv" --tracks "$tmp/egll-b.csv" $lhr --format csv \
-    -o "$tmp/egll-e.csv" || fail "atc eval on Heathrow"
-check "Heathrow: evaluated on the other half, 10 or more of its 12 arrivals planned" \
-    awk -F, '$1 == "all" { ok = $2 == 12 && $3 >= 10 } END { exit !ok }' "$tmp/egll-e.csv"
+    --per-flight "$tmp/egll-f.csv" -o "$tmp/egll-e.csv" 2> /dev/null || fail "atc eval on Heathrow"
+check "Heathrow: evaluated on the other half, 11 or more of its 12 arrivals planned" \
+    awk -F, '$1 == "all" { ok = $2 == 12 && $3 >= 11 } END { exit !ok }' "$tmp/egll-e.csv"
+check "Heathrow: 10 or more of them downwind (they turn onto final 23 to 31 km out)" \
+    awk -F, '$1 == "all" { ok = $4 >= 10 } END { exit !ok }' "$tmp/egll-e.csv"
+check "Heathrow: no two planned landings under 64 s (7 pairs of the real hour are)" sh -c "
+    awk -F, '\$1 == \"all\" { ok = \$13 >= 64 && \$15 == 0 } END { exit !ok }' '$tmp/egll-e.csv' &&
+    awk -F, 'NR > 1 && \$4 == 1 { print \$7 }' '$tmp/egll-f.csv' | sort -g |
+        awk 'NR > 1 && \$1 - last < 64 { bad = 1 } { last = \$1 } END { exit bad }'"
 
 # expect_bad PATTERN ARGS...: exit 2, one line on stderr matching PATTERN,
 # no model file or temporary left behind.
@@ -112,8 +134,11 @@ expect_bad() { pat=$1; shift; bad_input "$tmp/out.csv" "$pat" "$RWYCAP" atc "$@"
 expect_bad "train: \-\-strict.*\|train: \-\-tracks $tmp/bad.csv:10: " train --tracks "$tmp/bad.csv" --strict
 expect_bad "\-\-tracks $tmp/none.csv: No such file or directory" train --tracks "$tmp/none.csv"
 printf 'id,time,lat,lon,alt\nX,0,10,10,100\nX,10,10.01,10,100\n' > "$tmp/far.csv"
-expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival within 25 km of the threshold at 47.4502,-122.3088 and below 3 km (the default, Seattle-Tacoma: give --airport)" train --tracks "$tmp/far.csv"
-expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival within 25 km of the threshold at 10.0000,10.0000 and below 3 km$" train --tracks "$tmp/far.csv" --airport 10,10,0
+expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival that lands on the runway at 47.4502,-122.3088 (within 25 km and below 3 km) (the default, Seattle-Tacoma: give --runway)" train --tracks "$tmp/far.csv"
+expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival that lands on the runway at 10.0000,10.0000 (within 25 km and below 3 km)$" train --tracks "$tmp/far.csv" --runway 10,10,0,90
+expect_bad "\-\-tracks $tmp/far.csv: no track comes within 2 km of the threshold at 10.0000,10.0000 below 300 m, so its course cannot be inferred: give --runway LAT,LON,ELEV,COURSE" train --tracks "$tmp/far.csv" --airport 10,10,0
+expect_bad "\-\-runway: '1,2,3' is not LAT,LON,ELEV,COURSE" train --runway 1,2,3
+expect_bad "\-\-runway: '1,2,3,360' is not LAT,LON,ELEV,COURSE" train --runway 1,2,3,360
 printf 'a,b\n1,2\n' > "$tmp/notracks.csv"
 expect_bad "\-\-tracks $tmp/notracks.csv:1: not a track CSV" train --tracks "$tmp/notracks.csv"
 expect_bad "\-\-epochs: '0' is not an integer in \[1, 1000\]" train --epochs 0

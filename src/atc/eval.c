@@ -191,6 +191,7 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         int r = atc_fleet_fly(L, m, d, prev, np, &o->plan, o->sep, o->dt, &out->plans.v[k],
                               &info);
         out->plans.n++;
+        out->plans.v[k].runway = d->runway;
         f->expansions = info.expansions;
         if (r != RWY_OK && r != RWY_EFAIL) {
             rc = rwy_fail(err, errlen, r, "%s: %s", d->id,

@@ -10,6 +10,7 @@
 #include <string.h>
 
 typedef struct start_of {
+    unsigned runway;
     double t;
     const char *id;
     size_t i;
@@ -18,6 +19,8 @@ typedef struct start_of {
 static int by_start(const void *a, const void *b)
 {
     const start_of *x = a, *y = b;
+    if (x->runway != y->runway)
+        return x->runway < y->runway ? -1 : 1;
     if (x->t != y->t)
         return x->t < y->t ? -1 : 1;
     return strcmp(x->id, y->id);
@@ -29,7 +32,7 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
     if (!s)
         return RWY_ENOMEM;
     for (size_t i = 0; i < t->n; i++)
-        s[i] = (start_of){ t->v[i].n ? t->v[i].p[0].t : 0, t->v[i].id, i };
+        s[i] = (start_of){ t->v[i].runway, t->v[i].n ? t->v[i].p[0].t : 0, t->v[i].id, i };
     if (t->n > 1)
         qsort(s, t->n, sizeof *s, by_start);
     double end = -INFINITY;
@@ -37,7 +40,11 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
     for (size_t i = 0; i < t->n; i++) {
         order[i] = s[i].i;
         const atc_track *tr = &t->v[order[i]];
-        if (i > 0 && (tr->n == 0 || tr->p[0].t > end))
+        /* a runway's traffic is its own: no shared slots, no spacing */
+        bool other = i > 0 && tr->runway != t->v[order[i - 1]].runway;
+        if (other)
+            end = -INFINITY;
+        if (i > 0 && (other || tr->n == 0 || tr->p[0].t > end))
             g++;
         group[i] = g;
         if (tr->n && tr->p[tr->n - 1].t > end)

@@ -1,8 +1,8 @@
 /* fleet.h: planning flights among each other, as training and evaluation
  * both do.
  *
- * Flights whose time windows overlap, directly or through others, form a
- * group; a group is planned in start-time order, each flight against the
+ * Flights of one runway whose time windows overlap, directly or through
+ * others, form a group; a group is planned in start-time order, each flight against the
  * tracks already planned (J_space sees them).
  */
 #ifndef ATC_FLEET_H
@@ -16,7 +16,7 @@
 #include "plan.h"
 #include "track.h"
 
-/* order[0..n) gets the tracks' indices by start time, group[i] the group
+/* order[0..n) gets the tracks' indices by runway and start time, group[i] the group
  * of order[i] (0, 1, ... in time), *ngroups their number.  0 or
  * RWY_ENOMEM. */
 int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *ngroups);

@@ -163,11 +163,11 @@ int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *s
 }
 
 int atc_study_write_flown(FILE *f, const atc_study *s, const atc_tracks *flown,
-                          atc_geodetic airport)
+                          const atc_runway *runway)
 {
     /* a flight without a plan has no points, so no rows */
     fprintf(f, "# rwycap atc sweep: the flown tracks of %zu straight-in and %zu "
             "downwind aircraft at P_A %g, seed %llu\n", s->o.si[0], s->o.dw[0], s->o.pa[0],
             (unsigned long long)s->o.seed);
-    return atc_tracks_write(f, flown, airport);
+    return atc_tracks_write_runways(f, flown, runway, 1);
 }

@@ -27,6 +27,7 @@
 #include <stdio.h>
 
 #include "augment.h"
+#include "runway.h"
 
 #define ATC_STUDY_FLIGHT_COLUMNS                                                       \
     "sample,rep,pa,id,stream,entry,delivered,landed,landing,length_km,holding_km,"      \
@@ -91,6 +92,6 @@ int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *s
  * comment line (a flight without a plan has no points, so no rows).  0,
  * or RWY_EIO. */
 int atc_study_write_flown(FILE *f, const atc_study *s, const atc_tracks *flown,
-                          atc_geodetic airport);
+                          const atc_runway *runway);
 
 #endif

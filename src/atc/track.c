@@ -18,6 +18,7 @@ typedef struct row {
     char id[32];
     double t;
     atc_geodetic g;
+    bool ground;       /* OpenSky's onground */
 } row;
 
 static void report_skip(atc_read_report *rep, const char *fmt, ...)
@@ -92,11 +93,25 @@ static int group(row *rows, size_t n, atc_geodetic airport, atc_tracks *out)
             atc_enu e = atc_to_enu(airport, rows[k].g);
             tr->p[tr->n++] = (atc_point){ rows[k].t, e.e, e.n, e.u, 0 };
         }
+        /* on the ground after its last point in the air: landed there,
+         * the roll-out and taxi are not the approach */
+        size_t air = j;
+        while (air > i && rows[air - 1].ground)
+            air--;
+        if (air > i && air < j) {
+            size_t keep = 0;
+            for (size_t k = i; k <= air && keep < tr->n; k++)
+                keep += k == i || rows[k].t != rows[k - 1].t;
+            tr->n = keep;
+        }
         atc_track_headings(tr);
         i = j;
     }
     return 0;
 }
+
+static int read_csv(rwy_csv *r, const char *path, atc_geodetic airport, bool strict,
+                    atc_tracks *out, atc_read_report *rep, char *err, size_t errlen);
 
 int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
                     atc_tracks *out, atc_read_report *rep, char *err,
@@ -108,6 +123,24 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
     int rc = rwy_csv_open(&r, path, err, errlen);
     if (rc != RWY_OK)
         return rc;
+    return read_csv(&r, path, airport, strict, out, rep, err, errlen);
+}
+
+int atc_tracks_read_stream(FILE *f, const char *name, atc_geodetic airport, bool strict,
+                           atc_tracks *out, atc_read_report *rep, char *err, size_t errlen)
+{
+    *out = (atc_tracks){ 0 };
+    *rep = (atc_read_report){ 0 };
+    rwy_csv r;
+    rwy_csv_open_stream(&r, f, name);
+    return read_csv(&r, name, airport, strict, out, rep, err, errlen);
+}
+
+static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool strict,
+                    atc_tracks *out, atc_read_report *rep, char *err, size_t errlen)
+{
+    rwy_csv r = *rp;
+    int rc;
     if ((rc = rwy_csv_header(&r, NULL, NULL, err, errlen)) != RWY_OK) {
         rwy_csv_close(&r);
         return rc;
@@ -117,6 +150,7 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
     int c_lat = rwy_csv_column(&r, "lat"), c_lon = rwy_csv_column(&r, "lon");
     int c_alt = rwy_csv_column(&r, "geoaltitude"), c_alt2 = rwy_csv_column(&r, "baroaltitude");
     bool opensky = c_id >= 0;
+    int c_gnd = rwy_csv_column(&r, "onground");
     if (!opensky) {
         c_id = rwy_csv_column(&r, "id");
         c_alt = rwy_csv_column(&r, "alt");
@@ -163,6 +197,9 @@ int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
             continue;
         }
         snprintf(x.id, sizeof x.id, "%s", r.fld[c_id]);
+        if (c_gnd >= 0)
+            x.ground = !strcmp(r.fld[c_gnd], "true") || !strcmp(r.fld[c_gnd], "True") ||
+                       !strcmp(r.fld[c_gnd], "1");
         if ((rc = RWY_GROW(rows, n + 1, cap)) != RWY_OK)
             break;
         rows[n++] = x;
@@ -198,38 +235,6 @@ int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport)
             fprintf(f, "%s,%.1f,%.7f,%.7f,%.1f\n", t->v[i].id, p->t, g.lat, g.lon, g.h);
         }
     return ferror(f) ? RWY_EIO : 0;
-}
-
-size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
-                      double last_s)
-{
-    size_t kept = 0, dropped = 0;
-    for (size_t i = 0; i < t->n; i++) {
-        atc_track *tr = &t->v[i];
-        /* an arrival ends low and near the field */
-        bool arrival = tr->n >= 2 && tr->p[tr->n - 1].z < 0.6 &&
-                       hypot(tr->p[tr->n - 1].x, tr->p[tr->n - 1].y) < 6;
-        /* the last run of points inside the terminal area */
-        size_t end = tr->n, start = end;
-        while (start > 0) {
-            const atc_point *p = &tr->p[start - 1];
-            if (hypot(p->x, p->y) > radius_km || p->z > ceiling_km)
-                break;
-            start--;
-        }
-        while (start < end && tr->p[end - 1].t - tr->p[start].t > last_s)
-            start++;
-        if (!arrival || end - start < 3) {
-            free(tr->p);
-            dropped++;
-            continue;
-        }
-        memmove(tr->p, tr->p + start, (end - start) * sizeof *tr->p);
-        tr->n = end - start;
-        t->v[kept++] = *tr;
-    }
-    t->n = kept;
-    return dropped;
 }
 
 int atc_track_resample(const atc_track *in, double dt, atc_track *out)

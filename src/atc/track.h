@@ -42,6 +42,7 @@ typedef struct atc_track {
      * aircraft is above its fix, outside the planner's airspace, vertically
      * separated by the stack's levels; the points bracket it. */
     double held[2];
+    unsigned runway;   /* the runway it lands on (runway.h); 0 when one */
 } atc_track;
 
 typedef struct atc_tracks {
@@ -59,18 +60,14 @@ typedef struct atc_read_report {
 int atc_tracks_read(const char *path, atc_geodetic airport, bool strict,
                     atc_tracks *out, atc_read_report *rep, char *err,
                     size_t errlen);
+/* The same from the open stream f (closed here), called name. */
+int atc_tracks_read_stream(FILE *f, const char *name, atc_geodetic airport, bool strict,
+                           atc_tracks *out, atc_read_report *rep, char *err, size_t errlen);
 void atc_tracks_free(atc_tracks *t);
 
 /* Writes the plain form (id,time,lat,lon,alt), every point; 0, or
  * RWY_EIO on a stream error. */
 int atc_tracks_write(FILE *f, const atc_tracks *t, atc_geodetic airport);
-
-/* Keeps each arrival's terminal part: its last `last_s` seconds within
- * radius_km of the airport and below ceiling_km, ending low and near (an
- * arrival); drops tracks that are not arrivals or too short.  Returns the
- * number dropped. */
-size_t atc_tracks_cut(atc_tracks *t, double radius_km, double ceiling_km,
-                      double last_s);
 
 /* The track at points every dt seconds (linear interpolation; headings
  * from the direction of motion).  0 or RWY_ENOMEM. */

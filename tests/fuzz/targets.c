@@ -2,6 +2,7 @@
  * bytes the way the program feeds it a file or an option's value. */
 #include "targets.h"
 
+#include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -181,16 +182,22 @@ int fuzz_file_trace(const char *path)
 int fuzz_file_tracks(const char *path)
 {
     setup_once();
-    /* as atc_source_load() (ui/cmd/atc.c) with the default --cut */
+    /* as atc_source_load() (ui/cmd/atc.c) with the default --cut (derived),
+     * the default runway and one whose course is inferred */
     atc_track_source src;
     atc_source_default(&src);
+    const double cut[3] = { NAN, src.cut[1], src.cut[2] };
     for (int strict = 0; strict <= 1; strict++) {
         atc_tracks tr;
         atc_read_report rep;
         char err[512] = "";
-        if (atc_tracks_read(path, src.airport, strict, &tr, &rep, err, sizeof err) != 0)
+        if (atc_tracks_read(path, src.runways.v[0].thr, strict, &tr, &rep, err, sizeof err) != 0)
             continue;
-        atc_tracks_cut(&tr, src.cut[0], src.cut[1], src.cut[2]);
+        atc_prep_report prep;
+        atc_runway rw = src.runways.v[0];
+        if (strict)
+            rw.course = NAN;
+        atc_tracks_prepare(&tr, &rw, 1, cut, &prep, err, sizeof err);
         atc_tracks_free(&tr);
     }
     return 0;

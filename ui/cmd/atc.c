@@ -2,6 +2,7 @@
  * they share. */
 #include "atc.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,17 +42,68 @@ void atc_opt_format_airport(const void *field, char *buf, size_t n)
     snprintf(buf, n, "%.4f,%.4f,%.0f", g->lat, g->lon, g->h);
 }
 
+/* A runway into the list: the first one given replaces the default. */
+static int runways_add(atc_runways *r, atc_runway w, char *err, size_t errlen)
+{
+    if (!r->given) {
+        r->n = 0;
+        r->given = true;
+    }
+    if (r->n == ATC_MAX_RUNWAYS) {
+        snprintf(err, errlen, "at most %d runways", ATC_MAX_RUNWAYS);
+        return -1;
+    }
+    r->v[r->n++] = w;
+    return 0;
+}
+
+static int parse_runway(void *field, const char *arg, char *err, size_t errlen)
+{
+    double v[4];
+    size_t n;
+    if (rwy_parse_list(arg, v, 4, &n, err, errlen) != 0 || n != 4 ||
+        !(v[0] >= -90 && v[0] <= 90) || !(v[1] >= -180 && v[1] <= 180) ||
+        !(v[2] >= -500 && v[2] <= 9000) || !(v[3] >= 0 && v[3] < 360)) {
+        snprintf(err, errlen, "'%s' is not LAT,LON,ELEV,COURSE (the threshold: degrees in "
+                 "[-90, 90], degrees in [-180, 180], metres in [-500, 9000]; the final "
+                 "approach course in degrees true, [0, 360))", arg);
+        return -1;
+    }
+    return runways_add(field, (atc_runway){ { v[0], v[1], v[2] }, v[3] }, err, errlen);
+}
+
+static int parse_airport_runway(void *field, const char *arg, char *err, size_t errlen)
+{
+    atc_geodetic g;
+    if (atc_opt_parse_airport(&g, arg, err, errlen) != 0)
+        return -1;
+    return runways_add(field, (atc_runway){ g, NAN }, err, errlen);
+}
+
+static void format_runways(const void *field, char *buf, size_t n)
+{
+    const atc_runways *r = field;
+    snprintf(buf, n, "%.4f,%.4f,%.0f,%.0f", r->v[0].thr.lat, r->v[0].thr.lon, r->v[0].thr.h,
+             r->v[0].course);
+}
+
 static const rwy_opt source_opts[] = {
-    { .name = "airport", .kind = RWY_OPT_CUSTOM, RWY_AT(atc_track_source, airport),
-      .arg = "LAT,LON,ELEV", .parse = atc_opt_parse_airport,
-      .format = atc_opt_format_airport,
-      .help = "the runway threshold the tracks are seen from" },
+    { .name = "runway", .kind = RWY_OPT_CUSTOM, RWY_AT(atc_track_source, runways),
+      .arg = "LAT,LON,ELEV,COURSE", .parse = parse_runway, .format = format_runways,
+      .help = "a runway's threshold and final approach course (degrees true), "
+              "repeatable: each track is taken on the runway it lands on, in that "
+              "runway's frame, ended at its threshold" },
+    { .name = "airport", .kind = RWY_OPT_CUSTOM, RWY_AT(atc_track_source, runways),
+      .arg = "LAT,LON,ELEV", .parse = parse_airport_runway, .def = "none",
+      .help = "a runway threshold whose course is inferred from the tracks, as --runway "
+              "otherwise" },
     { .name = "cut", .kind = RWY_OPT_LIST, RWY_AT(atc_track_source, cut),
       .arg = "KM,KM,S", .what = "RADIUS,CEILING,SECONDS",
-      .ranges = (const rwy_range[]){ { 0, 500, true, false }, { 0, 20, true, false },
+      .ranges = (const rwy_range[]){ { 0, 500, false, false }, { 0, 20, true, false },
                                      { 60, 86400, false, false } },
-      .help = "keep each arrival's last S seconds within KM of the airport and "
-              "below KM high (the reference's)" },
+      .help = "keep each arrival's last S seconds within KM of its threshold and "
+              "below KM high; a radius of 0 is derived from the tracks: 6 km beyond "
+              "where the median arrival joins its final, 25 km at least" },
     { .name = "strict", .kind = RWY_OPT_FLAG, RWY_AT(atc_track_source, strict),
       .help = "refuse a track file with a bad row (else report and skip it)" },
 };
@@ -79,47 +131,75 @@ const rwy_opt_group atc_measure_group = { measure_opts, RWY_NOPTS(measure_opts) 
 
 void atc_source_default(atc_track_source *s)
 {
-    *s = (atc_track_source){ .airport = ATC_DEFAULT_AIRPORT, .cut = { 25, 3, 1500 },
-                             .flights = 40, .seed = 1 };
+    *s = (atc_track_source){ .runways = { .v = { { ATC_DEFAULT_AIRPORT, ATC_DEFAULT_COURSE } },
+                                          .n = 1 },
+                             .cut = { 0, 3, 1500 }, .flights = 40, .seed = 1 };
 }
 
 /* ---- loading ----------------------------------------------------------------- */
 
-int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
+/* The synthetic demonstrations as a track file would give them: written
+ * and read back in memory, so training on them equals training on the
+ * file `atc demo` writes (same rounding, same order). */
+static int synthetic(const atc_track_source *s, atc_tracks *out, char *err, size_t errlen)
+{
+    atc_demo_opts d;
+    atc_demo_default(&d);
+    d.flights = s->flights;
+    d.seed = s->seed;
+    atc_tracks t;
+    if (atc_demo_generate(&d, &t, NULL) != 0)
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    int rc = f ? atc_tracks_write(f, &t, s->runways.v[0].thr) : RWY_ENOMEM;
+    if (f && fclose(f) != 0 && rc == 0)
+        rc = RWY_ENOMEM;
+    atc_tracks_free(&t);
+    if (rc == 0) {
+        atc_read_report rep;
+        FILE *in = fmemopen(buf, len, "r");
+        rc = in ? atc_tracks_read_stream(in, "synthetic", s->runways.v[0].thr, true, out, &rep,
+                                         err, errlen)
+                : RWY_ENOMEM;
+    }
+    free(buf);
+    if (rc == RWY_ENOMEM)
+        snprintf(err, errlen, "out of memory");
+    return rc;
+}
+
+int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_tracks *out,
                     char *what, size_t n)
 {
-    if (!s->tracks) {
-        atc_demo_opts d;
-        atc_demo_default(&d);
-        d.flights = s->flights;
-        d.seed = s->seed;
-        if (atc_demo_generate(&d, out, NULL) != 0) {
-            rwy_error(cmd, "out of memory");
-            return RWY_EXIT_FAIL;
-        }
-        snprintf(what, n, "%zu synthetic flights (atc demo, seed %llu)", s->flights,
-                 (unsigned long long)s->seed);
-        return RWY_EXIT_OK;
-    }
-    atc_read_report rep;
     char err[RWY_ERRLEN];
-    int rc = atc_tracks_read(s->tracks, s->airport, s->strict, out, &rep, err, sizeof err);
+    atc_read_report rep = { 0 };
+    int rc = s->tracks ? atc_tracks_read(s->tracks, s->runways.v[0].thr, s->strict, out, &rep,
+                                         err, sizeof err)
+                       : synthetic(s, out, err, sizeof err);
     if (rc != 0) {
-        rwy_error(cmd, "--tracks %s", err);
+        rwy_error(cmd, s->tracks ? "--tracks %s" : "%s", err);
         return rwy_exit_of(rc);
     }
-    size_t read = out->n;
-    size_t dropped = atc_tracks_cut(out, s->cut[0], s->cut[1], s->cut[2]);
+    atc_prep_report prep;
+    const char *name = s->tracks ? s->tracks : "the synthetic demonstrations";
+    const double cut[3] = { s->cut[0] > 0 ? s->cut[0] : NAN, s->cut[1], s->cut[2] };
+    rc = atc_tracks_prepare(out, s->runways.v, s->runways.n, cut, &prep, err, sizeof err);
+    if (rc != 0) {
+        rwy_error(cmd, "--tracks %s: %s", name, err);
+        atc_tracks_free(out);
+        return rwy_exit_of(rc);
+    }
     if (out->n == 0) {
         /* say where from: a file of another airport against the default
          * threshold reads as no arrivals at all */
-        rwy_error(cmd, "--tracks %s: none of its %zu tracks is an arrival within %g km of "
-                  "the threshold at %.4f,%.4f and below %g km%s", s->tracks, read, s->cut[0],
-                  s->airport.lat, s->airport.lon, s->cut[1],
-                  s->airport.lat == ATC_DEFAULT_AIRPORT.lat &&
-                          s->airport.lon == ATC_DEFAULT_AIRPORT.lon
-                      ? " (the default, Seattle-Tacoma: give --airport)"
-                      : "");
+        const atc_geodetic *g = &s->runways.v[0].thr;
+        rwy_error(cmd, "--tracks %s: none of its %zu tracks is an arrival that lands on the "
+                  "runway at %.4f,%.4f%s (within %g km and below %g km)%s",
+                  name, prep.tracks, g->lat, g->lon, s->runways.n > 1 ? " or another given" : "",
+                  isnan(prep.radius) ? ATC_CUT_MIN_KM : prep.radius, s->cut[1],
+                  !s->runways.given ? " (the default, Seattle-Tacoma: give --runway)" : "");
         atc_tracks_free(out);
         return RWY_EXIT_USAGE;
     }
@@ -128,8 +208,27 @@ int atc_source_load(const atc_track_source *s, const char *cmd, atc_tracks *out,
         rwy_error(cmd, "skipped %s", rep.first[i]);
     if (rep.skipped > 5)
         rwy_error(cmd, "skipped %zu rows in all", rep.skipped);
-    snprintf(what, n, "%s: %zu arrivals (%zu other tracks dropped)", s->tracks, out->n,
-             dropped);
+    size_t dropped = prep.not_arrival + prep.go_around + prep.too_short;
+    bool notes = s->tracks && !quiet;
+    if (notes && dropped > 0)
+        rwy_error(cmd, "--tracks %s: dropped %zu of %zu tracks: %zu not arrivals on the "
+                  "runway%s, %zu go-arounds, %zu too short within the cut",
+                  name, dropped, prep.tracks, prep.not_arrival, s->runways.n > 1 ? "s" : "",
+                  prep.go_around, prep.too_short);
+    for (size_t k = 0; notes && k < s->runways.n; k++)
+        if (prep.inferred[k])
+            rwy_error(cmd, "--airport %.4f,%.4f: final approach course %.1f degrees true, "
+                      "inferred from the tracks", s->runways.v[k].thr.lat,
+                      s->runways.v[k].thr.lon, prep.course[k]);
+    if (notes && !isnan(prep.join_km))
+        rwy_error(cmd, "--cut: radius %.1f km, derived: the median arrival joins its final "
+                  "%.1f km out", prep.radius, prep.join_km);
+    if (s->tracks)
+        snprintf(what, n, "%s: %zu arrivals, %zu downwind, within %.1f km (%zu other tracks "
+                 "dropped)", s->tracks, out->n, prep.downwind, prep.radius, dropped);
+    else
+        snprintf(what, n, "%zu synthetic flights (atc demo, seed %llu)", s->flights,
+                 (unsigned long long)s->seed);
     return RWY_EXIT_OK;
 }
 

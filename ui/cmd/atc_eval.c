@@ -181,7 +181,7 @@ static int eval_exec(const rwy_call *c)
     char err[RWY_ERRLEN], what[200];
     atc_tracks demos;
     atc_eval e;
-    status = atc_source_load(&o->src, c->name, &demos, what, sizeof what);
+    status = atc_source_load(&o->src, c->name, false, &demos, what, sizeof what);
     if (status == RWY_EXIT_OK) {
         int rc = atc_eval_run(&m, &demos, &o->e, &e, err, sizeof err);
         if (rc != 0) {
@@ -204,7 +204,8 @@ static int eval_exec(const rwy_call *c)
     int rc = 0;
     if (plans) {
         fprintf(plans, "# rwycap atc eval: plans of %s with %s\n", what, o->model);
-        rc = atc_tracks_write(plans, &e.plans, o->src.airport);   /* unplanned: no rows */
+        /* each on its runway; unplanned: no rows */
+        rc = atc_tracks_write_runways(plans, &e.plans, o->src.runways.v, o->src.runways.n);
         snprintf(err, sizeof err, "--plans %s: %s", o->plans, rwy_strerror(rc));
     }
     atc_eval_free(&e);

@@ -310,7 +310,7 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *rows, FILE *f
     if (k.show)
         fputc('\n', stderr);
     if (rc == 0 && flown_f && (rc = atc_study_write_flown(flown_f, st, &flown,
-                                                          o->src.airport)) != 0)
+                                                          &o->src.runways.v[0])) != 0)
         snprintf(err, sizeof err, "--flown %s: %s", o->flown, rwy_strerror(rc));
     atc_tracks_free(&flown);
     if (rc != 0) {
@@ -355,7 +355,8 @@ static int sweep_exec(const rwy_call *c)
         status = RWY_EXIT_FAIL;
     } else {
         atc_lattice_init(L);
-        status = atc_source_load(&o->src, c->name, &tracks, what, sizeof what);
+        /* the references only: what was derived is in the header, through what */
+        status = atc_source_load(&o->src, c->name, true, &tracks, what, sizeof what);
     }
     if (status == RWY_EXIT_OK &&
         ((most_of(&o->si) && !(st.ref_si = pick_ref(&tracks, o->ref_si, ATC_SI, c->name,

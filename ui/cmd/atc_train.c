@@ -113,7 +113,7 @@ static int train_exec(const rwy_call *c)
         return status;
     char err[RWY_ERRLEN], what[200];
     atc_tracks demos;
-    if ((status = atc_source_load(&o->src, c->name, &demos, what, sizeof what)) !=
+    if ((status = atc_source_load(&o->src, c->name, o->quiet, &demos, what, sizeof what)) !=
         RWY_EXIT_OK) {
         rwy_outputs_abort(&out);
         return status;
