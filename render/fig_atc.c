@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "../src/atc/eval.h"
 #include "../src/csv.h"
@@ -24,12 +25,12 @@ static const rwy_rgb flight_colors[10] = {
 };
 static const rwy_rgb stream_colors[2] = { { 0.122, 0.467, 0.706 }, { 1.000, 0.498, 0.055 } };
 
-static int load(const char *path, const char *opt, atc_geodetic airport, atc_tracks *t,
+static int load(const char *path, const char *opt, const atc_runway *rw, atc_tracks *t,
                 char *err, size_t errlen)
 {
     atc_read_report rep;
     char why[RWY_ERRLEN];
-    int rc = atc_tracks_read(path, airport, false, t, &rep, why, sizeof why);
+    int rc = atc_tracks_read(path, rw->thr, false, t, &rep, why, sizeof why);
     if (rc != RWY_OK)
         return rwy_fail(err, errlen, rc, "%s %s", opt, why);
     if (t->n == 0) {
@@ -38,6 +39,34 @@ static int load(const char *path, const char *opt, atc_geodetic airport, atc_tra
         return RWY_EINPUT;
     }
     return 0;
+}
+
+/* Both sets into the runway's frame, its course inferred (from the
+ * recorded tracks, else the planned) when not given: the recorded ones
+ * prepared as atc commands take them (to their threshold, within the
+ * derived cut, arrivals only), the planned ones only turned. */
+static int to_frame(const rwy_fig_opts *o, atc_tracks *planned, atc_tracks *recorded,
+                    const char *ropt, char *err, size_t errlen)
+{
+    atc_runway rw = o->runway;
+    if (isnan(rw.course) && recorded->n)
+        rw.course = atc_runway_infer_course(recorded, &rw);
+    if (isnan(rw.course))
+        rw.course = atc_runway_infer_course(planned, &rw);
+    if (isnan(rw.course))
+        return rwy_fail(err, errlen, RWY_EINPUT,
+                        "--airport: no track comes within 2 km of the threshold below 300 m, "
+                        "so its course cannot be inferred: give --runway LAT,LON,ELEV,COURSE");
+    atc_tracks_turn(planned, &rw);
+    if (recorded->n == 0)
+        return 0;
+    const double cut[3] = { NAN, 3, 1500 };
+    atc_prep_report rep;
+    char why[RWY_ERRLEN];
+    int rc = atc_tracks_prepare(recorded, &rw, 1, cut, &rep, why, sizeof why);
+    if (rc == 0 && recorded->n == 0)
+        rc = rwy_fail(why, sizeof why, RWY_EINPUT, "no track is an arrival on the runway");
+    return rc ? rwy_fail(err, errlen, rc, "%s %s: %s", ropt, o->tracks, why) : 0;
 }
 
 /* The colour of a flight: by its rank among the ids of `ref`, so that a
@@ -100,11 +129,14 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         return RWY_EINPUT;
     }
     atc_tracks plans = { 0 }, demos = { 0 };
-    int rc = load(o->input, "--input", o->airport, &plans, err, errlen);
+    int rc = load(o->input, "--input", &o->runway, &plans, err, errlen);
     if (rc == 0 && o->tracks)
-        rc = load(o->tracks, "--tracks", o->airport, &demos, err, errlen);
+        rc = load(o->tracks, "--tracks", &o->runway, &demos, err, errlen);
+    if (rc == 0)
+        rc = to_frame(o, &plans, &demos, "--tracks", err, errlen);
     if (rc != 0) {
         atc_tracks_free(&plans);
+        atc_tracks_free(&demos);
         return rc;
     }
     size_t most = 0;
@@ -130,15 +162,22 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     rwy_axes ax[16];
     rwy_panel_grid(left, head, cv->width - left - right, cv->height - head - foot, rows, cols,
                    4.2 * f, 6.0 * f, ax);
-    const atc_tracks *key = demos.n ? &demos : &plans;
+    /* copies (atc sweep --flown) share no id with the recorded tracks:
+     * then the plans take the colours and the recorded ones are context */
+    size_t matched = 0;
+    for (size_t i = 0; i < plans.n; i++)
+        for (size_t j = 0; j < demos.n && matched <= i; j++)
+            matched += strcmp(plans.v[i].id, demos.v[j].id) == 0;
+    const atc_tracks *key = matched ? &demos : &plans;
     for (size_t k = 0; k < np; k++) {
         rwy_axes *a = &ax[k];
         equal_aspect(a, box);
         double T = o->n_instants ? o->instants[k] : INFINITY;
         size_t airborne = 0;
         for (size_t i = 0; i < demos.n; i++) {
-            rwy_style s = { .color = color_of(key, demos.v[i].id), .alpha = 0.55, .width = 0.9,
-                            .dash = RWY_DASHED };
+            rwy_style s = { .color = matched ? color_of(key, demos.v[i].id)
+                                             : (rwy_rgb){ 0.55, 0.55, 0.55 },
+                            .alpha = 0.55, .width = 0.9, .dash = RWY_DASHED };
             draw_track(cr, a, &demos.v[i], T, &s, x, y);
         }
         for (size_t i = 0; i < plans.n; i++) {
@@ -156,19 +195,27 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
         rwy_style thr = { .color = { 0, 0, 0 }, .marker = RWY_TRIANGLE, .marker_size = 6 };
         rwy_plot_markers(cr, a, &zx, &zy, 1, &thr);
         char title[160];
-        if (isfinite(T))
+        if (isfinite(T) && T >= 1e8) {
+            /* a real track's Unix time, as a clock */
+            time_t tt = (time_t)floor(T);
+            struct tm tm;
+            gmtime_r(&tt, &tm);
+            snprintf(title, sizeof title, "%02d:%02d:%02d UTC: %zu airborne", tm.tm_hour,
+                     tm.tm_min, tm.tm_sec, airborne);
+        } else if (isfinite(T))
             snprintf(title, sizeof title, "t = %g s: %zu airborne", T, airborne);
         else
             snprintf(title, sizeof title, "%zu planned%s", plans.n,
                      demos.n ? " against demonstrated" : "");
-        rwy_axis_opts ao = { .xlabel = "x (east) [km]", .ylabel = "y (north) [km]",
+        rwy_axis_opts ao = { .xlabel = "x, across the final [km]",
+                             .ylabel = "y, along the final (landing down) [km]",
                              .title = title, .font = f, .grid = true };
         rwy_axes_draw(cr, a, &ao);
         if (k == 0) {
             rwy_legend_entry le[3] = {
                 { "planned", { .color = { 0.2, 0.2, 0.2 }, .width = 1.4 }, false },
-                { "demonstrated", { .color = { 0.2, 0.2, 0.2 }, .width = 0.9, .alpha = 0.55,
-                                    .dash = RWY_DASHED }, false },
+                { matched ? "demonstrated" : "recorded", { .color = { 0.2, 0.2, 0.2 },
+                                    .width = 0.9, .alpha = 0.55, .dash = RWY_DASHED }, false },
                 { "threshold", thr, false },
             };
             rwy_legend_entry only[2] = { le[0], le[2] };
@@ -211,7 +258,17 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
     }
     if (t->n > 1)
         qsort(e, t->n, sizeof *e, by_time);
-    double origin = e[0].t, top = fmax((e[t->n - 1].t - origin) / 60, 1);
+    /* from the start of the hour of real (Unix) times, or of the window of
+     * a scenario's, so that no bar, the first included, is of no height */
+    double origin = e[0].t >= 1e8 ? floor(e[0].t / 3600) * 3600 : fmin(0, e[0].t);
+    double top = fmax((e[t->n - 1].t - origin) / 60, 1);
+    char ylabel[64] = "entry [min of the window]";
+    if (e[0].t >= 1e8) {
+        time_t h = (time_t)origin;
+        struct tm tm;
+        gmtime_r(&h, &tm);
+        snprintf(ylabel, sizeof ylabel, "entry [min after %02d:00 UTC]", tm.tm_hour);
+    }
     double tk[32], step;
     rwy_nice_ticks(0, top, 6, tk, 32, &step);
     *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, (double)t->n + 1, 0,
@@ -220,14 +277,14 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
         double ed[2] = { (double)i + 0.6, (double)i + 1.4 }, h = (e[i].t - origin) / 60;
         rwy_rgb c = stream_colors[e[i].s == ATC_DW];
         rwy_plot_bars(cr, a, ed, &h, 1, c, light ? 0.45 : 0.95, c);
-        /* a dot on each bar's top: the first aircraft's bar has no height */
+        /* a dot on each bar's top, where bars are thin */
         double mx = (double)i + 1;
         rwy_style dot = { .color = c, .marker = RWY_CIRCLE, .marker_size = 3.2 };
         rwy_plot_markers(cr, a, &mx, &h, 1, &dot);
     }
     char full[200];
     snprintf(full, sizeof full, "%s: %zu straight-in, %zu downwind", title, nsi, t->n - nsi);
-    rwy_axis_opts ao = { .xlabel = "aircraft, by entry", .ylabel = "entry [min from first]",
+    rwy_axis_opts ao = { .xlabel = "aircraft, by entry", .ylabel = ylabel,
                          .title = full, .font = f, .grid = true };
     rwy_axes_draw(cr, a, &ao);
     rwy_legend_entry le[2] = {
@@ -246,11 +303,14 @@ int rwy_fig_atc_entry(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t e
         return RWY_EINPUT;
     }
     atc_tracks aug = { 0 }, orig = { 0 };
-    int rc = load(o->input, "--input", o->airport, &aug, err, errlen);
+    int rc = load(o->input, "--input", &o->runway, &aug, err, errlen);
     if (rc == 0 && o->tracks)
-        rc = load(o->tracks, "--tracks", o->airport, &orig, err, errlen);
+        rc = load(o->tracks, "--tracks", &o->runway, &orig, err, errlen);
+    if (rc == 0)
+        rc = to_frame(o, &aug, &orig, "--tracks", err, errlen);
     if (rc != 0) {
         atc_tracks_free(&aug);
+        atc_tracks_free(&orig);
         return rc;
     }
     cairo_t *cr = cv->cr;

@@ -18,7 +18,7 @@ void rwy_fig_opts_default(rwy_fig_opts *o)
         .bin = 2,
         .bands = { 0, 10, 20, 30, 40, 50, 56.25 }, .n_bands = 7,
         .smooth = 2, .font = 8.5, .mix = 0.3, .mix_tol = 0.05,
-        .airport = { 47.4502, -122.3088, 131 },   /* KSEA, as atc's default */
+        .runway = { { 47.4502, -122.3088, 131 }, 180 },   /* KSEA, as atc's default */
     };
     rwy_params_default(&o->p);
 }

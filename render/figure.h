@@ -17,7 +17,7 @@
 #include <stdint.h>
 
 #include "../src/analyze.h"
-#include "../src/atc/geo.h"
+#include "../src/atc/runway.h"
 #include "../src/engine.h"
 #include "../src/trace.h"
 #include "../src/error.h"
@@ -60,7 +60,8 @@ typedef struct rwy_fig_opts {
     bool swap_axes;          /* contours, validation: beta_DW across, beta_SI up
                                 (the paper has beta_SI across) */
     const char *tracks;      /* atc figures: demonstrated / original tracks */
-    atc_geodetic airport;    /* atc figures: the frame's origin */
+    atc_runway runway;       /* atc figures: the frame, a runway's (runway.h);
+                                course NAN: inferred from the tracks */
     double instants[16];     /* atc-tracks: one panel per instant [s] */
     size_t n_instants;       /* 0: one panel, whole tracks */
     double ci_mask;          /* contours, delta: hatch bins whose 95% half-width

@@ -52,6 +52,26 @@ static double start_heading(const atc_track *t)
     return atan2(t->p[i].y - t->p[0].y, t->p[i].x - t->p[0].x);
 }
 
+const atc_track *atc_eval_medoid(const atc_tracks *t, atc_stream s)
+{
+    const atc_track *best = NULL;
+    double best_sum = INFINITY;
+    for (size_t i = 0; i < t->n; i++) {
+        const atc_track *a = &t->v[i];
+        if (a->n < 2 || atc_eval_stream(a) != s)
+            continue;
+        double sum = 0;
+        for (size_t j = 0; j < t->n && sum <= best_sum; j++)
+            if (j != i && t->v[j].n >= 2 && atc_eval_stream(&t->v[j]) == s)
+                sum += atc_track_gap(a, &t->v[j]);
+        if (sum < best_sum || (sum == best_sum && best && a->p[0].t < best->p[0].t)) {
+            best = a;
+            best_sum = sum;
+        }
+    }
+    return best;
+}
+
 double atc_eval_shortest(const atc_track *t, double final_km)
 {
     if (t->n < 2)

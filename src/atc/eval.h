@@ -79,6 +79,13 @@ typedef struct atc_eval {
 /* The stream of a track: its label, or by how far it turns. */
 atc_stream atc_eval_stream(const atc_track *t);
 
+/* The medoid of a stream's tracks (of 2 points or more): the one whose
+ * mean gap (atc_track_gap) to the others is least, the earliest at a tie;
+ * NULL when the stream has none.  A typical path, where the earliest
+ * flight may be an odd one (a gap in the radar bridged straight).
+ * Quadratic in the tracks. */
+const atc_track *atc_eval_medoid(const atc_tracks *t, atc_stream s);
+
 /* The shortest downwind-to-final path of a track [km]. */
 double atc_eval_shortest(const atc_track *t, double final_km);
 

@@ -287,6 +287,26 @@ int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw_in, size_t nrw, const
     return 0;
 }
 
+double atc_runway_infer_course(const atc_tracks *t, const atc_runway *r)
+{
+    return infer_course(t, r, r);
+}
+
+void atc_tracks_turn(atc_tracks *t, const atc_runway *r)
+{
+    double f = turn_of(r), c = cos(f), s = sin(f);
+    for (size_t i = 0; i < t->n; i++) {
+        atc_track *tr = &t->v[i];
+        for (size_t k = 0; k < tr->n; k++) {
+            atc_point *p = &tr->p[k];
+            double x = p->x * c - p->y * s, y = p->x * s + p->y * c;
+            p->x = x;
+            p->y = y;
+        }
+        atc_track_headings(tr);
+    }
+}
+
 int atc_tracks_write_runways(FILE *f, const atc_tracks *t, const atc_runway *rw, size_t nrw)
 {
     fputs("id,time,lat,lon,alt\n", f);

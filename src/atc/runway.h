@@ -88,6 +88,15 @@ typedef struct atc_prep_report {
 int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw, size_t nrw, const double cut[3],
                        atc_prep_report *rep, char *err, size_t errlen);
 
+/* The course tracks in r's east-north-up frame fly onto r (as a NAN
+ * course is inferred above); NAN when none comes low near it. */
+double atc_runway_infer_course(const atc_tracks *t, const atc_runway *r);
+
+/* Turns tracks in the east-north-up frame of r's threshold into r's frame
+ * (course known), headings along: for tracks that are not arrivals to
+ * prepare, such as plans written back. */
+void atc_tracks_turn(atc_tracks *t, const atc_runway *r);
+
 /* Writes the plain track form, each track from its runway's frame
  * (rw[track.runway], or rw[0] past nrw): as atc_tracks_write. */
 int atc_tracks_write_runways(FILE *f, const atc_tracks *t, const atc_runway *rw, size_t nrw);

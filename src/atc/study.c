@@ -111,6 +111,8 @@ int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char
             r.flown = (atc_tracks){ 0 };
         }
         row(f, o, point, rep, nsi, ndw, &a, &r);
+        out->n_flights += r.n;
+        out->unmerged += r.n - r.landed_si - r.landed_dw;
         atc_aug_free(&r);
     }
     /* the texts are complete only once their streams are closed */

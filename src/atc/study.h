@@ -59,6 +59,7 @@ typedef struct atc_study_unit {
     char *flights;              /* CSV text, a line per flight; NULL
                                    unless o.flights */
     atc_tracks flown;           /* empty unless o.flown */
+    size_t n_flights, unmerged; /* over its rows; unmerged: no path found */
 } atc_study_unit;
 
 /* Units of a study: n_si x n_dw x reps. */

@@ -57,7 +57,7 @@ static int runways_add(atc_runways *r, atc_runway w, char *err, size_t errlen)
     return 0;
 }
 
-static int parse_runway(void *field, const char *arg, char *err, size_t errlen)
+int atc_opt_parse_runway(void *field, const char *arg, char *err, size_t errlen)
 {
     double v[4];
     size_t n;
@@ -69,22 +69,43 @@ static int parse_runway(void *field, const char *arg, char *err, size_t errlen)
                  "approach course in degrees true, [0, 360))", arg);
         return -1;
     }
-    return runways_add(field, (atc_runway){ { v[0], v[1], v[2] }, v[3] }, err, errlen);
+    *(atc_runway *)field = (atc_runway){ { v[0], v[1], v[2] }, v[3] };
+    return 0;
 }
 
-static int parse_airport_runway(void *field, const char *arg, char *err, size_t errlen)
+int atc_opt_parse_airport_runway(void *field, const char *arg, char *err, size_t errlen)
 {
     atc_geodetic g;
     if (atc_opt_parse_airport(&g, arg, err, errlen) != 0)
         return -1;
-    return runways_add(field, (atc_runway){ g, NAN }, err, errlen);
+    *(atc_runway *)field = (atc_runway){ g, NAN };
+    return 0;
+}
+
+void atc_opt_format_runway(const void *field, char *buf, size_t n)
+{
+    const atc_runway *r = field;
+    snprintf(buf, n, "%.4f,%.4f,%.0f,%.0f", r->thr.lat, r->thr.lon, r->thr.h, r->course);
+}
+
+static int parse_runway(void *field, const char *arg, char *err, size_t errlen)
+{
+    atc_runway w;
+    return atc_opt_parse_runway(&w, arg, err, errlen) != 0 ? -1
+                                                           : runways_add(field, w, err, errlen);
+}
+
+static int parse_airport_runway(void *field, const char *arg, char *err, size_t errlen)
+{
+    atc_runway w;
+    return atc_opt_parse_airport_runway(&w, arg, err, errlen) != 0
+               ? -1
+               : runways_add(field, w, err, errlen);
 }
 
 static void format_runways(const void *field, char *buf, size_t n)
 {
-    const atc_runways *r = field;
-    snprintf(buf, n, "%.4f,%.4f,%.0f,%.0f", r->v[0].thr.lat, r->v[0].thr.lon, r->v[0].thr.h,
-             r->v[0].course);
+    atc_opt_format_runway(&((const atc_runways *)field)->v[0], buf, n);
 }
 
 static const rwy_opt source_opts[] = {

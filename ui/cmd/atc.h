@@ -55,6 +55,11 @@ extern const rwy_opt_group atc_measure_group;
 /* "LAT,LON,ELEV" (degrees, degrees, metres) into an atc_geodetic. */
 int atc_opt_parse_airport(void *field, const char *arg, char *err, size_t errlen);
 void atc_opt_format_airport(const void *field, char *buf, size_t n);
+/* "LAT,LON,ELEV,COURSE" into an atc_runway; "LAT,LON,ELEV" into one whose
+ * course is NAN (to be inferred). */
+int atc_opt_parse_runway(void *field, const char *arg, char *err, size_t errlen);
+int atc_opt_parse_airport_runway(void *field, const char *arg, char *err, size_t errlen);
+void atc_opt_format_runway(const void *field, char *buf, size_t n);
 
 /* Loads and prepares the tracks (runway.h) into *out and says what they
  * are in what; skipped rows are reported on stderr, and unless quiet what

@@ -169,10 +169,11 @@ static const rwy_opt sweep_options[] = {
       .help = "message time the link must stay up for, markov link only; rows say "
               "voice when above 0 (0: datalink)" },
     { .name = "ref-si", .kind = RWY_OPT_STRING, RWY_AT(sweep_opts, ref_si), .arg = "ID",
-      .def = "the earliest straight-in flight",
+      .def = "the medoid of the straight-in flights",
       .help = "the straight-in reference trajectory" },
     { .name = "ref-dw", .kind = RWY_OPT_STRING, RWY_AT(sweep_opts, ref_dw), .arg = "ID",
-      .def = "the earliest downwind flight", .help = "the downwind reference trajectory" },
+      .def = "the medoid of the downwind flights",
+      .help = "the downwind reference trajectory" },
     { .name = "tracks", .kind = RWY_OPT_PATH, RWY_AT(sweep_opts, src.tracks),
       .arg = "FILE", .io = RWY_IO_IN, .def = "40 synthetic demonstrations, seed 1",
       .help = "where the references come from, as for atc train" },
@@ -202,6 +203,7 @@ typedef struct sink {
     FILE *rows, *flights;   /* flights: NULL without --per-flight */
     atc_tracks *flown;      /* --flown: the one unit's tracks */
     uint64_t written, units;
+    size_t n_flights, unmerged;
     bool show;
 } sink;
 
@@ -216,23 +218,24 @@ static int sink_unit(void *ctx, uint64_t unit, atc_study_unit *r)
         r->flown = (atc_tracks){ 0 };
     }
     k->written++;
+    k->n_flights += r->n_flights;
+    k->unmerged += r->unmerged;
     if (k->show)
         fprintf(stderr, "\ratc sweep: %llu/%llu units", (unsigned long long)k->written,
                 (unsigned long long)k->units);
     return 0;
 }
 
-/* The reference of a stream: by id, or its earliest flight. */
+/* The reference of a stream: by id, or its medoid. */
 static const atc_track *pick_ref(const atc_tracks *t, const char *id, atc_stream s,
                                  const char *cmd, const char *opt)
 {
     const atc_track *best = NULL;
-    for (size_t i = 0; i < t->n && !(id && best); i++) {
-        const atc_track *c = &t->v[i];
-        if (id ? strcmp(c->id, id) == 0
-               : c->n >= 2 && atc_eval_stream(c) == s && (!best || c->p[0].t < best->p[0].t))
-            best = c;
-    }
+    for (size_t i = 0; id && i < t->n && !best; i++)
+        if (strcmp(t->v[i].id, id) == 0)
+            best = &t->v[i];
+    if (!id)
+        best = atc_eval_medoid(t, s);
     if (!best && id)
         rwy_error(cmd, "%s %s: no track has that id", opt, id);
     else if (!best)
@@ -309,6 +312,11 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *rows, FILE *f
     int rc = atc_study_run(st, o->threads, NULL, sink_unit, &k, err, sizeof err);
     if (k.show)
         fputc('\n', stderr);
+    if (rc == 0 && k.unmerged > 0)
+        rwy_error(c->name, "warning: %zu of %zu flights found no path and did not land "
+                  "(n_unmerged): a reference may be unflyable (--ref-si, --ref-dw) or the "
+                  "search bound too low (--expansions %zu)", k.unmerged, k.n_flights,
+                  o->a.eval.plan.max_expansions);
     if (rc == 0 && flown_f && (rc = atc_study_write_flown(flown_f, st, &flown,
                                                           &o->src.runways.v[0])) != 0)
         snprintf(err, sizeof err, "--flown %s: %s", o->flown, rwy_strerror(rc));
