@@ -151,9 +151,16 @@ refused "column 'beta_si'" "$R" render contours --input "$tmp/b20.csv" -o "$tmp/
 # 13. meaningless input
 refused "\-\-dt: 100 s is not well below tsep 64 s" "$R" run --dt 100
 refused "\-\-grid-si: goes with \-\-design grid" "$R" sweep --grid-si 2,10,2 -o "$tmp/x.csv"
-long_id=AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA
-printf 'id,time,lat,lon,alt\n%s1,0,47.5,-122.3,900\n%s2,0,47.6,-122.3,900\n' "$long_id" "$long_id" > "$tmp/longid.csv"
-refused "longid.csv:2: an aircraft id longer than 31 characters" "$R" atc train --tracks "$tmp/longid.csv" --strict -o "$tmp/m.csv"
+# ids up to 127 characters are kept whole (40: a flight id with its date);
+# a longer one is refused, not cut (two could become one)
+long_id=$(printf 'A%.0s' $(seq 1 126))
+printf 'id,time,lat,lon,alt\n%s1,0,47.5,-122.3,900\n%s22,0,47.6,-122.3,900\n' "$long_id" "$long_id" > "$tmp/longid.csv"
+refused "longid.csv:3: an aircraft id longer than 127 characters" "$R" atc train --tracks "$tmp/longid.csv" --strict -o "$tmp/m.csv"
+"$RWYCAP" atc demo --flights 4 -o "$tmp/d4.csv" 2> /dev/null
+awk -F, -v OFS=, 'NR > 2 { $1 = $1 "-2017-08-02T13:30:00Z-with-a-forty-character-tail" } { print }' "$tmp/d4.csv" > "$tmp/d4long.csv"
+"$RWYCAP" atc train --tracks "$tmp/d4long.csv" --epochs 1 --expansions 5000 -q -o "$tmp/m4.csv"
+"$RWYCAP" atc eval -m "$tmp/m4.csv" --tracks "$tmp/d4long.csv" --expansions 5000 --per-flight "$tmp/d4f.csv" -o /dev/null
+check "long ids kept whole in eval's flights" grep -q '^DW-0001-2017-08-02T13:30:00Z-with-a-forty-character-tail,DW,' "$tmp/d4f.csv"
 
 # beyond the thirteen: numbers are plain decimals, as every file writes them
 refused "\-\-pa: '0x1p-1' is not a finite decimal number" "$R" run --pa 0x1p-1

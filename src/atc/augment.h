@@ -85,7 +85,7 @@ typedef struct atc_aug_opts {
 void atc_aug_default(atc_aug_opts *o);
 
 typedef struct atc_aug_flight {
-    char id[32];
+    char id[ATC_ID_LEN];
     atc_stream stream;
     double entry, delivered;    /* s: entry, first advisory delivered */
     double waited;              /* s: the later advisories' waits, summed */

@@ -43,7 +43,7 @@ typedef struct atc_eval_opts {
 void atc_eval_default(atc_eval_opts *o);
 
 typedef struct atc_eval_flight {
-    char id[32];
+    char id[ATC_ID_LEN];
     atc_stream stream;
     size_t group;
     bool planned;

@@ -15,7 +15,7 @@
 #include "../params.h"
 
 typedef struct row {
-    char id[32];
+    const char *id;    /* shared by a run of rows of one aircraft */
     double t;
     atc_geodetic g;
     bool ground;       /* OpenSky's onground */
@@ -163,8 +163,9 @@ static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool st
         rwy_csv_close(&r);
         return RWY_EINPUT;
     }
-    size_t cap = 0, n = 0;
+    size_t cap = 0, n = 0, nids = 0, idcap = 0;
     row *rows = NULL;
+    char **ids = NULL;    /* the ids' copies, which rows point into */
     rc = RWY_GROW(rows, 4096, cap);   /* up front: group() sorts it even when empty */
     while (rc == 0 && rwy_csv_row(&r, false, &rc, err, errlen)) {
         rep->rows++;
@@ -174,8 +175,8 @@ static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool st
             why = "wrong number of fields";
         else if (!*r.fld[c_id])
             why = "no aircraft id";
-        else if (strlen(r.fld[c_id]) >= sizeof x.id)
-            why = "an aircraft id longer than 31 characters";   /* cut, two could be one */
+        else if (strlen(r.fld[c_id]) >= ATC_ID_LEN)
+            why = "an aircraft id longer than 127 characters";   /* cut, two could be one */
         else if (rwy_parse_double(r.fld[c_t], &x.t) != 0 || fabs(x.t) > 1e12)
             why = "time is not a number of seconds up to 1e12";
         else if (rwy_parse_double(r.fld[c_lat], &x.g.lat) != 0 ||
@@ -196,7 +197,18 @@ static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool st
             report_skip(rep, "%s:%ld: %s", path, r.lineno, why);
             continue;
         }
-        snprintf(x.id, sizeof x.id, "%s", r.fld[c_id]);
+        /* one copy of an id for each run of its rows */
+        if (n > 0 && strcmp(rows[n - 1].id, r.fld[c_id]) == 0) {
+            x.id = rows[n - 1].id;
+        } else {
+            char *id = strdup(r.fld[c_id]);
+            if (!id || (rc = RWY_GROW(ids, nids + 1, idcap)) != RWY_OK) {
+                free(id);
+                rc = RWY_ENOMEM;
+                break;
+            }
+            x.id = ids[nids++] = id;
+        }
         if (c_gnd >= 0)
             x.ground = !strcmp(r.fld[c_gnd], "true") || !strcmp(r.fld[c_gnd], "True") ||
                        !strcmp(r.fld[c_gnd], "1");
@@ -217,6 +229,9 @@ static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool st
         rc = RWY_ENOMEM;
     }
     free(rows);
+    for (size_t i = 0; i < nids; i++)
+        free(ids[i]);
+    free(ids);
     if (rc != 0) {
         if (!err[0])
             snprintf(err, errlen, "%s: out of memory", path);

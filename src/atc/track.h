@@ -33,8 +33,12 @@ typedef struct atc_point {
     double psi;        /* heading, rad counter-clockwise from east */
 } atc_point;
 
+/* The longest id a track keeps, with its NUL: a longer one is refused
+ * where it is read, never cut (two could become one). */
+#define ATC_ID_LEN 128
+
 typedef struct atc_track {
-    char id[32];
+    char id[ATC_ID_LEN];
     atc_stream stream; /* from an id starting "SI" or "DW" (the demos') */
     atc_point *p;
     size_t n;
