@@ -60,10 +60,11 @@ static int to_frame(const rwy_fig_opts *o, atc_tracks *planned, atc_tracks *reco
     atc_tracks_turn(planned, &rw);
     if (recorded->n == 0)
         return 0;
-    const double cut[3] = { NAN, 3, 1500 };
+    atc_prep_opts po;
+    atc_prep_default(&po);
     atc_prep_report rep;
     char why[RWY_ERRLEN];
-    int rc = atc_tracks_prepare(recorded, &rw, 1, cut, &rep, why, sizeof why);
+    int rc = atc_tracks_prepare(recorded, &rw, 1, &po, &rep, why, sizeof why);
     if (rc == 0 && recorded->n == 0)
         rc = rwy_fail(why, sizeof why, RWY_EINPUT, "no track is an arrival on the runway");
     return rc ? rwy_fail(err, errlen, rc, "%s %s: %s", ropt, o->tracks, why) : 0;

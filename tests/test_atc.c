@@ -124,8 +124,10 @@ static void test_cut_resample(void)
     atc_runway rw = { { 47.4502, -122.3088, 131 }, 180 };
     atc_prep_report rep;
     char err[200];
-    const double cut[3] = { 25, 3, 1500 };
-    int rc = atc_tracks_prepare(&t, &rw, 1, cut, &rep, err, sizeof err);
+    atc_prep_opts po;
+    atc_prep_default(&po);
+    po.radius = 25;
+    int rc = atc_tracks_prepare(&t, &rw, 1, &po, &rep, err, sizeof err);
     CHECK(rc == 0 && rep.not_arrival == 1 && t.n == 1 && !strcmp(t.v[0].id, "ARR") &&
               t.v[0].stream == ATC_SI,
           "cut: rc %d, %zu not arrivals, %zu kept", rc, rep.not_arrival, t.n);

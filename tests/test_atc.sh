@@ -97,29 +97,28 @@ st=$?
 check "bad row skipped ($st)" test "$st" -eq 0 -a -s "$tmp/m3.csv"
 check "bad row reported with its line" grep -q "skipped $tmp/bad.csv:10: " "$tmp/err3"
 
-# real tracks: trained on half of the shared Heathrow 27L hour (data/egll,
-# EUROCONTROL PRU, MIT licence), untrimmed, only the runway given, and
-# evaluated on the other half: arrivals cut at the threshold, the radius
-# derived (30 km), nearly all planned, the downwind ones seen as downwind,
-# no two landings closer than 64 s
+# real tracks: trained on the shared Heathrow 27L hour (data/egll,
+# EUROCONTROL PRU, MIT licence), untrimmed, only the runway given, on the
+# 12 arrivals landing before 13:41:40 UTC, and evaluated on the 12 after:
+# arrivals cut at the threshold, the radius derived (30 km), nearly all
+# planned, the downwind ones seen as downwind, no two landings closer than
+# 64 s
 egll=${srcdir:-.}/data/egll/egll-27L.csv
-ids=$(awk -F, 'NR > 2 { print $1 }' "$egll" | uniq | head -12 | tr '\n' ' ')
-awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
-    NR <= 2 || ($1 in k)' "$egll" > "$tmp/egll-a.csv"
-awk -F, -v ids="$ids" 'BEGIN { n = split(ids, a, " "); for (i = 1; i <= n; i++) k[a[i]] = 1 }
-    NR <= 2 || !($1 in k)' "$egll" > "$tmp/egll-b.csv"
-lhr="--runway 51.465,-0.434,23.5,269.7 --expansions 20000"
-"$RWYCAP" atc train --tracks "$tmp/egll-a.csv" $lhr --epochs 2 -o "$tmp/egll-m.csv" 2> "$tmp/egll-err" ||
+split=1501681300
+lhr="--tracks $egll --runway 51.465,-0.434,23.5,269.7"
+"$RWYCAP" atc train $lhr --landed 0,$split --epochs 2 --expansions 20000 -o "$tmp/egll-m.csv" 2> "$tmp/egll-err" ||
     fail "atc train on Heathrow"
 check "Heathrow: the cut radius derived from where the arrivals join final" \
     awk '/^rwycap atc train: --cut: radius .* km, derived/ { ok = $6 >= 28 && $6 <= 33 } END { exit !ok }' "$tmp/egll-err"
-check "Heathrow: every track of the first half is an arrival on 27L" \
-    grep -q "^# trained $tmp/egll-a.csv: 12 arrivals, " "$tmp/egll-m.csv"
+check "Heathrow: every track is an arrival on 27L, 12 of them before the split" sh -c "
+    grep -q '^# trained $egll: 12 arrivals, ' '$tmp/egll-m.csv' &&
+    grep -q ': dropped 12 of 24 tracks: 0 not arrivals on the runway, 0 go-arounds, 0 too short within the cut, 12 landing outside --landed' '$tmp/egll-err'"
 check "Heathrow: the learned spacing stays above 0.5 km in both directions (it fell to 0 before)" \
     awk '/^# spacing / { ok = $3 > 0.5 && $4 > 0.5 } END { exit !ok }' "$tmp/egll-m.csv"
-"$RWYCAP" atc eval -m "$tmp/egll-m.csv" --tracks "$tmp/egll-b.csv" $lhr --format csv \
+# eval at its default bound, 50,000 expansions
+"$RWYCAP" atc eval -m "$tmp/egll-m.csv" $lhr --landed $split,2e9 --format csv \
     --per-flight "$tmp/egll-f.csv" -o "$tmp/egll-e.csv" 2> /dev/null || fail "atc eval on Heathrow"
-check "Heathrow: evaluated on the other half, 11 or more of its 12 arrivals planned" \
+check "Heathrow: evaluated on the 12 after, 11 or more of them planned" \
     awk -F, '$1 == "all" { ok = $2 == 12 && $3 >= 11 } END { exit !ok }' "$tmp/egll-e.csv"
 check "Heathrow: 10 or more of them downwind (they turn onto final 23 to 31 km out)" \
     awk -F, '$1 == "all" { ok = $4 >= 10 } END { exit !ok }' "$tmp/egll-e.csv"

@@ -178,10 +178,16 @@ static int by_value(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw_in, size_t nrw, const double cut[3],
-                       atc_prep_report *rep, char *err, size_t errlen)
+void atc_prep_default(atc_prep_opts *o)
 {
-    *rep = (atc_prep_report){ .tracks = t->n, .radius = cut[0], .join_km = NAN };
+    *o = (atc_prep_opts){ .radius = NAN, .ceiling = 3, .last_s = 1500,
+                          .landed = { -INFINITY, INFINITY } };
+}
+
+int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw_in, size_t nrw,
+                       const atc_prep_opts *o, atc_prep_report *rep, char *err, size_t errlen)
+{
+    *rep = (atc_prep_report){ .tracks = t->n, .radius = o->radius, .join_km = NAN };
     atc_runway rw[ATC_MAX_RUNWAYS];
     if (nrw == 0 || nrw > ATC_MAX_RUNWAYS)
         return rwy_fail(err, errlen, RWY_EINVAL, "from 1 to %d runways", ATC_MAX_RUNWAYS);
@@ -243,6 +249,11 @@ int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw_in, size_t nrw, const
             free(tr->p);
             continue;
         }
+        if (!(land.t >= o->landed[0] && land.t < o->landed[1])) {
+            rep->outside++;
+            free(tr->p);
+            continue;
+        }
         /* ends on the threshold line: the approach, not the roll-out */
         size_t n = land.i + 1;
         const atc_point *a = &q[0][land.i], *b = &q[0][land.i + 1];
@@ -267,7 +278,7 @@ int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw_in, size_t nrw, const
     kept = 0;
     for (size_t i = 0; i < t->n; i++) {
         atc_track *tr = &t->v[i];
-        size_t start = cut_start(tr->p, tr->n, rep->radius, cut[1], cut[2]);
+        size_t start = cut_start(tr->p, tr->n, rep->radius, o->ceiling, o->last_s);
         if (tr->n - start < 3) {
             rep->too_short++;
             free(tr->p);

@@ -66,10 +66,19 @@ typedef struct atc_runway {
 atc_enu atc_runway_to_frame(const atc_runway *r, atc_geodetic g);
 atc_geodetic atc_runway_from_frame(const atc_runway *r, atc_enu p);
 
+typedef struct atc_prep_opts {
+    double radius;            /* km; NAN: derived (4. above) */
+    double ceiling;           /* km: 3 */
+    double last_s;            /* s: 1500 */
+    double landed[2];         /* keep arrivals landing in [from, to): all */
+} atc_prep_opts;
+
+void atc_prep_default(atc_prep_opts *o);
+
 typedef struct atc_prep_report {
     size_t tracks;                        /* read */
     size_t landed[ATC_MAX_RUNWAYS];       /* kept, per runway */
-    size_t not_arrival, go_around, too_short;
+    size_t not_arrival, go_around, too_short, outside;   /* outside: landed[] */
     size_t downwind;                      /* of those kept */
     double course[ATC_MAX_RUNWAYS];       /* as used: given or inferred */
     double radius;                        /* km: the cut's, given or derived */
@@ -80,13 +89,14 @@ typedef struct atc_prep_report {
 
 /* Prepares tracks read in the east-north-up frame of rw[0]'s threshold
  * (atc_tracks_read with rw[0].thr): 1 to 4 above, into each track's
- * runway frame (track.runway).  cut: radius km (NAN: derived), ceiling
- * km, last seconds.
+ * runway frame (track.runway), keeping only arrivals that land within
+ * o->landed (the rest counted in outside; the radius is derived from
+ * those kept).
  * Keeps the order of the tracks it keeps.  0, RWY_EINPUT when a course
  * must be inferred and no track comes low near the threshold (err says
  * so), or RWY_ENOMEM. */
-int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw, size_t nrw, const double cut[3],
-                       atc_prep_report *rep, char *err, size_t errlen);
+int atc_tracks_prepare(atc_tracks *t, const atc_runway *rw, size_t nrw,
+                       const atc_prep_opts *o, atc_prep_report *rep, char *err, size_t errlen);
 
 /* The course tracks in r's east-north-up frame fly onto r (as a NAN
  * course is inferred above); NAN when none comes low near it. */

@@ -186,7 +186,8 @@ int fuzz_file_tracks(const char *path)
      * the default runway and one whose course is inferred */
     atc_track_source src;
     atc_source_default(&src);
-    const double cut[3] = { NAN, src.cut[1], src.cut[2] };
+    atc_prep_opts po;
+    atc_prep_default(&po);
     for (int strict = 0; strict <= 1; strict++) {
         atc_tracks tr;
         atc_read_report rep;
@@ -197,7 +198,7 @@ int fuzz_file_tracks(const char *path)
         atc_runway rw = src.runways.v[0];
         if (strict)
             rw.course = NAN;
-        atc_tracks_prepare(&tr, &rw, 1, cut, &prep, err, sizeof err);
+        atc_tracks_prepare(&tr, &rw, 1, &po, &prep, err, sizeof err);
         atc_tracks_free(&tr);
     }
     return 0;

@@ -125,6 +125,12 @@ static const rwy_opt source_opts[] = {
       .help = "keep each arrival's last S seconds within KM of its threshold and "
               "below KM high; a radius of 0 is derived from the tracks: 6 km beyond "
               "where the median arrival joins its final, 25 km at least" },
+    { .name = "landed", .kind = RWY_OPT_LIST, RWY_AT(atc_track_source, landed),
+      .arg = "T0,T1", .what = "FROM,TO", .def = "all",
+      .ranges = (const rwy_range[]){ { -1e12, 1e12, false, false }, { -1e12, 1e12, false, false } },
+      .help = "keep only arrivals landing at or after T0 and before T1 (the tracks' "
+              "seconds: Unix time for real ones), as a training hour and another to "
+              "evaluate on" },
     { .name = "strict", .kind = RWY_OPT_FLAG, RWY_AT(atc_track_source, strict),
       .help = "refuse a track file with a bad row (else report and skip it)" },
 };
@@ -154,7 +160,8 @@ void atc_source_default(atc_track_source *s)
 {
     *s = (atc_track_source){ .runways = { .v = { { ATC_DEFAULT_AIRPORT, ATC_DEFAULT_COURSE } },
                                           .n = 1 },
-                             .cut = { 0, 3, 1500 }, .flights = 40, .seed = 1 };
+                             .cut = { 0, 3, 1500 }, .landed = { -INFINITY, INFINITY },
+                             .flights = 40, .seed = 1 };
 }
 
 /* ---- loading ----------------------------------------------------------------- */
@@ -194,6 +201,11 @@ static int synthetic(const atc_track_source *s, atc_tracks *out, char *err, size
 int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_tracks *out,
                     char *what, size_t n)
 {
+    if (!(s->landed[0] < s->landed[1])) {
+        rwy_error(cmd, "--landed: %g,%g is empty; allowed FROM,TO with FROM before TO",
+                  s->landed[0], s->landed[1]);
+        return RWY_EXIT_USAGE;
+    }
     char err[RWY_ERRLEN];
     atc_read_report rep = { 0 };
     int rc = s->tracks ? atc_tracks_read(s->tracks, s->runways.v[0].thr, s->strict, out, &rep,
@@ -205,8 +217,9 @@ int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_
     }
     atc_prep_report prep;
     const char *name = s->tracks ? s->tracks : "the synthetic demonstrations";
-    const double cut[3] = { s->cut[0] > 0 ? s->cut[0] : NAN, s->cut[1], s->cut[2] };
-    rc = atc_tracks_prepare(out, s->runways.v, s->runways.n, cut, &prep, err, sizeof err);
+    atc_prep_opts po = { .radius = s->cut[0] > 0 ? s->cut[0] : NAN, .ceiling = s->cut[1],
+                         .last_s = s->cut[2], .landed = { s->landed[0], s->landed[1] } };
+    rc = atc_tracks_prepare(out, s->runways.v, s->runways.n, &po, &prep, err, sizeof err);
     if (rc != 0) {
         rwy_error(cmd, "--tracks %s: %s", name, err);
         atc_tracks_free(out);
@@ -229,13 +242,14 @@ int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_
         rwy_error(cmd, "skipped %s", rep.first[i]);
     if (rep.skipped > 5)
         rwy_error(cmd, "skipped %zu rows in all", rep.skipped);
-    size_t dropped = prep.not_arrival + prep.go_around + prep.too_short;
+    size_t dropped = prep.not_arrival + prep.go_around + prep.too_short + prep.outside;
     bool notes = s->tracks && !quiet;
     if (notes && dropped > 0)
         rwy_error(cmd, "--tracks %s: dropped %zu of %zu tracks: %zu not arrivals on the "
-                  "runway%s, %zu go-arounds, %zu too short within the cut",
+                  "runway%s, %zu go-arounds, %zu too short within the cut, %zu landing "
+                  "outside --landed",
                   name, dropped, prep.tracks, prep.not_arrival, s->runways.n > 1 ? "s" : "",
-                  prep.go_around, prep.too_short);
+                  prep.go_around, prep.too_short, prep.outside);
     for (size_t k = 0; notes && k < s->runways.n; k++)
         if (prep.inferred[k])
             rwy_error(cmd, "--airport %.4f,%.4f: final approach course %.1f degrees true, "

@@ -32,7 +32,8 @@ typedef struct atc_runways {
 typedef struct atc_track_source {
     const char *tracks;        /* NULL: synthetic */
     atc_runways runways;
-    double cut[3];             /* radius km, ceiling km, last seconds */
+    double cut[3];             /* radius km (0: derived), ceiling km, last seconds */
+    double landed[2];          /* arrivals landing in [from, to) */
     bool strict;
     size_t flights;            /* synthetic */
     uint64_t seed;             /* synthetic */
