@@ -70,14 +70,22 @@ static int to_frame(const rwy_fig_opts *o, atc_tracks *planned, atc_tracks *reco
     return rc ? rwy_fail(err, errlen, rc, "%s %s: %s", ropt, o->tracks, why) : 0;
 }
 
-/* The colour of a flight: by its rank among the ids of `ref`, so that a
- * plan and its demonstration match. */
+/* The colour of a flight: by its rank among the ids of `ref` (the
+ * plans), so that a plan and its demonstration match. */
 static rwy_rgb color_of(const atc_tracks *ref, const char *id)
 {
     for (size_t i = 0; i < ref->n; i++)
         if (strcmp(ref->v[i].id, id) == 0)
             return flight_colors[i % 10];
     return flight_colors[7];
+}
+
+static bool planned_id(const atc_tracks *plans, const char *id)
+{
+    for (size_t i = 0; i < plans->n; i++)
+        if (strcmp(plans->v[i].id, id) == 0)
+            return true;
+    return false;
 }
 
 /* Draws the part of t up to `upto` (all when INFINITY); x, y are scratch
@@ -95,16 +103,20 @@ static void draw_track(cairo_t *cr, const rwy_axes *a, const atc_track *t, doubl
         rwy_plot_line(cr, a, x, y, n, s);
 }
 
+static void extend_box1(const atc_track *t, double box[4])
+{
+    for (size_t k = 0; k < t->n; k++) {
+        box[0] = fmin(box[0], t->p[k].x);
+        box[1] = fmax(box[1], t->p[k].x);
+        box[2] = fmin(box[2], t->p[k].y);
+        box[3] = fmax(box[3], t->p[k].y);
+    }
+}
+
 static void extend_box(const atc_tracks *t, double box[4])
 {
     for (size_t i = 0; i < t->n; i++)
-        for (size_t k = 0; k < t->v[i].n; k++) {
-            const atc_point *p = &t->v[i].p[k];
-            box[0] = fmin(box[0], p->x);
-            box[1] = fmax(box[1], p->x);
-            box[2] = fmin(box[2], p->y);
-            box[3] = fmax(box[3], p->y);
-        }
+        extend_box1(&t->v[i], box);
 }
 
 /* Equal scales: widens the data range of a to the panel's aspect. */
@@ -155,7 +167,6 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     }
     double box[4] = { 0, 0, 0, 0 };   /* the threshold is in every panel */
     extend_box(&plans, box);
-    extend_box(&demos, box);
     size_t np = o->n_instants ? o->n_instants : 1;
     int cols = np > 1 ? 2 : 1, rows = (int)((np + (size_t)cols - 1) / (size_t)cols);
     cairo_t *cr = cv->cr;
@@ -169,13 +180,20 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     for (size_t i = 0; i < plans.n; i++)
         for (size_t j = 0; j < demos.n && matched <= i; j++)
             matched += strcmp(plans.v[i].id, demos.v[j].id) == 0;
-    const atc_tracks *key = matched ? &demos : &plans;
+    /* a flight's colour is its plan's rank, its demonstration's too */
+    const atc_tracks *key = &plans;
+    for (size_t i = 0; i < demos.n; i++)
+        if (!matched || planned_id(&plans, demos.v[i].id))
+            extend_box1(&demos.v[i], box);
     for (size_t k = 0; k < np; k++) {
         rwy_axes *a = &ax[k];
         equal_aspect(a, box);
         double T = o->n_instants ? o->instants[k] : INFINITY;
         size_t airborne = 0;
         for (size_t i = 0; i < demos.n; i++) {
+            /* with plans of some of them, only those: the rest are not compared */
+            if (matched && !planned_id(&plans, demos.v[i].id))
+                continue;
             rwy_style s = { .color = matched ? color_of(key, demos.v[i].id)
                                              : (rwy_rgb){ 0.55, 0.55, 0.55 },
                             .alpha = 0.55, .width = 0.9, .dash = RWY_DASHED };
