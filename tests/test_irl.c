@@ -297,6 +297,13 @@ static void test_slot_rule(void)
         CHECK(got == want[i], "slot for %g s: %g, not %g", t[i], got, want[i]);
     }
     CHECK(atc_fleet_slot(busy, 3, 0, 100) == 100, "sep 0 moved a landing");
+    /* where (b + 64) - b rounds to 63.999999999999986, a landing moved to
+     * b + 64 is free (this looped for ever when the test was |t - b| < sep),
+     * and the counts agree: not under sep */
+    const double b[] = { 101.7834439738432, 101.7834439738432 + 64 };
+    double t1 = atc_fleet_slot(b, 1, 64, 120);
+    CHECK(t1 == b[1] && atc_fleet_slot(b, 1, 64, t1) == t1 && !(t1 < b[0] + 64),
+          "rounded slot: %.17g", t1);
 }
 
 /* A flight alone lands at `alone`'s time; with that slot taken by a flight

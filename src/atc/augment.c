@@ -137,7 +137,8 @@ static int landing_intervals(atc_aug_result *out, const atc_aug_opts *o)
     out->min_interval = NAN;
     for (size_t i = 1; i < n; i++) {
         double d = t[i] - t[i - 1];
-        out->close += d < o->sep;
+        /* as the sequencer rounds it (fleet.h) */
+        out->close += t[i] < t[i - 1] + o->sep;
         out->min_interval = i == 1 ? d : fmin(out->min_interval, d);
     }
     free(t);
@@ -393,7 +394,8 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         if (!(f->landed = tr->n > 0))
             continue;
         f->landing = tr->p[tr->n - 1].t;
-        f->length = atc_track_length(tr);
+        /* a hold in a stack flies its time at the planner's speed */
+        f->length = atc_track_length(tr) + (tr->held[1] - tr->held[0]) * ATC_SPEED;
         if (f->stream == ATC_DW)
             f->holding = fmax(0, f->length - atc_eval_shortest(tr, o->eval.final_km));
     }

@@ -123,7 +123,7 @@ static void intervals(const atc_eval *e, size_t a, size_t b, int k, double sep, 
     for (size_t i = 1; i < n; i++) {
         double d = t[i] - t[i - 1];
         *closest = i == 1 ? d : fmin(*closest, d);
-        *close += d < sep;
+        *close += t[i] < t[i - 1] + sep;   /* as the sequencer rounds it */
     }
 }
 

@@ -75,11 +75,14 @@ static double chord_heading(const atc_track *t, bool first)
 
 double atc_fleet_slot(const double *busy, size_t n, double sep, double t)
 {
-    /* each move is past a landing, so this ends within n moves */
+    /* taken means strictly inside (busy - sep, busy + sep), both ends
+     * rounded as the move rounds them: t - busy can round below sep where
+     * t = busy + sep, and the loop would never end.  Each move is past a
+     * landing, so this ends within n moves. */
     for (bool moved = true; moved;) {
         moved = false;
         for (size_t k = 0; k < n; k++)
-            if (fabs(t - busy[k]) < sep) {
+            if (t > busy[k] - sep && t < busy[k] + sep) {
                 t = busy[k] + sep;
                 moved = true;
             }

@@ -61,7 +61,8 @@ int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
                    const atc_plan_opts *o, double sep, bool may_hold, double dt,
                    atc_track *out, atc_plan *info);
 
-/* The first time at or after t at least sep from each busy[0..n). */
+/* The first time at or after t at least sep from each busy[0..n): not
+ * strictly between busy - sep and busy + sep (as rounded). */
 double atc_fleet_slot(const double *busy, size_t n, double sep, double t);
 
 /* A track's start and goal poses as the planner takes them: its first
