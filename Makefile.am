@@ -76,6 +76,7 @@ ui_librwyui_a_SOURCES = \
 	ui/cli/setup.c ui/cli/setup.h \
 	ui/cli/command.c ui/cli/command.h \
 	ui/cli/outfile.c ui/cli/outfile.h \
+	ui/cli/resume.c ui/cli/resume.h \
 	ui/cli/figfile.c ui/cli/figfile.h \
 	ui/cli/report.c ui/cli/report.h \
 	ui/cli/mpi.c ui/cli/mpi.h \

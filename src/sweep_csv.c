@@ -68,15 +68,15 @@ static void expected_field(const rwy_sweep *sw, uint64_t index, int k, char *buf
         rwy_format_double(v[k], buf, n);
 }
 
-int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
-                          const rwy_sweep *sw, uint64_t *rows, long long *keep,
-                          char *err, size_t errlen)
+int rwy_resume_scan(FILE *f, const char *path, const char *want, uint64_t total,
+                    rwy_row_verify verify, void *ctx, uint64_t *rows, long long *keep,
+                    char *err, size_t errlen)
 {
     char *line = NULL;
     size_t cap = 0, want_pos = 0, want_len = strlen(want);
     long len;
     long long good = 0;      /* end of the last complete, verified line */
-    uint64_t lineno = 0, data = 0, total = sw->n_units * sw->rows_per_unit;
+    uint64_t lineno = 0, data = 0;
     int rc = 0;
     char why[300];
     while (rc == 0 && (len = rwy_csv_getline(f, &line, &cap, why, sizeof why)) > 0) {
@@ -122,7 +122,7 @@ int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
             rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: more rows than the sweep's "
                           "%llu", path, (unsigned long long)lineno,
                           (unsigned long long)total);
-        else if (rwy_sweep_row_verify(sw, data, line, why, sizeof why) != 0)
+        else if (verify(ctx, data, line, why, sizeof why) != 0)
             rc = rwy_fail(err, errlen, RWY_EINPUT, "%s:%llu: not row %llu of this sweep: "
                           "%s", path, (unsigned long long)lineno,
                           (unsigned long long)data, why);

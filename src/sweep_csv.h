@@ -47,6 +47,7 @@ bool rwy_sweep_steady(const rwy_params *p);
     "sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,"       \
     "immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,"     \
     "n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s,n_los"
+#define ATC_SWEEP_NCOLUMNS 20
 
 /* Writes one row (with its newline). */
 void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
@@ -57,17 +58,20 @@ void rwy_sweep_row_write(FILE *f, const rwy_sweep *sw, const rwy_sweep_row *r);
 int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, char *why,
                          size_t n);
 
-/* Reads the file of an interrupted sweep from its start, to continue it:
- * its header must be want (the settings text the sweep writes, "# command:"
- * lines aside), every row must be the next row of sw (rwy_sweep_row_verify),
- * and only a last line without its newline, a torn write, is left out (in
- * the header, only one that begins the expected line).  Leaves the file as
- * it is.  0 with *rows complete rows and *keep the bytes to keep, or
- * RWY_EINPUT with "PATH:LINE: what" in err (not a sweep of these settings,
- * a corrupt row). */
-int rwy_sweep_resume_scan(FILE *f, const char *path, const char *want,
-                          const rwy_sweep *sw, uint64_t *rows, long long *keep,
-                          char *err, size_t errlen);
+/* Reads the file of an interrupted sweep (or atc sweep) from its start,
+ * to continue it: its header must be want (the settings text the sweep
+ * writes, "# command:" lines aside), every row the next row of the sweep
+ * (verify: 0, or RWY_EINPUT with why; rwy_sweep_row_verify for a sweep),
+ * at most total rows, and only a last line without its newline, a torn
+ * write, is left out (in the header, only one that begins the expected
+ * line).  Leaves the file as it is.  0 with *rows complete rows and *keep
+ * the bytes to keep, or RWY_EINPUT with "PATH:LINE: what" in err (not a
+ * sweep of these settings, a corrupt row). */
+typedef int (*rwy_row_verify)(void *ctx, uint64_t index, const char *line, char *why,
+                              size_t n);
+int rwy_resume_scan(FILE *f, const char *path, const char *want, uint64_t total,
+                    rwy_row_verify verify, void *ctx, uint64_t *rows, long long *keep,
+                    char *err, size_t errlen);
 
 /* ---- reading ------------------------------------------------------------- */
 

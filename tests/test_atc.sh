@@ -62,11 +62,11 @@ check "eval: the plans read back as tracks" sh -c "'$RWYCAP' atc train --tracks 
 check "sweep: header and columns" sh -c "grep -q '^# params: seed=1 window=900 ' '$tmp/sw1.csv' &&
     grep -v '^#' '$tmp/sw1.csv' | head -1 | grep -qx 'sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa,throughput,immediate_fraction,mean_hold_km,n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate,mean_delivery_s,n_close,min_interval_s,n_los'"
 check "sweep: 2 pairs x 2 reps x 2 P_A rows, datalink, every flight landed" test \
-    "$(awk -F, '!/^#/ && NR > 3 && $7 == "datalink" && $14 == $4 && $12 == $3 { n++ } END { print n }' "$tmp/sw1.csv")" -eq 8
+    "$(awk -F, '!/^#/ && $1 != "sample" && $7 == "datalink" && $14 == $4 && $12 == $3 { n++ } END { print n }' "$tmp/sw1.csv")" -eq 8
 check "sweep: no landings under --sep 64 s in any row" test \
-    "$(awk -F, '!/^#/ && NR > 3 && ($18 != 0 || $19 < 64) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
+    "$(awk -F, '!/^#/ && $1 != "sample" && ($18 != 0 || $19 < 64) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
 check "sweep: effective rates are counts per hour of window" test \
-    "$(awk -F, '!/^#/ && NR > 3 && ($5 != $3 * 4 || $6 != $4 * 4) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
+    "$(awk -F, '!/^#/ && $1 != "sample" && ($5 != $3 * 4 || $6 != $4 * 4) { n++ } END { print n + 0 }' "$tmp/sw1.csv")" -eq 0
 "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1 --dw 2 --pa 1 --reps 1 \
     --window 900 --expansions 20000 --replan 60 -q -o "$tmp/swr.csv" --per-flight "$tmp/swrf.csv" ||
     fail "atc sweep --replan"
@@ -89,6 +89,52 @@ check "analyze: counts at bin centres, holding in km" sh -c "grep -q 'axes=count
 check "render: contours of an atc sweep, and of its table" sh -c "test -s '$tmp/swc.png' &&
     '$RWYCAP' render contours --input '$tmp/swa.csv' --pa 1,0.5 -o '$tmp/swc.pdf'"
 "$RWYCAP" analyze "$tmp/sw1.csv" "$tmp/../$(basename "$tmp")/sw3.csv" > /dev/null || fail "analyze two atc sweeps"
+
+# interrupted by SIGINT, SIGTERM or SIGKILL, --resume completes the file
+# to exactly the uninterrupted one (rows are written in place, a unit's at
+# a time); it refuses other settings and leaves the file
+asw="-m $tmp/m1.csv --tracks $tmp/demo.csv --si 1,2,3 --dw 1,2 --pa 1,0.5 --reps 2 --window 900 --expansions 20000"
+mkdir -p "$tmp/afull"
+(cd "$tmp/afull" && "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) || fail "atc sweep, whole"
+for sig in INT TERM KILL; do
+    d=$tmp/a$sig
+    mkdir -p "$d"
+    (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) 2>/dev/null &
+    pid=$!
+    sleep 0.4
+    kill -$sig "$pid" 2>/dev/null
+    wait "$pid"
+    st=$?
+    if [ "$(grep -vc '^#' "$d/s.csv")" -ge "$(grep -vc '^#' "$tmp/afull/s.csv")" ]; then
+        echo "SIG$sig came too late to interrupt (the machine is fast); resume still checked"
+    fi
+    check "atc sweep SIG$sig: killed by the signal ($st)" test "$st" -gt 128
+    (cd "$d" && "$RWYCAP" atc sweep $asw --threads 1 -q -o s.csv --resume) || fail "atc sweep --resume after SIG$sig"
+    check "atc sweep SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/afull/s.csv" "$d/s.csv"
+done
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o s.csv --resume 2> "$tmp/err")
+check "atc sweep: resuming a complete file changes nothing, and says so" sh -c "
+    cmp -s '$tmp/afull/s.csv' '$tmp/aINT/s.csv' && grep -q 's.csv is complete (24 rows)' '$tmp/err'"
+head -10 "$tmp/afull/s.csv" > "$tmp/aINT/part.csv"
+cp "$tmp/aINT/part.csv" "$tmp/aINT/part.orig"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw --pa 1,0.6 -o part.csv --resume 2> "$tmp/err"); st=$?
+check "atc sweep: resume with other settings exits 2 ($st) in a line naming the line" sh -c "
+    test $st -eq 2 && grep -q 'part.csv:3: written with other settings' '$tmp/err' &&
+    test \$(wc -l < '$tmp/err') -eq 1"
+check "atc sweep: and leaves the file" cmp -s "$tmp/aINT/part.csv" "$tmp/aINT/part.orig"
+awk -F, -v OFS=, 'NR == 7 { $2 = 5 } { print }' "$tmp/aINT/part.csv" > "$tmp/aINT/bad.csv"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o bad.csv --resume 2> "$tmp/err"); st=$?
+check "atc sweep: a row of another unit is refused on --resume ($st)" sh -c "
+    test $st -eq 2 && grep -q 'bad.csv:7: not row 2 of this sweep' '$tmp/err'"
+printf '%s' "$(head -10 "$tmp/afull/s.csv")" | head -c -7 > "$tmp/aINT/torn.csv"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -q -o torn.csv --resume) || fail "atc sweep resume of a torn file"
+check "atc sweep: a torn last row is dropped and the sweep completed" cmp -s "$tmp/afull/s.csv" "$tmp/aINT/torn.csv"
+"$RWYCAP" atc sweep $asw --resume > /dev/null 2> "$tmp/err"; st=$?
+check "atc sweep --resume to standard output: exit 2 ($st)" sh -c "
+    test $st -eq 2 && grep -q 'resume: needs -o FILE' '$tmp/err'"
+"$RWYCAP" atc sweep $asw --progress -o "$tmp/aprog.csv" 2> "$tmp/err"
+check "atc sweep --progress: a last line of rows, flights/s and time left" \
+    grep -q '^rwycap atc sweep: 24/24 rows, [0-9.]* flights/s, 0:00 left$' "$tmp/err"
 
 # a bad row: reported and skipped, or refused
 awk 'NR == 10 { print "DW-0001,oops,47.4,-122.3,900" } { print }' "$tmp/demo.csv" > "$tmp/bad.csv"
@@ -162,6 +208,7 @@ expect_bad "\-\-link: 'radio' is not a link; allowed bernoulli|markov" sweep -m 
 expect_bad "\-\-tau-msg: needs \-\-link markov" sweep -m "$tmp/m1.csv" --tau-msg 4
 expect_bad "\-\-flown: writes the tracks of a sweep of one row" sweep -m "$tmp/m1.csv" --si 1,2 --dw 1 --pa 1 --reps 1 --flown "$tmp/fl.csv"
 expect_bad "\-\-sep: '-1' is out of range" sweep -m "$tmp/m1.csv" --sep -1
+expect_bad "\-\-resume: not with \-\-per-flight, which is written whole at the end" sweep -m "$tmp/m1.csv" --resume --per-flight "$tmp/pf9.csv"
 expect_bad "\-\-replan: '2' is out of range; allowed 0 (one advisory) or 5 to 3600 s" sweep -m "$tmp/m1.csv" --replan 2
 expect_bad "\-\-window: 20 aircraft of a stream 64 s apart need more than 600 s" sweep -m "$tmp/m1.csv" --window 600 --si 20 --dw 2
 expect_bad "\-\-ref-dw NOPE: no track has that id" sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --ref-dw NOPE

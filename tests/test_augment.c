@@ -346,7 +346,7 @@ static int study_text(const atc_study *s, unsigned threads, volatile sig_atomic_
     *c = (collected){ .in_order = true, .stop = stop };
     c->r = open_memstream(&c->rows, &c->rlen);
     c->f = open_memstream(&c->flights, &c->flen);
-    int rc = atc_study_run(s, threads, stop, collect_unit, c, err, errlen);
+    int rc = atc_study_run(s, 0, threads, stop, collect_unit, c, err, errlen);
     fclose(c->r);
     fclose(c->f);
     return rc;

@@ -44,7 +44,7 @@ done
 rwycap() { "$RWYCAP" "$@"; }
 work=$tmp/work
 mkdir -p "$work"
-cp -r "$srcdir/examples" "$work/"
+cp -r "$srcdir/examples" "$srcdir/data" "$work/"
 
 # The examples as records: "C<TAB>command" and "O<TAB>output line".
 awk '/^```/ { if (inblock) { inblock = 0; next } inblock = 1; next }

@@ -338,11 +338,15 @@ int atc_train(atc_model *m, const atc_tracks *demos, const atc_train_opts *o,
         atc_epoch_report rep = { .epoch = e, .flights = t.expert.n };
         t.step = o->alpha * pow((double)e, -o->decay);
         gsl_ran_shuffle(t.r, gorder, t.ngroups, sizeof *gorder);
+        size_t done_flights = 0;
         for (size_t g = 0; g < t.ngroups; g++) {
             size_t a = gstart[gorder[g]], b = gstart[gorder[g] + 1];
-            for (size_t k = a; k < b; k++)
+            for (size_t k = a; k < b; k++) {
                 if ((rc = train_flight(&t, k, a, &rep, err, errlen)) != 0)
                     goto done;
+                if (o->on_flight)
+                    o->on_flight(o->flight_ctx, e, ++done_flights, t.expert.n);
+            }
         }
         if (average_add(&avg, m, e) != 0 || model_copy(&mean, m) != 0 ||
             average_take(&avg, e, &mean) != 0) {

@@ -60,6 +60,10 @@ typedef struct atc_train_opts {
     unsigned seen_xy, seen_z, seen_psi; /* 4, 2, 2 cells */
     uint64_t seed;              /* 1 */
     atc_plan_opts plan;         /* defaults, time budget 0, 50000 expansions */
+    /* Optional: hears after each flight planned (epoch from 1, flights
+     * done in it, of total), for progress. */
+    void (*on_flight)(void *ctx, size_t epoch, size_t done, size_t total);
+    void *flight_ctx;
 } atc_train_opts;
 
 void atc_train_default(atc_train_opts *o);

@@ -29,6 +29,20 @@ void atc_study_write_head(FILE *f, const atc_study *s, const char *model,
             a->link == ATC_LINK_MARKOV ? "markov" : "bernoulli", a->tick, a->mu_on,
             a->latency, a->tau_msg, a->replan, a->sep, a->eval.final_km, a->eval.immediate_km,
             a->eval.plan.max_expansions);
+    /* every count and P_A, so that --resume sees a sweep of other ones */
+    fputs("# units:", f);
+    const char *what[3] = { " si=", " dw=", " pa=" };
+    for (int k = 0; k < 3; k++) {
+        size_t n = k == 0 ? o->n_si : k == 1 ? o->n_dw : o->n_pa;
+        fputs(what[k], f);
+        for (size_t i = 0; i < n; i++) {
+            if (k < 2)
+                fprintf(f, "%s%zu", i ? "," : "", k == 0 ? o->si[i] : o->dw[i]);
+            else
+                fprintf(f, "%s%.17g", i ? "," : "", o->pa[i]);
+        }
+    }
+    fputc('\n', f);
     fputs(ATC_SWEEP_COLUMNS "\n", f);
 }
 
@@ -55,13 +69,20 @@ static void flight_rows(FILE *f, size_t point, size_t rep, double pa,
     }
 }
 
+/* What names a row: sample,rep,count_si,count_dw,beta_si,beta_dw,mode,pa. */
+static void row_key(FILE *f, const atc_study_opts *o, size_t point, size_t rep, size_t nsi,
+                    size_t ndw, double pa)
+{
+    fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
+    put(f, 3600.0 * (double)nsi / o->aug.window);
+    put(f, 3600.0 * (double)ndw / o->aug.window);
+    fprintf(f, ",%s,%g", o->voice ? "voice" : "datalink", pa);
+}
+
 static void row(FILE *f, const atc_study_opts *o, size_t point, size_t rep, size_t nsi,
                 size_t ndw, const atc_aug_opts *a, const atc_aug_result *r)
 {
-    fprintf(f, "%zu,%zu,%zu,%zu", point, rep, nsi, ndw);
-    put(f, 3600.0 * (double)nsi / a->window);
-    put(f, 3600.0 * (double)ndw / a->window);
-    fprintf(f, ",%s,%g", o->voice ? "voice" : "datalink", a->pa);
+    row_key(f, o, point, rep, nsi, ndw, a->pa);
     put(f, r->throughput);
     put(f, r->immediate_fraction);
     put(f, r->holding);
@@ -71,6 +92,32 @@ static void row(FILE *f, const atc_study_opts *o, size_t point, size_t rep, size
     fprintf(f, ",%zu", r->close);
     put(f, r->min_interval);
     fprintf(f, ",%zu\n", r->los);
+}
+
+int atc_study_row_verify(void *ctx, uint64_t index, const char *line, char *why, size_t n)
+{
+    const atc_study_opts *o = &((const atc_study *)ctx)->o;
+    uint64_t u = index / o->n_pa;
+    size_t point = (size_t)(u / o->reps), rep = (size_t)(u % o->reps);
+    char key[256];
+    FILE *f = fmemopen(key, sizeof key, "w");
+    if (!f)
+        return rwy_fail(why, n, RWY_ENOMEM, "out of memory");
+    row_key(f, o, point, rep, o->si[point / o->n_dw], o->dw[point % o->n_dw],
+            o->pa[index % o->n_pa]);
+    fputc(',', f);
+    bool bad = fclose(f) != 0;
+    size_t klen = strlen(key), fields = 1;
+    for (const char *c = line; *c && *c != '\n'; c++)
+        fields += *c == ',';
+    if (bad || strncmp(line, key, klen) != 0)
+        return rwy_fail(why, n, RWY_EINPUT, "'%.*s', where this sweep's row %llu begins '%.*s'",
+                        (int)strcspn(line, "\n"), line, (unsigned long long)index,
+                        (int)klen - 1, key);
+    if (fields != ATC_SWEEP_NCOLUMNS)
+        return rwy_fail(why, n, RWY_EINPUT, "%zu fields, an atc sweep row has %d", fields,
+                        ATC_SWEEP_NCOLUMNS);
+    return 0;
 }
 
 void atc_study_unit_free(atc_study_unit *r)
@@ -128,6 +175,7 @@ int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char
 
 typedef struct study_job {
     const atc_study *s;
+    uint64_t first;
     atc_study_emit emit;
     void *ctx;
 } study_job;
@@ -136,7 +184,7 @@ static int job_run(void *ctx, void *state, uint64_t u, void *result, char *err,
                    size_t errlen)
 {
     const study_job *j = ctx;
-    return atc_study_unit_run(j->s, u, result, err, errlen);
+    return atc_study_unit_run(j->s, j->first + u, result, err, errlen);
 }
 
 static void job_discard(void *ctx, void *result)
@@ -149,16 +197,18 @@ static int job_emit(void *ctx, uint64_t u, const void *result)
     const study_job *j = ctx;
     /* delivered, the unit is ours (parallel.h): lent to emit, then freed */
     atc_study_unit *r = (atc_study_unit *)result;
-    int rc = j->emit(j->ctx, u, r);
+    int rc = j->emit(j->ctx, j->first + u, r);
     atc_study_unit_free(r);
     return rc;
 }
 
-int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *stop,
-                  atc_study_emit emit, void *ctx, char *err, size_t errlen)
+int atc_study_run(const atc_study *s, uint64_t first, unsigned threads,
+                  volatile sig_atomic_t *stop, atc_study_emit emit, void *ctx, char *err,
+                  size_t errlen)
 {
-    study_job j = { .s = s, .emit = emit, .ctx = ctx };
-    rwy_par_spec spec = { .n = atc_study_units(&s->o), .threads = threads,
+    study_job j = { .s = s, .first = first, .emit = emit, .ctx = ctx };
+    uint64_t n = atc_study_units(&s->o);
+    rwy_par_spec spec = { .n = first < n ? n - first : 0, .threads = threads,
                           .result_size = sizeof(atc_study_unit), .ctx = &j,
                           .run = job_run, .discard = job_discard, .stop = stop };
     return rwy_par_map(&spec, job_emit, &j, err, errlen);

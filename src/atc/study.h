@@ -66,8 +66,8 @@ typedef struct atc_study_unit {
 uint64_t atc_study_units(const atc_study_opts *o);
 
 /* The file's head: "# rwycap atc sweep: ..." naming the model file and
- * where the references come from (source), "# params: ...", and the
- * column line.  Errors show in ferror(f). */
+ * where the references come from (source), "# params: ...", "# units:
+ * si=... dw=... pa=..." (every count and P_A), and the column line.  Errors show in ferror(f). */
 void atc_study_write_head(FILE *f, const atc_study *s, const char *model,
                           const char *source);
 
@@ -82,12 +82,19 @@ void atc_study_unit_free(atc_study_unit *r);
  * non-zero return stops the study. */
 typedef int (*atc_study_emit)(void *ctx, uint64_t unit, atc_study_unit *r);
 
-/* Runs every unit on up to `threads` threads (0 or 1: the calling
- * thread), stopping early when *stop is set (stop may be NULL).  Returns
- * as rwy_par_map(): 0, RWY_ESTOP, emit's non-zero return, or the first
- * failing unit's code with its message in err. */
-int atc_study_run(const atc_study *s, unsigned threads, volatile sig_atomic_t *stop,
-                  atc_study_emit emit, void *ctx, char *err, size_t errlen);
+/* Runs the units from `first` on, on up to `threads` threads (0 or 1: the
+ * calling thread), stopping early when *stop is set (stop may be NULL).
+ * Returns as rwy_par_map(): 0, RWY_ESTOP, emit's non-zero return, or the
+ * first failing unit's code with its message in err. */
+int atc_study_run(const atc_study *s, uint64_t first, unsigned threads,
+                  volatile sig_atomic_t *stop, atc_study_emit emit, void *ctx, char *err,
+                  size_t errlen);
+
+/* Whether line is row `index` of the study's CSV as far as a row names
+ * itself (its first eight fields) and has all its fields: 0, or
+ * RWY_EINPUT (RWY_ENOMEM) with why.  ctx: the atc_study.  For --resume
+ * (rwy_resume_scan). */
+int atc_study_row_verify(void *ctx, uint64_t index, const char *line, char *why, size_t n);
 
 /* The flown tracks of a one-row study in the plain track form under a
  * comment line (a flight without a plan has no points, so no rows).  0,

@@ -1,10 +1,16 @@
 /* atc_sweep.c: `rwycap atc sweep`, the paper's second case study: the
  * planner over aircraft counts and P_A (src/atc/study.h), written as a
- * sweep CSV whole or not at all, the same for any thread count.
+ * sweep CSV, the same for any thread count.  The rows go to the file in
+ * place, a unit's at a time and flushed, so that an interrupted sweep
+ * leaves a valid file that --resume completes to exactly the file an
+ * uninterrupted run writes (as rwycap sweep's); the side files are
+ * written whole or not at all.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "../../src/atc/lattice.h"
@@ -13,6 +19,7 @@
 #include "../../src/sweep.h"
 #include "../../src/sweep_csv.h"
 #include "../cli/outfile.h"
+#include "../cli/resume.h"
 #include "../commands.h"
 #include "atc.h"
 
@@ -32,7 +39,7 @@ typedef struct sweep_opts {
     size_t n_pa;
     uint64_t reps, seed;
     unsigned threads;
-    bool quiet;
+    bool quiet, progress, resume;
 } sweep_opts;
 
 /* ---- options ------------------------------------------------------------------ */
@@ -180,8 +187,15 @@ static const rwy_opt sweep_options[] = {
     { .kind = RWY_OPT_GROUP, .group = &atc_source_group, RWY_AT(sweep_opts, src) },
     { .kind = RWY_OPT_GROUP, .group = &atc_measure_group, RWY_AT(sweep_opts, a.eval) },
     { .kind = RWY_OPT_GROUP, .group = &atc_plan_group, RWY_AT(sweep_opts, a.eval.plan) },
+    { .name = "resume", .kind = RWY_OPT_FLAG, RWY_AT(sweep_opts, resume),
+      .help = "continue the -o file an interrupted sweep of the same settings left "
+              "(rows are written in place as they are done)" },
+    { .name = "progress", .kind = RWY_OPT_FLAG, RWY_AT(sweep_opts, progress),
+      .help = "progress on standard error even when it is not a terminal (a line "
+              "every 10 s)" },
     { .name = "quiet", .short_name = 'q', .kind = RWY_OPT_FLAG, RWY_AT(sweep_opts, quiet),
-      .help = "no progress (there is none unless standard error is a terminal)" },
+      .help = "no progress (there is some when standard error is a terminal, or "
+              "with --progress)" },
 };
 
 static void sweep_init(void *opts, rwy_setup *s)
@@ -202,27 +216,62 @@ static void sweep_init(void *opts, rwy_setup *s)
 typedef struct sink {
     FILE *rows, *flights;   /* flights: NULL without --per-flight */
     atc_tracks *flown;      /* --flown: the one unit's tracks */
-    uint64_t written, units;
-    size_t n_flights, unmerged;
-    bool show;
+    size_t skip;            /* rows of the first unit already in the file */
+    uint64_t written, units, start;
+    size_t n_flights, unmerged, per_unit;
+    bool show, tty, failed;
+    double t0, last;
 } sink;
+
+static double mono(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Rows done, flights a second and the time left: redrawn on a terminal
+ * at most every 0.2 s, a line every 10 s elsewhere. */
+static void progress(sink *k, bool final)
+{
+    if (!k->show)
+        return;
+    double t = mono();
+    if (!final && t - k->last < (k->tty ? 0.2 : 10))
+        return;
+    k->last = t;
+    uint64_t done = k->written - k->start, left_units = k->units - k->written;
+    double rate = t > k->t0 ? (double)k->n_flights / (t - k->t0) : 0;
+    double per_unit = done ? (t - k->t0) / (double)done : 0, left = per_unit * (double)left_units;
+    fprintf(stderr, "%satc sweep: %llu/%llu rows, %.1f flights/s, %d:%02d left%s",
+            k->tty ? "\r" : "rwycap ", (unsigned long long)(k->written * k->per_unit),
+            (unsigned long long)(k->units * k->per_unit), rate, (int)(left / 60),
+            (int)fmod(left, 60), k->tty && !final ? " " : "\n");
+}
 
 static int sink_unit(void *ctx, uint64_t unit, atc_study_unit *r)
 {
     sink *k = ctx;
-    fputs(r->rows, k->rows);
+    /* a unit's rows, those of the first unit already in the file left out */
+    const char *text = r->rows;
+    for (; k->skip > 0 && *text; k->skip--)
+        text += strcspn(text, "\n") + (text[strcspn(text, "\n")] == '\n');
+    fputs(text, k->rows);
     if (k->flights)
         fputs(r->flights, k->flights);
     if (k->flown) {
         *k->flown = r->flown;       /* one unit: nothing to replace */
         r->flown = (atc_tracks){ 0 };
     }
+    /* whole rows on disk, so an interrupted file is a valid one */
+    if (fflush(k->rows) != 0 || ferror(k->rows)) {
+        k->failed = true;
+        return 1;
+    }
     k->written++;
     k->n_flights += r->n_flights;
     k->unmerged += r->unmerged;
-    if (k->show)
-        fprintf(stderr, "\ratc sweep: %llu/%llu units", (unsigned long long)k->written,
-                (unsigned long long)k->units);
+    progress(k, false);
     return 0;
 }
 
@@ -288,6 +337,15 @@ static int check_combination(const char *cmd, const sweep_opts *o)
                   o->a.window);
         return RWY_EXIT_USAGE;
     }
+    if (o->resume && (!o->output || strcmp(o->output, "-") == 0)) {
+        rwy_error(cmd, "--resume: needs -o FILE");
+        return RWY_EXIT_USAGE;
+    }
+    if (o->resume && (o->per_flight || o->flown)) {
+        rwy_error(cmd, "--resume: not with %s, which is written whole at the end",
+                  o->per_flight ? "--per-flight" : "--flown");
+        return RWY_EXIT_USAGE;
+    }
     if (o->flown && (o->si.n != 1 || o->dw.n != 1 || o->n_pa != 1 || o->reps != 1)) {
         rwy_error(cmd, "--flown: writes the tracks of a sweep of one row; give one --si, "
                   "one --dw, one --pa and --reps 1");
@@ -296,22 +354,80 @@ static int check_combination(const char *cmd, const sweep_opts *o)
     return RWY_EXIT_OK;
 }
 
-/* The study's units into the open outputs; RWY_EXIT_* after any error. */
-static int run_study(const rwy_call *c, const atc_study *st, FILE *rows, FILE *flights,
-                     FILE *flown_f, const char *what)
+/* The rows file: standard output, or -o written in place (new, or with
+ * --resume continued after its rows, which it checks); *first the rows
+ * already there.  RWY_EXIT_* after any error, the file untouched when it
+ * is refused. */
+static int open_rows(const rwy_call *c, const atc_study *st, const char *what, FILE **f,
+                     uint64_t *first)
+{
+    const sweep_opts *o = c->opts;
+    *first = 0;
+    *f = NULL;
+    char *head = NULL;
+    size_t len = 0;
+    FILE *h = open_memstream(&head, &len);
+    if (h)
+        atc_study_write_head(h, st, o->model, what);
+    if (!h || fclose(h) != 0) {
+        free(head);
+        rwy_error(c->name, "out of memory");
+        return RWY_EXIT_FAIL;
+    }
+    int status = RWY_EXIT_OK;
+    if (!o->output || strcmp(o->output, "-") == 0)
+        *f = stdout;
+    else
+        status = rwy_rows_open(c->name, o->output, o->resume, f);
+    if (status == RWY_EXIT_OK && o->resume)
+        status = rwy_rows_resume(c->name, o->output, *f, head,
+                                 atc_study_units(&st->o) * st->o.n_pa, atc_study_row_verify,
+                                 (void *)st, first);
+    if (status == RWY_EXIT_OK && ftello(*f) <= 0 && (fputs(head, *f) < 0 || fflush(*f) != 0)) {
+        rwy_error(c->name, "-o %s: %s", o->output ? o->output : "-", strerror(errno));
+        status = RWY_EXIT_FAIL;
+    }
+    free(head);
+    if (status != RWY_EXIT_OK && *f && *f != stdout) {
+        fclose(*f);
+        *f = NULL;
+    }
+    return status;
+}
+
+/* The study's units into the open outputs; RWY_EXIT_* after any error,
+ * 128 + the signal when stopped by one. */
+static int run_study(const rwy_call *c, const atc_study *st, FILE *flights, FILE *flown_f,
+                     const char *what)
 {
     const sweep_opts *o = c->opts;
     char err[RWY_ERRLEN];
+    FILE *rows = NULL;
+    uint64_t first = 0;
+    int status = open_rows(c, st, what, &rows, &first);
+    if (status != RWY_EXIT_OK)
+        return status;
     atc_tracks flown = { 0 };
-    atc_study_write_head(rows, st, o->model, what);
     if (flights)
         fputs(ATC_STUDY_FLIGHT_COLUMNS "\n", flights);
+    uint64_t units = atc_study_units(&st->o);
+    bool tty = isatty(STDERR_FILENO);
     sink k = { .rows = rows, .flights = flights, .flown = flown_f ? &flown : NULL,
-               .units = atc_study_units(&st->o),
-               .show = !o->quiet && isatty(STDERR_FILENO) };
-    int rc = atc_study_run(st, o->threads, NULL, sink_unit, &k, err, sizeof err);
-    if (k.show)
-        fputc('\n', stderr);
+               .skip = first % st->o.n_pa, .units = units, .written = first / st->o.n_pa,
+               .start = first / st->o.n_pa, .per_unit = st->o.n_pa, .tty = tty,
+               .show = !o->quiet && (tty || o->progress), .t0 = mono() };
+    k.last = k.t0;
+    int rc = 0;
+    if (first == units * st->o.n_pa) {
+        if (!o->quiet)
+            rwy_error(c->name, "%s is complete (%llu rows)", o->output,
+                      (unsigned long long)first);
+    } else {
+        rwy_stop_install();
+        rc = atc_study_run(st, first / st->o.n_pa, o->threads, &rwy_stop_signal, sink_unit,
+                           &k, err, sizeof err);
+        progress(&k, true);
+    }
     if (rc == 0 && k.unmerged > 0)
         rwy_error(c->name, "warning: %zu of %zu flights found no path and did not land "
                   "(n_unmerged): a reference may be unflyable (--ref-si, --ref-dw) or the "
@@ -321,11 +437,26 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *rows, FILE *f
                                                           &o->src.runways.v[0])) != 0)
         snprintf(err, sizeof err, "--flown %s: %s", o->flown, rwy_strerror(rc));
     atc_tracks_free(&flown);
-    if (rc != 0) {
+    if (rc == RWY_ESTOP) {
+        fprintf(stderr, "rwycap %s: interrupted after %llu of %llu rows; continue with "
+                "--resume\n", c->name, (unsigned long long)(k.written * st->o.n_pa),
+                (unsigned long long)(units * st->o.n_pa));
+        status = 128 + (int)rwy_stop_signal;
+    } else if (k.failed) {
+        rwy_error(c->name, "-o %s: %s", o->output ? o->output : "-",
+                  strerror(errno ? errno : EIO));
+        status = RWY_EXIT_FAIL;
+    } else if (rc != 0) {
         rwy_error(c->name, "%s", err);
-        return RWY_EXIT_FAIL;
+        status = RWY_EXIT_FAIL;
     }
-    return RWY_EXIT_OK;
+    if (rows != stdout && fclose(rows) != 0 && status == RWY_EXIT_OK) {
+        rwy_error(c->name, "-o %s: %s", o->output, strerror(errno));
+        status = RWY_EXIT_FAIL;
+    } else if (rows == stdout && fflush(stdout) != 0 && status == RWY_EXIT_OK) {
+        status = RWY_EXIT_FAIL;
+    }
+    return status;
 }
 
 static int sweep_exec(const rwy_call *c)
@@ -334,16 +465,17 @@ static int sweep_exec(const rwy_call *c)
     int status = check_combination(c->name, o);
     if (status != RWY_EXIT_OK)
         return status;
+    /* the rows are written in place once everything is checked (open_rows);
+     * the side files whole, or not at all */
     rwy_outputs out;
-    FILE *rows, *flights, *flown;
+    FILE *flights, *flown;
     const rwy_output_req req[] = {
-        { "-o", o->output, &rows, true },
         { "--per-flight", o->per_flight, &flights, false },
         { "--flown", o->flown, &flown, false },
     };
     rwy_outputs_init(&out, c->name);
     atc_model m;
-    status = rwy_outputs_open_all(&out, req, 3);
+    status = rwy_outputs_open_all(&out, req, 2);
     if (status == RWY_EXIT_OK && (status = atc_model_load(c->name, o->model, &m)) != 0)
         rwy_outputs_abort(&out);
     if (status != RWY_EXIT_OK)
@@ -373,7 +505,7 @@ static int sweep_exec(const rwy_call *c)
                                                     "--ref-dw")))))
         status = RWY_EXIT_USAGE;
     if (status == RWY_EXIT_OK)
-        status = run_study(c, &st, rows, flights, flown, what);
+        status = run_study(c, &st, flights, flown, what);
     status = status == RWY_EXIT_OK ? rwy_outputs_commit(&out)
                                    : (rwy_outputs_abort(&out), status);
     free(L);

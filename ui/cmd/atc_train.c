@@ -1,5 +1,10 @@
 /* atc_train.c: `rwycap atc train`, learning the planner's cost from
  * demonstrations (maximum-entropy inverse reinforcement learning). */
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+#include <unistd.h>
+
 #include "../../src/atc/irl.h"
 #include "../../src/atc/model.h"
 #include "../cli/outfile.h"
@@ -12,7 +17,9 @@ typedef struct train_opts {
     double unseen, spacing[2];
     double jitter[3], seen[3];   /* copied into t: the model's types differ */
     const char *output;
-    bool quiet;
+    bool quiet, progress;
+    bool tty, drawn;        /* progress: on a terminal; a line is up */
+    double t0, shown;       /* s: training began, progress last shown */
 } train_opts;
 
 static const char synopsis[] =
@@ -61,8 +68,12 @@ static const rwy_opt train_options[] = {
     { .kind = RWY_OPT_GROUP, .group = &atc_plan_group, RWY_AT(train_opts, t.plan) },
     { .name = "seed", .kind = RWY_OPT_KEY, RWY_AT(train_opts, t.seed),
       .help = "seed of the jitter and of the synthetic demonstrations" },
+    { .name = "progress", .kind = RWY_OPT_FLAG, RWY_AT(train_opts, progress),
+      .help = "progress within each epoch on standard error even when it is not a "
+              "terminal (a line every 10 s)" },
     { .name = "quiet", .short_name = 'q', .kind = RWY_OPT_FLAG, RWY_AT(train_opts, quiet),
-      .help = "no progress line per epoch on standard error" },
+      .help = "no progress on standard error (a line per epoch, and within one on a "
+              "terminal or with --progress)" },
 };
 
 static void train_init(void *opts, rwy_setup *s)
@@ -83,11 +94,39 @@ static void train_init(void *opts, rwy_setup *s)
     o->seen[2] = o->t.seen_psi;
 }
 
+static double mono(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Within an epoch: flights planned, flights a second, the time left of
+ * all epochs; redrawn on a terminal at most every 0.2 s, a line every
+ * 10 s elsewhere.  The epoch's line replaces it. */
+static void on_flight(void *ctx, size_t epoch, size_t done, size_t total)
+{
+    train_opts *o = ctx;
+    double t = mono();
+    if (t - o->shown < (o->tty ? 0.2 : 10))
+        return;
+    o->shown = t;
+    double flights = (double)((epoch - 1) * total + done), rate = flights / (t - o->t0);
+    double left = ((double)(o->t.epochs * total) - flights) / rate;
+    fprintf(stderr, "%satc train: epoch %zu/%zu: %zu/%zu flights, %.1f flights/s, %d:%02d "
+            "left%s", o->tty ? "\r" : "rwycap ", epoch, o->t.epochs, done, total, rate,
+            (int)(left / 60), (int)fmod(left, 60), o->tty ? " " : "\n");
+    o->drawn = o->tty;
+}
+
 static void on_epoch(void *ctx, const atc_epoch_report *r)
 {
-    const train_opts *o = ctx;
+    train_opts *o = ctx;
     if (o->quiet)
         return;
+    if (o->drawn)
+        fputs("\r\033[K", stderr);
+    o->drawn = false;
     fprintf(stderr,
             "rwycap atc train: epoch %zu/%zu: %zu/%zu planned, gap %.3f km, L_xy %.3f km, "
             "L_z %.3f km, %zu cells, %.1f s\n",
@@ -123,6 +162,12 @@ static int train_exec(const rwy_call *c)
     m.unseen = o->unseen;
     m.l_xy = o->spacing[0];
     m.l_z = o->spacing[1];
+    o->tty = isatty(STDERR_FILENO);
+    if (!o->quiet && (o->tty || o->progress)) {
+        o->t.on_flight = on_flight;
+        o->t.flight_ctx = o;
+    }
+    o->t0 = o->shown = mono();
     int rc = atc_train(&m, &demos, &o->t, on_epoch, o, err, sizeof err);
     if (rc == 0) {
         char trained[sizeof m.trained];

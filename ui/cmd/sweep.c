@@ -20,6 +20,7 @@
 #include "../../src/sweep.h"
 #include "../../src/sweep_csv.h"
 #include "../cli/mpi.h"
+#include "../cli/resume.h"
 #include "../commands.h"
 #include "common.h"
 #include "config.h"
@@ -185,28 +186,6 @@ static char *settings_text(const rwy_sweep *sw, const rwy_setup *s)
  * for byte however it was run. */
 static const char *const not_recorded[] = { "quiet", "resume", "threads", NULL };
 
-/* ---- resuming ------------------------------------------------------------------ */
-
-/* Continues a partial sweep: verifies it (rwy_sweep_resume_scan), drops
- * a torn last line and counts its rows.  RWY_EXIT_OK with *rows, else the
- * status after the error, the file untouched. */
-static int resume_scan(const char *cmd, const char *path, FILE *f,
-                       const char *want, const rwy_sweep *sw, uint64_t *rows)
-{
-    char err[RWY_ERRLEN];
-    long long keep;
-    if (rwy_sweep_resume_scan(f, path, want, sw, rows, &keep, err, sizeof err) != 0) {
-        rwy_error(cmd, "--resume %s", err);
-        return RWY_EXIT_USAGE;
-    }
-    if (fflush(f) != 0 || ftruncate(fileno(f), (off_t)keep) != 0 ||
-        fseeko(f, (off_t)keep, SEEK_SET) != 0) {
-        rwy_error(cmd, "--resume %s: %s", path, strerror(errno));
-        return RWY_EXIT_FAIL;
-    }
-    return RWY_EXIT_OK;
-}
-
 /* ---- writing and progress -------------------------------------------------------- */
 
 typedef struct writer {
@@ -303,6 +282,11 @@ static int emit_send(void *ctx, uint64_t unit, const rwy_sweep_row *rows)
                ? 0 : EMIT_FAILED;
 }
 
+static int verify_row(void *ctx, uint64_t index, const char *line, char *why, size_t n)
+{
+    return rwy_sweep_row_verify(ctx, index, line, why, n);
+}
+
 /* Rank 0's output: a new file with its header, or a partial one to
  * continue.  RWY_EXIT_OK with *f and *first_row, else after an error. */
 static int open_output(const rwy_call *c, const char *settings, const rwy_sweep *sw,
@@ -313,25 +297,14 @@ static int open_output(const rwy_call *c, const char *settings, const rwy_sweep 
     if (!o->output || strcmp(o->output, "-") == 0) {
         *f = stdout;
     } else {
-        /* a device or a FIFO cannot be read back (and opening a FIFO waits
-         * for a writer) */
-        struct stat st;
-        if (o->resume && stat(o->output, &st) == 0 && !S_ISREG(st.st_mode)) {
-            rwy_error(c->name, "--resume %s: not a regular file; a sweep continues only "
-                      "in a file", o->output);
-            return RWY_EXIT_USAGE;
-        }
-        /* a+ creates a missing file for --resume without truncating */
-        *f = fopen(o->output, o->resume ? "a+" : "w");
-        if (*f && o->resume)
-            *f = freopen(o->output, "r+", *f);
-        if (!*f) {
-            rwy_error(c->name, "-o %s: %s", o->output, strerror(errno));
-            return RWY_EXIT_USAGE;
-        }
+        int rc = rwy_rows_open(c->name, o->output, o->resume, f);
+        if (rc != RWY_EXIT_OK)
+            return rc;
     }
     if (o->resume) {
-        int rc = resume_scan(c->name, o->output, *f, settings, sw, first_row);
+        int rc = rwy_rows_resume(c->name, o->output, *f, settings,
+                                 sw->n_units * sw->rows_per_unit, verify_row, (void *)sw,
+                                 first_row);
         if (rc != RWY_EXIT_OK)
             return rc;
         if (ftello(*f) > 0)
@@ -347,21 +320,6 @@ static int open_output(const rwy_call *c, const char *settings, const rwy_sweep 
         return RWY_EXIT_FAIL;
     }
     return RWY_EXIT_OK;
-}
-
-static volatile sig_atomic_t stop_signal;
-
-static void on_stop(int sig)
-{
-    stop_signal = sig;
-}
-
-static void install_stop_handlers(void)
-{
-    struct sigaction sa = { .sa_handler = on_stop, .sa_flags = SA_RESTART };
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
 }
 
 /* ---- the command ------------------------------------------------------------------ */
@@ -490,10 +448,10 @@ static int sweep_exec(const rwy_call *c)
         if (!w.buf)
             goto done;
     }
-    install_stop_handlers();
+    rwy_stop_install();
     rwy_sweep_exec x = {
         .s = &sw, .first = first_unit, .stride = (uint64_t)c->size,
-        .offset = (uint64_t)c->rank, .threads = o->threads, .stop = &stop_signal,
+        .offset = (uint64_t)c->rank, .threads = o->threads, .stop = &rwy_stop_signal,
         .emit = !c->mpi ? emit_local : c->rank == 0 ? emit_root : emit_send,
         .ctx = &w,
     };
@@ -512,7 +470,7 @@ static int sweep_exec(const rwy_call *c)
             fprintf(stderr, "rwycap %s: interrupted after %llu of %llu rows; "
                     "continue with --resume\n", c->name, (unsigned long long)w.done,
                     (unsigned long long)w.total);
-        status = 128 + (int)stop_signal;
+        status = 128 + (int)rwy_stop_signal;
     } else {
         status = rc == 0 ? RWY_EXIT_OK : RWY_EXIT_FAIL;
     }
