@@ -72,14 +72,16 @@ done
 
 # real tracks: Heathrow 27L (data/egll), trained on the 12 arrivals landing
 # before 13:41:40 UTC and evaluated on the 12 after; then the case study
-# from its downwind medoid (every arrival of that hour flew a downwind leg,
-# so there is no straight-in stream to copy)
+# from two of its arrivals: the downwind medoid and, as the other stream,
+# BAW80KA (every arrival of that hour flew a downwind leg, so none is
+# straight-in by its path)
 egll=$(dirname "$0")/../data/egll/egll-27L.csv
 lhr="--tracks $egll --runway 51.465,-0.434,23.5,269.7"
 [ -s "$out/lhr-model.csv" ] || "$rwycap" atc train $lhr --landed 0,1501681300 -q -o "$out/lhr-model.csv"
 "$rwycap" atc eval -m "$out/lhr-model.csv" $lhr --landed 1501681300,2e9 --plans "$out/lhr-plans.csv" \
     -o "$out/tables/lhr-eval.txt" 2> /dev/null
 [ -s "$out/lhr-sweep.csv" ] || "$rwycap" atc sweep -m "$out/lhr-model.csv" $lhr --landed 0,1501681300 \
-    --si 0 --dw 2:24:2 -q -o "$out/lhr-sweep.csv"
+    --ref-si BAW80KA-fdaaa7 -q -o "$out/lhr-sweep.csv"
 fig lhr-tracks atc-tracks --input "$out/lhr-plans.csv" $lhr --instants 1501681380,1501681560,1501681740,1501681920
 fig lhr-plans atc-tracks --input "$out/lhr-plans.csv" $lhr
+fig contours-lhr-holding contours --metric holding --pa 1,0.8,0.6 --input "$out/lhr-sweep.csv"

@@ -450,6 +450,7 @@ static void test_spacing(atc_lattice *L)
     o.min_gap = 40;
     o.window = 41;          /* entries 40 to 41 s apart */
     o.eval.plan.max_expansions = 100000;
+    o.sep = 0;              /* the cost alone, not the landing rule */
     double sep[2], cost[2];
     atc_aug_result r[2];
     char err[256];
@@ -483,6 +484,23 @@ static void test_spacing(atc_lattice *L)
     CHECK(sep[1] >= sep[0] - 1e-9 && gap[1] >= m.l_xy / ATC_SPEED && cost[1] < 0.5 * cost[0],
           "with spacing: they land %.1f s apart (L_xy / v = %.0f s), spacing cost %.1f (was "
           "%.1f), closest %.3f km", gap[1], m.l_xy / ATC_SPEED, cost[1], cost[0], sep[1]);
+    atc_model_free(&m);
+    /* the landing rule: without spacing the two land 40 s apart (above);
+     * with --sep 64 the second holds at its entry until its landing is
+     * 64 s after the first's, and flies the same path (nothing else costs
+     * it anything), so it lands exactly 64 s behind */
+    atc_aug_result q;
+    zero_route(&m);
+    m.u = 0;
+    o.sep = 64;
+    int rc = atc_aug_run(L, &m, NULL, dw, &o, 1, 0, &q, err, sizeof err);
+    double held = rc == 0 ? q.flown.v[1].held[1] - q.flown.v[1].held[0] : NAN;
+    double g = rc == 0 ? q.flight[1].landing - q.flight[0].landing : NAN;
+    CHECK(rc == 0 && q.close == 0 && fabs(g - 64) < 1e-9 && fabs(held - (64 - gap[0])) < 1.5 &&
+              fabs(atc_track_length(&q.flown.v[1]) - atc_track_length(&r[0].flown.v[1])) < 0.2,
+          "the rule: they land %.3f s apart (the second held %.1f s), n_close %zu", g, held,
+          rc == 0 ? q.close : 0);
+    atc_aug_free(&q);
     atc_model_free(&m);
     atc_aug_free(&r[0]);
     atc_aug_free(&r[1]);

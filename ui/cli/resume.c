@@ -28,7 +28,13 @@ void rwy_stop_install(void)
 int rwy_rows_open(const char *cmd, const char *path, bool resume, FILE **f)
 {
     struct stat st;
-    if (resume && stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+    bool exists = stat(path, &st) == 0;
+    /* worded as the other outputs' (outfile.c) */
+    if ((exists && S_ISDIR(st.st_mode)) || !*path || path[strlen(path) - 1] == '/') {
+        rwy_error(cmd, "-o %s: is a directory", path);
+        return RWY_EXIT_USAGE;
+    }
+    if (resume && exists && !S_ISREG(st.st_mode)) {
         rwy_error(cmd, "--resume %s: not a regular file; a sweep continues only in a file",
                   path);
         return RWY_EXIT_USAGE;

@@ -111,6 +111,8 @@ static void format_runways(const void *field, char *buf, size_t n)
 static const rwy_opt source_opts[] = {
     { .name = "runway", .kind = RWY_OPT_CUSTOM, RWY_AT(atc_track_source, runways),
       .arg = "LAT,LON,ELEV,COURSE", .parse = parse_runway, .format = format_runways,
+      /* a description: the first runway given replaces the default list */
+      .def = "47.4502,-122.3088,131,180",
       .help = "a runway's threshold and final approach course (degrees true), "
               "repeatable: each track is taken on the runway it lands on, in that "
               "runway's frame, ended at its threshold" },
