@@ -150,6 +150,83 @@ static void test_cut_resample(void)
     atc_tracks_free(&t);
 }
 
+/* A track from (x0, y0) km of rw0's threshold, heading `deg` true at
+ * 0.1 km/s, its height z(s) for s km flown, every 5 s for n points. */
+static atc_track heading_track(const char *id, double x0, double y0, double deg,
+                               double (*z)(double), size_t n)
+{
+    atc_track t = { .n = n };
+    snprintf(t.id, sizeof t.id, "%s", id);
+    t.p = malloc(n * sizeof *t.p);
+    double a = deg * M_PI / 180;
+    for (size_t i = 0; i < n; i++) {
+        double s = 0.5 * (double)i;
+        t.p[i] = (atc_point){ 5.0 * (double)i, x0 + s * sin(a), y0 + s * cos(a), z(s), 0 };
+    }
+    atc_track_headings(&t);
+    return t;
+}
+
+/* a 3 degree glide from 20 km to touchdown, then the ground */
+static double glide(double s)
+{
+    return fmax(0, (20 - s) * 0.0524);
+}
+/* the same to 300 m, then a climb: a go-around over the threshold */
+static double missed(double s)
+{
+    return s < 19 ? (20 - s) * 0.0524 : 0.0524 + (s - 19) * 0.1;
+}
+
+/* Runways: two parallel westbound ones 1.4 km apart (27L at the origin,
+ * 27R north); arrivals on each, a go-around and an overflight. */
+static void test_runways(void)
+{
+    atc_runway rw[2] = { { { 51.4650, -0.4340, 23.5 }, 270 },
+                         { { 51.4650 + 1.4 / 111.25, -0.4340, 23.5 }, 270 } };
+    /* the frame: the threshold at the origin, final towards -y */
+    atc_enu e = atc_runway_to_frame(&rw[0], atc_from_enu(rw[0].thr, (atc_enu){ 10, 0, 1 }));
+    CHECK(fabs(e.e) < 1e-6 && fabs(e.n - 10) < 1e-6 && fabs(e.u - 1) < 1e-6,
+          "10 km east of a westbound threshold is 10 km up final: %g %g %g", e.e, e.n, e.u);
+    atc_geodetic g = atc_runway_from_frame(&rw[0], e);
+    atc_enu back = atc_to_enu(rw[0].thr, g);
+    CHECK(fabs(back.e - 10) < 1e-9 && fabs(back.n) < 1e-9, "the frame and back");
+    atc_tracks t = { .v = calloc(6, sizeof(atc_track)), .n = 6 };
+    t.v[0] = heading_track("L", 20, 0.05, 270, glide, 46);      /* to 3 km past the threshold */
+    t.v[1] = heading_track("R", 20, 1.45, 270, glide, 46);
+    t.v[2] = heading_track("GA", 20, 0, 270, missed, 46);
+    t.v[3] = heading_track("OVER", 20, 0.7, 270, glide, 30);    /* ends 5 km short, low */
+    t.v[4] = heading_track("EAST", -20, 0, 90, glide, 46);      /* the other way */
+    /* a landing whose last point is a spike, as Heathrow's BAW18: landed */
+    t.v[5] = heading_track("LSPIKE", 20, -0.05, 270, glide, 46);
+    t.v[5].p[45].z = 0.53;
+    atc_prep_opts po;
+    atc_prep_default(&po);
+    atc_prep_report rep;
+    char err[300];
+    int rc = atc_tracks_prepare(&t, rw, 2, &po, &rep, err, sizeof err);
+    CHECK(rc == 0 && t.n == 3 && rep.landed[0] == 2 && rep.landed[1] == 1 &&
+              rep.go_around == 1 && rep.not_arrival == 2,
+          "runways: rc %d, %zu kept, %zu + %zu landed, %zu go-arounds, %zu not arrivals", rc,
+          t.n, rep.landed[0], rep.landed[1], rep.go_around, rep.not_arrival);
+    for (size_t i = 0; rc == 0 && i < t.n; i++) {
+        const atc_track *a = &t.v[i];
+        const atc_point *end = &a->p[a->n - 1];
+        CHECK((unsigned)(a->id[0] == 'R') == a->runway && fabs(end->y) < 1e-6 &&
+                  fabs(end->x) < 0.06 && end->z < 0.01 && a->p[0].y > 19 && a->stream == ATC_SI,
+              "%s: runway %u, ends at %g, %g, %g km, starts %g km out", a->id, a->runway,
+              end->x, end->y, end->z, a->p[0].y);
+        CHECK(fabs(end->t - 200) < 1e-6, "%s lands at %g s, not 200 s", a->id, end->t);
+    }
+    atc_tracks_free(&t);
+    /* a course to infer: the westbound approach's */
+    t = (atc_tracks){ .v = calloc(1, sizeof(atc_track)), .n = 1 };
+    t.v[0] = heading_track("L", 20, 0, 271, glide, 46);
+    CHECK(fabs(atc_runway_infer_course(&t, &rw[0]) - 271) < 0.5, "inferred course %g",
+          atc_runway_infer_course(&t, &rw[0]));
+    atc_tracks_free(&t);
+}
+
 static void test_demo(void)
 {
     atc_demo_opts o;
@@ -234,6 +311,7 @@ int main(void)
     test_geo();
     test_read();
     test_cut_resample();
+    test_runways();
     test_demo();
     return tl_done();
 }

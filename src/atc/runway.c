@@ -69,7 +69,14 @@ static verdict landing_of(const atc_point *q, size_t n, crossing *land)
         crossing c;
         if (!crossing_at(q, i, &c) || !c.aligned || fabs(c.x) > ATC_LAND_X_KM)
             continue;
-        if (c.z < ATC_LAND_Z_KM) {
+        /* landed unless it climbs away within two minutes: a go-around
+         * can cross as low as a landing (5 s points, a late decision);
+         * three points up, since a real track's last point can be a
+         * spike (Heathrow's BAW18 ends 0.53 km up after its roll-out) */
+        int up = 0;
+        for (size_t j = i + 1; j < n && q[j].t - c.t < 120 && up < 3; j++)
+            up += q[j].z > c.z + ATC_CLIMB_KM;
+        if (c.z < ATC_LAND_Z_KM && up < 3) {
             *land = c;
             return low_pass ? GO_AROUND : LANDED;
         }

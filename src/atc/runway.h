@@ -11,7 +11,8 @@
  *   1. each track is given the runway it lands on: of those whose
  *      threshold it crosses heading within ATC_ALIGN_DEG of the course,
  *      within ATC_LAND_X_KM of the centre line and below ATC_LAND_Z_KM,
- *      the one whose centre line it is nearest; a track that crosses none is not an arrival, one
+ *      not climbing ATC_CLIMB_KM within two minutes after, the one whose
+ *      centre line it is nearest; a track that crosses none is not an arrival, one
  *      that passed low over a threshold before (or without) landing is a
  *      go-around; both are dropped and counted;
  *   2. it ends at that crossing (a point interpolated on the threshold
@@ -46,6 +47,8 @@
                                 real 27L landing 0.70 km off at its threshold);
                                 between runways the nearest centre line wins */
 #define ATC_LAND_Z_KM 0.2    /* above the threshold at the crossing */
+#define ATC_CLIMB_KM 0.15    /* 3 points this far up within 2 min of it: a
+                                go-around */
 #define ATC_CLASS_KM 60.0    /* how far out the stream is read */
 /* A derived cut radius: ATC_CUT_BEYOND_KM beyond where the median arrival
  * joins its final (its last run within ATC_FINAL_X_KM of the centre line
