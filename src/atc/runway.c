@@ -28,13 +28,21 @@ atc_geodetic atc_runway_from_frame(const atc_runway *r, atc_enu p)
     return atc_from_enu(r->thr, (atc_enu){ p.e * c + p.n * s, -p.e * s + p.n * c, p.u });
 }
 
-/* The track's points (in rw0's ENU) in runway r's frame, into q. */
+/* The track's points (in rw0's ENU) in runway r's frame, into q: turned
+ * only, on rw0's own threshold (so KSEA's identity frame keeps every bit:
+ * the learned cost is sensitive to micrometres), else through geodetic
+ * coordinates. */
 static void to_frame(const atc_track *t, const atc_runway *rw0, const atc_runway *r, atc_point *q)
 {
+    bool same = rw0->thr.lat == r->thr.lat && rw0->thr.lon == r->thr.lon &&
+                rw0->thr.h == r->thr.h;
+    double f = turn_of(r), c = cos(f), s = sin(f);
     for (size_t i = 0; i < t->n; i++) {
         const atc_point *p = &t->p[i];
-        atc_enu e = atc_runway_to_frame(r, atc_from_enu(rw0->thr, (atc_enu){ p->x, p->y, p->z }));
-        q[i] = (atc_point){ p->t, e.e, e.n, e.u, 0 };
+        atc_enu e = { p->x, p->y, p->z };
+        if (!same)
+            e = atc_to_enu(r->thr, atc_from_enu(rw0->thr, e));
+        q[i] = (atc_point){ p->t, e.e * c - e.n * s, e.e * s + e.n * c, e.u, 0 };
     }
 }
 
