@@ -194,7 +194,7 @@ static void test_runways(void)
     atc_tracks t = { .v = calloc(6, sizeof(atc_track)), .n = 6 };
     t.v[0] = heading_track("L", 20, 0.05, 270, glide, 46);      /* to 3 km past the threshold */
     t.v[1] = heading_track("R", 20, 1.45, 270, glide, 46);
-    t.v[2] = heading_track("GA", 20, 0, 270, missed, 46);
+    t.v[2] = heading_track("GA", 20, 0, 270, missed, 60);
     t.v[3] = heading_track("OVER", 20, 0.7, 270, glide, 30);    /* ends 5 km short, low */
     t.v[4] = heading_track("EAST", -20, 0, 90, glide, 46);      /* the other way */
     /* a landing whose last point is a spike, as Heathrow's BAW18: landed */
