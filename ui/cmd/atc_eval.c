@@ -136,11 +136,16 @@ static void write_text(FILE *f, const atc_eval *e, const atc_eval_opts *o, const
             held++;
             wait += e->flight[i].held;
         }
-    fprintf(f, "\nlandings %g s apart at least (--sep): closest ", o->sep);
+    if (o->sep > 0)
+        fprintf(f, "\nlandings %g s apart at least (--sep): closest ", o->sep);
+    else
+        fputs("\nlandings, no separation rule (--sep 0): closest ", f);
     text_num(f, 0, 1, all->closest[1], " s planned, ");
     text_num(f, 0, 1, all->closest[0], " s demonstrated");
-    fprintf(f, "; under %g s: %zu planned, %zu demonstrated\n", o->sep, all->close[1],
-            all->close[0]);
+    if (o->sep > 0)
+        fprintf(f, "; under %g s: %zu planned, %zu demonstrated", o->sep, all->close[1],
+                all->close[0]);
+    fputc('\n', f);
     fprintf(f, "held for a landing slot: %zu of %zu planned flights", held, all->planned);
     if (held > 0)
         fprintf(f, ", %.1f s on average", wait / (double)held);
