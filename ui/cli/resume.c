@@ -5,12 +5,20 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "../../src/error.h"
 #include "cli.h"
 
 volatile sig_atomic_t rwy_stop_signal;
+
+double rwy_now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static void on_stop(int sig)
 {

@@ -1,6 +1,7 @@
 /* resume.h: files of rows written in place, so that an interrupted run
  * leaves a valid file that a run with --resume completes to exactly the
- * file an uninterrupted one writes; and the signals that interrupt one.
+ * file an uninterrupted one writes; the signals that interrupt one; and
+ * the clock their progress reads.
  *
  * Returns are RWY_EXIT_* statuses, after the error is reported in one
  * line naming the command and the file.
@@ -14,6 +15,9 @@
 #include <stdio.h>
 
 #include "../../src/sweep_csv.h"
+
+/* Seconds on the monotonic clock, for progress and its rates. */
+double rwy_now_s(void);
 
 /* The signal that asked a run to stop (SIGINT or SIGTERM), 0 until then:
  * the runs finish the units under way, write them and stop. */

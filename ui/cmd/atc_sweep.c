@@ -10,7 +10,6 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "../../src/atc/lattice.h"
@@ -223,20 +222,13 @@ typedef struct sink {
     double t0, last;
 } sink;
 
-static double mono(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Rows done, flights a second and the time left: redrawn on a terminal
  * at most every 0.2 s, a line every 10 s elsewhere. */
 static void progress(sink *k, bool final)
 {
     if (!k->show)
         return;
-    double t = mono();
+    double t = rwy_now_s();
     if (!final && t - k->last < (k->tty ? 0.2 : 10))
         return;
     k->last = t;
@@ -415,7 +407,7 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *flights, FILE
     sink k = { .rows = rows, .flights = flights, .flown = flown_f ? &flown : NULL,
                .skip = first % st->o.n_pa, .units = units, .written = first / st->o.n_pa,
                .start = first / st->o.n_pa, .per_unit = st->o.n_pa, .tty = tty,
-               .show = !o->quiet && (tty || o->progress), .t0 = mono() };
+               .show = !o->quiet && (tty || o->progress), .t0 = rwy_now_s() };
     k.last = k.t0;
     int rc = 0;
     if (first == units * st->o.n_pa) {

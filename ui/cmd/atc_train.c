@@ -2,12 +2,12 @@
  * demonstrations (maximum-entropy inverse reinforcement learning). */
 #include <math.h>
 #include <stdio.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "../../src/atc/irl.h"
 #include "../../src/atc/model.h"
 #include "../cli/outfile.h"
+#include "../cli/resume.h"
 #include "../commands.h"
 #include "atc.h"
 
@@ -94,20 +94,13 @@ static void train_init(void *opts, rwy_setup *s)
     o->seen[2] = o->t.seen_psi;
 }
 
-static double mono(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Within an epoch: flights planned, flights a second, the time left of
  * all epochs; redrawn on a terminal at most every 0.2 s, a line every
  * 10 s elsewhere.  The epoch's line replaces it. */
 static void on_flight(void *ctx, size_t epoch, size_t done, size_t total)
 {
     train_opts *o = ctx;
-    double t = mono();
+    double t = rwy_now_s();
     if (t - o->shown < (o->tty ? 0.2 : 10))
         return;
     o->shown = t;
@@ -167,7 +160,7 @@ static int train_exec(const rwy_call *c)
         o->t.on_flight = on_flight;
         o->t.flight_ctx = o;
     }
-    o->t0 = o->shown = mono();
+    o->t0 = o->shown = rwy_now_s();
     int rc = atc_train(&m, &demos, &o->t, on_epoch, o, err, sizeof err);
     if (rc == 0) {
         char trained[sizeof m.trained];

@@ -201,18 +201,11 @@ typedef struct writer {
     rwy_sweep_row *buf;
 } writer;
 
-static double mono(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static void progress(writer *w, bool final)
 {
     if (!w->show)
         return;
-    double t = mono();
+    double t = rwy_now_s();
     if (!final && t - w->last < 0.1)
         return;
     w->last = t;
@@ -435,7 +428,7 @@ static int sweep_exec(const rwy_call *c)
     w.done = w.start_done = first_row;
     w.first = w.next = first_unit;
     w.show = c->rank == 0 && !o->quiet && isatty(STDERR_FILENO);
-    w.t0 = w.last = mono();
+    w.t0 = w.last = rwy_now_s();
     if (first_row == w.total) {
         if (c->rank == 0 && !o->quiet)
             rwy_error(c->name, "%s is complete (%llu rows)", o->output,
