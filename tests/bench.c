@@ -20,7 +20,10 @@
  *    first path, to the last pass and to the lattice optimum; planning the
  *    40 synthetic flights against a trained model; one training epoch;
  *    one augmented scenario of the case study (atc sweep) at 8 + 8,
- *    16 + 16 and 24 + 24 aircraft in an hour, P_A 1: ms a flight.
+ *    16 + 16 and 24 + 24 aircraft in an hour, P_A 1: ms a flight; and
+ *    the planner's expansions a second and microseconds an expansion on
+ *    the 8 + 8 scenario, with its caches (fleet.h) and without, and the
+ *    speed-up.
  * 5. The live view's frames (rwycap tui headless, 120x40, 2000 frames of
  *    30 simulated seconds each, busy traffic): ms a frame with the
  *    estimate's background replications running as they come
@@ -281,6 +284,38 @@ static void bench_sweeps(void)
     rwy_sweep_free(&s);
 }
 
+/* The planner's speed on a fixed workload, the 8 + 8 scenario (seed 1),
+ * with fleet.h's caches and without them (the code path before them;
+ * the same plans): expansions a second and microseconds an expansion. */
+static int bench_expansions(const atc_lattice *L, const atc_model *m, const atc_track *si,
+                            const atc_track *dw)
+{
+    double us[2];
+    size_t exps[2];
+    for (int k = 0; k < 2; k++) {
+        atc_aug_opts a;
+        atc_aug_default(&a);
+        a.n_si = a.n_dw = 8;
+        a.eval.no_cache = k == 1;
+        atc_aug_result r;
+        char err[256];
+        double t0 = now_s();
+        if (atc_aug_run(L, m, si, dw, &a, 1, 0, &r, err, sizeof err) != 0)
+            return -1;
+        double s_ = now_s() - t0;
+        exps[k] = 0;
+        for (size_t i = 0; i < r.n; i++)
+            exps[k] += r.flight[i].expansions;
+        us[k] = 1e6 * s_ / (double)(exps[k] ? exps[k] : 1);
+        printf("  planner, 8 + 8 scenario %s the caches: %zu expansions, %.0f a second, "
+               "%.2f us an expansion\n", k ? "without" : "with", exps[k], 1e6 / us[k], us[k]);
+        atc_aug_free(&r);
+    }
+    printf("  planner speed-up of the caches: %.2fx (the same %s)\n", us[1] / us[0],
+           exps[0] == exps[1] ? "expansions" : "scenario, but NOT the same expansions");
+    return 0;
+}
+
 static int bench_atc(void)
 {
     atc_lattice *L = malloc(sizeof *L);
@@ -324,18 +359,22 @@ static int bench_atc(void)
         return -1;
     double train_s = now_s() - t0;
     size_t found = 0, exps = 0;
+    atc_fleet_cache cache;
+    if (atc_fleet_cache_init(&cache, &m, ATC_CACHE_ALL) != 0)
+        return -1;
     t0 = now_s();
     for (size_t i = 0; i < demos.n; i++) {
         atc_track ex, out;
         atc_plan info;
         if (atc_track_densify(&demos.v[i], 1, &ex) != 0)
             return -1;
-        found += atc_fleet_fly(L, &m, &ex, NULL, 0, &t.plan, 0, 1, &out, &info) == RWY_OK;
+        found += atc_fleet_fly(&cache, L, &m, &ex, NULL, 0, &t.plan, 0, 1, &out, &info) == RWY_OK;
         exps += info.expansions;
         free(ex.p);
         free(out.p);
     }
     double plan_s = now_s() - t0;
+    atc_fleet_cache_free(&cache);
     printf("  %zu synthetic flights against the trained model: %zu found, %.1f ms a "
            "flight, %.0f expansions a flight\n",
            demos.n, found, 1e3 * plan_s / (double)demos.n, (double)exps / (double)demos.n);
@@ -362,6 +401,8 @@ static int bench_atc(void)
                r.landed_si + r.landed_dw);
         atc_aug_free(&r);
     }
+    if (bench_expansions(L, &m, si, dw) != 0)
+        return -1;
     atc_model_free(&m);
     atc_tracks_free(&demos);
     free(L);

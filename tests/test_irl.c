@@ -313,7 +313,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     atc_plan_opts o = *po;
     atc_track held;
     atc_plan info;
-    int rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    int rc = atc_fleet_fly(NULL, L, m, ex, others, 1, &o, 60, 1, &held, &info);
     CHECK(rc == 0 && held.n == alone->n + 1, "held plan: rc %d, %zu points (alone %zu)", rc,
           held.n, alone->n);
     if (rc == 0 && held.n == alone->n + 1) {
@@ -337,7 +337,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     free(held.p);
     /* a slot 60 s away is free: nothing changes */
     far[1].t = land + 60;
-    rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    rc = atc_fleet_fly(NULL, L, m, ex, others, 1, &o, 60, 1, &held, &info);
     CHECK(rc == 0 && held.n == alone->n && held.p[held.n - 1].t == land &&
               held.held[1] == held.held[0],
           "a free slot moved the landing: rc %d, %g s", rc, rc == 0 ? held.p[held.n - 1].t : NAN);
@@ -346,7 +346,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     atc_point a, b;
     atc_fleet_ends(ex, &a, &b);
     held = (atc_track){ .id = "x" };
-    rc = atc_fleet_plan(L, m, &a, &b, others, 1, &o, 60, false, 1, &held, &info);
+    rc = atc_fleet_plan(NULL, L, m, &a, &b, others, 1, &o, 60, false, 1, &held, &info);
     CHECK(rc == RWY_EFAIL && held.n == 0, "a flight on its way took a taken slot: rc %d", rc);
     free(held.p);
 }
@@ -418,8 +418,8 @@ static void test_train(void)
         si++;
     atc_track_densify(&demos.v[si], 1, &ex);
     atc_plan i1, i2;
-    int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p1, &i1);
-    int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p2, &i2);
+    int r1 = atc_fleet_fly(NULL, L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p1, &i1);
+    int r2 = atc_fleet_fly(NULL, L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p2, &i2);
     CHECK(r1 == 0 && r2 == 0 && i1.cost == i2.cost && p1.n == p2.n &&
               atc_track_gap(&p1, &ex) < 0.5,
           "plans from the read model: %d %d, cost %g %g, gap %g", r1, r2, i1.cost, i2.cost,
@@ -468,7 +468,7 @@ static double known_gap(learning *k, const atc_model *m)
         atc_track ex, out;
         atc_plan info;
         atc_track_densify(&k->demos->v[i], 1, &ex);
-        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 0, 1, &out, &info) == RWY_OK)
+        if (atc_fleet_fly(NULL, k->L, m, &ex, NULL, 0, &k->o->plan, 0, 1, &out, &info) == RWY_OK)
             sum += cost_known(&out) - cost_known(&ex);
         else
             k->failed++;

@@ -218,9 +218,10 @@ static atc_point pose_at(const atc_track *t, double time)
  * after) to the reference's goal against the others' tracks; the track
  * from `at` on becomes the plan.  0 (also when no path is found: the
  * flight keeps what it had), or a code of atc_fleet_plan() with err. */
-static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref,
-                  const atc_aug_opts *o, atc_aug_flight *f, atc_track *tr, double at,
-                  const atc_track *const *others, size_t n, char *err, size_t errlen)
+static int advise(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                  const atc_track *ref, const atc_aug_opts *o, atc_aug_flight *f,
+                  atc_track *tr, double at, const atc_track *const *others, size_t n,
+                  char *err, size_t errlen)
 {
     atc_point entry, goal, start;
     atc_fleet_ends(ref, &entry, &goal);
@@ -237,8 +238,8 @@ static int advise(const atc_lattice *L, const atc_model *m, const atc_track *ref
     atc_plan info;
     /* landings sequenced: the first advisory may hold the flight where it
      * reaches it; a later one whose slot is taken is not sent */
-    int r = atc_fleet_plan(L, m, &start, &goal, others, n, &o->eval.plan, o->sep, tr->n == 0,
-                           o->eval.dt, &plan, &info);
+    int r = atc_fleet_plan(cache, L, m, &start, &goal, others, n, &o->eval.plan, o->sep,
+                           tr->n == 0, o->eval.dt, &plan, &info);
     f->expansions += info.expansions;
     f->advisories++;
     if (r != RWY_OK && r != RWY_EFAIL) {
@@ -296,8 +297,11 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
     gsl_rng *lr = NULL;
     rwy_link link = { 0 };
     bool have_link = false;
-    int rc = RWY_ENOMEM;
-    if (!t || !q || !prev || !out->flight || !out->flown.v) {
+    /* this run's own, so one a thread: the model does not change here */
+    atc_fleet_cache cache;
+    int rc = atc_fleet_cache_init(&cache, m, o->eval.no_cache ? 0 : ATC_CACHE_ALL);
+    if (rc != 0 || !t || !q || !prev || !out->flight || !out->flown.v) {
+        rc = RWY_ENOMEM;
         snprintf(err, errlen, "out of memory");
         goto done;
     }
@@ -368,8 +372,8 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         for (size_t j = 0; j < n; j++)
             if (j != k && out->flown.v[j].n > 0)
                 prev[np++] = &out->flown.v[j];
-        rc = advise(L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev, np,
-                    err, errlen);
+        rc = advise(&cache, L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev,
+                    np, err, errlen);
         if (rc != 0)
             goto done;
         double issue = q[k].entry + o->replan;
@@ -402,6 +406,7 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
     if ((rc = landing_intervals(out, o)) != 0)
         snprintf(err, errlen, "out of memory");
 done:
+    atc_fleet_cache_free(&cache);
     if (have_link)
         rwy_link_free(&link);
     if (lr)

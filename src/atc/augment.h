@@ -79,7 +79,8 @@ typedef struct atc_aug_opts {
     double latency;         /* s: 0.5 */
     double replan;          /* s between a flight's advisories; 0: one */
     double sep;             /* s between landings, a rule (0: none): 64 */
-    atc_eval_opts eval;     /* search bounds, dt, final_km, immediate_km */
+    atc_eval_opts eval;     /* search bounds, dt, final_km, immediate_km,
+                               no_cache */
 } atc_aug_opts;
 
 void atc_aug_default(atc_aug_opts *o);

@@ -149,6 +149,12 @@ double atc_dubins_length(const double q0[3], const double q1[3], double rho)
     return atc_dubins_path_length(&p);
 }
 
+double atc_dubins_bound(const double q0[3], const double q1[3], double rho)
+{
+    double d = hypot(q1[0] - q0[0], q1[1] - q0[1]);
+    return (d + 2 * rho + 4 * M_PI * rho) * (1 + 1e-9) + 1e-6 * rho;
+}
+
 /* Segment kinds of each word: +1 left, -1 right, 0 straight. */
 static const int kinds[ATC_DUBINS_WORDS][3] = {
     [ATC_LSL] = { 1, 0, 1 },  [ATC_RSR] = { -1, 0, -1 }, [ATC_LSR] = { 1, 0, -1 },

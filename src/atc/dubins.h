@@ -42,6 +42,12 @@ int atc_dubins_shortest(const double q0[3], const double q1[3], double rho,
 /* Shortest length only. */
 double atc_dubins_length(const double q0[3], const double q1[3], double rho);
 
+/* A cheap upper bound on atc_dubins_length() as computed (rounding
+ * included), for rho > 0: LSL is never longer than its two arcs of at
+ * most 2 pi rho and the distance of its circles' centres, at most the
+ * poses' distance + 2 rho; plus a margin far above the rounding. */
+double atc_dubins_bound(const double q0[3], const double q1[3], double rho);
+
 double atc_dubins_path_length(const atc_dubins_path *p);
 
 /* The pose at arc length s along the path (s clamped to [0, length]). */

@@ -178,9 +178,14 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
     double *scratch = malloc((n ? n : 1) * sizeof *scratch);
     out->flight = calloc(n ? n : 1, sizeof *out->flight);
     out->plans.v = calloc(n ? n : 1, sizeof(atc_track));
-    int rc = RWY_ENOMEM;
-    if (!L || !ex.v || !order || !group || !prev || !scratch || !out->flight || !out->plans.v)
+    /* the model is fixed here, so the caches may hold copies of it */
+    atc_fleet_cache cache;
+    int rc = atc_fleet_cache_init(&cache, m, o->no_cache ? 0 : ATC_CACHE_ALL);
+    if (rc != 0 || !L || !ex.v || !order || !group || !prev || !scratch || !out->flight ||
+        !out->plans.v) {
+        rc = RWY_ENOMEM;
         goto oom;
+    }
     atc_lattice_init(L);
     for (size_t i = 0; i < n; i++) {
         if ((rc = atc_track_densify(&demos->v[i], o->dt, &ex.v[i])) != 0)
@@ -208,8 +213,8 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         for (size_t j = first; j < k; j++)
             prev[np++] = out->plans.v[j].n ? &out->plans.v[j] : &ex.v[order[j]];
         atc_plan info;
-        int r = atc_fleet_fly(L, m, d, prev, np, &o->plan, o->sep, o->dt, &out->plans.v[k],
-                              &info);
+        int r = atc_fleet_fly(&cache, L, m, d, prev, np, &o->plan, o->sep, o->dt,
+                              &out->plans.v[k], &info);
         out->plans.n++;
         out->plans.v[k].runway = d->runway;
         f->expansions = info.expansions;
@@ -253,6 +258,7 @@ oom:
 fail:
     atc_eval_free(out);
 done:
+    atc_fleet_cache_free(&cache);
     free(L);
     atc_tracks_free(&ex);
     free(order);

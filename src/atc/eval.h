@@ -38,6 +38,8 @@ typedef struct atc_eval_opts {
     double immediate_km;    /* 1 */
     double sep;             /* s between the group's landings, a rule (fleet.h);
                                0 for none: 64 */
+    bool no_cache;          /* plan without fleet.h's caches: the same
+                               plans, slower (for the tests and bench): false */
 } atc_eval_opts;
 
 void atc_eval_default(atc_eval_opts *o);

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../grow.h"
 
@@ -64,10 +65,10 @@ static item pq_pop(pq *q)
     return top;
 }
 
-int atc_field_build(atc_field *f, const atc_model *m, const atc_point *start,
-                    const atc_point *goal, const atc_plan_opts *o, double margin_km)
+/* The grid over start and goal widened by margin_km, and the goal box. */
+static void field_box(atc_field *f, const atc_point *start, const atc_point *goal,
+                      const atc_plan_opts *o, double margin_km)
 {
-    *f = (atc_field){ 0 };
     double r = ATC_GRID_XY;
     double xlo = fmin(start->x, goal->x) - margin_km, xhi = fmax(start->x, goal->x) + margin_km;
     double ylo = fmin(start->y, goal->y) - margin_km, yhi = fmax(start->y, goal->y) + margin_km;
@@ -75,6 +76,33 @@ int atc_field_build(atc_field *f, const atc_model *m, const atc_point *start,
     f->y0 = round(ylo / r) * r;
     f->nx = (size_t)ceil((xhi - f->x0) / r) + 1;
     f->ny = (size_t)ceil((yhi - f->y0) / r) + 1;
+    f->gx = goal->x;
+    f->gy = goal->y;
+    f->tol_x = o->tol_x;
+    f->tol_y = o->tol_y;
+}
+
+static bool same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool atc_field_fits(const atc_field *f, const atc_point *start, const atc_point *goal,
+                    const atc_plan_opts *o, double margin_km)
+{
+    atc_field b = { 0 };
+    field_box(&b, start, goal, o, margin_km);
+    return f->h && same_bits(b.x0, f->x0) && same_bits(b.y0, f->y0) && b.nx == f->nx &&
+           b.ny == f->ny && same_bits(b.gx, f->gx) && same_bits(b.gy, f->gy) &&
+           same_bits(b.tol_x, f->tol_x) && same_bits(b.tol_y, f->tol_y);
+}
+
+int atc_field_build(atc_field *f, const atc_model *m, const atc_point *start,
+                    const atc_point *goal, const atc_plan_opts *o, double margin_km)
+{
+    *f = (atc_field){ 0 };
+    double r = ATC_GRID_XY;
+    field_box(f, start, goal, o, margin_km);
     size_t n = f->nx * f->ny;
     float *w = malloc(n * sizeof *w);
     f->h = malloc(n * sizeof *f->h);

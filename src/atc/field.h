@@ -10,11 +10,16 @@
  * distances by up to 8%, so it is a guide for the inflated passes, not a
  * bound.
  *
+ * A field depends only on the model, its box and the goal's horizontal
+ * box, so one built for one flight serves every other whose start gives
+ * the same box (atc_field_fits): a stream's flights share theirs.
+ *
  * Ownership: atc_field owns its grid; atc_field_free() releases it.
  */
 #ifndef ATC_FIELD_H
 #define ATC_FIELD_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "model.h"
@@ -24,6 +29,7 @@ typedef struct atc_field {
     double x0, y0;        /* centre of cell (0, 0) [km] */
     size_t nx, ny;
     float *h;             /* nx * ny, row-major in y */
+    double gx, gy, tol_x, tol_y;   /* the goal box it was built for */
 } atc_field;
 
 /* Over the box around start and goal widened by margin_km.  0 or
@@ -31,6 +37,11 @@ typedef struct atc_field {
 int atc_field_build(atc_field *f, const atc_model *m, const atc_point *start,
                     const atc_point *goal, const atc_plan_opts *o, double margin_km);
 void atc_field_free(atc_field *f);
+
+/* Whether atc_field_build() with these arguments (and f's model) would
+ * give f, bit for bit: the same box and goal box. */
+bool atc_field_fits(const atc_field *f, const atc_point *start, const atc_point *goal,
+                    const atc_plan_opts *o, double margin_km);
 
 /* The cost to go from (x, y) (nearest cell), NAN outside the grid. */
 double atc_field_at(const atc_field *f, double x, double y);

@@ -116,28 +116,102 @@ static int fly_held(const atc_lattice *L, const atc_plan *p, const atc_point *fi
     return 0;
 }
 
-int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
-                   const atc_point *b, const atc_track *const *others, size_t n,
-                   const atc_plan_opts *o, double sep, bool may_hold, double dt,
+int atc_fleet_cache_init(atc_fleet_cache *c, const atc_model *m, unsigned use)
+{
+    *c = (atc_fleet_cache){ .use = use, .m = m };
+    atc_space_memo_init(&c->space);
+    for (size_t i = 0; i < ATC_CACHE_GOALS; i++)
+        atc_dubins_memo_init(&c->dubins[i]);
+    if (use & ATC_CACHE_ROUTE) {
+        int rc = atc_route_index_build(&c->route, m);
+        if (rc == RWY_ENOMEM)
+            return rc;
+        /* a map the index cannot hold is looked up in the model */
+        c->have_route = rc == RWY_OK;
+    }
+    return 0;
+}
+
+void atc_fleet_cache_free(atc_fleet_cache *c)
+{
+    atc_route_index_free(&c->route);
+    for (size_t i = 0; i < ATC_CACHE_FIELDS; i++)
+        atc_field_free(&c->field[i]);
+    atc_space_memo_free(&c->space);
+    for (size_t i = 0; i < ATC_CACHE_GOALS; i++)
+        atc_dubins_memo_free(&c->dubins[i]);
+    *c = (atc_fleet_cache){ 0 };
+}
+
+/* The Dubins memo for goal b: its own, or the next one, taken over. */
+static atc_dubins_memo *dubins_for(atc_fleet_cache *c, const atc_point *b)
+{
+    if (!c || !(c->use & ATC_CACHE_DUBINS))
+        return NULL;
+    for (size_t i = 0; i < ATC_CACHE_GOALS; i++)
+        if (atc_dubins_memo_for(&c->dubins[i], b))
+            return &c->dubins[i];
+    atc_dubins_memo *m = &c->dubins[c->next_goal];
+    c->next_goal = (c->next_goal + 1) % ATC_CACHE_GOALS;
+    return m;   /* the search retargets it */
+}
+
+/* The field for a plan from a to b: a kept one that fits, or one built
+ * (into the cache's next slot when it keeps fields, else into *own). */
+static int field_for(atc_fleet_cache *c, const atc_model *m, const atc_point *a,
+                     const atc_point *b, const atc_plan_opts *o, atc_field *own,
+                     const atc_field **out)
+{
+    if (!c || !(c->use & ATC_CACHE_FIELD)) {
+        *out = own;
+        return atc_field_build(own, m, a, b, o, ATC_FIELD_MARGIN);
+    }
+    for (size_t i = 0; i < ATC_CACHE_FIELDS; i++)
+        if (atc_field_fits(&c->field[i], a, b, o, ATC_FIELD_MARGIN)) {
+            *out = &c->field[i];
+            return 0;
+        }
+    atc_field *f = &c->field[c->next_field];
+    c->next_field = (c->next_field + 1) % ATC_CACHE_FIELDS;
+    atc_field_free(f);
+    c->field_builds++;
+    *out = f;
+    return atc_field_build(f, m, a, b, o, ATC_FIELD_MARGIN);
+}
+
+int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                   const atc_point *a, const atc_point *b, const atc_track *const *others,
+                   size_t n, const atc_plan_opts *o, double sep, bool may_hold, double dt,
                    atc_track *out, atc_plan *info)
 {
     if (info)
         *info = (atc_plan){ 0 };
-    atc_field field;
-    int rc = atc_field_build(&field, m, a, b, o, ATC_FIELD_MARGIN);
+    if (cache && cache->m != m)
+        cache = NULL;
+    atc_field own = { 0 };
+    const atc_field *field;
+    int rc = field_for(cache, m, a, b, o, &own, &field);
     if (rc != RWY_OK)
         return rc;
     double *busy = malloc((n ? n : 1) * sizeof *busy);
     if (!busy) {
-        atc_field_free(&field);
+        atc_field_free(&own);
         return RWY_ENOMEM;
     }
     size_t nb = 0;
     for (size_t i = 0; sep > 0 && i < n; i++)
         if (others[i]->n > 0)
             busy[nb++] = others[i]->p[others[i]->n - 1].t;
-    atc_cost_ctx ctx = { .m = m, .others = others, .n_others = n, .field = &field };
-    atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx };
+    atc_cost_ctx ctx = { .m = m, .others = others, .n_others = n, .field = field };
+    if (cache && cache->have_route)
+        ctx.route = &cache->route;
+    if (cache && (cache->use & ATC_CACHE_SPACE)) {
+        /* the others are this call's: the searches below share them */
+        atc_space_memo_reset(&cache->space);
+        ctx.space = &cache->space;
+    }
+    atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx,
+                      .dubins = dubins_for(cache, b) };
     atc_point start = *a;
     atc_plan p = { 0 }, last = { 0 };
     size_t expansions = 0;
@@ -174,7 +248,7 @@ int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
     }
     atc_plan_free(&last);
     free(busy);
-    atc_field_free(&field);
+    atc_field_free(&own);
     atc_stream stream = out->stream;
     char id[sizeof out->id];
     memcpy(id, out->id, sizeof id);
@@ -197,9 +271,10 @@ int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
     return rc;
 }
 
-int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
-                  const atc_track *const *others, size_t n, const atc_plan_opts *o,
-                  double sep, double dt, atc_track *out, atc_plan *info)
+int atc_fleet_fly(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                  const atc_track *track, const atc_track *const *others, size_t n,
+                  const atc_plan_opts *o, double sep, double dt, atc_track *out,
+                  atc_plan *info)
 {
     *out = (atc_track){ .stream = track->stream };
     snprintf(out->id, sizeof out->id, "%s", track->id);
@@ -210,7 +285,7 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
     }
     atc_point a, b;
     atc_fleet_ends(track, &a, &b);
-    return atc_fleet_plan(L, m, &a, &b, others, n, o, sep, true, dt, out, info);
+    return atc_fleet_plan(cache, L, m, &a, &b, others, n, o, sep, true, dt, out, info);
 }
 
 void atc_fleet_ends(const atc_track *track, atc_point *a, atc_point *b)

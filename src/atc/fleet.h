@@ -11,6 +11,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "field.h"
 #include "lattice.h"
 #include "model.h"
 #include "plan.h"
@@ -29,17 +30,61 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
  * and last ATC_CHORD_KM, not from single points. */
 #define ATC_CHORD_KM 1.0
 
+/* What a planner may keep between cost samples and between plans, each
+ * giving the same plans bit for bit (tests/test_irl.c checks each
+ * against none):
+ *  - ATC_CACHE_ROUTE: the model's route map as an atc_route_index;
+ *  - ATC_CACHE_FIELD: the guiding fields built (field.h), up to
+ *    ATC_CACHE_FIELDS, reused for every plan whose box is theirs;
+ *  - ATC_CACHE_SPACE: the others' positions per time sampled (model.h),
+ *    within one plan;
+ *  - ATC_CACHE_DUBINS: the heuristic's Dubins lengths (plan.h), one memo
+ *    for each of up to ATC_CACHE_GOALS goals.
+ * ROUTE and FIELD hold copies of the model: use them only while it does
+ * not change (training changes it between flights: SPACE and DUBINS).
+ *
+ * Ownership: the caller owns the cache, and one thread uses it at a
+ * time; atc_fleet_cache_free() releases it. */
+enum {
+    ATC_CACHE_ROUTE = 1,
+    ATC_CACHE_FIELD = 2,
+    ATC_CACHE_SPACE = 4,
+    ATC_CACHE_DUBINS = 8,
+    ATC_CACHE_ALL = 15
+};
+#define ATC_CACHE_FIELDS 4
+#define ATC_CACHE_GOALS 4
+
+typedef struct atc_fleet_cache {
+    unsigned use;
+    const atc_model *m;
+    bool have_route;               /* ROUTE and the map fits the index */
+    atc_route_index route;
+    atc_field field[ATC_CACHE_FIELDS];
+    size_t next_field;             /* the slot the next build replaces */
+    atc_space_memo space;
+    atc_dubins_memo dubins[ATC_CACHE_GOALS];
+    size_t next_goal;              /* the memo the next goal takes */
+    size_t field_builds;           /* fields built, for the tests */
+} atc_fleet_cache;
+
+/* For plans against m with the caches in `use`.  0 or RWY_ENOMEM (*c
+ * then empty; free it all the same). */
+int atc_fleet_cache_init(atc_fleet_cache *c, const atc_model *m, unsigned use);
+void atc_fleet_cache_free(atc_fleet_cache *c);
+
 /* Plans from the first to the last point of `track` (start pose and time,
  * goal pose) against the model and the tracks others[0..n), and flies the
  * plan every dt seconds into *out (id and stream copied; free out->p).
  * With sep > 0 the landings are sequenced as atc_fleet_plan() says, the
- * flight holding at its start when its slot is taken.
- * info (may be NULL) gets the search's figures.  Returns as
+ * flight holding at its start when its slot is taken.  cache as for
+ * atc_fleet_plan().  info (may be NULL) gets the search's figures.  Returns as
  * atc_plan_find() (RWY_EFAIL also for a track without points); *out is
  * empty unless 0. */
-int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *track,
-                  const atc_track *const *others, size_t n, const atc_plan_opts *o,
-                  double sep, double dt, atc_track *out, atc_plan *info);
+int atc_fleet_fly(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                  const atc_track *track, const atc_track *const *others, size_t n,
+                  const atc_plan_opts *o, double sep, double dt, atc_track *out,
+                  atc_plan *info);
 
 /* Landing slots.  The others' last points are their landings; a plan must
  * land at least sep seconds from each (sep 0: no rule).  When the search's
@@ -55,10 +100,11 @@ int atc_fleet_fly(const atc_lattice *L, const atc_model *m, const atc_track *tra
 /* Plans from pose a (at its time) to the goal box around b, as
  * atc_fleet_fly does; out->id and out->stream are kept from the caller
  * (set them first), the rest is the plan flown.  info->expansions counts
- * every search.  Same returns. */
-int atc_fleet_plan(const atc_lattice *L, const atc_model *m, const atc_point *a,
-                   const atc_point *b, const atc_track *const *others, size_t n,
-                   const atc_plan_opts *o, double sep, bool may_hold, double dt,
+ * every search.  cache (may be NULL: nothing kept) must be for m.  Same
+ * returns. */
+int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                   const atc_point *a, const atc_point *b, const atc_track *const *others,
+                   size_t n, const atc_plan_opts *o, double sep, bool may_hold, double dt,
                    atc_track *out, atc_plan *info);
 
 /* The first time at or after t at least sep from each busy[0..n). */

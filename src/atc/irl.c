@@ -134,6 +134,8 @@ typedef struct trainer {
     const atc_track **prev_plan, **prev_expert;
     gsl_rng *r;
     double step;                  /* this epoch's alpha */
+    /* the model changes between flights: only what lasts one plan */
+    atc_fleet_cache cache;
 } trainer;
 
 static void trainer_free(trainer *t)
@@ -149,6 +151,7 @@ static void trainer_free(trainer *t)
     free(t->prev_expert);
     if (t->r)
         gsl_rng_free(t->r);
+    atc_fleet_cache_free(&t->cache);
 }
 
 static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t errlen)
@@ -174,6 +177,10 @@ static int trainer_setup(trainer *t, const atc_tracks *demos, char *err, size_t 
         goto oom;
     rc = RWY_ENOMEM;
     atc_lattice_init(&t->L);
+    if ((rc = atc_fleet_cache_init(&t->cache, t->m,
+                                    ATC_CACHE_SPACE | ATC_CACHE_DUBINS)) != 0)
+        goto oom;
+    rc = RWY_ENOMEM;
     gsl_rng_set(t->r, rwy_rng_seed32(t->o->seed, 0, RWY_RNG_SI));
     /* where traffic flies: the cells of the demonstrations and their
      * neighbours, since the lattice cannot fly a track cell for cell */
@@ -217,8 +224,8 @@ static int train_flight(trainer *t, size_t k, size_t first, atc_epoch_report *re
     t->plan[i] = (atc_track){ 0 };
     atc_plan info;
     /* learned as the demonstrations flew: their landings are not re-sequenced */
-    int rc = atc_fleet_fly(&t->L, t->m, ex, t->prev_plan, n, &t->o->plan, 0, t->o->dt,
-                           &t->plan[i], &info);
+    int rc = atc_fleet_fly(&t->cache, &t->L, t->m, ex, t->prev_plan, n, &t->o->plan, 0,
+                           t->o->dt, &t->plan[i], &info);
     rep->expansions += info.expansions;
     if (rc != RWY_OK && rc != RWY_EFAIL)
         return rwy_fail(err, errlen, rc, "%s: %s", ex->id,

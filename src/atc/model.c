@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "../csv.h"
+#include "../grow.h"
 #include "../rng.h"
 #include "../params.h"
 #include "field.h"
@@ -45,13 +46,36 @@ static void unpack(uint64_t c, long v[4])
     v[3] = (long)(c >> 42 & 0x3f);
 }
 
-bool atc_model_cell(double x, double y, double z, double psi, uint64_t *cell)
+/* lround(v) without the call: v - (long)v is exact below 2^52, and a
+ * half rounds away from zero as lround's does. */
+static inline long round_away(double v)
+{
+    if (!(fabs(v) < 0x1p52))
+        return lround(v);
+    long i = (long)v;
+    double f = v - (double)i;
+    /* no branch on the fraction: it is a coin toss */
+    return i + (f >= 0.5) - (f <= -0.5);
+}
+
+/* The grid indices of a point, as atc_model_cell() packs them (within
+ * the range checked here, pack() always succeeds); false outside it. */
+static inline bool indices(double x, double y, double z, double psi, long v[4])
 {
     if (!(fabs(x) < 8000 && fabs(y) < 8000 && fabs(z) < 63))
         return false;
-    long b = lround(psi / PSI_BIN) % ATC_GRID_PSI_BINS;
-    return pack(lround(x / ATC_GRID_XY), lround(y / ATC_GRID_XY), lround(z / ATC_GRID_Z),
-                b < 0 ? b + ATC_GRID_PSI_BINS : b, cell);
+    long b = round_away(psi / PSI_BIN) % ATC_GRID_PSI_BINS;
+    v[0] = round_away(x / ATC_GRID_XY);
+    v[1] = round_away(y / ATC_GRID_XY);
+    v[2] = round_away(z / ATC_GRID_Z);
+    v[3] = b < 0 ? b + ATC_GRID_PSI_BINS : b;
+    return true;
+}
+
+bool atc_model_cell(double x, double y, double z, double psi, uint64_t *cell)
+{
+    long v[4];
+    return indices(x, y, z, psi, v) && pack(v[0], v[1], v[2], v[3], cell);
 }
 
 /* The slot of a cell: where it is, or the empty one it would go to. */
@@ -137,11 +161,312 @@ double atc_model_space(const atc_model *m, const atc_track *const *others, size_
     return j;
 }
 
+/* ---- the route index ------------------------------------------------------ */
+
+/* Beyond these the dense layout would cost more memory than it saves. */
+#define MAX_COLUMNS ((size_t)1 << 22)
+#define MAX_ENTRIES ((size_t)1 << 26)
+
+void atc_route_index_free(atc_route_index *r)
+{
+    free(r->col);
+    free(r->idx);
+    free(r->w);
+    *r = (atc_route_index){ 0 };
+}
+
+/* The shortest circular run of heading bins holding every bit of mask:
+ * it starts after the longest run of clear bits. */
+static void heading_run(uint64_t mask, uint8_t *first, uint8_t *n)
+{
+    int gap = -1, start = 0;
+    for (int b = 0; b < ATC_GRID_PSI_BINS; b++) {
+        if (!(mask >> b & 1))
+            continue;
+        int g = 0;
+        while (g < ATC_GRID_PSI_BINS - 1 && !(mask >> ((b + 1 + g) % ATC_GRID_PSI_BINS) & 1))
+            g++;
+        if (g > gap) {
+            gap = g;
+            start = (b + 1 + g) % ATC_GRID_PSI_BINS;
+        }
+    }
+    *first = (uint8_t)start;
+    *n = (uint8_t)(ATC_GRID_PSI_BINS - gap);
+}
+
+static uint64_t bits_of(double v)
+{
+    uint64_t b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+/* By bit pattern: the index must give back each weight's own bits. */
+static int cmp_bits(const void *a, const void *b)
+{
+    uint64_t x = bits_of(*(const double *)a), y = bits_of(*(const double *)b);
+    return x < y ? -1 : x > y;
+}
+
+static uint16_t palette_find(const double *w, size_t n, double v)
+{
+    uint64_t key = bits_of(v);
+    size_t lo = 0, hi = n;
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (bits_of(w[mid]) <= key)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return (uint16_t)lo;
+}
+
+/* The distinct weights of the map and unseen, sorted by their bits. */
+static int palette_build(atc_route_index *r, const atc_model *m, size_t *nw)
+{
+    r->w = malloc((m->n + 1) * sizeof *r->w);
+    if (!r->w)
+        return RWY_ENOMEM;
+    size_t k = 0;
+    r->w[k++] = m->unseen;
+    for (size_t i = 0; i < m->cap; i++)
+        if (m->key[i])
+            r->w[k++] = m->w[i];
+    qsort(r->w, k, sizeof *r->w, cmp_bits);
+    size_t u = 1;
+    for (size_t i = 1; i < k; i++)
+        if (bits_of(r->w[i]) != bits_of(r->w[u - 1]))
+            r->w[u++] = r->w[i];
+    if (u > UINT16_MAX)
+        return RWY_EFAIL;
+    *nw = u;
+    r->unseen_idx = palette_find(r->w, u, m->unseen);
+    return 0;
+}
+
+/* Each column's heights and headings; the entries they need in *total. */
+static int columns_size(atc_route_index *r, const atc_model *m, size_t *total)
+{
+    size_t nc = r->nx * r->ny;
+    uint64_t *mask = calloc(nc ? nc : 1, sizeof *mask);
+    int16_t *ztop = malloc((nc ? nc : 1) * sizeof *ztop);
+    r->col = calloc(nc ? nc : 1, sizeof *r->col);
+    int rc = RWY_ENOMEM;
+    if (!mask || !ztop || !r->col)
+        goto done;
+    for (size_t s = 0; s < m->cap; s++) {
+        if (!m->key[s])
+            continue;
+        long v[4];
+        unpack(m->key[s] - 1, v);
+        size_t c = (size_t)(v[1] - r->iy0) * r->nx + (size_t)(v[0] - r->ix0);
+        if (!mask[c] || v[2] < r->col[c].iz0)
+            r->col[c].iz0 = (int16_t)v[2];
+        if (!mask[c] || v[2] > ztop[c])
+            ztop[c] = (int16_t)v[2];
+        mask[c] |= (uint64_t)1 << v[3];
+    }
+    *total = 0;
+    rc = RWY_EFAIL;
+    for (size_t c = 0; c < nc; c++) {
+        if (!mask[c])
+            continue;
+        atc_route_col *col = &r->col[c];
+        heading_run(mask[c], &col->ipsi0, &col->npsi);
+        col->nz = (uint16_t)(ztop[c] - col->iz0 + 1);
+        col->off = (uint32_t)*total;
+        *total += (size_t)col->nz * col->npsi;
+        if (*total > MAX_ENTRIES)
+            goto done;
+    }
+    rc = 0;
+done:
+    free(mask);
+    free(ztop);
+    return rc;
+}
+
+int atc_route_index_build(atc_route_index *r, const atc_model *m)
+{
+    *r = (atc_route_index){ .unseen = m->unseen };
+    long lo[2] = { 0, 0 }, hi[2] = { -1, -1 };
+    bool any = false;
+    for (size_t s = 0; s < m->cap; s++) {
+        if (!m->key[s])
+            continue;
+        long v[4];
+        unpack(m->key[s] - 1, v);
+        for (int a = 0; a < 2; a++) {
+            lo[a] = !any || v[a] < lo[a] ? v[a] : lo[a];
+            hi[a] = !any || v[a] > hi[a] ? v[a] : hi[a];
+        }
+        any = true;
+    }
+    r->ix0 = lo[0];
+    r->iy0 = lo[1];
+    r->nx = (size_t)(hi[0] - lo[0] + 1);
+    r->ny = (size_t)(hi[1] - lo[1] + 1);
+    size_t nw = 0, total = 0;
+    int rc = RWY_EFAIL;
+    if (r->nx > MAX_COLUMNS / (r->ny ? r->ny : 1))
+        goto fail;
+    if ((rc = palette_build(r, m, &nw)) != 0 || (rc = columns_size(r, m, &total)) != 0)
+        goto fail;
+    rc = RWY_ENOMEM;
+    if (!(r->idx = malloc((total ? total : 1) * sizeof *r->idx)))
+        goto fail;
+    for (size_t e = 0; e < total; e++)
+        r->idx[e] = r->unseen_idx;
+    for (size_t s = 0; s < m->cap; s++) {
+        if (!m->key[s])
+            continue;
+        long v[4];
+        unpack(m->key[s] - 1, v);
+        const atc_route_col *c = &r->col[(size_t)(v[1] - r->iy0) * r->nx + (size_t)(v[0] - r->ix0)];
+        long p = v[3] - c->ipsi0;
+        if (p < 0)
+            p += ATC_GRID_PSI_BINS;
+        r->idx[c->off + (size_t)(v[2] - c->iz0) * c->npsi + (size_t)p] =
+            palette_find(r->w, nw, m->w[s]);
+    }
+    return 0;
+fail:
+    atc_route_index_free(r);
+    return rc;
+}
+
+double atc_route_index_at(const atc_route_index *r, double x, double y, double z, double psi)
+{
+    long v[4];
+    if (!indices(x, y, z, psi, v))
+        return r->unseen;
+    /* below the box wraps to far above it */
+    size_t i = (size_t)(v[0] - r->ix0), j = (size_t)(v[1] - r->iy0);
+    if (i >= r->nx || j >= r->ny)
+        return r->unseen;
+    const atc_route_col *c = &r->col[j * r->nx + i];
+    size_t kz = (size_t)(v[2] - c->iz0);
+    long p = v[3] - c->ipsi0;
+    if (p < 0)
+        p += ATC_GRID_PSI_BINS;
+    if (kz >= c->nz || p >= c->npsi)
+        return r->unseen;
+    return r->w[r->idx[c->off + kz * c->npsi + (size_t)p]];
+}
+
+/* ---- the others' positions by time ------------------------------------------ */
+
+void atc_space_memo_init(atc_space_memo *s)
+{
+    *s = (atc_space_memo){ 0 };
+}
+
+void atc_space_memo_reset(atc_space_memo *s)
+{
+    if (s->slot)
+        memset(s->slot, 0, s->cap * sizeof *s->slot);
+    s->used = 0;
+    s->npos = 0;
+}
+
+void atc_space_memo_free(atc_space_memo *s)
+{
+    free(s->slot);
+    free(s->pos);
+    atc_space_memo_init(s);
+}
+
+/* Fibonacci hashing: the times differ in their high mantissa bits, which
+ * the multiply carries to the top. */
+static size_t time_home(const atc_space_memo *s, double t)
+{
+    return (size_t)((bits_of(t) * 0x9e3779b97f4a7c15ULL) >> s->shift);
+}
+
+static int memo_grow(atc_space_memo *s)
+{
+    size_t cap = s->cap ? 2 * s->cap : 1024;
+    atc_space_slot *v = calloc(cap, sizeof *v);
+    if (!v)
+        return RWY_ENOMEM;
+    atc_space_memo old = *s;
+    s->slot = v;
+    s->cap = cap;
+    s->shift = 64;
+    for (size_t c = cap; c > 1; c >>= 1)
+        s->shift--;
+    for (size_t i = 0; i < old.cap; i++)
+        if (old.slot[i].used) {
+            size_t h = time_home(s, old.slot[i].t);
+            while (v[h].used)
+                h = (h + 1) & (cap - 1);
+            v[h] = old.slot[i];
+        }
+    free(old.slot);
+    return 0;
+}
+
+/* Time t's slot, filled on a miss (the same test atc_model_space makes
+ * of each other); NULL when out of memory. */
+static const atc_space_slot *memo_slot(atc_space_memo *s, const atc_track *const *others,
+                                       size_t n, double t)
+{
+    if (2 * (s->used + 1) > s->cap && memo_grow(s) != 0)
+        return NULL;
+    size_t h = time_home(s, t);
+    for (; s->slot[h].used; h = (h + 1) & (s->cap - 1))
+        if (bits_of(s->slot[h].t) == bits_of(t))
+            return &s->slot[h];
+    if (s->npos / 3 + n > UINT32_MAX ||
+        RWY_GROW(s->pos, s->npos + 3 * n, s->pcap) != 0)
+        return NULL;
+    atc_space_slot *v = &s->slot[h];
+    *v = (atc_space_slot){ .t = t, .off = (uint32_t)(s->npos / 3), .used = true };
+    for (size_t i = 0; i < n; i++) {
+        double *p = s->pos + s->npos;
+        if (atc_track_at(others[i], t, &p[0], &p[1], &p[2])) {
+            s->npos += 3;
+            v->n++;
+        }
+    }
+    s->used++;
+    return v;
+}
+
+double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
+                            const atc_track *const *others, size_t n, double x, double y,
+                            double z, double t)
+{
+    const atc_space_slot *v = memo_slot(s, others, n, t);
+    if (!v)
+        return atc_model_space(m, others, n, x, y, z, t, NULL);
+    double j = 0;
+    const double *p = s->pos + 3 * (size_t)v->off;
+    for (uint32_t i = 0; i < v->n; i++, p += 3) {
+        double b = m->l_z - fabs(z - p[2]);
+        double dx = x - p[0], dy = y - p[1];
+        /* hypot is no less than either leg (glibc's is within an ulp),
+         * so a leg of L_xy or more makes a <= 0 without it */
+        if (b <= 0 || fabs(dx) >= m->l_xy || fabs(dy) >= m->l_xy)
+            continue;
+        double a = m->l_xy - hypot(dx, dy);
+        if (a <= 0)
+            continue;
+        j += m->u * a * b;
+    }
+    return j;
+}
+
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t)
 {
     const atc_cost_ctx *c = ctx;
-    return atc_model_route(c->m, x, y, z, psi) +
-           atc_model_space(c->m, c->others, c->n_others, x, y, z, t, NULL);
+    double r = c->route ? atc_route_index_at(c->route, x, y, z, psi)
+                        : atc_model_route(c->m, x, y, z, psi);
+    double s = c->space ? atc_model_space_memo(c->m, c->space, c->others, c->n_others, x, y, z, t)
+                        : atc_model_space(c->m, c->others, c->n_others, x, y, z, t, NULL);
+    return r + s;
 }
 
 double atc_model_guide(void *ctx, double x, double y)

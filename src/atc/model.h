@@ -16,8 +16,16 @@
  *     ix,iy,iz,ipsi,weight
  * and one row per cell held.  Another grid or version is refused.
  *
+ * Two caches give the same J bit for bit, only faster (the planner asks
+ * for J some 90 times an expansion): atc_route_index, the map laid out
+ * for locality, and atc_space_memo, the others' positions at each time
+ * sampled.
+ *
  * Ownership: atc_model owns its map; atc_model_free() releases it.  The
- * lookups only read, so threads may plan against one model at once.
+ * lookups only read, so threads may plan against one model at once.  An
+ * atc_route_index owns its arrays and is a copy: it stays valid after the
+ * model changes or goes, but then no longer agrees with it.  An
+ * atc_space_memo belongs to one thread and one list of others.
  */
 #ifndef ATC_MODEL_H
 #define ATC_MODEL_H
@@ -63,6 +71,66 @@ double atc_model_route(const atc_model *m, double x, double y, double z, double 
 double atc_model_space(const atc_model *m, const atc_track *const *others, size_t n,
                        double x, double y, double z, double t, double grad[2]);
 
+/* The route map per (ix, iy) column of its bounding box: a dense block
+ * over the column's heights and (circular) run of headings, each entry
+ * an index into the map's distinct weights.  The hash scatters a
+ * primitive's neighbouring cells over megabytes; here they are bytes
+ * apart. */
+typedef struct atc_route_col {
+    uint32_t off;          /* first entry in idx */
+    int16_t iz0;
+    uint16_t nz;           /* 0: no cell held in this column */
+    uint8_t ipsi0, npsi;   /* headings ipsi0, ipsi0 + 1, ... (mod the bins) */
+} atc_route_col;
+
+typedef struct atc_route_index {
+    long ix0, iy0;
+    size_t nx, ny;
+    atc_route_col *col;    /* nx * ny, row-major in y */
+    uint16_t *idx;         /* into w */
+    double *w;             /* the distinct weights, unseen among them */
+    uint16_t unseen_idx;   /* unseen's entry in w */
+    double unseen;
+} atc_route_index;
+
+/* 0; RWY_ENOMEM; or RWY_EFAIL when the map does not fit the layout (more
+ * than 65535 distinct weights, or a box too large to hold densely): then
+ * use the model itself.  *r is empty unless 0. */
+int atc_route_index_build(atc_route_index *r, const atc_model *m);
+void atc_route_index_free(atc_route_index *r);
+/* atc_model_route() of the model it was built from, the same bits. */
+double atc_route_index_at(const atc_route_index *r, double x, double y, double z, double psi);
+
+/* The positions of others[0..n) present at each time J_space was asked
+ * at, in the others' order, kept per exact time: a search samples only
+ * a few hundred distinct times (its start plus 5 s steps) but millions of
+ * points.  Valid for one list of others: reset it when that changes. */
+typedef struct atc_space_slot {
+    double t;
+    uint32_t off, n;       /* positions pos[3 off ..), n of them */
+    bool used;
+} atc_space_slot;
+
+typedef struct atc_space_memo {
+    atc_space_slot *slot;
+    size_t cap, used;      /* cap a power of two (or 0) */
+    unsigned shift;        /* 64 - log2(cap) */
+    double *pos;           /* x, y, z of each */
+    size_t npos, pcap;     /* in doubles */
+} atc_space_memo;
+
+void atc_space_memo_init(atc_space_memo *s);
+/* Forgets every time, keeping the memory. */
+void atc_space_memo_reset(atc_space_memo *s);
+void atc_space_memo_free(atc_space_memo *s);
+
+/* atc_model_space() without its gradient, the same bits, the positions
+ * from the memo (filled on a miss; when memory runs out, computed as
+ * atc_model_space() does, so the result never depends on it). */
+double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
+                            const atc_track *const *others, size_t n, double x, double y,
+                            double z, double t);
+
 /* The planner's cost (atc_cost.j) with this context; and the guide from
  * a field of the model (atc_cost.guide, field.h), NAN without one. */
 struct atc_field;
@@ -71,6 +139,8 @@ typedef struct atc_cost_ctx {
     const atc_track *const *others;
     size_t n_others;
     const struct atc_field *field;
+    const atc_route_index *route;   /* m's, or NULL: m's hash */
+    atc_space_memo *space;          /* for these others, or NULL: none */
 } atc_cost_ctx;
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t);
 double atc_model_guide(void *ctx, double x, double y);

@@ -232,6 +232,90 @@ double atc_plan_h_bound(const atc_lattice *L, atc_cell c, double t, const atc_po
     return h;
 }
 
+/* ---- the Dubins memo ------------------------------------------------------ */
+
+/* Beyond this many lengths a memo keeps no more (64 MB). */
+#define MEMO_MAX ((size_t)1 << 21)
+
+void atc_dubins_memo_init(atc_dubins_memo *m)
+{
+    *m = (atc_dubins_memo){ .gx = NAN };
+}
+
+void atc_dubins_memo_free(atc_dubins_memo *m)
+{
+    free(m->slot);
+    atc_dubins_memo_init(m);
+}
+
+static bool same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool atc_dubins_memo_for(const atc_dubins_memo *m, const atc_point *goal)
+{
+    return same_bits(m->gx, goal->x) && same_bits(m->gy, goal->y) &&
+           same_bits(m->gpsi, goal->psi);
+}
+
+/* Empty, for lengths to goal. */
+static void memo_retarget(atc_dubins_memo *m, const atc_point *goal)
+{
+    if (m->slot)
+        memset(m->slot, 0, m->cap * sizeof *m->slot);
+    m->n = 0;
+    m->gx = goal->x;
+    m->gy = goal->y;
+    m->gpsi = goal->psi;
+}
+
+static size_t memo_home(const atc_dubins_memo *m, uint64_t key)
+{
+    return rwy_splitmix64(key) & (m->cap - 1);
+}
+
+static int memo_grow(atc_dubins_memo *m)
+{
+    size_t cap = m->cap ? 2 * m->cap : 4096;
+    atc_dubins_slot *v = calloc(cap, sizeof *v);
+    if (!v)
+        return RWY_ENOMEM;
+    atc_dubins_memo old = *m;
+    m->slot = v;
+    m->cap = cap;
+    for (size_t i = 0; i < old.cap; i++)
+        if (old.slot[i].key) {
+            size_t h = memo_home(m, old.slot[i].key);
+            while (v[h].key)
+                h = (h + 1) & (cap - 1);
+            v[h] = old.slot[i];
+        }
+    free(old.slot);
+    return 0;
+}
+
+/* The Dubins length from c's centre (q0) to the goal (q1), as computed
+ * the first time; a full memo, one out of memory, or a cell too far out
+ * to pack computes it again. */
+static double memo_length(atc_dubins_memo *m, atc_cell c, const double q0[3],
+                          const double q1[3])
+{
+    if (c.ix <= -(1 << 24) || c.ix >= 1 << 24 || c.iy <= -(1 << 24) || c.iy >= 1 << 24 ||
+        m->n >= MEMO_MAX || (2 * (m->n + 1) > m->cap && memo_grow(m) != 0))
+        return atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
+    uint64_t key = (uint64_t)(c.ix + (1 << 24)) << 39 | (uint64_t)(c.iy + (1 << 24)) << 14 |
+                   (uint64_t)c.ipsi << 1 | 1;
+    size_t h = memo_home(m, key);
+    for (; m->slot[h].key; h = (h + 1) & (m->cap - 1))
+        if (m->slot[h].key == key)
+            return m->slot[h].d;
+    double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
+    m->slot[h] = (atc_dubins_slot){ key, d };
+    m->n++;
+    return d;
+}
+
 double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
                          const atc_plan_opts *o, const atc_cost *cost)
 {
@@ -241,14 +325,22 @@ double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_p
     double x, y, z, psi;
     atc_cell_centre(c, &x, &y, &z, &psi);
     double q0[3] = { x, y, psi }, q1[3] = { goal->x, goal->y, goal->psi };
-    double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
     double climb = fabs(z - goal->z) * ATC_SPEED / 0.006;
-    double h = fmax(hb, fmax(d, climb));
-    if (cost && cost->guide) {
-        double gd = cost->guide(cost->ctx, x, y);
-        if (gd > h)
-            h = gd;
+    double gd = cost && cost->guide ? cost->guide(cost->ctx, x, y) : NAN;
+    /* a guide above any Dubins length here wins without one: the same h */
+    if (gd > fmax(hb, fmax(atc_dubins_bound(q0, q1, ATC_TURN_RADIUS), climb)))
+        return gd;
+    double d;
+    if (cost && cost->dubins) {
+        if (!atc_dubins_memo_for(cost->dubins, goal))
+            memo_retarget(cost->dubins, goal);
+        d = memo_length(cost->dubins, c, q0, q1);
+    } else {
+        d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
     }
+    double h = fmax(hb, fmax(d, climb));
+    if (gd > h)
+        h = gd;
     return h;
 }
 

@@ -42,6 +42,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "../error.h"
 #include "lattice.h"
@@ -67,10 +68,31 @@ void atc_plan_default(atc_plan_opts *o);
 /* The caller's cost.  j: J at a point and time, >= 0, or negative / NaN
  * for an error (the search stops and returns RWY_EINVAL).  guide (may
  * be NULL): an estimated cost to go from (x, y), NAN where it has none. */
+/* Dubins lengths from cells (by x, y and heading) to one goal pose, kept
+ * by the caller between searches: the flights of a stream search much
+ * the same cells towards the same goal.  A search whose goal is another
+ * forgets them first.  Owned by the caller, one thread at a time. */
+typedef struct atc_dubins_slot {
+    uint64_t key;          /* packed cell, 0 empty */
+    double d;
+} atc_dubins_slot;
+
+typedef struct atc_dubins_memo {
+    double gx, gy, gpsi;   /* the goal */
+    atc_dubins_slot *slot;
+    size_t n, cap;
+} atc_dubins_memo;
+
+void atc_dubins_memo_init(atc_dubins_memo *m);
+void atc_dubins_memo_free(atc_dubins_memo *m);
+/* Whether the memo holds lengths to this goal's pose. */
+bool atc_dubins_memo_for(const atc_dubins_memo *m, const atc_point *goal);
+
 typedef struct atc_cost {
     double (*j)(void *ctx, double x, double y, double z, double psi, double t);
     double (*guide)(void *ctx, double x, double y);
     void *ctx;
+    atc_dubins_memo *dubins;   /* may be NULL: each length computed */
 } atc_cost;
 
 typedef struct atc_plan {
