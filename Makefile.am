@@ -117,6 +117,7 @@ check_PROGRAMS = \
 	tests/test_augment \
 	tests/test_plan \
 	tests/test_irl \
+	tests/test_cache \
 	tests/test_opt \
 	tests/test_fuzz \
 	tests/test_layout
@@ -149,6 +150,8 @@ tests_test_plan_SOURCES = tests/test_plan.c $(TEST_LIB)
 tests_test_plan_LDADD = $(MODEL_LIBS)
 tests_test_irl_SOURCES = tests/test_irl.c $(TEST_LIB)
 tests_test_irl_LDADD = $(MODEL_LIBS)
+tests_test_cache_SOURCES = tests/test_cache.c $(TEST_LIB)
+tests_test_cache_LDADD = $(MODEL_LIBS)
 tests_test_opt_SOURCES = tests/test_opt.c $(TEST_LIB)
 tests_test_opt_LDADD = $(UI_LIBS)
 tests_test_layout_SOURCES = tests/test_layout.c $(TEST_LIB)
