@@ -297,6 +297,12 @@ static void test_slot_rule(void)
         CHECK(got == want[i], "slot for %g s: %g, not %g", t[i], got, want[i]);
     }
     CHECK(atc_fleet_slot(busy, 3, 0, 100) == 100, "sep 0 moved a landing");
+    /* 4050 + 2^-41 + 64 rounds to 4114, less than 64 after it: the slot
+     * must still end, and be 64 s clear */
+    const double odd[] = { 4050.0 + 0x1p-41 };
+    double got = atc_fleet_slot(odd, 1, 64, odd[0]);
+    CHECK(fabs(got - odd[0]) >= 64 && got - odd[0] < 64 + 1e-9, "slot after %.17g: %.17g",
+          odd[0], got);
 }
 
 /* A flight alone lands at `alone`'s time; with that slot taken by a flight

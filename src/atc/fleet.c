@@ -81,6 +81,11 @@ double atc_fleet_slot(const double *busy, size_t n, double sep, double t)
         for (size_t k = 0; k < n; k++)
             if (fabs(t - busy[k]) < sep) {
                 t = busy[k] + sep;
+                /* busy + sep can round to less than sep from busy (4050 +
+                 * 2^-41 + 64 is 4114): without this the test holds again
+                 * at the same t, and the loop never ends */
+                while (fabs(t - busy[k]) < sep)
+                    t = nextafter(t, INFINITY);
                 moved = true;
             }
     }
