@@ -8,7 +8,8 @@
  *    atc_model_route over 400000 points on and around a model's cells
  *    (heights and headings beyond its ranges, headings wrapped); a
  *    column whose headings run through bin 0 takes the short run; an
- *    empty model gives unseen; 70000 distinct weights are refused;
+ *    empty model gives unseen; 1000 distinct weights the same; 70000
+ *    are refused;
  *  - the space memo: atc_model_space_memo equals atc_model_space at
  *    200000 points and times (repeated times, the ends of tracks and
  *    holds among them), against tracks with holds;
@@ -146,6 +147,23 @@ static void test_route(const atc_tracks *demos, const atc_model *m)
             atc_model_set(&w, c, i);
     rc = atc_route_index_build(&r, &w);
     CHECK(rc == RWY_EFAIL && !r.col && !r.w, "70000 distinct weights: %d, not RWY_EFAIL", rc);
+    atc_model_free(&w);
+    /* 1000 distinct weights */
+    atc_model_init(&w);
+    for (int i = 0; i < 3000; i++)
+        if (atc_model_cell(0.25 * (i % 40), 0.25 * (i / 40 % 5), 0.125 * (i / 200),
+                           i * 2 * M_PI / 7, &c))
+            atc_model_set(&w, c, i % 1000);
+    rc = atc_route_index_build(&r, &w);
+    bad = 0;
+    for (int i = 0; rc == 0 && i < 20000; i++) {
+        double x = 0.01 * (i % 1100) - 0.5, y = 0.003 * (i % 500), z = 0.0001 * i;
+        double psi = 0.0013 * i;
+        bad += !same(atc_route_index_at(&r, x, y, z, psi), atc_model_route(&w, x, y, z, psi));
+    }
+    CHECK(rc == 0 && bad == 0, "1000 weights: rc %d, %zu of 20000 differ",
+          rc, bad);
+    atc_route_index_free(&r);
     atc_model_free(&w);
 }
 

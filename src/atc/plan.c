@@ -406,6 +406,15 @@ static int incons_add(search *s, uint32_t ci)
 
 static int expand(search *s, uint32_t id)
 {
+    /* the successors' table slots fetched ahead, and each one's node
+     * before its edge cost: the cost samples hide the misses */
+    uint64_t home[ATC_NPRIM];
+    for (int k = 0; k < ATC_NPRIM; k++) {
+        uint64_t key = 0;
+        pack(atc_lattice_next(s->L, s->pool[id].c, k), s->pool[id].depth + 1, &key);
+        home[k] = rwy_splitmix64(key);
+        __builtin_prefetch(&s->table[home[k] & (s->tcap - 1)]);
+    }
     for (int k = 0; k < ATC_NPRIM; k++) {
         const node *p = &s->pool[id];
         double t0 = s->t0 + p->depth * ATC_PRIM_S;
@@ -431,6 +440,9 @@ static int expand(search *s, uint32_t id)
         uint64_t key;
         if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
             continue;
+        uint32_t ahead = s->table[home[k] & (s->tcap - 1)];
+        if (ahead)
+            __builtin_prefetch(&s->pool[ahead - 1]);
         double edge;
         int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
         if (rc != RWY_OK)
