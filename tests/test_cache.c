@@ -16,6 +16,8 @@
  *  - Dubins: atc_dubins_bound is above the length for 100000 random
  *    pose pairs; the heuristic with a memo equals it without, for two
  *    goals in turn through one memo;
+ *  - no cost sample moves further than the lattice's rates (the search
+ *    tests the goal box only from cells that near);
  *  - the field: atc_field_fits holds exactly when a build would give the
  *    same box, and then the built field is the same bits;
  *  - plans: eight flights, copies of two demonstrations 100 s apart, each
@@ -283,6 +285,21 @@ static void test_dubins(const atc_lattice *L)
     gsl_rng_free(g);
 }
 
+/* The search skips the goal test from cells further from the goal box
+ * than the lattice's rates: no cost sample may move further. */
+static void test_reach(const atc_lattice *L)
+{
+    size_t out = 0;
+    for (int b = 0; b < ATC_PSI_BINS; b++)
+        for (int k = 0; k < ATC_NPRIM; k++)
+            for (int i = 0; i < ATC_COST_SAMPLES; i++) {
+                const atc_offset *d = &L->sample[b][k][i];
+                out += fabs(d->dx) > L->rate_xy || fabs(d->dy) > L->rate_xy ||
+                       fabs(d->dz) > L->rate_z;
+            }
+    CHECK(out == 0, "cost samples beyond the lattice's rates: %zu", out);
+}
+
 static void test_field(const atc_model *m)
 {
     atc_plan_opts o;
@@ -484,6 +501,7 @@ int main(void)
     test_route(&demos, &m);
     test_space(&demos, &m);
     test_dubins(L);
+    test_reach(L);
     test_field(&m);
     test_plans(L, &demos, &m);
     test_scenario(L, &demos, &m);

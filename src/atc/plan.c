@@ -404,6 +404,18 @@ static int incons_add(search *s, uint32_t ci)
     return 0;
 }
 
+/* Whether a primitive from c could have a cost sample in the goal box:
+ * none moves further than the lattice's rates (plus a margin far above
+ * the rounding), so from further out atc_plan_goal_sample is -1. */
+static bool goal_near(const search *s, atc_cell c)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    double r = s->L->rate_xy + 1e-6, rz = s->L->rate_z + 1e-6;
+    return fabs(x - s->goal->x) <= s->o->tol_x + r && fabs(y - s->goal->y) <= s->o->tol_y + r &&
+           fabs(z - s->goal->z) <= s->o->tol_z + rz;
+}
+
 static int expand(search *s, uint32_t id)
 {
     /* the successors' table slots fetched ahead, and each one's node
@@ -415,11 +427,12 @@ static int expand(search *s, uint32_t id)
         home[k] = rwy_splitmix64(key);
         __builtin_prefetch(&s->table[home[k] & (s->tcap - 1)]);
     }
+    bool near = goal_near(s, s->pool[id].c);
     for (int k = 0; k < ATC_NPRIM; k++) {
         const node *p = &s->pool[id];
         double t0 = s->t0 + p->depth * ATC_PRIM_S;
         /* reaching the goal on the way ends the path there */
-        int hit = atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor);
+        int hit = near ? atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor) : -1;
         if (hit >= 0) {
             double g;
             int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
