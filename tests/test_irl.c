@@ -297,13 +297,16 @@ static void test_slot_rule(void)
         CHECK(got == want[i], "slot for %g s: %g, not %g", t[i], got, want[i]);
     }
     CHECK(atc_fleet_slot(busy, 3, 0, 100) == 100, "sep 0 moved a landing");
-    /* where (b + 64) - b rounds to 63.999999999999986, a landing moved to
-     * b + 64 is free (this looped for ever when the test was |t - b| < sep),
-     * and the counts agree: not under sep */
-    const double b[] = { 101.7834439738432, 101.7834439738432 + 64 };
-    double t1 = atc_fleet_slot(b, 1, 64, 120);
-    CHECK(t1 == b[1] && atc_fleet_slot(b, 1, 64, t1) == t1 && !(t1 < b[0] + 64),
-          "rounded slot: %.17g", t1);
+    /* where (b + 64) - b rounds to 63.999999999999986 (and 4050 + 2^-41 +
+     * 64 to 4114), a landing moved past b is free, at least 64 s after it
+     * as computed, and the search ends (it looped for ever) */
+    const double b[] = { 101.7834439738432, 4050.0 + 0x1p-41 };
+    for (int k = 0; k < 2; k++) {
+        double got = atc_fleet_slot(&b[k], 1, 64, b[k] + 10);
+        CHECK(got - b[k] >= 64 && got - b[k] < 64 + 1e-9 && !(got < b[k] + 64) &&
+                  atc_fleet_slot(&b[k], 1, 64, got) == got,
+              "slot after %.17g: %.17g", b[k], got);
+    }
 }
 
 /* A flight alone lands at `alone`'s time; with that slot taken by a flight
@@ -320,7 +323,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     atc_plan_opts o = *po;
     atc_track held;
     atc_plan info;
-    int rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    int rc = atc_fleet_fly(NULL, L, m, ex, others, 1, &o, 60, 1, &held, &info);
     CHECK(rc == 0 && held.n == alone->n + 1, "held plan: rc %d, %zu points (alone %zu)", rc,
           held.n, alone->n);
     if (rc == 0 && held.n == alone->n + 1) {
@@ -344,7 +347,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     free(held.p);
     /* a slot 60 s away is free: nothing changes */
     far[1].t = land + 60;
-    rc = atc_fleet_fly(L, m, ex, others, 1, &o, 60, 1, &held, &info);
+    rc = atc_fleet_fly(NULL, L, m, ex, others, 1, &o, 60, 1, &held, &info);
     CHECK(rc == 0 && held.n == alone->n && held.p[held.n - 1].t == land &&
               held.held[1] == held.held[0],
           "a free slot moved the landing: rc %d, %g s", rc, rc == 0 ? held.p[held.n - 1].t : NAN);
@@ -353,7 +356,7 @@ static void test_slots(const atc_lattice *L, const atc_model *m, const atc_plan_
     atc_point a, b;
     atc_fleet_ends(ex, &a, &b);
     held = (atc_track){ .id = "x" };
-    rc = atc_fleet_plan(L, m, &a, &b, others, 1, &o, 60, false, 1, &held, &info);
+    rc = atc_fleet_plan(NULL, L, m, &a, &b, others, 1, &o, 60, false, 1, &held, &info);
     CHECK(rc == RWY_EFAIL && held.n == 0, "a flight on its way took a taken slot: rc %d", rc);
     free(held.p);
 }
@@ -425,8 +428,8 @@ static void test_train(void)
         si++;
     atc_track_densify(&demos.v[si], 1, &ex);
     atc_plan i1, i2;
-    int r1 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p1, &i1);
-    int r2 = atc_fleet_fly(L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p2, &i2);
+    int r1 = atc_fleet_fly(NULL, L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p1, &i1);
+    int r2 = atc_fleet_fly(NULL, L, &m, &ex, NULL, 0, &o.plan, 0, 1, &p2, &i2);
     CHECK(r1 == 0 && r2 == 0 && i1.cost == i2.cost && p1.n == p2.n &&
               atc_track_gap(&p1, &ex) < 0.5,
           "plans from the read model: %d %d, cost %g %g, gap %g", r1, r2, i1.cost, i2.cost,
@@ -475,7 +478,7 @@ static double known_gap(learning *k, const atc_model *m)
         atc_track ex, out;
         atc_plan info;
         atc_track_densify(&k->demos->v[i], 1, &ex);
-        if (atc_fleet_fly(k->L, m, &ex, NULL, 0, &k->o->plan, 0, 1, &out, &info) == RWY_OK)
+        if (atc_fleet_fly(NULL, k->L, m, &ex, NULL, 0, &k->o->plan, 0, 1, &out, &info) == RWY_OK)
             sum += cost_known(&out) - cost_known(&ex);
         else
             k->failed++;

@@ -232,6 +232,90 @@ double atc_plan_h_bound(const atc_lattice *L, atc_cell c, double t, const atc_po
     return h;
 }
 
+/* ---- the Dubins memo ------------------------------------------------------ */
+
+/* Beyond this many lengths a memo keeps no more (64 MB). */
+#define MEMO_MAX ((size_t)1 << 21)
+
+void atc_dubins_memo_init(atc_dubins_memo *m)
+{
+    *m = (atc_dubins_memo){ .gx = NAN };
+}
+
+void atc_dubins_memo_free(atc_dubins_memo *m)
+{
+    free(m->slot);
+    atc_dubins_memo_init(m);
+}
+
+static bool same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool atc_dubins_memo_for(const atc_dubins_memo *m, const atc_point *goal)
+{
+    return same_bits(m->gx, goal->x) && same_bits(m->gy, goal->y) &&
+           same_bits(m->gpsi, goal->psi);
+}
+
+/* Empty, for lengths to goal. */
+static void memo_retarget(atc_dubins_memo *m, const atc_point *goal)
+{
+    if (m->slot)
+        memset(m->slot, 0, m->cap * sizeof *m->slot);
+    m->n = 0;
+    m->gx = goal->x;
+    m->gy = goal->y;
+    m->gpsi = goal->psi;
+}
+
+static size_t memo_home(const atc_dubins_memo *m, uint64_t key)
+{
+    return rwy_splitmix64(key) & (m->cap - 1);
+}
+
+static int memo_grow(atc_dubins_memo *m)
+{
+    size_t cap = m->cap ? 2 * m->cap : 4096;
+    atc_dubins_slot *v = calloc(cap, sizeof *v);
+    if (!v)
+        return RWY_ENOMEM;
+    atc_dubins_memo old = *m;
+    m->slot = v;
+    m->cap = cap;
+    for (size_t i = 0; i < old.cap; i++)
+        if (old.slot[i].key) {
+            size_t h = memo_home(m, old.slot[i].key);
+            while (v[h].key)
+                h = (h + 1) & (cap - 1);
+            v[h] = old.slot[i];
+        }
+    free(old.slot);
+    return 0;
+}
+
+/* The Dubins length from c's centre (q0) to the goal (q1), as computed
+ * the first time; a full memo, one out of memory, or a cell too far out
+ * to pack computes it again. */
+static double memo_length(atc_dubins_memo *m, atc_cell c, const double q0[3],
+                          const double q1[3])
+{
+    if (c.ix <= -(1 << 24) || c.ix >= 1 << 24 || c.iy <= -(1 << 24) || c.iy >= 1 << 24 ||
+        m->n >= MEMO_MAX || (2 * (m->n + 1) > m->cap && memo_grow(m) != 0))
+        return atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
+    uint64_t key = (uint64_t)(c.ix + (1 << 24)) << 39 | (uint64_t)(c.iy + (1 << 24)) << 14 |
+                   (uint64_t)c.ipsi << 1 | 1;
+    size_t h = memo_home(m, key);
+    for (; m->slot[h].key; h = (h + 1) & (m->cap - 1))
+        if (m->slot[h].key == key)
+            return m->slot[h].d;
+    double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
+    m->slot[h] = (atc_dubins_slot){ key, d };
+    m->n++;
+    return d;
+}
+
 double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
                          const atc_plan_opts *o, const atc_cost *cost)
 {
@@ -241,14 +325,22 @@ double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_p
     double x, y, z, psi;
     atc_cell_centre(c, &x, &y, &z, &psi);
     double q0[3] = { x, y, psi }, q1[3] = { goal->x, goal->y, goal->psi };
-    double d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
     double climb = fabs(z - goal->z) * ATC_SPEED / 0.006;
-    double h = fmax(hb, fmax(d, climb));
-    if (cost && cost->guide) {
-        double gd = cost->guide(cost->ctx, x, y);
-        if (gd > h)
-            h = gd;
+    double gd = cost && cost->guide ? cost->guide(cost->ctx, x, y) : NAN;
+    /* a guide above any Dubins length here wins without one: the same h */
+    if (gd > fmax(hb, fmax(atc_dubins_bound(q0, q1, ATC_TURN_RADIUS), climb)))
+        return gd;
+    double d;
+    if (cost && cost->dubins) {
+        if (!atc_dubins_memo_for(cost->dubins, goal))
+            memo_retarget(cost->dubins, goal);
+        d = memo_length(cost->dubins, c, q0, q1);
+    } else {
+        d = atc_dubins_length(q0, q1, ATC_TURN_RADIUS);
     }
+    double h = fmax(hb, fmax(d, climb));
+    if (gd > h)
+        h = gd;
     return h;
 }
 
@@ -312,13 +404,35 @@ static int incons_add(search *s, uint32_t ci)
     return 0;
 }
 
+/* Whether a primitive from c could have a cost sample in the goal box:
+ * none moves further than the lattice's rates (plus a margin far above
+ * the rounding), so from further out atc_plan_goal_sample is -1. */
+static bool goal_near(const search *s, atc_cell c)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    double r = s->L->rate_xy + 1e-6, rz = s->L->rate_z + 1e-6;
+    return fabs(x - s->goal->x) <= s->o->tol_x + r && fabs(y - s->goal->y) <= s->o->tol_y + r &&
+           fabs(z - s->goal->z) <= s->o->tol_z + rz;
+}
+
 static int expand(search *s, uint32_t id)
 {
+    /* the successors' table slots fetched ahead, and each one's node
+     * before its edge cost: the cost samples hide the misses */
+    uint64_t home[ATC_NPRIM];
+    for (int k = 0; k < ATC_NPRIM; k++) {
+        uint64_t key = 0;
+        pack(atc_lattice_next(s->L, s->pool[id].c, k), s->pool[id].depth + 1, &key);
+        home[k] = rwy_splitmix64(key);
+        __builtin_prefetch(&s->table[home[k] & (s->tcap - 1)]);
+    }
+    bool near = goal_near(s, s->pool[id].c);
     for (int k = 0; k < ATC_NPRIM; k++) {
         const node *p = &s->pool[id];
         double t0 = s->t0 + p->depth * ATC_PRIM_S;
         /* reaching the goal on the way ends the path there */
-        int hit = atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor);
+        int hit = near ? atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor) : -1;
         if (hit >= 0) {
             double g;
             int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
@@ -339,6 +453,9 @@ static int expand(search *s, uint32_t id)
         uint64_t key;
         if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
             continue;
+        uint32_t ahead = s->table[home[k] & (s->tcap - 1)];
+        if (ahead)
+            __builtin_prefetch(&s->pool[ahead - 1]);
         double edge;
         int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
         if (rc != RWY_OK)
