@@ -4,8 +4,9 @@
 # from one paper-size sweep (20,000 log-uniform samples x 2
 # modes x 6 P_A, seed 1; about 8 s on 2 cores) and one ideal sweep; and
 # the second case study's from a planner trained on the synthetic
-# demonstrations and its atc sweep (16 minutes on 2 cores from scratch,
-# 42 s with the sweeps and model kept).
+# demonstrations and its atc sweep, and Heathrow 27L's from its real
+# arrivals (3.8 minutes on 2 cores from scratch, 29 s with the sweeps and
+# models kept; it says how long before it starts).
 #   render/figures.sh RWYCAP OUTDIR
 # The sweeps are kept (OUTDIR/paper.csv, ideal.csv, steady.csv) and reused when
 # present, as are the planner's model and sweep (OUTDIR/atc-*.csv); the
@@ -14,12 +15,26 @@ set -eu
 rwycap=$1
 out=$2
 mkdir -p "$out/tables"
-[ -s "$out/paper.csv" ] || "$rwycap" sweep --samples 20000 --seed 1 -o "$out/paper.csv"
-[ -s "$out/ideal.csv" ] || "$rwycap" sweep --ideal --samples 20000 --seed 1 --quiet -o "$out/ideal.csv"
+# how long, before it starts: seconds on 2 quiet cores of what is not kept
+est=30
+[ -s "$out/paper.csv" ] || est=$((est + 10))
+[ -s "$out/ideal.csv" ] || est=$((est + 5))
+[ -s "$out/steady.csv" ] || est=$((est + 20))
+[ -s "$out/atc-model.csv" ] || est=$((est + 40))
+[ -s "$out/atc-sweep.csv" ] || est=$((est + 120))
+[ -s "$out/lhr-model.csv" ] || est=$((est + 20))
+[ -s "$out/lhr-sweep.csv" ] || est=$((est + 30))
+echo "figures.sh: about $((est / 60)) min $((est % 60)) s on 2 quiet cores (the sweeps and models" \
+    "in $out are kept and reused)"
+# every sweep with --resume: one an interrupted run left is completed, a
+# whole one taken as it is (models are written whole or not at all)
+"$rwycap" sweep --samples 20000 --seed 1 --resume --quiet -o "$out/paper.csv"
+"$rwycap" sweep --ideal --samples 20000 --seed 1 --resume --quiet -o "$out/ideal.csv"
 # the steady state (beyond the paper): ten hours after a one-hour warmup,
 # drained, on a grid at P_A 0.8 (about 20 s)
-[ -s "$out/steady.csv" ] || "$rwycap" sweep --design grid --grid-si 2,54,2 --grid-dw 2,54,2 \
-    --pa 0.8 --reps 4 --horizon 36000 --warmup 3600 --drain --seed 1 --quiet -o "$out/steady.csv"
+"$rwycap" sweep --design grid --grid-si 2,54,2 --grid-dw 2,54,2 \
+    --pa 0.8 --reps 4 --horizon 36000 --warmup 3600 --drain --seed 1 --resume --quiet \
+    -o "$out/steady.csv"
 "$rwycap" analyze --outdir "$out/tables" "$out/paper.csv"
 "$rwycap" analyze --validation "$out/ideal.csv" -o "$out/tables/validation.csv"
 
@@ -52,7 +67,7 @@ fig timeline timeline --horizon 14400 --lambda-dw 20 --window 900
 # the second case study: the planner against its demonstrations, the
 # augmented scenarios of the paper (8 + 7 and 24 + 27) and the sweep
 [ -s "$out/atc-model.csv" ] || "$rwycap" atc train -q -o "$out/atc-model.csv"
-[ -s "$out/atc-sweep.csv" ] || "$rwycap" atc sweep -m "$out/atc-model.csv" -o "$out/atc-sweep.csv"
+"$rwycap" atc sweep -m "$out/atc-model.csv" --resume -q -o "$out/atc-sweep.csv"
 "$rwycap" atc demo -o "$out/atc-demo.csv"
 "$rwycap" atc eval -m "$out/atc-model.csv" --plans "$out/atc-plans.csv" -o "$out/tables/atc-eval.txt"
 "$rwycap" atc eval -m "$out/atc-model.csv" --format csv -o "$out/tables/atc-eval.csv"
@@ -80,8 +95,8 @@ lhr="--tracks $egll --runway 51.465,-0.434,23.5,269.7"
 [ -s "$out/lhr-model.csv" ] || "$rwycap" atc train $lhr --landed 0,1501681300 -q -o "$out/lhr-model.csv"
 "$rwycap" atc eval -m "$out/lhr-model.csv" $lhr --landed 1501681300,2e9 --plans "$out/lhr-plans.csv" \
     -o "$out/tables/lhr-eval.txt" 2> /dev/null
-[ -s "$out/lhr-sweep.csv" ] || "$rwycap" atc sweep -m "$out/lhr-model.csv" $lhr --landed 0,1501681300 \
-    --ref-si BAW80KA-fdaaa7 -q -o "$out/lhr-sweep.csv"
+"$rwycap" atc sweep -m "$out/lhr-model.csv" $lhr --landed 0,1501681300 \
+    --ref-si BAW80KA-fdaaa7 --resume -q -o "$out/lhr-sweep.csv"
 fig lhr-tracks atc-tracks --input "$out/lhr-plans.csv" $lhr --instants 1501681380,1501681560,1501681740,1501681920
 fig lhr-plans atc-tracks --input "$out/lhr-plans.csv" $lhr
 fig contours-lhr-holding contours --metric holding --pa 1,0.8,0.6 --input "$out/lhr-sweep.csv"

@@ -1,5 +1,6 @@
 #!/bin/sh
-# bench_baseline.sh: `make bench`'s side-by-side sweep against an older build.
+# bench_baseline.sh: `make bench`'s side-by-side sweeps against an older build:
+# the paper-size sweep and the second case study.
 #
 # The paper-size sweep (20,000 samples x 2 modes x 6 P_A, 240,000 simulated
 # hours) on 2 threads, by this build's rwycap and by one built from commit
@@ -47,3 +48,18 @@ t_old=$(median "$dir/rwycap" sweep --threads 2 -o "$tmp/old.csv")
 t_new=$(median "$new" sweep --threads 2 -o "$tmp/new.csv")
 printf '  %s: %.2f s\n  this build: %.2f s\n' "$base" "$t_old" "$t_new"
 awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 4)%s\n", r, (r >= 4 ? "" : "  BELOW 4") }'
+
+# the second case study: each build trains its own model on the synthetic
+# demonstrations, then plans the same dense grid (16 and 24 aircraft a
+# stream, 4 rows, 2 threads); one run each (the old one takes a minute)
+echo
+echo "atc case study (--si 16,24 --dw 16,24 --pa 1 --reps 1), 2 threads, whole command: this build against $base"
+"$dir/rwycap" atc train -q -o "$tmp/m-old.csv" > /dev/null 2>&1 &&
+    "$new" atc train -q -o "$tmp/m-new.csv" > /dev/null 2>&1 || { echo "  training failed; not compared"; exit 0; }
+grid="--si 16,24 --dw 16,24 --pa 1 --reps 1 --threads 2 -q"
+runs=1
+t_old=$(median "$dir/rwycap" atc sweep -m "$tmp/m-old.csv" $grid -o "$tmp/a-old.csv")
+t_new=$(median "$new" atc sweep -m "$tmp/m-new.csv" $grid -o "$tmp/a-new.csv")
+printf '  %s: %.2f s\n  this build: %.2f s (its landings sequenced 64 s apart: more plans a flight)\n' \
+    "$base" "$t_old" "$t_new"
+awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 5)%s\n", r, (r >= 5 ? "" : "  BELOW 5") }'

@@ -24,7 +24,7 @@
 # changes.
 RULES='s/^rwycap sweep -o paper\.csv$/rwycap sweep --samples 2000 -o paper.csv/	the paper'"'"'s 20,000 samples take 15 s; its rows only feed the examples after it
 s/^\(mpirun .* rwycap sweep .*\)-o paper\.csv$/\1--samples 2000 -o paper.csv/	as the sweep before it, so the two files can be compared
-s/^rwycap atc sweep -m model\.csv -o atc\.csv$/rwycap atc sweep -m model.csv --si 4,12 --dw 4,12 --reps 1 -o atc.csv/	36 count pairs of 2 replications take 7.5 minutes on 2 cores'
+s/^rwycap atc sweep -m model\.csv -o atc\.csv$/rwycap atc sweep -m model.csv --si 4,12 --dw 4,12 --reps 1 -o atc.csv/	36 count pairs of 2 replications take 2.5 minutes on 2 cores'
 
 . "$(dirname "$0")/lib.sh"
 srcdir=$(cd "$(dirname "$0")/.." && pwd)
