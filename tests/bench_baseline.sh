@@ -60,6 +60,8 @@ grid="--si 16,24 --dw 16,24 --pa 1 --reps 1 --threads 2 -q"
 runs=1
 t_old=$(median "$dir/rwycap" atc sweep -m "$tmp/m-old.csv" $grid -o "$tmp/a-old.csv")
 t_new=$(median "$new" atc sweep -m "$tmp/m-new.csv" $grid -o "$tmp/a-new.csv")
-printf '  %s: %.2f s\n  this build: %.2f s (its landings sequenced 64 s apart: more plans a flight)\n' \
+t_sep0=$(median "$new" atc sweep -m "$tmp/m-new.csv" $grid --sep 0 -o "$tmp/a-sep0.csv")
+printf '  %s: %.2f s\n  this build: %.2f s (landings sequenced 64 s apart: a held flight is planned twice)\n' \
     "$base" "$t_old" "$t_new"
-awk -v a="$t_old" -v b="$t_new" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 5)%s\n", r, (r >= 5 ? "" : "  BELOW 5") }'
+printf '  this build, --sep 0 (the paper'"'"'s planner, as %s plans): %.2f s\n' "$base" "$t_sep0"
+awk -v a="$t_old" -v b="$t_new" -v c="$t_sep0" 'BEGIN { r = a / b; printf "  speed-up %.2fx (target at least 5)%s; the paper'"'"'s planner alone %.2fx\n", r, (r >= 5 ? "" : "  BELOW 5"), a / c }'
