@@ -288,10 +288,36 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
         gmtime_r(&h, &tm);
         snprintf(ylabel, sizeof ylabel, "entry [min after %02d:00 UTC]", tm.tm_hour);
     }
+    rwy_legend_entry le[2] = {
+        { "straight-in", { .color = stream_colors[0], .alpha = light ? 0.45 : 0.95 }, true },
+        { "downwind", { .color = stream_colors[1], .alpha = light ? 0.45 : 0.95 }, true },
+    };
+    /* the bars' outlines, for a legend that covers none of them: the scale
+     * gains headroom until a corner is free (real entries fill the upper
+     * left from the second bar on) */
+    size_t np = 9 * t->n;
+    double *px = malloc(2 * np * sizeof *px), *py = px ? px + np : NULL;
+    if (!px) {
+        free(e);
+        return RWY_ENOMEM;
+    }
+    for (size_t i = 0, m = 0; i < t->n; i++)
+        for (int k = 0; k < 9; k++, m++) {
+            px[m] = (double)i + 0.6 + 0.4 * (k % 3);
+            py[m] = (e[i].t - origin) / 60 * (k / 3) / 2;
+        }
+    int corner = 1;
     double tk[32], step;
-    rwy_nice_ticks(0, top, 6, tk, 32, &step);
-    *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, (double)t->n + 1, 0,
-                     ceil(top / step - 1e-9) * step };
+    for (double room = 1; room <= 2.001; room += 0.25) {
+        rwy_nice_ticks(0, top * room, 6, tk, 32, &step);
+        *a = (rwy_axes){ a->x, a->y, a->w, a->h, 0, (double)t->n + 1, 0,
+                         ceil(top * room / step - 1e-9) * step };
+        size_t covered;
+        corner = rwy_legend_corner(cr, a, le, 2, f * 0.85, px, py, np, &covered);
+        if (covered == 0)
+            break;
+    }
+    free(px);
     for (size_t i = 0; i < t->n; i++) {
         double ed[2] = { (double)i + 0.6, (double)i + 1.4 }, h = (e[i].t - origin) / 60;
         rwy_rgb c = stream_colors[e[i].s == ATC_DW];
@@ -306,11 +332,7 @@ static int entry_panel(cairo_t *cr, rwy_axes *a, const atc_tracks *t, bool light
     rwy_axis_opts ao = { .xlabel = "aircraft, by entry", .ylabel = ylabel,
                          .title = full, .font = f, .grid = true };
     rwy_axes_draw(cr, a, &ao);
-    rwy_legend_entry le[2] = {
-        { "straight-in", { .color = stream_colors[0], .alpha = light ? 0.45 : 0.95 }, true },
-        { "downwind", { .color = stream_colors[1], .alpha = light ? 0.45 : 0.95 }, true },
-    };
-    rwy_legend(cr, a, le, 2, 1, f * 0.85);
+    rwy_legend(cr, a, le, 2, corner, f * 0.85);
     free(e);
     return 0;
 }
