@@ -47,6 +47,14 @@ check "eval: a table with the all row" sh -c "grep -q '^planner ($tmp/m1.csv) ag
 check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,immediate_plan,holding_demo,holding_plan,gap,closest_demo,closest_plan,n_close_demo,n_close_plan$' &&
     tail -1 '$tmp/ev.csv' | grep -q '^all,6,6,3,'"
 check "eval: a row per flight" test "$(tail -n +2 "$tmp/pf.csv" | wc -l)" -eq 6
+# the rule across groups: holds at a wide --sep push a group's landings into
+# the next one's time, and those slots count too
+"$RWYCAP" atc eval -m "$tmp/m1.csv" --sep 200 --expansions 20000 --per-flight "$tmp/pf200.csv" \
+    -o "$tmp/ev200.txt" 2> /dev/null || fail "atc eval --sep 200"
+check "eval --sep 200 over 40 flights in 3 groups: no two planned landings under 200 s" sh -c "
+    grep -q '; under 200 s: 0 planned, ' '$tmp/ev200.txt' &&
+    awk -F, 'NR > 1 && \$4 == 1 { print \$7 }' '$tmp/pf200.csv' | sort -g |
+        awk 'NR > 1 && \$1 - last < 200 - 1e-6 { bad = 1 } { last = \$1 } END { exit bad }'"
 check "eval: no two planned landings under 64 s, by the report and by the flights" sh -c "
     awk -F, '\$1 == \"all\" { ok = \$13 >= 64 && \$15 == 0 } END { exit !ok }' '$tmp/ev.csv' &&
     awk -F, 'NR > 1 && \$4 == 1 { print \$7 }' '$tmp/pf.csv' | sort -g |

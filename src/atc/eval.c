@@ -212,6 +212,13 @@ int atc_eval_run(const atc_model *m, const atc_tracks *demos, const atc_eval_opt
         size_t np = 0;
         for (size_t j = first; j < k; j++)
             prev[np++] = out->plans.v[j].n ? &out->plans.v[j] : &ex.v[order[j]];
+        /* and the earlier groups' flights of its runway that holds pushed
+         * to land after it starts: their slots are taken as well */
+        for (size_t j = 0; o->sep > 0 && j < first; j++) {
+            const atc_track *q = out->plans.v[j].n ? &out->plans.v[j] : &ex.v[order[j]];
+            if (q->n && q->runway == d->runway && q->p[q->n - 1].t > d->p[0].t - o->sep)
+                prev[np++] = q;
+        }
         atc_plan info;
         int r = atc_fleet_fly(&cache, L, m, d, prev, np, &o->plan, o->sep, o->dt,
                               &out->plans.v[k], &info);

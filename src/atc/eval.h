@@ -4,7 +4,8 @@
  * Each group of overlapping flights is planned as training plans it (in
  * start order, each against the plans before it), with a fixed model,
  * and its landings sequenced `sep` apart (a flight holding at its start
- * until its slot is free; fleet.h).
+ * until its slot is free; fleet.h), the earlier groups' landings that
+ * holds pushed into its time included.
  * Per flight, for the demonstration and the plan alike:
  *   landing   the time of the last point;
  *   length    the path flown, and a hold's time at the planner's speed;
