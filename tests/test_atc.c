@@ -65,15 +65,20 @@ static void test_read(void)
         "B2,5,47.40,-122.31,900\n"
         "B2,6,,-122.31,900\n"
         "B2,7,47.40,-122.31,oops\n"
-        "B2,8,47.39,-122.31,850\n");
+        "B2,8,47.39,-122.31,850\n"
+        "B2,9,47.39,-122.31,1e308\n"
+        "B2,10,47.39,-122.31,-5000\n");
     CHECK(atc_tracks_read(plain, ksea, false, &t, &rep, err, sizeof err) == 0, "%s", err);
     CHECK(t.n == 2 && t.v[0].n == 2 && t.v[1].n == 2, "tracks %zu", t.n);
     CHECK(t.v[0].p[0].t == 0 && t.v[0].p[1].t == 10, "sorted by time");
-    CHECK(rep.rows == 6 && rep.used == 4 && rep.skipped == 2, "report %zu/%zu/%zu",
+    /* an altitude no aircraft flies at is a fault, not a height */
+    CHECK(rep.rows == 8 && rep.used == 4 && rep.skipped == 4, "report %zu/%zu/%zu",
           rep.rows, rep.used, rep.skipped);
     CHECK(strstr(rep.first[0], ":5: no valid latitude") &&
-              strstr(rep.first[1], ":6: no altitude"),
-          "skips: '%s' '%s'", rep.first[0], rep.first[1]);
+              strstr(rep.first[1], ":6: no valid altitude") &&
+              strstr(rep.first[2], ":8: no valid altitude") &&
+              strstr(rep.first[3], ":9: no valid altitude"),
+          "skips: '%s' '%s' '%s' '%s'", rep.first[0], rep.first[1], rep.first[2], rep.first[3]);
     double dn = t.v[0].p[1].y - t.v[0].p[0].y;
     CHECK(fabs(dn + 0.01 * 111.2) < 0.01, "north difference %g km", dn);
     atc_tracks_free(&t);

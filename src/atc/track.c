@@ -136,6 +136,17 @@ int atc_tracks_read_stream(FILE *f, const char *name, atc_geodetic airport, bool
     return read_csv(&r, name, airport, strict, out, rep, err, errlen);
 }
 
+/* Column c's altitude, when it is a number of metres an aircraft can be
+ * at: 1e308 or -5000 is a fault, not a height. */
+static bool altitude(const rwy_csv *r, int c, double *h)
+{
+    double v;
+    if (c < 0 || rwy_parse_double(r->fld[c], &v) != 0 || !(v >= -1000 && v <= 30000))
+        return false;
+    *h = v;
+    return true;
+}
+
 static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool strict,
                     atc_tracks *out, atc_read_report *rep, char *err, size_t errlen)
 {
@@ -185,9 +196,8 @@ static int read_csv(rwy_csv *rp, const char *path, atc_geodetic airport, bool st
         else if (rwy_parse_double(r.fld[c_lon], &x.g.lon) != 0 ||
                  fabs(x.g.lon) > 180)
             why = "no valid longitude";
-        else if ((c_alt < 0 || rwy_parse_double(r.fld[c_alt], &x.g.h) != 0) &&
-                 (c_alt2 < 0 || rwy_parse_double(r.fld[c_alt2], &x.g.h) != 0))
-            why = "no altitude";
+        else if (!altitude(&r, c_alt, &x.g.h) && !altitude(&r, c_alt2, &x.g.h))
+            why = "no valid altitude (metres in [-1000, 30000])";
         if (why) {
             if (strict) {
                 snprintf(err, errlen, "%s:%ld: %s", path, r.lineno, why);
