@@ -134,6 +134,12 @@ awk -F, -v OFS=, 'NR == 7 { $2 = 5 } { print }' "$tmp/aINT/part.csv" > "$tmp/aIN
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o bad.csv --resume 2> "$tmp/err"); st=$?
 check "atc sweep: a row of another unit is refused on --resume ($st)" sh -c "
     test $st -eq 2 && grep -q 'bad.csv:7: not row 2 of this sweep' '$tmp/err'"
+for garble in '$9 = "abc"' '$12 = -1' '$20 = 1.5'; do
+    awk -F, -v OFS=, "NR == 7 { $garble } { print }" "$tmp/aINT/part.csv" > "$tmp/aINT/g.csv"
+    (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o g.csv --resume 2> "$tmp/err"); st=$?
+    check "atc sweep: a garbled measure ($garble) is refused on --resume ($st)" sh -c "
+        test $st -eq 2 && grep -q 'g.csv:7: not row 2 of this sweep: column [0-9]*: .* is not a' '$tmp/err'"
+done
 printf '%s' "$(head -10 "$tmp/afull/s.csv")" | head -c -7 > "$tmp/aINT/torn.csv"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -q -o torn.csv --resume) || fail "atc sweep resume of a torn file"
 check "atc sweep: a torn last row is dropped and the sweep completed" cmp -s "$tmp/afull/s.csv" "$tmp/aINT/torn.csv"

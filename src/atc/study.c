@@ -2,6 +2,7 @@
  * order on the parallel map. */
 #include "study.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -117,6 +118,22 @@ int atc_study_row_verify(void *ctx, uint64_t index, const char *line, char *why,
     if (fields != ATC_SWEEP_NCOLUMNS)
         return rwy_fail(why, n, RWY_EINPUT, "%zu fields, an atc sweep row has %d", fields,
                         ATC_SWEEP_NCOLUMNS);
+    /* the measures: numbers (empty where undefined), the counts whole and
+     * not negative (columns 12-16, 18 and 20, from 1) */
+    const char *c = line + klen;
+    for (int col = 9; col <= ATC_SWEEP_NCOLUMNS; col++) {
+        size_t len = strcspn(c, ",\n");
+        char v[64];
+        double x;
+        bool count = (col >= 12 && col <= 16) || col == 18 || col == 20;
+        snprintf(v, sizeof v, "%.*s", (int)(len < sizeof v ? len : sizeof v - 1), c);
+        if (len >= sizeof v || (len == 0 && count) ||
+            (len > 0 && (rwy_parse_double(v, &x) != 0 || !isfinite(x) ||
+                         (count && (x < 0 || x != floor(x))))))
+            return rwy_fail(why, n, RWY_EINPUT, "column %d: '%s' is not %s", col, v,
+                            count ? "a count" : "a number");
+        c += len + (c[len] == ',');
+    }
     return 0;
 }
 
