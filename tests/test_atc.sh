@@ -196,6 +196,7 @@ printf 'id,time,lat,lon,alt\nX,0,10,10,100\nX,10,10.01,10,100\n' > "$tmp/far.csv
 expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival that lands on the runway at 47.4502,-122.3088 (within 25 km and below 3 km) (the default, Seattle-Tacoma: give --runway)" train --tracks "$tmp/far.csv"
 expect_bad "\-\-tracks $tmp/far.csv: none of its 1 tracks is an arrival that lands on the runway at 10.0000,10.0000 (within 25 km and below 3 km)$" train --tracks "$tmp/far.csv" --runway 10,10,0,90
 expect_bad "\-\-tracks $tmp/far.csv: no track comes within 2 km of the threshold at 10.0000,10.0000 below 300 m, so its course cannot be inferred: give --runway LAT,LON,ELEV,COURSE" train --tracks "$tmp/far.csv" --airport 10,10,0
+expect_bad "\-\-tracks .*egll-27L.csv: none of its 24 arrivals lands within \-\-landed 0,1 (24 land outside it)" train --tracks "$egll" --runway 51.465,-0.434,23.5,269.7 --landed 0,1
 expect_bad "\-\-runway: '1,2,3' is not LAT,LON,ELEV,COURSE" train --runway 1,2,3
 expect_bad "\-\-runway: '1,2,3,360' is not LAT,LON,ELEV,COURSE" train --runway 1,2,3,360
 printf 'a,b\n1,2\n' > "$tmp/notracks.csv"

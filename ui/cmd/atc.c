@@ -204,7 +204,7 @@ int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_
                     char *what, size_t n)
 {
     if (!(s->landed[0] < s->landed[1])) {
-        rwy_error(cmd, "--landed: %g,%g is empty; allowed FROM,TO with FROM before TO",
+        rwy_error(cmd, "--landed: %.17g,%.17g is empty; allowed FROM,TO with FROM before TO",
                   s->landed[0], s->landed[1]);
         return RWY_EXIT_USAGE;
     }
@@ -226,6 +226,13 @@ int atc_source_load(const atc_track_source *s, const char *cmd, bool quiet, atc_
         rwy_error(cmd, "--tracks %s: %s", name, err);
         atc_tracks_free(out);
         return rwy_exit_of(rc);
+    }
+    if (out->n == 0 && prep.outside > 0) {
+        rwy_error(cmd, "--tracks %s: none of its %zu arrivals lands within --landed %.17g,%.17g "
+                  "(%zu land outside it)", name, prep.tracks - prep.not_arrival - prep.go_around,
+                  s->landed[0], s->landed[1], prep.outside);
+        atc_tracks_free(out);
+        return RWY_EXIT_USAGE;
     }
     if (out->n == 0) {
         /* say where from: a file of another airport against the default
