@@ -88,6 +88,40 @@ static bool planned_id(const atc_tracks *plans, const char *id)
     return false;
 }
 
+/* Whether the legend goes inside panel a, in *corner, covering none of
+ * the points drawn up to T (every fourth, with each track's last); else
+ * below the panels.  Below too when memory is short. */
+static bool legend_inside(cairo_t *cr, const rwy_axes *a, const rwy_legend_entry *e, size_t ne,
+                          double font, const atc_tracks *plans, const atc_tracks *demos,
+                          size_t matched, double T, int *corner)
+{
+    size_t n = 0;
+    for (size_t i = 0; i < plans->n; i++)
+        n += plans->v[i].n / 4 + 2;
+    for (size_t i = 0; i < demos->n; i++)
+        n += demos->v[i].n / 4 + 2;
+    double *px = malloc((2 * n + 1) * sizeof *px);
+    if (!px)
+        return false;
+    double *py = px + n;
+    size_t m = 0;
+    for (int set = 0; set < 2; set++) {
+        const atc_tracks *t = set ? demos : plans;
+        for (size_t i = 0; i < t->n; i++) {
+            if (set && matched && !planned_id(plans, t->v[i].id))
+                continue;
+            for (size_t k = 0; k < t->v[i].n && t->v[i].p[k].t <= T; k++)
+                if (k % 4 == 0 || k + 1 == t->v[i].n) {
+                    px[m] = t->v[i].p[k].x;
+                    py[m++] = t->v[i].p[k].y;
+                }
+        }
+    }
+    bool inside = rwy_legend_inside(cr, a, e, ne, font, px, py, m, corner);
+    free(px);
+    return inside;
+}
+
 /* Draws the part of t up to `upto` (all when INFINITY); x, y are scratch
  * of t->n points. */
 static void draw_track(cairo_t *cr, const rwy_axes *a, const atc_track *t, double upto,
@@ -185,6 +219,29 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
     for (size_t i = 0; i < demos.n; i++)
         if (!matched || planned_id(&plans, demos.v[i].id))
             extend_box1(&demos.v[i], box);
+    rwy_style thr = { .color = { 0, 0, 0 }, .marker = RWY_TRIANGLE, .marker_size = 6 };
+    rwy_legend_entry le[3] = {
+        { "planned", { .color = { 0.2, 0.2, 0.2 }, .width = 1.4 }, false },
+        { matched ? "demonstrated" : "recorded", { .color = { 0.2, 0.2, 0.2 }, .width = 0.9,
+                                                  .alpha = 0.55, .dash = RWY_DASHED }, false },
+        { "threshold", thr, false },
+    };
+    if (!demos.n)
+        le[1] = le[2];
+    size_t nle = demos.n ? 3 : 2;
+    /* in the first panel where it hides no track, else below them all */
+    int corner = 1;
+    rwy_axes a0 = ax[0];
+    equal_aspect(&a0, box);
+    bool inside = legend_inside(cr, &a0, le, nle, f * 0.85, &plans, &demos, matched,
+                                o->n_instants ? o->instants[0] : INFINITY, &corner);
+    double below_w = cv->width - left - right, below_h = 0;
+    if (!inside) {
+        below_h = rwy_legend_below_height(cr, le, nle, below_w, f * 0.85) + 0.5 * f;
+        rwy_panel_grid(left, head, cv->width - left - right,
+                       cv->height - head - foot - below_h, rows, cols, 4.2 * f, 6.0 * f, ax);
+        rwy_legend_below(cr, left, cv->height - below_h, below_w, le, nle, f * 0.85);
+    }
     for (size_t k = 0; k < np; k++) {
         rwy_axes *a = &ax[k];
         equal_aspect(a, box);
@@ -211,7 +268,6 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
             }
         }
         double zx = 0, zy = 0;
-        rwy_style thr = { .color = { 0, 0, 0 }, .marker = RWY_TRIANGLE, .marker_size = 6 };
         rwy_plot_markers(cr, a, &zx, &zy, 1, &thr);
         char title[160];
         if (isfinite(T) && T >= 1e8) {
@@ -230,19 +286,8 @@ int rwy_fig_atc_tracks(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t 
                              .ylabel = "y, along the final (landing down) [km]",
                              .title = title, .font = f, .grid = true };
         rwy_axes_draw(cr, a, &ao);
-        if (k == 0) {
-            rwy_legend_entry le[3] = {
-                { "planned", { .color = { 0.2, 0.2, 0.2 }, .width = 1.4 }, false },
-                { matched ? "demonstrated" : "recorded", { .color = { 0.2, 0.2, 0.2 },
-                                    .width = 0.9, .alpha = 0.55, .dash = RWY_DASHED }, false },
-                { "threshold", thr, false },
-            };
-            rwy_legend_entry only[2] = { le[0], le[2] };
-            if (demos.n)
-                rwy_legend(cr, a, le, 3, 1, f * 0.85);
-            else
-                rwy_legend(cr, a, only, 2, 1, f * 0.85);
-        }
+        if (k == 0 && inside)
+            rwy_legend(cr, a, le, nle, corner, f * 0.85);
     }
     free(x);
     free(y);
