@@ -109,7 +109,14 @@ for sig in INT TERM KILL; do
     mkdir -p "$d"
     (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) 2>/dev/null &
     pid=$!
-    sleep 0.4
+    # the signal once a unit's rows are in (a fixed sleep outlasts the
+    # sweep on a fast machine, now that a stream's searches are reused)
+    i=0
+    while [ $i -lt 2000 ] && kill -0 "$pid" 2>/dev/null &&
+        [ "$(grep -vc '^#' "$d/s.csv" 2>/dev/null || echo 0)" -lt 3 ]; do
+        sleep 0.005
+        i=$((i + 1))
+    done
     kill -$sig "$pid" 2>/dev/null
     wait "$pid"
     st=$?

@@ -25,6 +25,9 @@
  *    together (kept over the flights) are the plans without: return,
  *    cost, arrival, expansions, states, and every flown point; the
  *    field is built once a stream;
+ *  - plans kept: copies of one demonstration 2000 s apart take the first
+ *    one's plan (counted), one 30 s behind another is searched, and all
+ *    are the plans without the cache;
  *  - a case-study scenario (3 + 3 flights, P_A 0.8, an advisory every
  *    2 minutes) and an evaluation of 6 demonstrations with their caches
  *    and without (no_cache): the same flights and tracks.
@@ -355,10 +358,12 @@ static bool same_plan(const planned *a, const planned *b)
 
 static void test_plans(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
 {
-    enum { N = 8, VARIANTS = 6 };
+    enum { N = 8, VARIANTS = 7 };
     static const unsigned use[VARIANTS] = { 0, ATC_CACHE_ROUTE, ATC_CACHE_FIELD,
-                                            ATC_CACHE_SPACE, ATC_CACHE_DUBINS, ATC_CACHE_ALL };
-    static const char *name[VARIANTS] = { "none", "route", "field", "space", "dubins", "all" };
+                                            ATC_CACHE_SPACE, ATC_CACHE_DUBINS, ATC_CACHE_PLANS,
+                                            ATC_CACHE_ALL };
+    static const char *name[VARIANTS] = { "none", "route", "field", "space", "dubins", "plans",
+                                          "all" };
     atc_plan_opts o;
     atc_plan_default(&o);
     o.time_budget_s = 0;
@@ -366,7 +371,7 @@ static void test_plans(const atc_lattice *L, const atc_tracks *demos, const atc_
     atc_fleet_cache cache[VARIANTS];
     for (int v = 1; v < VARIANTS; v++)
         CHECK(atc_fleet_cache_init(&cache[v], m, use[v]) == 0, "cache %s", name[v]);
-    CHECK(cache[1].have_route && cache[5].have_route, "the model fits the route index");
+    CHECK(cache[1].have_route && cache[6].have_route, "the model fits the route index");
     static planned p[N][VARIANTS];
     const atc_track *others[N];
     size_t differ[VARIANTS] = { 0 }, found = 0, held = 0;
@@ -411,6 +416,58 @@ static void test_plans(const atc_lattice *L, const atc_tracks *demos, const atc_
     }
     for (int v = 1; v < VARIANTS; v++)
         atc_fleet_cache_free(&cache[v]);
+}
+
+/* Plans kept (ATC_CACHE_PLANS): copies of one demonstration 2000 s
+ * apart meet nobody, so the later ones are the first's, started later;
+ * one 30 s behind another meets it and is searched.  Every plan is the
+ * uncached one, the kept ones included. */
+static void test_kept(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
+{
+    enum { N = 5 };
+    static const double offset[N] = { 0, 2000, 4000, 4030, 6000 };
+    static const size_t reused_after[N] = { 0, 1, 2, 2, 3 };
+    atc_plan_opts o;
+    atc_plan_default(&o);
+    o.time_budget_s = 0;
+    o.max_expansions = 15000;
+    atc_fleet_cache cache;
+    CHECK(atc_fleet_cache_init(&cache, m, ATC_CACHE_PLANS | ATC_CACHE_FIELD) == 0, "cache");
+    planned p[N][2];
+    atc_track copy[N];
+    const atc_track *others[N];
+    const atc_track *d = &demos->v[0];
+    for (size_t i = 0; i < N; i++) {
+        copy[i] = *d;
+        copy[i].p = malloc(d->n * sizeof *d->p);
+        if (!copy[i].p)
+            return;
+        for (size_t k = 0; k < d->n; k++) {
+            copy[i].p[k] = d->p[k];
+            copy[i].p[k].t += offset[i];
+        }
+    }
+    size_t differ = 0;
+    for (size_t i = 0; i < N; i++) {
+        for (int v = 0; v < 2; v++)
+            p[i][v].rc = atc_fleet_fly(v ? &cache : NULL, L, m, &copy[i], others, i, &o, 64, 1,
+                                       &p[i][v].out, &p[i][v].info);
+        differ += !same_plan(&p[i][0], &p[i][1]);
+        CHECK(p[i][0].rc == 0, "kept: flight %zu found no plan", i);
+        CHECK(cache.reused == reused_after[i], "kept: after flight %zu (at +%g s), %zu reused, "
+              "not %zu", i, offset[i], cache.reused, reused_after[i]);
+        others[i] = &p[i][0].out;
+    }
+    CHECK(differ == 0, "kept: %zu of %d plans differ from the searches'", differ, N);
+    CHECK(p[3][0].rc != 0 || p[3][0].out.held[1] > p[3][0].out.held[0] ||
+              p[3][0].info.cost != p[2][0].info.cost,
+          "kept: the flight 30 s behind flew as if alone");
+    for (size_t i = 0; i < N; i++) {
+        free(copy[i].p);
+        for (int v = 0; v < 2; v++)
+            free(p[i][v].out.p);
+    }
+    atc_fleet_cache_free(&cache);
 }
 
 static void test_scenario(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
@@ -504,6 +561,7 @@ int main(void)
     test_reach(L);
     test_field(&m);
     test_plans(L, &demos, &m);
+    test_kept(L, &demos, &m);
     test_scenario(L, &demos, &m);
     test_eval(&demos, &m);
     atc_model_free(&m);

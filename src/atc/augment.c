@@ -285,6 +285,24 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
                 const atc_track *ref_dw, const atc_aug_opts *o, uint64_t seed, uint64_t rep,
                 atc_aug_result *out, char *err, size_t errlen)
 {
+    /* this run's own, so one a thread: the model does not change here */
+    atc_fleet_cache cache;
+    int rc = atc_fleet_cache_init(&cache, m, o->eval.no_cache ? 0 : ATC_CACHE_ALL);
+    if (rc != 0) {
+        *out = (atc_aug_result){ 0 };
+        atc_fleet_cache_free(&cache);
+        return rwy_fail(err, errlen, rc, "out of memory");
+    }
+    rc = atc_aug_run_cached(&cache, L, m, ref_si, ref_dw, o, seed, rep, out, err, errlen);
+    atc_fleet_cache_free(&cache);
+    return rc;
+}
+
+int atc_aug_run_cached(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
+                       const atc_track *ref_si, const atc_track *ref_dw, const atc_aug_opts *o,
+                       uint64_t seed, uint64_t rep, atc_aug_result *out, char *err,
+                       size_t errlen)
+{
     *out = (atc_aug_result){ 0 };
     size_t n = o->n_si + o->n_dw;
     if ((o->n_si && (!ref_si || ref_si->n < 2)) || (o->n_dw && (!ref_dw || ref_dw->n < 2)))
@@ -298,10 +316,8 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
     gsl_rng *lr = NULL;
     rwy_link link = { 0 };
     bool have_link = false;
-    /* this run's own, so one a thread: the model does not change here */
-    atc_fleet_cache cache;
-    int rc = atc_fleet_cache_init(&cache, m, o->eval.no_cache ? 0 : ATC_CACHE_ALL);
-    if (rc != 0 || !t || !q || !prev || !out->flight || !out->flown.v) {
+    int rc = 0;
+    if (!t || !q || !prev || !out->flight || !out->flown.v) {
         rc = RWY_ENOMEM;
         snprintf(err, errlen, "out of memory");
         goto done;
@@ -373,7 +389,7 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
         for (size_t j = 0; j < n; j++)
             if (j != k && out->flown.v[j].n > 0)
                 prev[np++] = &out->flown.v[j];
-        rc = advise(&cache, L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev,
+        rc = advise(cache, L, m, f->stream == ATC_SI ? ref_si : ref_dw, o, f, tr, at, prev,
                     np, err, errlen);
         if (rc != 0)
             goto done;
@@ -408,7 +424,6 @@ int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_s
     if ((rc = landing_intervals(out, o)) != 0)
         snprintf(err, errlen, "out of memory");
 done:
-    atc_fleet_cache_free(&cache);
     if (have_link)
         rwy_link_free(&link);
     if (lr)

@@ -140,6 +140,14 @@ double atc_aug_deliver(const atc_aug_opts *o, struct rwy_link *link, uint64_t se
 int atc_aug_run(const atc_lattice *L, const atc_model *m, const atc_track *ref_si,
                 const atc_track *ref_dw, const atc_aug_opts *o, uint64_t seed, uint64_t rep,
                 atc_aug_result *out, char *err, size_t errlen);
+/* atc_aug_run() planning through the caller's cache (fleet.h), kept
+ * from scenario to scenario: it must be for m, and is used as is (its
+ * `use`; o->eval.no_cache is not looked at).  The same results. */
+struct atc_fleet_cache;
+int atc_aug_run_cached(struct atc_fleet_cache *cache, const atc_lattice *L,
+                       const atc_model *m, const atc_track *ref_si, const atc_track *ref_dw,
+                       const atc_aug_opts *o, uint64_t seed, uint64_t rep, atc_aug_result *out,
+                       char *err, size_t errlen);
 void atc_aug_free(atc_aug_result *r);
 
 #endif

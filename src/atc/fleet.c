@@ -146,6 +146,11 @@ void atc_fleet_cache_free(atc_fleet_cache *c)
     atc_space_memo_free(&c->space);
     for (size_t i = 0; i < ATC_CACHE_GOALS; i++)
         atc_dubins_memo_free(&c->dubins[i]);
+    for (size_t i = 0; i < ATC_CACHE_PLANS_KEPT; i++) {
+        atc_plan_free(&c->kept[i].plan);
+        atc_space_rec_free(&c->kept[i].rec);
+    }
+    atc_space_rec_free(&c->rec);
     *c = (atc_fleet_cache){ 0 };
 }
 
@@ -183,6 +188,147 @@ static int field_for(atc_fleet_cache *c, const atc_model *m, const atc_point *a,
     c->field_builds++;
     *out = f;
     return atc_field_build(f, m, a, b, o, ATC_FIELD_MARGIN);
+}
+
+/* ---- plans kept from searches that met nobody ------------------------------ */
+
+static bool same_bits(double a, double b)
+{
+    return memcmp(&a, &b, sizeof a) == 0;
+}
+
+static void field_box(const atc_field *f, double v[8])
+{
+    const double w[8] = { f->x0, f->y0, (double)f->nx, (double)f->ny,
+                          f->gx, f->gy, f->tol_x, f->tol_y };
+    memcpy(v, w, sizeof w);
+}
+
+static bool same_opts(const atc_plan_opts *a, const atc_plan_opts *b)
+{
+    return same_bits(a->tol_x, b->tol_x) && same_bits(a->tol_y, b->tol_y) &&
+           same_bits(a->tol_z, b->tol_z) && same_bits(a->tol_psi, b->tol_psi) &&
+           same_bits(a->eps0, b->eps0) && same_bits(a->eps_factor, b->eps_factor) &&
+           same_bits(a->time_budget_s, b->time_budget_s) &&
+           a->max_expansions == b->max_expansions && same_bits(a->deadline, b->deadline) &&
+           same_bits(a->z_floor, b->z_floor) && a->guide == b->guide;
+}
+
+static bool same_goal(const atc_point *a, const atc_point *b)
+{
+    return same_bits(a->x, b->x) && same_bits(a->y, b->y) && same_bits(a->z, b->z) &&
+           same_bits(a->psi, b->psi);
+}
+
+/* The kept search of this key, or NULL. */
+static atc_kept_plan *kept_find(atc_fleet_cache *c, atc_cell c0, const atc_point *goal,
+                                const atc_plan_opts *o, const atc_field *field)
+{
+    double box[8];
+    field_box(field, box);
+    for (size_t i = 0; i < ATC_CACHE_PLANS_KEPT; i++) {
+        atc_kept_plan *k = &c->kept[i];
+        if (k->used && memcmp(&k->c0, &c0, sizeof c0) == 0 && same_goal(&k->goal, goal) &&
+            same_opts(&k->o, o) && memcmp(k->field, box, sizeof box) == 0)
+            return k;
+    }
+    return NULL;
+}
+
+/* Whether a search from t0 against the context's others would meet
+ * nobody where the kept one sampled, at the times it would sample them. */
+static bool kept_clear(const atc_kept_plan *k, const atc_cost_ctx *ctx, double t0)
+{
+    for (size_t i = 0; i < k->rec.n; i++) {
+        const atc_space_box *b = &k->rec.box[i];
+        if (!(b->lo[0] <= b->hi[0]))
+            continue;
+        double t = atc_plan_sample_time(t0, (uint32_t)(i / ATC_COST_SAMPLES),
+                                        (int)(i % ATC_COST_SAMPLES));
+        for (size_t j = 0; j < ctx->n_others; j++) {
+            double x, y, z;
+            if (atc_track_at(ctx->others[j], t, &x, &y, &z) &&
+                !atc_space_box_clear(ctx->m, b, x, y, z))
+                return false;
+        }
+    }
+    return true;
+}
+
+/* The kept plan as started at t0: what atc_plan_find would return. */
+static int kept_take(const atc_kept_plan *k, double t0, atc_plan *out)
+{
+    *out = k->plan;
+    out->cell = NULL;
+    out->prim = NULL;
+    out->t0 = t0;
+    out->t1 = t0 + k->plan.dur;
+    if (k->plan.n > 0) {
+        out->cell = malloc(k->plan.n * sizeof *out->cell);
+        out->prim = malloc(k->plan.n * sizeof *out->prim);
+        if (!out->cell || !out->prim) {
+            atc_plan_free(out);
+            return RWY_ENOMEM;
+        }
+        memcpy(out->cell, k->plan.cell, k->plan.n * sizeof *out->cell);
+        memcpy(out->prim, k->plan.prim, k->plan.n * sizeof *out->prim);
+    }
+    return k->rc;
+}
+
+/* Keeps the search just run (its plan copied, the cache's record taken). */
+static void kept_store(atc_fleet_cache *c, atc_cell c0, const atc_point *goal,
+                       const atc_plan_opts *o, const atc_field *field, int rc,
+                       const atc_plan *p)
+{
+    atc_kept_plan *k = &c->kept[c->next_kept];
+    atc_plan copy = *p;
+    copy.cell = NULL;
+    copy.prim = NULL;
+    if (p->n > 0) {
+        copy.cell = malloc(p->n * sizeof *copy.cell);
+        copy.prim = malloc(p->n * sizeof *copy.prim);
+        if (!copy.cell || !copy.prim) {
+            atc_plan_free(&copy);
+            return;   /* kept nothing: the next search runs */
+        }
+        memcpy(copy.cell, p->cell, p->n * sizeof *copy.cell);
+        memcpy(copy.prim, p->prim, p->n * sizeof *copy.prim);
+    }
+    c->next_kept = (c->next_kept + 1) % ATC_CACHE_PLANS_KEPT;
+    atc_plan_free(&k->plan);
+    atc_space_rec old = k->rec;
+    *k = (atc_kept_plan){ .used = true, .c0 = c0, .goal = *goal, .o = *o, .rc = rc,
+                          .plan = copy, .rec = c->rec };
+    field_box(field, k->field);
+    /* the record's memory changes hands: the next search fills the old */
+    c->rec = old;
+}
+
+/* atc_plan_find, or a kept plan that it would give. */
+static int fleet_search(atc_fleet_cache *c, const atc_lattice *L, const atc_point *start,
+                        const atc_point *goal, const atc_plan_opts *o, const atc_cost *cost,
+                        atc_cost_ctx *ctx, atc_plan *out)
+{
+    if (!c || !(c->use & ATC_CACHE_PLANS) || o->time_budget_s != 0 || !isinf(o->deadline) ||
+        !ctx->field)
+        return atc_plan_find(L, start, goal, o, cost, out);
+    atc_cell c0 = atc_cell_of(start->x, start->y, start->z, start->psi);
+    atc_kept_plan *k = kept_find(c, c0, goal, o, ctx->field);
+    if (k && kept_clear(k, ctx, start->t)) {
+        c->reused++;
+        return kept_take(k, start->t, out);
+    }
+    if (!k) {
+        atc_space_rec_start(&c->rec, start->t, ATC_PRIM_S / ATC_COST_SAMPLES);
+        ctx->rec = &c->rec;
+    }
+    int rc = atc_plan_find(L, start, goal, o, cost, out);
+    ctx->rec = NULL;
+    c->searches++;
+    if (!k && !c->rec.touched && (rc == RWY_OK || rc == RWY_EFAIL))
+        kept_store(c, c0, goal, o, ctx->field, rc, out);
+    return rc;
 }
 
 int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model *m,
@@ -223,7 +369,7 @@ int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model
     size_t expansions = 0;
     double shift = 0, land = NAN;
     for (int tries = 0;; tries++) {
-        rc = atc_plan_find(L, &start, b, o, &cost, &p);
+        rc = fleet_search(cache, L, &start, b, o, &cost, &ctx, &p);
         expansions += p.expansions;
         if (rc == RWY_EFAIL && tries > 0) {
             /* no path from the later start: the one before, flown later */

@@ -39,9 +39,18 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
  *  - ATC_CACHE_SPACE: the others' positions per time sampled (model.h),
  *    within one plan;
  *  - ATC_CACHE_DUBINS: the heuristic's Dubins lengths (plan.h), one memo
- *    for each of up to ATC_CACHE_GOALS goals.
- * ROUTE and FIELD hold copies of the model: use them only while it does
- * not change (training changes it between flights: SPACE and DUBINS).
+ *    for each of up to ATC_CACHE_GOALS goals;
+ *  - ATC_CACHE_PLANS: up to ATC_CACHE_PLANS searches that met nobody (every
+ *    J_space they asked for was 0), by start cell, goal, options and
+ *    field, with where they sampled at each time (model.h,
+ *    atc_space_rec).  A later search of the same key whose others all
+ *    keep clear of those places at its own times would ask the same
+ *    costs, so it is not run: its plan is the kept one, started later.
+ *    Only for searches without a time budget or a deadline (the wall
+ *    clock, or the start time, would change them).
+ * ROUTE, FIELD and PLANS hold copies of the model: use them only while it
+ * does not change (training changes it between flights: SPACE and
+ * DUBINS).
  *
  * Ownership: the caller owns the cache, and one thread uses it at a
  * time; atc_fleet_cache_free() releases it. */
@@ -50,10 +59,24 @@ enum {
     ATC_CACHE_FIELD = 2,
     ATC_CACHE_SPACE = 4,
     ATC_CACHE_DUBINS = 8,
-    ATC_CACHE_ALL = 15
+    ATC_CACHE_PLANS = 16,
+    ATC_CACHE_ALL = 31
 };
 #define ATC_CACHE_FIELDS 4
 #define ATC_CACHE_GOALS 4
+#define ATC_CACHE_PLANS_KEPT 8
+
+/* A search kept by ATC_CACHE_PLANS. */
+typedef struct atc_kept_plan {
+    bool used;
+    atc_cell c0;                   /* the key: start cell, goal, options */
+    atc_point goal;
+    atc_plan_opts o;
+    double field[8];               /* the field's box and goal box */
+    int rc;                        /* the search's return */
+    atc_plan plan;                 /* its plan (owned) and figures */
+    atc_space_rec rec;             /* where it sampled (owned) */
+} atc_kept_plan;
 
 typedef struct atc_fleet_cache {
     unsigned use;
@@ -65,7 +88,12 @@ typedef struct atc_fleet_cache {
     atc_space_memo space;
     atc_dubins_memo dubins[ATC_CACHE_GOALS];
     size_t next_goal;              /* the memo the next goal takes */
+    atc_kept_plan kept[ATC_CACHE_PLANS_KEPT];
+    size_t next_kept;              /* the slot the next search replaces */
+    atc_space_rec rec;             /* the running search's */
     size_t field_builds;           /* fields built, for the tests */
+    size_t searches, reused;       /* searches run, and plans reused
+                                      instead of one (for the figures) */
 } atc_fleet_cache;
 
 /* For plans against m with the caches in `use`.  0 or RWY_ENOMEM (*c

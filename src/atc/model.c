@@ -459,6 +459,61 @@ double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
     return j;
 }
 
+/* ---- what a search asked ------------------------------------------------ */
+
+void atc_space_rec_start(atc_space_rec *r, double t0, double step)
+{
+    r->t0 = t0;
+    r->step = step;
+    r->touched = false;
+    r->n = 0;
+}
+
+void atc_space_rec_free(atc_space_rec *r)
+{
+    free(r->box);
+    *r = (atc_space_rec){ 0 };
+}
+
+void atc_space_rec_add(atc_space_rec *r, double x, double y, double z, double t, double s)
+{
+    if (r->touched)
+        return;
+    double k = nearbyint((t - r->t0) / r->step);
+    /* a point at the start or before it is none of a search's samples */
+    if (s != 0 || !(k >= 1 && k <= 1e6)) {
+        r->touched = true;
+        return;
+    }
+    size_t i = (size_t)k - 1;
+    if (i >= r->n) {
+        if (RWY_GROW(r->box, i + 1, r->cap) != 0) {
+            r->touched = true;
+            return;
+        }
+        for (; r->n <= i; r->n++)
+            r->box[r->n] = (atc_space_box){ { INFINITY, INFINITY, INFINITY },
+                                            { -INFINITY, -INFINITY, -INFINITY } };
+    }
+    atc_space_box *b = &r->box[i];
+    const double v[3] = { x, y, z };
+    for (int d = 0; d < 3; d++) {
+        b->lo[d] = fmin(b->lo[d], v[d]);
+        b->hi[d] = fmax(b->hi[d], v[d]);
+    }
+}
+
+bool atc_space_box_clear(const atc_model *m, const atc_space_box *b, double x, double y,
+                         double z)
+{
+    /* beyond L along x or y the memo skips the other (and hypot is no
+     * less than a leg); beyond L_z in height both do */
+    const double margin = 1e-6;
+    double rx = m->l_xy + margin, rz = m->l_z + margin;
+    return !(b->lo[0] <= b->hi[0]) || x <= b->lo[0] - rx || x >= b->hi[0] + rx ||
+           y <= b->lo[1] - rx || y >= b->hi[1] + rx || z <= b->lo[2] - rz || z >= b->hi[2] + rz;
+}
+
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t)
 {
     const atc_cost_ctx *c = ctx;
@@ -466,6 +521,8 @@ double atc_model_cost(void *ctx, double x, double y, double z, double psi, doubl
                         : atc_model_route(c->m, x, y, z, psi);
     double s = c->space ? atc_model_space_memo(c->m, c->space, c->others, c->n_others, x, y, z, t)
                         : atc_model_space(c->m, c->others, c->n_others, x, y, z, t, NULL);
+    if (c->rec)
+        atc_space_rec_add(c->rec, x, y, z, t, s);
     return r + s;
 }
 

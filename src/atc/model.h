@@ -131,6 +131,37 @@ double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
                             const atc_track *const *others, size_t n, double x, double y,
                             double z, double t);
 
+/* What a search asked of J_space, so that its plan can stand for a later
+ * search (fleet.h, ATC_CACHE_PLANS): whether every J_space it got was 0,
+ * and for each cost sample time after its start t0 (k = 1, 2, ... at
+ * about t0 + k step) the box its sample points filled.  A search making
+ * the same queries against others none of whom comes within L_xy of a
+ * box (along x or y) or L_z of it (in height) at that time gets J_space 0
+ * at every one of them, so it makes the same queries: the same plan.
+ * Owned by its user; atc_space_rec_free() releases it. */
+typedef struct atc_space_box {
+    double lo[3], hi[3];   /* x, y, z; lo > hi: no sample */
+} atc_space_box;
+
+typedef struct atc_space_rec {
+    double t0, step;
+    bool touched;          /* a J_space was not 0 (or memory ran out):
+                              stands for nothing */
+    atc_space_box *box;    /* box[k - 1] */
+    size_t n, cap;
+} atc_space_rec;
+
+/* Empties it for a search from t0 sampled every step seconds. */
+void atc_space_rec_start(atc_space_rec *r, double t0, double step);
+void atc_space_rec_free(atc_space_rec *r);
+/* Notes J_space s at a sample point. */
+void atc_space_rec_add(atc_space_rec *r, double x, double y, double z, double t, double s);
+/* Whether an other at (x, y, z) leaves J_space 0 at every point of box
+ * b, as both atc_model_space() and the memo compute it (with a margin
+ * far above their rounding). */
+bool atc_space_box_clear(const atc_model *m, const atc_space_box *b, double x, double y,
+                         double z);
+
 /* The planner's cost (atc_cost.j) with this context; and the guide from
  * a field of the model (atc_cost.guide, field.h), NAN without one. */
 struct atc_field;
@@ -141,6 +172,7 @@ typedef struct atc_cost_ctx {
     const struct atc_field *field;
     const atc_route_index *route;   /* m's, or NULL: m's hash */
     atc_space_memo *space;          /* for these others, or NULL: none */
+    atc_space_rec *rec;             /* what the search asks, or NULL */
 } atc_cost_ctx;
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t);
 double atc_model_guide(void *ctx, double x, double y);

@@ -416,6 +416,12 @@ static bool goal_near(const search *s, atc_cell c)
            fabs(z - s->goal->z) <= s->o->tol_z + rz;
 }
 
+/* The length part of atc_plan_edge, the least an edge costs. */
+static inline double edge_length(const atc_lattice *L, atc_cell c, int k, int upto)
+{
+    return L->prim[c.ipsi][k].length * upto / ATC_COST_SAMPLES;
+}
+
 static int expand(search *s, uint32_t id)
 {
     /* the successors' table slots fetched ahead, and each one's node
@@ -453,26 +459,28 @@ static int expand(search *s, uint32_t id)
         uint64_t key;
         if (c.iz < s->iz_floor || t > s->o->deadline + 1e-9 || !pack(c, depth, &key))
             continue;
-        uint32_t ahead = s->table[home[k] & (s->tcap - 1)];
-        if (ahead)
-            __builtin_prefetch(&s->pool[ahead - 1]);
-        double edge;
-        int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
-        if (rc != RWY_OK)
-            return rc;
-        double g = p->g + edge;
         bool fresh;
         long ci = state_get(s, c, depth, key, &fresh);
         if (ci < 0)
             return RWY_ENOMEM;
         node *n = &s->pool[ci];
+        p = &s->pool[id];   /* the pool may have moved */
         if (fresh) {
             n->hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
             n->hg = s->o->guide == ATC_GUIDE_DUBINS
                         ? atc_plan_h_dubins(s->L, c, t, s->goal, s->o, s->cost)
                         : n->hb;
         }
-        if (isinf(n->hb) || !(g < n->g))
+        /* J >= 0, so the edge costs at least its length (as rounded too):
+         * a child that cannot improve is left without asking J */
+        if (isinf(n->hb) || !(p->g + edge_length(s->L, p->c, k, ATC_COST_SAMPLES) < n->g))
+            continue;
+        double edge;
+        int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
+        if (rc != RWY_OK)
+            return rc;
+        double g = p->g + edge;
+        if (!(g < n->g))
             continue;
         n->g = g;
         n->parent = id;
@@ -553,14 +561,15 @@ static int path_take(search *s, const atc_point *start, atc_plan *out)
     }
     out->n = n;
     out->cost = s->best_g;
-    out->t1 = start->t + ATC_PRIM_S * ((double)last->depth + (at_start ? 0 : out->frac));
+    out->dur = ATC_PRIM_S * ((double)last->depth + (at_start ? 0 : out->frac));
+    out->t1 = start->t + out->dur;
     return 0;
 }
 
 int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
                   int upto, double *g)
 {
-    double len = L->prim[c.ipsi][k].length * upto / ATC_COST_SAMPLES;
+    double len = edge_length(L, c, k, upto);
     if (!cost || !cost->j) {
         *g = len;
         return 0;

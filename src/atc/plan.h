@@ -103,6 +103,8 @@ typedef struct atc_plan {
     double frac;           /* of the last primitive flown (a path ends where
                               it meets the goal, at a cost sample) */
     double t0, t1;         /* start and arrival; cell i < n-1 is at t0 + 30 i */
+    double dur;            /* t1 = t0 + dur, as computed: the same plan
+                              started later arrives dur after */
     double cost;
     double eps;            /* inflation of the last pass completed (1 = optimal) */
     bool optimal;
@@ -116,6 +118,14 @@ typedef struct atc_plan {
  * caller's cost). */
 int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
                   const atc_plan_opts *o, const atc_cost *cost, atc_plan *out);
+
+/* The time of cost sample i (0 .. ATC_COST_SAMPLES - 1) of a primitive
+ * from a state at `depth` of a search started at t0, as the search
+ * computes it (so that a cache can ask the others where they are then). */
+static inline double atc_plan_sample_time(double t0, uint32_t depth, int i)
+{
+    return (t0 + depth * ATC_PRIM_S) + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES;
+}
 
 /* The cost of the first `upto` cost samples (ATC_COST_SAMPLES: all) of
  * primitive k from cell c starting at time t: upto/ATC_COST_SAMPLES of its

@@ -9,6 +9,7 @@
 #include "../csv.h"
 #include "../parallel.h"
 #include "../sweep_csv.h"
+#include "fleet.h"
 
 uint64_t atc_study_units(const atc_study_opts *o)
 {
@@ -145,8 +146,9 @@ void atc_study_unit_free(atc_study_unit *r)
     *r = (atc_study_unit){ 0 };
 }
 
-int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char *err,
-                       size_t errlen)
+/* Unit u, planned through cache (NULL: each row its own). */
+static int unit_run(const atc_study *s, atc_fleet_cache *cache, uint64_t u,
+                    atc_study_unit *out, char *err, size_t errlen)
 {
     const atc_study_opts *o = &s->o;
     *out = (atc_study_unit){ 0 };
@@ -163,8 +165,10 @@ int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char
         a.n_dw = ndw;
         a.pa = o->pa[k];
         atc_aug_result r;
-        rc = atc_aug_run(s->L, s->m, s->ref_si, s->ref_dw, &a, o->seed, point * o->reps + rep,
-                         &r, err, errlen);
+        rc = cache ? atc_aug_run_cached(cache, s->L, s->m, s->ref_si, s->ref_dw, &a, o->seed,
+                                        point * o->reps + rep, &r, err, errlen)
+                   : atc_aug_run(s->L, s->m, s->ref_si, s->ref_dw, &a, o->seed,
+                                 point * o->reps + rep, &r, err, errlen);
         if (rc != RWY_OK)
             break;
         if (ff)
@@ -188,6 +192,12 @@ int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char
     return rc;
 }
 
+int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char *err,
+                       size_t errlen)
+{
+    return unit_run(s, NULL, u, out, err, errlen);
+}
+
 /* ---- every unit, in order -------------------------------------------------- */
 
 typedef struct study_job {
@@ -197,11 +207,35 @@ typedef struct study_job {
     void *ctx;
 } study_job;
 
+/* Each worker plans through its own caches, kept over its units: a
+ * stream's first flights search alike in every row. */
+static int job_state_new(void *ctx, void **state, char *err, size_t errlen)
+{
+    const study_job *j = ctx;
+    atc_fleet_cache *c = malloc(sizeof *c);
+    if (!c)
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    int rc = atc_fleet_cache_init(c, j->s->m, j->s->o.aug.eval.no_cache ? 0 : ATC_CACHE_ALL);
+    if (rc != 0) {
+        atc_fleet_cache_free(c);
+        free(c);
+        return rwy_fail(err, errlen, rc, "out of memory");
+    }
+    *state = c;
+    return 0;
+}
+
+static void job_state_free(void *ctx, void *state)
+{
+    atc_fleet_cache_free(state);
+    free(state);
+}
+
 static int job_run(void *ctx, void *state, uint64_t u, void *result, char *err,
                    size_t errlen)
 {
     const study_job *j = ctx;
-    return atc_study_unit_run(j->s, j->first + u, result, err, errlen);
+    return unit_run(j->s, state, j->first + u, result, err, errlen);
 }
 
 static void job_discard(void *ctx, void *result)
@@ -227,7 +261,8 @@ int atc_study_run(const atc_study *s, uint64_t first, unsigned threads,
     uint64_t n = atc_study_units(&s->o);
     rwy_par_spec spec = { .n = first < n ? n - first : 0, .threads = threads,
                           .result_size = sizeof(atc_study_unit), .ctx = &j,
-                          .run = job_run, .discard = job_discard, .stop = stop };
+                          .run = job_run, .state_new = job_state_new,
+                          .state_free = job_state_free, .discard = job_discard, .stop = stop };
     return rwy_par_map(&spec, job_emit, &j, err, errlen);
 }
 
