@@ -2,7 +2,8 @@
 ACLOCAL_AMFLAGS = -I m4
 
 AM_CPPFLAGS = -I$(top_builddir) -I$(top_srcdir)
-AM_CFLAGS = -std=gnu11 -pthread $(WARN_CFLAGS) $(SAN_CFLAGS) $(GSL_CFLAGS)
+# no fused multiply-add unless written: the same bits whatever -march
+AM_CFLAGS = -std=gnu11 -pthread -ffp-contract=off $(WARN_CFLAGS) $(SAN_CFLAGS) $(GSL_CFLAGS)
 AM_LDFLAGS = -pthread $(SAN_LDFLAGS)
 
 # ---- the model: a private static library (GSL and libc only) --------------
@@ -37,7 +38,7 @@ src_librwymodel_a_SOURCES = \
 	src/atc/lattice.c src/atc/lattice.h \
 	src/atc/plan.c src/atc/plan.h \
 	src/atc/model.c src/atc/model.h \
-	src/atc/field.c src/atc/field.h \
+	src/atc/field.c src/atc/field.h src/atc/hypot.h \
 	src/atc/fleet.c src/atc/fleet.h \
 	src/atc/irl.c src/atc/irl.h \
 	src/atc/eval.c src/atc/eval.h \

@@ -4,6 +4,8 @@
  * within a tolerance: a cache is only a faster way to the same plan.
  *  - cells: atc_model_cell's indices are lround's, at halves and the
  *    doubles either side of them;
+ *  - atc_hypot is hypot to the bit over 4 million pairs (case-study
+ *    legs, legs of 0, legs of every size, random bits);
  *  - the route index (model.h): atc_route_index_at equals
  *    atc_model_route over 400000 points on and around a model's cells
  *    (heights and headings beyond its ranges, headings wrapped); a
@@ -12,7 +14,10 @@
  *    are refused;
  *  - the space memo: atc_model_space_memo equals atc_model_space at
  *    200000 points and times (repeated times, the ends of tracks and
- *    holds among them), against tracks with holds;
+ *    holds among them), against tracks with holds; and focused, at
+ *    240000 points inside foci (on their edges too) and outside them;
+ *  - the cell memo: J_route at each primitive's samples from a cell
+ *    is the index's, through hits, misses and replacements;
  *  - Dubins: atc_dubins_bound is above the length for 100000 random
  *    pose pairs; the heuristic with a memo equals it without, for two
  *    goals in turn through one memo;
@@ -43,6 +48,7 @@
 #include "../src/atc/dubins.h"
 #include "../src/atc/eval.h"
 #include "../src/atc/field.h"
+#include "../src/atc/hypot.h"
 #include "../src/atc/fleet.h"
 #include "../src/atc/lattice.h"
 #include "../src/atc/model.h"
@@ -238,10 +244,79 @@ static void test_space(const atc_tracks *demos, const atc_model *m)
     CHECK(bad == 0 && positive > 20000, "space memo: %zu of 200000 differ (%zu positive)", bad,
           positive);
     CHECK(s.used > 500, "space memo: %zu times kept", s.used);
+    /* focused as an expansion focuses it: points inside the focus (on its
+     * edge among them) visit only the others near it, points outside all;
+     * ten times a focus, more than it keeps */
+    bad = positive = 0;
+    size_t asked = 0;
+    for (int f = 0; f < 4000; f++) {
+        const atc_track *a = others[gsl_rng_uniform_int(g, N)];
+        const atc_point *c = &a->p[gsl_rng_uniform_int(g, a->n)];
+        double rxy = 0.5 + 2.5 * gsl_rng_uniform(g), rz = 0.1 + 0.4 * gsl_rng_uniform(g);
+        double cx = c->x + 8 * (2 * gsl_rng_uniform(g) - 1), cy = c->y + 8 * (2 * gsl_rng_uniform(g) - 1);
+        atc_space_memo_focus(&s, cx, cy, c->z, rxy, rz);
+        for (int q = 0; q < 60; q++) {
+            double tt = c->t + 5 * (double)(q % 10);
+            double w = q % 6 == 0 ? 1 : q % 6 == 1 ? 1.2 : gsl_rng_uniform(g);
+            double x = cx + w * rxy * (q % 2 ? 1 : -1), y = cy + (2 * gsl_rng_uniform(g) - 1) * rxy;
+            double z = c->z + (2 * gsl_rng_uniform(g) - 1) * rz;
+            double u = atc_model_space_memo(m, &s, others, N, x, y, z, tt);
+            double v = atc_model_space(m, others, N, x, y, z, tt, NULL);
+            bad += !same(u, v);
+            positive += v > 0;
+            asked++;
+        }
+    }
+    CHECK(bad == 0 && positive > asked / 10, "space memo, focused: %zu of %zu differ (%zu positive)",
+          bad, asked, positive);
     atc_space_memo_reset(&s);
     CHECK(s.used == 0 && s.npos == 0, "reset keeps %zu times", s.used);
     atc_space_memo_free(&s);
     gsl_rng_free(g);
+}
+
+/* The cell memo gives atc_route_index_at at every sample of every
+ * primitive: 20000 asks of 3000 cells (so hits and misses) through a
+ * memo of 64 slots (so replacements), cells beyond the packed range
+ * among them. */
+static void test_cells(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
+{
+    atc_route_index r;
+    atc_route_memo memo;
+    if (atc_route_index_build(&r, m) != 0 || atc_route_memo_init(&memo, &r, L, 64) != 0) {
+        CHECK(false, "cell memo: no index or memo");
+        return;
+    }
+    gsl_rng *g = rwy_rng_new();
+    gsl_rng_set(g, 11);
+    enum { CELLS = 3000 };
+    static atc_cell cell[CELLS];
+    for (size_t i = 0; i < CELLS; i++) {
+        const atc_track *t = &demos->v[gsl_rng_uniform_int(g, demos->n)];
+        const atc_point *p = &t->p[gsl_rng_uniform_int(g, t->n)];
+        cell[i] = atc_cell_of(p->x + 2 * gsl_rng_uniform(g) - 1, p->y + 2 * gsl_rng_uniform(g) - 1,
+                              p->z, p->psi + gsl_rng_uniform(g) - 0.5);
+        if (i % 500 == 0)
+            cell[i].ix += 40000;   /* beyond the 16 bits the memo packs */
+    }
+    size_t bad = 0;
+    for (int q = 0; q < 20000; q++) {
+        atc_cell c = cell[q % 7 == 0 ? gsl_rng_uniform_int(g, 20) : gsl_rng_uniform_int(g, CELLS)];
+        double v[ATC_NPRIM][ATC_COST_SAMPLES], x, y, z, psi;
+        atc_route_memo_fill(&memo, c, v);
+        atc_cell_centre(c, &x, &y, &z, &psi);
+        for (int k = 0; k < ATC_NPRIM; k++)
+            for (int i = 0; i < ATC_COST_SAMPLES; i++) {
+                const atc_offset *d = &L->sample[c.ipsi][k][i];
+                bad += !same(v[k][i], atc_route_index_at(&r, x + d->dx, y + d->dy, z + d->dz,
+                                                         psi + d->dpsi));
+            }
+    }
+    CHECK(bad == 0, "cell memo: %zu of %d samples differ from the index", bad,
+          20000 * ATC_NPRIM * ATC_COST_SAMPLES);
+    gsl_rng_free(g);
+    atc_route_memo_free(&memo);
+    atc_route_index_free(&r);
 }
 
 static void test_dubins(const atc_lattice *L)
@@ -358,12 +433,12 @@ static bool same_plan(const planned *a, const planned *b)
 
 static void test_plans(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
 {
-    enum { N = 8, VARIANTS = 7 };
+    enum { N = 8, VARIANTS = 8 };
     static const unsigned use[VARIANTS] = { 0, ATC_CACHE_ROUTE, ATC_CACHE_FIELD,
                                             ATC_CACHE_SPACE, ATC_CACHE_DUBINS, ATC_CACHE_PLANS,
-                                            ATC_CACHE_ALL };
+                                            ATC_CACHE_ROUTE | ATC_CACHE_CELLS, ATC_CACHE_ALL };
     static const char *name[VARIANTS] = { "none", "route", "field", "space", "dubins", "plans",
-                                          "all" };
+                                          "cells", "all" };
     atc_plan_opts o;
     atc_plan_default(&o);
     o.time_budget_s = 0;
@@ -371,7 +446,7 @@ static void test_plans(const atc_lattice *L, const atc_tracks *demos, const atc_
     atc_fleet_cache cache[VARIANTS];
     for (int v = 1; v < VARIANTS; v++)
         CHECK(atc_fleet_cache_init(&cache[v], m, use[v]) == 0, "cache %s", name[v]);
-    CHECK(cache[1].have_route && cache[6].have_route, "the model fits the route index");
+    CHECK(cache[1].have_route && cache[7].have_route, "the model fits the route index");
     static planned p[N][VARIANTS];
     const atc_track *others[N];
     size_t differ[VARIANTS] = { 0 }, found = 0, held = 0;
@@ -470,6 +545,52 @@ static void test_kept(const atc_lattice *L, const atc_tracks *demos, const atc_m
     atc_fleet_cache_free(&cache);
 }
 
+/* atc_hypot (hypot.h) is the library's hypot to the bit: legs of a case
+ * study's size, legs of 0 (points in line), legs apart by many binary
+ * orders, and random bit patterns (tiny, huge, infinite, NaN).  Where the
+ * C library is not glibc 2.35 or later, within an ulp instead. */
+static void test_hypot(void)
+{
+    uint64_t s = 0x9e3779b97f4a7c15ULL;
+    size_t differ = 0, n = 4000000;
+    for (size_t i = 0; i < n; i++) {
+        double x, y;
+        uint64_t a = rwy_splitmix64(s + 2 * i), b = rwy_splitmix64(s + 2 * i + 1);
+        double u = (double)(a >> 11) * 0x1p-53 - 0.5, v = (double)(b >> 11) * 0x1p-53 - 0.5;
+        switch (i % 4) {
+        case 0:
+            x = 30 * u;
+            y = 30 * v;
+            break;
+        case 1:
+            x = 30 * u;
+            y = 0;
+            break;
+        case 2:
+            x = ldexp(u, (int)(a % 1200) - 600);
+            y = ldexp(v, (int)(b % 1200) - 600);
+            break;
+        default:
+            memcpy(&x, &a, sizeof x);
+            memcpy(&y, &b, sizeof y);
+        }
+        if (i & 1) {
+            double t = x;
+            x = y;
+            y = t;
+        }
+        double h = hypot(x, y), g = atc_hypot(x, y);
+        if (isnan(h) && isnan(g))
+            continue;
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 35))
+        differ += !same(h, g);
+#else
+        differ += !(fabs(h - g) <= fabs(nextafter(h, INFINITY) - h));
+#endif
+    }
+    CHECK(differ == 0, "atc_hypot: %zu of %zu differ from hypot", differ, n);
+}
+
 static void test_scenario(const atc_lattice *L, const atc_tracks *demos, const atc_model *m)
 {
     const atc_track *si = NULL, *dw = NULL;
@@ -555,8 +676,10 @@ int main(void)
     atc_model m;
     model_make(&demos, &m);
     test_rounding();
+    test_hypot();
     test_route(&demos, &m);
     test_space(&demos, &m);
+    test_cells(L, &demos, &m);
     test_dubins(L);
     test_reach(L);
     test_field(&m);

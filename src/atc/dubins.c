@@ -7,6 +7,7 @@
  * heading changes.  Every length is then checked by the tests by driving
  * the path. */
 #include "dubins.h"
+#include "hypot.h"
 
 #include <math.h>
 
@@ -42,7 +43,7 @@ static bool csc(const double q0[3], const double q1[3], double rho, int l0, int 
     centre(q0, rho, l0, c0);
     centre(q1, rho, l1, c1);
     double dx = c1[0] - c0[0], dy = c1[1] - c0[1];
-    double d = hypot(dx, dy), th = atan2(dy, dx);
+    double d = atc_hypot(dx, dy), th = atan2(dy, dx);
     double phi, len;
     if (l0 == l1) {
         phi = th;     /* outer tangent runs parallel to the centres' line */
@@ -69,7 +70,7 @@ static bool ccc(const double q0[3], const double q1[3], double rho, int outer_le
     centre(q0, rho, outer_left, c0);
     centre(q1, rho, outer_left, c1);
     double dx = c1[0] - c0[0], dy = c1[1] - c0[1];
-    double d = hypot(dx, dy);
+    double d = atc_hypot(dx, dy);
     if (d > 4 * rho)
         return false;
     double h = sqrt(fmax(4 * rho * rho - d * d / 4, 0));
@@ -151,7 +152,7 @@ double atc_dubins_length(const double q0[3], const double q1[3], double rho)
 
 double atc_dubins_bound(const double q0[3], const double q1[3], double rho)
 {
-    double d = hypot(q1[0] - q0[0], q1[1] - q0[1]);
+    double d = atc_hypot(q1[0] - q0[0], q1[1] - q0[1]);
     return (d + 2 * rho + 4 * M_PI * rho) * (1 + 1e-9) + 1e-6 * rho;
 }
 

@@ -151,6 +151,8 @@ void atc_fleet_cache_free(atc_fleet_cache *c)
         atc_space_rec_free(&c->kept[i].rec);
     }
     atc_space_rec_free(&c->rec);
+    atc_plan_work_free(&c->work);
+    atc_route_memo_free(&c->cells);
     *c = (atc_fleet_cache){ 0 };
 }
 
@@ -362,8 +364,21 @@ int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model
         atc_space_memo_reset(&cache->space);
         ctx.space = &cache->space;
     }
+    if (cache && cache->have_route && (cache->use & ATC_CACHE_CELLS)) {
+        if (cache->cells.r && cache->cells.L != L)
+            atc_route_memo_free(&cache->cells);
+        if (!cache->cells.r &&
+            atc_route_memo_init(&cache->cells, &cache->route, L, ATC_CACHE_CELLS_KEPT) != 0) {
+            free(busy);
+            atc_field_free(&own);
+            return RWY_ENOMEM;
+        }
+        ctx.route_memo = &cache->cells;
+    }
     atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx,
-                      .dubins = dubins_for(cache, b) };
+                      .route = atc_model_route_at, .space = atc_model_space_at,
+                      .dubins = dubins_for(cache, b), .work = cache ? &cache->work : NULL,
+                      .focus = ctx.space ? atc_model_focus : NULL };
     atc_point start = *a;
     atc_plan p = { 0 }, last = { 0 };
     size_t expansions = 0;

@@ -47,7 +47,10 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
  *    keep clear of those places at its own times would ask the same
  *    costs, so it is not run: its plan is the kept one, started later.
  *    Only for searches without a time budget or a deadline (the wall
- *    clock, or the start time, would change them).
+ *    clock, or the start time, would change them);
+ *  - ATC_CACHE_CELLS: J_route at the cost samples of each lattice cell
+ *    expanded, ATC_CACHE_CELLS_KEPT cells (model.h, atc_route_memo; with
+ *    ROUTE only, made on the first plan).
  * ROUTE, FIELD and PLANS hold copies of the model: use them only while it
  * does not change (training changes it between flights: SPACE and
  * DUBINS).
@@ -60,11 +63,13 @@ enum {
     ATC_CACHE_SPACE = 4,
     ATC_CACHE_DUBINS = 8,
     ATC_CACHE_PLANS = 16,
-    ATC_CACHE_ALL = 31
+    ATC_CACHE_CELLS = 32,
+    ATC_CACHE_ALL = 63
 };
 #define ATC_CACHE_FIELDS 4
 #define ATC_CACHE_GOALS 4
 #define ATC_CACHE_PLANS_KEPT 8
+#define ATC_CACHE_CELLS_KEPT ((size_t)1 << 18)
 
 /* A search kept by ATC_CACHE_PLANS. */
 typedef struct atc_kept_plan {
@@ -91,6 +96,9 @@ typedef struct atc_fleet_cache {
     atc_kept_plan kept[ATC_CACHE_PLANS_KEPT];
     size_t next_kept;              /* the slot the next search replaces */
     atc_space_rec rec;             /* the running search's */
+    atc_plan_work work;            /* the searches' memory (always kept:
+                                      it changes no result) */
+    atc_route_memo cells;          /* CELLS, once made (cells.r set) */
     size_t field_builds;           /* fields built, for the tests */
     size_t searches, reused;       /* searches run, and plans reused
                                       instead of one (for the figures) */

@@ -11,6 +11,7 @@
 #include "../rng.h"
 #include "../params.h"
 #include "field.h"
+#include "hypot.h"
 
 void atc_model_init(atc_model *m)
 {
@@ -149,7 +150,7 @@ double atc_model_space(const atc_model *m, const atc_track *const *others, size_
         double ox, oy, oz;
         if (!atc_track_at(others[i], t, &ox, &oy, &oz))
             continue;
-        double a = m->l_xy - hypot(x - ox, y - oy), b = m->l_z - fabs(z - oz);
+        double a = m->l_xy - atc_hypot(x - ox, y - oy), b = m->l_z - fabs(z - oz);
         if (a <= 0 || b <= 0)
             continue;
         j += m->u * a * b;
@@ -356,6 +357,96 @@ double atc_route_index_at(const atc_route_index *r, double x, double y, double z
     return r->w[r->idx[c->off + kz * c->npsi + (size_t)p]];
 }
 
+uint16_t atc_route_index_idx(const atc_route_index *r, double x, double y, double z,
+                             double psi)
+{
+    long v[4];
+    if (!indices(x, y, z, psi, v))
+        return r->unseen_idx;
+    size_t i = (size_t)(v[0] - r->ix0), j = (size_t)(v[1] - r->iy0);
+    if (i >= r->nx || j >= r->ny)
+        return r->unseen_idx;
+    const atc_route_col *c = &r->col[j * r->nx + i];
+    size_t kz = (size_t)(v[2] - c->iz0);
+    long p = v[3] - c->ipsi0;
+    if (p < 0)
+        p += ATC_GRID_PSI_BINS;
+    if (kz >= c->nz || p >= c->npsi)
+        return r->unseen_idx;
+    return r->idx[c->off + kz * c->npsi + (size_t)p];
+}
+
+/* ---- J_route per lattice cell --------------------------------------------- */
+
+int atc_route_memo_init(atc_route_memo *m, const atc_route_index *r, const atc_lattice *L,
+                        size_t cap)
+{
+    size_t c = 1;
+    while (c < cap)
+        c *= 2;
+    /* calloc: the pages of slots never used are never touched */
+    *m = (atc_route_memo){ .r = r, .L = L, .cap = c, .key = calloc(c, sizeof *m->key),
+                           .idx = calloc(c, sizeof *m->idx) };
+    if (!m->key || !m->idx) {
+        atc_route_memo_free(m);
+        return RWY_ENOMEM;
+    }
+    return 0;
+}
+
+void atc_route_memo_free(atc_route_memo *m)
+{
+    free(m->key);
+    free(m->idx);
+    *m = (atc_route_memo){ 0 };
+}
+
+/* A lattice cell packed whole (the planner's range, plan.c): false
+ * outside it. */
+static bool lattice_key(atc_cell c, uint64_t *key)
+{
+    int64_t x = (int64_t)c.ix + 32768, y = (int64_t)c.iy + 32768, z = (int64_t)c.iz + 512;
+    if (x < 0 || x > 65535 || y < 0 || y > 65535 || z < 0 || z > 1023 || c.ipsi < 0 ||
+        c.ipsi >= ATC_PSI_BINS)
+        return false;
+    *key = (uint64_t)x | (uint64_t)y << 16 | (uint64_t)z << 32 | (uint64_t)c.ipsi << 42;
+    return true;
+}
+
+static void route_samples(const atc_route_memo *m, atc_cell c, uint16_t *v)
+{
+    double x, y, z, psi;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    for (int k = 0; k < ATC_NPRIM; k++)
+        for (int i = 0; i < ATC_COST_SAMPLES; i++) {
+            /* the point atc_plan_edge asks J at */
+            const atc_offset *d = &m->L->sample[c.ipsi][k][i];
+            v[k * ATC_COST_SAMPLES + i] =
+                atc_route_index_idx(m->r, x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi);
+        }
+}
+
+void atc_route_memo_fill(atc_route_memo *m, atc_cell c,
+                         double r[ATC_NPRIM][ATC_COST_SAMPLES])
+{
+    uint64_t key;
+    uint16_t own[ATC_ROUTE_MEMO_SAMPLES], *v = own;
+    if (lattice_key(c, &key)) {
+        size_t h = rwy_splitmix64(key) & (m->cap - 1);
+        v = m->idx[h];
+        if (m->key[h] != key + 1) {
+            route_samples(m, c, v);
+            m->key[h] = key + 1;
+        }
+    } else {
+        route_samples(m, c, v);
+    }
+    const double *w = m->r->w;
+    for (int k = 0; k < ATC_NPRIM; k++)
+        for (int i = 0; i < ATC_COST_SAMPLES; i++)
+            r[k][i] = w[v[k * ATC_COST_SAMPLES + i]];
+}
+
 /* ---- the others' positions by time ------------------------------------------ */
 
 void atc_space_memo_init(atc_space_memo *s)
@@ -369,12 +460,16 @@ void atc_space_memo_reset(atc_space_memo *s)
         memset(s->slot, 0, s->cap * sizeof *s->slot);
     s->used = 0;
     s->npos = 0;
+    s->focused = false;
+    s->n_near_t = 0;
+    s->nnear = 0;
 }
 
 void atc_space_memo_free(atc_space_memo *s)
 {
     free(s->slot);
     free(s->pos);
+    free(s->near);
     atc_space_memo_init(s);
 }
 
@@ -435,28 +530,87 @@ static const atc_space_slot *memo_slot(atc_space_memo *s, const atc_track *const
     return v;
 }
 
-double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
-                            const atc_track *const *others, size_t n, double x, double y,
-                            double z, double t)
+/* J_space at (x, y, z) against the positions p[0 .. 3n), as
+ * atc_model_space() sums it: the others it skips give no term there. */
+static inline double space_sum(const atc_model *m, const double *p, uint32_t n, double x,
+                               double y, double z)
 {
-    const atc_space_slot *v = memo_slot(s, others, n, t);
-    if (!v)
-        return atc_model_space(m, others, n, x, y, z, t, NULL);
+    /* beyond this square distance hypot is above L_xy, whatever the
+     * rounding of either */
+    double far2 = m->l_xy * m->l_xy * (1 + 0x1p-40);
     double j = 0;
-    const double *p = s->pos + 3 * (size_t)v->off;
-    for (uint32_t i = 0; i < v->n; i++, p += 3) {
+    for (uint32_t i = 0; i < n; i++, p += 3) {
         double b = m->l_z - fabs(z - p[2]);
         double dx = x - p[0], dy = y - p[1];
-        /* hypot is no less than either leg (glibc's is within an ulp),
-         * so a leg of L_xy or more makes a <= 0 without it */
-        if (b <= 0 || fabs(dx) >= m->l_xy || fabs(dy) >= m->l_xy)
+        /* hypot is no less than either leg (to within its ulp), so a leg
+         * of L_xy or more makes a <= 0 without it */
+        if (b <= 0 || fabs(dx) >= m->l_xy || fabs(dy) >= m->l_xy || dx * dx + dy * dy > far2)
             continue;
-        double a = m->l_xy - hypot(dx, dy);
+        double a = m->l_xy - atc_hypot(dx, dy);
         if (a <= 0)
             continue;
         j += m->u * a * b;
     }
     return j;
+}
+
+void atc_space_memo_focus(atc_space_memo *s, double x, double y, double z, double rxy,
+                          double rz)
+{
+    s->focused = true;
+    s->cx = x;
+    s->cy = y;
+    s->cz = z;
+    s->rxy = rxy;
+    s->rz = rz;
+    s->n_near_t = 0;
+    s->nnear = 0;
+}
+
+/* The others at t that can touch a point within the focus: those the
+ * memo holds at t less than L_xy + rxy from the centre along both axes
+ * and L_z + rz in height (a point within the focus is then more than L
+ * from the rest along some axis).  NULL when memory runs out or the
+ * focus has seen its ATC_SPACE_NEAR_TIMES times. */
+static const atc_space_near *near_slot(const atc_model *m, atc_space_memo *s,
+                                       const atc_track *const *others, size_t n, double t)
+{
+    for (size_t k = 0; k < s->n_near_t; k++)
+        if (bits_of(s->near_t[k].t) == bits_of(t))
+            return &s->near_t[k];
+    if (s->n_near_t == ATC_SPACE_NEAR_TIMES)
+        return NULL;
+    const atc_space_slot *v = memo_slot(s, others, n, t);
+    if (!v || RWY_GROW(s->near, s->nnear + 3 * (size_t)v->n, s->ncap) != 0)
+        return NULL;
+    const double margin = 1e-6;
+    double rx = m->l_xy + s->rxy + margin, rz = m->l_z + s->rz + margin;
+    atc_space_near *w = &s->near_t[s->n_near_t++];
+    *w = (atc_space_near){ .t = t, .off = (uint32_t)(s->nnear / 3) };
+    const double *p = s->pos + 3 * (size_t)v->off;
+    for (uint32_t i = 0; i < v->n; i++, p += 3)
+        if (fabs(p[0] - s->cx) < rx && fabs(p[1] - s->cy) < rx && fabs(p[2] - s->cz) < rz) {
+            memcpy(s->near + s->nnear, p, 3 * sizeof *p);
+            s->nnear += 3;
+            w->n++;
+        }
+    return w;
+}
+
+double atc_model_space_memo(const atc_model *m, atc_space_memo *s,
+                            const atc_track *const *others, size_t n, double x, double y,
+                            double z, double t)
+{
+    if (s->focused && fabs(x - s->cx) <= s->rxy && fabs(y - s->cy) <= s->rxy &&
+        fabs(z - s->cz) <= s->rz) {
+        const atc_space_near *w = near_slot(m, s, others, n, t);
+        if (w)
+            return space_sum(m, s->near + 3 * (size_t)w->off, w->n, x, y, z);
+    }
+    const atc_space_slot *v = memo_slot(s, others, n, t);
+    if (!v)
+        return atc_model_space(m, others, n, x, y, z, t, NULL);
+    return space_sum(m, s->pos + 3 * (size_t)v->off, v->n, x, y, z);
 }
 
 /* ---- what a search asked ------------------------------------------------ */
@@ -524,6 +678,32 @@ double atc_model_cost(void *ctx, double x, double y, double z, double psi, doubl
     if (c->rec)
         atc_space_rec_add(c->rec, x, y, z, t, s);
     return r + s;
+}
+
+double atc_model_space_at(void *ctx, double x, double y, double z, double t)
+{
+    const atc_cost_ctx *c = ctx;
+    double s = c->space ? atc_model_space_memo(c->m, c->space, c->others, c->n_others, x, y, z, t)
+                        : atc_model_space(c->m, c->others, c->n_others, x, y, z, t, NULL);
+    if (c->rec)
+        atc_space_rec_add(c->rec, x, y, z, t, s);
+    return s;
+}
+
+bool atc_model_route_at(void *ctx, atc_cell c, double r[ATC_NPRIM][ATC_COST_SAMPLES])
+{
+    const atc_cost_ctx *x = ctx;
+    if (!x->route_memo)
+        return false;
+    atc_route_memo_fill(x->route_memo, c, r);
+    return true;
+}
+
+void atc_model_focus(void *ctx, double x, double y, double z, double rxy, double rz)
+{
+    const atc_cost_ctx *c = ctx;
+    if (c->space)
+        atc_space_memo_focus(c->space, x, y, z, rxy, rz);
 }
 
 double atc_model_guide(void *ctx, double x, double y)

@@ -35,6 +35,7 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "lattice.h"
 #include "track.h"
 
 #define ATC_MODEL_VERSION 1
@@ -101,6 +102,37 @@ void atc_route_index_free(atc_route_index *r);
 /* atc_model_route() of the model it was built from, the same bits. */
 double atc_route_index_at(const atc_route_index *r, double x, double y, double z, double psi);
 
+/* The palette index (into r->w) of the weight atc_route_index_at gives. */
+uint16_t atc_route_index_idx(const atc_route_index *r, double x, double y, double z,
+                             double psi);
+
+/* J_route at every cost sample of the primitives from a lattice cell
+ * (plan.h samples them at the same offsets from any cell's centre), kept
+ * per cell: a case study expands each cell it meets some ten times
+ * (by its flights, passes and depths), and J_route does not depend on
+ * time.  Direct-mapped (a cell replaces the one in its slot), as palette
+ * indices of the route index it was made for: 188 bytes a cell.
+ * Ownership: the memo owns its arrays; the index and lattice are the
+ * caller's and must outlive it (and the index must not change). */
+#define ATC_ROUTE_MEMO_SAMPLES (ATC_NPRIM * ATC_COST_SAMPLES)
+typedef struct atc_route_memo {
+    const atc_route_index *r;
+    const atc_lattice *L;
+    uint64_t *key;         /* packed cell + 1, 0 empty */
+    uint16_t (*idx)[ATC_ROUTE_MEMO_SAMPLES];
+    size_t cap;            /* a power of two */
+} atc_route_memo;
+
+/* For cap cells (rounded up to a power of two).  0 or RWY_ENOMEM (*m
+ * then empty). */
+int atc_route_memo_init(atc_route_memo *m, const atc_route_index *r, const atc_lattice *L,
+                        size_t cap);
+void atc_route_memo_free(atc_route_memo *m);
+/* r[k][i]: J_route at sample i of primitive k from c, the same bits as
+ * atc_route_index_at at that sample's point. */
+void atc_route_memo_fill(atc_route_memo *m, atc_cell c,
+                         double r[ATC_NPRIM][ATC_COST_SAMPLES]);
+
 /* The positions of others[0..n) present at each time J_space was asked
  * at, in the others' order, kept per exact time: a search samples only
  * a few hundred distinct times (its start plus 5 s steps) but millions of
@@ -111,18 +143,38 @@ typedef struct atc_space_slot {
     bool used;
 } atc_space_slot;
 
+/* The focus: the others at a time that can come within L of any point
+ * near a centre (an expansion's primitives stay within the lattice's
+ * rates of their start), so each sample there visits only those. */
+#define ATC_SPACE_NEAR_TIMES 8
+typedef struct atc_space_near {
+    double t;
+    uint32_t off, n;       /* positions near[3 off ..), n of them */
+} atc_space_near;
+
 typedef struct atc_space_memo {
     atc_space_slot *slot;
     size_t cap, used;      /* cap a power of two (or 0) */
     unsigned shift;        /* 64 - log2(cap) */
     double *pos;           /* x, y, z of each */
     size_t npos, pcap;     /* in doubles */
+    bool focused;
+    double cx, cy, cz, rxy, rz;
+    atc_space_near near_t[ATC_SPACE_NEAR_TIMES];
+    size_t n_near_t;
+    double *near;
+    size_t nnear, ncap;    /* in doubles */
 } atc_space_memo;
 
 void atc_space_memo_init(atc_space_memo *s);
 /* Forgets every time, keeping the memory. */
 void atc_space_memo_reset(atc_space_memo *s);
 void atc_space_memo_free(atc_space_memo *s);
+/* The points asked from now until the next focus lie within rxy of
+ * (x, y) along each axis and within rz of z (others are asked of in full,
+ * so a wrong promise costs time, not bits). */
+void atc_space_memo_focus(atc_space_memo *s, double x, double y, double z, double rxy,
+                          double rz);
 
 /* atc_model_space() without its gradient, the same bits, the positions
  * from the memo (filled on a miss; when memory runs out, computed as
@@ -173,8 +225,16 @@ typedef struct atc_cost_ctx {
     const atc_route_index *route;   /* m's, or NULL: m's hash */
     atc_space_memo *space;          /* for these others, or NULL: none */
     atc_space_rec *rec;             /* what the search asks, or NULL */
+    atc_route_memo *route_memo;     /* of route, or NULL */
 } atc_cost_ctx;
 double atc_model_cost(void *ctx, double x, double y, double z, double psi, double t);
+/* The two parts of atc_model_cost for atc_cost's split form: J_space
+ * (noted in rec as atc_model_cost notes it), and J_route at a cell's
+ * samples from the route memo (false without one). */
+double atc_model_space_at(void *ctx, double x, double y, double z, double t);
+bool atc_model_route_at(void *ctx, atc_cell c, double r[ATC_NPRIM][ATC_COST_SAMPLES]);
+/* atc_cost.focus: focuses the context's space memo (if any). */
+void atc_model_focus(void *ctx, double x, double y, double z, double rxy, double rz);
 double atc_model_guide(void *ctx, double x, double y);
 
 /* Cells in key order; 0, RWY_ENOMEM, or RWY_EIO on a stream error. */

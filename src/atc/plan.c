@@ -17,6 +17,7 @@
 #include "../grow.h"
 #include "../rng.h"
 #include "dubins.h"
+#include "hypot.h"
 
 void atc_plan_default(atc_plan_opts *o)
 {
@@ -217,7 +218,7 @@ static double bound_length(const atc_lattice *L, atc_cell c, const atc_point *g,
 {
     double x, y, z, psi;
     atc_cell_centre(c, &x, &y, &z, &psi);
-    double e = hypot(excess(x - g->x, o->tol_x), excess(y - g->y, o->tol_y)) / L->rate_xy;
+    double e = atc_hypot(excess(x - g->x, o->tol_x), excess(y - g->y, o->tol_y)) / L->rate_xy;
     double ez = excess(z - g->z, o->tol_z) / L->rate_z;
     double epsi = excess(atc_angle_diff(psi, g->psi), o->tol_psi) / L->rate_psi;
     return L->min_length * fmax(e, fmax(ez, epsi));
@@ -422,8 +423,31 @@ static inline double edge_length(const atc_lattice *L, atc_cell c, int k, int up
     return L->prim[c.ipsi][k].length * upto / ATC_COST_SAMPLES;
 }
 
+/* atc_plan_edge with J's route part given at each sample (cost->route). */
+static int edge_split(const search *s, atc_cell c, int k, double t, int upto,
+                      const double *route, double *g)
+{
+    const atc_lattice *L = s->L;
+    double x, y, z, psi, sum = 0;
+    atc_cell_centre(c, &x, &y, &z, &psi);
+    for (int i = 0; i < upto; i++) {
+        const atc_offset *d = &L->sample[c.ipsi][k][i];
+        double j = route[i] + s->cost->space(s->cost->ctx, x + d->dx, y + d->dy, z + d->dz,
+                                             t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES);
+        if (!(j >= 0))
+            return RWY_EINVAL;
+        sum += j;
+    }
+    *g = edge_length(L, c, k, upto) * (1 + sum / upto);
+    return 0;
+}
+
 static int expand(search *s, uint32_t id)
 {
+    double route[ATC_NPRIM][ATC_COST_SAMPLES];
+    const atc_cost *cost = s->cost;
+    bool split = cost && cost->route && cost->space &&
+                 cost->route(cost->ctx, s->pool[id].c, route);
     /* the successors' table slots fetched ahead, and each one's node
      * before its edge cost: the cost samples hide the misses */
     uint64_t home[ATC_NPRIM];
@@ -434,6 +458,11 @@ static int expand(search *s, uint32_t id)
         __builtin_prefetch(&s->table[home[k] & (s->tcap - 1)]);
     }
     bool near = goal_near(s, s->pool[id].c);
+    if (s->cost && s->cost->focus) {
+        double x, y, z, psi;
+        atc_cell_centre(s->pool[id].c, &x, &y, &z, &psi);
+        s->cost->focus(s->cost->ctx, x, y, z, s->L->rate_xy + 1e-6, s->L->rate_z + 1e-6);
+    }
     for (int k = 0; k < ATC_NPRIM; k++) {
         const node *p = &s->pool[id];
         double t0 = s->t0 + p->depth * ATC_PRIM_S;
@@ -441,7 +470,8 @@ static int expand(search *s, uint32_t id)
         int hit = near ? atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor) : -1;
         if (hit >= 0) {
             double g;
-            int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
+            int rc = split ? edge_split(s, p->c, k, t0, hit + 1, route[k], &g)
+                           : atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
             if (rc != RWY_OK)
                 return rc;
             g += p->g;
@@ -476,7 +506,8 @@ static int expand(search *s, uint32_t id)
         if (isinf(n->hb) || !(p->g + edge_length(s->L, p->c, k, ATC_COST_SAMPLES) < n->g))
             continue;
         double edge;
-        int rc = atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
+        int rc = split ? edge_split(s, p->c, k, t0, ATC_COST_SAMPLES, route[k], &edge)
+                       : atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
         if (rc != RWY_OK)
             return rc;
         double g = p->g + edge;
@@ -593,6 +624,23 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
 {
     *out = (atc_plan){ .t0 = start->t };
     search s = { .L = L, .o = o, .goal = goal, .cost = cost, .t0 = start->t };
+    atc_plan_work *w = cost ? cost->work : NULL;
+    if (w) {
+        /* the kept memory, its table emptied (a state's index is its
+         * order of insertion, so the memory changes nothing else) */
+        s.pool = w->pool;
+        s.cap = w->cap;
+        s.table = w->table;
+        s.tcap = w->tcap;
+        s.heap = w->heap;
+        s.key = w->key;
+        s.hcap = w->hcap;
+        s.kcap = w->kcap;
+        s.incons = w->incons;
+        s.icap = w->icap;
+        if (s.table)
+            memset(s.table, 0, s.tcap * sizeof *s.table);
+    }
     clock_gettime(CLOCK_MONOTONIC, &s.began);
     double floor_km = isnan(o->z_floor) ? fmin(0, goal->z - o->tol_z) : o->z_floor;
     s.iz_floor = (int32_t)ceil(floor_km / ATC_CELL_Z - 1e-9);
@@ -653,12 +701,28 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
 done:
     out->expansions = s.expansions;
     out->states = s.n;
+    if (w) {
+        *w = (atc_plan_work){ .pool = s.pool, .cap = s.cap, .table = s.table, .tcap = s.tcap,
+                              .heap = s.heap, .key = s.key, .hcap = s.hcap, .kcap = s.kcap,
+                              .incons = s.incons, .icap = s.icap };
+        return rc;
+    }
     free(s.pool);
     free(s.table);
     free(s.heap);
     free(s.key);
     free(s.incons);
     return rc;
+}
+
+void atc_plan_work_free(atc_plan_work *w)
+{
+    free(w->pool);
+    free(w->table);
+    free(w->heap);
+    free(w->key);
+    free(w->incons);
+    *w = (atc_plan_work){ 0 };
 }
 
 void atc_plan_free(atc_plan *p)

@@ -88,11 +88,39 @@ void atc_dubins_memo_free(atc_dubins_memo *m);
 /* Whether the memo holds lengths to this goal's pose. */
 bool atc_dubins_memo_for(const atc_dubins_memo *m, const atc_point *goal);
 
+/* A search's memory (its states, table, OPEN and INCONS), kept by the
+ * caller between searches so that each does not grow it anew: a search's
+ * result does not depend on it.  Owned by the caller, one thread at a
+ * time; zeroed it is empty. */
+typedef struct atc_plan_work {
+    void *pool;
+    size_t cap;
+    uint32_t *table;
+    size_t tcap;
+    uint32_t *heap;
+    double *key;
+    size_t hcap, kcap;
+    uint32_t *incons;
+    size_t icap;
+} atc_plan_work;
+
+void atc_plan_work_free(atc_plan_work *w);
+
 typedef struct atc_cost {
     double (*j)(void *ctx, double x, double y, double z, double psi, double t);
     double (*guide)(void *ctx, double x, double y);
     void *ctx;
     atc_dubins_memo *dubins;   /* may be NULL: each length computed */
+    atc_plan_work *work;       /* may be NULL: the search's own */
+    /* may be NULL: told before each expansion where its cost samples will
+     * be (within rxy along x and y, rz in height, of a cell's centre) */
+    void (*focus)(void *ctx, double x, double y, double z, double rxy, double rz);
+    /* may be NULL: J in two parts, J = route + space, route not depending
+     * on time: route fills J's route part at every cost sample of the
+     * primitives from a cell (false when it cannot; j is asked then),
+     * space gives the rest at a point and time.  The same J as j. */
+    bool (*route)(void *ctx, atc_cell c, double r[ATC_NPRIM][ATC_COST_SAMPLES]);
+    double (*space)(void *ctx, double x, double y, double z, double t);
 } atc_cost;
 
 typedef struct atc_plan {
