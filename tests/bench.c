@@ -284,35 +284,55 @@ static void bench_sweeps(void)
     rwy_sweep_free(&s);
 }
 
-/* The planner's speed on a fixed workload, the 8 + 8 scenario (seed 1),
- * with fleet.h's caches and without them (the code path before them;
- * the same plans): expansions a second and microseconds an expansion. */
+/* The planner's speed on a fixed workload, the 8 + 8 scenario (seed 1):
+ * with fleet.h's caches but every search run (no plan kept), and without
+ * any (the code path before them; the same plans): expansions a second
+ * and microseconds an expansion.  Then with all of them, kept plans too:
+ * the scenario's time, and the searches that a kept plan stood for. */
 static int bench_expansions(const atc_lattice *L, const atc_model *m, const atc_track *si,
                             const atc_track *dw)
 {
-    double us[2];
-    size_t exps[2];
-    for (int k = 0; k < 2; k++) {
+    static const char *what[3] = { "with the caches, every search run", "without the caches",
+                                   "with every cache, plans kept" };
+    static const unsigned use[3] = { ATC_CACHE_ALL & ~ATC_CACHE_PLANS, 0, ATC_CACHE_ALL };
+    double us[3], sec[3];
+    size_t exps[3];
+    for (int k = 0; k < 3; k++) {
         atc_aug_opts a;
         atc_aug_default(&a);
         a.n_si = a.n_dw = 8;
-        a.eval.no_cache = k == 1;
+        atc_fleet_cache cache;
+        if (atc_fleet_cache_init(&cache, m, use[k]) != 0)
+            return -1;
         atc_aug_result r;
         char err[256];
         double t0 = now_s();
-        if (atc_aug_run(L, m, si, dw, &a, 1, 0, &r, err, sizeof err) != 0)
+        int rc = atc_aug_run_cached(&cache, L, m, si, dw, &a, 1, 0, &r, err, sizeof err);
+        sec[k] = now_s() - t0;
+        if (rc != 0) {
+            atc_fleet_cache_free(&cache);
             return -1;
-        double s_ = now_s() - t0;
+        }
         exps[k] = 0;
         for (size_t i = 0; i < r.n; i++)
             exps[k] += r.flight[i].expansions;
-        us[k] = 1e6 * s_ / (double)(exps[k] ? exps[k] : 1);
-        printf("  planner, 8 + 8 scenario %s the caches: %zu expansions, %.0f a second, "
-               "%.2f us an expansion\n", k ? "without" : "with", exps[k], 1e6 / us[k], us[k]);
+        us[k] = 1e6 * sec[k] / (double)(exps[k] ? exps[k] : 1);
+        if (k < 2)
+            printf("  planner, 8 + 8 scenario %s: %zu expansions, %.0f a second, "
+                   "%.2f us an expansion
+", what[k], exps[k], 1e6 / us[k], us[k]);
+        else
+            printf("  planner, 8 + 8 scenario %s: %.2f s (%zu searches run, %zu plans kept "
+                   "instead of one)
+", what[k], sec[k], cache.searches, cache.reused);
+        atc_fleet_cache_free(&cache);
         atc_aug_free(&r);
     }
-    printf("  planner speed-up of the caches: %.2fx (the same %s)\n", us[1] / us[0],
-           exps[0] == exps[1] ? "expansions" : "scenario, but NOT the same expansions");
+    printf("  planner speed-up of the caches: %.2fx an expansion, %.2fx the scenario with "
+           "plans kept (the same %s)
+", us[1] / us[0], sec[1] / sec[2],
+           exps[0] == exps[1] && exps[1] == exps[2] ? "expansions"
+                                                    : "scenario, but NOT the same expansions");
     return 0;
 }
 

@@ -46,8 +46,9 @@ typedef struct search {
     int32_t iz_floor;
     node *pool;
     size_t n, cap;
-    uint32_t *table;              /* pool index + 1, 0 empty */
+    atc_plan_slot *table;         /* a slot is empty unless of this gen */
     size_t tcap;
+    uint32_t gen;
     uint32_t *heap;
     double *key;
     size_t hn, hcap, kcap;
@@ -87,14 +88,16 @@ static uint64_t node_key(const node *n)
 static int table_grow(search *s)
 {
     size_t cap = s->tcap ? 2 * s->tcap : 1 << 16;
-    uint32_t *t = calloc(cap, sizeof *t);
+    /* calloc'd slots are of gen 0, never a search's */
+    atc_plan_slot *t = calloc(cap, sizeof *t);
     if (!t)
         return RWY_ENOMEM;
     for (size_t i = 0; i < s->n; i++) {
-        size_t h = rwy_splitmix64(node_key(&s->pool[i])) & (cap - 1);
-        while (t[h])
+        uint64_t k = node_key(&s->pool[i]);
+        size_t h = rwy_splitmix64(k) & (cap - 1);
+        while (t[h].gen == s->gen)
             h = (h + 1) & (cap - 1);
-        t[h] = (uint32_t)i + 1;
+        t[h] = (atc_plan_slot){ .key = k, .id = (uint32_t)i, .gen = s->gen };
     }
     free(s->table);
     s->table = t;
@@ -103,26 +106,22 @@ static int table_grow(search *s)
 }
 
 /* The state's pool index, inserting a fresh one (g = inf) when new;
- * *fresh tells which.  -1 when out of memory. */
+ * *fresh tells which.  -1 when out of memory.  The key k (pack()) is
+ * the state's whole identity, so a probe reads only the table. */
 static long state_get(search *s, atc_cell c, uint32_t depth, uint64_t k, bool *fresh)
 {
     if (2 * (s->n + 1) > s->tcap && table_grow(s) != 0)
         return -1;
     size_t h = rwy_splitmix64(k) & (s->tcap - 1);
-    while (s->table[h]) {
-        node *n = &s->pool[s->table[h] - 1];
-        if (n->depth == depth && n->c.ix == c.ix && n->c.iy == c.iy && n->c.iz == c.iz &&
-            n->c.ipsi == c.ipsi) {
+    for (; s->table[h].gen == s->gen; h = (h + 1) & (s->tcap - 1))
+        if (s->table[h].key == k) {
             *fresh = false;
-            return (long)s->table[h] - 1;
+            return (long)s->table[h].id;
         }
-        h = (h + 1) & (s->tcap - 1);
-    }
-    /* pool indices + 1 must fit the table's uint32_t */
     if (s->n + 1 >= UINT32_MAX || RWY_GROW(s->pool, s->n + 1, s->cap) != 0)
         return -1;
     s->pool[s->n] = (node){ .c = c, .depth = depth, .g = INFINITY, .prim = -1 };
-    s->table[h] = (uint32_t)s->n + 1;
+    s->table[h] = (atc_plan_slot){ .key = k, .id = (uint32_t)s->n, .gen = s->gen };
     *fresh = true;
     return (long)s->n++;
 }
@@ -317,10 +316,10 @@ static double memo_length(atc_dubins_memo *m, atc_cell c, const double q0[3],
     return d;
 }
 
-double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
-                         const atc_plan_opts *o, const atc_cost *cost)
+/* atc_plan_h_dubins given the bound hb there. */
+static double h_dubins(const atc_lattice *L, atc_cell c, double hb, const atc_point *goal,
+                       const atc_cost *cost)
 {
-    double hb = atc_plan_h_bound(L, c, t, goal, o);
     if (isinf(hb))
         return hb;
     double x, y, z, psi;
@@ -343,6 +342,12 @@ double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_p
     if (gd > h)
         h = gd;
     return h;
+}
+
+double atc_plan_h_dubins(const atc_lattice *L, atc_cell c, double t, const atc_point *goal,
+                         const atc_plan_opts *o, const atc_cost *cost)
+{
+    return h_dubins(L, c, atc_plan_h_bound(L, c, t, goal, o), goal, cost);
 }
 
 bool atc_plan_in_goal_at(double x, double y, double z, double psi, const atc_point *g,
@@ -448,8 +453,8 @@ static int expand(search *s, uint32_t id)
     const atc_cost *cost = s->cost;
     bool split = cost && cost->route && cost->space &&
                  cost->route(cost->ctx, s->pool[id].c, route);
-    /* the successors' table slots fetched ahead, and each one's node
-     * before its edge cost: the cost samples hide the misses */
+    /* the successors' table slots fetched ahead: the route costs and
+     * the other successors hide the misses */
     uint64_t home[ATC_NPRIM];
     for (int k = 0; k < ATC_NPRIM; k++) {
         uint64_t key = 0;
@@ -497,9 +502,8 @@ static int expand(search *s, uint32_t id)
         p = &s->pool[id];   /* the pool may have moved */
         if (fresh) {
             n->hb = atc_plan_h_bound(s->L, c, t, s->goal, s->o);
-            n->hg = s->o->guide == ATC_GUIDE_DUBINS
-                        ? atc_plan_h_dubins(s->L, c, t, s->goal, s->o, s->cost)
-                        : n->hb;
+            n->hg = s->o->guide == ATC_GUIDE_DUBINS ? h_dubins(s->L, c, n->hb, s->goal, s->cost)
+                                                    : n->hb;
         }
         /* J >= 0, so the edge costs at least its length (as rounded too):
          * a child that cannot improve is left without asking J */
@@ -623,7 +627,7 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
                   const atc_plan_opts *o, const atc_cost *cost, atc_plan *out)
 {
     *out = (atc_plan){ .t0 = start->t };
-    search s = { .L = L, .o = o, .goal = goal, .cost = cost, .t0 = start->t };
+    search s = { .L = L, .o = o, .goal = goal, .cost = cost, .t0 = start->t, .gen = 1 };
     atc_plan_work *w = cost ? cost->work : NULL;
     if (w) {
         /* the kept memory, its table emptied (a state's index is its
@@ -638,8 +642,14 @@ int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point 
         s.kcap = w->kcap;
         s.incons = w->incons;
         s.icap = w->icap;
-        if (s.table)
-            memset(s.table, 0, s.tcap * sizeof *s.table);
+        /* the kept table emptied by a new generation (zeroed when they
+         * run out: gen 0 marks a calloc'd slot) */
+        s.gen = w->gen + 1;
+        if (s.gen == 0) {
+            if (s.table)
+                memset(s.table, 0, s.tcap * sizeof *s.table);
+            s.gen = 1;
+        }
     }
     clock_gettime(CLOCK_MONOTONIC, &s.began);
     double floor_km = isnan(o->z_floor) ? fmin(0, goal->z - o->tol_z) : o->z_floor;
@@ -703,6 +713,7 @@ done:
     out->states = s.n;
     if (w) {
         *w = (atc_plan_work){ .pool = s.pool, .cap = s.cap, .table = s.table, .tcap = s.tcap,
+                              .gen = s.gen,
                               .heap = s.heap, .key = s.key, .hcap = s.hcap, .kcap = s.kcap,
                               .incons = s.incons, .icap = s.icap };
         return rc;

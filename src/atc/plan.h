@@ -92,11 +92,18 @@ bool atc_dubins_memo_for(const atc_dubins_memo *m, const atc_point *goal);
  * caller between searches so that each does not grow it anew: a search's
  * result does not depend on it.  Owned by the caller, one thread at a
  * time; zeroed it is empty. */
+typedef struct atc_plan_slot {
+    uint64_t key;          /* the state packed */
+    uint32_t id;           /* its index in the pool */
+    uint32_t gen;          /* the search that wrote it */
+} atc_plan_slot;
+
 typedef struct atc_plan_work {
     void *pool;
     size_t cap;
-    uint32_t *table;
+    atc_plan_slot *table;
     size_t tcap;
+    uint32_t gen;
     uint32_t *heap;
     double *key;
     size_t hcap, kcap;
