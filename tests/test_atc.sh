@@ -102,12 +102,17 @@ check "render: contours of an atc sweep, and of its table" sh -c "test -s '$tmp/
 # to exactly the uninterrupted one (rows are written in place, a unit's at
 # a time); it refuses other settings and leaves the file
 asw="-m $tmp/m1.csv --tracks $tmp/demo.csv --si 1,2,3 --dw 1,2 --pa 1,0.5 --reps 2 --window 900 --expansions 20000"
-mkdir -p "$tmp/afull"
+# the interrupted ones are longer (8 replications, 96 rows, about a second):
+# a stream's searches are mostly kept plans now, and a sweep of 24 rows
+# could end between its first rows and the signal
+aint="$asw --reps 8"
+mkdir -p "$tmp/afull" "$tmp/aint"
 (cd "$tmp/afull" && "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) || fail "atc sweep, whole"
+(cd "$tmp/aint" && "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) || fail "atc sweep, whole (8 reps)"
 for sig in INT TERM KILL; do
     d=$tmp/a$sig
     mkdir -p "$d"
-    (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) 2>/dev/null &
+    (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) 2>/dev/null &
     pid=$!
     # the signal once a unit's rows are in (a fixed sleep outlasts the
     # sweep on a fast machine, now that a stream's searches are reused)
@@ -120,16 +125,16 @@ for sig in INT TERM KILL; do
     kill -$sig "$pid" 2>/dev/null
     wait "$pid"
     st=$?
-    if [ "$(grep -vc '^#' "$d/s.csv")" -ge "$(grep -vc '^#' "$tmp/afull/s.csv")" ]; then
+    if [ "$(grep -vc '^#' "$d/s.csv")" -ge "$(grep -vc '^#' "$tmp/aint/s.csv")" ]; then
         echo "SIG$sig came too late to interrupt (the machine is fast); resume still checked"
     fi
     check "atc sweep SIG$sig: killed by the signal ($st)" test "$st" -gt 128
-    (cd "$d" && "$RWYCAP" atc sweep $asw --threads 1 -q -o s.csv --resume) || fail "atc sweep --resume after SIG$sig"
-    check "atc sweep SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/afull/s.csv" "$d/s.csv"
+    (cd "$d" && "$RWYCAP" atc sweep $aint --threads 1 -q -o s.csv --resume) || fail "atc sweep --resume after SIG$sig"
+    check "atc sweep SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/aint/s.csv" "$d/s.csv"
 done
-(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o s.csv --resume 2> "$tmp/err")
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $aint -o s.csv --resume 2> "$tmp/err")
 check "atc sweep: resuming a complete file changes nothing, and says so" sh -c "
-    cmp -s '$tmp/afull/s.csv' '$tmp/aINT/s.csv' && grep -q 's.csv is complete (24 rows)' '$tmp/err'"
+    cmp -s '$tmp/aint/s.csv' '$tmp/aINT/s.csv' && grep -q 's.csv is complete (96 rows)' '$tmp/err'"
 head -10 "$tmp/afull/s.csv" > "$tmp/aINT/part.csv"
 cp "$tmp/aINT/part.csv" "$tmp/aINT/part.orig"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw --pa 1,0.6 -o part.csv --resume 2> "$tmp/err"); st=$?
