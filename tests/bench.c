@@ -319,18 +319,15 @@ static int bench_expansions(const atc_lattice *L, const atc_model *m, const atc_
         us[k] = 1e6 * sec[k] / (double)(exps[k] ? exps[k] : 1);
         if (k < 2)
             printf("  planner, 8 + 8 scenario %s: %zu expansions, %.0f a second, "
-                   "%.2f us an expansion
-", what[k], exps[k], 1e6 / us[k], us[k]);
+                   "%.2f us an expansion\n", what[k], exps[k], 1e6 / us[k], us[k]);
         else
             printf("  planner, 8 + 8 scenario %s: %.2f s (%zu searches run, %zu plans kept "
-                   "instead of one)
-", what[k], sec[k], cache.searches, cache.reused);
+                   "instead of one)\n", what[k], sec[k], cache.searches, cache.reused);
         atc_fleet_cache_free(&cache);
         atc_aug_free(&r);
     }
     printf("  planner speed-up of the caches: %.2fx an expansion, %.2fx the scenario with "
-           "plans kept (the same %s)
-", us[1] / us[0], sec[1] / sec[2],
+           "plans kept (the same %s)\n", us[1] / us[0], sec[1] / sec[2],
            exps[0] == exps[1] && exps[1] == exps[2] ? "expansions"
                                                     : "scenario, but NOT the same expansions");
     return 0;

@@ -47,6 +47,11 @@ check "eval: a table with the all row" sh -c "grep -q '^planner ($tmp/m1.csv) ag
 check "eval csv: header and all row" sh -c "head -1 '$tmp/ev.csv' | grep -q '^group,flights,planned,downwind,throughput_demo,throughput_plan,immediate_demo,immediate_plan,holding_demo,holding_plan,gap,closest_demo,closest_plan,n_close_demo,n_close_plan$' &&
     tail -1 '$tmp/ev.csv' | grep -q '^all,6,6,3,'"
 check "eval: a row per flight" test "$(tail -n +2 "$tmp/pf.csv" | wc -l)" -eq 6
+"$RWYCAP" atc eval -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --expansions 20000 --format csv \
+    --no-cache --per-flight "$tmp/pfn.csv" --plans "$tmp/plansn.csv" -o "$tmp/evn.csv" ||
+    fail "atc eval --no-cache"
+check "eval --no-cache: the same report, flights and plans" sh -c "cmp -s '$tmp/ev.csv' '$tmp/evn.csv' &&
+    cmp -s '$tmp/pf.csv' '$tmp/pfn.csv' && cmp -s '$tmp/plans.csv' '$tmp/plansn.csv'"
 # the rule across groups: holds at a wide --sep push a group's landings into
 # the next one's time, and those slots count too
 "$RWYCAP" atc eval -m "$tmp/m1.csv" --sep 200 --expansions 20000 --per-flight "$tmp/pf200.csv" \
@@ -86,6 +91,15 @@ check "sweep: waits at P_A 1 are the latency and under a tick more" test \
 "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
     --reps 2 --window 900 --expansions 20000 --threads 2 -q -o "$tmp/sw2.csv" || fail "atc sweep, 2 threads"
 check "sweep: the same file on 2 threads" cmp -s "$tmp/sw1.csv" "$tmp/sw2.csv"
+# the planner's caches are exact: without them, the same bytes (rows and
+# flights, closed loop and a poor link among them)
+for nc in "" --no-cache; do
+    "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2,3 --pa 1,0.6 \
+        --reps 2 --window 900 --expansions 20000 --replan 120 --threads 2 -q $nc \
+        --per-flight "$tmp/swc$nc.f.csv" -o "$tmp/swc$nc.csv" || fail "atc sweep $nc"
+done
+check "sweep --no-cache: the same rows and flights as with the caches" sh -c "
+    cmp -s '$tmp/swc.csv' '$tmp/swc--no-cache.csv' && cmp -s '$tmp/swc.f.csv' '$tmp/swc--no-cache.f.csv'"
 "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
     --reps 2 --window 900 --expansions 20000 --seed 2 -q -o "$tmp/sw3.csv" || fail "atc sweep --seed 2"
 check "sweep: another seed, other entries" test "$(grep -v '^#' "$tmp/sw1.csv" | md5sum)" != "$(grep -v '^#' "$tmp/sw3.csv" | md5sum)"

@@ -155,6 +155,10 @@ static const rwy_opt measure_opts[] = {
     { .name = "immediate", .kind = RWY_OPT_REAL, RWY_AT(atc_eval_opts, immediate_km),
       .arg = "KM", .range = { 0, 50 }, .unit = "km",
       .help = "holding below which a downwind turn is immediate" },
+    { .name = "no-cache", .kind = RWY_OPT_FLAG, RWY_AT(atc_eval_opts, no_cache),
+      .help = "plan without the planner's caches (kept plans, route and spacing "
+              "memos, fields, Dubins lengths): the same output, slower; to check "
+              "that it is" },
 };
 const rwy_opt_group atc_measure_group = { measure_opts, RWY_NOPTS(measure_opts) };
 
