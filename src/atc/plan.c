@@ -447,6 +447,15 @@ static int edge_split(const search *s, atc_cell c, int k, double t, int upto,
     return 0;
 }
 
+/* edge_split's cost with J_space 0: no more than the edge's. */
+static double edge_route(const atc_lattice *L, atc_cell c, int k, const double *route)
+{
+    double sum = 0;
+    for (int i = 0; i < ATC_COST_SAMPLES; i++)
+        sum += route[i];
+    return edge_length(L, c, k, ATC_COST_SAMPLES) * (1 + sum / ATC_COST_SAMPLES);
+}
+
 static int expand(search *s, uint32_t id)
 {
     double route[ATC_NPRIM][ATC_COST_SAMPLES];
@@ -508,6 +517,12 @@ static int expand(search *s, uint32_t id)
         /* J >= 0, so the edge costs at least its length (as rounded too):
          * a child that cannot improve is left without asking J */
         if (isinf(n->hb) || !(p->g + edge_length(s->L, p->c, k, ATC_COST_SAMPLES) < n->g))
+            continue;
+        /* with J's route part known, the edge costs at least what that
+         * part alone sums to (each sum J_route + J_space >= J_route, and
+         * rounding keeps the order): J_space is not asked either */
+        if (split && isfinite(n->g) &&
+            !(p->g + edge_route(s->L, p->c, k, route[k]) < n->g))
             continue;
         double edge;
         int rc = split ? edge_split(s, p->c, k, t0, ATC_COST_SAMPLES, route[k], &edge)
