@@ -367,13 +367,11 @@ int atc_fleet_plan(atc_fleet_cache *cache, const atc_lattice *L, const atc_model
     if (cache && cache->have_route && (cache->use & ATC_CACHE_CELLS)) {
         if (cache->cells.r && cache->cells.L != L)
             atc_route_memo_free(&cache->cells);
-        if (!cache->cells.r &&
-            atc_route_memo_init(&cache->cells, &cache->route, L, ATC_CACHE_CELLS_KEPT) != 0) {
-            free(busy);
-            atc_field_free(&own);
-            return RWY_ENOMEM;
-        }
-        ctx.route_memo = &cache->cells;
+        /* without the memory for it, the plans are the same without it */
+        if (!cache->cells.r)
+            atc_route_memo_init(&cache->cells, &cache->route, L, ATC_CACHE_CELLS_KEPT);
+        if (cache->cells.r)
+            ctx.route_memo = &cache->cells;
     }
     atc_cost cost = { .j = atc_model_cost, .guide = atc_model_guide, .ctx = &ctx,
                       .route = atc_model_route_at, .space = atc_model_space_at,
