@@ -91,6 +91,11 @@ check "sweep: waits at P_A 1 are the latency and under a tick more" test \
 "$RWYCAP" atc sweep -m "$tmp/m1.csv" --tracks "$tmp/demo.csv" --si 1,3 --dw 2 --pa 1,0.5 \
     --reps 2 --window 900 --expansions 20000 --threads 2 -q -o "$tmp/sw2.csv" || fail "atc sweep, 2 threads"
 check "sweep: the same file on 2 threads" cmp -s "$tmp/sw1.csv" "$tmp/sw2.csv"
+"$RWYCAP" atc eval -m "$tmp/m1.csv" --runway 47.45,-122.3,130,180 --runway 47.45,-122.3,130,0 \
+    -o "$tmp/dup.txt" 2> "$tmp/err"; st=$?
+check "eval: one threshold twice is refused in a line ($st)" sh -c "test $st -eq 2 &&
+    grep -q -- \"--runway: 47.45,-122.3 is runway 1's threshold already; each runway once\" '$tmp/err' &&
+    test \$(wc -l < '$tmp/err') -eq 1 && test ! -e '$tmp/dup.txt'"
 # the planner's caches are exact: without them, the same bytes (rows and
 # flights, closed loop and a poor link among them)
 for nc in "" --no-cache; do

@@ -102,6 +102,8 @@ check "atc figures as PDF and SVG" sh -c "
 check "atc-groups from atc eval's CSV, 600x600" test "$(png_size "$tmp/ag.png")" = "600x600"
 check "atc-tracks of whole tracks" is_png "$tmp/at1.png"
 expect_bad "atc-tracks: needs \-\-input FILE (planned tracks" atc-tracks
+expect_bad "\-\-airport: one runway only" atc-tracks --input "$tmp/af.csv" \
+    --runway 47.45,-122.3,130,180 --airport 47.46,-122.3,130
 expect_bad "atc-entry: needs \-\-input FILE (augmented tracks" atc-entry
 expect_bad "\-\-instants: -5 is out of range" atc-tracks --input "$tmp/ap.csv" --instants 100,-5
 expect_bad "\-\-tracks $tmp/missing.csv: No such file or directory" atc-entry --input "$tmp/af.csv" --tracks "$tmp/missing.csv"

@@ -53,6 +53,14 @@ static int runways_add(atc_runways *r, atc_runway w, char *err, size_t errlen)
         snprintf(err, errlen, "at most %d runways", ATC_MAX_RUNWAYS);
         return -1;
     }
+    /* one threshold twice would take its tracks twice over (or, with two
+     * courses, split them by a coin toss) */
+    for (size_t i = 0; i < r->n; i++)
+        if (r->v[i].thr.lat == w.thr.lat && r->v[i].thr.lon == w.thr.lon) {
+            snprintf(err, errlen, "%.10g,%.10g is runway %zu's threshold already; each "
+                     "runway once", w.thr.lat, w.thr.lon, i + 1);
+            return -1;
+        }
     r->v[r->n++] = w;
     return 0;
 }

@@ -8,8 +8,18 @@
 #include "../commands.h"
 #include "atc.h"
 
+/* --runway and --airport: render draws in one runway's frame, so a
+ * second one is refused, not quietly taken instead of the first.  The
+ * option's field is r alone (RUNWAY_AT), so its default reads back. */
+typedef struct render_runway {
+    atc_runway r;          /* first: the option's bytes */
+    unsigned given;
+} render_runway;
+#define RUNWAY_AT .offset = offsetof(render_opts, runway), .size = sizeof(atc_runway)
+
 typedef struct render_opts {
     rwy_fig_opts f;
+    render_runway runway;
     const char *output;
     const char *layout;     /* --layout FILE: the text boxes as JSON */
     rwy_out_format format;
@@ -38,6 +48,38 @@ static int parse_levels(void *field, const char *a, char *err, size_t n)
 
 static const char synopsis[] =
     "Draws a figure of the paper with Cairo and Pango: PNG, PDF or SVG.";
+
+static int runway_take(render_runway *r, int rc, const atc_runway *w, char *err,
+                       size_t errlen)
+{
+    if (rc != 0)
+        return rc;
+    if (r->given++) {
+        snprintf(err, errlen, "one runway only (a figure is drawn in one runway's frame); "
+                 "--runway or --airport was given already");
+        return -1;
+    }
+    r->r = *w;
+    return 0;
+}
+
+static int parse_runway(void *field, const char *arg, char *err, size_t errlen)
+{
+    atc_runway w;
+    return runway_take(field, atc_opt_parse_runway(&w, arg, err, errlen), &w, err, errlen);
+}
+
+static int parse_airport(void *field, const char *arg, char *err, size_t errlen)
+{
+    atc_runway w;
+    return runway_take(field, atc_opt_parse_airport_runway(&w, arg, err, errlen), &w, err,
+                       errlen);
+}
+
+static void format_runway(const void *field, char *buf, size_t n)
+{
+    atc_opt_format_runway(&((const render_runway *)field)->r, buf, n);
+}
 
 static const rwy_opt render_options[] = {
     { .name = "output", .short_name = 'o', .kind = RWY_OPT_PATH,
@@ -112,13 +154,12 @@ static const rwy_opt render_options[] = {
     { .name = "tracks", .kind = RWY_OPT_PATH, RWY_AT(render_opts, f.tracks), .arg = "FILE",
       .io = RWY_IO_IN | RWY_IO_FILE_ONLY,
       .help = "atc-tracks: the demonstrations; atc-entry: the original tracks" },
-    { .name = "runway", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.runway),
-      .arg = "LAT,LON,ELEV,COURSE", .parse = atc_opt_parse_runway,
-      .format = atc_opt_format_runway,
+    { .name = "runway", .kind = RWY_OPT_CUSTOM, RUNWAY_AT,
+      .arg = "LAT,LON,ELEV,COURSE", .parse = parse_runway, .format = format_runway,
       .help = "atc figures: the runway whose frame the tracks are drawn in (final "
               "downwards), as for atc train" },
-    { .name = "airport", .kind = RWY_OPT_CUSTOM, RWY_AT(render_opts, f.runway),
-      .arg = "LAT,LON,ELEV", .parse = atc_opt_parse_airport_runway, .def = "none",
+    { .name = "airport", .kind = RWY_OPT_CUSTOM, RUNWAY_AT,
+      .arg = "LAT,LON,ELEV", .parse = parse_airport, .def = "none",
       .help = "atc figures: a runway threshold whose course is inferred from the tracks" },
     { .name = "instants", .kind = RWY_OPT_LIST,
       RWY_LIST_AT(render_opts, f.instants, f.n_instants), .arg = "LIST",
@@ -134,6 +175,7 @@ static void render_init(void *opts, rwy_setup *s)
 {
     render_opts *o = opts;
     rwy_fig_opts_default(&o->f);
+    o->runway = (render_runway){ .r = o->f.runway };
     o->dpi = 200;
 }
 
@@ -203,6 +245,7 @@ static bool option_given(void *parsed, const char *name)
 static int render_exec(const rwy_call *c)
 {
     render_opts *o = c->opts;
+    o->f.runway = o->runway.r;
     const rwy_figure *fig = rwy_figure_find(c->operands[0]);
     if (!fig) {
         rwy_error(c->name, "'%s' is not a figure; see 'rwycap %s --help'", c->operands[0],
