@@ -85,7 +85,11 @@ int rwy_resume_scan(FILE *f, const char *path, const char *want, uint64_t total,
         bool header = want_pos < want_len;
         const char *w = want + want_pos;
         size_t wl = strcspn(w, "\n") + (w[strcspn(w, "\n")] == '\n');
-        if (header && strncmp(line, "# command:", 10) == 0 && want_pos > 0 && whole) {
+        /* want's "# command:" line stands for any (its words may differ:
+         * --threads, --resume); a file without one is not this sweep's */
+        if (header && whole && wl == 11 && memcmp(w, "# command:\n", 11) == 0 &&
+            strncmp(line, "# command:", 10) == 0) {
+            want_pos += wl;
             good += len;
             continue;
         }

@@ -60,7 +60,8 @@ int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, 
 
 /* Reads the file of an interrupted sweep (or atc sweep) from its start,
  * to continue it: its header must be want (the settings text the sweep
- * writes, "# command:" lines aside), every row the next row of the sweep
+ * writes; a line "# command:" there stands for one command line of any
+ * words, and the file may hold no other), every row the next row of the sweep
  * (verify: 0, or RWY_EINPUT with why; rwy_sweep_row_verify for a sweep),
  * at most total rows, and only a last line without its newline, a torn
  * write, is left out (in the header, only one that begins the expected

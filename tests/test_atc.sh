@@ -151,6 +151,24 @@ for sig in INT TERM KILL; do
     (cd "$d" && "$RWYCAP" atc sweep $aint --threads 1 -q -o s.csv --resume) || fail "atc sweep --resume after SIG$sig"
     check "atc sweep SIG$sig then --resume gives the uninterrupted file" cmp -s "$tmp/aint/s.csv" "$d/s.csv"
 done
+# a second SIGINT stops at once, and the file still resumes whole
+d=$tmp/aTWICE
+mkdir -p "$d"
+(cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) 2>/dev/null &
+pid=$!
+i=0
+while [ $i -lt 2000 ] && kill -0 "$pid" 2>/dev/null &&
+    [ "$(grep -vc '^#' "$d/s.csv" 2>/dev/null || echo 0)" -lt 3 ]; do
+    sleep 0.005
+    i=$((i + 1))
+done
+kill -INT "$pid" 2>/dev/null
+kill -INT "$pid" 2>/dev/null
+wait "$pid"
+st=$?
+check "atc sweep: SIGINT twice, killed by it ($st)" test "$st" -eq 130 -o "$st" -eq 0
+(cd "$d" && "$RWYCAP" atc sweep $aint -q -o s.csv --resume) || fail "atc sweep --resume after SIGINT twice"
+check "atc sweep: SIGINT twice then --resume gives the uninterrupted file" cmp -s "$tmp/aint/s.csv" "$d/s.csv"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $aint -o s.csv --resume 2> "$tmp/err")
 check "atc sweep: resuming a complete file changes nothing, and says so" sh -c "
     cmp -s '$tmp/aint/s.csv' '$tmp/aINT/s.csv' && grep -q 's.csv is complete (96 rows)' '$tmp/err'"
@@ -158,19 +176,46 @@ head -10 "$tmp/afull/s.csv" > "$tmp/aINT/part.csv"
 cp "$tmp/aINT/part.csv" "$tmp/aINT/part.orig"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw --pa 1,0.6 -o part.csv --resume 2> "$tmp/err"); st=$?
 check "atc sweep: resume with other settings exits 2 ($st) in a line naming the line" sh -c "
-    test $st -eq 2 && grep -q 'part.csv:3: written with other settings' '$tmp/err' &&
+    test $st -eq 2 && grep -q 'part.csv:4: written with other settings' '$tmp/err' &&
     test \$(wc -l < '$tmp/err') -eq 1"
 check "atc sweep: and leaves the file" cmp -s "$tmp/aINT/part.csv" "$tmp/aINT/part.orig"
-awk -F, -v OFS=, 'NR == 7 { $2 = 5 } { print }' "$tmp/aINT/part.csv" > "$tmp/aINT/bad.csv"
+awk -F, -v OFS=, 'NR == 8 { $2 = 5 } { print }' "$tmp/aINT/part.csv" > "$tmp/aINT/bad.csv"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o bad.csv --resume 2> "$tmp/err"); st=$?
 check "atc sweep: a row of another unit is refused on --resume ($st)" sh -c "
-    test $st -eq 2 && grep -q 'bad.csv:7: not row 2 of this sweep' '$tmp/err'"
+    test $st -eq 2 && grep -q 'bad.csv:8: not row 2 of this sweep' '$tmp/err'"
 for garble in '$9 = "abc"' '$12 = -1' '$20 = 1.5'; do
-    awk -F, -v OFS=, "NR == 7 { $garble } { print }" "$tmp/aINT/part.csv" > "$tmp/aINT/g.csv"
+    awk -F, -v OFS=, "NR == 8 { $garble } { print }" "$tmp/aINT/part.csv" > "$tmp/aINT/g.csv"
     (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o g.csv --resume 2> "$tmp/err"); st=$?
     check "atc sweep: a garbled measure ($garble) is refused on --resume ($st)" sh -c "
-        test $st -eq 2 && grep -q 'g.csv:7: not row 2 of this sweep: column [0-9]*: .* is not a' '$tmp/err'"
+        test $st -eq 2 && grep -q 'g.csv:8: not row 2 of this sweep: column [0-9]*: .* is not a' '$tmp/err'"
 done
+# edits that keep a row well-formed but are not what was written: a
+# count that does not add up, a number as this program never writes it
+for garble in '$12 = 99' '$14 = $14 + 1' '$9 = $9 "0"' '$9 = $9 "e0"'; do
+    awk -F, -v OFS=, "NR == 8 { $garble } { print }" "$tmp/aINT/part.csv" > "$tmp/aINT/e.csv"
+    (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o e.csv --resume 2> "$tmp/err"); st=$?
+    check "atc sweep: an edited row ($garble) is refused on --resume ($st)" sh -c "
+        test $st -eq 2 && grep -q 'e.csv:8: not row 2 of this sweep: ' '$tmp/err' &&
+        test \$(wc -l < '$tmp/err') -eq 1"
+done
+# a comment line the sweep does not write, another model under the same
+# name, another wall-clock bound: each refused, the file left
+awk 'NR == 2 { print "# command: rwycap atc sweep" } { print }' "$tmp/aINT/part.csv" > "$tmp/aINT/c.csv"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o c.csv --resume 2> "$tmp/err"); st=$?
+check "atc sweep: a foreign '# command:' line is refused on --resume ($st)" sh -c "
+    test $st -eq 2 && grep -q 'c.csv:2: written with other settings' '$tmp/err'"
+cp "$tmp/m1.csv" "$tmp/m1.keep"
+"$RWYCAP" atc train --tracks "$tmp/demo.csv" --epochs 1 --expansions 20000 -q -o "$tmp/m1.csv" ||
+    fail "atc train, in place"
+cp "$tmp/aINT/part.csv" "$tmp/aINT/m.csv"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -o m.csv --resume 2> "$tmp/err"); st=$?
+check "atc sweep: a model retrained under the same name is refused on --resume ($st)" sh -c "
+    test $st -eq 2 && grep -q 'm.csv:2: written with other settings' '$tmp/err' &&
+    cmp -s '$tmp/aINT/m.csv' '$tmp/aINT/part.csv'"
+mv "$tmp/m1.keep" "$tmp/m1.csv"
+(cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw --plan-seconds 5 -o m.csv --resume 2> "$tmp/err"); st=$?
+check "atc sweep: another --plan-seconds is refused on --resume ($st)" sh -c "
+    test $st -eq 2 && grep -q 'm.csv:3: written with other settings' '$tmp/err'"
 printf '%s' "$(head -10 "$tmp/afull/s.csv")" | head -c -7 > "$tmp/aINT/torn.csv"
 (cd "$tmp/aINT" && "$RWYCAP" atc sweep $asw -q -o torn.csv --resume) || fail "atc sweep resume of a torn file"
 check "atc sweep: a torn last row is dropped and the sweep completed" cmp -s "$tmp/afull/s.csv" "$tmp/aINT/torn.csv"

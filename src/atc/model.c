@@ -712,6 +712,19 @@ double atc_model_guide(void *ctx, double x, double y)
     return c->field ? atc_field_at(c->field, x, y) : NAN;
 }
 
+uint64_t atc_model_digest(const atc_model *m)
+{
+    /* a sum of the cells' hashes: the same whatever the hash's order */
+    uint64_t h = 0;
+    for (size_t i = 0; i < m->cap; i++)
+        if (m->key[i])
+            h += rwy_splitmix64(rwy_splitmix64(m->key[i]) ^ bits_of(m->w[i]));
+    const double p[4] = { m->unseen, m->l_xy, m->l_z, m->u };
+    for (int k = 0; k < 4; k++)
+        h = rwy_splitmix64(h ^ bits_of(p[k]));
+    return rwy_splitmix64(h ^ m->n);
+}
+
 /* ---- the file ----------------------------------------------------------- */
 
 static int cmp_u64(const void *a, const void *b)

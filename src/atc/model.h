@@ -237,6 +237,11 @@ bool atc_model_route_at(void *ctx, atc_cell c, double r[ATC_NPRIM][ATC_COST_SAMP
 void atc_model_focus(void *ctx, double x, double y, double z, double rxy, double rz);
 double atc_model_guide(void *ctx, double x, double y);
 
+/* A 64-bit digest of what the model is (every cell's key and weight, in
+ * any order, and unseen and the spacing), for a file of its results to
+ * name it by: a model retrained in place has another. */
+uint64_t atc_model_digest(const atc_model *m);
+
 /* Cells in key order; 0, RWY_ENOMEM, or RWY_EIO on a stream error. */
 int atc_model_write(FILE *f, const atc_model *m);
 /* 0, or RWY_EINPUT (missing, unreadable, not a model of this version and

@@ -25,12 +25,15 @@ void atc_study_write_head(FILE *f, const atc_study *s, const char *model,
             "references %s and %s of %s\n", o->n_si * o->n_dw, (unsigned long long)o->reps,
             o->n_pa, model, s->ref_si ? s->ref_si->id : "-", s->ref_dw ? s->ref_dw->id : "-",
             source);
+    /* what the model is, not only its name: --resume refuses another */
+    fprintf(f, "# model: %016llx\n", (unsigned long long)atc_model_digest(s->m));
     fprintf(f, "# params: seed=%llu window=%g min_gap=%g link=%s tick=%g mu_on=%g "
-            "latency=%g tau_msg=%g replan=%g sep=%g final=%g immediate=%g expansions=%zu\n",
+            "latency=%g tau_msg=%g replan=%g sep=%g final=%g immediate=%g expansions=%zu "
+            "plan_seconds=%g\n",
             (unsigned long long)o->seed, a->window, a->min_gap,
             a->link == ATC_LINK_MARKOV ? "markov" : "bernoulli", a->tick, a->mu_on,
             a->latency, a->tau_msg, a->replan, a->sep, a->eval.final_km, a->eval.immediate_km,
-            a->eval.plan.max_expansions);
+            a->eval.plan.max_expansions, a->eval.plan.time_budget_s);
     /* every count and P_A, so that --resume sees a sweep of other ones */
     fputs("# units:", f);
     const char *what[3] = { " si=", " dw=", " pa=" };
@@ -119,22 +122,48 @@ int atc_study_row_verify(void *ctx, uint64_t index, const char *line, char *why,
     if (fields != ATC_SWEEP_NCOLUMNS)
         return rwy_fail(why, n, RWY_EINPUT, "%zu fields, an atc sweep row has %d", fields,
                         ATC_SWEEP_NCOLUMNS);
-    /* the measures: numbers (empty where undefined), the counts whole and
-     * not negative (columns 12-16, 18 and 20, from 1) */
+    /* the measures: numbers (empty where undefined) as this program
+     * writes them, the counts whole and not negative (columns 12-16, 18
+     * and 20, from 1) */
     const char *c = line + klen;
+    double val[ATC_SWEEP_NCOLUMNS + 1];
     for (int col = 9; col <= ATC_SWEEP_NCOLUMNS; col++) {
         size_t len = strcspn(c, ",\n");
-        char v[64];
-        double x;
+        char v[64], again[64] = "";
+        double x = NAN;
         bool count = (col >= 12 && col <= 16) || col == 18 || col == 20;
         snprintf(v, sizeof v, "%.*s", (int)(len < sizeof v ? len : sizeof v - 1), c);
         if (len >= sizeof v || (len == 0 && count) ||
             (len > 0 && (rwy_parse_double(v, &x) != 0 || !isfinite(x) ||
-                         (count && (x < 0 || x != floor(x))))))
+                         (count && (x < 0 || x > 1e15 || x != floor(x))))))
             return rwy_fail(why, n, RWY_EINPUT, "column %d: '%s' is not %s", col, v,
                             count ? "a count" : "a number");
+        if (len > 0) {
+            FILE *g = fmemopen(again, sizeof again - 1, "w");
+            if (!g)
+                return rwy_fail(why, n, RWY_ENOMEM, "out of memory");
+            if (count)
+                fprintf(g, "%.0f", x);
+            else
+                rwy_csv_num(g, x, 10);
+            fclose(g);
+            if (strcmp(again, v) != 0)
+                return rwy_fail(why, n, RWY_EINPUT, "column %d: '%s', where this program "
+                                "writes '%s' (an edited row)", col, v, again);
+        }
+        val[col] = x;
         c += len + (c[len] == ',');
     }
+    /* the counts as the row's pair makes them: straight-in landed of
+     * count_si, downwind of count_dw, merged and unmerged making the
+     * downwind ones, the immediate among the merged */
+    size_t nsi = o->si[point / o->n_dw], ndw = o->dw[point % o->n_dw];
+    if (val[12] > (double)nsi || val[13] != (double)ndw || val[14] + val[15] != val[13] ||
+        val[16] > val[14])
+        return rwy_fail(why, n, RWY_EINPUT, "its counts do not add up (%.0f of %zu "
+                        "straight-in landed; %.0f downwind of %zu, %.0f merged + %.0f "
+                        "unmerged, %.0f immediate)", val[12], nsi, val[13], ndw, val[14],
+                        val[15], val[16]);
     return 0;
 }
 

@@ -20,13 +20,30 @@ double rwy_now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static volatile sig_atomic_t stop_tty;
+
 static void on_stop(int sig)
 {
+    if (rwy_stop_signal) {
+        /* a second one stops at once, as SIGKILL would: the rows in place
+         * stay a valid file for --resume */
+        signal(sig, SIG_DFL);
+        raise(sig);
+        return;
+    }
     rwy_stop_signal = sig;
+    if (stop_tty) {
+        /* the running units may take a while: say why nothing happens */
+        static const char msg[] = "\nrwycap: stopping once the running units are done "
+                                  "(again: at once; --resume continues)\n";
+        ssize_t w = write(STDERR_FILENO, msg, sizeof msg - 1);
+        (void)w;
+    }
 }
 
 void rwy_stop_install(void)
 {
+    stop_tty = isatty(STDERR_FILENO);
     struct sigaction sa = { .sa_handler = on_stop, .sa_flags = SA_RESTART };
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);

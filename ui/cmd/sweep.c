@@ -294,17 +294,25 @@ static int open_output(const rwy_call *c, const char *settings, const rwy_sweep 
         if (rc != RWY_EXIT_OK)
             return rc;
     }
+    /* the banner, the command line (of any words), then the settings */
+    const char *nl = strchr(settings, '\n');
     if (o->resume) {
-        int rc = rwy_rows_resume(c->name, o->output, *f, settings,
+        size_t n = strlen(settings) + 16;
+        char *want = malloc(n);
+        if (!want) {
+            rwy_error(c->name, "out of memory");
+            return RWY_EXIT_FAIL;
+        }
+        snprintf(want, n, "%.*s# command:\n%s", (int)(nl - settings + 1), settings, nl + 1);
+        int rc = rwy_rows_resume(c->name, o->output, *f, want,
                                  sw->n_units * sw->rows_per_unit, verify_row, (void *)sw,
                                  first_row);
+        free(want);
         if (rc != RWY_EXIT_OK)
             return rc;
         if (ftello(*f) > 0)
             return RWY_EXIT_OK;
     }
-    /* the banner, the command line, then the settings --resume checks */
-    const char *nl = strchr(settings, '\n');
     fprintf(*f, "%.*s", (int)(nl - settings + 1), settings);
     rwy_call_write_command(*f, c, not_recorded);
     fputs(nl + 1, *f);
