@@ -16,14 +16,15 @@ rwycap=$1
 out=$2
 mkdir -p "$out/tables"
 # how long, before it starts: seconds on 2 quiet cores of what is not kept
-est=30
-[ -s "$out/paper.csv" ] || est=$((est + 10))
-[ -s "$out/ideal.csv" ] || est=$((est + 5))
-[ -s "$out/steady.csv" ] || est=$((est + 20))
-[ -s "$out/atc-model.csv" ] || est=$((est + 40))
-[ -s "$out/atc-sweep.csv" ] || est=$((est + 120))
-[ -s "$out/lhr-model.csv" ] || est=$((est + 20))
-[ -s "$out/lhr-sweep.csv" ] || est=$((est + 30))
+# (measured: 133 s from scratch, 27 s with all kept, 92 s of it the case study)
+est=27
+[ -s "$out/paper.csv" ] || est=$((est + 3))
+[ -s "$out/ideal.csv" ] || est=$((est + 1))
+[ -s "$out/steady.csv" ] || est=$((est + 5))
+[ -s "$out/atc-model.csv" ] || est=$((est + 13))
+[ -s "$out/atc-sweep.csv" ] || est=$((est + 90))
+[ -s "$out/lhr-model.csv" ] || est=$((est + 5))
+[ -s "$out/lhr-sweep.csv" ] || est=$((est + 6))
 echo "figures.sh: about $((est / 60)) min $((est % 60)) s on 2 quiet cores (the sweeps and models" \
     "in $out are kept and reused)"
 # every sweep with --resume: one an interrupted run left is completed, a
