@@ -40,7 +40,7 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
  *    within one plan;
  *  - ATC_CACHE_DUBINS: the heuristic's Dubins lengths (plan.h), one memo
  *    for each of up to ATC_CACHE_GOALS goals;
- *  - ATC_CACHE_PLANS: up to ATC_CACHE_PLANS searches that met nobody (every
+ *  - ATC_CACHE_PLANS: up to ATC_CACHE_PLANS_KEPT searches that met nobody (every
  *    J_space they asked for was 0), by start cell, goal, options and
  *    field, with where they sampled at each time (model.h,
  *    atc_space_rec).  A later search of the same key whose others all
@@ -51,9 +51,9 @@ int atc_fleet_groups(const atc_tracks *t, size_t *order, size_t *group, size_t *
  *  - ATC_CACHE_CELLS: J_route at the cost samples of each lattice cell
  *    expanded, ATC_CACHE_CELLS_KEPT cells (model.h, atc_route_memo; with
  *    ROUTE only, made on the first plan).
- * ROUTE, FIELD and PLANS hold copies of the model: use them only while it
- * does not change (training changes it between flights: SPACE and
- * DUBINS).
+ * ROUTE, FIELD, PLANS and CELLS hold copies of the model: use them only
+ * while it does not change (training changes it between flights: SPACE
+ * and DUBINS).  The searches' memory is kept whatever `use` says.
  *
  * Ownership: the caller owns the cache, and one thread uses it at a
  * time; atc_fleet_cache_free() releases it. */
