@@ -372,10 +372,11 @@ static void test_study(atc_lattice *L)
     collected one, three;
     int rc1 = study_text(&s, 1, NULL, &one, err, sizeof err);
     int rc3 = study_text(&s, 3, NULL, &three, err, sizeof err);
+    /* 8 units of 2 rows (one per P_A), handed out a row at a time */
     uint64_t units = atc_study_units(&s.o);
     CHECK(units == 8 && rc1 == 0 && rc3 == 0 && one.in_order && three.in_order &&
-              one.next == units && lines(one.rows) == units * 2,
-          "study: rc %d %d '%s', %llu units", rc1, rc3, err, (unsigned long long)one.next);
+              one.next == units * 2 && lines(one.rows) == units * 2,
+          "study: rc %d %d '%s', %llu rows", rc1, rc3, err, (unsigned long long)one.next);
     CHECK(strcmp(one.rows, three.rows) == 0 && strcmp(one.flights, three.flights) == 0,
           "study: 3 threads give other text than 1");
     /* a unit alone gives its part of the whole */
@@ -390,7 +391,7 @@ static void test_study(atc_lattice *L)
     atc_study_unit_free(&u);
     free(three.rows);
     free(three.flights);
-    /* stopped after 3 units (inline: the 8 fit one window of 3 threads) */
+    /* stopped after 3 rows (inline: the 16 fit one window of 3 threads) */
     volatile sig_atomic_t stop = 0;
     rc3 = study_text(&s, 1, &stop, &three, err, sizeof err);
     CHECK(rc3 == RWY_ESTOP && three.next == 3 &&
@@ -398,12 +399,13 @@ static void test_study(atc_lattice *L)
           "study stopped: rc %d after %llu", rc3, (unsigned long long)three.next);
     free(three.rows);
     free(three.flights);
-    /* no downwind reference: pair (1, 1), units 2 and 3, cannot run */
+    /* no downwind reference: pair (1, 1), units 2 and 3 (rows 4 to 7),
+     * cannot run */
     s.ref_dw = NULL;
     rc3 = study_text(&s, 3, NULL, &three, err, sizeof err);
-    CHECK(rc3 == RWY_EINVAL && three.next == 2 && strstr(err, "reference trajectory") &&
+    CHECK(rc3 == RWY_EINVAL && three.next == 4 && strstr(err, "reference trajectory") &&
               strncmp(one.rows, three.rows, strlen(three.rows)) == 0,
-          "study failing at unit 2: rc %d '%s' after %llu", rc3, err,
+          "study failing at row 4: rc %d '%s' after %llu", rc3, err,
           (unsigned long long)three.next);
     free(three.rows);
     free(three.flights);

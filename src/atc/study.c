@@ -175,9 +175,10 @@ void atc_study_unit_free(atc_study_unit *r)
     *r = (atc_study_unit){ 0 };
 }
 
-/* Unit u, planned through cache (NULL: each row its own). */
-static int unit_run(const atc_study *s, atc_fleet_cache *cache, uint64_t u,
-                    atc_study_unit *out, char *err, size_t errlen)
+/* Rows k0 .. k1 - 1 (P_A indices) of unit u, planned through cache
+ * (NULL: each row its own). */
+static int unit_run(const atc_study *s, atc_fleet_cache *cache, uint64_t u, size_t k0,
+                    size_t k1, atc_study_unit *out, char *err, size_t errlen)
 {
     const atc_study_opts *o = &s->o;
     *out = (atc_study_unit){ 0 };
@@ -188,7 +189,7 @@ static int unit_run(const atc_study *s, atc_fleet_cache *cache, uint64_t u,
     FILE *ff = o->flights ? open_memstream(&out->flights, &flen) : NULL;
     int rc = f && (ff || !o->flights) ? RWY_OK
                                       : rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
-    for (size_t k = 0; rc == RWY_OK && k < o->n_pa; k++) {
+    for (size_t k = k0; rc == RWY_OK && k < k1; k++) {
         atc_aug_opts a = o->aug;
         a.n_si = nsi;
         a.n_dw = ndw;
@@ -224,7 +225,7 @@ static int unit_run(const atc_study *s, atc_fleet_cache *cache, uint64_t u,
 int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char *err,
                        size_t errlen)
 {
-    return unit_run(s, NULL, u, out, err, errlen);
+    return unit_run(s, NULL, u, 0, s->o.n_pa, out, err, errlen);
 }
 
 /* ---- every unit, in order -------------------------------------------------- */
@@ -263,8 +264,12 @@ static void job_state_free(void *ctx, void *state)
 static int job_run(void *ctx, void *state, uint64_t u, void *result, char *err,
                    size_t errlen)
 {
+    /* a row at a time: a unit's P_A rows of a dense pair on one thread
+     * would leave the other idle at a sweep's end */
     const study_job *j = ctx;
-    return unit_run(j->s, state, j->first + u, result, err, errlen);
+    uint64_t row = j->first + u;
+    size_t k = (size_t)(row % j->s->o.n_pa);
+    return unit_run(j->s, state, row / j->s->o.n_pa, k, k + 1, result, err, errlen);
 }
 
 static void job_discard(void *ctx, void *result)
@@ -287,7 +292,7 @@ int atc_study_run(const atc_study *s, uint64_t first, unsigned threads,
                   size_t errlen)
 {
     study_job j = { .s = s, .first = first, .emit = emit, .ctx = ctx };
-    uint64_t n = atc_study_units(&s->o);
+    uint64_t n = atc_study_units(&s->o) * s->o.n_pa;
     rwy_par_spec spec = { .n = first < n ? n - first : 0, .threads = threads,
                           .result_size = sizeof(atc_study_unit), .ctx = &j,
                           .run = job_run, .state_new = job_state_new,

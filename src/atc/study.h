@@ -6,11 +6,12 @@
  * replication u % reps: one augmented scenario (augment.h) per P_A, in the
  * order given, all on the entries and link uniforms of replication
  * pair * reps + rep (common random numbers: P_A changes nothing else).
- * A unit's rows (ATC_SWEEP_COLUMNS of sweep_csv.h) are one per P_A; its
- * flights' rows (ATC_STUDY_FLIGHT_COLUMNS) one per flight of each of them.
- * atc_study_run() computes the units on the parallel map (parallel.h) and
- * hands them out in unit order, so a file written from it is the same for
- * any number of threads.
+ * A unit's rows (ATC_SWEEP_COLUMNS of sweep_csv.h) are one per P_A, row
+ * u n_pa + k for P_A k; its flights' rows (ATC_STUDY_FLIGHT_COLUMNS) one
+ * per flight of each of them.  atc_study_run() computes the rows, one at a
+ * time, on the parallel map (parallel.h), each worker through its own
+ * caches, and hands them out in row order, so a file written from it is
+ * the same for any number of threads.
  *
  * Ownership: the options' arrays, the lattice, the model and the
  * references belong to the caller and must outlive the study.  An
@@ -66,7 +67,8 @@ typedef struct atc_study_unit {
 uint64_t atc_study_units(const atc_study_opts *o);
 
 /* The file's head: "# rwycap atc sweep: ..." naming the model file and
- * where the references come from (source), "# params: ...", "# units:
+ * where the references come from (source), "# model: DIGEST"
+ * (atc_model_digest), "# params: ...", "# units:
  * si=... dw=... pa=..." (every count and P_A), and the column line.  Errors show in ferror(f). */
 void atc_study_write_head(FILE *f, const atc_study *s, const char *model,
                           const char *source);
@@ -77,13 +79,15 @@ int atc_study_unit_run(const atc_study *s, uint64_t u, atc_study_unit *out, char
                        size_t errlen);
 void atc_study_unit_free(atc_study_unit *r);
 
-/* Receives the units in order on the calling thread; it may take what r
- * owns (set it to NULL or empty), the rest is freed after it returns.  A
- * non-zero return stops the study. */
-typedef int (*atc_study_emit)(void *ctx, uint64_t unit, atc_study_unit *r);
+/* Receives the rows in order on the calling thread, each as a unit of
+ * one row (its text, its flights' and, with o.flown, its tracks); it may
+ * take what r owns (set it to NULL or empty), the rest is freed after it
+ * returns.  A non-zero return stops the study. */
+typedef int (*atc_study_emit)(void *ctx, uint64_t row, atc_study_unit *r);
 
-/* Runs the units from `first` on, on up to `threads` threads (0 or 1: the
- * calling thread), stopping early when *stop is set (stop may be NULL).
+/* Runs the rows from `first` on (of atc_study_units() x n_pa), on up to
+ * `threads` threads (0 or 1: the calling thread), stopping early when
+ * *stop is set (stop may be NULL).
  * Returns as rwy_par_map(): 0, RWY_ESTOP, emit's non-zero return, or the
  * first failing unit's code with its message in err. */
 int atc_study_run(const atc_study *s, uint64_t first, unsigned threads,

@@ -33,8 +33,8 @@ static void on_stop(int sig)
     }
     rwy_stop_signal = sig;
     if (stop_tty) {
-        /* the running units may take a while: say why nothing happens */
-        static const char msg[] = "\nrwycap: stopping once the running units are done "
+        /* the work under way may take a while: say why nothing happens */
+        static const char msg[] = "\nrwycap: stopping once the work under way is done "
                                   "(again: at once; --resume continues)\n";
         ssize_t w = write(STDERR_FILENO, msg, sizeof msg - 1);
         (void)w;

@@ -1,7 +1,7 @@
 /* atc_sweep.c: `rwycap atc sweep`, the paper's second case study: the
  * planner over aircraft counts and P_A (src/atc/study.h), written as a
  * sweep CSV, the same for any thread count.  The rows go to the file in
- * place, a unit's at a time and flushed, so that an interrupted sweep
+ * place, one at a time and flushed, so that an interrupted sweep
  * leaves a valid file that --resume completes to exactly the file an
  * uninterrupted run writes (as rwycap sweep's); the side files are
  * written whole or not at all.
@@ -211,13 +211,12 @@ static void sweep_init(void *opts, rwy_setup *s)
 
 /* ---- the work ----------------------------------------------------------------- */
 
-/* Where the units' text goes, in unit order. */
+/* Where the rows' text goes, in row order. */
 typedef struct sink {
     FILE *rows, *flights;   /* flights: NULL without --per-flight */
-    atc_tracks *flown;      /* --flown: the one unit's tracks */
-    size_t skip;            /* rows of the first unit already in the file */
-    uint64_t written, units, start;
-    size_t n_flights, unmerged, per_unit;
+    atc_tracks *flown;      /* --flown: the one row's tracks */
+    uint64_t written, total, start;
+    size_t n_flights, unmerged;
     bool show, tty, failed;
     double t0, last;
 } sink;
@@ -232,27 +231,23 @@ static void progress(sink *k, bool final)
     if (!final && t - k->last < (k->tty ? 0.2 : 10))
         return;
     k->last = t;
-    uint64_t done = k->written - k->start, left_units = k->units - k->written;
+    uint64_t done = k->written - k->start, left_rows = k->total - k->written;
     double rate = t > k->t0 ? (double)k->n_flights / (t - k->t0) : 0;
-    double per_unit = done ? (t - k->t0) / (double)done : 0, left = per_unit * (double)left_units;
+    double per_row = done ? (t - k->t0) / (double)done : 0, left = per_row * (double)left_rows;
     fprintf(stderr, "%satc sweep: %llu/%llu rows, %.1f flights/s, %d:%02d left%s",
-            k->tty ? "\r" : "rwycap ", (unsigned long long)(k->written * k->per_unit),
-            (unsigned long long)(k->units * k->per_unit), rate, (int)(left / 60),
-            (int)fmod(left, 60), k->tty && !final ? " " : "\n");
+            k->tty ? "\r" : "rwycap ", (unsigned long long)k->written,
+            (unsigned long long)k->total, rate, (int)(left / 60), (int)fmod(left, 60),
+            k->tty && !final ? " " : "\n");
 }
 
-static int sink_unit(void *ctx, uint64_t unit, atc_study_unit *r)
+static int sink_row(void *ctx, uint64_t row, atc_study_unit *r)
 {
     sink *k = ctx;
-    /* a unit's rows, those of the first unit already in the file left out */
-    const char *text = r->rows;
-    for (; k->skip > 0 && *text; k->skip--)
-        text += strcspn(text, "\n") + (text[strcspn(text, "\n")] == '\n');
-    fputs(text, k->rows);
+    fputs(r->rows, k->rows);
     if (k->flights)
         fputs(r->flights, k->flights);
     if (k->flown) {
-        *k->flown = r->flown;       /* one unit: nothing to replace */
+        *k->flown = r->flown;       /* one row: nothing to replace */
         r->flown = (atc_tracks){ 0 };
     }
     /* whole rows on disk, so an interrupted file is a valid one */
@@ -387,7 +382,7 @@ static int open_rows(const rwy_call *c, const atc_study *st, const char *what, F
     return status;
 }
 
-/* The study's units into the open outputs; RWY_EXIT_* after any error,
+/* The study's rows into the open outputs; RWY_EXIT_* after any error,
  * 128 + the signal when stopped by one. */
 static int run_study(const rwy_call *c, const atc_study *st, FILE *flights, FILE *flown_f,
                      const char *what)
@@ -402,22 +397,21 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *flights, FILE
     atc_tracks flown = { 0 };
     if (flights)
         fputs(ATC_STUDY_FLIGHT_COLUMNS "\n", flights);
-    uint64_t units = atc_study_units(&st->o);
+    uint64_t total = atc_study_units(&st->o) * st->o.n_pa;
     bool tty = isatty(STDERR_FILENO);
     sink k = { .rows = rows, .flights = flights, .flown = flown_f ? &flown : NULL,
-               .skip = first % st->o.n_pa, .units = units, .written = first / st->o.n_pa,
-               .start = first / st->o.n_pa, .per_unit = st->o.n_pa, .tty = tty,
+               .total = total, .written = first, .start = first, .tty = tty,
                .show = !o->quiet && (tty || o->progress), .t0 = rwy_now_s() };
     k.last = k.t0;
     int rc = 0;
-    if (first == units * st->o.n_pa) {
+    if (first == total) {
         if (!o->quiet)
             rwy_error(c->name, "%s is complete (%llu rows)", o->output,
                       (unsigned long long)first);
     } else {
         rwy_stop_install();
-        rc = atc_study_run(st, first / st->o.n_pa, o->threads, &rwy_stop_signal, sink_unit,
-                           &k, err, sizeof err);
+        rc = atc_study_run(st, first, o->threads, &rwy_stop_signal, sink_row, &k, err,
+                           sizeof err);
         progress(&k, true);
     }
     if (rc == 0 && k.unmerged > 0)
@@ -431,8 +425,8 @@ static int run_study(const rwy_call *c, const atc_study *st, FILE *flights, FILE
     atc_tracks_free(&flown);
     if (rc == RWY_ESTOP) {
         fprintf(stderr, "rwycap %s: interrupted after %llu of %llu rows; continue with "
-                "--resume\n", c->name, (unsigned long long)(k.written * st->o.n_pa),
-                (unsigned long long)(units * st->o.n_pa));
+                "--resume\n", c->name, (unsigned long long)k.written,
+                (unsigned long long)total);
         status = 128 + (int)rwy_stop_signal;
     } else if (k.failed) {
         rwy_error(c->name, "-o %s: %s", o->output ? o->output : "-",
