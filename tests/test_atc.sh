@@ -128,19 +128,23 @@ aint="$asw --reps 8"
 mkdir -p "$tmp/afull" "$tmp/aint"
 (cd "$tmp/afull" && "$RWYCAP" atc sweep $asw --threads 2 -q -o s.csv) || fail "atc sweep, whole"
 (cd "$tmp/aint" && "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) || fail "atc sweep, whole (8 reps)"
+# waits until process $1 has written two rows to $2 (or ended): the
+# signal then comes mid-sweep (a fixed sleep outlasts the sweep on a fast
+# machine, now that a stream's searches are reused)
+rows_wait() {
+    i=0
+    while [ $i -lt 2000 ] && kill -0 "$1" 2>/dev/null &&
+        [ "$(grep -vc '^#' "$2" 2>/dev/null || echo 0)" -lt 3 ]; do
+        sleep 0.005
+        i=$((i + 1))
+    done
+}
 for sig in INT TERM KILL; do
     d=$tmp/a$sig
     mkdir -p "$d"
     (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) 2>/dev/null &
     pid=$!
-    # the signal once a unit's rows are in (a fixed sleep outlasts the
-    # sweep on a fast machine, now that a stream's searches are reused)
-    i=0
-    while [ $i -lt 2000 ] && kill -0 "$pid" 2>/dev/null &&
-        [ "$(grep -vc '^#' "$d/s.csv" 2>/dev/null || echo 0)" -lt 3 ]; do
-        sleep 0.005
-        i=$((i + 1))
-    done
+    rows_wait "$pid" "$d/s.csv"
     kill -$sig "$pid" 2>/dev/null
     wait "$pid"
     st=$?
@@ -156,12 +160,7 @@ d=$tmp/aTWICE
 mkdir -p "$d"
 (cd "$d" && exec env --default-signal=INT "$RWYCAP" atc sweep $aint --threads 2 -q -o s.csv) 2>/dev/null &
 pid=$!
-i=0
-while [ $i -lt 2000 ] && kill -0 "$pid" 2>/dev/null &&
-    [ "$(grep -vc '^#' "$d/s.csv" 2>/dev/null || echo 0)" -lt 3 ]; do
-    sleep 0.005
-    i=$((i + 1))
-done
+rows_wait "$pid" "$d/s.csv"
 kill -INT "$pid" 2>/dev/null
 kill -INT "$pid" 2>/dev/null
 wait "$pid"

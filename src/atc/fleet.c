@@ -257,24 +257,33 @@ static bool kept_clear(const atc_kept_plan *k, const atc_cost_ctx *ctx, double t
     return true;
 }
 
+/* *dst = *src with its own cells and primitives.  0 or RWY_ENOMEM (dst
+ * then empty). */
+static int plan_copy(const atc_plan *src, atc_plan *dst)
+{
+    *dst = *src;
+    dst->cell = NULL;
+    dst->prim = NULL;
+    if (src->n == 0)
+        return 0;
+    dst->cell = malloc(src->n * sizeof *dst->cell);
+    dst->prim = malloc(src->n * sizeof *dst->prim);
+    if (!dst->cell || !dst->prim) {
+        atc_plan_free(dst);
+        return RWY_ENOMEM;
+    }
+    memcpy(dst->cell, src->cell, src->n * sizeof *dst->cell);
+    memcpy(dst->prim, src->prim, src->n * sizeof *dst->prim);
+    return 0;
+}
+
 /* The kept plan as started at t0: what atc_plan_find would return. */
 static int kept_take(const atc_kept_plan *k, double t0, atc_plan *out)
 {
-    *out = k->plan;
-    out->cell = NULL;
-    out->prim = NULL;
+    if (plan_copy(&k->plan, out) != 0)
+        return RWY_ENOMEM;
     out->t0 = t0;
     out->t1 = t0 + k->plan.dur;
-    if (k->plan.n > 0) {
-        out->cell = malloc(k->plan.n * sizeof *out->cell);
-        out->prim = malloc(k->plan.n * sizeof *out->prim);
-        if (!out->cell || !out->prim) {
-            atc_plan_free(out);
-            return RWY_ENOMEM;
-        }
-        memcpy(out->cell, k->plan.cell, k->plan.n * sizeof *out->cell);
-        memcpy(out->prim, k->plan.prim, k->plan.n * sizeof *out->prim);
-    }
     return k->rc;
 }
 
@@ -284,19 +293,9 @@ static void kept_store(atc_fleet_cache *c, atc_cell c0, const atc_point *goal,
                        const atc_plan *p)
 {
     atc_kept_plan *k = &c->kept[c->next_kept];
-    atc_plan copy = *p;
-    copy.cell = NULL;
-    copy.prim = NULL;
-    if (p->n > 0) {
-        copy.cell = malloc(p->n * sizeof *copy.cell);
-        copy.prim = malloc(p->n * sizeof *copy.prim);
-        if (!copy.cell || !copy.prim) {
-            atc_plan_free(&copy);
-            return;   /* kept nothing: the next search runs */
-        }
-        memcpy(copy.cell, p->cell, p->n * sizeof *copy.cell);
-        memcpy(copy.prim, p->prim, p->n * sizeof *copy.prim);
-    }
+    atc_plan copy;
+    if (plan_copy(p, &copy) != 0)
+        return;   /* kept nothing: the next search runs */
     c->next_kept = (c->next_kept + 1) % ATC_CACHE_PLANS_KEPT;
     atc_plan_free(&k->plan);
     atc_space_rec old = k->rec;

@@ -31,6 +31,16 @@ atc_cell atc_cell_of(double x, double y, double z, double psi)
                        .ipsi = psi_bin(psi) };
 }
 
+bool atc_cell_key(atc_cell c, uint64_t *key)
+{
+    int64_t x = (int64_t)c.ix + 32768, y = (int64_t)c.iy + 32768, z = (int64_t)c.iz + 512;
+    if (x < 0 || x > 65535 || y < 0 || y > 65535 || z < 0 || z > 1023 || c.ipsi < 0 ||
+        c.ipsi >= ATC_PSI_BINS)
+        return false;
+    *key = (uint64_t)x | (uint64_t)y << 16 | (uint64_t)z << 32 | (uint64_t)c.ipsi << 42;
+    return true;
+}
+
 void atc_cell_centre(atc_cell c, double *x, double *y, double *z, double *psi)
 {
     *x = c.ix * ATC_CELL_XY;

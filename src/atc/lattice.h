@@ -23,6 +23,7 @@
 #define ATC_LATTICE_H
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -74,6 +75,9 @@ void atc_lattice_init(atc_lattice *L);
 /* The cell holding a point, and a cell's centre (t and the heading are
  * copied/derived; psi of the centre is the bin's centre). */
 atc_cell atc_cell_of(double x, double y, double z, double psi);
+/* A cell packed into the low 49 bits of *key (x, y 16 bits each, z 10,
+ * the heading 7): the planner's range; false outside it. */
+bool atc_cell_key(atc_cell c, uint64_t *key);
 void atc_cell_centre(atc_cell c, double *x, double *y, double *z, double *psi);
 
 /* The successor of c by primitive k. */

@@ -338,24 +338,6 @@ fail:
     return rc;
 }
 
-double atc_route_index_at(const atc_route_index *r, double x, double y, double z, double psi)
-{
-    long v[4];
-    if (!indices(x, y, z, psi, v))
-        return r->unseen;
-    /* below the box wraps to far above it */
-    size_t i = (size_t)(v[0] - r->ix0), j = (size_t)(v[1] - r->iy0);
-    if (i >= r->nx || j >= r->ny)
-        return r->unseen;
-    const atc_route_col *c = &r->col[j * r->nx + i];
-    size_t kz = (size_t)(v[2] - c->iz0);
-    long p = v[3] - c->ipsi0;
-    if (p < 0)
-        p += ATC_GRID_PSI_BINS;
-    if (kz >= c->nz || p >= c->npsi)
-        return r->unseen;
-    return r->w[r->idx[c->off + kz * c->npsi + (size_t)p]];
-}
 
 uint16_t atc_route_index_idx(const atc_route_index *r, double x, double y, double z,
                              double psi)
@@ -374,6 +356,12 @@ uint16_t atc_route_index_idx(const atc_route_index *r, double x, double y, doubl
     if (kz >= c->nz || p >= c->npsi)
         return r->unseen_idx;
     return r->idx[c->off + kz * c->npsi + (size_t)p];
+}
+
+double atc_route_index_at(const atc_route_index *r, double x, double y, double z, double psi)
+{
+    /* unseen is w[unseen_idx] */
+    return r->w[atc_route_index_idx(r, x, y, z, psi)];
 }
 
 /* ---- J_route per lattice cell --------------------------------------------- */
@@ -401,18 +389,6 @@ void atc_route_memo_free(atc_route_memo *m)
     *m = (atc_route_memo){ 0 };
 }
 
-/* A lattice cell packed whole (the planner's range, plan.c): false
- * outside it. */
-static bool lattice_key(atc_cell c, uint64_t *key)
-{
-    int64_t x = (int64_t)c.ix + 32768, y = (int64_t)c.iy + 32768, z = (int64_t)c.iz + 512;
-    if (x < 0 || x > 65535 || y < 0 || y > 65535 || z < 0 || z > 1023 || c.ipsi < 0 ||
-        c.ipsi >= ATC_PSI_BINS)
-        return false;
-    *key = (uint64_t)x | (uint64_t)y << 16 | (uint64_t)z << 32 | (uint64_t)c.ipsi << 42;
-    return true;
-}
-
 static void route_samples(const atc_route_memo *m, atc_cell c, uint16_t *v)
 {
     double x, y, z, psi;
@@ -431,7 +407,7 @@ void atc_route_memo_fill(atc_route_memo *m, atc_cell c,
 {
     uint64_t key;
     uint16_t own[ATC_ROUTE_MEMO_SAMPLES], *v = own;
-    if (lattice_key(c, &key)) {
+    if (atc_cell_key(c, &key)) {
         size_t h = rwy_splitmix64(key) & (m->cap - 1);
         v = m->idx[h];
         if (m->key[h] != key + 1) {
@@ -673,11 +649,7 @@ double atc_model_cost(void *ctx, double x, double y, double z, double psi, doubl
     const atc_cost_ctx *c = ctx;
     double r = c->route ? atc_route_index_at(c->route, x, y, z, psi)
                         : atc_model_route(c->m, x, y, z, psi);
-    double s = c->space ? atc_model_space_memo(c->m, c->space, c->others, c->n_others, x, y, z, t)
-                        : atc_model_space(c->m, c->others, c->n_others, x, y, z, t, NULL);
-    if (c->rec)
-        atc_space_rec_add(c->rec, x, y, z, t, s);
-    return r + s;
+    return r + atc_model_space_at(ctx, x, y, z, t);
 }
 
 double atc_model_space_at(void *ctx, double x, double y, double z, double t)

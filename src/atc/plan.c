@@ -70,11 +70,9 @@ typedef struct search {
 
 static bool pack(atc_cell c, uint32_t depth, uint64_t *k)
 {
-    int64_t x = (int64_t)c.ix + 32768, y = (int64_t)c.iy + 32768, z = (int64_t)c.iz + 512;
-    if (x < 0 || x > 65535 || y < 0 || y > 65535 || z < 0 || z > 1023 || depth > 32767)
+    if (depth > 32767 || !atc_cell_key(c, k))
         return false;
-    *k = (uint64_t)x | (uint64_t)y << 16 | (uint64_t)z << 32 | (uint64_t)c.ipsi << 42 |
-         (uint64_t)depth << 49;
+    *k |= (uint64_t)depth << 49;
     return true;
 }
 
@@ -428,26 +426,33 @@ static inline double edge_length(const atc_lattice *L, atc_cell c, int k, int up
     return L->prim[c.ipsi][k].length * upto / ATC_COST_SAMPLES;
 }
 
-/* atc_plan_edge with J's route part given at each sample (cost->route). */
-static int edge_split(const search *s, atc_cell c, int k, double t, int upto,
-                      const double *route, double *g)
+/* atc_plan_edge, with J's route part given at each sample (route, from
+ * cost->route) or, route NULL, J asked whole (cost->j). */
+static int edge_cost(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
+                     int upto, const double *route, double *g)
 {
-    const atc_lattice *L = s->L;
+    double len = edge_length(L, c, k, upto);
+    if (!route && (!cost || !cost->j)) {
+        *g = len;
+        return 0;
+    }
     double x, y, z, psi, sum = 0;
     atc_cell_centre(c, &x, &y, &z, &psi);
     for (int i = 0; i < upto; i++) {
         const atc_offset *d = &L->sample[c.ipsi][k][i];
-        double j = route[i] + s->cost->space(s->cost->ctx, x + d->dx, y + d->dy, z + d->dz,
-                                             t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES);
+        double px = x + d->dx, py = y + d->dy, pz = z + d->dz;
+        double tt = t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES;
+        double j = route ? route[i] + cost->space(cost->ctx, px, py, pz, tt)
+                         : cost->j(cost->ctx, px, py, pz, psi + d->dpsi, tt);
         if (!(j >= 0))
             return RWY_EINVAL;
         sum += j;
     }
-    *g = edge_length(L, c, k, upto) * (1 + sum / upto);
+    *g = len * (1 + sum / upto);
     return 0;
 }
 
-/* edge_split's cost with J_space 0: no more than the edge's. */
+/* edge_cost's cost with J_space 0: no more than the edge's. */
 static double edge_route(const atc_lattice *L, atc_cell c, int k, const double *route)
 {
     double sum = 0;
@@ -484,8 +489,7 @@ static int expand(search *s, uint32_t id)
         int hit = near ? atc_plan_goal_sample(s->L, p->c, k, t0, s->goal, s->o, s->z_floor) : -1;
         if (hit >= 0) {
             double g;
-            int rc = split ? edge_split(s, p->c, k, t0, hit + 1, route[k], &g)
-                           : atc_plan_edge(s->L, s->cost, p->c, k, t0, hit + 1, &g);
+            int rc = edge_cost(s->L, s->cost, p->c, k, t0, hit + 1, split ? route[k] : NULL, &g);
             if (rc != RWY_OK)
                 return rc;
             g += p->g;
@@ -525,8 +529,8 @@ static int expand(search *s, uint32_t id)
             !(p->g + edge_route(s->L, p->c, k, route[k]) < n->g))
             continue;
         double edge;
-        int rc = split ? edge_split(s, p->c, k, t0, ATC_COST_SAMPLES, route[k], &edge)
-                       : atc_plan_edge(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES, &edge);
+        int rc = edge_cost(s->L, s->cost, p->c, k, t0, ATC_COST_SAMPLES,
+                           split ? route[k] : NULL, &edge);
         if (rc != RWY_OK)
             return rc;
         double g = p->g + edge;
@@ -619,23 +623,7 @@ static int path_take(search *s, const atc_point *start, atc_plan *out)
 int atc_plan_edge(const atc_lattice *L, const atc_cost *cost, atc_cell c, int k, double t,
                   int upto, double *g)
 {
-    double len = edge_length(L, c, k, upto);
-    if (!cost || !cost->j) {
-        *g = len;
-        return 0;
-    }
-    double x, y, z, psi, sum = 0;
-    atc_cell_centre(c, &x, &y, &z, &psi);
-    for (int i = 0; i < upto; i++) {
-        const atc_offset *d = &L->sample[c.ipsi][k][i];
-        double j = cost->j(cost->ctx, x + d->dx, y + d->dy, z + d->dz, psi + d->dpsi,
-                           t + ATC_PRIM_S * (i + 1) / ATC_COST_SAMPLES);
-        if (!(j >= 0))
-            return RWY_EINVAL;
-        sum += j;
-    }
-    *g = len * (1 + sum / upto);
-    return 0;
+    return edge_cost(L, cost, c, k, t, upto, NULL, g);
 }
 
 int atc_plan_find(const atc_lattice *L, const atc_point *start, const atc_point *goal,
