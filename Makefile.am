@@ -15,6 +15,7 @@ src_librwymodel_a_SOURCES = \
 	src/dvec.c src/dvec.h \
 	src/csv.c src/csv.h \
 	src/params.c src/params.h \
+	src/pairs.c src/pairs.h \
 	src/numfmt.c src/numfmt.h \
 	src/rng.c src/rng.h \
 	src/link.c src/link.h \

@@ -51,7 +51,7 @@ static long edge_bin(const double *e, size_t n_edges, double x)
 
 int rwy_analyze_edges(const rwy_samples *s, double bin, double **edges, size_t *n)
 {
-    double top = 3600.0 / s->tsep, off = 0;
+    double top = s->top > 0 ? s->top : 3600.0 / s->tsep, off = 0;
     if (s->counts) {
         top = 0;
         for (size_t i = 0; i < s->n; i++)
@@ -229,7 +229,7 @@ int rwy_analyze_capacity_delay(const rwy_samples *s, double mix, double tol, dou
     /* the band's samples as (demand, share): binned as cells by demand and
      * in one share bin, they give the curve's points and their mean share */
     /* the inner binning's closed form is replaced below: it takes none */
-    rwy_samples band = { .tsep = s->tsep, .ideal = s->ideal, .steady = s->steady };
+    rwy_samples band = { .tsep = s->tsep, .top = s->top, .ideal = s->ideal, .steady = s->steady };
     rwy_params_default(&band.params);
     double most = 0;
     for (size_t i = 0; i < s->n; i++) {

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "grow.h"
+#include "pairs.h"
 
 /* Link history kept behind the evaluations, for the live view's strip. */
 #define LINK_RETAIN 600.0
@@ -43,15 +44,18 @@ rwy_phase rwy_aircraft_phase(const rwy_aircraft *a, double t)
  * and its occupancy, each from its own stream (none drawn without them). */
 static rwy_lander draw_lander(rwy_engine *e, arrivals *a, rwy_stream s)
 {
-    rwy_lander who = { 0, 0 };
+    rwy_lander who = { a->only, 0 };
     if (a->fleet) {
         double u = gsl_rng_uniform(e->rng_x[s == RWY_SI ? RWY_RNG_X_CLASS_SI
                                                         : RWY_RNG_X_CLASS_DW]);
+        who.cls = 0;
         while (who.cls + 1 < a->ncls && !(u < a->cum[who.cls]))
             who.cls++;
     }
-    if (e->rot_on)
+    if (e->rot_on && !e->rot_each)
         who.rot = rwy_truncnorm_draw(&e->rot, e->rng_x[RWY_RNG_X_ROT]);
+    else if (e->rot_on && e->rot_has[who.cls])
+        who.rot = rwy_truncnorm_draw(&e->rot_cls[who.cls], e->rng_x[RWY_RNG_X_ROT]);
     return who;
 }
 
@@ -62,7 +66,7 @@ static rwy_lander draw_lander(rwy_engine *e, arrivals *a, rwy_stream s)
 static int arrivals_next(rwy_engine *e, arrivals *a, const gsl_rng *r, rwy_stream s)
 {
     double t;
-    rwy_lander who = a->scripted ? (rwy_lander){ 0, 0 } : draw_lander(e, a, s);
+    rwy_lander who = a->scripted ? (rwy_lander){ a->only, 0 } : draw_lander(e, a, s);
     if (a->scripted) {
         if (a->script_pos >= a->nscript) {
             a->done = true;
@@ -145,34 +149,38 @@ static void derive(rwy_engine *e)
     if (p->clearance != RWY_CLEAR_PAPER)
         e->c_nom += (p->clearance == RWY_CLEAR_READBACK ? 2 : 1) * rwy_truncnorm_mean(&e->tau);
     /* the pairs' separations, and the largest one a slot can impose */
-    double mu[RWY_NCLASS][RWY_NCLASS], widest = 0;
-    rwy_params_mu(p, mu);
-    rwy_sched_set_mu(&e->sched, mu);
-    for (int a = 0; a < RWY_NCLASS; a++)
-        for (int b = 0; b < RWY_NCLASS; b++)
-            widest = fmax(widest, mu[a][b]);
-    e->rot_on = p->rot[0] > 0;
-    if (e->rot_on) {
-        /* rwy_params_check() has made the interval valid */
-        (void)rwy_truncnorm_init(&e->rot, p->rot[0], p->rot[1], fmax(0, p->rot[0] - 4 * p->rot[1]),
-                                 p->rot[0] + 4 * p->rot[1]);
-        widest = fmax(widest, p->rot[0] + 4 * p->rot[1]);
+    rwy_pairs q;
+    (void)rwy_pairs_init(&q, p);   /* rwy_params_check() has matched every class */
+    rwy_sched_set_mu(&e->sched, q.mu);
+    double widest = rwy_pairs_widest(&q), lead = 0;
+    e->rot_on = q.rot_on;
+    e->rot_each = q.rot_each;
+    /* rwy_params_check() has made the intervals valid */
+    if (e->rot_on && !e->rot_each)
+        (void)rwy_truncnorm_init(&e->rot, p->rot.mean, p->rot.sd, fmax(0, p->rot.mean - 4 * p->rot.sd),
+                                 p->rot.mean + 4 * p->rot.sd);
+    for (int c = 0; c < RWY_NCLASS; c++) {
+        double m = c < q.n ? q.rot_mean[c] : 0, sd = c < q.n ? q.rot_sd[c] : 0;
+        e->rot_has[c] = e->rot_each && m > 0;
+        if (e->rot_has[c])
+            (void)rwy_truncnorm_init(&e->rot_cls[c], m, sd, fmax(0, m - 4 * sd), m + 4 * sd);
+        /* a class at vref adds nothing: the paper's sums to the last bit */
+        e->c_nom_cls[c] = q.off[c] == 0 ? e->c_nom : e->c_nom + q.off[c];
+        e->tbase_cls[c] = q.off[c] == 0 ? p->tbase : p->tbase + q.off[c];
+        lead = fmax(lead, q.off[c]);
     }
-    const rwy_fleet *fleets[2] = { &p->fleet_si, &p->fleet_dw };
     arrivals *streams[2] = { &e->si, &e->dw };
     for (int k = 0; k < 2; k++) {
         arrivals *a = streams[k];
-        double shares[RWY_NCLASS];
-        /* rwy_params_check() has matched every class to the table */
-        (void)rwy_params_shares(p, fleets[k], shares);
-        a->fleet = rwy_params_has_fleet(fleets[k]);
+        a->fleet = q.drawn[k];
+        a->only = (uint8_t)q.only[k];
         a->ncls = p->wake.n;
         double c = 0;
         for (int i = 0; i < RWY_NCLASS; i++)
-            a->cum[i] = c += shares[i];
+            a->cum[i] = c += q.share[k][i];
     }
     /* one class without occupancy: widest is T_sep, as the paper's */
-    e->vis = p->tbase + 2 * widest;
+    e->vis = p->tbase + 2 * widest + lead;
     e->si.rate = p->lambda_si / 3600.0;
     e->dw.rate = p->lambda_dw / 3600.0;
     /* [choice] straight-in slots run T_base + 2 T_sep past the horizon so
@@ -382,7 +390,7 @@ int rwy_engine_clear(rwy_engine *e, double t, double tau)
         return rc;
     /* [choice] the latency is constant: its draw is its value. */
     double turn = t + wait + e->p.latency + eta;
-    double merge = turn + e->p.tbase;
+    double merge = turn + e->tbase_cls[a->cls];
     a->attempts++;
     if ((rc = rwy_engine_si_ensure(e, merge)) != RWY_OK)
         return rc;
@@ -498,6 +506,17 @@ static bool same(double a, double b)
     return a == b || (isnan(a) && isnan(b));
 }
 
+/* Whether any key of the pair rule (pairs.h) but the fleets differs: the
+ * occupancy, the table and the speeds, wind and its rule. */
+static bool pairs_differ(const rwy_params *a, const rwy_params *b)
+{
+    return memcmp(&a->rot, &b->rot, sizeof a->rot) != 0 ||
+           memcmp(&a->wake, &b->wake, sizeof a->wake) != 0 ||
+           memcmp(&a->vapp, &b->vapp, sizeof a->vapp) != 0 || a->vref != b->vref ||
+           a->mrs != b->mrs || a->approach_path != b->approach_path ||
+           a->headwind != b->headwind || a->separation != b->separation;
+}
+
 int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
                           size_t errlen)
 {
@@ -521,14 +540,12 @@ int rwy_engine_set_params(rwy_engine *e, const rwy_params *np, char *err,
     int rc;
     /* a new fleet or occupancy redraws the arrivals not yet fixed, as a
      * new rate does, so that it holds from now on rather than later */
-    bool rot_change = memcmp(np->rot, e->p.rot, sizeof np->rot) != 0;
-    bool si_change = (np->lambda_si != e->p.lambda_si || rot_change ||
-                      memcmp(&np->fleet_si, &e->p.fleet_si, sizeof np->fleet_si) != 0 ||
-                      memcmp(&np->wake, &e->p.wake, sizeof np->wake) != 0) &&
+    bool pairs_change = pairs_differ(np, &e->p);
+    bool si_change = (np->lambda_si != e->p.lambda_si || pairs_change ||
+                      memcmp(&np->fleet_si, &e->p.fleet_si, sizeof np->fleet_si) != 0) &&
                      !e->si.scripted;
-    bool dw_change = (np->lambda_dw != e->p.lambda_dw || rot_change ||
-                      memcmp(&np->fleet_dw, &e->p.fleet_dw, sizeof np->fleet_dw) != 0 ||
-                      memcmp(&np->wake, &e->p.wake, sizeof np->wake) != 0) &&
+    bool dw_change = (np->lambda_dw != e->p.lambda_dw || pairs_change ||
+                      memcmp(&np->fleet_dw, &e->p.fleet_dw, sizeof np->fleet_dw) != 0) &&
                      !e->dw.scripted;
     bool link_change = (np->pa != e->p.pa || np->mu_on != e->p.mu_on) &&
                        !(e->script && e->script->link_scripted);

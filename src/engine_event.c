@@ -76,12 +76,12 @@ int rwy_search_event(rwy_engine *e, double limit)
             jump(e, 0, s, cap);
             continue;
         }
-        double x = t + e->c_nom;
+        rwy_lander who = rwy_lander_of(&e->dw.ac.v[e->cur]);
+        double c = e->c_nom_cls[who.cls], x = t + c;
         if ((rc = rwy_engine_si_ensure(e, x)) != RWY_OK)
             return rc;
-        rwy_lander who = rwy_lander_of(&e->dw.ac.v[e->cur]);
         if (!rwy_sched_open_as(&e->sched, x, who)) {
-            jump(e, e->c_nom, rwy_sched_next_open_as(&e->sched, x, who), cap);
+            jump(e, c, rwy_sched_next_open_as(&e->sched, x, who), cap);
             continue;
         }
         double tau = e->tau_hi, drawn = NAN;

@@ -30,10 +30,12 @@ typedef struct arrivals {
     bool scripted;      /* arrivals come from script[], not the rate */
     const double *script;
     size_t nscript, script_pos;
-    /* a fleet: the classes' cumulative shares, the last arrival's lander */
+    /* a fleet: the classes' cumulative shares, the last arrival's lander;
+     * without one every arrival is of class `only` */
     bool fleet;
     double cum[RWY_NCLASS];
     int ncls;                      /* the wake table's classes */
+    uint8_t only;
     rwy_lander last_who;
 } arrivals;
 
@@ -44,13 +46,20 @@ struct rwy_engine {
     size_t eta_pos;
     gsl_rng *rng[RWY_RNG_NSTREAMS];
     gsl_rng *rng_x[RWY_RNG_X_N];   /* classes and occupancy, when used */
-    rwy_truncnorm rot;             /* occupancy's law, when rot_on */
+    rwy_truncnorm rot;             /* occupancy's law, when rot_on ... */
     bool rot_on;
+    bool rot_each;                 /* ... or a law per class (rot_has) */
+    rwy_truncnorm rot_cls[RWY_NCLASS];
+    bool rot_has[RWY_NCLASS];
 
     /* derived from p */
     rwy_truncnorm tau;
     double tau_lo, tau_hi; /* support of tau_msg */
     double c_nom;          /* E[eps] + E[eta] + T_base */
+    /* by class: the proposal's and the merge's lead over the evaluation
+     * and the turn, to the slot (pairs.h: a slot is the merge plus the
+     * class's offset) */
+    double c_nom_cls[RWY_NCLASS], tbase_cls[RWY_NCLASS];
     double vis;            /* visible part of final: T_base + 2 T_sep */
     double inv_dt;         /* 1 / dt: estimates only, the grid's own
                               expression decides */

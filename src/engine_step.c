@@ -18,7 +18,7 @@ int rwy_search_step(rwy_engine *e, double limit)
                                         .ok = ok });
         if (ok) {
             /* [choice] the controller proposes with nominal delays. */
-            double x = t + e->c_nom;
+            double x = t + e->c_nom_cls[e->dw.ac.v[e->cur].cls];
             if ((rc = rwy_engine_si_ensure(e, x)) != RWY_OK)
                 return rc;
             ok = rwy_sched_open_as(&e->sched, x, rwy_lander_of(&e->dw.ac.v[e->cur]));

@@ -1,6 +1,7 @@
 /* params.c: defaults, the key table and checks of the model's parameters. */
 #include "params.h"
 
+#include "pairs.h"
 #include "rng.h"
 
 #include <gsl/gsl_cdf.h>
@@ -16,6 +17,7 @@
 #define FIELD(f) offsetof(rwy_params, f)
 
 static const char *const clearance_words[] = { "paper", "message", "readback", NULL };
+static const char *const separation_words[] = { "distance", "time", NULL };
 
 /* Order is the order of help text and reports: traffic, geometry,
  * communication, human, simulation; then the extensions beyond the paper
@@ -107,17 +109,45 @@ const rwy_param_key rwy_param_keys[] = {
       .unit = "s", .symbol = "T_warmup",
       .help = "steady state: the metrics count only what happens, and the downwind "
               "aircraft that enter, after it (below the horizon)" },
-    { .name = "rot", .kind = RWY_KEY_PAIR, .offset = FIELD(rot),
+    { .name = "rot", .kind = RWY_KEY_ROT, .offset = FIELD(rot),
       .lo = 0, .hi = 600, .lo_open = false, .hi_open = false,
       .unit = "s", .symbol = "T_nu",
       .help = "runway occupancy MEAN,SD of each landing: a normal truncated to MEAN "
-              "+- 4 SD, not below 0 (0,0: none)" },
+              "+- 4 SD, not below 0 (0,0: none); or CLASS=MEAN:SD,... a law per class "
+              "(a class not named has none)" },
     { .name = "wake", .kind = RWY_KEY_WAKE, .offset = FIELD(wake),
       .unit = "", .symbol = "wake",
       .help = "the wake table a fleet's pairs are apart by: paper (its table 1: small, "
-              "large, b757, heavy), or NAME=NM,...;... a row a leader, one figure in nm "
-              "a trailer in the rows' order, up to 6 classes (or a scenario file's wake "
-              "section, a line a row)" },
+              "large, b757, heavy), icao (Doc 4444: J, H, M, L), recat-eu (A to F), or "
+              "NAME=NM,...;... a row a leader, one figure in nm (or mrs) a trailer in the "
+              "rows' order, up to 6 classes, and reference=NAME for the class of a stream "
+              "given no fleet (or a scenario file's wake section, a line a row)" },
+    /* separation physics beyond the paper (pairs.h): the defaults change
+     * nothing */
+    { .name = "mrs", .kind = RWY_KEY_REAL, .offset = FIELD(mrs),
+      .lo = 0, .hi = 50, .lo_open = true, .hi_open = false, .extension = true,
+      .unit = "nm", .symbol = "MRS",
+      .help = "minimum radar separation, for the pairs a wake table gives no wake "
+              "minimum (ICAO's and RECAT-EU's)" },
+    { .name = "vapp", .kind = RWY_KEY_SPEEDS, .offset = FIELD(vapp),
+      .lo = 0, .hi = 1000, .lo_open = true, .hi_open = false, .extension = true,
+      .unit = "kt", .symbol = "v_app",
+      .help = "approach airspeeds CLASS=KT,... of the wake table's classes (none: every "
+              "class at vref; a class not named flies vref)" },
+    { .name = "approach-path", .kind = RWY_KEY_REAL, .offset = FIELD(approach_path),
+      .lo = 0, .hi = 50, .lo_open = true, .hi_open = false, .extension = true,
+      .unit = "nm", .symbol = "gamma",
+      .help = "common approach path from the merge point to the threshold, over which a "
+              "faster leader opens the gap" },
+    { .name = "headwind", .kind = RWY_KEY_REAL, .offset = FIELD(headwind),
+      .lo = -50, .hi = 150, .lo_open = false, .hi_open = false, .extension = true,
+      .unit = "kt", .symbol = "w",
+      .help = "headwind on the common path (negative: a tailwind), below every "
+              "class's airspeed: ground speed = airspeed - headwind" },
+    { .name = "separation", .kind = RWY_KEY_ENUM, .offset = FIELD(separation),
+      .unit = "", .symbol = "separation", .words = separation_words, .extension = true,
+      .help = "distance (the minima are distances, flown at ground speed) or time (each "
+              "pair keeps its zero-wind time, as time-based separation does)" },
 };
 const size_t rwy_n_param_keys = sizeof rwy_param_keys / sizeof rwy_param_keys[0];
 
@@ -144,14 +174,20 @@ void rwy_params_default(rwy_params *p)
         .tau_max = 7.0,
         .vref = 140.0,
         .ideal = false,
+        /* [choice] doc/model.md: 2.5 nm, the paper's own minimum on final;
+         * 6 nm, where a 3 degree path from 2000 ft meets the final */
+        .mrs = 2.5,
+        .approach_path = 6.0,
     };
     p->wake = rwy_wake_paper;
 }
 
 /* The paper's table 1 (IFR arrival-arrival separation on final, nm), as
- * [leader][trailer]: the paper prints trailers down and leaders across. */
+ * [leader][trailer]: the paper prints trailers down and leaders across.
+ * Its reference class is large, the paper's T_sep (2.5 nm behind large). */
 const rwy_wake rwy_wake_paper = {
     .n = 4,
+    .ref = 1,
     .names = { "small", "large", "b757", "heavy" },
     .nm = {
         /* trailer: small large b757 heavy */
@@ -161,6 +197,50 @@ const rwy_wake rwy_wake_paper = {
         { 6.0, 5.0, 5.0, 4.0 },   /* leader heavy */
     },
 };
+
+/* ICAO Doc 4444 (PANS-ATM) 8.7.3.4, distance-based wake turbulence
+ * minima on approach, with SUPER (J, the A380) leading; 0 where there is
+ * none (the minimum radar separation). */
+const rwy_wake rwy_wake_icao = {
+    .n = 4,
+    .ref = 2,
+    .names = { "J", "H", "M", "L" },
+    .nm = {
+        /* trailer: J  H  M  L */
+        { 0, 6, 7, 8 },   /* leader J */
+        { 0, 4, 5, 6 },   /* leader H */
+        { 0, 0, 0, 5 },   /* leader M */
+        { 0, 0, 0, 0 },   /* leader L */
+    },
+};
+
+/* EUROCONTROL RECAT-EU (edition 1.1, 2015), distance-based minima on
+ * approach: A super heavy, B upper heavy, C lower heavy, D upper medium,
+ * E lower medium, F light; 0 where the minimum radar separation applies. */
+const rwy_wake rwy_wake_recat_eu = {
+    .n = 6,
+    .ref = 3,
+    .names = { "A", "B", "C", "D", "E", "F" },
+    .nm = {
+        /* trailer: A  B  C  D  E  F */
+        { 3, 4, 5, 5, 6, 8 },   /* leader A */
+        { 0, 3, 4, 4, 5, 7 },   /* leader B */
+        { 0, 0, 3, 3, 4, 6 },   /* leader C */
+        { 0, 0, 0, 0, 0, 5 },   /* leader D */
+        { 0, 0, 0, 0, 0, 4 },   /* leader E */
+        { 0, 0, 0, 0, 0, 3 },   /* leader F */
+    },
+};
+
+static const struct {
+    const char *name;
+    const rwy_wake *w;
+} wake_presets[] = {
+    { "paper", &rwy_wake_paper },
+    { "icao", &rwy_wake_icao },
+    { "recat-eu", &rwy_wake_recat_eu },
+};
+#define N_PRESETS (sizeof wake_presets / sizeof wake_presets[0])
 
 bool rwy_params_has_fleet(const rwy_fleet *f)
 {
@@ -174,7 +254,12 @@ bool rwy_params_any_fleet(const rwy_params *p)
 
 bool rwy_params_pairs(const rwy_params *p)
 {
-    return rwy_params_any_fleet(p) || p->rot[0] > 0;
+    return rwy_params_any_fleet(p) || p->rot.mean > 0 || p->rot.n > 0;
+}
+
+bool rwy_params_extended(const rwy_params *p)
+{
+    return rwy_params_pairs(p) || p->headwind != 0;
 }
 
 int rwy_wake_find(const rwy_wake *w, const char *name)
@@ -193,39 +278,12 @@ void rwy_wake_names(const rwy_wake *w, char *buf, size_t n)
         used += (size_t)snprintf(buf + used, n - used, "%s%s", c ? ", " : "", w->names[c]);
 }
 
-int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NCLASS])
-{
-    for (int i = 0; i < RWY_NCLASS; i++)
-        out[i] = 0;
-    if (f->n == 0) {
-        out[0] = 1;
-        return 0;
-    }
-    for (int i = 0; i < f->n; i++) {
-        int c = rwy_wake_find(&p->wake, f->names[i]);
-        if (c < 0)
-            return -1;
-        out[c] = f->share[i];
-    }
-    return 0;
-}
-
 double rwy_fleet_share(const rwy_fleet *f, const char *name)
 {
     for (int i = 0; i < f->n; i++)
         if (strcmp(f->names[i], name) == 0)
             return f->share[i];
     return 0;
-}
-
-void rwy_params_mu(const rwy_params *p, double mu[RWY_NCLASS][RWY_NCLASS])
-{
-    bool fleet = rwy_params_any_fleet(p);
-    for (int a = 0; a < RWY_NCLASS; a++)
-        for (int b = 0; b < RWY_NCLASS; b++)
-            mu[a][b] = !fleet                          ? p->tsep
-                       : a < p->wake.n && b < p->wake.n ? p->wake.nm[a][b] / p->vref * 3600.0
-                                                        : 0;
 }
 
 void rwy_params_make_ideal(rwy_params *p)
@@ -254,46 +312,6 @@ const char *rwy_mode_name(rwy_mode m)
     return m == RWY_MODE_DATALINK ? "datalink" : "voice";
 }
 
-/* E[max(c, X)] for X the occupancy normal N(m, sd^2) truncated to
- * [max(0, m - 4 sd), m + 4 sd] (the engine's draw). */
-static double mean_max_rot(double c, double m, double sd)
-{
-    if (!(m > 0))
-        return c;
-    if (!(sd > 0))
-        return fmax(c, m);
-    double a = fmax(0, m - 4 * sd), b = m + 4 * sd;
-    if (c >= b)
-        return c;
-    double lo = fmax(a, c);
-    double za = (a - m) / sd, zb = (b - m) / sd, zl = (lo - m) / sd;
-    double mass = gsl_cdf_ugaussian_P(zb) - gsl_cdf_ugaussian_P(za);
-    /* E[X; X > lo] over the truncated law, and c's share below lo */
-    double above = m * (gsl_cdf_ugaussian_P(zb) - gsl_cdf_ugaussian_P(zl)) +
-                   sd * (gsl_ran_ugaussian_pdf(zl) - gsl_ran_ugaussian_pdf(zb));
-    double below = c * (gsl_cdf_ugaussian_P(zl) - gsl_cdf_ugaussian_P(za));
-    return (above + below) / mass;
-}
-
-double rwy_params_sep_mean_stream(const rwy_params *p, bool dw)
-{
-    double mu[RWY_NCLASS][RWY_NCLASS], w[RWY_NCLASS];
-    rwy_params_mu(p, mu);
-    if (rwy_params_shares(p, dw ? &p->fleet_dw : &p->fleet_si, w) != 0)
-        return NAN;
-    double e = 0;
-    for (int a = 0; a < RWY_NCLASS; a++)
-        for (int b = 0; b < RWY_NCLASS; b++)
-            if (w[a] > 0 && w[b] > 0)
-                e += w[a] * w[b] * mean_max_rot(mu[a][b], p->rot[0], p->rot[1]);
-    return e;
-}
-
-double rwy_params_sep_mean(const rwy_params *p)
-{
-    return rwy_params_sep_mean_stream(p, false);
-}
-
 size_t rwy_param_key_size(int key)
 {
     switch (rwy_param_keys[key].kind) {
@@ -301,7 +319,8 @@ size_t rwy_param_key_size(int key)
     case RWY_KEY_ENUM: return sizeof(int);
     case RWY_KEY_FLEET: return sizeof(rwy_fleet);
     case RWY_KEY_WAKE: return sizeof(rwy_wake);
-    case RWY_KEY_PAIR: return 2 * sizeof(double);
+    case RWY_KEY_ROT: return sizeof(rwy_rot);
+    case RWY_KEY_SPEEDS: return sizeof(rwy_speeds);
     default: return sizeof(double);
     }
 }
@@ -370,6 +389,15 @@ int rwy_parse_double(const char *text, double *out)
     return 0;
 }
 
+/* A real key's interval: "(0, 1]". */
+static void interval(const rwy_param_key *k, char *buf, size_t n)
+{
+    char lo[32], hi[32];
+    rwy_format_double(k->lo, lo, sizeof lo);
+    rwy_format_double(k->hi, hi, sizeof hi);
+    snprintf(buf, n, "%c%s, %s%c", k->lo_open ? '(' : '[', lo, hi, k->hi_open ? ')' : ']');
+}
+
 void rwy_param_key_range(int key, char *buf, size_t n)
 {
     const rwy_param_key *k = &rwy_param_keys[key];
@@ -382,8 +410,8 @@ void rwy_param_key_range(int key, char *buf, size_t n)
         return;
     }
     if (k->kind == RWY_KEY_WAKE) {
-        snprintf(buf, n, "paper, or NAME=NM,...;... (up to %d classes, NM in (0, 50])",
-                 RWY_NCLASS);
+        snprintf(buf, n, "paper|icao|recat-eu, or NAME=NM,...;... (up to %d classes, NM "
+                 "in (0, 50] or mrs)", RWY_NCLASS);
         return;
     }
     if (k->kind == RWY_KEY_ENUM) {
@@ -394,27 +422,101 @@ void rwy_param_key_range(int key, char *buf, size_t n)
                                      i ? "|" : "", k->words[i]);
         return;
     }
-    char lo[32], hi[32];
-    rwy_format_double(k->lo, lo, sizeof lo);
-    rwy_format_double(k->hi, hi, sizeof hi);
-    snprintf(buf, n, "%s%c%s, %s%c", k->kind == RWY_KEY_PAIR ? "MEAN,SD each in " : "",
-             k->lo_open ? '(' : '[', lo, hi, k->hi_open ? ')' : ']');
+    char iv[80];
+    interval(k, iv, sizeof iv);
+    snprintf(buf, n, "%s%s%s",
+             k->kind == RWY_KEY_ROT      ? "MEAN,SD (or CLASS=MEAN:SD,...) each in "
+             : k->kind == RWY_KEY_SPEEDS ? "CLASS=KT,... each in "
+                                         : "",
+             iv, k->kind == RWY_KEY_SPEEDS ? ", or none" : "");
 }
 
-/* The fleet in text: 'none', or CLASS=SHARE,... separated by ',' or ';'
- * (reports write ';', which a CSV field keeps). */
-/* A class name: 1 to 15 of [a-z0-9_-], not "none" or "paper". */
+/* Words that name a table or a row, never a class. */
+static const char *const reserved_names[] = { "none", "paper", "icao", "recat-eu", "reference",
+                                              "mrs", NULL };
+
+/* A class name: 1 to 15 of [A-Za-z0-9_-], none of the reserved words. */
 static bool class_name_ok(const char *t, size_t len)
 {
     if (len == 0 || len >= RWY_CLASS_NAME)
         return false;
     for (size_t i = 0; i < len; i++)
-        if (!((t[i] >= 'a' && t[i] <= 'z') || (t[i] >= '0' && t[i] <= '9') || t[i] == '_' ||
-              t[i] == '-'))
+        if (!((t[i] >= 'a' && t[i] <= 'z') || (t[i] >= 'A' && t[i] <= 'Z') ||
+              (t[i] >= '0' && t[i] <= '9') || t[i] == '_' || t[i] == '-'))
             return false;
-    return !(len == 4 && memcmp(t, "none", 4) == 0) && !(len == 5 && memcmp(t, "paper", 5) == 0);
+    for (const char *const *r = reserved_names; *r; r++)
+        if (strlen(*r) == len && strncasecmp(t, *r, len) == 0)
+            return false;
+    return true;
 }
 
+/* Classes by name, each with one value or two (V or V:W, W 0 when left
+ * out), the items apart by ',' or ';' (reports write ';', which a CSV
+ * field keeps): the syntax, the names and the numbers; ranges are the
+ * caller's.  0; CL_SYNTAX (bad names the item), CL_TWICE (a class twice,
+ * bad names it), CL_MANY (more than RWY_NCLASS), CL_LONG. */
+typedef struct classlist {
+    int n;
+    char names[RWY_NCLASS][RWY_CLASS_NAME];
+    double v[RWY_NCLASS], w[RWY_NCLASS];
+} classlist;
+enum { CL_SYNTAX = 1, CL_TWICE, CL_MANY, CL_LONG };
+
+static int classlist_parse(const char *text, bool two, classlist *out, char *bad, size_t badlen)
+{
+    *out = (classlist){ 0 };
+    char buf[256];
+    if (strlen(text) >= sizeof buf)
+        return CL_LONG;
+    snprintf(buf, sizeof buf, "%s", text);
+    char *save = NULL;
+    for (char *tok = strtok_r(buf, ",;", &save); tok; tok = strtok_r(NULL, ",;", &save)) {
+        snprintf(bad, badlen, "%s", tok);
+        char *eq = strchr(tok, '=');
+        if (!eq || !class_name_ok(tok, (size_t)(eq - tok)))
+            return CL_SYNTAX;
+        *eq = '\0';
+        char *colon = two ? strchr(eq + 1, ':') : NULL;
+        if (colon)
+            *colon = '\0';
+        double v, w = 0;
+        if (rwy_parse_double(eq + 1, &v) != 0 || (colon && rwy_parse_double(colon + 1, &w) != 0))
+            return CL_SYNTAX;
+        for (int i = 0; i < out->n; i++)
+            if (strcmp(out->names[i], tok) == 0) {
+                snprintf(bad, badlen, "%s", tok);
+                return CL_TWICE;
+            }
+        if (out->n == RWY_NCLASS)
+            return CL_MANY;
+        snprintf(out->names[out->n], RWY_CLASS_NAME, "%s", tok);
+        out->v[out->n] = v;
+        out->w[out->n++] = w;
+    }
+    return 0;
+}
+
+/* The error of classlist_parse's rc for a value of what kind ("a fleet"),
+ * whose form is `form`. */
+static int classlist_fail(int rc, const char *text, const char *bad, const char *what,
+                          const char *form, char *err, size_t errlen)
+{
+    if (rc == CL_LONG)
+        snprintf(err, errlen, "'%.40s...' is too long for %s", text, what);
+    else if (rc == CL_TWICE)
+        snprintf(err, errlen, "'%s': %s twice", text, bad);
+    else if (rc == CL_MANY)
+        snprintf(err, errlen, "'%s': more than %d classes", text, RWY_NCLASS);
+    else
+        snprintf(err, errlen, "'%s' is not %s; allowed %s", text, what, form);
+    return RWY_EINVAL;
+}
+
+static const char fleet_form[] =
+    "CLASS=SHARE,... with CLASS a class of the wake table (small, large, b757 or heavy in "
+    "the paper's) and SHARE in [0, 1], or none";
+
+/* The fleet in text: 'none', or CLASS=SHARE,... */
 static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errlen)
 {
     rwy_fleet v = { 0 };
@@ -422,39 +524,21 @@ static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errle
         *out = v;
         return 0;
     }
-    char buf[256];
-    if (strlen(text) >= sizeof buf) {
-        snprintf(err, errlen, "'%.40s...' is too long for a fleet", text);
-        return RWY_EINVAL;
-    }
-    snprintf(buf, sizeof buf, "%s", text);
+    classlist l;
+    char bad[64];
+    int rc = classlist_parse(text, false, &l, bad, sizeof bad);
+    for (int i = 0; rc == 0 && i < l.n; i++)
+        if (!(l.v[i] >= 0 && l.v[i] <= 1))
+            rc = CL_SYNTAX;
+    if (rc != 0)
+        return classlist_fail(rc, text, bad, "a fleet", fleet_form, err, errlen);
     double sum = 0;
-    char *save = NULL;
-    for (char *tok = strtok_r(buf, ",;", &save); tok; tok = strtok_r(NULL, ",;", &save)) {
-        char *eq = strchr(tok, '=');
-        double x;
-        if (!eq || !class_name_ok(tok, (size_t)(eq - tok)) ||
-            rwy_parse_double(eq + 1, &x) != 0 || !(x >= 0 && x <= 1)) {
-            snprintf(err, errlen, "'%s' is not a fleet; allowed CLASS=SHARE,... with "
-                     "CLASS a class of the wake table (small, large, b757 or heavy in the "
-                     "paper's) and SHARE in [0, 1], or none", text);
-            return RWY_EINVAL;
-        }
-        *eq = '\0';
-        for (int i = 0; i < v.n; i++)
-            if (strcmp(v.names[i], tok) == 0) {
-                snprintf(err, errlen, "'%s': %s twice", text, tok);
-                return RWY_EINVAL;
-            }
-        if (v.n == RWY_NCLASS) {
-            snprintf(err, errlen, "'%s': more than %d classes", text, RWY_NCLASS);
-            return RWY_EINVAL;
-        }
-        if (x == 0)
+    for (int i = 0; i < l.n; i++) {
+        if (l.v[i] == 0)
             continue;   /* a class of no share is none of the fleet */
-        snprintf(v.names[v.n], RWY_CLASS_NAME, "%s", tok);
-        v.share[v.n++] = x;
-        sum += x;
+        snprintf(v.names[v.n], RWY_CLASS_NAME, "%s", l.names[i]);
+        v.share[v.n++] = l.v[i];
+        sum += l.v[i];
     }
     /* shares typed to 7 digits (thirds) are the fleet meant: scaled to 1 */
     if (!(fabs(sum - 1) <= 1e-6)) {
@@ -468,111 +552,27 @@ static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errle
     return 0;
 }
 
-static void fleet_format(const rwy_fleet *v, char *buf, size_t n)
+/* NAME=X[:Y] items apart by ';' into buf, X, Y their shortest forms. */
+static void classes_format(int n, const char names[][RWY_CLASS_NAME], const double *v,
+                           const double *w, char *buf, size_t len)
 {
     size_t used = 0;
     buf[0] = '\0';
-    for (int i = 0; i < v->n; i++) {
-        char x[32];
-        rwy_format_double(v->share[i], x, sizeof x);
-        used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=%s",
-                                 used ? ";" : "", v->names[i], x);
+    for (int i = 0; i < n; i++) {
+        char x[32], y[32] = "";
+        rwy_format_double(v[i], x, sizeof x);
+        if (w)
+            rwy_format_double(w[i], y, sizeof y);
+        used += (size_t)snprintf(buf + used, used < len ? len - used : 0, "%s%s=%s%s%s",
+                                 i ? ";" : "", names[i], x, w ? ":" : "", y);
     }
     if (used == 0)
-        snprintf(buf, n, "none");
+        snprintf(buf, len, "none");
 }
 
-/* The wake table in text: "paper", or a row a leader, NAME=NM,NM,... with
- * one figure a trailer in the rows' order, rows apart by ';' (a scenario
- * file's [wake] section writes the same, a line a row). */
-static int wake_parse(const char *text, rwy_wake *out, char *err, size_t errlen)
+static void fleet_format(const rwy_fleet *v, char *buf, size_t n)
 {
-    if (strcasecmp(text, "paper") == 0) {
-        *out = rwy_wake_paper;
-        return 0;
-    }
-    char buf[1024];
-    if (strlen(text) >= sizeof buf) {
-        snprintf(err, errlen, "'%.40s...' is too long for a wake table", text);
-        return RWY_EINVAL;
-    }
-    snprintf(buf, sizeof buf, "%s", text);
-    rwy_wake w = { 0 };
-    char *rows[RWY_NCLASS + 1], *save = NULL;
-    int nr = 0;
-    for (char *r = strtok_r(buf, ";", &save); r; r = strtok_r(NULL, ";", &save))
-        if (nr <= RWY_NCLASS)
-            rows[nr++] = r;
-    if (nr == 0 || nr > RWY_NCLASS) {
-        snprintf(err, errlen, "'%.60s': a wake table has 1 to %d rows NAME=NM,... apart by "
-                 "';', or is paper", text, RWY_NCLASS);
-        return RWY_EINVAL;
-    }
-    for (int i = 0; i < nr; i++) {
-        char *r = rows[i];
-        while (*r == ' ')
-            r++;
-        char *eq = strchr(r, '=');
-        size_t len = eq ? (size_t)(eq - r) : 0;
-        while (len > 0 && r[len - 1] == ' ')
-            len--;
-        if (!eq || !class_name_ok(r, len)) {
-            snprintf(err, errlen, "'%.60s': row %d is not NAME=NM,... with NAME 1 to %d of "
-                     "a-z, 0-9, _ and -", text, i + 1, RWY_CLASS_NAME - 1);
-            return RWY_EINVAL;
-        }
-        memcpy(w.names[i], r, len);
-        w.names[i][len] = '\0';
-        for (int j = 0; j < i; j++)
-            if (strcmp(w.names[j], w.names[i]) == 0) {
-                snprintf(err, errlen, "'%.60s': class %s twice", text, w.names[i]);
-                return RWY_EINVAL;
-            }
-        int nv = 0;
-        char *vs = NULL;
-        for (char *t = strtok_r(eq + 1, ",", &vs); t; t = strtok_r(NULL, ",", &vs)) {
-            while (*t == ' ')
-                t++;
-            size_t tl = strlen(t);
-            while (tl > 0 && t[tl - 1] == ' ')
-                t[--tl] = '\0';
-            double x;
-            if (nv >= nr || rwy_parse_double(t, &x) != 0 || !(x > 0 && x <= 50)) {
-                snprintf(err, errlen, "'%.60s': row %s needs %d separations in nm, each in "
-                         "(0, 50], one a trailer in the rows' order", text, w.names[i], nr);
-                return RWY_EINVAL;
-            }
-            w.nm[i][nv++] = x;
-        }
-        if (nv != nr) {
-            snprintf(err, errlen, "'%.60s': row %s has %d separations; %d classes need %d",
-                     text, w.names[i], nv, nr, nr);
-            return RWY_EINVAL;
-        }
-    }
-    w.n = nr;
-    *out = w;
-    return 0;
-}
-
-static void wake_format(const rwy_wake *w, char *buf, size_t n)
-{
-    if (memcmp(w, &rwy_wake_paper, sizeof *w) == 0) {
-        snprintf(buf, n, "paper");
-        return;
-    }
-    size_t used = 0;
-    buf[0] = '\0';
-    for (int i = 0; i < w->n; i++) {
-        used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=", i ? ";" : "",
-                                 w->names[i]);
-        for (int j = 0; j < w->n; j++) {
-            char x[32];
-            rwy_format_double(w->nm[i][j], x, sizeof x);
-            used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s", j ? "," : "",
-                                     x);
-        }
-    }
+    classes_format(v->n, v->names, v->share, NULL, buf, n);
 }
 
 static bool in_range(const rwy_param_key *k, double v)
@@ -584,6 +584,233 @@ static bool in_range(const rwy_param_key *k, double v)
     return true;
 }
 
+/* Approach speeds: 'none', or CLASS=KT,... */
+static int speeds_parse(const rwy_param_key *k, const char *text, rwy_speeds *out, char *err,
+                        size_t errlen)
+{
+    rwy_speeds v = { 0 };
+    if (strcasecmp(text, "none") == 0) {
+        *out = v;
+        return 0;
+    }
+    classlist l;
+    char bad[64], range[96];
+    int rc = classlist_parse(text, false, &l, bad, sizeof bad);
+    for (int i = 0; rc == 0 && i < l.n; i++)
+        if (!in_range(k, l.v[i]))
+            rc = CL_SYNTAX;
+    rwy_param_key_range((int)(k - rwy_param_keys), range, sizeof range);
+    if (rc != 0) {
+        char form[160];
+        snprintf(form, sizeof form, "%s kt, CLASS a class of the wake table", range);
+        return classlist_fail(rc, text, bad, "approach speeds", form, err, errlen);
+    }
+    v.n = l.n;
+    memcpy(v.names, l.names, sizeof v.names);
+    memcpy(v.kt, l.v, sizeof v.kt);
+    *out = v;
+    return 0;
+}
+
+/* Occupancy: MEAN,SD for every landing, or CLASS=MEAN:SD,... a law per
+ * class (MEAN 0 none; an SD beside it would be silently dropped). */
+static int rot_parse(const rwy_param_key *k, const char *text, rwy_rot *out, char *err,
+                     size_t errlen)
+{
+    char range[96], unit[8], iv[80];
+    rwy_param_key_range((int)(k - rwy_param_keys), range, sizeof range);
+    interval(k, iv, sizeof iv);
+    snprintf(unit, sizeof unit, " %s", k->unit);
+    rwy_rot v = { 0 };
+    if (strchr(text, '=')) {
+        classlist l;
+        char bad[64];
+        int rc = classlist_parse(text, true, &l, bad, sizeof bad);
+        for (int i = 0; rc == 0 && i < l.n; i++)
+            if (!in_range(k, l.v[i]) || !in_range(k, l.w[i]) || (l.v[i] == 0 && l.w[i] != 0))
+                rc = CL_SYNTAX;
+        if (rc != 0) {
+            char form[200];
+            snprintf(form, sizeof form, "CLASS=MEAN:SD,... with MEAN and SD in %s s (MEAN 0 "
+                     "none, with SD 0)", iv);
+            return classlist_fail(rc, text, bad, "occupancy by class", form, err, errlen);
+        }
+        v.n = l.n;
+        memcpy(v.names, l.names, sizeof v.names);
+        memcpy(v.cmean, l.v, sizeof v.cmean);
+        memcpy(v.csd, l.w, sizeof v.csd);
+        *out = v;
+        return 0;
+    }
+    char a[64], b[64];
+    size_t cut = strcspn(text, ",;");
+    if (text[cut] == '\0' || cut >= sizeof a || strlen(text + cut + 1) >= sizeof b) {
+        snprintf(err, errlen, "'%s' is not MEAN,SD; allowed %s%s", text, range, unit);
+        return RWY_EINVAL;
+    }
+    memcpy(a, text, cut);
+    a[cut] = '\0';
+    snprintf(b, sizeof b, "%s", text + cut + 1);
+    if (rwy_parse_double(a, &v.mean) != 0 || rwy_parse_double(b, &v.sd) != 0 ||
+        !in_range(k, v.mean) || !in_range(k, v.sd)) {
+        snprintf(err, errlen, "'%s' is not MEAN,SD in range; allowed %s%s", text, range, unit);
+        return RWY_EINVAL;
+    }
+    *out = v;
+    return 0;
+}
+
+static void rot_format(const rwy_rot *r, char *buf, size_t n)
+{
+    if (r->n > 0) {
+        classes_format(r->n, r->names, r->cmean, r->csd, buf, n);
+        return;
+    }
+    char a[32], b[32];
+    rwy_format_double(r->mean, a, sizeof a);
+    rwy_format_double(r->sd, b, sizeof b);
+    snprintf(buf, n, "%s;%s", a, b);
+}
+
+/* One row of a wake table's text: NAME=NM,... into w's row i (nr the rows
+ * of the table), or reference=NAME into *ref.  0, or RWY_EINVAL. */
+static int wake_row(const char *text, char *r, int i, int nr, rwy_wake *w, char *ref,
+                    char *err, size_t errlen)
+{
+    while (*r == ' ')
+        r++;
+    char *eq = strchr(r, '=');
+    size_t len = eq ? (size_t)(eq - r) : 0;
+    while (len > 0 && r[len - 1] == ' ')
+        len--;
+    if (eq && len == 9 && strncasecmp(r, "reference", 9) == 0) {
+        char *name = eq + 1;
+        name += strspn(name, " ");
+        size_t nl = strlen(name);
+        while (nl > 0 && name[nl - 1] == ' ')
+            name[--nl] = '\0';
+        if (!class_name_ok(name, nl)) {
+            snprintf(err, errlen, "'%.60s': reference=%s is not a class name", text, name);
+            return RWY_EINVAL;
+        }
+        snprintf(ref, RWY_CLASS_NAME, "%s", name);
+        return 0;
+    }
+    if (!eq || !class_name_ok(r, len)) {
+        snprintf(err, errlen, "'%.60s': row %d is not NAME=NM,... with NAME 1 to %d of "
+                 "A-Z, a-z, 0-9, _ and - (or reference=NAME)", text, i + 1, RWY_CLASS_NAME - 1);
+        return RWY_EINVAL;
+    }
+    memcpy(w->names[i], r, len);
+    w->names[i][len] = '\0';
+    for (int j = 0; j < i; j++)
+        if (strcmp(w->names[j], w->names[i]) == 0) {
+            snprintf(err, errlen, "'%.60s': class %s twice", text, w->names[i]);
+            return RWY_EINVAL;
+        }
+    int nv = 0;
+    char *vs = NULL;
+    for (char *t = strtok_r(eq + 1, ",", &vs); t; t = strtok_r(NULL, ",", &vs)) {
+        while (*t == ' ')
+            t++;
+        size_t tl = strlen(t);
+        while (tl > 0 && t[tl - 1] == ' ')
+            t[--tl] = '\0';
+        double x;
+        bool mrs = strcasecmp(t, "mrs") == 0;
+        if (nv >= nr || (!mrs && (rwy_parse_double(t, &x) != 0 || !(x > 0 && x <= 50)))) {
+            snprintf(err, errlen, "'%.60s': row %s needs %d separations in nm, each in "
+                     "(0, 50] or mrs, one a trailer in the rows' order", text, w->names[i], nr);
+            return RWY_EINVAL;
+        }
+        w->nm[i][nv++] = mrs ? 0 : x;
+    }
+    if (nv != nr) {
+        snprintf(err, errlen, "'%.60s': row %s has %d separations; %d classes need %d",
+                 text, w->names[i], nv, nr, nr);
+        return RWY_EINVAL;
+    }
+    return 0;
+}
+
+/* The wake table in text: a preset's name, or a row a leader, NAME=NM,...
+ * with one figure a trailer in the rows' order (mrs: the minimum radar
+ * separation), rows apart by ';', and a reference=NAME row (a scenario
+ * file's [wake] section writes the same, a line a row). */
+static int wake_parse(const char *text, rwy_wake *out, char *err, size_t errlen)
+{
+    for (size_t i = 0; i < N_PRESETS; i++)
+        if (strcasecmp(text, wake_presets[i].name) == 0) {
+            *out = *wake_presets[i].w;
+            return 0;
+        }
+    char buf[1024];
+    if (strlen(text) >= sizeof buf) {
+        snprintf(err, errlen, "'%.40s...' is too long for a wake table", text);
+        return RWY_EINVAL;
+    }
+    snprintf(buf, sizeof buf, "%s", text);
+    rwy_wake w = { .ref = -1 };
+    char *rows[RWY_NCLASS + 2], *save = NULL, ref[RWY_CLASS_NAME] = "";
+    int nr = 0, nref = 0;
+    for (char *r = strtok_r(buf, ";", &save); r; r = strtok_r(NULL, ";", &save)) {
+        const char *t = r + strspn(r, " ");
+        bool is_ref = strncasecmp(t, "reference", 9) == 0 && t[9 + strspn(t + 9, " ")] == '=';
+        nref += is_ref;
+        if (nr <= RWY_NCLASS + 1)
+            rows[nr++] = r;
+    }
+    if (nr - nref == 0 || nr - nref > RWY_NCLASS || nref > 1) {
+        snprintf(err, errlen, nref > 1 ? "'%.60s': more than one reference row"
+                                       : "'%.60s': a wake table has 1 to %d rows NAME=NM,... "
+                                         "apart by ';', or is paper, icao or recat-eu",
+                 text, RWY_NCLASS);
+        return RWY_EINVAL;
+    }
+    for (int i = 0, row = 0; i < nr; i++) {
+        if (wake_row(text, rows[i], row, nr - nref, &w, ref, err, errlen) != 0)
+            return RWY_EINVAL;
+        const char *t = rows[i] + strspn(rows[i], " ");
+        row += !(strncasecmp(t, "reference", 9) == 0 && t[9 + strspn(t + 9, " ")] == '=');
+    }
+    w.n = nr - nref;
+    if (ref[0] && (w.ref = rwy_wake_find(&w, ref)) < 0) {
+        char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
+        rwy_wake_names(&w, names, sizeof names);
+        snprintf(err, errlen, "'%.60s': reference=%s is not one of its classes (%s)", text, ref,
+                 names);
+        return RWY_EINVAL;
+    }
+    *out = w;
+    return 0;
+}
+
+static void wake_format(const rwy_wake *w, char *buf, size_t n)
+{
+    for (size_t i = 0; i < N_PRESETS; i++)
+        if (memcmp(w, wake_presets[i].w, sizeof *w) == 0) {
+            snprintf(buf, n, "%s", wake_presets[i].name);
+            return;
+        }
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < w->n; i++) {
+        used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s=", i ? ";" : "",
+                                 w->names[i]);
+        for (int j = 0; j < w->n; j++) {
+            char x[32];
+            if (w->nm[i][j] > 0)
+                rwy_format_double(w->nm[i][j], x, sizeof x);
+            else
+                snprintf(x, sizeof x, "mrs");
+            used += (size_t)snprintf(buf + used, used < n ? n - used : 0, "%s%s", j ? "," : "",
+                                     x);
+        }
+    }
+    if (w->ref >= 0 && w->ref < w->n)
+        snprintf(buf + used, used < n ? n - used : 0, ";reference=%s", w->names[w->ref]);
+}
+
 int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
                       size_t errlen)
 {
@@ -592,9 +819,11 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
         return RWY_EINVAL;
     }
     const rwy_param_key *k = &rwy_param_keys[key];
-    char range[64];
+    void *f = (char *)p + k->offset;
+    char range[96];
     rwy_param_key_range(key, range, sizeof range);
-    if (k->kind == RWY_KEY_MODE) {
+    switch (k->kind) {
+    case RWY_KEY_MODE:
         if (strcasecmp(text, "voice") == 0)
             p->mode = RWY_MODE_VOICE;
         else if (strcasecmp(text, "datalink") == 0)
@@ -604,41 +833,20 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
             return RWY_EINVAL;
         }
         return 0;
-    }
-    if (k->kind == RWY_KEY_FLEET)
-        return fleet_parse(text, (rwy_fleet *)(void *)((char *)p + k->offset), err, errlen);
-    if (k->kind == RWY_KEY_WAKE)
-        return wake_parse(text, &p->wake, err, errlen);
-    if (k->kind == RWY_KEY_ENUM) {
+    case RWY_KEY_FLEET: return fleet_parse(text, f, err, errlen);
+    case RWY_KEY_WAKE: return wake_parse(text, f, err, errlen);
+    case RWY_KEY_ROT: return rot_parse(k, text, f, err, errlen);
+    case RWY_KEY_SPEEDS: return speeds_parse(k, text, f, err, errlen);
+    case RWY_KEY_ENUM:
         for (int i = 0; k->words[i]; i++)
             if (strcasecmp(text, k->words[i]) == 0) {
-                *(int *)(void *)((char *)p + k->offset) = i;
+                *(int *)f = i;
                 return 0;
             }
         snprintf(err, errlen, "'%s' is not one of %s", text, range);
         return RWY_EINVAL;
-    }
-    if (k->kind == RWY_KEY_PAIR) {
-        char a[64], b[64];
-        size_t cut = strcspn(text, ",;");
-        double x, y;
-        if (text[cut] == '\0' || cut >= sizeof a || strlen(text + cut + 1) >= sizeof b) {
-            snprintf(err, errlen, "'%s' is not MEAN,SD; allowed %s%s%s", text, range,
-                     *k->unit ? " " : "", k->unit);
-            return RWY_EINVAL;
-        }
-        memcpy(a, text, cut);
-        a[cut] = '\0';
-        snprintf(b, sizeof b, "%s", text + cut + 1);
-        if (rwy_parse_double(a, &x) != 0 || rwy_parse_double(b, &y) != 0 || !in_range(k, x) ||
-            !in_range(k, y)) {
-            snprintf(err, errlen, "'%s' is not MEAN,SD in range; allowed %s%s%s", text,
-                     range, *k->unit ? " " : "", k->unit);
-            return RWY_EINVAL;
-        }
-        field(p, key)[0] = x;
-        field(p, key)[1] = y;
-        return 0;
+    case RWY_KEY_REAL:
+        break;
     }
     double v;
     if (rwy_parse_double(text, &v) != 0) {
@@ -657,27 +865,42 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
 
 void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n)
 {
-    const double *f = (const double *)((const char *)p + rwy_param_keys[key].offset);
-    if (rwy_param_keys[key].kind == RWY_KEY_MODE) {
-        snprintf(buf, n, "%s", rwy_mode_name(p->mode));
-    } else if (rwy_param_keys[key].kind == RWY_KEY_ENUM) {
-        int v = *(const int *)(const void *)((const char *)p + rwy_param_keys[key].offset);
-        int nw = 0;
-        while (rwy_param_keys[key].words[nw])
+    const rwy_param_key *k = &rwy_param_keys[key];
+    const void *f = (const char *)p + k->offset;
+    switch (k->kind) {
+    case RWY_KEY_MODE: snprintf(buf, n, "%s", rwy_mode_name(p->mode)); break;
+    case RWY_KEY_ENUM: {
+        int v = *(const int *)f, nw = 0;
+        while (k->words[nw])
             nw++;
-        snprintf(buf, n, "%s", v >= 0 && v < nw ? rwy_param_keys[key].words[v] : "?");
-    } else if (rwy_param_keys[key].kind == RWY_KEY_FLEET) {
-        fleet_format((const rwy_fleet *)(const void *)f, buf, n);
-    } else if (rwy_param_keys[key].kind == RWY_KEY_WAKE) {
-        wake_format(&p->wake, buf, n);
-    } else if (rwy_param_keys[key].kind == RWY_KEY_PAIR) {
-        char a[32], b[32];
-        rwy_format_double(f[0], a, sizeof a);
-        rwy_format_double(f[1], b, sizeof b);
-        snprintf(buf, n, "%s;%s", a, b);
-    } else {
-        rwy_format_double(field_get(p, key), buf, n);
+        snprintf(buf, n, "%s", v >= 0 && v < nw ? k->words[v] : "?");
+        break;
     }
+    case RWY_KEY_FLEET: fleet_format(f, buf, n); break;
+    case RWY_KEY_WAKE: wake_format(f, buf, n); break;
+    case RWY_KEY_ROT: rot_format(f, buf, n); break;
+    case RWY_KEY_SPEEDS: {
+        const rwy_speeds *v = f;
+        classes_format(v->n, v->names, v->kt, NULL, buf, n);
+        break;
+    }
+    case RWY_KEY_REAL: rwy_format_double(field_get(p, key), buf, n); break;
+    }
+}
+
+bool rwy_param_key_is_default(const rwy_params *p, int key)
+{
+    rwy_params d;
+    rwy_params_default(&d);
+    char a[RWY_KEY_TEXT], b[RWY_KEY_TEXT];
+    rwy_param_key_format(p, key, a, sizeof a);
+    rwy_param_key_format(&d, key, b, sizeof b);
+    return strcmp(a, b) == 0;
+}
+
+bool rwy_param_key_listed(const rwy_params *p, int key)
+{
+    return !rwy_param_keys[key].extension || !rwy_param_key_is_default(p, key);
 }
 
 static int blame(int *bad, const char *name, const char *other)
@@ -692,23 +915,21 @@ static int blame(int *bad, const char *name, const char *other)
 double rwy_params_expected_aircraft(const rwy_params *p)
 {
     double span = p->horizon + p->tbase + 2 * p->tsep;
-    return span / (p->tsep + 3600.0 / p->lambda_si) +
-           p->horizon / (p->tsep + 3600.0 / p->lambda_dw);
+    return span / (rwy_params_sep_mean_stream(p, false) + 3600.0 / p->lambda_si) +
+           p->horizon / (rwy_params_sep_mean_stream(p, true) + 3600.0 / p->lambda_dw);
 }
 
 /* The work bounds of params.h; the key named first is the one to change. */
 static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
-    double mu[RWY_NCLASS][RWY_NCLASS], least = INFINITY;
-    rwy_params_mu(p, mu);
-    int ncls = rwy_params_any_fleet(p) ? p->wake.n : 1;
-    for (int a = 0; a < ncls; a++)
-        for (int b = 0; b < ncls; b++)
-            least = fmin(least, mu[a][b]);
+    rwy_pairs q;
+    (void)rwy_pairs_init(&q, p);   /* the relations were checked */
+    double least = rwy_pairs_least(&q);
     if (least < p->tsep && p->dt * RWY_DT_PER_TSEP > least) {
-        snprintf(err, errlen, "vref: %g kt makes the closest pair %g s apart; need dt "
-                 "%g s <= that / %d", p->vref, least, p->dt, RWY_DT_PER_TSEP);
-        return blame(bad, "vref", "dt");
+        snprintf(err, errlen, "dt: %g s is not well below the closest pair's %g s (of the "
+                 "wake table at the approach speeds); need dt <= that / %d", p->dt, least,
+                 RWY_DT_PER_TSEP);
+        return blame(bad, "dt", rwy_params_any_fleet(p) ? "vref" : "headwind");
     }
     if (p->dt * RWY_DT_PER_TSEP > p->tsep) {
         snprintf(err, errlen, "dt: %g s is not well below tsep %g s; need dt <= "
@@ -762,9 +983,82 @@ static int check_work(const rwy_params *p, char *err, size_t errlen, int bad[2])
     return 0;
 }
 
+/* Classes named by a key (what) must be in the table, and then only with
+ * a fleet to fly them; 0, or -1 with why. */
+static int check_names(const rwy_params *p, const char *what, int n,
+                       const char names[][RWY_CLASS_NAME], char *err, size_t errlen)
+{
+    char list[RWY_NCLASS * RWY_CLASS_NAME + 16];
+    rwy_wake_names(&p->wake, list, sizeof list);
+    for (int i = 0; i < n; i++)
+        if (rwy_wake_find(&p->wake, names[i]) < 0) {
+            snprintf(err, errlen, "%s: class '%s' is not in the wake table (%s; names are "
+                     "case-sensitive)", what, names[i], list);
+            return -1;
+        }
+    if (n > 0 && !rwy_params_any_fleet(p) && strncmp(what, "fleet", 5) != 0) {
+        snprintf(err, errlen, "%s: names classes, which land only with a fleet (--fleet, "
+                 "--fleet-si or --fleet-dw)", what);
+        return -1;
+    }
+    return 0;
+}
+
+/* The occupancy key: ranges, and MEAN 0 is none (an SD beside it would be
+ * silently dropped). */
+static int check_rot(const rwy_params *p, const rwy_param_key *k, char *err, size_t errlen)
+{
+    const rwy_rot *r = &p->rot;
+    char range[96];
+    rwy_param_key_range((int)(k - rwy_param_keys), range, sizeof range);
+    bool ok = in_range(k, r->mean) && in_range(k, r->sd) && r->n >= 0 && r->n <= RWY_NCLASS &&
+              !(r->n > 0 && (r->mean != 0 || r->sd != 0));
+    for (int c = 0; ok && c < r->n; c++)
+        ok = in_range(k, r->cmean[c]) && in_range(k, r->csd[c]) &&
+             !(r->cmean[c] == 0 && r->csd[c] != 0);
+    if (!ok) {
+        snprintf(err, errlen, "%s: out of range; allowed %s %s", k->name, range, k->unit);
+        return -1;
+    }
+    if (r->mean == 0 && r->sd != 0) {
+        snprintf(err, errlen, "%s: MEAN 0 means no occupancy, yet SD is %g; give "
+                 "0,0 for none or a MEAN above 0", k->name, r->sd);
+        return -1;
+    }
+    return check_names(p, k->name, r->n, r->names, err, errlen);
+}
+
+/* Relations of the separation physics: ground speeds above 0, and a
+ * reference class for a stream without a fleet beside one that has. */
+static int check_pairs(const rwy_params *p, char *err, size_t errlen, int bad[2])
+{
+    bool fleet = rwy_params_any_fleet(p);
+    for (int c = 0; c < (fleet ? p->wake.n : 1); c++) {
+        double v = p->vref;
+        for (int i = 0; fleet && i < p->vapp.n; i++)
+            if (strcmp(p->vapp.names[i], p->wake.names[c]) == 0)
+                v = p->vapp.kt[i];
+        if (!(p->headwind < v)) {
+            snprintf(err, errlen, "headwind: %g kt is not below the approach speed %s%s (%g "
+                     "kt); ground speed = airspeed - headwind must stay above 0", p->headwind,
+                     fleet ? "of " : "vref", fleet ? p->wake.names[c] : "", v);
+            return blame(bad, "headwind", fleet ? "vapp" : "vref");
+        }
+    }
+    bool si = p->fleet_si.n > 0, dw = p->fleet_dw.n > 0;
+    if (si != dw && p->wake.ref < 0) {
+        snprintf(err, errlen, "%s: the wake table names no reference class for the %s "
+                 "stream, which has no fleet; give %s too, or a reference=CLASS row in the "
+                 "table", si ? "fleet-si" : "fleet-dw", si ? "downwind" : "straight-in",
+                 si ? "--fleet-dw" : "--fleet-si");
+        return blame(bad, si ? "fleet-si" : "fleet-dw", "wake");
+    }
+    return 0;
+}
+
 int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
-    char range[64], val[32];
+    char range[96], val[32];
     for (size_t i = 0; i < rwy_n_param_keys; i++) {
         const rwy_param_key *k = &rwy_param_keys[i];
         if (k->kind == RWY_KEY_MODE) {
@@ -776,7 +1070,7 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
         }
         if (k->kind == RWY_KEY_FLEET) {
             const rwy_fleet *f = (const rwy_fleet *)(const void *)((const char *)p + k->offset);
-            double sum = 0, shares[RWY_NCLASS];
+            double sum = 0;
             bool ok = f->n >= 0 && f->n <= RWY_NCLASS;
             for (int c = 0; ok && c < f->n; c++) {
                 ok = f->share[c] > 0 && f->share[c] <= 1;
@@ -786,30 +1080,22 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                 snprintf(err, errlen, "%s: shares in (0, 1] summing to 1, or none", k->name);
                 return blame(bad, k->name, NULL);
             }
-            if (rwy_params_shares(p, f, shares) != 0) {
-                char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
-                rwy_wake_names(&p->wake, names, sizeof names);
-                int miss = 0;
-                while (miss < f->n && rwy_wake_find(&p->wake, f->names[miss]) >= 0)
-                    miss++;
-                snprintf(err, errlen, "%s: class '%s' is not in the wake table (%s)", k->name,
-                         miss < f->n ? f->names[miss] : "?", names);
+            if (check_names(p, k->name, f->n, f->names, err, errlen) != 0)
                 return blame(bad, k->name, "wake");
-            }
             continue;
         }
         if (k->kind == RWY_KEY_WAKE) {
             /* what the parser allows; a table from code is checked alike */
             const rwy_wake *w = &p->wake;
-            bool ok = w->n >= 1 && w->n <= RWY_NCLASS;
+            bool ok = w->n >= 1 && w->n <= RWY_NCLASS && w->ref >= -1 && w->ref < w->n;
             for (int a = 0; ok && a < w->n; a++) {
                 ok = class_name_ok(w->names[a], strnlen(w->names[a], RWY_CLASS_NAME));
                 for (int b = 0; ok && b < w->n; b++)
-                    ok = w->nm[a][b] > 0 && w->nm[a][b] <= 50;
+                    ok = w->nm[a][b] >= 0 && w->nm[a][b] <= 50;
             }
             if (!ok) {
-                snprintf(err, errlen, "wake: 1 to %d named classes, separations in (0, 50] nm",
-                         RWY_NCLASS);
+                snprintf(err, errlen, "wake: 1 to %d named classes, separations in (0, 50] nm "
+                         "or mrs, a reference among them", RWY_NCLASS);
                 return blame(bad, k->name, NULL);
             }
             continue;
@@ -824,20 +1110,24 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
             }
             continue;
         }
-        if (k->kind == RWY_KEY_PAIR) {
-            const double *f = (const double *)((const char *)p + k->offset);
-            if (!in_range(k, f[0]) || !in_range(k, f[1])) {
+        if (k->kind == RWY_KEY_ROT) {
+            if (check_rot(p, k, err, errlen) != 0)
+                return blame(bad, k->name, "wake");
+            continue;
+        }
+        if (k->kind == RWY_KEY_SPEEDS) {
+            const rwy_speeds *v = &p->vapp;
+            bool ok = v->n >= 0 && v->n <= RWY_NCLASS;
+            for (int c = 0; ok && c < v->n; c++)
+                ok = in_range(k, v->kt[c]);
+            if (!ok) {
                 rwy_param_key_range((int)i, range, sizeof range);
                 snprintf(err, errlen, "%s: out of range; allowed %s %s", k->name, range,
                          k->unit);
                 return blame(bad, k->name, NULL);
             }
-            /* MEAN 0 is none: an SD beside it would be silently dropped */
-            if (f[0] == 0 && f[1] != 0) {
-                snprintf(err, errlen, "%s: MEAN 0 means no occupancy, yet SD is %g; give "
-                         "0,0 for none or a MEAN above 0", k->name, f[1]);
-                return blame(bad, k->name, NULL);
-            }
+            if (check_names(p, k->name, v->n, v->names, err, errlen) != 0)
+                return blame(bad, k->name, "wake");
             continue;
         }
         double v = field_get(p, (int)i);
@@ -887,5 +1177,7 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                  "dt <= horizon", p->dt, p->horizon);
         return blame(bad, "dt", "horizon");
     }
+    if (check_pairs(p, err, errlen, bad) != 0)
+        return RWY_EINVAL;
     return check_work(p, err, errlen, bad);
 }

@@ -29,15 +29,20 @@ typedef enum rwy_clearance {
 } rwy_clearance;
 
 /* Wake classes: the paper's table's four (small, large, B757, heavy) by
- * default; a scenario's own table (key wake, a scenario file's [wake]) may
- * name up to six, RECAT style. */
+ * default; ICAO's four (J, H, M, L) and RECAT-EU's six (A to F) as
+ * presets; a scenario's own table (key wake, a scenario file's [wake])
+ * may name up to six. */
 #define RWY_NCLASS 6
 #define RWY_CLASS_NAME 16   /* a name's bytes with its terminator */
 
-/* A wake table: n classes, their names ([a-z0-9_-], unique) and the
- * arrival separations T_mu [nm] by [leader][trailer]. */
+/* A wake table: n classes, their names ([A-Za-z0-9_-], unique), the
+ * arrival separations [nm] by [leader][trailer], 0 where the table has no
+ * wake minimum (the minimum radar separation, key mrs, applies), and its
+ * reference class: the class of a stream given no fleet beside one that
+ * has (-1: none; the fleets must then both be given). */
 typedef struct rwy_wake {
     int n;
+    int ref;
     char names[RWY_NCLASS][RWY_CLASS_NAME];
     double nm[RWY_NCLASS][RWY_NCLASS];
 } rwy_wake;
@@ -51,6 +56,30 @@ typedef struct rwy_fleet {
     char names[RWY_NCLASS][RWY_CLASS_NAME];
     double share[RWY_NCLASS];
 } rwy_fleet;
+
+/* Approach airspeeds by class name [kt] (n 0: every class at vref; a
+ * class not named flies vref). */
+typedef struct rwy_speeds {
+    int n;
+    char names[RWY_NCLASS][RWY_CLASS_NAME];
+    double kt[RWY_NCLASS];
+} rwy_speeds;
+
+/* Runway occupancy: one law for every landing (n 0: N(mean, sd^2)
+ * truncated to [max(0, mean - 4 sd), mean + 4 sd], mean 0 none), or a law
+ * per class named (cmean, csd; a class not named has none). */
+typedef struct rwy_rot {
+    double mean, sd;
+    int n;
+    char names[RWY_NCLASS][RWY_CLASS_NAME];
+    double cmean[RWY_NCLASS], csd[RWY_NCLASS];
+} rwy_rot;
+
+/* How a pair's minimum holds in wind (beyond the paper; pairs.h). */
+typedef enum rwy_sepmode {
+    RWY_SEP_DISTANCE = 0, /* the minima are distances, flown at ground speed */
+    RWY_SEP_TIME          /* each pair keeps its zero-wind time */
+} rwy_sepmode;
 
 typedef struct rwy_params {
     double horizon;     /* T [s]; INFINITY = open horizon (live view only) */
@@ -71,11 +100,11 @@ typedef struct rwy_params {
     double tau_max;
     /* a mixed fleet (none: one class, every pair T_sep apart): each
      * aircraft's wake class drawn independently with these shares, pairs
-     * T_mu apart as the wake table says in nm at vref */
+     * apart as pairs.h says */
     rwy_fleet fleet_si, fleet_dw;
     rwy_wake wake;      /* the paper's table 1 by default */
     double vref;        /* approach speed converting T_mu [kt] */
-    double rot[2];      /* runway occupancy: mean, sd [s]; mean 0 = none */
+    rwy_rot rot;        /* runway occupancy; none by default */
     rwy_clearance clearance;
     double warmup;      /* steady state: metrics over (warmup, T] [s]; 0 none */
     bool drain;         /* steady state: after T no downwind entry, the
@@ -83,10 +112,19 @@ typedef struct rwy_params {
                            aircraft that entered has merged (set by run's
                            --drain; not a scenario key) */
     bool ideal;         /* set by rwy_params_make_ideal(); provenance only */
+    /* separation physics (pairs.h; the defaults change nothing) */
+    double mrs;         /* minimum radar separation [nm], where a table has
+                           no wake minimum */
+    rwy_speeds vapp;    /* approach airspeeds by class; none: vref */
+    double approach_path; /* common approach path gamma [nm] */
+    double headwind;    /* on the common path [kt] (negative: a tailwind) */
+    rwy_sepmode separation;
 } rwy_params;
 
-/* The paper's table 1: small, large, b757, heavy. */
-extern const rwy_wake rwy_wake_paper;
+/* The paper's table 1: small, large, b757, heavy (reference large);
+ * ICAO Doc 4444's J, H, M, L (reference M); RECAT-EU's A to F (reference
+ * D, upper medium).  Sources in doc/model.md. */
+extern const rwy_wake rwy_wake_paper, rwy_wake_icao, rwy_wake_recat_eu;
 
 /* Whether a stream's fleet is set. */
 bool rwy_params_has_fleet(const rwy_fleet *f);
@@ -99,22 +137,12 @@ bool rwy_params_pairs(const rwy_params *p);
 int rwy_wake_find(const rwy_wake *w, const char *name);
 /* w's class names, ", " apart, into buf (for messages and reports). */
 void rwy_wake_names(const rwy_wake *w, char *buf, size_t n);
-/* A fleet's shares by the class index of p's wake table (0 elsewhere); a
- * stream without a fleet is all of class 0.  0, or -1 when the fleet
- * names a class the table lacks (rwy_params_check() refuses that). */
-int rwy_params_shares(const rwy_params *p, const rwy_fleet *f, double out[RWY_NCLASS]);
 /* The share of the class called name in f (0 when absent). */
 double rwy_fleet_share(const rwy_fleet *f, const char *name);
-/* T_mu of every pair [s]: the table at vref with a fleet in either stream,
- * else T_sep throughout. */
-void rwy_params_mu(const rwy_params *p, double mu[RWY_NCLASS][RWY_NCLASS]);
-/* The expected separation behind a straight-in leader of the one after
- * it, both of the straight-in fleet, with occupancy: E[max(T_mu, ROT)]
- * over pairs [s] (T_sep without fleet and occupancy); the saturated
- * straight-in throughput is then 3600 / (E + 3600 / Lambda_SI). */
-double rwy_params_sep_mean(const rwy_params *p);
-/* The same within either stream (dw: the downwind one's pairs). */
-double rwy_params_sep_mean_stream(const rwy_params *p, bool dw);
+/* Whether any key beyond the paper's one-class model bears on the numbers:
+ * a fleet, occupancy or a headwind (reports then say who lands how far
+ * apart, per stream and class). */
+bool rwy_params_extended(const rwy_params *p);
 
 /* The model's defaults (doc/model.md, "Parameters and defaults"). */
 void rwy_params_default(rwy_params *p);
@@ -162,7 +190,9 @@ typedef enum rwy_key_kind {
     RWY_KEY_FLEET, /* rwy_fleet: "large=0.5,heavy=0.5" or "none" */
     RWY_KEY_WAKE,  /* rwy_wake: "paper", or NAME=nm,nm,...;NAME=... a row a
                       leader, its trailers in the rows' order */
-    RWY_KEY_PAIR,  /* double[2] in the key's range each: "48,11" */
+    RWY_KEY_ROT,   /* rwy_rot: "MEAN,SD" each in the key's range, or
+                      CLASS=MEAN:SD,... a law per class */
+    RWY_KEY_SPEEDS,/* rwy_speeds: CLASS=KT,... in the key's range, or "none" */
     RWY_KEY_ENUM   /* an int-sized enum field, one of the key's words */
 } rwy_key_kind;
 
@@ -180,6 +210,9 @@ typedef struct rwy_param_key {
     const char *symbol; /* the model's symbol, for help and reports */
     const char *help;
     const char *const *words;  /* RWY_KEY_ENUM: NULL-terminated, in enum order */
+    bool extension;     /* beyond the first release: listings that must stay
+                           as they were (a sweep's header, a CSV report's
+                           columns) give it only when not at its default */
 } rwy_param_key;
 
 extern const rwy_param_key rwy_param_keys[];
@@ -200,6 +233,12 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
 
 /* Formats the field's value (shortest text that reads back exactly). */
 void rwy_param_key_format(const rwy_params *p, int key, char *buf, size_t n);
+
+/* Whether key's field in p formats as the default's does. */
+bool rwy_param_key_is_default(const rwy_params *p, int key);
+/* Whether a listing that keeps to the first release's keys gives it: not an
+ * extension, or one set away from its default. */
+bool rwy_param_key_listed(const rwy_params *p, int key);
 
 /* "(0, 1]", "[0, inf)", "voice|datalink" */
 void rwy_param_key_range(int key, char *buf, size_t n);

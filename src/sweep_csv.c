@@ -3,6 +3,7 @@
 
 #include "csv.h"
 #include "grow.h"
+#include "pairs.h"
 
 #include <errno.h>
 #include <math.h>
@@ -289,7 +290,8 @@ static void read_params_line(void *ctx, const char *line)
     if (d)
         h->drain = strncmp(d + 7, "true", 4) == 0;
     static const char *const pair_keys[] = { "fleet-si", "fleet-dw", "rot", "vref", "wake",
-                                             "tsep" };
+                                             "tsep", "mrs", "vapp", "approach-path",
+                                             "headwind", "separation" };
     for (size_t k = 0; k < sizeof pair_keys / sizeof pair_keys[0] && !h->bad[0]; k++) {
         char pat[32], val[RWY_KEY_TEXT];
         snprintf(pat, sizeof pat, " %s=", pair_keys[k]);
@@ -312,13 +314,16 @@ static void read_params_line(void *ctx, const char *line)
 }
 
 /* Whether two files' closed forms are the same: fleets, occupancy, table,
- * vref. */
+ * speeds, wind and their rule. */
 static bool pairs_alike(const rwy_params *a, const rwy_params *b)
 {
     return memcmp(&a->fleet_si, &b->fleet_si, sizeof a->fleet_si) == 0 &&
            memcmp(&a->fleet_dw, &b->fleet_dw, sizeof a->fleet_dw) == 0 &&
-           memcmp(a->rot, b->rot, sizeof a->rot) == 0 && a->vref == b->vref &&
-           memcmp(&a->wake, &b->wake, sizeof a->wake) == 0;
+           memcmp(&a->rot, &b->rot, sizeof a->rot) == 0 && a->vref == b->vref &&
+           memcmp(&a->wake, &b->wake, sizeof a->wake) == 0 &&
+           memcmp(&a->vapp, &b->vapp, sizeof a->vapp) == 0 && a->mrs == b->mrs &&
+           a->approach_path == b->approach_path && a->headwind == b->headwind &&
+           a->separation == b->separation;
 }
 
 /* The steady-state columns a reader takes, when a file has them all. */
@@ -393,7 +398,11 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     }
     /* a rate stays below 1/T_sep (rounding aside); a count is an atc sweep's,
      * at most 1000 a stream */
-    double top = counts ? ATC_MAX_COUNT : 3600.0 / h.tsep * (1 + 1e-9);
+    /* the rates' ceiling: 3600 / E[separation] of either stream */
+    h.params.tsep = h.tsep;
+    double ceiling = fmax(rwy_params_beta_top(&h.params, false),
+                          rwy_params_beta_top(&h.params, true));
+    double top = counts ? ATC_MAX_COUNT : ceiling * (1 + 1e-9);
     if (rc == 0 && !(h.tsep > 0 && isfinite(top))) {
         snprintf(err, errlen, "%s: tsep %g in its header is not a separation", path, h.tsep);
         rc = RWY_EINPUT;
@@ -520,6 +529,7 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     s->drain = s->files == 0 ? h.drain : s->drain && h.drain;
     s->counts = counts;
     s->tsep = h.tsep;
+    s->top = ceiling;
     s->files++;
     return 0;
 }

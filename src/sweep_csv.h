@@ -97,11 +97,14 @@ typedef struct rwy_samples {
     rwy_sample *v;
     size_t n, cap;
     double tsep;               /* from "# params:", else 64 */
+    double top;                /* the largest rate a stream may have: 3600 /
+                                  its least mean separation (3600 / T_sep
+                                  in the paper's model) */
     bool ideal;                /* "# params: ... ideal=true" in every file */
     bool counts;               /* atc sweep files (ATC_SWEEP_COLUMNS); all
                                   files of one set must agree */
-    /* "# params:"'s fleets, occupancy, wake table and vref (defaults
-     * where it says none), and whether any is set: the closed forms then
+    /* "# params:"'s fleets, occupancy, wake table, speeds, wind (defaults
+     * where it says none), and whether a fleet or occupancy is set: the closed forms then
      * take the pairs (theory.h); all files of a set must agree */
     rwy_params params;
     bool pairs;

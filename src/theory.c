@@ -1,6 +1,7 @@
 /* theory.c: closed forms of the appendix. */
 #include "theory.h"
 
+#include "pairs.h"
 #include "params.h"
 
 #include <gsl/gsl_integration.h>
@@ -76,8 +77,9 @@ double rwy_theory_si_saturated(const rwy_params *p)
 typedef struct bm {
     double mu[RWY_NCLASS][RWY_NCLASS];
     double fsi[RWY_NCLASS], fdw[RWY_NCLASS];
-    double r[BM_MAXQ], w[BM_MAXQ]; /* occupancy nodes and weights (sum 1) */
-    int q;
+    /* each class's occupancy nodes and weights (sum 1) */
+    double r[RWY_NCLASS][BM_MAXQ], w[RWY_NCLASS][BM_MAXQ];
+    int q[RWY_NCLASS];
     double lam;                    /* Lambda_SI [1/s] */
 } bm;
 
@@ -92,21 +94,16 @@ static int cmp_double(const void *x, const void *y)
     return (a > b) - (a < b);
 }
 
-/* Occupancy nodes: one at 0 without occupancy; else Gauss-Legendre on each
- * piece of the truncated normal's support between the separations. */
-static int bm_nodes(bm *b, const rwy_params *p)
+/* Class c's occupancy nodes: one at 0 without occupancy; else
+ * Gauss-Legendre on each piece of its truncated normal's support between
+ * the separations. */
+static int bm_nodes(bm *b, int c, double m, double sd)
 {
-    if (!(p->rot[0] > 0)) {
-        b->q = 1;
-        b->r[0] = 0;
-        b->w[0] = 1;
-        return 0;
-    }
-    double m = p->rot[0], sd = p->rot[1];
-    if (!(sd > 0)) {
-        b->q = 1;
-        b->r[0] = m;
-        b->w[0] = 1;
+    double *r = b->r[c], *wt = b->w[c];
+    if (!(m > 0) || !(sd > 0)) {
+        b->q[c] = 1;
+        r[0] = m > 0 ? m : 0;
+        wt[0] = 1;
         return 0;
     }
     double lo = fmax(0, m - 4 * sd), hi = m + 4 * sd;
@@ -137,22 +134,23 @@ static int bm_nodes(bm *b, const rwy_params *p)
         w0 *= 2;
         cap *= 2;
     }
-    b->q = 0;
+    int q = 0;
     for (int k = 0; k + 1 < nc; k++)
         for (double x0 = cut[k], w = w0; x0 < cut[k + 1]; w = fmin(2 * w, cap)) {
             double x1 = cut[k + 1] - (x0 + w) < 0.25 * w ? cut[k + 1] : x0 + w;
             for (size_t i = 0; i < BM_GL; i++) {
-                double x, wt;
-                gsl_integration_glfixed_point(x0, x1, i, &x, &wt, t);
-                b->r[b->q] = x;
-                b->w[b->q] = wt * gsl_ran_gaussian_pdf(x - m, sd);
-                sum += b->w[b->q++];
+                double x, g;
+                gsl_integration_glfixed_point(x0, x1, i, &x, &g, t);
+                r[q] = x;
+                wt[q] = g * gsl_ran_gaussian_pdf(x - m, sd);
+                sum += wt[q++];
             }
             x0 = x1;
         }
     gsl_integration_glfixed_table_free(t);
-    for (int i = 0; i < b->q; i++)
-        b->w[i] /= sum;
+    b->q[c] = q;
+    for (int i = 0; i < q; i++)
+        wt[i] /= sum;
     return sum > 0 ? 0 : -1;
 }
 
@@ -212,19 +210,25 @@ static int bm_init(bm *b, const rwy_params *p)
     if (!(p->lambda_si > 0) || !isfinite(p->lambda_si))
         return -1;
     *b = (bm){ .lam = p->lambda_si / 3600.0 };
-    rwy_params_mu(p, b->mu);
-    if (rwy_params_shares(p, &p->fleet_si, b->fsi) != 0 ||
-        rwy_params_shares(p, &p->fleet_dw, b->fdw) != 0)
+    rwy_pairs q;
+    if (rwy_pairs_init(&q, p) != 0)
         return -1;
-    /* the memoryless argument needs the triangle inequality (occupancy
-     * keeps it: max(mu, r) is subadditive along a sequence) */
-    int nc = rwy_params_any_fleet(p) ? p->wake.n : 1;
-    for (int x = 0; x < nc; x++)
-        for (int y = 0; y < nc; y++)
-            for (int z = 0; z < nc; z++)
-                if (b->mu[x][y] + b->mu[y][z] < b->mu[x][z] - 1e-9)
+    memcpy(b->mu, q.mu, sizeof b->mu);
+    memcpy(b->fsi, q.share[0], sizeof b->fsi);
+    memcpy(b->fdw, q.share[1], sizeof b->fdw);
+    /* the memoryless argument needs the triangle inequality among the
+     * classes that land (occupancy keeps it: max(mu, r) is subadditive
+     * along a sequence) */
+    for (int x = 0; x < q.n; x++)
+        for (int y = 0; y < q.n; y++)
+            for (int z = 0; z < q.n; z++)
+                if (rwy_pairs_used(&q, x) && rwy_pairs_used(&q, y) && rwy_pairs_used(&q, z) &&
+                    b->mu[x][y] + b->mu[y][z] < b->mu[x][z] - 1e-9)
                     return -1;
-    return bm_nodes(b, p);
+    for (int c = 0; c < RWY_NCLASS; c++)
+        if (bm_nodes(b, c, c < q.n ? q.rot_mean[c] : 0, c < q.n ? q.rot_sd[c] : 0) != 0)
+            return -1;
+    return 0;
 }
 
 static bool bm_plain(const rwy_params *p)
@@ -235,7 +239,7 @@ static bool bm_plain(const rwy_params *p)
 double rwy_theory_immediate_sparse_params(const rwy_params *p)
 {
     if (bm_plain(p))
-        return rwy_theory_immediate_sparse(p->lambda_si, p->tsep);
+        return rwy_theory_immediate_sparse(p->lambda_si, rwy_params_tsep_eff(p));
     bm b;
     if (bm_init(&b, p) != 0)
         return NAN;
@@ -248,14 +252,14 @@ double rwy_theory_immediate_sparse_params(const rwy_params *p)
             double pln = b.fsi[l] * b.fsi[n];
             if (!(pln > 0))
                 continue;
-            for (int ql = 0; ql < b.q; ql++) {
-                double rl = b.r[ql], wl = pln * b.w[ql];
+            for (int ql = 0; ql < b.q[l]; ql++) {
+                double rl = b.r[l][ql], wl = pln * b.w[l][ql];
                 len += wl * (bm_sep(&b, l, rl, n) + 1 / b.lam);
                 for (int c = 0; c < RWY_NCLASS; c++)
-                    for (int qc = 0; b.fdw[c] > 0 && qc < b.q; qc++) {
-                        double delta = bm_sep(&b, l, rl, c) + bm_sep(&b, c, b.r[qc], n) -
+                    for (int qc = 0; b.fdw[c] > 0 && qc < b.q[c]; qc++) {
+                        double delta = bm_sep(&b, l, rl, c) + bm_sep(&b, c, b.r[c][qc], n) -
                                        bm_sep(&b, l, rl, n);
-                        open += wl * b.fdw[c] * b.w[qc] * exp(-b.lam * fmax(delta, 0)) / b.lam;
+                        open += wl * b.fdw[c] * b.w[c][qc] * exp(-b.lam * fmax(delta, 0)) / b.lam;
                     }
             }
         }
@@ -265,16 +269,19 @@ double rwy_theory_immediate_sparse_params(const rwy_params *p)
 double rwy_theory_beta_max_params(const rwy_params *p)
 {
     if (bm_plain(p))
-        return rwy_theory_beta_max_lambda(p->lambda_si, p->tsep);
+        return rwy_theory_beta_max_lambda(p->lambda_si, rwy_params_tsep_eff(p));
     bm b;
     if (bm_init(&b, p) != 0)
         return NAN;
     /* inner states (class d, node q) over the downwind classes present */
-    int cls[RWY_NCLASS], nd = 0;
+    int sc[RWY_NCLASS * BM_MAXQ], k = 0;
+    double sr[RWY_NCLASS * BM_MAXQ], sw[RWY_NCLASS * BM_MAXQ];
     for (int c = 0; c < RWY_NCLASS; c++)
-        if (b.fdw[c] > 0)
-            cls[nd++] = c;
-    int k = nd * b.q;
+        for (int q = 0; b.fdw[c] > 0 && q < b.q[c]; q++, k++) {
+            sc[k] = c;
+            sr[k] = b.r[c][q];
+            sw[k] = b.w[c][q];
+        }
     /* per straight-in trailer N: u = (I-M)^-1 M 1 (merges after p) and
      * G = (I-M)^-1 F (who heads the queue next) */
     double *u = calloc((size_t)RWY_NCLASS * (size_t)k, sizeof *u);
@@ -290,16 +297,16 @@ double rwy_theory_beta_max_params(const rwy_params *p)
         gsl_matrix_set_identity(im);
         gsl_matrix_set_zero(rhs);
         for (int i = 0; i < k; i++) {
-            int pc = cls[i / b.q];
-            double pr = b.r[i % b.q];
+            int pc = sc[i];
+            double pr = sr[i];
             double msum = 0;
             for (int j = 0; j < k; j++) {
-                int dc = cls[j / b.q];
-                double dr = b.r[j % b.q];
+                int dc = sc[j];
+                double dr = sr[j];
                 double delta = bm_sep(&b, pc, pr, dc) + bm_sep(&b, dc, dr, n) -
                                bm_sep(&b, pc, pr, n);
                 double fit = exp(-b.lam * fmax(delta, 0));
-                double pj = b.fdw[dc] * b.w[j % b.q];
+                double pj = b.fdw[dc] * sw[j];
                 gsl_matrix_set(im, (size_t)i, (size_t)j, -pj * fit + (i == j));
                 gsl_matrix_set(rhs, (size_t)i, (size_t)j, pj * (1 - fit));
                 msum += pj * fit;
@@ -332,13 +339,13 @@ double rwy_theory_beta_max_params(const rwy_params *p)
     for (int l = 0; l < RWY_NCLASS; l++)
         for (int n = 0; n < RWY_NCLASS; n++)
             for (int h = 0; h < k; h++) {
-                int hc = cls[h / b.q];
-                double hr = b.r[h % b.q], s = 0;
-                for (int ql = 0; ql < b.q; ql++) {
-                    double rl = b.r[ql];
+                int hc = sc[h];
+                double hr = sr[h], s = 0;
+                for (int ql = 0; ql < b.q[l]; ql++) {
+                    double rl = b.r[l][ql];
                     double delta = bm_sep(&b, l, rl, hc) + bm_sep(&b, hc, hr, n) -
                                    bm_sep(&b, l, rl, n);
-                    s += b.w[ql] * exp(-b.lam * fmax(delta, 0));
+                    s += b.w[l][ql] * exp(-b.lam * fmax(delta, 0));
                 }
                 abar[(l * RWY_NCLASS + n) * k + h] = s;
             }
@@ -369,8 +376,8 @@ double rwy_theory_beta_max_params(const rwy_params *p)
                 if (!(b.fsi[n] > 0))
                     continue;
                 double pn = ph * b.fsi[n], gap = 1 / b.lam;
-                for (int ql = 0; ql < b.q; ql++)
-                    gap += b.w[ql] * bm_sep(&b, l, b.r[ql], n);
+                for (int ql = 0; ql < b.q[l]; ql++)
+                    gap += b.w[l][ql] * bm_sep(&b, l, b.r[l][ql], n);
                 reward += pn * (1 + abar[(l * RWY_NCLASS + n) * k + h] * (1 + u[n * k + h]));
                 len += pn * gap;
             }
@@ -393,7 +400,7 @@ double rwy_theory_demand_params(const rwy_params *p)
 double rwy_theory_throughput_params(const rwy_params *p)
 {
     if (bm_plain(p))
-        return rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, p->tsep);
+        return rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, rwy_params_tsep_eff(p));
     return fmin(rwy_theory_beta_max_params(p), rwy_theory_demand_params(p));
 }
 
@@ -406,7 +413,8 @@ int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
     *c = (rwy_theory_curve){ .p = *p, .plain = bm_plain(p) };
     if (c->plain)
         return RWY_OK;
-    double top = 3600.0 / p->tsep;
+    c->top_si = rwy_params_beta_top(p, false);
+    double top = rwy_params_beta_top(p, false);
     c->n = CURVE_NODES;
     c->beta = malloc(c->n * sizeof *c->beta);
     c->bmax = malloc(c->n * sizeof *c->bmax);
@@ -419,7 +427,7 @@ int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
         double u = (double)(i + 1) / (double)(c->n + 1);
         c->beta[i] = top * (1 - (1 - u) * (1 - u));
         rwy_params q = *p;
-        q.lambda_si = rwy_lambda_from_beta(c->beta[i], p->tsep);
+        q.lambda_si = rwy_params_lambda(p, false, c->beta[i]);
         c->bmax[i] = rwy_theory_beta_max_params(&q);
         if (!isfinite(c->bmax[i])) {
             rwy_theory_curve_free(c);
@@ -440,22 +448,20 @@ int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
 double rwy_theory_curve_throughput(const rwy_theory_curve *c, double beta_si, double beta_dw)
 {
     if (c->plain)
-        return rwy_theory_throughput(beta_si, beta_dw, c->p.tsep);
-    if (!c->interp || !(beta_si > 0) || !(beta_dw > 0) || !(beta_si < 3600.0 / c->p.tsep))
+        return rwy_theory_throughput(beta_si, beta_dw, rwy_params_tsep_eff(&c->p));
+    if (!c->interp || !(beta_si > 0) || !(beta_dw > 0) || !(beta_si < c->top_si))
         return NAN;
     double x = fmin(fmax(beta_si, c->beta[0]), c->beta[c->n - 1]), bmax;
     if (x != beta_si) {
         /* beyond the nodes: exact */
         rwy_params q = c->p;
-        q.lambda_si = rwy_lambda_from_beta(beta_si, c->p.tsep);
+        q.lambda_si = rwy_params_lambda(&c->p, false, beta_si);
         bmax = rwy_theory_beta_max_params(&q);
     } else if (gsl_interp_eval_e(c->interp, c->beta, c->bmax, x, c->accel, &bmax) != 0) {
         return NAN;
     }
-    rwy_params q = c->p;
-    q.lambda_si = rwy_lambda_from_beta(beta_si, c->p.tsep);
-    q.lambda_dw = rwy_lambda_from_beta(beta_dw, c->p.tsep);
-    return fmin(bmax, rwy_theory_demand_params(&q));
+    /* the demand is the rates themselves: beta_SI + beta_DW */
+    return fmin(bmax, beta_si + beta_dw);
 }
 
 void rwy_theory_curve_free(rwy_theory_curve *c)

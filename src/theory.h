@@ -49,14 +49,16 @@ double rwy_theory_throughput_params(const rwy_params *p);
  * delta the room it needs beyond its leader's pair; NAN as above. */
 double rwy_theory_immediate_sparse_params(const rwy_params *p);
 
-/* beta_max of a fleet or occupancy tabulated over beta_SI (T_sep's
- * definition) and interpolated (Steffen's monotone cubic, GSL): for the
+/* beta_max of a fleet or occupancy tabulated over beta_SI (the pairs'
+ * rate, pairs.h) and interpolated (Steffen's monotone cubic, GSL): for the
  * many samples of a sweep, where each exact value takes milliseconds.
  * Without a fleet or occupancy it is the appendix's formula itself.
- * Within 1e-5 relative of rwy_theory_beta_max_params over (0, 1/T_sep). */
+ * Within 1e-5 relative of rwy_theory_beta_max_params over (0, 3600 /
+ * E[straight-in separation]). */
 typedef struct rwy_theory_curve {
     rwy_params p;          /* the fleet, occupancy, table, vref, tsep */
     bool plain;
+    double top_si;         /* 3600 / E[straight-in separation] [1/h] */
     size_t n;
     double *beta, *bmax;
     void *interp, *accel;  /* GSL's */
@@ -66,8 +68,8 @@ typedef struct rwy_theory_curve {
  * without the triangle inequality); after a failure c gives NAN (and is
  * still freed). */
 int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p);
-/* min(beta_max, demand) at these effective rates [1/h] (T_sep's), each
- * stream's demand 3600 / (E[sep within it] + 1/Lambda). */
+/* min(beta_max, beta_SI + beta_DW) at these effective rates [1/h], each
+ * the stream's own 3600 / (E[sep within it] + 1/Lambda). */
 double rwy_theory_curve_throughput(const rwy_theory_curve *c, double beta_si, double beta_dw);
 void rwy_theory_curve_free(rwy_theory_curve *c);
 

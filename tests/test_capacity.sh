@@ -22,7 +22,7 @@ check "ideal, large/heavy 50/50 with occupancy: saturation capacity within 2% of
     jq -e '.beta_max_ideal > 0 and ((.saturation.mean - .beta_max_ideal) | fabs) <= 0.02 * .beta_max_ideal' <<EOF
 $got
 EOF
-want=$("$RWYCAP" theory --fleet large=0.5,heavy=0.5 --rot 48,11 --grid-si 20,20,1 --grid-dw 56,56,1 | awk -F, 'END { print $5 }')
+want=$("$RWYCAP" theory --fleet large=0.5,heavy=0.5 --rot 48,11 --grid-si 20,20,1 --grid-dw 30,30,1 | awk -F, 'END { print $5 }')
 check "and that closed form is theory's ($want /h)" jq -e --argjson w "$want" '((.beta_max_ideal - $w) | fabs) < 1e-6' <<EOF
 $got
 EOF

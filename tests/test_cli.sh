@@ -187,13 +187,13 @@ check "--wake on the command line: the same numbers as [wake]" sh -c "jq -S 'del
 "$RWYCAP" render timeline --trace "$tmp/six-trace.csv" -o "$tmp/six-tl.png" || fail "timeline of a six-class trace"
 "$RWYCAP" render schematic --trace "$tmp/six-trace.csv" --at 1800 -o "$tmp/six-sch.png" --layout "$tmp/six-sch.json" || fail "schematic of a six-class trace"
 check "the schematic's key names the trace's classes" jq -e '[.items[] | select(.kind == "legend") | .text] | index("a") != null and index("f") != null' "$tmp/six-sch.json"
-expect_bad "\-\-fleet-si: class 'heavy' is not in the wake table (a, b, c, d, e, f)" --config "$tmp/six.ini" --fleet-si heavy=1
+expect_bad "\-\-fleet-si: class 'heavy' is not in the wake table (a, b, c, d, e, f; names are case-sensitive)" --config "$tmp/six.ini" --fleet-si heavy=1
 printf '[wake]\na = 3, 4\nb = 3\n' > "$tmp/w1.ini"
 expect_bad "$tmp/w1.ini:2: \[wake\] (rows from line 2 on): .*row a has 2 separations; 2 classes need 2\|row b has 1 separations" --config "$tmp/w1.ini"
 printf '[scenario]\nwake = paper\n[wake]\nx = 3\n' > "$tmp/w2.ini"
 expect_bad "$tmp/w2.ini:4: \[wake\]: the table is given twice" --config "$tmp/w2.ini"
-printf '[wake]\nX = 3\n' > "$tmp/w3.ini"
-expect_bad "$tmp/w3.ini:2: \[wake\] (rows from line 2 on): .*NAME 1 to 15 of a-z" --config "$tmp/w3.ini"
+printf '[wake]\nX! = 3\n' > "$tmp/w3.ini"
+expect_bad "$tmp/w3.ini:2: \[wake\] (rows from line 2 on): .*NAME 1 to 15 of A-Z, a-z" --config "$tmp/w3.ini"
 expect_bad "\-\-wake: 'a=3,4;b=3,x'" --wake "a=3,4;b=3,x"
 expect_bad "\-\-wake: .*more\|1 to 6 rows" --wake "a=1;b=1;c=1;d=1;e=1;f=1;g=1"
 expect_bad "\-o $tmp/nodir/x.json: No such file or directory" -o "$tmp/nodir/x.json"

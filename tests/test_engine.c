@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "../src/engine.h"
+#include "../src/pairs.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
 #include "../src/sched.h"
@@ -302,8 +303,8 @@ static void test_fleet_closed_form(void)
         int kf = rwy_param_key_find("fleet-si");
         CHECK(rwy_param_key_set(&p, kf, cases[c].fleet, err, sizeof err) == 0, "%s", err);
         p.fleet_dw = p.fleet_si;
-        p.rot[0] = cases[c].rot_m;
-        p.rot[1] = cases[c].rot_sd;
+        p.rot.mean = cases[c].rot_m;
+        p.rot.sd = cases[c].rot_sd;
         rwy_metrics m[20];
         CHECK(rwy_replicate(&p, RWY_ENGINE_EVENT, 3, 0, 20, 1, m, err, sizeof err) == 0, "%s",
               err);
@@ -353,9 +354,9 @@ static void fleet_separation(const char *wake, const char *fsi, const char *fdw)
           "%s", err);
     CHECK(rwy_params_check(&p, err, sizeof err, NULL) == 0, "%s", err);
     double want_dw[RWY_NCLASS];
-    CHECK(rwy_params_shares(&p, &p.fleet_dw, want_dw) == 0, "downwind shares");
-    p.rot[0] = 48;
-    p.rot[1] = 11;
+    CHECK(rwy_params_shares(&p, true, want_dw) == 0, "downwind shares");
+    p.rot.mean = 48;
+    p.rot.sd = 11;
     double mu[RWY_NCLASS][RWY_NCLASS];
     rwy_params_mu(&p, mu);
     rwy_sched sep;
@@ -432,12 +433,12 @@ static void test_wake_written_out(void)
     CHECK(rwy_param_key_set(&a, rwy_param_key_find("fleet-si"), "large=0.6,heavy=0.4", err,
                             sizeof err) == 0, "%s", err);
     a.fleet_dw = a.fleet_si;
-    a.rot[0] = 48;
-    a.rot[1] = 11;
+    a.rot.mean = 48;
+    a.rot.sd = 11;
     b = a;
     /* set the table last: the fleet names it before it exists */
     CHECK(rwy_param_key_set(&b, rwy_param_key_find("wake"), "small=2.5,2.5,2.5,2.5;"
-                            "large=4,2.5,2.5,2.5;b757=5,4,4,4;heavy=6,5,5,4", err,
+                            "large=4,2.5,2.5,2.5;b757=5,4,4,4;heavy=6,5,5,4;reference=large", err,
                             sizeof err) == 0, "%s", err);
     char text[RWY_KEY_TEXT];
     rwy_param_key_format(&b, rwy_param_key_find("wake"), text, sizeof text);
@@ -455,10 +456,11 @@ static void test_wake_written_out(void)
           "%s", err);
     int bad[2];
     CHECK(rwy_params_check(&b, err, sizeof err, bad) != 0 && strstr(err, "'large'") &&
-              strstr(err, "(a, b, c, d, e, f)"),
+              strstr(err, "(a, b, c, d, e, f;"),
           "a fleet of classes the table lacks: '%s'", err);
     static const char *const refused[] = {
-        "a=3,4;b=3", "a=3;a=3", "A=3", "a=0", "a=51", "a=3,4;b=3,4;c", "none=3",
+        "a=3,4;b=3", "a=3;a=3", "A!=3", "a=0", "a=51", "mrs=3", "reference=3",
+        "a=3;reference=b", "a=3;reference=a;reference=a", "icao=3", "a=3,4;b=3,4;c", "none=3",
         "a=3;b=3,3", "a=3,3;b=3,x", "a=1,1,1,1,1,1,1;b=1;c=1;d=1;e=1;f=1;g=1",
     };
     for (size_t i = 0; i < sizeof refused / sizeof refused[0]; i++)

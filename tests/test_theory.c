@@ -24,6 +24,7 @@
 #include "../src/params.h"
 #include "../src/replicate.h"
 #include "../src/rng.h"
+#include "../src/pairs.h"
 #include "../src/theory.h"
 #include "testlib.h"
 
@@ -184,6 +185,7 @@ static void test_fleet_beta_max(void)
         rwy_params_default(&p);
         set_fleet(&p, "wake", SIX_WAKE);
         set_fleet(&p, "fleet-si", "b=0.5,d=0.5");
+        set_fleet(&p, "fleet-dw", "b=0.5,d=0.5");
         double want = 3.25 * 3600 / 140;
         CHECK(fabs(rwy_params_sep_mean(&p) - want) < 1e-9, "six classes: E[sep] %.9f, want %.9f",
               rwy_params_sep_mean(&p), want);
@@ -213,8 +215,8 @@ static void test_fleet_beta_max(void)
             set_fleet(&p, "wake", cases[c].wake);
         set_fleet(&p, "fleet-si", cases[c].si);
         set_fleet(&p, "fleet-dw", cases[c].dw);
-        p.rot[0] = cases[c].rot_m;
-        p.rot[1] = cases[c].rot_sd;
+        p.rot.mean = cases[c].rot_m;
+        p.rot.sd = cases[c].rot_sd;
         p.lambda_si = cases[c].lsi;
         p.lambda_dw = 1e6;
         p.horizon = 36000;
@@ -251,8 +253,8 @@ static void test_fleet_immediate(void)
         rwy_params p = ideal(1, 0.05, 2000 * 3600.0);
         set_fleet(&p, "fleet-si", cases[c].si);
         set_fleet(&p, "fleet-dw", cases[c].dw);
-        p.rot[0] = cases[c].rot_m;
-        p.rot[1] = cases[c].rot_sd;
+        p.rot.mean = cases[c].rot_m;
+        p.rot.sd = cases[c].rot_sd;
         p.lambda_si = cases[c].lsi;
         rwy_batch b;
         batch(&p, 800 + c, 400, &b);

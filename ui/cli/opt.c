@@ -425,6 +425,8 @@ void rwy_opt_default(const rwy_opt *o, const void *base, char *buf, size_t n)
         memcpy((char *)&p + rwy_param_keys[key].offset, src, o->size);
         rwy_param_key_format(&p, key, v, sizeof v);
         const char *u = o->unit ? o->unit : rwy_param_keys[key].unit;
+        if (strcmp(v, "none") == 0)
+            u = "";   /* no speeds, no fleet: no unit */
         snprintf(buf, n, "%s%s%s", v, *u ? " " : "", u);
         break;
     }

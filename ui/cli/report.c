@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "../../src/pairs.h"
 #include "../../src/theory.h"
 
 /* A scenario key as a JSON/CSV name: lambda-si -> lambda_si. */
@@ -116,7 +117,10 @@ static void csv_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
 {
     const rwy_params *p = &s->p;
     char id[48], val[RWY_KEY_TEXT];
+    /* an extension's key only when set: the paper's columns as they were */
     for (size_t k = 0; k < rwy_n_param_keys; k++) {
+        if (!rwy_param_key_listed(p, (int)k))
+            continue;
         key_ident(rwy_param_keys[k].name, id, sizeof id);
         fprintf(f, "%s,", id);
     }
@@ -127,6 +131,8 @@ static void csv_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
     fputs(",n_straight_in,n_downwind,n_merged,n_unmerged,n_immediate\n", f);
 
     for (size_t k = 0; k < rwy_n_param_keys; k++) {
+        if (!rwy_param_key_listed(p, (int)k))
+            continue;
         rwy_param_key_format(p, (int)k, val, sizeof val);
         fprintf(f, "%s,", val);
     }
@@ -199,8 +205,8 @@ static void text_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         bool own = memcmp(&p->wake, &rwy_wake_paper, sizeof p->wake) != 0;
         fprintf(f, "  fleet     SI %s, DW %s; wake table %s (%s) at %g kt", si, dw,
                 own ? "of the scenario" : "of the paper", cls, p->vref);
-        if (p->rot[0] > 0)
-            fprintf(f, "; ROT N(%g, %g) s", p->rot[0], p->rot[1]);
+        if (p->rot.mean > 0)
+            fprintf(f, "; ROT N(%g, %g) s", p->rot.mean, p->rot.sd);
         fputc('\n', f);
     }
     fprintf(f, "\n  %-26s %10s %10s %10s\n", "metric", "mean", "sd", "ci95");

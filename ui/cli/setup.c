@@ -11,6 +11,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "../../src/pairs.h"
 
 /* ---- the keys beyond the model's parameters ---------------------------------- */
 
@@ -107,7 +108,8 @@ static const char *key_arg(const rwy_param_key *pk)
 {
     return pk->kind == RWY_KEY_MODE    ? "MODE"
          : pk->kind == RWY_KEY_FLEET   ? "FLEET"
-         : pk->kind == RWY_KEY_PAIR    ? "MEAN,SD"
+         : pk->kind == RWY_KEY_ROT     ? "MEAN,SD"
+         : pk->kind == RWY_KEY_SPEEDS  ? "SPEEDS"
          : pk->kind == RWY_KEY_WAKE    ? "TABLE"
          : pk->kind == RWY_KEY_ENUM    ? "WORD"
                                        : "X";
@@ -429,7 +431,8 @@ static int finish_ideal(rwy_setup *s, const char *cmd)
     return RWY_EXIT_OK;
 }
 
-/* Effective rates depend on T_sep, known only once everything is read. */
+/* Effective rates depend on the pairs' separations (pairs.h), known only
+ * once everything is read. */
 static int finish_rates(rwy_setup *s, const char *cmd)
 {
     struct { double beta; const char *bname, *lname; double *lambda; } conv[] = {
@@ -447,12 +450,18 @@ static int finish_rates(rwy_setup *s, const char *cmd)
                       s->origin[kb], s->origin[kl]);
             return RWY_EXIT_USAGE;
         }
-        double l = rwy_lambda_from_beta(conv[i].beta, s->p.tsep);
+        /* the stream's own pairs (pairs.h); a fleet that does not resolve
+         * is the check's to refuse */
+        double top = rwy_params_beta_top(&s->p, i == 1);
+        if (isnan(top))
+            continue;
+        double l = rwy_params_lambda(&s->p, i == 1, conv[i].beta);
         if (isnan(l) || !(l > 0)) {   /* a rate so small its Lambda underflows */
             char hi[32];
-            rwy_format_double(3600.0 / s->p.tsep, hi, sizeof hi);
-            rwy_error(cmd, "%s: %g is out of range; allowed (0, %s) /h "
-                      "(3600 / tsep)", s->origin[kb], conv[i].beta, hi);
+            rwy_format_double(top, hi, sizeof hi);
+            rwy_error(cmd, "%s: %g is out of range; allowed (0, %s) /h (3600 / %s)",
+                      s->origin[kb], conv[i].beta, hi,
+                      rwy_params_extended(&s->p) ? "the stream's mean separation" : "tsep");
             return RWY_EXIT_USAGE;
         }
         *conv[i].lambda = l;

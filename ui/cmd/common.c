@@ -1,9 +1,11 @@
 /* common.c: options several commands share. */
 #include "common.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
+#include "../../src/pairs.h"
 #include "../../src/params.h"
 #include "../cli/opt.h"
 
@@ -45,6 +47,24 @@ static const rwy_opt grid_opts[] = {
       .help = "the grid's beta_DW values per hour" },
 };
 const rwy_opt_group rwy_beta_grid_group = { grid_opts, RWY_NOPTS(grid_opts) };
+
+void rwy_beta_grid_fit(rwy_beta_grid *g, const rwy_parsed *parsed, const rwy_params *p)
+{
+    static const char *const names[2] = { "grid-si", "grid-dw" };
+    double *axis[2] = { g->si, g->dw };
+    for (int k = 0; k < 2; k++) {
+        /* clear of the ceiling by more than rounding: a value at it has an
+         * unbounded Lambda */
+        double top = rwy_params_beta_top(p, k == 1) * (1 - 1e-9), *a = axis[k];
+        if (rwy_parsed_given(parsed, names[k]) || !(a[1] >= top) || !(a[0] < top))
+            continue;
+        /* the last value lo + i step below the ceiling */
+        double i = floor((top - a[0]) / a[2] + 1e-9);
+        while (i > 0 && a[0] + i * a[2] >= top)
+            i--;
+        a[1] = a[0] + i * a[2];
+    }
+}
 
 int rwy_modes_parse(void *field, const char *a, char *err, size_t n)
 {

@@ -17,6 +17,11 @@ typedef struct rwy_beta_grid {
 
 extern const rwy_opt_group rwy_beta_grid_group;
 
+/* An axis left at its default stops below its stream's ceiling, 3600 /
+ * E[its pair separation] (pairs.h; a fleet's can be far below 3600 /
+ * T_sep); one given is the user's to keep in range. */
+void rwy_beta_grid_fit(rwy_beta_grid *g, const rwy_parsed *parsed, const rwy_params *p);
+
 /* Values of one axis of such a grid at most (a sweep or theory file of
  * a few hundred MB at the most). */
 #define RWY_GRID_MAX_VALUES 1000

@@ -168,7 +168,9 @@ static char *settings_text(const rwy_sweep *sw, const rwy_setup *s)
         bool per_row = false;
         for (const char *const *e = sweep_excluded; *e; e++)
             per_row |= strcmp(*e, name) == 0;
-        if (per_row)
+        /* an extension's key only when set: a file of the paper's model
+         * stays as it was */
+        if (per_row || !rwy_param_key_listed(&s->p, (int)k))
             continue;
         rwy_param_key_format(&s->p, (int)k, a, sizeof a);
         n += (size_t)snprintf(t + n, cap - n, " %s=%s", name, a);
@@ -356,6 +358,8 @@ static int resolve(const rwy_call *c, sweep_opts *o)
     }
     d->lambda_lo = o->lambda_range[0];
     d->lambda_hi = o->lambda_range[1];
+    if (d->kind == RWY_DESIGN_GRID)
+        rwy_beta_grid_fit(&o->grid, c->parsed, &s->p);
     d->si_lo = o->grid.si[0], d->si_hi = o->grid.si[1], d->si_step = o->grid.si[2];
     d->dw_lo = o->grid.dw[0], d->dw_hi = o->grid.dw[1], d->dw_step = o->grid.dw[2];
     d->n_modes = o->modes.n;

@@ -46,8 +46,10 @@ static double knob_get(const rwy_params *p, size_t k)
 {
     int key = rwy_param_key_find(tui_knobs[k].key);
     const void *f = (const char *)p + rwy_param_keys[key].offset;
-    if (knob_kind(k) == RWY_KEY_PAIR)
-        return ((const double *)f)[tui_knobs[k].part];
+    if (knob_kind(k) == RWY_KEY_ROT) {
+        const rwy_rot *r = f;
+        return r->n > 0 ? NAN : tui_knobs[k].part == 0 ? r->mean : r->sd;
+    }
     if (knob_kind(k) == RWY_KEY_FLEET)
         return rwy_fleet_share(f, tui_knobs[k].cls);
     char buf[48];
@@ -65,9 +67,9 @@ static void knob_text(const tui *t, const rwy_params *p, size_t k, double v, cha
 {
     int key = rwy_param_key_find(tui_knobs[k].key), part = tui_knobs[k].part;
     const void *fp = (const char *)p + rwy_param_keys[key].offset;
-    if (knob_kind(k) == RWY_KEY_PAIR) {
-        const double *f = fp;
-        snprintf(buf, n, "%.10g,%.10g", part == 0 ? v : f[0], part == 1 ? v : f[1]);
+    if (knob_kind(k) == RWY_KEY_ROT) {
+        const rwy_rot *r = fp;
+        snprintf(buf, n, "%.10g,%.10g", part == 0 ? v : r->mean, part == 1 ? v : r->sd);
         return;
     }
     if (knob_kind(k) != RWY_KEY_FLEET) {
@@ -139,7 +141,9 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
         /* a share: and the fleet it is part of */
         snprintf(buf, n, rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw : &p->fleet_si)
                              ? "%.2f" : "%.2f (no fleet)", v);
-    else if (knob_kind(k) == RWY_KEY_PAIR && tui_knobs[k].part == 0 && v == 0)
+    else if (knob_kind(k) == RWY_KEY_ROT && isnan(v))
+        snprintf(buf, n, "by class");
+    else if (knob_kind(k) == RWY_KEY_ROT && tui_knobs[k].part == 0 && v == 0)
         snprintf(buf, n, "0 s (off)");
     else
         snprintf(buf, n, "%.4g%s%s", v, *unit ? " " : "", unit);
@@ -192,7 +196,7 @@ static void knob_log_value(const tui *t, const rwy_params *p, size_t k, char *bu
 {
     if (is_rate(k) && t->rates_beta)
         snprintf(buf, n, "%.1f", rwy_beta_from_lambda(knob_get(p, k), p->tsep));
-    else if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET)
+    else if (knob_kind(k) == RWY_KEY_ROT || knob_kind(k) == RWY_KEY_FLEET)
         snprintf(buf, n, "%.4g", knob_get(p, k));
     else
         rwy_param_key_format(p, rwy_param_key_find(tui_knobs[k].key), buf, n);
@@ -262,7 +266,7 @@ static void set_text(tui *t, size_t k, const char *text)
             return;
         }
         value = whole;
-    } else if ((knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) &&
+    } else if ((knob_kind(k) == RWY_KEY_ROT || knob_kind(k) == RWY_KEY_FLEET) &&
                !strchr(text, '=') && strcasecmp(text, "none") != 0) {
         /* a whole fleet, CLASS=SHARE,..., or none goes as it is */
         double v;
@@ -300,6 +304,11 @@ void tui_knob_step(tui *t, size_t k, int steps)
         return;
     }
     double v = knob_get(p, k), nv;
+    if (isnan(v)) {
+        tui_say(t, "%s: occupancy is given by class; type a MEAN,SD for all (':' then "
+                "the value)", tui_knob_label(t, k));
+        return;
+    }
     if (kn->mult) {
         nv = v * pow(kn->step, steps);
         /* three significant digits, so repeated steps stay readable */
@@ -324,7 +333,7 @@ void tui_knob_step(tui *t, size_t k, int steps)
         tui_say(t, "%s: already at its smallest step", tui_knob_label(t, k));
         return;
     }
-    if (knob_kind(k) == RWY_KEY_PAIR || knob_kind(k) == RWY_KEY_FLEET) {
+    if (knob_kind(k) == RWY_KEY_ROT || knob_kind(k) == RWY_KEY_FLEET) {
         char text[160];
         knob_text(t, p, k, nv, text, sizeof text);
         set_whole(t, k, text, false);
