@@ -114,6 +114,7 @@ check_PROGRAMS = \
 	tests/test_engine \
 	tests/test_equiv \
 	tests/test_theory \
+	tests/test_pairs \
 	tests/test_sweep \
 	tests/test_render \
 	tests/test_atc \
@@ -140,6 +141,8 @@ tests_test_equiv_SOURCES = tests/test_equiv.c $(TEST_LIB)
 tests_test_equiv_LDADD = $(MODEL_LIBS)
 tests_test_theory_SOURCES = tests/test_theory.c $(TEST_LIB)
 tests_test_theory_LDADD = $(MODEL_LIBS)
+tests_test_pairs_SOURCES = tests/test_pairs.c $(TEST_LIB)
+tests_test_pairs_LDADD = $(MODEL_LIBS)
 tests_test_sweep_SOURCES = tests/test_sweep.c $(TEST_LIB)
 tests_test_sweep_LDADD = $(MODEL_LIBS)
 tests_test_render_SOURCES = tests/test_render.c $(TEST_LIB)

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../src/pairs.h"
 #include "../src/trace.h"
 #include "figure.h"
 #include "text.h"
@@ -235,14 +236,20 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     if (fleet) {
         /* a mixed fleet: the table's closest pair drawn, the range said */
         /* the table of the aircraft drawn: a trace's own, or the run's */
-        double lo = INFINITY, hi = 0;
+        double lo = INFINITY, hi = 0, mu[RWY_NCLASS][RWY_NCLASS];
+        /* the pair rule's (pairs.h); the parameters were checked */
+        (void)rwy_pairs_table(p, w, mu);
         for (int a = 0; a < w->n; a++)
             for (int b = 0; b < w->n; b++) {
-                lo = fmin(lo, w->nm[a][b] / p->vref * 3600.0);
-                hi = fmax(hi, w->nm[a][b] / p->vref * 3600.0);
+                lo = fmin(lo, mu[a][b]);
+                hi = fmax(hi, mu[a][b]);
             }
-        snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (%g kt)", lo, hi,
-                 p->vref);
+        if (p->vapp.n == 0 && p->headwind == 0)
+            snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (%g kt)", lo, hi,
+                     p->vref);
+        else
+            snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (approach "
+                     "speeds, wind)", lo, hi);
         span = V_NM_S * lo;
     } else {
         snprintf(ts, sizeof ts, "T<sub>sep</sub> = %g s (%.1f nm)", s->tsep, span);
@@ -261,7 +268,7 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
         return rc;
     cairo_t *cr = cv->cr;
     double f = o->font;
-    scene s = { .t = o->at, .tbase = o->p.tbase, .tsep = o->p.tsep };
+    scene s = { .t = o->at, .tbase = o->p.tbase, .tsep = rwy_params_tsep_eff(&o->p) };
     s.r = V_NM_S * s.tbase / M_PI;
     double x_far = X_MERGE + V_NM_S * (s.tbase + 2 * s.tsep) + 0.6;
     double x_lo = -RUNWAY - 0.4, x_hi = x_far + 0.3;

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "../src/pairs.h"
 #include "../src/trace.h"
 #include "figure.h"
 #include "text.h"
@@ -86,7 +87,7 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
-    double tmax = 3600.0 / o->p.tsep, hmax = 0;
+    double tmax = 3600.0 / rwy_params_tsep_eff(&o->p), hmax = 0;
     for (size_t k = 0; k < nw; k++) {
         double per_h = 3600.0 / (w[k].t_to - w[k].t_from);
         edges[k] = w[k].t_from / unit;
@@ -177,7 +178,7 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
     rwy_plot_bars(cr, a, edges, tot, nw, c_dw, 0.9, edge);
     rwy_plot_bars(cr, a, edges, si, nw, c_si, 0.9, edge);
     double lx[2] = { 0, horizon / unit }, ly[2] = { all.throughput, all.throughput };
-    double by[2] = { 3600.0 / o->p.tsep, 3600.0 / o->p.tsep };
+    double by[2] = { 3600.0 / rwy_params_tsep_eff(&o->p), 3600.0 / rwy_params_tsep_eff(&o->p) };
     rwy_style mean = { .color = { 0.1, 0.1, 0.1 }, .width = 1.1, .dash = RWY_DASHED };
     rwy_style bound = { .color = { 0.4, 0.4, 0.4 }, .width = 0.9, .dash = RWY_DOTTED };
     rwy_plot_line(cr, a, lx, ly, 2, &mean);

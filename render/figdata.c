@@ -142,13 +142,18 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
     if (kind == RWY_TABLE_CELLS) {
         if ((rc = rwy_cells_read(o->input, c, err, errlen)) != RWY_OK)
             return rc;
+        /* a fleet's rates may pass 3600 / 64 s: the axes take its bins */
+        for (size_t i = 0; c->pairs && !c->counts && i < c->n; i++)
+            *tsep = fmin(*tsep, 3600.0 / fmax(c->v[i].si_hi, c->v[i].dw_hi));
     } else {
         rwy_samples s = { .tsep = 64 };
         if ((rc = rwy_samples_read(&s, o->input, err, errlen)) != RWY_OK) {
             rwy_samples_free(&s);   /* what it grew before the bad row */
             return rc;
         }
-        *tsep = s.tsep;
+        /* the axes run to the streams' ceiling: 3600 / T_sep, or with a
+         * fleet 3600 / the least mean separation (pairs.h) */
+        *tsep = s.top > 0 && s.top != 3600.0 / s.tsep ? 3600.0 / s.top : s.tsep;
         *ideal = s.ideal;
         double *edges = NULL, bin = s.counts && !o->bin_given ? 1 : o->bin;
         size_t ne = o->n_bands;

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "pairs.h"
 #include "replicate.h"
 
 /* beta_DW as close to 3600 / T_sep as makes no difference */
@@ -49,13 +50,22 @@ static int evaluate(const rwy_capacity_spec *s, double lsi, double ldw, uint64_t
  * beta_SI the scenario's or beta_DW / mix; as Lambdas. */
 static void demand(const rwy_capacity_spec *s, double x, double *lsi, double *ldw)
 {
-    double top = 3600.0 / s->p.tsep;
-    /* along a mix below 1 beta_SI reaches the top first */
-    double bdw = x * top * (s->mix > 0 && s->mix < 1 ? s->mix : 1);
-    double bsi = s->mix > 0 ? fmin(bdw / s->mix, top * 0.999999)
-                            : rwy_beta_from_lambda(s->p.lambda_si, s->p.tsep);
-    *lsi = rwy_lambda_from_beta(bsi, s->p.tsep);
-    *ldw = rwy_lambda_from_beta(bdw, s->p.tsep);
+    /* each stream's ceiling, 3600 / E[its pair separation] (pairs.h) */
+    double top = rwy_params_beta_top(&s->p, false), top_dw = rwy_params_beta_top(&s->p, true);
+    double bsi, bdw;
+    if (s->mix > 0 && top != top_dw) {
+        /* along the mix up to the first stream's ceiling */
+        double cap = fmin(top, top_dw / s->mix);
+        bsi = fmin(x * cap, cap * 0.999999);
+        bdw = s->mix * bsi;
+    } else {
+        /* along a mix below 1 beta_SI reaches the top first */
+        bdw = x * top_dw * (s->mix > 0 && s->mix < 1 ? s->mix : 1);
+        bsi = s->mix > 0 ? fmin(bdw / s->mix, top * 0.999999)
+                         : rwy_params_beta(&s->p, false, s->p.lambda_si);
+    }
+    *lsi = rwy_params_lambda(&s->p, false, bsi);
+    *ldw = rwy_params_lambda(&s->p, true, bdw);
 }
 
 int rwy_capacity_compute(const rwy_capacity_spec *s, rwy_capacity *out, char *err,
@@ -111,8 +121,8 @@ int rwy_capacity_compute(const rwy_capacity_spec *s, rwy_capacity *out, char *er
         if ((rc = evaluate(s, lsi, ldw, first, per, m, &at, err, errlen)) != 0)
             break;
         cap[b] = at.thr;
-        bsi += rwy_beta_from_lambda(lsi, s->p.tsep);
-        bdw += rwy_beta_from_lambda(ldw, s->p.tsep);
+        bsi += rwy_params_beta(&s->p, false, lsi);
+        bdw += rwy_params_beta(&s->p, true, ldw);
         dall += at.delay_all;
         ddw += at.delay_dw;
         reached += got;

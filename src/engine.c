@@ -633,13 +633,18 @@ static bool in(double x, double lo, double hi)
 
 void rwy_metrics_count(rwy_metrics *m, const rwy_aircraft *a)
 {
+    int c = a->cls < RWY_NCLASS ? a->cls : 0;
     if (a->stream == RWY_SI) {
-        m->n_si += in(a->t_merge, m->t_from, m->t_to);
+        bool landed = in(a->t_merge, m->t_from, m->t_to);
+        m->n_si += landed;
+        m->c_si[c] += landed;
         return;
     }
     if (in(a->t_entry, m->t_from, m->t_to)) {
         m->n_downwind++;
         m->n_immediate += a->immediate;
+        m->c_dw[c]++;
+        m->c_imm[c] += a->immediate;
         /* still holding at the end: what it has held so far (its turn, if
          * it was cleared to merge after the end, bounds it) */
         if (!a->merged || a->t_merge > m->t_to) {
@@ -650,6 +655,10 @@ void rwy_metrics_count(rwy_metrics *m, const rwy_aircraft *a)
     if (a->merged && in(a->t_merge, m->t_from, m->t_to)) {
         m->n_merged++;
         m->sum_hold += a->t_hold;
+        m->c_merged[c]++;
+        m->c_sum[c] += a->t_hold;
+        m->c_hn[c]++;
+        m->c_hs[c] += a->t_hold;
     }
 }
 

@@ -212,9 +212,19 @@ typedef struct rwy_metrics {
      * of the interval (NAN where none merged): one long replication's
      * batch means (replicate.h) */
     double ss_bm[RWY_SS_BATCHES];
+    /* by wake class (the index of the table; all of class 0 without a
+     * fleet), the counts above split: straight-in landings, downwind
+     * entries, merges, immediate turns and the merged ones' holding; and
+     * the population of the mean holding (c_hn, c_hs: the merged, or with
+     * a warmup or drain the steady state's, entering in the interval) */
+    uint64_t c_si[RWY_NCLASS], c_dw[RWY_NCLASS], c_merged[RWY_NCLASS];
+    uint64_t c_imm[RWY_NCLASS], c_hn[RWY_NCLASS];
+    double c_sum[RWY_NCLASS], c_hs[RWY_NCLASS];
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */
-    double mean_hold;          /* NAN when none merged */
+    double mean_hold;          /* NAN when none counted: the merged in the
+                                  interval, or with a warmup or drain those
+                                  entering in it that merged (replicate.h) */
 } rwy_metrics;
 
 void rwy_engine_metrics(const rwy_engine *e, double t_from, double t_to,

@@ -69,6 +69,32 @@ static void occupancy(rwy_pairs *q, const rwy_params *p)
         q->rot_on |= q->rot_mean[c] > 0;
 }
 
+int rwy_pairs_table(const rwy_params *p, const rwy_wake *w, double mu[RWY_NCLASS][RWY_NCLASS])
+{
+    memset(mu, 0, sizeof(double[RWY_NCLASS][RWY_NCLASS]));
+    double kt[RWY_NCLASS], gs[RWY_NCLASS], hw = p->headwind;
+    bool timed = p->separation == RWY_SEP_TIME;
+    if (w->n < 1 || w->n > RWY_NCLASS)
+        return -1;
+    for (int c = 0; c < w->n; c++) {
+        kt[c] = p->vref;
+        for (int i = 0; i < p->vapp.n; i++)
+            if (strcmp(p->vapp.names[i], w->names[c]) == 0)
+                kt[c] = p->vapp.kt[i];
+        gs[c] = kt[c] - hw;
+        if (!(gs[c] > 0))
+            return -1;
+    }
+    for (int a = 0; a < w->n; a++)
+        for (int b = 0; b < w->n; b++) {
+            double d = w->nm[a][b] > 0 ? w->nm[a][b] : p->mrs;
+            /* time-based: the zero-wind time, whatever the wind */
+            mu[a][b] = timed || hw == 0 ? blumstein(d, p->approach_path, kt[a], kt[b])
+                                        : blumstein(d, p->approach_path, gs[a], gs[b]);
+        }
+    return 0;
+}
+
 int rwy_pairs_init(rwy_pairs *q, const rwy_params *p)
 {
     memset(q, 0, sizeof *q);
@@ -77,7 +103,6 @@ int rwy_pairs_init(rwy_pairs *q, const rwy_params *p)
     if (q->n < 1 || q->n > RWY_NCLASS)
         return -1;
     double hw = p->headwind;
-    bool timed = p->separation == RWY_SEP_TIME;
     if (!fleet) {
         double t = rwy_params_tsep_eff(p);
         if (!(t > 0))
@@ -91,17 +116,9 @@ int rwy_pairs_init(rwy_pairs *q, const rwy_params *p)
         for (int c = 0; c < q->n; c++) {
             q->kt[c] = class_speed(p, c);
             q->gs[c] = q->kt[c] - hw;
-            if (!(q->gs[c] > 0))
-                return -1;
         }
-        for (int a = 0; a < q->n; a++)
-            for (int b = 0; b < q->n; b++) {
-                double d = p->wake.nm[a][b] > 0 ? p->wake.nm[a][b] : p->mrs;
-                /* time-based: the zero-wind time, whatever the wind */
-                q->mu[a][b] = timed || hw == 0
-                                  ? blumstein(d, p->approach_path, q->kt[a], q->kt[b])
-                                  : blumstein(d, p->approach_path, q->gs[a], q->gs[b]);
-            }
+        if (rwy_pairs_table(p, &p->wake, q->mu) != 0)
+            return -1;
         /* slots are threshold times less the reference's time from the
          * merge point; a class at vref has none to add */
         double gref = p->vref - hw;

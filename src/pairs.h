@@ -53,6 +53,12 @@ typedef struct rwy_pairs {
  * speed not above 0): rwy_params_check() refuses such p and says why. */
 int rwy_pairs_init(rwy_pairs *q, const rwy_params *p);
 
+/* T_mu of every pair of table w [s] at p's speeds, wind and rule (the
+ * fleets aside: a trace's table may not be p's).  0, or -1 when a ground
+ * speed is not above 0. */
+int rwy_pairs_table(const rwy_params *p, const rwy_wake *w,
+                    double mu[RWY_NCLASS][RWY_NCLASS]);
+
 /* Whether class c lands in either stream. */
 bool rwy_pairs_used(const rwy_pairs *q, int c);
 

@@ -68,6 +68,10 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     uint64_t n1 = 0, n2 = 0;
     m->ss_open = 0;
     m->ss_stuck = 0;
+    /* the mean holding's population by class: these, not the merges in
+     * (W, T] (which include aircraft that entered before W) */
+    memset(m->c_hn, 0, sizeof m->c_hn);
+    memset(m->c_hs, 0, sizeof m->c_hs);
     double bs[RWY_SS_BATCHES] = { 0 };
     uint64_t bn[RWY_SS_BATCHES] = { 0 };
     for (size_t i = 0; i < n; i++) {
@@ -81,6 +85,8 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
             continue;
         }
         h[k++] = a->t_hold;
+        m->c_hn[a->cls < RWY_NCLASS ? a->cls : 0]++;
+        m->c_hs[a->cls < RWY_NCLASS ? a->cls : 0] += a->t_hold;
         /* its batch by entry time: the tenths of (W, T] */
         int bi = (int)((a->t_entry - W) / (T - W) * RWY_SS_BATCHES);
         bi = bi < 0 ? 0 : bi >= RWY_SS_BATCHES ? RWY_SS_BATCHES - 1 : bi;
@@ -101,6 +107,9 @@ static int steady(const rwy_engine *e, double W, double T, rwy_metrics *m)
     for (size_t i = 0; i < k; i++)
         sum += h[i];
     m->ss_hold = k ? sum / (double)k : NAN;
+    /* the headline holding is this population's (doc/model.md: the
+     * downwind aircraft entering after the warmup) */
+    m->mean_hold = m->ss_hold;
     m->ss_p50 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.5) : NAN;
     m->ss_p90 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.9) : NAN;
     m->ss_p95 = k ? gsl_stats_quantile_from_sorted_data(h, 1, k, 0.95) : NAN;
@@ -304,6 +313,34 @@ void rwy_batch_acc_init(rwy_batch_acc *a)
     *a = (rwy_batch_acc){ .b = { .reps = 0 } };
 }
 
+/* x / n, NAN for n 0 (undefined, left out of the summary) */
+static double ratio(double x, uint64_t n)
+{
+    return n ? x / (double)n : NAN;
+}
+
+/* One replication's streams and classes into the accumulators. */
+static void acc_parts(rwy_batch_acc *a, const rwy_metrics *m)
+{
+    rwy_batch *b = &a->b;
+    double hours = (m->t_to - m->t_from) / 3600.0;
+    rwy_acc_add(&a->delay, ratio(m->sum_hold, m->n_si + m->n_merged));
+    rwy_acc_add(&a->s_thr[0], (double)m->n_si / hours);
+    rwy_acc_add(&a->s_thr[1], (double)m->n_merged / hours);
+    rwy_acc_add(&a->s_delay[0], m->n_si ? 0 : NAN);
+    rwy_acc_add(&a->s_delay[1], ratio(m->sum_hold, m->n_merged));
+    for (int c = 0; c < RWY_NCLASS; c++) {
+        uint64_t landed = m->c_si[c] + m->c_merged[c];
+        b->c_si[c] += m->c_si[c];
+        b->c_merged[c] += m->c_merged[c];
+        b->c_dw[c] += m->c_dw[c];
+        rwy_acc_add(&a->c_thr[c], (double)landed / hours);
+        rwy_acc_add(&a->c_imm[c], ratio((double)m->c_imm[c], m->c_dw[c]));
+        rwy_acc_add(&a->c_hold[c], ratio(m->c_hs[c], m->c_hn[c]));
+        rwy_acc_add(&a->c_delay[c], ratio(m->c_sum[c], landed));
+    }
+}
+
 void rwy_batch_acc_add(rwy_batch_acc *a, const rwy_metrics *m)
 {
     rwy_batch *b = &a->b;
@@ -319,6 +356,7 @@ void rwy_batch_acc_add(rwy_batch_acc *a, const rwy_metrics *m)
     rwy_acc_add(&a->thr, m->throughput);
     rwy_acc_add(&a->imm, m->immediate_fraction);
     rwy_acc_add(&a->hold, m->mean_hold);
+    acc_parts(a, m);
     if (!b->steady)
         return;
     /* a half without merges: no evidence of growth */
@@ -388,6 +426,18 @@ int rwy_batch_acc_finish(rwy_batch_acc *a, rwy_batch *b)
     int rc[3] = { rwy_acc_stat(&a->thr, &b->throughput), rwy_acc_stat(&a->imm, &b->immediate),
                   rwy_acc_stat(&a->hold, &b->hold) };
     int r = rc[0] ? rc[0] : rc[1] ? rc[1] : rc[2];
+    const struct { const rwy_acc *acc; rwy_stat *st; } parts[] = {
+        { &a->delay, &b->delay }, { &a->s_thr[0], &b->s_thr[0] }, { &a->s_thr[1], &b->s_thr[1] },
+        { &a->s_delay[0], &b->s_delay[0] }, { &a->s_delay[1], &b->s_delay[1] },
+    };
+    for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
+        if (rwy_acc_stat(parts[i].acc, parts[i].st) != 0 && r == 0)
+            r = RWY_EGSL;
+    for (int c = 0; c < RWY_NCLASS; c++)
+        if ((rwy_acc_stat(&a->c_thr[c], &b->c_thr[c]) | rwy_acc_stat(&a->c_imm[c], &b->c_imm[c]) |
+             rwy_acc_stat(&a->c_hold[c], &b->c_hold[c]) |
+             rwy_acc_stat(&a->c_delay[c], &b->c_delay[c])) != 0 && r == 0)
+            r = RWY_EGSL;
     if (r == 0 && b->steady && b->reps > 0)
         r = steady_finish(a, b);
     else

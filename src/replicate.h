@@ -21,6 +21,19 @@ typedef struct rwy_batch {
     rwy_stat throughput;    /* aircraft per hour */
     rwy_stat immediate;     /* fraction of downwind aircraft */
     rwy_stat hold;          /* mean holding time of merged aircraft [s] */
+    /* the mean delay per landing [s]: the merged downwind aircraft's
+     * holding over every landing of the interval, straight-in ones at 0
+     * (the FAA's delay per arrival) */
+    rwy_stat delay;
+    /* by stream ([0] straight-in, [1] downwind): throughput and delay per
+     * landing (the downwind stream's immediate turns and holding are the
+     * totals above; the straight-in stream's delay is 0 by the model) */
+    rwy_stat s_thr[2], s_delay[2];
+    /* by wake class (the table's index; class 0 alone without a fleet):
+     * throughput, the class's downwind immediate-turn fraction and mean
+     * holding, delay per landing; and its landings summed */
+    rwy_stat c_thr[RWY_NCLASS], c_imm[RWY_NCLASS], c_hold[RWY_NCLASS], c_delay[RWY_NCLASS];
+    uint64_t c_si[RWY_NCLASS], c_merged[RWY_NCLASS], c_dw[RWY_NCLASS];
     uint64_t n_si, n_downwind, n_merged, n_immediate; /* summed */
     /* summed: downwind aircraft entering in the counted interval still
      * holding at its end (n_downwind - n_merged without a warmup, when
@@ -82,7 +95,8 @@ int rwy_batch_summarise(const rwy_metrics *m, uint64_t reps, rwy_batch *b);
  * accumulator owns no memory. */
 typedef struct rwy_batch_acc {
     rwy_batch b;
-    rwy_acc thr, imm, hold;
+    rwy_acc thr, imm, hold, delay, s_thr[2], s_delay[2];
+    rwy_acc c_thr[RWY_NCLASS], c_imm[RWY_NCLASS], c_hold[RWY_NCLASS], c_delay[RWY_NCLASS];
     rwy_acc ss[6];           /* hold, p50, p90, p95, max, growth */
     double first;            /* the first halves' sum, over nf */
     uint64_t nf;

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "pairs.h"
 #include "parallel.h"
 #include "rng.h"
 
@@ -33,13 +34,14 @@ static uint64_t grid_count(double lo, double hi, double step)
 }
 
 static int check_grid(const char *name, double lo, double hi, double step,
-                      double tsep, char *err, size_t errlen)
+                      double sep, bool pairs, char *err, size_t errlen)
 {
-    double top = 3600.0 / tsep;
+    double top = 3600.0 / sep;
     if (!(lo > 0) || !(hi >= lo) || !(hi < top) || !(step > 0)) {
         return rwy_fail(err, errlen, RWY_EINVAL, "%s: %g,%g,%g is not a grid "
-                        "LO,HI,STEP with 0 < LO <= HI < %g /h (3600 / tsep) and "
-                        "STEP > 0", name, lo, hi, step, top);
+                        "LO,HI,STEP with 0 < LO <= HI < %g /h (3600 / %s) and "
+                        "STEP > 0", name, lo, hi, step, top,
+                        pairs ? "the stream's mean separation" : "tsep");
     }
     if (grid_count(lo, hi, step) > 100000)
         return rwy_fail(err, errlen, RWY_EINVAL, "%s: more than 100000 values", name);
@@ -60,6 +62,15 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
         snprintf(err, errlen, "horizon: a sweep needs a finite horizon");
         return RWY_EINVAL;
     }
+    /* the rates are each stream's own, 3600 / (E[its pair separation] +
+     * 1/Lambda) (pairs.h); T_sep in the paper's model */
+    double sep_si = rwy_params_sep_mean_stream(base, false);
+    double sep_dw = rwy_params_sep_mean_stream(base, true);
+    bool ext = rwy_params_extended(base);
+    if (!(sep_si > 0) || !(sep_dw > 0))
+        return rwy_params_check(base, err, errlen, NULL) != 0
+                   ? RWY_EINVAL
+                   : rwy_fail(err, errlen, RWY_EINVAL, "the pairs' separations are not defined");
     if (d->kind == RWY_DESIGN_LOGUNIFORM) {
         if (!(d->lambda_lo > 0) || !(d->lambda_hi >= d->lambda_lo) ||
             !isfinite(d->lambda_hi)) {
@@ -73,10 +84,10 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
         }
         s->n_points = d->samples;
     } else {
-        if (check_grid("grid-si", d->si_lo, d->si_hi, d->si_step, base->tsep,
-                       err, errlen) != 0 ||
-            check_grid("grid-dw", d->dw_lo, d->dw_hi, d->dw_step, base->tsep,
-                       err, errlen) != 0)
+        if (check_grid("grid-si", d->si_lo, d->si_hi, d->si_step, sep_si, ext, err,
+                       errlen) != 0 ||
+            check_grid("grid-dw", d->dw_lo, d->dw_hi, d->dw_step, sep_dw, ext, err,
+                       errlen) != 0)
             return RWY_EINVAL;
         s->n_points = grid_count(d->si_lo, d->si_hi, d->si_step) *
                       grid_count(d->dw_lo, d->dw_hi, d->dw_step);
@@ -116,8 +127,8 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
         for (uint64_t i = 0; i < s->n_points; i++) {
             s->lambda_si[i] = exp(a + (b - a) * gsl_rng_uniform(r));
             s->lambda_dw[i] = exp(a + (b - a) * gsl_rng_uniform(r));
-            s->beta_si[i] = rwy_beta_from_lambda(s->lambda_si[i], base->tsep);
-            s->beta_dw[i] = rwy_beta_from_lambda(s->lambda_dw[i], base->tsep);
+            s->beta_si[i] = rwy_beta_from_lambda(s->lambda_si[i], sep_si);
+            s->beta_dw[i] = rwy_beta_from_lambda(s->lambda_dw[i], sep_dw);
         }
         gsl_rng_free(r);
     } else {
@@ -125,8 +136,8 @@ int rwy_sweep_init(rwy_sweep *s, const rwy_design *d, const rwy_params *base,
         for (uint64_t i = 0; i < s->n_points; i++) {
             double bsi = d->si_lo + (double)(i / ndw) * d->si_step;
             double bdw = d->dw_lo + (double)(i % ndw) * d->dw_step;
-            s->lambda_si[i] = rwy_lambda_from_beta(bsi, base->tsep);
-            s->lambda_dw[i] = rwy_lambda_from_beta(bdw, base->tsep);
+            s->lambda_si[i] = rwy_lambda_from_beta(bsi, sep_si);
+            s->lambda_dw[i] = rwy_lambda_from_beta(bdw, sep_dw);
             s->beta_si[i] = bsi;
             s->beta_dw[i] = bdw;
         }

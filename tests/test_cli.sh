@@ -30,6 +30,26 @@ r=$(tail -1 "$tmp/a.csv" | awk -F, '{print NF}')
 check "csv header and row have the same fields ($h, $r)" test "$h" -eq "$r"
 check "csv reps column" sh -c "awk -F, 'NR==1{for(i=1;i<=NF;i++) if(\$i==\"reps\") c=i} NR==2{exit !(\$c==7)}' '$tmp/a.csv'"
 
+# ---- a fleet changes only what it names; rates from the pairs; the warmup's holding -----
+pick() { jq -c '[.throughput.mean, .mean_hold_s.mean, .theory.beta_max]'; }
+one=$(run --reps 300 --fleet-dw large=1 --format json | pick)
+both=$(run --reps 300 --fleet large=1 --format json | pick)
+check "--fleet-dw large=1 alone is --fleet large=1, draw for draw ($one; $both)" test "$one" = "$both"
+run --reps 3 --fleet-dw large=0.5,heavy=0.5 --trace "$tmp/ref.csv" > "$tmp/ref.txt" || fail "a downwind fleet alone"
+check "its trace gives every straight-in aircraft the reference class, large" sh -c \
+    "awk -F, '\$2 == \"SI\" { print \$10 }' '$tmp/ref.csv' | sort -u | tr '\n' ' ' | grep -qx 'large '"
+check "and its report names it" grep -q "fleet     SI large (the table's reference class), DW large=0.5;heavy=0.5" "$tmp/ref.txt"
+run --reps 20 --fleet large=0.7,heavy=0.3 --rot 48,11 --format json -o "$tmp/fr.json" || fail "fleet and rot"
+check "with a fleet and occupancy beta_SI is the saturated straight-in rate, 25.44 /h (not T_sep's 29.03)" \
+    jq -e '((.params.beta_si - .theory.si_saturated) | fabs) < 1e-9 and ((.params.beta_si - 25.44) | fabs) < 0.005 and .streams.straight_in.beta == .params.beta_si' "$tmp/fr.json"
+run --warmup 3600 --horizon 7200 --reps 1 --format json --trace "$tmp/w.csv" -o "$tmp/w.json" || fail "warmup run"
+# the reference: the trace's downwind aircraft entering after the warmup that merged
+want=$(awk -F, 'NR > 1 && $2 == "DW" && $3 > 3600 && $6 != "" { s += $6; n++ } END { printf "%.10g", s / n }' "$tmp/w.csv")
+old=$(awk -F, 'NR > 1 && $2 == "DW" && $5 > 3600 && $5 <= 7200 && $6 != "" { s += $6; n++ } END { printf "%.10g", s / n }' "$tmp/w.csv")
+check "under --warmup the headline holding is of the downwind aircraft entering after it ($want s; those merging after it: $old s)" \
+    jq -e --argjson w "$want" '((.mean_hold_s.mean - $w) | fabs) < 1e-6 * $w' "$tmp/w.json"
+check "and that differs from the merges' after it here" sh -c "test '$want' != '$old'"
+
 # ---- when a clearance takes effect ---------------------------------------------------
 clr() { run --reps 200 --format json "$@" | jq -c '[.throughput.mean, .mean_hold_s.mean]'; }
 check "--clearance paper (the default): voice is datalink at P_A 1" \
@@ -150,6 +170,20 @@ expect_bad '\-\-bogus: unknown option' --bogus
 expect_bad "'extra': unexpected argument" extra
 expect_bad '\-\-pa: conflicts with \-\-ideal' --ideal --pa 0.5
 expect_bad '\-\-mode: voice conflicts with \-\-ideal' --ideal --mode voice
+# the separation physics: every relation in one line naming the option
+expect_bad "\-\-vapp: names classes, which land only with a fleet" --vapp large=150
+expect_bad "\-\-rot: names classes, which land only with a fleet" --rot large=48:11
+expect_bad "\-\-rot: 'heavy=0:5' is not occupancy by class; allowed CLASS=MEAN:SD" --fleet heavy=1 --rot heavy=0:5
+expect_bad "\-\-vapp: 'heavy=0' is not approach speeds" --fleet heavy=1 --vapp heavy=0
+expect_bad "\-\-vapp: class 'H' is not in the wake table (small, large, b757, heavy; names are case-sensitive)" --fleet heavy=1 --vapp H=150
+expect_bad "\-\-headwind: 200 is out of range; allowed \[-50, 150\] kt" --headwind 200
+expect_bad "\-\-headwind: 100 kt is not below the approach speed of heavy (100 kt)" --fleet heavy=1 --vapp heavy=100 --headwind 100
+expect_bad "\-\-headwind: 140 kt is not below the approach speed vref (140 kt)" --headwind 140
+expect_bad "\-\-separation: 'radar' is not one of distance|time" --separation radar
+expect_bad "\-\-mrs: 0 is out of range; allowed (0, 50\] nm" --mrs 0
+expect_bad "\-\-fleet: class 'large' is not in the wake table (J, H, M, L" --wake icao --fleet large=1
+expect_bad "\-\-fleet-si: the wake table names no reference class for the downwind stream, which has no fleet; give \-\-fleet-dw too" --wake "a=3,3;b=3,3" --fleet-si a=1
+expect_bad "\-\-beta-si: 45 is out of range; allowed (0, 40.0\{0,9\}[0-9]*) /h (3600 / the stream's mean separation)" --fleet large=0.5,heavy=0.5 --beta-si 45
 expect_bad "\-\-config $tmp/missing.ini: No such file or directory" --config "$tmp/missing.ini"
 printf '[scenario]\npa = 0.5\nfoo = 3\n' > "$tmp/k.ini"
 expect_bad "$tmp/k.ini:3: foo: unknown key" --config "$tmp/k.ini"

@@ -474,10 +474,16 @@ static void finish_fleet(rwy_setup *s)
 {
     if (!s->fleet_given)
         return;
-    if (!s->origin[rwy_setup_key("fleet-si")][0])
+    int kf = rwy_setup_key("fleet"), ks = rwy_setup_key("fleet-si"), kd = rwy_setup_key("fleet-dw");
+    /* a stream so filled blames --fleet (or the file's line) for its fleet */
+    if (!s->origin[ks][0]) {
         s->p.fleet_si = s->fleet;
-    if (!s->origin[rwy_setup_key("fleet-dw")][0])
+        memcpy(s->origin[ks], s->origin[kf], RWY_MAX_ORIGIN);
+    }
+    if (!s->origin[kd][0]) {
         s->p.fleet_dw = s->fleet;
+        memcpy(s->origin[kd], s->origin[kf], RWY_MAX_ORIGIN);
+    }
 }
 
 static int hook_finish(void *ctx)

@@ -25,6 +25,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "../../src/pairs.h"
 #include "../../src/theory.h"
 #include "tui.h"
 
@@ -297,7 +298,11 @@ static void draw_approach(tui *t, const layout *L)
     const region *b = &L->approach;
     int rows = b->h - (L->legend ? 1 : 0);
     scene s = { .top = b->y, .left = 1, .w = b->w - 2, .h = rows };
-    double vis = p->tbase + 2 * p->tsep;
+    /* the part of final the engine keeps fixed: T_base and the widest
+     * pair twice (pairs.h; T_sep in the paper's model) */
+    rwy_pairs q;
+    (void)rwy_pairs_init(&q, p);
+    double vis = p->tbase + 2 * rwy_pairs_widest(&q);
     s.x_lo = -1.9;
     s.x_hi = X_MERGE + V_NM_S * vis + 0.4;
     /* rows: holding labels, the racetrack, its caption, the downwind leg,
@@ -626,13 +631,13 @@ static void draw_curve(tui *t, const layout *L)
     const rwy_params *p = &e->p;
     char ttl[96];
     snprintf(ttl, sizeof ttl, "estimate against %s_DW at %s_SI %.1f /h (%d runs a point)",
-             sym(t, "β", "beta"), sym(t, "β", "beta"), rwy_beta_from_lambda(p->lambda_si, p->tsep),
+             sym(t, "β", "beta"), sym(t, "β", "beta"), rwy_params_beta(p, false, p->lambda_si),
              TUI_CURVE_REPS);
     rule(t, b->y, b->x, b->w, ttl);
     int bw = (b->w - 34) / 2;
     putf(b->y + 1, b->x + 1, b->w - 2, attr_of(t, TUI_C_DIM), "%8s %*s  %*s",
          sym(t, "β_DW /h", "beta_DW"), bw + 11, "throughput /h", bw + 11, "holding s");
-    double cur = rwy_beta_from_lambda(p->lambda_dw, p->tsep), top_h = 60;
+    double cur = rwy_params_beta(p, true, p->lambda_dw), top_h = 60;
     int near = 0;
     for (int k = 0; k < TUI_CURVE_PTS; k++) {
         if (fabs(e->curve_bdw[k] - cur) < fabs(e->curve_bdw[near] - cur))
@@ -649,7 +654,7 @@ static void draw_curve(tui *t, const layout *L)
             continue;
         }
         putf(y, x + 10, 6, A_NORMAL, "%5.1f", e->curve_thr[k].mean);
-        hbar(t, y, x + 16, bw, e->curve_thr[k].mean, 3600.0 / p->tsep, TUI_C_FINAL);
+        hbar(t, y, x + 16, bw, e->curve_thr[k].mean, rwy_params_beta_top(p, false), TUI_C_FINAL);
         char hv[16];
         fmt_metric(e->curve_hold[k].n > 0 ? e->curve_hold[k].mean : NAN, 0, hv, sizeof hv);
         putf(y, x + 18 + bw, 6, A_NORMAL, "%5s", hv);
@@ -781,7 +786,8 @@ static void draw_trends(tui *t, const layout *L)
     char ttl[96];
     snprintf(ttl, sizeof ttl, "throughput over 10 min, last %g %s (t)", t->trend_span / 3600 >= 1
              ? t->trend_span / 3600 : t->trend_span / 60, t->trend_span >= 3600 ? "h" : "min");
-    draw_chart(t, &tb, ttl, "/h", thr, n, ceil(3600.0 / p->tsep / 10) * 10, t->trend_span);
+    draw_chart(t, &tb, ttl, "/h", thr, n, ceil(rwy_params_beta_top(p, false) / 10) * 10,
+               t->trend_span);
     draw_chart(t, &hb, "mean holding of the merges in 10 min", "s", hold, n, top_h, t->trend_span);
 }
 

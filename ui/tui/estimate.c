@@ -12,6 +12,7 @@
 #include <stdint.h>
 #include <time.h>
 
+#include "../../src/pairs.h"
 #include "../../src/parallel.h"
 #include "tui.h"
 
@@ -34,7 +35,7 @@ static void start(tui *t, int point)
         first = e->reps;
         n = TUI_EST_MAX_REPS - e->reps;
     } else {
-        p.lambda_dw = rwy_lambda_from_beta(e->curve_bdw[point], p.tsep);
+        p.lambda_dw = rwy_params_lambda(&p, true, e->curve_bdw[point]);
     }
     e->point = point;
     char err[256];
@@ -58,7 +59,7 @@ void tui_estimate_restart(tui *t)
     e->failed = false;
     e->curve_done = false;
     for (int k = 0; k < TUI_CURVE_PTS; k++) {
-        e->curve_bdw[k] = (k + 1) / 10.0 * 3600.0 / e->p.tsep;
+        e->curve_bdw[k] = (k + 1) / 10.0 * rwy_params_beta_top(&e->p, true);
         e->curve_thr[k] = e->curve_hold[k] = (rwy_acc){ 0 };
     }
     e->started = tui_real_now();

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "../../src/pairs.h"
 #include "../../src/sched.h"
 
 #include "tui.h"
@@ -23,7 +24,10 @@ const tui_knob tui_knobs[] = {
     { .key = "tau-max", .label = "τ max", .ascii = "tau max", .step = 0.25 },
     { .key = "pilot-mean", .label = "η mean", .ascii = "eta mean", .step = 0.5 },
     { .key = "pilot-shape", .label = "η shape", .ascii = "eta shape", .step = 0.5 },
-    /* beyond the paper (doc/model.md): runway occupancy and the heavy share */
+    /* beyond the paper (doc/model.md): the wind and how separation holds
+     * in it, runway occupancy and the heavy share */
+    { .key = "headwind", .label = "headwind", .ascii = "headwind", .step = 5 },
+    { .key = "separation", .label = "separation", .ascii = "separation", .step = 1 },
     { .key = "rot", .label = "ROT mean", .ascii = "ROT mean", .step = 2, .part = 0 },
     { .key = "rot", .label = "ROT sd", .ascii = "ROT sd", .step = 1, .part = 1 },
     { .key = "fleet-si", .label = "SI heavy", .ascii = "SI heavy", .step = 0.05, .cls = "heavy" },
@@ -42,6 +46,24 @@ static rwy_key_kind knob_kind(size_t k)
     return rwy_param_keys[rwy_param_key_find(tui_knobs[k].key)].kind;
 }
 
+/* The class a share knob turns in p's table: its own name ("heavy" in the
+ * paper's), else the table's heavy category (H in ICAO's, B, upper heavy,
+ * in RECAT-EU's); NULL when the table has none of them. */
+static const char *knob_class(const rwy_params *p, size_t k)
+{
+    const char *const names[] = { tui_knobs[k].cls, "H", "B" };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (rwy_wake_find(&p->wake, names[i]) >= 0)
+            return names[i];
+    return NULL;
+}
+
+/* A rate knob's stream: the downwind one's. */
+static bool rate_dw(size_t k)
+{
+    return strcmp(tui_knobs[k].key, "lambda-dw") == 0;
+}
+
 static double knob_get(const rwy_params *p, size_t k)
 {
     int key = rwy_param_key_find(tui_knobs[k].key);
@@ -51,7 +73,9 @@ static double knob_get(const rwy_params *p, size_t k)
         return r->n > 0 ? NAN : tui_knobs[k].part == 0 ? r->mean : r->sd;
     }
     if (knob_kind(k) == RWY_KEY_FLEET)
-        return rwy_fleet_share(f, tui_knobs[k].cls);
+        return knob_class(p, k) ? rwy_fleet_share(f, knob_class(p, k)) : NAN;
+    if (knob_kind(k) == RWY_KEY_ENUM)
+        return *(const int *)f;
     char buf[48];
     double v = NAN;
     rwy_param_key_format(p, key, buf, sizeof buf);
@@ -72,12 +96,25 @@ static void knob_text(const tui *t, const rwy_params *p, size_t k, double v, cha
         snprintf(buf, n, "%.10g,%.10g", part == 0 ? v : r->mean, part == 1 ? v : r->sd);
         return;
     }
+    if (knob_kind(k) == RWY_KEY_ENUM) {
+        /* a word: the step's, round the list */
+        const char *const *w = rwy_param_keys[key].words;
+        int nw = 0;
+        while (w[nw])
+            nw++;
+        snprintf(buf, n, "%s", w[(((int)v % nw) + nw) % nw]);
+        return;
+    }
     if (knob_kind(k) != RWY_KEY_FLEET) {
         snprintf(buf, n, "%.10g", v);
         return;
     }
     const rwy_fleet *f = fp;
-    const char *cls = tui_knobs[k].cls;
+    const char *cls = knob_class(p, k);
+    if (!cls) {
+        snprintf(buf, n, "none");
+        return;
+    }
     double rest = 0;
     for (int c = 0; c < f->n; c++)
         rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
@@ -88,9 +125,11 @@ static void knob_text(const tui *t, const rwy_params *p, size_t k, double v, cha
         for (int c = 0; c < f->n; c++)
             rest += strcmp(f->names[c], cls) == 0 ? 0 : f->share[c];
     }
-    /* the rest: the others in their proportions, or the table's first
-     * other class ("large" after "small" in the paper's, so its second) */
-    const char *fill = NULL;
+    /* the rest: the others in their proportions, or the table's reference
+     * class (else its first other class after the first) */
+    const char *fill = p->wake.ref >= 0 && strcmp(p->wake.names[p->wake.ref], cls) != 0
+                           ? p->wake.names[p->wake.ref]
+                           : NULL;
     for (int c = 0; c < p->wake.n && !fill; c++)
         if (strcmp(p->wake.names[c], cls) != 0 && (c > 0 || p->wake.n < 2))
             fill = p->wake.names[c];
@@ -130,12 +169,14 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
     const char *unit = rwy_param_keys[key].unit;
     double v = knob_get(p, k);
     if (is_rate(k) && t->rates_beta)
-        snprintf(buf, n, "%.1f /h  (%s %.4g)", rwy_beta_from_lambda(v, p->tsep),
+        snprintf(buf, n, "%.1f /h  (%s %.4g)", rwy_params_beta(p, rate_dw(k), v),
                  t->utf8 ? "Λ" : "Lambda", v);
     else if (is_rate(k))
         snprintf(buf, n, "%.4g /h  (%s %.1f /h)", v, t->utf8 ? "β" : "beta",
-                 rwy_beta_from_lambda(v, p->tsep));
-    else if (knob_kind(k) == RWY_KEY_FLEET && rwy_wake_find(&p->wake, tui_knobs[k].cls) < 0)
+                 rwy_params_beta(p, rate_dw(k), v));
+    else if (knob_kind(k) == RWY_KEY_ENUM)
+        rwy_param_key_format(p, key, buf, n);
+    else if (knob_kind(k) == RWY_KEY_FLEET && !knob_class(p, k))
         snprintf(buf, n, "- (not in the table)");
     else if (knob_kind(k) == RWY_KEY_FLEET)
         /* a share: and the fleet it is part of */
@@ -170,22 +211,23 @@ int tui_apply(tui *t, const rwy_params *p, const char *what)
 }
 
 /* A typed beta as the Lambda it means: 0, or -1 with why in err (a beta
- * at or beyond 1/T_sep has no Lambda). */
-static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t n,
+ * at or beyond the stream's ceiling 3600 / E[its separation] has no
+ * Lambda). */
+static int beta_text(const rwy_params *p, bool dw, const char *text, char *lambda, size_t n,
                      char *err, size_t errlen)
 {
-    double b, top = 3600.0 / p->tsep;
+    double b, top = rwy_params_beta_top(p, dw);
     if (rwy_parse_double(text, &b) != 0) {
         snprintf(err, errlen, "'%s' is not a finite decimal number; allowed (0, %g) /h", text,
                  top);
         return -1;
     }
     if (!(b > 0 && b < top)) {
-        snprintf(err, errlen, "'%s' is out of range; allowed (0, %g) /h (below 3600 / T_sep)",
-                 text, top);
+        snprintf(err, errlen, "'%s' is out of range; allowed (0, %g) /h (below 3600 / %s)",
+                 text, top, rwy_params_extended(p) ? "E[separation]" : "T_sep");
         return -1;
     }
-    snprintf(lambda, n, "%.10g", rwy_lambda_from_beta(b, p->tsep));
+    snprintf(lambda, n, "%.10g", rwy_params_lambda(p, dw, b));
     return 0;
 }
 
@@ -195,7 +237,7 @@ static int beta_text(const rwy_params *p, const char *text, char *lambda, size_t
 static void knob_log_value(const tui *t, const rwy_params *p, size_t k, char *buf, size_t n)
 {
     if (is_rate(k) && t->rates_beta)
-        snprintf(buf, n, "%.1f", rwy_beta_from_lambda(knob_get(p, k), p->tsep));
+        snprintf(buf, n, "%.1f", rwy_params_beta(p, rate_dw(k), knob_get(p, k)));
     else if (knob_kind(k) == RWY_KEY_ROT || knob_kind(k) == RWY_KEY_FLEET)
         snprintf(buf, n, "%.4g", knob_get(p, k));
     else
@@ -203,10 +245,11 @@ static void knob_log_value(const tui *t, const rwy_params *p, size_t k, char *bu
 }
 
 /* Whether a fleet has a class other than share knob k's own. */
-static bool has_others(const rwy_fleet *f, size_t k)
+static bool has_others(const rwy_params *p, const rwy_fleet *f, size_t k)
 {
+    const char *cls = knob_class(p, k);
     for (int c = 0; c < f->n; c++)
-        if (strcmp(f->names[c], tui_knobs[k].cls) != 0)
+        if (!cls || strcmp(f->names[c], cls) != 0)
             return true;
     return false;
 }
@@ -244,10 +287,10 @@ static void set_whole(tui *t, size_t k, const char *value, bool typed)
                  a, b);
     }
     /* the fleet after or before, whichever has other classes: the memo */
-    bool remember = fleet && (has_others(is, k) || has_others(was, k));
+    bool remember = fleet && (has_others(&p, is, k) || has_others(before, was, k));
     rwy_fleet keep = { 0 };
     if (remember)
-        keep = has_others(is, k) ? *is : *was;
+        keep = has_others(&p, is, k) ? *is : *was;
     if (tui_apply(t, &p, what) == 0 && remember)
         t->fleet_memo[knob_stream(k)] = keep;
 }
@@ -261,7 +304,7 @@ static void set_text(tui *t, size_t k, const char *text)
     char err[200], whole[160];
     const char *value = text;
     if (is_rate(k) && t->rates_beta) {
-        if (beta_text(p, text, whole, sizeof whole, err, sizeof err) != 0) {
+        if (beta_text(p, rate_dw(k), text, whole, sizeof whole, err, sizeof err) != 0) {
             tui_say(t, "%s: %s", label, err);
             return;
         }
@@ -290,9 +333,9 @@ void tui_knob_step(tui *t, size_t k, int steps)
     const tui_knob *kn = &tui_knobs[k];
     const rwy_params *p = rwy_engine_params(t->e);
     if (is_rate(k) && t->rates_beta) {
-        /* beta in steps of 1 /h, kept below 1/T_sep */
-        double b = rwy_beta_from_lambda(knob_get(p, k), p->tsep);
-        double nb = round(b) + steps, top = 3600.0 / p->tsep;
+        /* beta in steps of 1 /h, kept below the stream's ceiling */
+        double b = rwy_params_beta(p, rate_dw(k), knob_get(p, k));
+        double nb = round(b) + steps, top = rwy_params_beta_top(p, rate_dw(k));
         if (nb <= 0 || nb >= top) {
             tui_say(t, "%s: already at its %s step", tui_knob_label(t, k),
                     nb <= 0 ? "smallest" : "largest");
@@ -304,6 +347,17 @@ void tui_knob_step(tui *t, size_t k, int steps)
         return;
     }
     double v = knob_get(p, k), nv;
+    if (knob_kind(k) == RWY_KEY_ENUM) {
+        char text[48];
+        knob_text(t, p, k, v + steps, text, sizeof text);
+        set_whole(t, k, text, false);
+        return;
+    }
+    if (isnan(v) && knob_kind(k) == RWY_KEY_FLEET) {
+        tui_say(t, "%s: the wake table has no heavy class (heavy, H or B)",
+                tui_knob_label(t, k));
+        return;
+    }
     if (isnan(v)) {
         tui_say(t, "%s: occupancy is given by class; type a MEAN,SD for all (':' then "
                 "the value)", tui_knob_label(t, k));
