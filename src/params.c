@@ -259,7 +259,12 @@ bool rwy_params_pairs(const rwy_params *p)
 
 bool rwy_params_extended(const rwy_params *p)
 {
-    return rwy_params_pairs(p) || p->headwind != 0;
+    if (rwy_params_pairs(p))
+        return true;
+    for (size_t k = 0; k < rwy_n_param_keys; k++)
+        if (rwy_param_keys[k].extension && rwy_param_key_listed(p, (int)k))
+            return true;
+    return false;
 }
 
 int rwy_wake_find(const rwy_wake *w, const char *name)

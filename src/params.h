@@ -139,9 +139,9 @@ int rwy_wake_find(const rwy_wake *w, const char *name);
 void rwy_wake_names(const rwy_wake *w, char *buf, size_t n);
 /* The share of the class called name in f (0 when absent). */
 double rwy_fleet_share(const rwy_fleet *f, const char *name);
-/* Whether any key beyond the paper's one-class model bears on the numbers:
- * a fleet, occupancy or a headwind (reports then say who lands how far
- * apart, per stream and class). */
+/* Whether any key beyond the paper's one-class model is set: a fleet,
+ * occupancy, or a key of the separation physics away from its default
+ * (reports then say who lands how far apart, per stream and class). */
 bool rwy_params_extended(const rwy_params *p);
 
 /* The model's defaults (doc/model.md, "Parameters and defaults"). */
