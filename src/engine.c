@@ -333,7 +333,12 @@ int rwy_engine_reset(rwy_engine *e, uint64_t seed, uint64_t rep)
         rwy_rng_key(e->rng_x[i], seed, rep, RWY_RNG_NSTREAMS + (unsigned)i);
     arrivals_restart(&e->si);
     arrivals_restart(&e->dw);
-    derive(e);
+    /* what follows from the parameters alone, once for them (the pairs'
+     * table is a thousand instructions, a replication a few thousand) */
+    if (!e->derived) {
+        derive(e);
+        e->derived = true;
+    }
     rwy_sched_clear(&e->sched);
     e->now = 0;
     e->cur = 0;
@@ -356,6 +361,7 @@ int rwy_engine_reset_params(rwy_engine *e, const rwy_params *p, uint64_t seed,
     if (check_params(p, err, errlen) != RWY_OK)
         return RWY_EINVAL;
     e->p = *p;
+    e->derived = false;
     return rwy_engine_reset(e, seed, rep);
 }
 

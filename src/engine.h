@@ -217,8 +217,8 @@ typedef struct rwy_metrics {
      * entries, merges, immediate turns and the merged ones' holding; and
      * the population of the mean holding (c_hn, c_hs: the merged, or with
      * a warmup or drain the steady state's, entering in the interval) */
-    uint64_t c_si[RWY_NCLASS], c_dw[RWY_NCLASS], c_merged[RWY_NCLASS];
-    uint64_t c_imm[RWY_NCLASS], c_hn[RWY_NCLASS];
+    uint32_t c_si[RWY_NCLASS], c_dw[RWY_NCLASS], c_merged[RWY_NCLASS]; /* a replication */
+    uint32_t c_imm[RWY_NCLASS], c_hn[RWY_NCLASS];                       /* holds < 2e6 */
     double c_sum[RWY_NCLASS], c_hs[RWY_NCLASS];
     double throughput;     /* (n_si + n_merged) per hour */
     double immediate_fraction; /* NAN when no downwind aircraft entered */

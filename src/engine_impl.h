@@ -81,6 +81,7 @@ struct rwy_engine {
     void *observer_ctx;
 
     uint64_t seed, rep;    /* the streams' key */
+    bool derived;          /* the fields derived from p are its */
     bool link_full;        /* the link's full history, not lazy */
 };
 

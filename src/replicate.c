@@ -331,6 +331,15 @@ static void acc_parts(rwy_batch_acc *a, const rwy_metrics *m)
     rwy_acc_add(&a->s_delay[1], ratio(m->sum_hold, m->n_merged));
     for (int c = 0; c < RWY_NCLASS; c++) {
         uint64_t landed = m->c_si[c] + m->c_merged[c];
+        if (!a->c_seen[c]) {
+            if (landed == 0 && m->c_dw[c] == 0) {
+                a->c_quiet[c]++;   /* nothing of it but a throughput of 0 */
+                continue;
+            }
+            a->c_seen[c] = true;
+            for (uint64_t k = 0; k < a->c_quiet[c]; k++)
+                rwy_acc_add(&a->c_thr[c], 0);
+        }
         b->c_si[c] += m->c_si[c];
         b->c_merged[c] += m->c_merged[c];
         b->c_dw[c] += m->c_dw[c];
@@ -433,6 +442,9 @@ int rwy_batch_acc_finish(rwy_batch_acc *a, rwy_batch *b)
     for (size_t i = 0; i < sizeof parts / sizeof parts[0]; i++)
         if (rwy_acc_stat(parts[i].acc, parts[i].st) != 0 && r == 0)
             r = RWY_EGSL;
+    for (int c = 0; c < RWY_NCLASS; c++)
+        for (uint64_t k = 0; !a->c_seen[c] && k < a->c_quiet[c]; k++)
+            rwy_acc_add(&a->c_thr[c], 0);   /* it never landed: 0 an hour */
     for (int c = 0; c < RWY_NCLASS; c++)
         if ((rwy_acc_stat(&a->c_thr[c], &b->c_thr[c]) | rwy_acc_stat(&a->c_imm[c], &b->c_imm[c]) |
              rwy_acc_stat(&a->c_hold[c], &b->c_hold[c]) |

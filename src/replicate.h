@@ -97,6 +97,11 @@ typedef struct rwy_batch_acc {
     rwy_batch b;
     rwy_acc thr, imm, hold, delay, s_thr[2], s_delay[2];
     rwy_acc c_thr[RWY_NCLASS], c_imm[RWY_NCLASS], c_hold[RWY_NCLASS], c_delay[RWY_NCLASS];
+    /* replications before a class first landed or entered: its zeros of
+     * throughput, added when it does (a class that never does costs no
+     * summary work: a run of the paper's model has one) */
+    uint64_t c_quiet[RWY_NCLASS];
+    bool c_seen[RWY_NCLASS];
     rwy_acc ss[6];           /* hold, p50, p90, p95, max, growth */
     double first;            /* the first halves' sum, over nf */
     uint64_t nf;
