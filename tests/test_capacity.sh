@@ -49,6 +49,19 @@ check "a smaller acceptable delay, a smaller practical capacity" \
 cap --format csv | head -1 > "$tmp/h.csv"
 check "CSV header" grep -q "^mode,pa,delay_s,saturation_mean,saturation_ci95,practical_mean" "$tmp/h.csv"
 
+# the separation physics: capacity, theory and run take one pair rule
+sep="--wake recat-eu --fleet-si A=0.05,B=0.2,D=0.7,F=0.05 --vapp F=120 --headwind 20"
+want=$("$RWYCAP" theory $sep --grid-si 20,20,1 --grid-dw 10,10,1 | awk -F, 'END { print $5 }')
+"$RWYCAP" run $sep --beta-si 20 --beta-dw 10 --reps 2 --format json -o "$tmp/sep.json" || fail "run, separation physics"
+check "theory's beta_max at beta_SI 20 is run's at --beta-si 20 ($want /h), with the pairs' rates" \
+    jq -e --argjson w "$want" '((.theory.beta_max - $w) | fabs) < 1e-9 * $w and ((.params.beta_si - 20) | fabs) < 1e-9' "$tmp/sep.json"
+cap $sep --beta-si 20 --reps 10 --batches 2 --format json -o "$tmp/sepcap.json" || fail "capacity, separation physics"
+check "and capacity's beta_max_ideal and its demand's beta_SI are the same" \
+    jq -e --argjson w "$want" '((.beta_max_ideal - $w) | fabs) < 1e-9 * $w and ((.at.beta_si - 20) | fabs) < 1e-6' "$tmp/sepcap.json"
+one=$(cap --fleet-dw heavy=1 --reps 10 --batches 2 --format json | jq -c '[.saturation.mean, .practical.mean, .beta_max_ideal]')
+both=$(cap --fleet-dw heavy=1 --fleet-si large=1 --reps 10 --batches 2 --format json | jq -c '[.saturation.mean, .practical.mean, .beta_max_ideal]')
+check "a downwind fleet alone: the straight-in stream is large, as if named ($one)" test "$one" = "$both"
+
 expect_bad() { pat=$1; shift; bad_input "$tmp/out.txt" "$pat" "$RWYCAP" capacity "$@" -o "$tmp/out.txt"; }
 expect_bad "\-\-batches: '1' is not an integer in \[2, 64\]" --batches 1
 expect_bad "\-\-reps: 3, fewer than \-\-batches 5" --reps 3
