@@ -199,37 +199,22 @@ const rwy_wake rwy_wake_paper = {
 };
 
 /* ICAO Doc 4444 (PANS-ATM) 8.7.3.4, distance-based wake turbulence
- * minima on approach, with SUPER (J, the A380) leading; 0 where there is
- * none (the minimum radar separation). */
+ * minima on approach, with SUPER (J, the A380) leading: leaders J, H, M, L
+ * as rows, trailers in the same order; 0 where there is none (the minimum
+ * radar separation). */
 const rwy_wake rwy_wake_icao = {
-    .n = 4,
-    .ref = 2,
-    .names = { "J", "H", "M", "L" },
-    .nm = {
-        /* trailer: J  H  M  L */
-        { 0, 6, 7, 8 },   /* leader J */
-        { 0, 4, 5, 6 },   /* leader H */
-        { 0, 0, 0, 5 },   /* leader M */
-        { 0, 0, 0, 0 },   /* leader L */
-    },
+    .n = 4, .ref = 2, .names = { "J", "H", "M", "L" },
+    .nm = { { 0, 6, 7, 8 }, { 0, 4, 5, 6 }, { 0, 0, 0, 5 }, { 0, 0, 0, 0 } },
 };
 
 /* EUROCONTROL RECAT-EU (edition 1.1, 2015), distance-based minima on
  * approach: A super heavy, B upper heavy, C lower heavy, D upper medium,
- * E lower medium, F light; 0 where the minimum radar separation applies. */
+ * E lower medium, F light, leaders as rows; 0 where the minimum radar
+ * separation applies. */
 const rwy_wake rwy_wake_recat_eu = {
-    .n = 6,
-    .ref = 3,
-    .names = { "A", "B", "C", "D", "E", "F" },
-    .nm = {
-        /* trailer: A  B  C  D  E  F */
-        { 3, 4, 5, 5, 6, 8 },   /* leader A */
-        { 0, 3, 4, 4, 5, 7 },   /* leader B */
-        { 0, 0, 3, 3, 4, 6 },   /* leader C */
-        { 0, 0, 0, 0, 0, 5 },   /* leader D */
-        { 0, 0, 0, 0, 0, 4 },   /* leader E */
-        { 0, 0, 0, 0, 0, 3 },   /* leader F */
-    },
+    .n = 6, .ref = 3, .names = { "A", "B", "C", "D", "E", "F" },
+    .nm = { { 3, 4, 5, 5, 6, 8 }, { 0, 3, 4, 4, 5, 7 }, { 0, 0, 3, 3, 4, 6 },
+            { 0, 0, 0, 0, 0, 5 }, { 0, 0, 0, 0, 0, 4 }, { 0, 0, 0, 0, 0, 3 } },
 };
 
 static const struct {

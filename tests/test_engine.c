@@ -26,15 +26,6 @@
 
 static const rwy_engine_kind kinds[] = { RWY_ENGINE_STEP, RWY_ENGINE_EVENT };
 
-static rwy_params hand_params(void)
-{
-    rwy_params p;
-    rwy_params_default(&p);
-    rwy_params_make_ideal(&p);
-    p.dt = 1;
-    p.horizon = 3600;
-    return p;
-}
 
 typedef struct expect {
     double turn, merge, hold;
@@ -81,7 +72,7 @@ static void run_case(const char *name, const rwy_params *p, const rwy_script *sc
  * merge 244.5, hold 134.5. */
 static void test_clearance(void)
 {
-    rwy_params p = hand_params();
+    rwy_params p = tl_hand_params();
     p.mode = RWY_MODE_VOICE;
     p.tau_mean = 4;
     p.tau_sd = 0;
@@ -102,7 +93,7 @@ static void test_clearance(void)
 
 static void test_hand_worked(void)
 {
-    rwy_params p = hand_params();
+    rwy_params p = tl_hand_params();
 
     /* 1. SI {200, 400}; DW {50, 100, 150, 390}.
      * DW1 at 50: proposal 110 <= 200 - 64 = 136: immediate, hold 0.

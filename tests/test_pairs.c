@@ -169,10 +169,7 @@ static void test_headwind(void)
  * offset at 202.) */
 static void test_slower_downwind(void)
 {
-    rwy_params p;
-    rwy_params_default(&p);
-    rwy_params_make_ideal(&p);
-    p.dt = 1;
+    rwy_params p = tl_hand_params();
     set(&p, "wake", "L=2.5,2.5;S=2.5,2.5;reference=S");
     set(&p, "fleet-si", "L=1");
     set(&p, "vapp", "S=100");
@@ -302,10 +299,7 @@ static void test_rates(void)
  * would give (74 + 38) / 2 = 56); drained: (38 + 34) / 2 = 36. */
 static void test_warmup(void)
 {
-    rwy_params p;
-    rwy_params_default(&p);
-    rwy_params_make_ideal(&p);
-    p.dt = 1;
+    rwy_params p = tl_hand_params();
     p.horizon = 1000;
     p.warmup = 100;
     static const double si[] = { 120, 1020 }, dw[] = { 50, 150, 990 };

@@ -171,3 +171,13 @@ const char *tl_write_tmp(const char *name, const char *text)
     }
     return path;
 }
+
+rwy_params tl_hand_params(void)
+{
+    rwy_params p;
+    rwy_params_default(&p);
+    rwy_params_make_ideal(&p);
+    p.dt = 1;
+    p.horizon = 3600;
+    return p;
+}

@@ -7,6 +7,8 @@
 
 #include <stddef.h>
 
+#include "../src/params.h"
+
 void tl_check(int ok, const char *file, int line, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 #define CHECK(cond, ...) tl_check(!!(cond), __FILE__, __LINE__, __VA_ARGS__)
@@ -33,6 +35,9 @@ double tl_welch(const double *a, size_t na, const double *b, size_t nb,
 const char *tl_write_tmp(const char *name, const char *text);
 double tl_mean(const double *x, size_t n);
 double tl_var(const double *x, size_t n);
+/* The hand-worked schedules' parameters: the model's defaults in the
+ * ideal setting (no delays, P_A 1, datalink), dt 1 s, horizon 3600 s. */
+rwy_params tl_hand_params(void);
 /* Copies the finite values of x into out; returns how many. */
 size_t tl_finite(const double *x, size_t n, double *out);
 

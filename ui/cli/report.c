@@ -70,15 +70,25 @@ static const char *table_name(const rwy_wake *w)
 
 /* ---- JSON ---------------------------------------------------------------- */
 
+/* A stat's four figures: as a JSON object, or as CSV fields after a
+ * comma each; undefined ones null, or empty. */
+static void stat_fields(FILE *f, const rwy_stat *st, bool json)
+{
+    static const char *const lead[2][4] = {
+        { ",", ",", ",", "," },
+        { "{\"mean\": ", ", \"sd\": ", ", \"ci95\": ", ", \"n\": " },
+    };
+    const double v[3] = { st->mean, st->sd, st->ci95 };
+    for (int i = 0; i < 3; i++) {
+        fputs(lead[json][i], f);
+        num(f, v[i], json ? "null" : "");
+    }
+    fprintf(f, "%s%llu%s", lead[json][3], (unsigned long long)st->n, json ? "}" : "");
+}
+
 static void json_stat_value(FILE *f, const rwy_stat *st)
 {
-    fputs("{\"mean\": ", f);
-    num(f, st->mean, "null");
-    fputs(", \"sd\": ", f);
-    num(f, st->sd, "null");
-    fputs(", \"ci95\": ", f);
-    num(f, st->ci95, "null");
-    fprintf(f, ", \"n\": %llu}", (unsigned long long)st->n);
+    stat_fields(f, st, true);
 }
 
 static void json_stat(FILE *f, const char *name, const rwy_stat *st)
@@ -231,13 +241,7 @@ static void csv_stat_head(FILE *f, const char *prefix, const char *name)
 
 static void csv_stat(FILE *f, const rwy_stat *st)
 {
-    fputc(',', f);
-    num(f, st->mean, "");
-    fputc(',', f);
-    num(f, st->sd, "");
-    fputc(',', f);
-    num(f, st->ci95, "");
-    fprintf(f, ",%llu", (unsigned long long)st->n);
+    stat_fields(f, st, false);
 }
 
 static const char *const stat_names[] = { "throughput", "immediate_fraction",
