@@ -524,7 +524,8 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     s->ideal = !counts && (s->files == 0 ? h.ideal : s->ideal && h.ideal);
     s->steady = s->files == 0 ? steady : s->steady && steady;
     s->params = h.params;
-    s->pairs = !counts && rwy_params_pairs(&h.params);
+    /* a headwind alone stretches T_sep: the closed forms are the file's */
+    s->pairs = !counts && rwy_params_extended(&h.params);
     s->warmup = s->files == 0 ? h.warmup : fmax(s->warmup, h.warmup);
     s->drain = s->files == 0 ? h.drain : s->drain && h.drain;
     s->counts = counts;

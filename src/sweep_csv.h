@@ -104,8 +104,9 @@ typedef struct rwy_samples {
     bool counts;               /* atc sweep files (ATC_SWEEP_COLUMNS); all
                                   files of one set must agree */
     /* "# params:"'s fleets, occupancy, wake table, speeds, wind (defaults
-     * where it says none), and whether a fleet or occupancy is set: the closed forms then
-     * take the pairs (theory.h); all files of a set must agree */
+     * where it says none), and whether any of them is set (rwy_params_extended):
+     * the closed forms then take the pairs (theory.h); all files of a set
+     * must agree */
     rwy_params params;
     bool pairs;
     bool steady;               /* every file has the steady-state columns;

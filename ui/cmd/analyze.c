@@ -206,7 +206,8 @@ static int analyze_exec(const rwy_call *c)
                  "%llu per cell, tsep %g%s%s", s.n, s.files, plural, o.bin,
                  (unsigned long long)o.min_count, s.tsep,
                  s.steady ? " hold=steady (entering after the warmup; see ss_hold_s)" : "",
-                 s.pairs ? " pairs=fleet (theory with the fleet's pairs)" : "");
+                 s.pairs ? " pairs=fleet (theory with the pairs' separations of the sweep's "
+                           "header)" : "");
     bool need_surf = o.outdir || o.validation || o.table == T_SURFACES;
     bool need_curves = o.outdir || o.table != T_SURFACES;
     int arc = 0;
