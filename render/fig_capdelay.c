@@ -61,7 +61,9 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     rwy_cells c;
     rc = rwy_analyze_capacity_delay(&s, o->mix, o->mix_tol, o->bin, CD_MIN_SAMPLES, &c, err,
                                     errlen);
-    double tsep = s.tsep;
+    /* the runway's bound: 1/T_sep, or with the pairs the streams' ceiling */
+    double tsep = s.tsep, top = s.top > 0 ? s.top : 3600.0 / s.tsep;
+    bool pairs = s.pairs;
     rwy_samples_free(&s);
     if (rc != 0) {
         if (rc == RWY_EINPUT || rc == RWY_EINVAL) {
@@ -71,7 +73,7 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
         }
         return rc;
     }
-    double cap = 3600.0 / tsep, dmax = 0, hmax = 0, tmax = cap;
+    double cap = pairs ? top : 3600.0 / tsep, dmax = 0, hmax = 0, tmax = cap;
     size_t used = 0;
     for (size_t i = 0; i < c.n; i++) {
         const rwy_cell *q = &c.v[i];
@@ -212,7 +214,10 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     rwy_axes_draw(cr, b, &bo);
     /* name the bound where it is drawn, clear of the points */
     char bl[64];
-    snprintf(bl, sizeof bl, "1/T<sub>sep</sub> = %g /h", cap);
+    if (pairs)
+        snprintf(bl, sizeof bl, "1/E[T<sub>sep</sub>] = %.1f /h", cap);
+    else
+        snprintf(bl, sizeof bl, "1/T<sub>sep</sub> = %g /h", cap);
     cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
     rwy_place_text(cr, &pl, RWY_TEXT_ANNOTATION, bl, f * 0.8, rwy_px(b, cap) - f * 0.3,
                    b->y + f * 1.2, 2, b);

@@ -166,7 +166,7 @@ static int load_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err,
                          size_t errlen)
 {
     if (o->trace)
-        return rwy_trace_read(o->trace, tr, err, errlen);
+        return rwy_fig_trace(o, tr, err, errlen);
     tr->wake = o->p.wake;
     if (o->aircraft) {
         tr->v = malloc((o->n_aircraft + 1) * sizeof *tr->v);
@@ -213,7 +213,8 @@ static void count_phases(const rwy_trace *tr, const scene *s, double x_far, int 
 /* The scene's names and dimensions, before any aircraft's label. */
 static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
                          double hold_x0, double x_far, double hold_lx, double hold_ly,
-                         const rwy_params *p, const rwy_wake *w, bool fleet)
+                         const rwy_params *p, const rwy_wake *w, bool fleet,
+                         const bool present[RWY_NCLASS])
 {
     double px, py;
     to_page(s, -RUNWAY / 2, -0.12, &px, &py);
@@ -239,11 +240,16 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
         double lo = INFINITY, hi = 0, mu[RWY_NCLASS][RWY_NCLASS];
         /* the pair rule's (pairs.h); the parameters were checked */
         (void)rwy_pairs_table(p, w, mu);
+        /* of the classes the run lands (the table's, with no aircraft yet) */
+        bool any = false;
+        for (int c = 0; c < w->n; c++)
+            any = any || present[c];
         for (int a = 0; a < w->n; a++)
-            for (int b = 0; b < w->n; b++) {
-                lo = fmin(lo, mu[a][b]);
-                hi = fmax(hi, mu[a][b]);
-            }
+            for (int b = 0; b < w->n; b++)
+                if (!any || (present[a] && present[b])) {
+                    lo = fmin(lo, mu[a][b]);
+                    hi = fmax(hi, mu[a][b]);
+                }
         if (p->vapp.n == 0 && p->headwind == 0)
             snprintf(ts, sizeof ts, "T<sub>μ</sub> %.0f–%.0f s by wake pair (%g kt)", lo, hi,
                      p->vref);
@@ -399,7 +405,9 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_set_color(cr, INK, 1);
     double hold_lx, hold_ly;
     to_page(&s, hold_x0 - hold_r - 0.12, 2 * s.r + hold_r, &hold_lx, &hold_ly);
-    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly, &o->p, &tr.wake, by_class);
+    rwy_params pp = rwy_fig_trace_params(o, &tr);
+    scene_labels(cr, &s, &placer, f, hold_x0, x_far, hold_lx, hold_ly, &pp, &tr.wake, by_class,
+                 present);
     double t = s.t;
     char lab[32];
     size_t queue = 0;

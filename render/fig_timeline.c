@@ -16,7 +16,7 @@
 static int timeline_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err, size_t errlen)
 {
     if (o->trace)
-        return rwy_trace_read(o->trace, tr, err, errlen);
+        return rwy_fig_trace(o, tr, err, errlen);
     return rwy_fig_run(&o->p, o->engine, o->seed, o->p.horizon, tr, err, errlen);
 }
 
@@ -87,7 +87,12 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
-    double tmax = 3600.0 / rwy_params_tsep_eff(&o->p), hmax = 0;
+    /* the runway's bound: 1/T_sep, or with a fleet one over its closest
+     * pair that lands (pairs.h) */
+    rwy_pairs q;
+    bool fleet = rwy_params_any_fleet(&o->p) && rwy_pairs_init(&q, &o->p) == 0;
+    double top = 3600.0 / (fleet ? rwy_pairs_least(&q) : rwy_params_tsep_eff(&o->p));
+    double tmax = top, hmax = 0;
     for (size_t k = 0; k < nw; k++) {
         double per_h = 3600.0 / (w[k].t_to - w[k].t_from);
         edges[k] = w[k].t_from / unit;
@@ -148,8 +153,9 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
         { "downwind merges", { .color = c_dw }, true },
         { "the run's throughput", { .color = { 0.1, 0.1, 0.1 }, .width = 1.1,
                                     .dash = RWY_DASHED }, false },
-        { "1/T<sub>sep</sub>, the runway's bound", { .color = { 0.4, 0.4, 0.4 }, .width = 0.9,
-                                                     .dash = RWY_DOTTED }, false },
+        { fleet ? "1/min T<sub>sep</sub>, the runway's bound"
+                : "1/T<sub>sep</sub>, the runway's bound",
+          { .color = { 0.4, 0.4, 0.4 }, .width = 0.9, .dash = RWY_DOTTED }, false },
         { "holding of a merge; window mean", { .color = c_hold, .width = 1.3,
                                                .marker = RWY_CIRCLE, .marker_size = 3.4 },
           false },
@@ -178,7 +184,7 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
     rwy_plot_bars(cr, a, edges, tot, nw, c_dw, 0.9, edge);
     rwy_plot_bars(cr, a, edges, si, nw, c_si, 0.9, edge);
     double lx[2] = { 0, horizon / unit }, ly[2] = { all.throughput, all.throughput };
-    double by[2] = { 3600.0 / rwy_params_tsep_eff(&o->p), 3600.0 / rwy_params_tsep_eff(&o->p) };
+    double by[2] = { top, top };
     rwy_style mean = { .color = { 0.1, 0.1, 0.1 }, .width = 1.1, .dash = RWY_DASHED };
     rwy_style bound = { .color = { 0.4, 0.4, 0.4 }, .width = 0.9, .dash = RWY_DOTTED };
     rwy_plot_line(cr, a, lx, ly, 2, &mean);

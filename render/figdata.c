@@ -537,3 +537,25 @@ void rwy_hatch_key(cairo_t *cr, const char *text, double x, double y, double w, 
     rwy_text_fit(cr, RWY_TEXT_ANNOTATION, text, font, font * 0.8, x + sw + font * 0.5,
                  y + h / 2, 0, 0.5, w - sw - font * 0.5);
 }
+
+int rwy_fig_trace(const rwy_fig_opts *o, rwy_trace *tr, char *err, size_t errlen)
+{
+    int rc = rwy_trace_read(o->trace, tr, err, errlen);
+    if (rc == 0 && tr->own_wake && memcmp(&o->p.wake, &rwy_wake_paper, sizeof o->p.wake) != 0 &&
+        memcmp(&o->p.wake, &tr->wake, sizeof o->p.wake) != 0) {
+        rwy_trace_free(tr);
+        return rwy_fail(err, errlen, RWY_EINPUT, "--wake: %s has a table of its own (its '# "
+                        "wake:' line), which its rows' classes name; leave --wake out",
+                        o->trace);
+    }
+    return rc;
+}
+
+rwy_params rwy_fig_trace_params(const rwy_fig_opts *o, const rwy_trace *tr)
+{
+    if (!o->trace)
+        return o->p;
+    rwy_params p = tr->pairs;
+    p.wake = tr->wake;
+    return p;
+}

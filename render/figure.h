@@ -132,6 +132,14 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
 /* The aircraft of a run of the model with p to time `until` (as far as
  * the engine has advanced them), straight-in then downwind, into tr.
  * 0, or RWY_EINPUT (parameters refused) or another code with err. */
+/* The trace of --trace, read; a --wake other than the paper's that
+ * differs from the trace's own table is refused (the rows name the
+ * trace's classes).  0, or RWY_EINPUT / RWY_ENOMEM with err. */
+int rwy_fig_trace(const rwy_fig_opts *o, rwy_trace *tr, char *err, size_t errlen);
+/* The parameters a figure of trace tr's aircraft takes its pair rule from:
+ * the trace's table and separation keys where it gives them, o's
+ * otherwise. */
+rwy_params rwy_fig_trace_params(const rwy_fig_opts *o, const rwy_trace *tr);
 int rwy_fig_run(const rwy_params *p, rwy_engine_kind engine, uint64_t seed, double until,
                 rwy_trace *tr, char *err, size_t errlen);
 

@@ -152,7 +152,7 @@ static void derive(rwy_engine *e)
     rwy_pairs q;
     (void)rwy_pairs_init(&q, p);   /* rwy_params_check() has matched every class */
     rwy_sched_set_mu(&e->sched, q.mu);
-    double widest = rwy_pairs_widest(&q), lead = 0;
+    double widest = rwy_pairs_widest(&q), lead = rwy_pairs_lead(&q);
     e->rot_on = q.rot_on;
     e->rot_each = q.rot_each;
     /* rwy_params_check() has made the intervals valid */
@@ -167,7 +167,6 @@ static void derive(rwy_engine *e)
         /* a class at vref adds nothing: the paper's sums to the last bit */
         e->c_nom_cls[c] = q.off[c] == 0 ? e->c_nom : e->c_nom + q.off[c];
         e->tbase_cls[c] = q.off[c] == 0 ? p->tbase : p->tbase + q.off[c];
-        lead = fmax(lead, q.off[c]);
     }
     arrivals *streams[2] = { &e->si, &e->dw };
     for (int k = 0; k < 2; k++) {

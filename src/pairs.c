@@ -82,7 +82,7 @@ int rwy_pairs_table(const rwy_params *p, const rwy_wake *w, double mu[RWY_NCLASS
             if (strcmp(p->vapp.names[i], w->names[c]) == 0)
                 kt[c] = p->vapp.kt[i];
         gs[c] = kt[c] - hw;
-        if (!(gs[c] > 0))
+        if (!(gs[c] >= RWY_MIN_GROUND_SPEED))
             return -1;
     }
     for (int a = 0; a < w->n; a++)
@@ -197,6 +197,15 @@ double rwy_pairs_widest(const rwy_pairs *q)
     return widest;
 }
 
+double rwy_pairs_lead(const rwy_pairs *q)
+{
+    double lead = 0;
+    for (int c = 0; c < q->n; c++)
+        if (rwy_pairs_used(q, c))
+            lead = fmax(lead, q->off[c]);
+    return lead;
+}
+
 /* ---- on rwy_params ----------------------------------------------------------------- */
 
 void rwy_params_mu(const rwy_params *p, double mu[RWY_NCLASS][RWY_NCLASS])
@@ -245,7 +254,12 @@ double rwy_params_beta(const rwy_params *p, bool dw, double lambda_per_h)
 
 double rwy_params_lambda(const rwy_params *p, bool dw, double beta_per_h)
 {
-    return rwy_lambda_from_beta(beta_per_h, rwy_params_sep_mean_stream(p, dw));
+    double e = rwy_params_sep_mean_stream(p, dw);
+    /* a mean over pairs is rounded: at its ceiling, as near as rounding
+     * lets, Lambda would be unbounded */
+    if (rwy_params_extended(p) && !(beta_per_h < 3600.0 / e * (1 - 1e-9)))
+        return NAN;
+    return rwy_lambda_from_beta(beta_per_h, e);
 }
 
 double rwy_params_beta_top(const rwy_params *p, bool dw)

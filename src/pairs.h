@@ -77,6 +77,9 @@ double rwy_pairs_least(const rwy_pairs *q);
 /* The widest room a slot can ask behind it [s]: the largest T_mu of the
  * table and the longest occupancy. */
 double rwy_pairs_widest(const rwy_pairs *q);
+/* The latest a downwind slot can lie after its merge [s]: the largest
+ * offset of a class that lands, 0 at the least. */
+double rwy_pairs_lead(const rwy_pairs *q);
 
 /* ---- on rwy_params ------------------------------------------------------------ */
 

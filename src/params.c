@@ -96,7 +96,7 @@ const rwy_param_key rwy_param_keys[] = {
       .unit = "", .symbol = "fleet_DW",
       .help = "downwind wake classes, as fleet-si" },
     { .name = "vref", .kind = RWY_KEY_REAL, .offset = FIELD(vref),
-      .lo = 0, .hi = 1000, .lo_open = true, .hi_open = false,
+      .lo = 30, .hi = 400, .lo_open = false, .hi_open = false,
       .unit = "kt", .symbol = "V_ref",
       .help = "approach speed at the threshold, converting the wake table's nm to s" },
     { .name = "clearance", .kind = RWY_KEY_ENUM, .offset = FIELD(clearance),
@@ -130,7 +130,7 @@ const rwy_param_key rwy_param_keys[] = {
       .help = "minimum radar separation, for the pairs a wake table gives no wake "
               "minimum (ICAO's and RECAT-EU's)" },
     { .name = "vapp", .kind = RWY_KEY_SPEEDS, .offset = FIELD(vapp),
-      .lo = 0, .hi = 1000, .lo_open = true, .hi_open = false, .extension = true,
+      .lo = 30, .hi = 400, .lo_open = false, .hi_open = false, .extension = true,
       .unit = "kt", .symbol = "v_app",
       .help = "approach airspeeds CLASS=KT,... of the wake table's classes (none: every "
               "class at vref; a class not named flies vref)" },
@@ -142,8 +142,9 @@ const rwy_param_key rwy_param_keys[] = {
     { .name = "headwind", .kind = RWY_KEY_REAL, .offset = FIELD(headwind),
       .lo = -50, .hi = 150, .lo_open = false, .hi_open = false, .extension = true,
       .unit = "kt", .symbol = "w",
-      .help = "headwind on the common path (negative: a tailwind), below every "
-              "class's airspeed: ground speed = airspeed - headwind" },
+      .help = "headwind on the common path (negative: a tailwind), leaving every "
+              "class of the wake table at least 20 kt over the ground (ground speed = "
+              "airspeed - headwind)" },
     { .name = "separation", .kind = RWY_KEY_ENUM, .offset = FIELD(separation),
       .unit = "", .symbol = "separation", .words = separation_words, .extension = true,
       .help = "distance (the minima are distances, flown at ground speed) or time (each "
@@ -459,8 +460,9 @@ static int classlist_parse(const char *text, bool two, classlist *out, char *bad
     if (strlen(text) >= sizeof buf)
         return CL_LONG;
     snprintf(buf, sizeof buf, "%s", text);
-    char *save = NULL;
-    for (char *tok = strtok_r(buf, ",;", &save); tok; tok = strtok_r(NULL, ",;", &save)) {
+    /* strsep, not strtok: an empty item ("a=1,,b=2") is a mistake, not
+     * nothing */
+    for (char *rest = buf, *tok; (tok = strsep(&rest, ",;")) != NULL;) {
         snprintf(bad, badlen, "%s", tok);
         char *eq = strchr(tok, '=');
         if (!eq || !class_name_ok(tok, (size_t)(eq - tok)))
@@ -699,8 +701,8 @@ static int wake_row(const char *text, char *r, int i, int nr, rwy_wake *w, char 
             return RWY_EINVAL;
         }
     int nv = 0;
-    char *vs = NULL;
-    for (char *t = strtok_r(eq + 1, ",", &vs); t; t = strtok_r(NULL, ",", &vs)) {
+    /* every cell, an empty one too (refused: it would shift the others) */
+    for (char *rest = eq + 1, *t; (t = strsep(&rest, ",")) != NULL;) {
         while (*t == ' ')
             t++;
         size_t tl = strlen(t);
@@ -741,9 +743,9 @@ static int wake_parse(const char *text, rwy_wake *out, char *err, size_t errlen)
     }
     snprintf(buf, sizeof buf, "%s", text);
     rwy_wake w = { .ref = -1 };
-    char *rows[RWY_NCLASS + 2], *save = NULL, ref[RWY_CLASS_NAME] = "";
+    char *rows[RWY_NCLASS + 2], ref[RWY_CLASS_NAME] = "";
     int nr = 0, nref = 0;
-    for (char *r = strtok_r(buf, ";", &save); r; r = strtok_r(NULL, ";", &save)) {
+    for (char *rest = buf, *r; (r = strsep(&rest, ";")) != NULL;) {
         const char *t = r + strspn(r, " ");
         bool is_ref = strncasecmp(t, "reference", 9) == 0 && t[9 + strspn(t + 9, " ")] == '=';
         nref += is_ref;
@@ -849,7 +851,7 @@ int rwy_param_key_set(rwy_params *p, int key, const char *text, char *err,
                  *k->unit ? " " : "", k->unit);
         return RWY_EINVAL;
     }
-    *field(p, key) = v;
+    *field(p, key) = v == 0 ? 0 : v;   /* -0 is 0, in every listing too */
     return 0;
 }
 
@@ -904,7 +906,15 @@ static int blame(int *bad, const char *name, const char *other)
 
 double rwy_params_expected_aircraft(const rwy_params *p)
 {
+    /* straight-in slots run as far past the horizon as the engine draws
+     * them: T_base + 2 T_sep, or with the pairs their widest and the
+     * latest a downwind slot lies after its merge */
     double span = p->horizon + p->tbase + 2 * p->tsep;
+    if (rwy_params_pairs(p) || rwy_params_extended(p)) {
+        rwy_pairs q;
+        if (rwy_pairs_init(&q, p) == 0)
+            span = p->horizon + p->tbase + 2 * rwy_pairs_widest(&q) + rwy_pairs_lead(&q);
+    }
     return span / (rwy_params_sep_mean_stream(p, false) + 3600.0 / p->lambda_si) +
            p->horizon / (rwy_params_sep_mean_stream(p, true) + 3600.0 / p->lambda_dw);
 }
@@ -1025,14 +1035,22 @@ static int check_pairs(const rwy_params *p, char *err, size_t errlen, int bad[2]
     bool fleet = rwy_params_any_fleet(p);
     for (int c = 0; c < (fleet ? p->wake.n : 1); c++) {
         double v = p->vref;
+        bool own = false;
         for (int i = 0; fleet && i < p->vapp.n; i++)
-            if (strcmp(p->vapp.names[i], p->wake.names[c]) == 0)
+            if (strcmp(p->vapp.names[i], p->wake.names[c]) == 0) {
                 v = p->vapp.kt[i];
-        if (!(p->headwind < v)) {
-            snprintf(err, errlen, "headwind: %g kt is not below the approach speed %s%s (%g "
-                     "kt); ground speed = airspeed - headwind must stay above 0", p->headwind,
-                     fleet ? "of " : "vref", fleet ? p->wake.names[c] : "", v);
-            return blame(bad, "headwind", fleet ? "vapp" : "vref");
+                own = true;
+            }
+        if (!(v - p->headwind >= RWY_MIN_GROUND_SPEED)) {
+            char who[64];
+            if (fleet)
+                snprintf(who, sizeof who, "%s (%g kt%s)", p->wake.names[c], v, own ? "" : ", vref");
+            else
+                snprintf(who, sizeof who, "vref (%g kt)", v);
+            snprintf(err, errlen, "headwind: %g kt leaves %s %g kt over the ground; every class "
+                     "of the wake table needs at least %g kt (ground speed = airspeed - "
+                     "headwind)", p->headwind, who, v - p->headwind, RWY_MIN_GROUND_SPEED);
+            return blame(bad, "headwind", fleet && own ? "vapp" : "vref");
         }
     }
     bool si = p->fleet_si.n > 0, dw = p->fleet_dw.n > 0;

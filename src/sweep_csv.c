@@ -357,8 +357,8 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         rc = RWY_EINPUT;
     }
     if (rc == 0 && s->files > 0 && !pairs_alike(&h.params, &s->params)) {
-        snprintf(err, errlen, "%s: its fleets, occupancy or wake table differ from the "
-                 "other files'; analyse them apart", path);
+        snprintf(err, errlen, "%s: its fleets, occupancy, wake table, speeds, wind or "
+                 "separation rule differ from the other files'; analyse them apart", path);
         rc = RWY_EINPUT;
     }
     bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;

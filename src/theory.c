@@ -11,6 +11,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdbool.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -71,8 +72,15 @@ double rwy_theory_si_saturated(const rwy_params *p)
  * nodes on the pieces between the separations, where the integrand is
  * smooth. */
 
-#define BM_GL 6           /* nodes per sub-piece */
-#define BM_MAXQ 72
+#define BM_GL 6           /* nodes per sub-piece, at most */
+#define BM_MAXQ 72        /* nodes of one class, at most */
+/* The nodes of all classes with occupancy, at most: the outer chain has
+ * (straight-in classes) x (their sum) states, and its reduction is cubic
+ * in them (six classes at 72 nodes each: 2592 states, seconds; at this
+ * budget 864, a tenth of a second), each class getting at least BM_MINQ */
+#define BM_QTOTAL 144
+#define BM_MINQ 24
+_Static_assert((RWY_NCLASS + 1) * 3 <= BM_MINQ, "a 3-node sub-piece for every piece");
 
 typedef struct bm {
     double mu[RWY_NCLASS][RWY_NCLASS];
@@ -96,27 +104,36 @@ static int cmp_double(const void *x, const void *y)
 
 /* Class c's occupancy nodes: one at 0 without occupancy; else
  * Gauss-Legendre on each piece of its truncated normal's support between
- * the separations. */
-static int bm_nodes(bm *b, int c, double m, double sd)
+ * the separations, at most qmax nodes. */
+static int bm_nodes(bm *b, int c, double m, double sd, const bool used[RWY_NCLASS], int qmax)
 {
     double *r = b->r[c], *wt = b->w[c];
-    if (!(m > 0) || !(sd > 0)) {
+    double lo = fmax(0, m - 4 * sd), hi = m + 4 * sd;
+    /* a support too narrow for a double to span is the point it rounds to
+     * (the engine's law is that constant too) */
+    if (!(m > 0) || !(sd > 0) || !(lo < hi)) {
         b->q[c] = 1;
         r[0] = m > 0 ? m : 0;
         wt[0] = 1;
         return 0;
     }
-    double lo = fmax(0, m - 4 * sd), hi = m + 4 * sd;
-    double cut[RWY_NCLASS * RWY_NCLASS + 2];
+    /* its occupancy r enters only as max(mu(c, j), r) behind it: the
+     * integrand bends at those of the trailers that land, at most
+     * RWY_NCLASS of them */
+    double cut[RWY_NCLASS + 2];
     int nc = 0;
     cut[nc++] = lo;
-    for (int i = 0; i < RWY_NCLASS; i++)
-        for (int j = 0; j < RWY_NCLASS; j++)
-            if (b->mu[i][j] > lo && b->mu[i][j] < hi && nc < RWY_NCLASS * RWY_NCLASS + 1)
-                cut[nc++] = b->mu[i][j];
+    for (int j = 0; j < RWY_NCLASS; j++)
+        if (used[j] && b->mu[c][j] > lo && b->mu[c][j] < hi)
+            cut[nc++] = b->mu[c][j];
     cut[nc++] = hi;
     qsort(cut, (size_t)nc, sizeof cut[0], cmp_double);
-    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(BM_GL);
+    /* the rule's order: BM_GL, or fewer where the pieces would not fit
+     * qmax with one sub-piece each (qmax >= BM_MINQ keeps it at 3 or more) */
+    size_t gl = BM_GL;
+    while (gl > 2 && (size_t)(nc - 1) * gl > (size_t)qmax)
+        gl--;
+    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(gl);
     if (!t)
         return -1;
     /* Above a separation c the weight is exp(-Lambda r) times the normal's
@@ -129,16 +146,20 @@ static int bm_nodes(bm *b, int c, double m, double sd)
         for (int k = 0; k + 1 < nc; k++)
             for (double x0 = cut[k], w = w0; x0 < cut[k + 1]; w = fmin(2 * w, cap), np++)
                 x0 = cut[k + 1] - (x0 + w) < 0.25 * w ? cut[k + 1] : x0 + w;
-        if (np * BM_GL <= BM_MAXQ)
+        if ((size_t)np * gl <= (size_t)qmax)
             break;
         w0 *= 2;
         cap *= 2;
+        if (!isfinite(w0)) {   /* cannot happen: a sub-piece a piece fits */
+            gsl_integration_glfixed_table_free(t);
+            return -1;
+        }
     }
     int q = 0;
     for (int k = 0; k + 1 < nc; k++)
         for (double x0 = cut[k], w = w0; x0 < cut[k + 1]; w = fmin(2 * w, cap)) {
             double x1 = cut[k + 1] - (x0 + w) < 0.25 * w ? cut[k + 1] : x0 + w;
-            for (size_t i = 0; i < BM_GL; i++) {
+            for (size_t i = 0; i < gl; i++) {
                 double x, g;
                 gsl_integration_glfixed_point(x0, x1, i, &x, &g, t);
                 r[q] = x;
@@ -225,10 +246,39 @@ static int bm_init(bm *b, const rwy_params *p)
                 if (rwy_pairs_used(&q, x) && rwy_pairs_used(&q, y) && rwy_pairs_used(&q, z) &&
                     b->mu[x][y] + b->mu[y][z] < b->mu[x][z] - 1e-9)
                     return -1;
+    bool used[RWY_NCLASS];
+    int with = 0;
+    for (int c = 0; c < RWY_NCLASS; c++) {
+        used[c] = rwy_pairs_used(&q, c);
+        with += used[c] && q.rot_mean[c] > 0 && q.rot_sd[c] > 0;
+    }
+    int qmax = with ? BM_QTOTAL / with : BM_MAXQ;
+    qmax = qmax > BM_MAXQ ? BM_MAXQ : qmax < BM_MINQ ? BM_MINQ : qmax;
     for (int c = 0; c < RWY_NCLASS; c++)
-        if (bm_nodes(b, c, c < q.n ? q.rot_mean[c] : 0, c < q.n ? q.rot_sd[c] : 0) != 0)
+        if (bm_nodes(b, c, used[c] ? q.rot_mean[c] : 0, used[c] ? q.rot_sd[c] : 0, used, qmax) !=
+            0)
             return -1;
     return 0;
+}
+
+bool rwy_theory_pairs_ok(const rwy_params *p, char *why, size_t n)
+{
+    rwy_pairs q;
+    if (rwy_pairs_init(&q, p) != 0) {
+        snprintf(why, n, "the pairs are not defined");
+        return false;
+    }
+    for (int x = 0; x < q.n; x++)
+        for (int y = 0; y < q.n; y++)
+            for (int z = 0; z < q.n; z++)
+                if (rwy_pairs_used(&q, x) && rwy_pairs_used(&q, y) && rwy_pairs_used(&q, z) &&
+                    q.mu[x][y] + q.mu[y][z] < q.mu[x][z] - 1e-9) {
+                    const char *a = p->wake.names[x], *b = p->wake.names[y], *c = p->wake.names[z];
+                    snprintf(why, n, "T(%s, %s) %.1f s > T(%s, %s) + T(%s, %s) %.1f s", a, c,
+                             q.mu[x][z], a, b, b, c, q.mu[x][y] + q.mu[y][z]);
+                    return false;
+                }
+    return true;
 }
 
 static bool bm_plain(const rwy_params *p)
@@ -401,7 +451,9 @@ double rwy_theory_throughput_params(const rwy_params *p)
 {
     if (bm_plain(p))
         return rwy_theory_throughput_lambda(p->lambda_si, p->lambda_dw, rwy_params_tsep_eff(p));
-    return fmin(rwy_theory_beta_max_params(p), rwy_theory_demand_params(p));
+    /* undefined where beta_max is (fmin would take the demand) */
+    double bmax = rwy_theory_beta_max_params(p);
+    return isnan(bmax) ? NAN : fmin(bmax, rwy_theory_demand_params(p));
 }
 
 /* ---- the tabulated curve ------------------------------------------------------- */

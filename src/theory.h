@@ -39,6 +39,11 @@ double rwy_theory_si_saturated(const rwy_params *p);
  * finite, or a wake table without the triangle inequality (there an
  * inserted aircraft can need less room than the pair it splits). */
 double rwy_theory_beta_max_params(const rwy_params *p);
+/* Whether the pairs keep the triangle inequality among the classes that
+ * land, which the closed forms with the pairs need: true, or false with
+ * the first triple that breaks it in why ("T(H, L) 300 s > T(H, M) + T(M,
+ * L) 250 s"). */
+bool rwy_theory_pairs_ok(const rwy_params *p, char *why, size_t n);
 /* The demand beta_SI + beta_DW, each stream's rate 3600 / (E[sep within
  * it] + 1/Lambda) [1/h], and the throughput bound min(beta_max, demand). */
 double rwy_theory_demand_params(const rwy_params *p);

@@ -2,12 +2,18 @@
 #include "trace.h"
 
 #include "csv.h"
+#include "pairs.h"
 #include "grow.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The keys of the pair rule a "# pairs:" line gives (vref besides). */
+static const char *const pair_keys[] = { "mrs", "vapp", "approach-path", "headwind",
+                                         "separation" };
+#define PAIR_KEYS (sizeof pair_keys / sizeof pair_keys[0])
 
 static void trace_row(FILE *f, unsigned long id, const rwy_aircraft *a,
                       double horizon, bool who, const rwy_wake *w)
@@ -45,6 +51,17 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
         rwy_param_key_format(p, rwy_param_key_find("wake"), w, sizeof w);
         fprintf(f, "# wake: %s\n", w);
     }
+    /* the separation keys set, and vref beside them: a trace of the
+     * paper's model stays as it was */
+    bool any = false;
+    for (size_t k = 0; k < PAIR_KEYS; k++)
+        any = any || rwy_param_key_listed(p, rwy_param_key_find(pair_keys[k]));
+    for (size_t k = 0; any && k <= PAIR_KEYS; k++) {
+        const char *name = k < PAIR_KEYS ? pair_keys[k] : "vref";
+        char v[RWY_KEY_TEXT];
+        rwy_param_key_format(p, rwy_param_key_find(name), v, sizeof v);
+        fprintf(f, "%s %s=%s%s", k ? "" : "# pairs:", name, v, k == PAIR_KEYS ? "\n" : "");
+    }
     fputs(who ? RWY_TRACE_COLUMNS ",class,rot\n" : RWY_TRACE_COLUMNS "\n", f);
     size_t i = 0, j = 0;
     unsigned long id = 1;
@@ -73,30 +90,67 @@ static int time_field(const char *s, double *v)
     return rwy_parse_double(s, v);
 }
 
-/* "# wake: TABLE", the classes of a trace of a scenario's own table */
+/* "# wake: TABLE", the classes of a trace of a scenario's own table, and
+ * "# pairs: KEY=VALUE ...", its separation keys: each once */
 typedef struct wake_note {
-    rwy_wake *w;
+    rwy_trace *t;
+    int wakes, pairs;
     char bad[300];
 } wake_note;
+
+static void note_pairs(wake_note *k, char *text)
+{
+    char *save = NULL;
+    for (char *tok = strtok_r(text, " ", &save); tok && !k->bad[0];
+         tok = strtok_r(NULL, " ", &save)) {
+        char *eq = strchr(tok, '=');
+        int key = eq ? (*eq = '\0', rwy_param_key_find(tok)) : -1;
+        bool known = key >= 0 && strcmp(tok, "vref") == 0;
+        for (size_t i = 0; key >= 0 && i < PAIR_KEYS; i++)
+            known = known || strcmp(tok, pair_keys[i]) == 0;
+        char why[240];
+        if (!known)
+            snprintf(k->bad, sizeof k->bad, "its '# pairs:' line takes %s, vref; not '%.40s'",
+                     "mrs, vapp, approach-path, headwind, separation", tok);
+        else if (rwy_param_key_set(&k->t->pairs, key, eq + 1, why, sizeof why) != 0)
+            snprintf(k->bad, sizeof k->bad, "its '# pairs:' line: %s: %s", tok, why);
+    }
+}
 
 static void note_wake(void *ctx, const char *line)
 {
     wake_note *k = ctx;
-    if (strncmp(line, "# wake: ", 8) != 0)
+    bool wake = strncmp(line, "# wake: ", 8) == 0, pairs = strncmp(line, "# pairs: ", 9) == 0;
+    if ((!wake && !pairs) || k->bad[0])
         return;
+    if ((wake && k->wakes++) || (pairs && k->pairs++)) {
+        snprintf(k->bad, sizeof k->bad, "a second '# %s:' line; a trace has one",
+                 wake ? "wake" : "pairs");
+        return;
+    }
     char text[1100];
-    snprintf(text, sizeof text, "%s", line + 8);
+    snprintf(text, sizeof text, "%s", line + (wake ? 8 : 9));
     text[strcspn(text, "\r\n")] = '\0';
+    if (pairs) {
+        note_pairs(k, text);
+        return;
+    }
     rwy_params p;
     rwy_params_default(&p);
-    if (rwy_param_key_set(&p, rwy_param_key_find("wake"), text, k->bad, sizeof k->bad) == 0)
-        *k->w = p.wake;
+    char why[260];
+    if (rwy_param_key_set(&p, rwy_param_key_find("wake"), text, why, sizeof why) == 0) {
+        k->t->wake = p.wake;
+        k->t->own_wake = true;
+    } else {
+        snprintf(k->bad, sizeof k->bad, "its '# wake:' line: %s", why);
+    }
 }
 
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
 {
     *t = (rwy_trace){ .wake = rwy_wake_paper };
-    wake_note wn = { .w = &t->wake };
+    rwy_params_default(&t->pairs);
+    wake_note wn = { .t = t };
     rwy_csv r;
     int rc = rwy_csv_open(&r, path, err, errlen);
     if (rc != RWY_OK)
@@ -107,7 +161,20 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
     if ((rc = rwy_csv_header(&r, note_wake, &wn, err, errlen)) == RWY_EINPUT && !r.why[0])
         snprintf(err, errlen, "%s: empty; not a trace", path);
     if (rc == 0 && wn.bad[0]) {
-        snprintf(err, errlen, "%s: its '# wake:' line: %s", path, wn.bad);
+        snprintf(err, errlen, "%s: %s", path, wn.bad);
+        rc = RWY_EINPUT;
+    }
+    /* its speeds name its table's classes and leave each a ground speed */
+    double mu[RWY_NCLASS][RWY_NCLASS];
+    for (int i = 0; rc == 0 && i < t->pairs.vapp.n; i++)
+        if (rwy_wake_find(&t->wake, t->pairs.vapp.names[i]) < 0) {
+            snprintf(err, errlen, "%s: its '# pairs:' line gives a speed to %s, no class of "
+                     "its table", path, t->pairs.vapp.names[i]);
+            rc = RWY_EINPUT;
+        }
+    if (rc == 0 && rwy_pairs_table(&t->pairs, &t->wake, mu) != 0) {
+        snprintf(err, errlen, "%s: its '# pairs:' line leaves a class under %g kt over the "
+                 "ground", path, RWY_MIN_GROUND_SPEED);
         rc = RWY_EINPUT;
     }
     for (int k = 0; rc == 0 && k < 8; k++)

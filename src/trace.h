@@ -4,7 +4,11 @@
  * times in seconds, empty where undefined; status is landed or
  * after-horizon (straight-in), merged, turning-at-horizon or unmerged
  * (downwind).  With a fleet or runway occupancy, two columns more: class
- * (small, large, b757, heavy) and rot [s].
+ * (the wake table's, small, large, b757, heavy in the paper's) and rot [s];
+ * before the header, a "# wake: TABLE" line for a table not the paper's,
+ * and a "# pairs: KEY=VALUE ..." line of the separation keys set (vref,
+ * mrs, vapp, approach-path, headwind, separation), so that a figure drawn
+ * from the trace takes the run's pair rule.
  *
  * Ownership: rwy_trace owns its array; rwy_trace_free() releases it.
  */
@@ -30,6 +34,10 @@ typedef struct rwy_trace {
     double horizon_lo, horizon_hi;
     /* the classes: a "# wake: TABLE" line's, else the paper's */
     rwy_wake wake;
+    bool own_wake;     /* the trace gave its table */
+    /* the pair rule's keys from its "# pairs:" line over the defaults
+     * (fleets and occupancy aside: the rows give each aircraft's) */
+    rwy_params pairs;
 } rwy_trace;
 
 /* 0, or RWY_EINPUT (missing, unreadable or malformed: a status that is

@@ -38,7 +38,7 @@ check "--fleet-dw large=1 alone is --fleet large=1, draw for draw ($one; $both)"
 run --reps 3 --fleet-dw large=0.5,heavy=0.5 --trace "$tmp/ref.csv" > "$tmp/ref.txt" || fail "a downwind fleet alone"
 check "its trace gives every straight-in aircraft the reference class, large" sh -c \
     "awk -F, '\$2 == \"SI\" { print \$10 }' '$tmp/ref.csv' | sort -u | tr '\n' ' ' | grep -qx 'large '"
-check "and its report names it" grep -q "fleet     SI large (the table's reference class), DW large=0.5;heavy=0.5" "$tmp/ref.txt"
+check "and its report names it" sh -c "grep -q '^  fleet SI  large (the table.s reference class)\$' '$tmp/ref.txt' && grep -q '^  fleet DW  large=0.5;heavy=0.5\$' '$tmp/ref.txt'"
 run --reps 20 --fleet large=0.7,heavy=0.3 --rot 48,11 --format json -o "$tmp/fr.json" || fail "fleet and rot"
 check "with a fleet and occupancy beta_SI is the saturated straight-in rate, 25.44 /h (not T_sep's 29.03)" \
     jq -e '((.params.beta_si - .theory.si_saturated) | fabs) < 1e-9 and ((.params.beta_si - 25.44) | fabs) < 0.005 and .streams.straight_in.beta == .params.beta_si' "$tmp/fr.json"
@@ -49,6 +49,15 @@ old=$(awk -F, 'NR > 1 && $2 == "DW" && $5 > 3600 && $5 <= 7200 && $6 != "" { s +
 check "under --warmup the headline holding is of the downwind aircraft entering after it ($want s; those merging after it: $old s)" \
     jq -e --argjson w "$want" '((.mean_hold_s.mean - $w) | fabs) < 1e-6 * $w' "$tmp/w.json"
 check "and that differs from the merges' after it here" sh -c "test '$want' != '$old'"
+# the closed form with six classes of occupancy: bounded (it looped for ever
+# when a class's law spanned more than eleven pair times) and quick
+mix="--wake recat-eu --fleet A=0.05,B=0.125,C=0.125,D=0.55,E=0.1,F=0.05 --vapp A=155,B=150,C=145,E=130,F=120"
+check "six classes, occupancy 80,20: beta_max in bounded time" \
+    sh -c "timeout 20 '$RWYCAP' run $mix --rot 80,20 --reps 1 --format json | jq -e '.theory.beta_max > 20' > /dev/null"
+check "a class's speed that lands nowhere bounds nothing: --vapp F=166.953,E=125.201 --rot F=92.85:16.44" \
+    sh -c "timeout 20 '$RWYCAP' run --wake recat-eu --fleet C=0.5,F=0.5 --vapp F=166.953,E=125.201 --rot F=92.85:16.44 --reps 1 --format json | jq -e '.theory.beta_max > 0' > /dev/null"
+check "an occupancy's sd too small to span a double is a point: beta_max, not nan" \
+    sh -c "'$RWYCAP' run --rot 48,1e-300 --reps 1 | grep -q 'beta_max 44.27 /h'"
 
 # ---- when a clearance takes effect ---------------------------------------------------
 clr() { run --reps 200 --format json "$@" | jq -c '[.throughput.mean, .mean_hold_s.mean]'; }
@@ -177,13 +186,18 @@ expect_bad "\-\-rot: 'heavy=0:5' is not occupancy by class; allowed CLASS=MEAN:S
 expect_bad "\-\-vapp: 'heavy=0' is not approach speeds" --fleet heavy=1 --vapp heavy=0
 expect_bad "\-\-vapp: class 'H' is not in the wake table (small, large, b757, heavy; names are case-sensitive)" --fleet heavy=1 --vapp H=150
 expect_bad "\-\-headwind: 200 is out of range; allowed \[-50, 150\] kt" --headwind 200
-expect_bad "\-\-headwind: 100 kt is not below the approach speed of heavy (100 kt)" --fleet heavy=1 --vapp heavy=100 --headwind 100
-expect_bad "\-\-headwind: 140 kt is not below the approach speed vref (140 kt)" --headwind 140
+expect_bad "\-\-headwind: 100 kt leaves heavy (100 kt) 0 kt over the ground; every class of the wake table needs at least 20 kt" --fleet heavy=1 --vapp heavy=100 --headwind 100
+expect_bad "\-\-headwind: 125 kt leaves vref (140 kt) 15 kt over the ground" --headwind 125
+expect_bad "\-\-headwind: 145 kt leaves large (140 kt, vref) -5 kt over the ground" --fleet small=1 --vapp small=200 --headwind 145
 expect_bad "\-\-separation: 'radar' is not one of distance|time" --separation radar
 expect_bad "\-\-mrs: 0 is out of range; allowed (0, 50\] nm" --mrs 0
 expect_bad "\-\-fleet: class 'large' is not in the wake table (J, H, M, L" --wake icao --fleet large=1
 expect_bad "\-\-fleet-si: the wake table names no reference class for the downwind stream, which has no fleet; give \-\-fleet-dw too" --wake "a=3,3;b=3,3" --fleet-si a=1
-expect_bad "\-\-beta-si: 45 is out of range; allowed (0, 40.0\{0,9\}[0-9]*) /h (3600 / the stream's mean separation)" --fleet large=0.5,heavy=0.5 --beta-si 45
+expect_bad "\-\-beta-si: 45 is out of range; allowed (0, 40) /h (3600 / the stream's mean separation)" --fleet large=0.5,heavy=0.5 --beta-si 45
+expect_bad "\-\-beta-si: 40 is out of range; allowed (0, 40) /h" --fleet large=0.5,heavy=0.5 --beta-si 40
+expect_bad "\-\-wake: 'a=2.5,,3;b=1,2'" --wake "a=2.5,,3;b=1,2"
+expect_bad "\-\-fleet: 'large=0.5,,heavy=0.5' is not a fleet" --fleet large=0.5,,heavy=0.5
+expect_bad "\-\-vapp: 'heavy=20' is not approach speeds; allowed CLASS=KT,... each in \[30, 400\]" --fleet heavy=1 --vapp heavy=20
 expect_bad "\-\-config $tmp/missing.ini: No such file or directory" --config "$tmp/missing.ini"
 printf '[scenario]\npa = 0.5\nfoo = 3\n' > "$tmp/k.ini"
 expect_bad "$tmp/k.ini:3: foo: unknown key" --config "$tmp/k.ini"
@@ -226,6 +240,10 @@ printf '[wake]\na = 3, 4\nb = 3\n' > "$tmp/w1.ini"
 expect_bad "$tmp/w1.ini:2: \[wake\] (rows from line 2 on): .*row a has 2 separations; 2 classes need 2\|row b has 1 separations" --config "$tmp/w1.ini"
 printf '[scenario]\nwake = paper\n[wake]\nx = 3\n' > "$tmp/w2.ini"
 expect_bad "$tmp/w2.ini:4: \[wake\]: the table is given twice" --config "$tmp/w2.ini"
+printf '[wake]\na = 3, 3\nb = 3, 3\n[scenario]\nreps = 2\n[wake]\nc = 3\n' > "$tmp/w4.ini"
+expect_bad "$tmp/w4.ini:6: \[wake\]: a second \[wake\] section" --config "$tmp/w4.ini"
+printf '[wake]\na = 3, 3\nbogus\n' > "$tmp/w5.ini"
+expect_bad "$tmp/w5.ini:3: \[wake\]: 'bogus' is not a row NAME = NM, NM, ..." --config "$tmp/w5.ini"
 printf '[wake]\nX! = 3\n' > "$tmp/w3.ini"
 expect_bad "$tmp/w3.ini:2: \[wake\] (rows from line 2 on): .*NAME 1 to 15 of A-Z, a-z" --config "$tmp/w3.ini"
 expect_bad "\-\-wake: 'a=3,4;b=3,x'" --wake "a=3,4;b=3,x"

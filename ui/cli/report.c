@@ -68,6 +68,16 @@ static const char *table_name(const rwy_wake *w)
                                                             : "of the scenario";
 }
 
+/* beta_max and the throughput bound, the pairs' chain solved once */
+static void closed_forms(const rwy_params *p, double *bmax, double *bound)
+{
+    *bmax = rwy_theory_beta_max_params(p);
+    if (!rwy_params_pairs(p))
+        *bound = rwy_theory_throughput_params(p);
+    else
+        *bound = isnan(*bmax) ? NAN : fmin(*bmax, rwy_theory_demand_params(p));
+}
+
 /* ---- JSON ---------------------------------------------------------------- */
 
 /* A stat's four figures: as a JSON object, or as CSV fields after a
@@ -217,10 +227,12 @@ static void json_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
             (unsigned long long)b->n_merged,
             (unsigned long long)b->n_open,
             (unsigned long long)b->n_immediate);
+    double bmax, bound;
+    closed_forms(p, &bmax, &bound);
     fputs("  \"theory\": {\"beta_max\": ", f);
-    num(f, rwy_theory_beta_max_params(p), "null");
+    num(f, bmax, "null");
     fputs(", \"throughput_bound\": ", f);
-    num(f, rwy_theory_throughput_params(p), "null");
+    num(f, bound, "null");
     fputs(", \"si_saturated\": ", f);
     num(f, rwy_theory_si_saturated(p), "null");
     fputs(", \"sep_mean_s\": ", f);
@@ -355,13 +367,16 @@ static void text_head(FILE *f, const rwy_setup *s, const rwy_batch *b, const str
     fprintf(f, "rwycap run: %llu replication%s of %g s, %s engine, seed %llu\n",
             (unsigned long long)b->reps, b->reps == 1 ? "" : "s", p->horizon,
             rwy_engine_kind_name(s->engine), (unsigned long long)s->seed);
-    fprintf(f, "  traffic   Lambda_SI %g /h (beta_SI %.2f /h), Lambda_DW %g /h (beta_DW %.2f "
-               "/h), ", p->lambda_si, st->beta[0], p->lambda_dw, st->beta[1]);
     if (ext)
-        fprintf(f, "E[T_sep] SI %.2f s, DW %.2f s, T_base %g s\n", st->sep[0], st->sep[1],
+        /* each stream its own rate and mean separation */
+        fprintf(f, "  traffic   SI Lambda %g /h, beta %.2f /h, E[T_sep] %.2f s\n"
+                   "            DW Lambda %g /h, beta %.2f /h, E[T_sep] %.2f s; T_base %g s\n",
+                p->lambda_si, st->beta[0], st->sep[0], p->lambda_dw, st->beta[1], st->sep[1],
                 p->tbase);
     else
-        fprintf(f, "T_sep %g s, T_base %g s\n", p->tsep, p->tbase);
+        fprintf(f, "  traffic   Lambda_SI %g /h (beta_SI %.2f /h), Lambda_DW %g /h (beta_DW "
+                   "%.2f /h), T_sep %g s, T_base %g s\n",
+                p->lambda_si, st->beta[0], p->lambda_dw, st->beta[1], p->tsep, p->tbase);
     if (p->mode == RWY_MODE_VOICE)
         fprintf(f, "  link      voice, P_A %g, mu_on %g /s, latency %g s, "
                    "tau_msg TN(%g, %g; [%g, %g]) s\n",
@@ -378,10 +393,10 @@ static void text_head(FILE *f, const rwy_setup *s, const rwy_batch *b, const str
     char v[RWY_KEY_TEXT], cls[RWY_NCLASS * RWY_CLASS_NAME + 16];
     if (st->fleet) {
         rwy_wake_names(&p->wake, cls, sizeof cls);
-        fprintf(f, "  fleet     SI %s%s, DW %s%s; wake table %s (%s)", st->what[0],
-                st->reference[0] ? " (the table's reference class)" : "", st->what[1],
-                st->reference[1] ? " (the table's reference class)" : "", table_name(&p->wake),
-                cls);
+        for (int k = 0; k < 2; k++)
+            fprintf(f, "  %-9s %s%s\n", k ? "fleet DW" : "fleet SI", st->what[k],
+                    st->reference[k] ? " (the table's reference class)" : "");
+        fprintf(f, "  wake      table %s (%s)", table_name(&p->wake), cls);
     } else {
         fprintf(f, "  pairs     one class, T_sep %g s at vref %g kt", p->tsep, p->vref);
     }
@@ -392,9 +407,10 @@ static void text_head(FILE *f, const rwy_setup *s, const rwy_batch *b, const str
         fprintf(f, "; ROT N(%g, %g) s", p->rot.mean, p->rot.sd);
     fputc('\n', f);
     rwy_param_key_format(p, rwy_param_key_find("vapp"), v, sizeof v);
-    fprintf(f, "  approach  vref %g kt%s%s; common path %g nm; headwind %g kt, %s separation",
-            p->vref, p->vapp.n ? ", vapp " : "", p->vapp.n ? v : "", p->approach_path,
-            p->headwind, p->separation == RWY_SEP_TIME ? "time" : "distance");
+    fprintf(f, "  approach  vref %g kt%s%s; common path %g nm\n", p->vref,
+            p->vapp.n ? ", vapp " : "", p->vapp.n ? v : "", p->approach_path);
+    fprintf(f, "  wind      headwind %g kt, %s separation", p->headwind,
+            p->separation == RWY_SEP_TIME ? "time" : "distance");
     if (st->fleet)
         fprintf(f, "; MRS %g nm", p->mrs);
     fputc('\n', f);
@@ -411,7 +427,7 @@ static void cell(char *buf, size_t n, const rwy_stat *st, int prec)
         snprintf(buf, n, "%.*f +- %.*f", prec, st->mean, prec, st->ci95);
 }
 
-static void text_row(FILE *f, const char *label, const rwy_stat *thr, const rwy_stat *imm,
+static void text_row(FILE *f, int w, const char *label, const rwy_stat *thr, const rwy_stat *imm,
                      const rwy_stat *hold, const rwy_stat *delay)
 {
     char a[48], b[48], c[48], d[48];
@@ -419,7 +435,7 @@ static void text_row(FILE *f, const char *label, const rwy_stat *thr, const rwy_
     cell(b, sizeof b, imm, 3);
     cell(c, sizeof c, hold, 1);
     cell(d, sizeof d, delay, 1);
-    fprintf(f, "  %-12s %-16s %-16s %-16s %s\n", label, a, b, c, d);
+    fprintf(f, "  %-*s %-16s %-16s %-16s %s\n", w, label, a, b, c, d);
 }
 
 /* By stream and (with a fleet) by class, each with its 95% half-width. */
@@ -427,30 +443,39 @@ static void text_parts(FILE *f, const rwy_params *p, const streams *st, const rw
 {
     static const char head[] = "throughput [/h]  immediate        holding [s]      delay [s]";
     rwy_stat none = { .mean = NAN };
-    fprintf(f, "\n  %-12s %s\n", "by stream", head);
-    text_row(f, "straight-in", &b->s_thr[0], &none, &none, &b->s_delay[0]);
-    text_row(f, "downwind", &b->s_thr[1], &b->immediate, &b->hold, &b->s_delay[1]);
-    text_row(f, "all", &b->throughput, &b->immediate, &b->hold, &b->delay);
+    /* the label column as wide as the longest class name */
+    int w = 12;
+    for (int c = 0; st->fleet && c < st->q.n; c++)
+        if (rwy_pairs_used(&st->q, c) && (int)strlen(p->wake.names[c]) > w)
+            w = (int)strlen(p->wake.names[c]);
+    fprintf(f, "\n  %-*s %s\n", w, "by stream", head);
+    text_row(f, w, "straight-in", &b->s_thr[0], &none, &none, &b->s_delay[0]);
+    text_row(f, w, "downwind", &b->s_thr[1], &b->immediate, &b->hold, &b->s_delay[1]);
+    text_row(f, w, "all", &b->throughput, &b->immediate, &b->hold, &b->delay);
     if (st->fleet) {
-        fprintf(f, "\n  %-12s %s\n", "by class", head);
+        fprintf(f, "\n  %-*s %s\n", w, "by class", head);
         for (int c = 0; c < st->q.n; c++)
             if (rwy_pairs_used(&st->q, c))
-                text_row(f, p->wake.names[c], &b->c_thr[c], &b->c_imm[c], &b->c_hold[c],
+                text_row(f, w, p->wake.names[c], &b->c_thr[c], &b->c_imm[c], &b->c_hold[c],
                          &b->c_delay[c]);
     }
-    fprintf(f, "  (immediate and holding: of the downwind aircraft; delay: their holding "
-               "per landing,\n   straight-in landings at 0)\n");
+    fprintf(f, "  (immediate and holding: of the downwind aircraft; delay: their holding\n"
+               "   per landing, straight-in landings at 0)\n");
 }
 
 static void text_closed(FILE *f, const rwy_params *p)
 {
-    double bmax = rwy_theory_beta_max_params(p), bound = rwy_theory_throughput_params(p);
+    double bmax, bound;
+    closed_forms(p, &bmax, &bound);
     if (isfinite(bmax))
         fprintf(f, "  closed form (no delays, P_A = 1): beta_max %.2f /h, "
                    "min(beta_max, beta_SI + beta_DW) %.2f /h\n", bmax, bound);
-    else
+    else {
+        char why[160] = "";
+        (void)rwy_theory_pairs_ok(p, why, sizeof why);
         fprintf(f, "  closed form (no delays, P_A = 1): beta_max n/a: these pairs break the "
-                   "triangle inequality its argument needs\n");
+                   "triangle inequality its argument needs (%s)\n", why);
+    }
     if (rwy_params_pairs(p))
         fprintf(f, "  mixed fleet / occupancy: E[separation] %.2f s; saturated straight-in "
                    "3600 / (E + 1/Lambda_SI) = %.2f /h\n",

@@ -179,6 +179,8 @@ typedef struct ini_ctx {
     /* a [wake] section's rows, NAME=NM,...;... as the key takes them */
     char wake[1100];
     int wake_line;     /* its first row's line, 0 without */
+    int wake_sections; /* [wake] headers read */
+    bool in_wake;      /* the line read is in one */
 } ini_ctx;
 
 static int ini_fail(ini_ctx *c)
@@ -231,6 +233,19 @@ static char *ini_read_line(char *str, int num, void *stream)
             ini_fail(c);
             return NULL;
         }
+        c->in_wake = strncasecmp(p, "[wake]", 6) == 0;
+        if (c->in_wake && ++c->wake_sections > 1) {
+            snprintf(c->err, sizeof c->err, "[wake]: a second [wake] section; a scenario has "
+                     "one table, its rows in one section");
+            ini_fail(c);
+            return NULL;
+        }
+    } else if (c->in_wake && *p && !strchr(p, '=')) {
+        /* inih would call it malformed without saying what a row is */
+        snprintf(c->err, sizeof c->err, "[wake]: '%.60s' is not a row NAME = NM, NM, ... (a "
+                 "leader, a trailer a figure) or reference = NAME", p);
+        ini_fail(c);
+        return NULL;
     }
     if (strlen(p) + 2 > (size_t)num) {
         snprintf(c->err, sizeof c->err, "a line longer than %d characters", num - 2);
@@ -458,7 +473,11 @@ static int finish_rates(rwy_setup *s, const char *cmd)
         double l = rwy_params_lambda(&s->p, i == 1, conv[i].beta);
         if (isnan(l) || !(l > 0)) {   /* a rate so small its Lambda underflows */
             char hi[32];
-            rwy_format_double(top, hi, sizeof hi);
+            /* a mean over pairs is rounded: said to 6 digits */
+            if (rwy_params_extended(&s->p))
+                snprintf(hi, sizeof hi, "%.6g", top);
+            else
+                rwy_format_double(top, hi, sizeof hi);
             rwy_error(cmd, "%s: %g is out of range; allowed (0, %s) /h (3600 / %s)",
                       s->origin[kb], conv[i].beta, hi,
                       rwy_params_extended(&s->p) ? "the stream's mean separation" : "tsep");

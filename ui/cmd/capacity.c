@@ -146,8 +146,12 @@ static int write_rows(FILE *f, const row *v, size_t n, const capacity_opts *o,
                     v[i].c.beta_si, v[i].c.beta_dw, dd,
                     v[i].c.reached ? "" : " (target not reached: at the largest demand)");
         }
+        char why[160] = "";
         if (isfinite(bmax))
             fprintf(f, "\n  closed form (no delays, P_A = 1): beta_max %.2f /h\n", bmax);
+        else if (!rwy_theory_pairs_ok(&s->p, why, sizeof why))
+            fprintf(f, "\n  closed form (no delays, P_A = 1): beta_max n/a: these pairs break "
+                       "the triangle inequality its argument needs (%s)\n", why);
     }
     return ferror(f) ? RWY_EIO : 0;
 }

@@ -92,6 +92,11 @@ static rwy_params theory_params(const theory_opts *o)
     p.approach_path = o->approach_path;
     p.headwind = o->headwind;
     p.separation = (rwy_sepmode)o->separation;
+    /* no dt in the closed forms: one the checks take whatever the pairs */
+    rwy_pairs q;
+    if (rwy_pairs_init(&q, &p) == 0)
+        p.dt = fmax(3600.0 / RWY_MAX_EVALS_PER_HOUR,
+                    fmin(p.dt, fmin(p.tsep, rwy_pairs_least(&q)) / RWY_DT_PER_TSEP));
     return p;
 }
 
@@ -152,6 +157,12 @@ static int theory_exec(const rwy_call *c)
     char why[RWY_ERRLEN];
     if (rwy_params_check(&p, why, sizeof why, NULL) != 0) {
         rwy_error(c->name, "--%s", why);
+        return RWY_EXIT_USAGE;
+    }
+    char tri[160];
+    if (rwy_params_pairs(&p) && !rwy_theory_pairs_ok(&p, tri, sizeof tri)) {
+        rwy_error(c->name, "--%s: these pairs break the triangle inequality the closed forms "
+                  "need (%s); rwycap run simulates them", p.vapp.n ? "vapp" : "wake", tri);
         return RWY_EXIT_USAGE;
     }
     rwy_beta_grid_fit(&o->grid, c->parsed, &p);

@@ -47,15 +47,14 @@ static rwy_key_kind knob_kind(size_t k)
 }
 
 /* The class a share knob turns in p's table: its own name ("heavy" in the
- * paper's), else the table's heavy category (H in ICAO's, B, upper heavy,
- * in RECAT-EU's); NULL when the table has none of them. */
+ * paper's table and any of one's own), ICAO's H or RECAT-EU's B (upper
+ * heavy) in theirs; NULL when the table has no such class. */
 static const char *knob_class(const rwy_params *p, size_t k)
 {
-    const char *const names[] = { tui_knobs[k].cls, "H", "B" };
-    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
-        if (rwy_wake_find(&p->wake, names[i]) >= 0)
-            return names[i];
-    return NULL;
+    const char *cls = memcmp(&p->wake, &rwy_wake_icao, sizeof p->wake) == 0        ? "H"
+                      : memcmp(&p->wake, &rwy_wake_recat_eu, sizeof p->wake) == 0 ? "B"
+                                                                                 : tui_knobs[k].cls;
+    return rwy_wake_find(&p->wake, cls) >= 0 ? cls : NULL;
 }
 
 /* A rate knob's stream: the downwind one's. */
@@ -178,16 +177,20 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
         rwy_param_key_format(p, key, buf, n);
     else if (knob_kind(k) == RWY_KEY_FLEET && !knob_class(p, k))
         snprintf(buf, n, "- (not in the table)");
+    else if (knob_kind(k) == RWY_KEY_FLEET && rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw
+                                                                                 : &p->fleet_si))
+        snprintf(buf, n, "%.2f", v);   /* a share of the stream's fleet */
+    else if (knob_kind(k) == RWY_KEY_FLEET && rwy_params_any_fleet(p) && p->wake.ref >= 0)
+        /* the other stream's fleet makes this one all of the reference class */
+        snprintf(buf, n, "%.2f (all %s)", v, p->wake.names[p->wake.ref]);
     else if (knob_kind(k) == RWY_KEY_FLEET)
-        /* a share: and the fleet it is part of */
-        snprintf(buf, n, rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw : &p->fleet_si)
-                             ? "%.2f" : "%.2f (no fleet)", v);
+        snprintf(buf, n, "%.2f (no fleet)", v);
     else if (knob_kind(k) == RWY_KEY_ROT && isnan(v))
         snprintf(buf, n, "by class");
     else if (knob_kind(k) == RWY_KEY_ROT && tui_knobs[k].part == 0 && v == 0)
         snprintf(buf, n, "0 s (off)");
     else
-        snprintf(buf, n, "%.4g%s%s", v, *unit ? " " : "", unit);
+        snprintf(buf, n, "%.6g%s%s", v, *unit ? " " : "", unit);
 }
 
 int tui_apply(tui *t, const rwy_params *p, const char *what)
