@@ -171,7 +171,7 @@ tests_test_fuzz_LDADD = $(UI_LIBS)
 
 dist_check_SCRIPTS = tests/test_cli.sh tests/test_sweep.sh tests/test_render.sh \
 	tests/test_tui.sh tests/test_man.sh tests/test_atc.sh tests/test_readme.sh \
-	tests/test_hostile.sh tests/test_capacity.sh
+	tests/test_hostile.sh tests/test_capacity.sh tests/test_golden.sh
 TESTS = $(check_PROGRAMS) $(dist_check_SCRIPTS)
 AM_TESTS_ENVIRONMENT = \
 	RWYCAP='$(abs_top_builddir)/rwycap'; export RWYCAP; \

@@ -143,7 +143,7 @@ const rwy_param_key rwy_param_keys[] = {
       .lo = -50, .hi = 150, .lo_open = false, .hi_open = false, .extension = true,
       .unit = "kt", .symbol = "w",
       .help = "headwind on the common path (negative: a tailwind), leaving every "
-              "class of the wake table at least 20 kt over the ground (ground speed = "
+              "class of the wake table at least 10 kt over the ground (ground speed = "
               "airspeed - headwind)" },
     { .name = "separation", .kind = RWY_KEY_ENUM, .offset = FIELD(separation),
       .unit = "", .symbol = "separation", .words = separation_words, .extension = true,

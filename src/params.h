@@ -171,7 +171,7 @@ double rwy_lambda_from_beta(double beta_per_h, double tsep);
 #define RWY_DT_PER_TSEP 10
 /* The least ground speed a class may fly its final at [kt]: below it a
  * pair's time is no approach's (and unbounded as it goes to 0). */
-#define RWY_MIN_GROUND_SPEED 20.0
+#define RWY_MIN_GROUND_SPEED 10.0
 
 /* Aircraft one replication holds, expected: straight-in slots over T +
  * T_base + 2 T_sep and downwind entries over T, at their effective rates. */

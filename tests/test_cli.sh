@@ -186,8 +186,8 @@ expect_bad "\-\-rot: 'heavy=0:5' is not occupancy by class; allowed CLASS=MEAN:S
 expect_bad "\-\-vapp: 'heavy=0' is not approach speeds" --fleet heavy=1 --vapp heavy=0
 expect_bad "\-\-vapp: class 'H' is not in the wake table (small, large, b757, heavy; names are case-sensitive)" --fleet heavy=1 --vapp H=150
 expect_bad "\-\-headwind: 200 is out of range; allowed \[-50, 150\] kt" --headwind 200
-expect_bad "\-\-headwind: 100 kt leaves heavy (100 kt) 0 kt over the ground; every class of the wake table needs at least 20 kt" --fleet heavy=1 --vapp heavy=100 --headwind 100
-expect_bad "\-\-headwind: 125 kt leaves vref (140 kt) 15 kt over the ground" --headwind 125
+expect_bad "\-\-headwind: 100 kt leaves heavy (100 kt) 0 kt over the ground; every class of the wake table needs at least 10 kt" --fleet heavy=1 --vapp heavy=100 --headwind 100
+expect_bad "\-\-headwind: 135 kt leaves vref (140 kt) 5 kt over the ground" --headwind 135
 expect_bad "\-\-headwind: 145 kt leaves large (140 kt, vref) -5 kt over the ground" --fleet small=1 --vapp small=200 --headwind 145
 expect_bad "\-\-separation: 'radar' is not one of distance|time" --separation radar
 expect_bad "\-\-mrs: 0 is out of range; allowed (0, 50\] nm" --mrs 0

@@ -144,18 +144,18 @@ static void test_headwind(void)
           rwy_params_tsep_eff(&p));
     p.separation = RWY_SEP_TIME;
     CHECK(rwy_params_tsep_eff(&p) == 64, "time-based: T_sep stays");
-    /* a headwind leaving a class under 20 kt over the ground is refused;
+    /* a headwind leaving a class under 10 kt over the ground is refused;
      * the issue's ranges are admitted: 60 kt aircraft, 60 kt of wind */
     rwy_params_default(&p);
     set(&p, "fleet-si", "small=0.5,large=0.5");
     set(&p, "vapp", "small=60");
-    p.headwind = 40.5;
+    p.headwind = 50.5;
     char err[300];
     CHECK(rwy_params_check(&p, err, sizeof err, NULL) != 0 && strstr(err, "headwind") &&
               strstr(err, "small"),
-          "a headwind leaving small 19.5 kt: '%s'", err);
-    p.headwind = 40;
-    CHECK(rwy_params_check(&p, err, sizeof err, NULL) == 0, "40 kt, small at 20: %s", err);
+          "a headwind leaving small 9.5 kt: '%s'", err);
+    p.headwind = 50;
+    CHECK(rwy_params_check(&p, err, sizeof err, NULL) == 0, "50 kt, small at 10: %s", err);
     set(&p, "vapp", "small=250,large=90,b757=90,heavy=90");
     p.headwind = 60;
     CHECK(rwy_params_check(&p, err, sizeof err, NULL) == 0, "60 kt of wind, 90 to 250 kt: %s",

@@ -50,7 +50,7 @@ check "and T_sep stretches: beta_max below the still air's 44.3" sh -c "grep -q 
 tui --frames 60 --seed 3 --keys "{up}{up}{up}{up}{up}+" --dump "$tmp/sep.txt" || fail "separation"
 check "+ switches the separation rule to time" grep -q "separation distance -> time (from now on)" "$tmp/sep.txt"
 tui --frames 20 --fleet heavy=1 --vapp small=170,large=170,b757=170 --keys "{up}{up}{up}{up}{up}{up}{enter}140{enter}" --dump "$tmp/hw2.txt" || fail "headwind refused"
-check "a headwind leaving a class under 20 kt over the ground is refused, naming it" grep -q "headwind: 140 kt leaves heavy (140 kt, vref) 0 kt over the ground" "$tmp/hw2.txt"
+check "a headwind leaving a class under 10 kt over the ground is refused, naming it" grep -q "headwind: 140 kt leaves heavy (140 kt, vref) 0 kt over the ground" "$tmp/hw2.txt"
 tui --frames 60 --seed 3 --wake icao --keys "{up}{up}+" --dump "$tmp/icao.txt" || fail "icao heavy share"
 check "under ICAO's table the heavy-share knob turns H, the rest M" grep -q "SI heavy 0 -> 0.05 (from now on)" "$tmp/icao.txt"
 tui --frames 10 --size 80x24 --keys "{up}" --dump "$tmp/scroll.txt" || fail "80x24 scroll"
