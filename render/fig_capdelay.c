@@ -43,6 +43,70 @@ static void error_bars(cairo_t *cr, const rwy_axes *a, const double *x, const do
     }
 }
 
+/* Each mode's and P_A's curve in both panels (a: throughput against
+ * demand, b: holding against throughput), its points blocked in pl (b's)
+ * and left (a's) for the annotations to keep clear of. */
+static int capdelay_curves(cairo_t *cr, const rwy_axes *a, const rwy_axes *b,
+                           const rwy_fig_opts *o, const rwy_cells *c, rwy_placer *pl,
+                           rwy_placer *left, char *err, size_t errlen)
+{
+    int rc = 0;
+    size_t room = 2 * c->n + 1;
+    double *x = malloc(room * sizeof *x), *y = malloc(room * sizeof *y);
+    double *h = malloc(room * sizeof *h), *ex = malloc(room * sizeof *ex);
+    double *ey = malloc(room * sizeof *ey), *eh = malloc(room * sizeof *eh);
+    if (!x || !y || !h || !ex || !ey || !eh) {
+        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+        goto out;
+    }
+    for (size_t k = 0; k < o->n_pa; k++)
+        for (int m = 0; m < 2; m++) {
+            size_t n = 0;
+            double prev = NAN;
+            for (size_t i = 0; i < c->n; i++) {
+                const rwy_cell *q = &c->v[i];
+                if (q->mode != (rwy_mode)m || q->pa != o->pa[k])
+                    continue;
+                /* an empty demand bin between two: the curve breaks there */
+                if (n > 0 && q->si_lo > prev + 1e-9) {
+                    x[n] = y[n] = h[n] = ex[n] = ey[n] = eh[n] = NAN;
+                    n++;
+                }
+                prev = q->si_hi;
+                x[n] = q->si_mean;
+                y[n] = q->thr.mean;
+                ey[n] = q->thr.ci95;
+                h[n] = q->hold.n > 0 ? q->hold.mean : NAN;
+                eh[n] = q->hold.ci95;
+                ex[n] = NAN;
+                n++;
+            }
+            if (n == 0)
+                continue;
+            rwy_style st = curve_style((rwy_mode)m, k);
+            error_bars(cr, a, x, y, ex, ey, n, st.color);
+            rwy_plot_line(cr, a, x, y, n, &st);
+            error_bars(cr, b, y, h, ex, eh, n, st.color);
+            rwy_plot_line(cr, b, y, h, n, &st);
+            for (size_t i = 0; i < n; i++) {
+                if (isfinite(y[i]) && isfinite(h[i]))
+                    rwy_placer_block(pl, rwy_px(b, y[i]) - 3, rwy_py(b, h[i]) - 3,
+                                     rwy_px(b, y[i]) + 3, rwy_py(b, h[i]) + 3);
+                if (isfinite(x[i]) && isfinite(y[i]))
+                    rwy_placer_block(left, rwy_px(a, x[i]) - 3, rwy_py(a, y[i]) - 3,
+                                     rwy_px(a, x[i]) + 3, rwy_py(a, y[i]) + 3);
+            }
+        }
+out:
+    free(x);
+    free(y);
+    free(h);
+    free(ex);
+    free(ey);
+    free(eh);
+    return rc;
+}
+
 int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     rwy_table_kind kind;
@@ -158,54 +222,10 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     rwy_plot_line(cr, a, hx, hy, 2, &bound);
     rwy_plot_line(cr, b, bx, by, 2, &bound);
 
-    size_t room = 2 * c.n + 1;
-    double *x = malloc(room * sizeof *x), *y = malloc(room * sizeof *y);
-    double *h = malloc(room * sizeof *h), *ex = malloc(room * sizeof *ex);
-    double *ey = malloc(room * sizeof *ey), *eh = malloc(room * sizeof *eh);
-    if (!x || !y || !h || !ex || !ey || !eh) {
-        rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
-        goto out;
-    }
     /* the points of each panel, for its annotation to keep clear of */
     rwy_placer pl = { .n = 0 }, left = { .n = 0 };
-    for (size_t k = 0; k < o->n_pa; k++)
-        for (int m = 0; m < 2; m++) {
-            size_t n = 0;
-            double prev = NAN;
-            for (size_t i = 0; i < c.n; i++) {
-                const rwy_cell *q = &c.v[i];
-                if (q->mode != (rwy_mode)m || q->pa != o->pa[k])
-                    continue;
-                /* an empty demand bin between two: the curve breaks there */
-                if (n > 0 && q->si_lo > prev + 1e-9) {
-                    x[n] = y[n] = h[n] = ex[n] = ey[n] = eh[n] = NAN;
-                    n++;
-                }
-                prev = q->si_hi;
-                x[n] = q->si_mean;
-                y[n] = q->thr.mean;
-                ey[n] = q->thr.ci95;
-                h[n] = q->hold.n > 0 ? q->hold.mean : NAN;
-                eh[n] = q->hold.ci95;
-                ex[n] = NAN;
-                n++;
-            }
-            if (n == 0)
-                continue;
-            rwy_style st = curve_style((rwy_mode)m, k);
-            error_bars(cr, a, x, y, ex, ey, n, st.color);
-            rwy_plot_line(cr, a, x, y, n, &st);
-            error_bars(cr, b, y, h, ex, eh, n, st.color);
-            rwy_plot_line(cr, b, y, h, n, &st);
-            for (size_t i = 0; i < n; i++) {
-                if (isfinite(y[i]) && isfinite(h[i]))
-                    rwy_placer_block(&pl, rwy_px(b, y[i]) - 3, rwy_py(b, h[i]) - 3,
-                                     rwy_px(b, y[i]) + 3, rwy_py(b, h[i]) + 3);
-                if (isfinite(x[i]) && isfinite(y[i]))
-                    rwy_placer_block(&left, rwy_px(a, x[i]) - 3, rwy_py(a, y[i]) - 3,
-                                     rwy_px(a, x[i]) + 3, rwy_py(a, y[i]) + 3);
-            }
-        }
+    if ((rc = capdelay_curves(cr, a, b, o, &c, &pl, &left, err, errlen)) != 0)
+        goto out;
     rwy_axis_opts ao = { .xlabel = lp.xlabel, .ylabel = lp.ylabel, .title = ttl[0],
                          .title_size = lp.title_size, .font = f, .grid = true };
     rwy_axes_draw(cr, a, &ao);
@@ -225,12 +245,6 @@ int rwy_fig_capacity_delay(rwy_canvas *cv, const rwy_fig_opts *o, char *err, siz
     rwy_place_text(cr, &left, RWY_TEXT_ANNOTATION, bl, f * 0.8, a->x + a->w * 0.25,
                    rwy_py(a, cap) - f * 0.2, 2, a);
 out:
-    free(x);
-    free(y);
-    free(h);
-    free(ex);
-    free(ey);
-    free(eh);
     rwy_cells_free(&c);
     return rc;
 }

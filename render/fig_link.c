@@ -49,6 +49,47 @@ static void draw_dimension(cairo_t *cr, const dimension *d, double latency, doub
     rwy_text(cr, RWY_TEXT_ANNOTATION, lab, f * 0.85, xe + 3, ya + 9, 0, 0.5, 0);
 }
 
+/* The link's up periods over [0, T] shaded, its state as a step line;
+ * returns the time it is up. */
+static double link_state(cairo_t *cr, const rwy_axes *a, rwy_link *l, double T)
+{
+    double up_time = 0, t = 0;
+    cairo_save(cr);
+    cairo_rectangle(cr, a->x, a->y, a->w, a->h);
+    cairo_clip(cr);
+    rwy_set_color(cr, rwy_palette(2), 0.16);
+    while (t < T) {
+        bool up;
+        double end;
+        if (rwy_link_period(l, t, &up, &end) != 0)
+            break;
+        double e = fmin(end, T);
+        if (up) {
+            up_time += e - t;
+            cairo_rectangle(cr, rwy_px(a, t), rwy_py(a, 1), rwy_px(a, e) - rwy_px(a, t),
+                            rwy_py(a, 0) - rwy_py(a, 1));
+            cairo_fill(cr);
+        }
+        t = e;
+    }
+    cairo_restore(cr);
+    double sx[4096], sy[4096];
+    size_t n = 0;
+    for (t = 0; t < T && n + 2 < 4096;) {
+        bool up;
+        double end;
+        if (rwy_link_period(l, t, &up, &end) != 0)
+            break;
+        double e = fmin(end, T);
+        sx[n] = t, sy[n++] = up;
+        sx[n] = e, sy[n++] = up;
+        t = e;
+    }
+    rwy_style state = { .color = rwy_palette(2), .width = 1.4 };
+    rwy_plot_line(cr, a, sx, sy, n, &state);
+    return up_time;
+}
+
 int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     const rwy_params *p = &o->p;
@@ -119,39 +160,7 @@ int rwy_fig_link(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen
         a.y1 = fmax(2.1, row + 0.18 + (lab_h + 14) * pt);
     }
     /* up periods shaded, the state as a step line */
-    double up_time = 0, t = 0;
-    cairo_save(cr);
-    cairo_rectangle(cr, a.x, a.y, a.w, a.h);
-    cairo_clip(cr);
-    rwy_set_color(cr, rwy_palette(2), 0.16);
-    while (t < T) {
-        bool up;
-        double end;
-        if (rwy_link_period(&l, t, &up, &end) != 0)
-            break;
-        double e = fmin(end, T);
-        if (up) {
-            up_time += e - t;
-            cairo_rectangle(cr, rwy_px(&a, t), rwy_py(&a, 1), rwy_px(&a, e) - rwy_px(&a, t),
-                            rwy_py(&a, 0) - rwy_py(&a, 1));
-            cairo_fill(cr);
-        }
-        t = e;
-    }
-    cairo_restore(cr);
-    double sx[4096], sy[4096];
-    size_t n = 0;
-    for (t = 0; t < T && n + 2 < 4096;) {
-        bool up;
-        double end;
-        rwy_link_period(&l, t, &up, &end);
-        double e = fmin(end, T);
-        sx[n] = t, sy[n++] = up;
-        sx[n] = e, sy[n++] = up;
-        t = e;
-    }
-    rwy_style state = { .color = rwy_palette(2), .width = 1.4 };
-    rwy_plot_line(cr, &a, sx, sy, n, &state);
+    double up_time = link_state(cr, &a, &l, T);
     /* message attempts: sent every 4 s, through (green) or cut (red) */
     int through = 0, cut = 0;
     dimension dim = { .on = false };

@@ -265,6 +265,66 @@ static void scene_labels(cairo_t *cr, const scene *s, rwy_placer *pl, double f,
     dimension(cr, s, s->a.x1 - 1.3, s->a.x1 - 0.3, s->a.y0 + 0.25, "1 nm", f * 0.75, true, pl);
 }
 
+/* The path on to scene point (x, y), or from it (first). */
+static void path_to(cairo_t *cr, const scene *s, double x, double y, bool first)
+{
+    double px, py;
+    to_page(s, x, y, &px, &py);
+    if (first)
+        cairo_move_to(cr, px, py);
+    else
+        cairo_line_to(cr, px, py);
+}
+
+/* Runway, final, downwind leg, the turn, the racetrack (its west end at
+ * hold_x0, radius hold_r) and the merge point. */
+static void scene_paths(cairo_t *cr, const scene *s, double x_lo, double x_far, double hold_x0,
+                        double hold_r, rwy_rgb c_turn, rwy_rgb c_hold)
+{
+    double px, py, qx, qy;
+    to_page(s, -RUNWAY, 0.07, &px, &py);
+    to_page(s, 0, -0.07, &qx, &qy);
+    cairo_rectangle(cr, px, py, qx - px, qy - py);
+    cairo_set_source_rgb(cr, 0.35, 0.35, 0.38);
+    cairo_fill(cr);
+    cairo_save(cr);
+    rwy_set_color(cr, INK, 0.55);
+    cairo_set_line_width(cr, 0.9);
+    static const double dash[] = { 4, 3 };
+    path_line(cr, s, 0, 0, x_far, 0);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, dash, 2, 0);
+    path_line(cr, s, x_lo + 0.2, 2 * s->r, X_MERGE, 2 * s->r);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, NULL, 0, 0);
+    /* the turn: centre (x_m, r), from the top (abeam) round the east side */
+    for (int i = 0; i <= 64; i++) {
+        double phi = M_PI * i / 64;
+        path_to(cr, s, X_MERGE + s->r * sin(phi), s->r + s->r * cos(phi), i == 0);
+    }
+    rwy_set_color(cr, c_turn, 0.9);
+    cairo_set_line_width(cr, 1.3);
+    cairo_stroke(cr);
+    for (int i = 0; i <= 128; i++) {
+        double x, y, hdg;
+        racetrack_at(hold_x0, X_MERGE, 2 * s->r, hold_r, i / 128.0, &x, &y, &hdg);
+        path_to(cr, s, x, y, i == 0);
+    }
+    rwy_set_color(cr, c_hold, 0.7);
+    cairo_set_line_width(cr, 0.9);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    /* merge point */
+    to_page(s, X_MERGE, 0, &px, &py);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, px, py, 3.2, 0, 2 * M_PI);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    rwy_set_color(cr, INK, 1);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+}
+
 int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
                       size_t errlen)
 {
@@ -348,58 +408,8 @@ int rwy_fig_schematic(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     rwy_placer_block(&placer, 0, 0, cv->width, top_y - pad * 0.5);
     rwy_placer_block(&placer, 0, cv->height - bot, cv->width, cv->height);
 
-    /* runway, final, downwind leg, the turn, the racetrack */
-    double px, py, qx, qy;
-    to_page(&s, -RUNWAY, 0.07, &px, &py);
-    to_page(&s, 0, -0.07, &qx, &qy);
-    cairo_rectangle(cr, px, py, qx - px, qy - py);
-    cairo_set_source_rgb(cr, 0.35, 0.35, 0.38);
-    cairo_fill(cr);
-    cairo_save(cr);
-    rwy_set_color(cr, INK, 0.55);
-    cairo_set_line_width(cr, 0.9);
-    static const double dash[] = { 4, 3 };
-    path_line(cr, &s, 0, 0, x_far, 0);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, dash, 2, 0);
     double hold_x0 = X_MERGE - 2.2, hold_r = 0.28;
-    path_line(cr, &s, x_lo + 0.2, 2 * s.r, X_MERGE, 2 * s.r);
-    cairo_stroke(cr);
-    cairo_set_dash(cr, NULL, 0, 0);
-    /* the turn: centre (x_m, r), from the top (abeam) round the east side */
-    for (int i = 0; i <= 64; i++) {
-        double phi = M_PI * i / 64;
-        to_page(&s, X_MERGE + s.r * sin(phi), s.r + s.r * cos(phi), &px, &py);
-        if (i == 0)
-            cairo_move_to(cr, px, py);
-        else
-            cairo_line_to(cr, px, py);
-    }
-    rwy_set_color(cr, c_turn, 0.9);
-    cairo_set_line_width(cr, 1.3);
-    cairo_stroke(cr);
-    for (int i = 0; i <= 128; i++) {
-        double x, y, hdg;
-        racetrack_at(hold_x0, X_MERGE, 2 * s.r, hold_r, i / 128.0, &x, &y, &hdg);
-        to_page(&s, x, y, &px, &py);
-        if (i == 0)
-            cairo_move_to(cr, px, py);
-        else
-            cairo_line_to(cr, px, py);
-    }
-    rwy_set_color(cr, c_hold, 0.7);
-    cairo_set_line_width(cr, 0.9);
-    cairo_stroke(cr);
-    cairo_restore(cr);
-    /* merge point */
-    to_page(&s, X_MERGE, 0, &px, &py);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, px, py, 3.2, 0, 2 * M_PI);
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill_preserve(cr);
-    rwy_set_color(cr, INK, 1);
-    cairo_set_line_width(cr, 1);
-    cairo_stroke(cr);
+    scene_paths(cr, &s, x_lo, x_far, hold_x0, hold_r, c_turn, c_hold);
 
     /* the scene's own labels first, then the aircraft's where room is left */
     rwy_set_color(cr, INK, 1);

@@ -34,6 +34,87 @@ static double fit_reach(const rwy_cells *c, rwy_mode m, double pa, double band_l
     return reach;
 }
 
+/* The panels' tops at pa: *ytop over the stable cells' holding and the
+ * fits out to their reach, *ktop over the rates' 95% intervals. */
+static void slope_tops(const rwy_cells *c, const rwy_slopes *sl, double pa, double top,
+                       double *ytop, double *ktop)
+{
+    double hmax = 0;
+    for (size_t i = 0; i < c->n; i++)
+        if (c->v[i].pa == pa && c->v[i].hold.n > 0 && c->v[i].stable)
+            hmax = fmax(hmax, c->v[i].hold.mean);
+    for (size_t i = 0; i < sl->n; i++)
+        if (sl->v[i].pa == pa && isfinite(sl->v[i].fit.a))
+            hmax = fmax(hmax, sl->v[i].fit.a *
+                                  exp(sl->v[i].fit.rate *
+                                      fit_reach(c, sl->v[i].mode, pa, sl->v[i].si_lo, top)));
+    double t[32], step;
+    rwy_nice_ticks(0, hmax > 0 ? hmax : 1, 6, t, 32, &step);
+    *ytop = hmax > 0 ? ceil(hmax / step - 1e-9) * step : 1;
+    double kmax = 0;
+    for (size_t i = 0; i < sl->n; i++)
+        if (sl->v[i].pa == pa && isfinite(sl->v[i].fit.rate))
+            kmax = fmax(kmax, sl->v[i].fit.rate + (isfinite(sl->v[i].fit.rate_se)
+                                                       ? 1.96 * sl->v[i].fit.rate_se : 0));
+    rwy_nice_ticks(0, kmax > 0 ? kmax : 0.1, 5, t, 32, &step);
+    *ktop = kmax > 0 ? ceil(kmax * 1.15 / step - 1e-9) * step : 0.1;
+}
+
+/* Whether a band has cells at pa but no fit. */
+static bool slope_sparse(const rwy_cells *c, const rwy_slopes *sl, const rwy_fig_opts *o,
+                         size_t nb, double pa)
+{
+    for (int m = 0; m < 2; m++)
+        for (size_t k = 0; k < nb; k++) {
+            bool cells_here = false, fitted = false;
+            for (size_t i = 0; i < c->n && !cells_here; i++)
+                cells_here = c->v[i].mode == (rwy_mode)m && c->v[i].pa == pa &&
+                             c->v[i].hold.n > 0 && fabs(c->v[i].si_lo - o->bands[k]) < 1e-9;
+            for (size_t i = 0; i < sl->n && !fitted; i++)
+                fitted = sl->v[i].mode == (rwy_mode)m && sl->v[i].pa == pa &&
+                         fabs(sl->v[i].si_lo - o->bands[k]) < 1e-9;
+            if (cells_here && !fitted)
+                return true;
+        }
+    return false;
+}
+
+/* Mode m's rates (bx: band centres, by: rates, bse: their standard
+ * errors) in panel b, each with its 95% interval and its cells and R². */
+static void slope_rates(cairo_t *cr, const rwy_axes *b, const rwy_slopes *sl, int m, double pa,
+                        const double *bx, const double *by, const double *bse, size_t nbx,
+                        double f)
+{
+    rwy_style rate = { .color = rwy_palette(0), .width = 1.2, .marker = RWY_SQUARE,
+                       .marker_size = 4 };
+    /* 95% intervals of the rates (1.96 standard errors) */
+    for (size_t i = 0; i < nbx; i++)
+        if (isfinite(bse[i])) {
+            double ex[2] = { bx[i], bx[i] }, ey[2] = { by[i] - 1.96 * bse[i],
+                                                       by[i] + 1.96 * bse[i] };
+            rwy_style bar = { .color = rwy_palette(0), .width = 1.0, .alpha = 0.7 };
+            rwy_plot_line(cr, b, ex, ey, 2, &bar);
+        }
+    rwy_plot_line(cr, b, bx, by, nbx, &rate);
+    rwy_placer placer = { .n = 0 };
+    for (size_t i = 0; i < nbx; i++)
+        rwy_placer_block(&placer, rwy_px(b, bx[i]) - 3, rwy_py(b, by[i]) - 3,
+                         rwy_px(b, bx[i]) + 3, rwy_py(b, by[i]) + 3);
+    for (size_t i = 0; i < nbx; i++) {
+        for (size_t j = 0; j < sl->n; j++) {
+            const rwy_slope *s = &sl->v[j];
+            if (s->mode == (rwy_mode)m && s->pa == pa && s->fit.rate == by[i]) {
+                char lab[32];
+                snprintf(lab, sizeof lab, "n %zu, R² %.2f", s->fit.points, s->fit.r2);
+                cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+                rwy_place_text(cr, &placer, RWY_TEXT_ANNOTATION, lab, f * 0.75,
+                               rwy_px(b, bx[i]), rwy_py(b, by[i]), 4, b);
+                break;
+            }
+        }
+    }
+}
+
 int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
 {
     rwy_cells c = { 0 };
@@ -64,25 +145,8 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     double f = o->font, top = 3600.0 / tsep;
     rwy_axes ax[4];
     size_t nb = o->n_bands - 1, found = 0;
-    double hmax = 0;
-    for (size_t i = 0; i < c.n; i++)
-        if (c.v[i].pa == pa && c.v[i].hold.n > 0 && c.v[i].stable)
-            hmax = fmax(hmax, c.v[i].hold.mean);
-    for (size_t i = 0; i < sl.n; i++)
-        if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.a))
-            hmax = fmax(hmax, sl.v[i].fit.a *
-                                  exp(sl.v[i].fit.rate *
-                                      fit_reach(&c, sl.v[i].mode, pa, sl.v[i].si_lo, top)));
-    double t[32], step;
-    rwy_nice_ticks(0, hmax > 0 ? hmax : 1, 6, t, 32, &step);
-    double ytop = hmax > 0 ? ceil(hmax / step - 1e-9) * step : 1;
-    double kmax = 0;
-    for (size_t i = 0; i < sl.n; i++)
-        if (sl.v[i].pa == pa && isfinite(sl.v[i].fit.rate))
-            kmax = fmax(kmax, sl.v[i].fit.rate + (isfinite(sl.v[i].fit.rate_se)
-                                                      ? 1.96 * sl.v[i].fit.rate_se : 0));
-    rwy_nice_ticks(0, kmax > 0 ? kmax : 0.1, 5, t, 32, &step);
-    double ktop = kmax > 0 ? ceil(kmax * 1.15 / step - 1e-9) * step : 0.1;
+    double ytop, ktop;
+    slope_tops(&c, &sl, pa, top, &ytop, &ktop);
     /* the fits in the wider column, the rates in the other; each sized
      * from its own text */
     char fit_titles[2][160], rate_title[160];
@@ -114,18 +178,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
     }
     /* a band with cells but no fit (under RWY_FIT_MIN_POINTS cells) is
      * drawn faint, and the key says so */
-    bool sparse = false;
-    for (int m = 0; m < 2 && !sparse; m++)
-        for (size_t k = 0; k < nb && !sparse; k++) {
-            bool cells_here = false, fitted = false;
-            for (size_t i = 0; i < c.n && !cells_here; i++)
-                cells_here = c.v[i].mode == (rwy_mode)m && c.v[i].pa == pa &&
-                             c.v[i].hold.n > 0 && fabs(c.v[i].si_lo - o->bands[k]) < 1e-9;
-            for (size_t i = 0; i < sl.n && !fitted; i++)
-                fitted = sl.v[i].mode == (rwy_mode)m && sl.v[i].pa == pa &&
-                         fabs(sl.v[i].si_lo - o->bands[k]) < 1e-9;
-            sparse = cells_here && !fitted;
-        }
+    bool sparse = slope_sparse(&c, &sl, o, nb, pa);
     size_t nkey = nb < 31 ? nb : 31;
     static char sparse_label[96];
     if (sparse) {
@@ -190,34 +243,7 @@ int rwy_fig_slope(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errle
                              .hide_xticklabels = m == 0 };
         rwy_axes_draw(cr, a, &ao);
 
-        rwy_style rate = { .color = rwy_palette(0), .width = 1.2, .marker = RWY_SQUARE,
-                           .marker_size = 4 };
-        /* 95% intervals of the rates (1.96 standard errors) */
-        for (size_t i = 0; i < nbx; i++)
-            if (isfinite(bse[i])) {
-                double ex[2] = { bx[i], bx[i] }, ey[2] = { by[i] - 1.96 * bse[i],
-                                                           by[i] + 1.96 * bse[i] };
-                rwy_style bar = { .color = rwy_palette(0), .width = 1.0, .alpha = 0.7 };
-                rwy_plot_line(cr, b, ex, ey, 2, &bar);
-            }
-        rwy_plot_line(cr, b, bx, by, nbx, &rate);
-        rwy_placer placer = { .n = 0 };
-        for (size_t i = 0; i < nbx; i++)
-            rwy_placer_block(&placer, rwy_px(b, bx[i]) - 3, rwy_py(b, by[i]) - 3,
-                             rwy_px(b, bx[i]) + 3, rwy_py(b, by[i]) + 3);
-        for (size_t i = 0; i < nbx; i++) {
-            for (size_t j = 0; j < sl.n; j++) {
-                const rwy_slope *s = &sl.v[j];
-                if (s->mode == (rwy_mode)m && s->pa == pa && s->fit.rate == by[i]) {
-                    char lab[32];
-                    snprintf(lab, sizeof lab, "n %zu, R² %.2f", s->fit.points, s->fit.r2);
-                    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-                    rwy_place_text(cr, &placer, RWY_TEXT_ANNOTATION, lab, f * 0.75,
-                                   rwy_px(b, bx[i]), rwy_py(b, by[i]), 4, b);
-                    break;
-                }
-            }
-        }
+        slope_rates(cr, b, &sl, m, pa, bx, by, bse, nbx, f);
         rwy_axis_opts bo = { .xlabel = rp.xlabel, .ylabel = rp.ylabel, .title = rate_title,
                              .title_size = rp.title_size, .font = f, .grid = true,
                              .hide_xticklabels = m == 0 };

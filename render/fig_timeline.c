@@ -20,6 +20,29 @@ static int timeline_aircraft(const rwy_fig_opts *o, rwy_trace *tr, char *err, si
     return rwy_fig_run(&o->p, o->engine, o->seed, o->p.horizon, tr, err, errlen);
 }
 
+/* The runway's bound [1/h]: 1/T_sep, or with a fleet one over its closest
+ * pair of the classes that land (pairs.h), a trace's by its own table and
+ * pair rule; *fleet says which. */
+static double runway_bound(const rwy_fig_opts *o, const rwy_trace *tr, bool *fleet)
+{
+    rwy_params p = rwy_fig_trace_params(o, tr);
+    double mu[RWY_NCLASS][RWY_NCLASS], least = INFINITY;
+    bool present[RWY_NCLASS] = { false };
+    *fleet = o->trace ? tr->classes : rwy_params_any_fleet(&o->p);
+    if (!*fleet || rwy_pairs_table(&p, &tr->wake, mu) != 0) {
+        *fleet = false;
+        return 3600.0 / rwy_params_tsep_eff(&p);
+    }
+    for (size_t i = 0; i < tr->n; i++)
+        if (tr->v[i].cls < RWY_NCLASS)
+            present[tr->v[i].cls] = true;
+    for (int a = 0; a < tr->wake.n; a++)
+        for (int b = 0; b < tr->wake.n; b++)
+            if (present[a] && present[b])
+                least = fmin(least, mu[a][b]);
+    return isfinite(least) ? 3600.0 / least : 3600.0 / rwy_params_tsep_eff(&p);
+}
+
 /* The run's horizon: --horizon for a run; for a trace, what its statuses
  * allow (at or after its last landing, before anything after it):
  * --horizon when given or when the default lies there, else the roundest
@@ -48,6 +71,54 @@ static int timeline_horizon(const rwy_fig_opts *o, const rwy_trace *tr, double *
     }
     *h = tr->horizon_lo > 0 ? tr->horizon_lo : o->p.horizon;
     return 0;
+}
+
+/* Each merge (hx, hy: time in unit, holding) and each aircraft still
+ * holding at the horizon with the time it has held so far (ux, uy: its
+ * holding is at least that); their counts, and the largest holding into
+ * *hmax. */
+static void timeline_holds(const rwy_trace *tr, double horizon, double unit, double *hx,
+                           double *hy, size_t *nh, double *ux, double *uy, size_t *nu,
+                           double *hmax)
+{
+    *nh = *nu = 0;
+    for (size_t i = 0; i < tr->n; i++) {
+        const rwy_aircraft *a = &tr->v[i];
+        if (a->stream != RWY_DW || !(a->t_entry > 0 && a->t_entry <= horizon))
+            continue;
+        if (a->merged && a->t_merge <= horizon) {
+            hx[*nh] = a->t_merge / unit;
+            hy[(*nh)++] = a->t_hold;
+            *hmax = fmax(*hmax, a->t_hold);
+        } else if (!a->merged || a->t_merge > horizon) {
+            double held = isfinite(a->t_turn) && a->t_turn <= horizon ? a->t_hold
+                                                                        : horizon - a->t_entry;
+            ux[*nu] = horizon / unit;
+            uy[(*nu)++] = held;
+            *hmax = fmax(*hmax, held);
+        }
+    }
+}
+
+/* The two panels' titles: the source and the whole run's figures. */
+static void timeline_titles(const rwy_fig_opts *o, const rwy_metrics *all, double horizon,
+                            char ttl[2][320])
+{
+    char src[200];
+    if (o->trace)
+        snprintf(src, sizeof src, "trace %s", o->trace);
+    else
+        snprintf(src, sizeof src, "a run: %s, P<sub>A</sub> %g, Λ<sub>SI</sub> %g, "
+                 "Λ<sub>DW</sub> %g /h, seed %llu", rwy_mode_name(o->p.mode), o->p.pa,
+                 o->p.lambda_si, o->p.lambda_dw, (unsigned long long)o->seed);
+    snprintf(ttl[0], 320, "Throughput in %g s windows (%s): %.1f aircraft/h over %.4g h",
+             o->window, src, all->throughput, horizon / 3600);
+    if (all->n_merged > 0)
+        snprintf(ttl[1], 320, "Holding of each downwind merge: mean %.0f s over %llu, "
+                 "immediate turns %.0f%%", all->mean_hold, (unsigned long long)all->n_merged,
+                 100 * all->immediate_fraction);
+    else
+        snprintf(ttl[1], 320, "Holding of each downwind merge: none merged");
 }
 
 int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t errlen)
@@ -87,11 +158,8 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
         rc = rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
         goto out;
     }
-    /* the runway's bound: 1/T_sep, or with a fleet one over its closest
-     * pair that lands (pairs.h) */
-    rwy_pairs q;
-    bool fleet = rwy_params_any_fleet(&o->p) && rwy_pairs_init(&q, &o->p) == 0;
-    double top = 3600.0 / (fleet ? rwy_pairs_least(&q) : rwy_params_tsep_eff(&o->p));
+    bool fleet;
+    double top = runway_bound(o, &tr, &fleet);
     double tmax = top, hmax = 0;
     for (size_t k = 0; k < nw; k++) {
         double per_h = 3600.0 / (w[k].t_to - w[k].t_from);
@@ -105,25 +173,8 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
         my[2 * k] = my[2 * k + 1] = w[k].mean_hold;
     }
     edges[nw] = horizon / unit;
-    /* each merge, and each aircraft still holding at the horizon with the
-     * time it has held so far (its holding is at least that) */
-    size_t nh = 0, nu = 0;
-    for (size_t i = 0; i < tr.n; i++) {
-        const rwy_aircraft *a = &tr.v[i];
-        if (a->stream != RWY_DW || !(a->t_entry > 0 && a->t_entry <= horizon))
-            continue;
-        if (a->merged && a->t_merge <= horizon) {
-            hx[nh] = a->t_merge / unit;
-            hy[nh++] = a->t_hold;
-            hmax = fmax(hmax, a->t_hold);
-        } else if (!a->merged || a->t_merge > horizon) {
-            double held = isfinite(a->t_turn) && a->t_turn <= horizon ? a->t_hold
-                                                                        : horizon - a->t_entry;
-            ux[nu] = horizon / unit;
-            uy[nu++] = held;
-            hmax = fmax(hmax, held);
-        }
-    }
+    size_t nh, nu;
+    timeline_holds(&tr, horizon, unit, hx, hy, &nh, ux, uy, &nu, &hmax);
     cairo_t *cr = cv->cr;
     double f = o->font, t[32], step;
     rwy_nice_ticks(0, tmax, 6, t, 32, &step);
@@ -131,21 +182,8 @@ int rwy_fig_timeline(rwy_canvas *cv, const rwy_fig_opts *o, char *err, size_t er
     int nt = rwy_nice_ticks(0, hmax > 0 ? hmax : 1, 6, t, 32, &step);
     double htop = nt > 0 && hmax > 0 ? ceil(hmax * 1.05 / step - 1e-9) * step : 60;
 
-    char src[200], ttl[2][320];
-    if (o->trace)
-        snprintf(src, sizeof src, "trace %s", o->trace);
-    else
-        snprintf(src, sizeof src, "a run: %s, P<sub>A</sub> %g, Λ<sub>SI</sub> %g, "
-                 "Λ<sub>DW</sub> %g /h, seed %llu", rwy_mode_name(o->p.mode), o->p.pa,
-                 o->p.lambda_si, o->p.lambda_dw, (unsigned long long)o->seed);
-    snprintf(ttl[0], sizeof ttl[0], "Throughput in %g s windows (%s): %.1f aircraft/h "
-             "over %.4g h", o->window, src, all.throughput, horizon / 3600);
-    if (all.n_merged > 0)
-        snprintf(ttl[1], sizeof ttl[1], "Holding of each downwind merge: mean %.0f s over "
-                 "%llu, immediate turns %.0f%%", all.mean_hold,
-                 (unsigned long long)all.n_merged, 100 * all.immediate_fraction);
-    else
-        snprintf(ttl[1], sizeof ttl[1], "Holding of each downwind merge: none merged");
+    char ttl[2][320];
+    timeline_titles(o, &all, horizon, ttl);
     const char *tp[2] = { ttl[0], ttl[1] };
     rwy_rgb c_si = rwy_palette(0), c_dw = rwy_palette(1), c_hold = rwy_palette(2);
     rwy_legend_entry key[6] = {

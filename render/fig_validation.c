@@ -65,7 +65,7 @@ int rwy_fig_validation(rwy_canvas *cv, const rwy_fig_opts *o, char *err,
     curve.p.tsep = tsep;
     if (c.pairs && (!c.params.tsep || rwy_theory_curve_init(&curve, &c.params) != 0)) {
         snprintf(err, errlen, "%s: %s", o->input, !c.params.tsep
-                 ? "a table of a sweep with a fleet or occupancy; draw its validation from "
+                 ? "a table of a sweep with a fleet, occupancy or wind; draw its validation from "
                    "the sweep, whose header gives them"
                  : "its wake table lacks the triangle inequality: no closed form");
         rwy_grid_free(&g);

@@ -142,8 +142,11 @@ int rwy_fig_cells(const rwy_fig_opts *o, bool bands, rwy_cells *c, double *tsep,
     if (kind == RWY_TABLE_CELLS) {
         if ((rc = rwy_cells_read(o->input, c, err, errlen)) != RWY_OK)
             return rc;
-        /* a fleet's rates may pass 3600 / 64 s: the axes take its bins */
-        for (size_t i = 0; c->pairs && !c->counts && i < c->n; i++)
+        /* with the pairs the axes run to the streams' ceiling (the
+         * analysis's provenance says it; its bins where it does not) */
+        if (c->pairs && !c->counts && c->top > 0)
+            *tsep = 3600.0 / c->top;
+        for (size_t i = 0; c->pairs && !c->counts && c->top == 0 && i < c->n; i++)
             *tsep = fmin(*tsep, 3600.0 / fmax(c->v[i].si_hi, c->v[i].dw_hi));
     } else {
         rwy_samples s = { .tsep = 64 };
@@ -213,6 +216,76 @@ static double local_linear(double s0, double sx, double sy, double sxx, double s
         return mean;
     double b = (cxz * cyy - cyz * cxy) / det, c = (cyz * cxx - cxz * cxy) / det;
     return mean - b * mx - c * my;
+}
+
+/* g's nodes (bin centres, nx by ny from x0, y0 in bins wdw by wsi) with
+ * the bins' outer edges added, out to the cells' far edges dw_max, si_max:
+ * the fills then reach the frame (bin centres stop half a bin short of
+ * it).  Frees g on failure. */
+static int grid_edges(rwy_grid *g, size_t nx, size_t ny, double x0, double y0, double wdw,
+                      double wsi, double dw_max, double si_max, double smooth, char *err,
+                      size_t errlen)
+{
+    size_t px = nx + 2, py = ny + 2;
+    double *x2 = malloc(px * sizeof *x2), *y2 = malloc(py * sizeof *y2);
+    double *z2 = malloc(px * py * sizeof *z2);
+    if (!x2 || !y2 || !z2) {
+        free(x2);
+        free(y2);
+        free(z2);
+        rwy_grid_free(g);
+        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
+    }
+    x2[0] = x0;
+    /* to the cells' far edge, which a last narrower bin (to 1/T_sep) may
+     * put beyond the whole bins' */
+    x2[px - 1] = fmax(x0 + (double)nx * wdw, dw_max);
+    for (size_t i = 0; i < nx; i++)
+        x2[i + 1] = g->x[i];
+    y2[0] = y0;
+    y2[py - 1] = fmax(y0 + (double)ny * wsi, si_max);
+    for (size_t j = 0; j < ny; j++)
+        y2[j + 1] = g->y[j];
+    double zlo = INFINITY, zhi = -INFINITY;
+    for (size_t k = 0; k < nx * ny; k++)
+        if (isfinite(g->z[k])) {
+            zlo = fmin(zlo, g->z[k]);
+            zhi = fmax(zhi, g->z[k]);
+        }
+    for (size_t j = 0; j < py; j++)
+        for (size_t i = 0; i < px; i++) {
+            size_t si = i == 0 ? 0 : i > nx ? nx - 1 : i - 1;
+            size_t sj = j == 0 ? 0 : j > ny ? ny - 1 : j - 1;
+            double z = g->z[sj * nx + si];
+            /* a smoothed surface goes on with its slope the half bin to the
+             * edge (within the values it has), so that contours cross the
+             * frame as they run; cells as they are keep their value */
+            if (smooth > 0 && isfinite(z)) {
+                double dz = 0;
+                if ((i == 0 || i == px - 1) && nx > 1) {
+                    size_t in2 = i == 0 ? 1 : nx - 2;
+                    double z2x = g->z[sj * nx + in2];
+                    if (isfinite(z2x))
+                        dz += 0.5 * (z - z2x);
+                }
+                if ((j == 0 || j == py - 1) && ny > 1) {
+                    size_t jn2 = j == 0 ? 1 : ny - 2;
+                    double z2y = g->z[jn2 * nx + si];
+                    if (isfinite(z2y))
+                        dz += 0.5 * (z - z2y);
+                }
+                z = fmin(zhi, fmax(zlo, z + dz));
+            }
+            z2[j * px + i] = z;
+        }
+    free(g->x);
+    free(g->y);
+    free(g->z);
+    g->x = x2;
+    g->y = y2;
+    g->z = z2;
+    g->f = (rwy_field){ px, py, g->x, g->y, g->z };
+    return 0;
 }
 
 int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
@@ -354,68 +427,7 @@ int rwy_fig_grid(const rwy_cells *c, rwy_mode mode, double pa, rwy_metric m,
     free(pos);
     free(sum);
     free(cnt);
-    /* nodes on the bins' outer edges too: the fills then reach the frame
-     * (bin centres stop half a bin short of it) */
-    size_t px = nx + 2, py = ny + 2;
-    double *x2 = malloc(px * sizeof *x2), *y2 = malloc(py * sizeof *y2);
-    double *z2 = malloc(px * py * sizeof *z2);
-    if (!x2 || !y2 || !z2) {
-        free(x2);
-        free(y2);
-        free(z2);
-        rwy_grid_free(g);
-        return rwy_fail(err, errlen, RWY_ENOMEM, "out of memory");
-    }
-    x2[0] = x0;
-    /* to the cells' far edge, which a last narrower bin (to 1/T_sep) may
-     * put beyond the whole bins' */
-    x2[px - 1] = fmax(x0 + (double)nx * wdw, dw_max);
-    for (size_t i = 0; i < nx; i++)
-        x2[i + 1] = g->x[i];
-    y2[0] = y0;
-    y2[py - 1] = fmax(y0 + (double)ny * wsi, si_max);
-    for (size_t j = 0; j < ny; j++)
-        y2[j + 1] = g->y[j];
-    double zlo = INFINITY, zhi = -INFINITY;
-    for (size_t k = 0; k < nx * ny; k++)
-        if (isfinite(g->z[k])) {
-            zlo = fmin(zlo, g->z[k]);
-            zhi = fmax(zhi, g->z[k]);
-        }
-    for (size_t j = 0; j < py; j++)
-        for (size_t i = 0; i < px; i++) {
-            size_t si = i == 0 ? 0 : i > nx ? nx - 1 : i - 1;
-            size_t sj = j == 0 ? 0 : j > ny ? ny - 1 : j - 1;
-            double z = g->z[sj * nx + si];
-            /* a smoothed surface goes on with its slope the half bin to the
-             * edge (within the values it has), so that contours cross the
-             * frame as they run; cells as they are keep their value */
-            if (smooth > 0 && isfinite(z)) {
-                double dz = 0;
-                if ((i == 0 || i == px - 1) && nx > 1) {
-                    size_t in2 = i == 0 ? 1 : nx - 2;
-                    double z2x = g->z[sj * nx + in2];
-                    if (isfinite(z2x))
-                        dz += 0.5 * (z - z2x);
-                }
-                if ((j == 0 || j == py - 1) && ny > 1) {
-                    size_t jn2 = j == 0 ? 1 : ny - 2;
-                    double z2y = g->z[jn2 * nx + si];
-                    if (isfinite(z2y))
-                        dz += 0.5 * (z - z2y);
-                }
-                z = fmin(zhi, fmax(zlo, z + dz));
-            }
-            z2[j * px + i] = z;
-        }
-    free(g->x);
-    free(g->y);
-    free(g->z);
-    g->x = x2;
-    g->y = y2;
-    g->z = z2;
-    g->f = (rwy_field){ px, py, g->x, g->y, g->z };
-    return 0;
+    return grid_edges(g, nx, ny, x0, y0, wdw, wsi, dw_max, si_max, smooth, err, errlen);
 }
 
 size_t rwy_fig_levels(const rwy_fig_opts *o, double lo, double hi, double *lv,
@@ -547,6 +559,22 @@ int rwy_fig_trace(const rwy_fig_opts *o, rwy_trace *tr, char *err, size_t errlen
         return rwy_fail(err, errlen, RWY_EINPUT, "--wake: %s has a table of its own (its '# "
                         "wake:' line), which its rows' classes name; leave --wake out",
                         o->trace);
+    }
+    /* its pair rule is the run's: an option that says otherwise would be
+     * silently overruled */
+    static const char *const keys[] = { "vref", "mrs", "vapp", "approach-path", "headwind",
+                                        "separation" };
+    for (size_t i = 0; rc == 0 && i < sizeof keys / sizeof keys[0]; i++) {
+        int k = rwy_param_key_find(keys[i]);
+        char a[RWY_KEY_TEXT], b[RWY_KEY_TEXT];
+        rwy_param_key_format(&o->p, k, a, sizeof a);
+        rwy_param_key_format(&tr->pairs, k, b, sizeof b);
+        if (!rwy_param_key_is_default(&o->p, k) && strcmp(a, b) != 0) {
+            rwy_trace_free(tr);
+            return rwy_fail(err, errlen, RWY_EINPUT, "--%s: %s records the run's pair rule "
+                            "(%s=%s; its '# pairs:' line, or none for the defaults); leave "
+                            "--%s out", keys[i], o->trace, keys[i], b, keys[i]);
+        }
     }
     return rc;
 }

@@ -54,6 +54,9 @@ typedef struct rwy_cells {
                        holding (sweep_csv.h), p95 and growth are set */
     rwy_params params;  /* the samples' (rwy_samples.params, with tsep) */
     bool pairs;         /* with a fleet or occupancy: theory takes the pairs */
+    double top;         /* the streams' ceiling, rwy_samples.top; a table
+                           read back has it from its provenance line
+                           ("ceiling=") with the pairs, else 0 */
 } rwy_cells;
 
 /* Bounds on what an analysis holds, so that no file or bin width can

@@ -212,3 +212,18 @@ void rwy_csv_num(FILE *f, double x, int digits)
     rwy_format_double(x, buf, sizeof buf);
     fputs(buf, f);
 }
+
+void rwy_csv_text(FILE *f, const char *text)
+{
+    if (strpbrk(text, ",\"\r\n") == NULL) {
+        fputs(text, f);
+        return;
+    }
+    fputc('"', f);
+    for (const char *c = text; *c; c++) {
+        if (*c == '"')
+            fputc('"', f);
+        fputc(*c, f);
+    }
+    fputc('"', f);
+}

@@ -92,4 +92,9 @@ bool rwy_csv_row(rwy_csv *r, bool check_width, int *rc, char *err, size_t errlen
  * delivered, say). */
 void rwy_csv_num(FILE *f, double x, int digits);
 
+/* Writes text as one field, without separator: as it is unless it holds a
+ * comma, a double quote or a line break, then quoted as RFC 4180 says (a
+ * scenario's own wake table has commas). */
+void rwy_csv_text(FILE *f, const char *text);
+
 #endif

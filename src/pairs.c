@@ -88,9 +88,16 @@ int rwy_pairs_table(const rwy_params *p, const rwy_wake *w, double mu[RWY_NCLASS
     for (int a = 0; a < w->n; a++)
         for (int b = 0; b < w->n; b++) {
             double d = w->nm[a][b] > 0 ? w->nm[a][b] : p->mrs;
-            /* time-based: the zero-wind time, whatever the wind */
-            mu[a][b] = timed || hw == 0 ? blumstein(d, p->approach_path, kt[a], kt[b])
-                                        : blumstein(d, p->approach_path, gs[a], gs[b]);
+            if (hw == 0)
+                mu[a][b] = blumstein(d, p->approach_path, kt[a], kt[b]);
+            else if (!timed)
+                mu[a][b] = blumstein(d, p->approach_path, gs[a], gs[b]);
+            else
+                /* time-based: the wake minimum's still-air time, whatever
+                 * the wind; the radar minimum stays a distance, flown at
+                 * ground speed (as in time-based separation at Heathrow) */
+                mu[a][b] = fmax(blumstein(d, p->approach_path, kt[a], kt[b]),
+                                blumstein(fmin(d, p->mrs), p->approach_path, gs[a], gs[b]));
         }
     return 0;
 }
@@ -226,8 +233,12 @@ int rwy_params_shares(const rwy_params *p, bool dw, double out[RWY_NCLASS])
 double rwy_params_tsep_eff(const rwy_params *p)
 {
     /* an exact T_sep where nothing stretches it */
-    if (p->headwind == 0 || p->separation == RWY_SEP_TIME)
+    if (p->headwind == 0)
         return p->tsep;
+    /* time-based: T_sep's still-air time, but the radar minimum stays a
+     * distance at ground speed */
+    if (p->separation == RWY_SEP_TIME)
+        return fmax(p->tsep, p->mrs / (p->vref - p->headwind) * 3600.0);
     return p->tsep * p->vref / (p->vref - p->headwind);
 }
 

@@ -148,7 +148,8 @@ const rwy_param_key rwy_param_keys[] = {
     { .name = "separation", .kind = RWY_KEY_ENUM, .offset = FIELD(separation),
       .unit = "", .symbol = "separation", .words = separation_words, .extension = true,
       .help = "distance (the minima are distances, flown at ground speed) or time (each "
-              "pair keeps its zero-wind time, as time-based separation does)" },
+              "wake minimum keeps its zero-wind time, as time-based separation does; the "
+              "radar minimum mrs stays a distance)" },
 };
 const size_t rwy_n_param_keys = sizeof rwy_param_keys / sizeof rwy_param_keys[0];
 
@@ -482,8 +483,8 @@ static int classlist_parse(const char *text, bool two, classlist *out, char *bad
         if (out->n == RWY_NCLASS)
             return CL_MANY;
         snprintf(out->names[out->n], RWY_CLASS_NAME, "%s", tok);
-        out->v[out->n] = v;
-        out->w[out->n++] = w;
+        out->v[out->n] = v == 0 ? 0 : v;   /* -0 is 0 */
+        out->w[out->n++] = w == 0 ? 0 : w;
     }
     return 0;
 }
@@ -506,7 +507,7 @@ static int classlist_fail(int rc, const char *text, const char *bad, const char 
 
 static const char fleet_form[] =
     "CLASS=SHARE,... with CLASS a class of the wake table (small, large, b757 or heavy in "
-    "the paper's) and SHARE in [0, 1], or none";
+    "the paper's; a name 1 to 15 of A-Z, a-z, 0-9, _ and -) and SHARE in [0, 1], or none";
 
 /* The fleet in text: 'none', or CLASS=SHARE,... */
 static int fleet_parse(const char *text, rwy_fleet *out, char *err, size_t errlen)
@@ -648,6 +649,8 @@ static int rot_parse(const rwy_param_key *k, const char *text, rwy_rot *out, cha
         snprintf(err, errlen, "'%s' is not MEAN,SD in range; allowed %s%s", text, range, unit);
         return RWY_EINVAL;
     }
+    v.mean = v.mean == 0 ? 0 : v.mean;   /* -0 is 0 */
+    v.sd = v.sd == 0 ? 0 : v.sd;
     *out = v;
     return 0;
 }
@@ -690,7 +693,8 @@ static int wake_row(const char *text, char *r, int i, int nr, rwy_wake *w, char 
     }
     if (!eq || !class_name_ok(r, len)) {
         snprintf(err, errlen, "'%.60s': row %d is not NAME=NM,... with NAME 1 to %d of "
-                 "A-Z, a-z, 0-9, _ and - (or reference=NAME)", text, i + 1, RWY_CLASS_NAME - 1);
+                 "A-Z, a-z, 0-9, _ and -, not none, paper, icao, recat-eu, reference or mrs "
+                 "(or reference=NAME)", text, i + 1, RWY_CLASS_NAME - 1);
         return RWY_EINVAL;
     }
     memcpy(w->names[i], r, len);
@@ -747,6 +751,11 @@ static int wake_parse(const char *text, rwy_wake *out, char *err, size_t errlen)
     int nr = 0, nref = 0;
     for (char *rest = buf, *r; (r = strsep(&rest, ";")) != NULL;) {
         const char *t = r + strspn(r, " ");
+        if (!*t) {
+            snprintf(err, errlen, "'%.60s': an empty row (two ';' together, or one at an end)",
+                     text);
+            return RWY_EINVAL;
+        }
         bool is_ref = strncasecmp(t, "reference", 9) == 0 && t[9 + strspn(t + 9, " ")] == '=';
         nref += is_ref;
         if (nr <= RWY_NCLASS + 1)
@@ -1064,7 +1073,7 @@ static int check_pairs(const rwy_params *p, char *err, size_t errlen, int bad[2]
     return 0;
 }
 
-int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
+static int check_fields(const rwy_params *p, char *err, size_t errlen, int bad[2])
 {
     char range[96], val[32];
     for (size_t i = 0; i < rwy_n_param_keys; i++) {
@@ -1185,7 +1194,17 @@ int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
                  "dt <= horizon", p->dt, p->horizon);
         return blame(bad, "dt", "horizon");
     }
-    if (check_pairs(p, err, errlen, bad) != 0)
+    return check_pairs(p, err, errlen, bad) != 0 ? RWY_EINVAL : 0;
+}
+
+int rwy_params_check_forms(const rwy_params *p, char *err, size_t errlen, int bad[2])
+{
+    return check_fields(p, err, errlen, bad);
+}
+
+int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2])
+{
+    if (check_fields(p, err, errlen, bad) != 0)
         return RWY_EINVAL;
     return check_work(p, err, errlen, bad);
 }

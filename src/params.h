@@ -184,6 +184,9 @@ double rwy_params_expected_aircraft(const rwy_params *p);
  * index in rwy_param_keys of the key to blame and, for a relation between
  * two keys, of the other one (else -1). */
 int rwy_params_check(const rwy_params *p, char *err, size_t errlen, int bad[2]);
+/* The same but the work bounds (dt against the pairs, the horizon, the
+ * link): what the closed forms need, which simulate nothing. */
+int rwy_params_check_forms(const rwy_params *p, char *err, size_t errlen, int bad[2]);
 
 /* ---- the key table ---------------------------------------------------- */
 

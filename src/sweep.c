@@ -37,7 +37,8 @@ static int check_grid(const char *name, double lo, double hi, double step,
                       double sep, bool pairs, char *err, size_t errlen)
 {
     double top = 3600.0 / sep;
-    if (!(lo > 0) || !(hi >= lo) || !(hi < top) || !(step > 0)) {
+    /* a mean over pairs is rounded: clear of it by more than rounding */
+    if (!(lo > 0) || !(hi >= lo) || !(hi < (pairs ? top * (1 - 1e-9) : top)) || !(step > 0)) {
         return rwy_fail(err, errlen, RWY_EINVAL, "%s: %g,%g,%g is not a grid "
                         "LO,HI,STEP with 0 < LO <= HI < %g /h (3600 / %s) and "
                         "STEP > 0", name, lo, hi, step, top,

@@ -192,8 +192,10 @@ int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, 
      * count aircraft that entered before it */
     bool adds = sw->base.warmup > 0 ? c[2] + c[3] >= c[1] && c[3] <= c[1]
                                     : c[2] + c[3] == c[1];
+    /* the mean holding: of the merges, or in a steady-state sweep the
+     * steady state's (its ss_hold_s, checked below) */
     if (!ok || !adds || c[4] > c[1] || (!*f[9]) != (c[1] == 0) ||
-        (!*f[10]) != (c[2] == 0))
+        (!steady && (!*f[10]) != (c[2] == 0)))
         return rwy_fail(why, n, RWY_EINPUT, "its metrics are not a sweep's (a number out "
                         "of range, or counts that do not add up)");
     if (steady) {
@@ -217,7 +219,7 @@ int rwy_sweep_row_verify(const rwy_sweep *sw, uint64_t index, const char *line, 
             ok = rwy_parse_double(f[17 + k], &q[k]) == 0;
         if (ok && ssn > 0)
             ok = q[1] <= q[2] && q[2] <= q[3] && q[3] <= q[4] && q[0] <= q[4];
-        ok = ok && count_field(f[23], &stuck) && stuck <= c[1];
+        ok = ok && count_field(f[23], &stuck) && stuck <= c[1] && strcmp(f[10], f[17]) == 0;
         if (!ok)
             return rwy_fail(why, n, RWY_EINPUT, "its steady-state columns are not a sweep's "
                             "(a number out of range, quantiles out of order, or figures "
@@ -332,6 +334,113 @@ static const char *const steady_columns[N_STEADY] = {
     [S_HOLD] = "ss_hold_s", [S_P95] = "hold_p95_s", [S_GROWTH] = "hold_growth_s",
 };
 
+/* Where a file's columns are and what its header allows of them. */
+typedef struct row_layout {
+    int col[N_REQUIRED], scol[N_STEADY];
+    int c_ssn, c_stuck, c_ndw;   /* -1: not there */
+    bool counts, steady, drain;
+    double top;                  /* the largest rate or count */
+    const char *const *required;
+} row_layout;
+
+/* One row of r into *out; RWY_EINPUT with the line and column in err. */
+static int samples_row(const char *path, const rwy_csv *r, const row_layout *L, rwy_sample *out,
+                       char *err, size_t errlen)
+{
+    char *const *fld = r->fld;
+    rwy_sample x;
+    int bad = -1;
+    /* a count may be 0 (no aircraft of that stream), a rate may not */
+    if (num_field(fld[L->col[C_BSI]], false, &x.beta_si) != 0 ||
+        !(L->counts ? x.beta_si >= 0 : x.beta_si > 0) || !(x.beta_si <= L->top))
+        bad = C_BSI;
+    else if (num_field(fld[L->col[C_BDW]], false, &x.beta_dw) != 0 ||
+             !(L->counts ? x.beta_dw >= 0 : x.beta_dw > 0) || !(x.beta_dw <= L->top))
+        bad = C_BDW;
+    else if (num_field(fld[L->col[C_PA]], false, &x.pa) != 0 || !(x.pa > 0) ||
+             x.pa > 1)
+        bad = C_PA;
+    else if (num_field(fld[L->col[C_THR]], false, &x.throughput) != 0 ||
+             x.throughput < 0 || x.throughput > 1e9)
+        bad = C_THR;
+    else if (num_field(fld[L->col[C_IMM]], true, &x.immediate) != 0 ||
+             x.immediate < 0 || x.immediate > 1)
+        bad = C_IMM;
+    else if (num_field(fld[L->col[C_HOLD]], true, &x.hold) != 0 || x.hold < 0 ||
+             x.hold > 1e12)
+        bad = C_HOLD;
+    if (bad >= 0) {
+        char allowed[80];
+        switch (bad) {
+        case C_BSI: case C_BDW:
+            snprintf(allowed, sizeof allowed, "a number %s 0 up to %g",
+                     L->counts ? "from" : "above", L->top);
+            break;
+        case C_PA: snprintf(allowed, sizeof allowed, "a number in (0, 1]"); break;
+        case C_THR: snprintf(allowed, sizeof allowed, "a number from 0 to 1e9"); break;
+        case C_IMM:
+            snprintf(allowed, sizeof allowed, "a number from 0 to 1, or empty");
+            break;
+        default:
+            snprintf(allowed, sizeof allowed, "a number from 0 to 1e12, or empty");
+            break;
+        }
+        snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
+                 "allowed %s", path, r->lineno, L->required[bad], fld[L->col[bad]], allowed);
+        return RWY_EINPUT;
+    }
+    x.ss_hold = x.ss_p95 = x.ss_growth = NAN;
+    for (int c = 0; L->steady && c < N_STEADY; c++) {
+        double *dst = c == S_HOLD ? &x.ss_hold : c == S_P95 ? &x.ss_p95 : &x.ss_growth;
+        if (num_field(fld[L->scol[c]], true, dst) != 0 || fabs(*dst) > 1e12 ||
+            (c != S_GROWTH && *dst < 0)) {
+            snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
+                     "allowed a number from %s to 1e12, or empty", path, r->lineno,
+                     steady_columns[c], fld[L->scol[c]], c == S_GROWTH ? "-1e12" : "0");
+            return RWY_EINPUT;
+        }
+    }
+    /* a steady-state sweep's holding is that of the aircraft entering
+     * after the warmup (none censored when drained): what every table
+     * and figure of it shows */
+    if (L->steady)
+        x.hold = x.ss_hold;
+    x.undrained = false;
+    if (L->steady && L->drain && L->c_ssn >= 0 && L->c_ndw >= 0) {
+        double ssn, ndw;
+        if (num_field(fld[L->c_ssn], false, &ssn) != 0 ||
+            num_field(fld[L->c_ndw], false, &ndw) != 0 ||
+            !(ssn >= 0 && ndw >= 0 && ssn <= 1e15 && ndw <= 1e15)) {
+            snprintf(err, errlen, "%s:%ld: columns 'ss_n' and 'n_downwind': '%s' and '%s' "
+                     "are not counts", path, r->lineno, fld[L->c_ssn], fld[L->c_ndw]);
+            return RWY_EINPUT;
+        }
+        x.undrained = ssn < ndw;
+    }
+    if (L->steady && L->c_stuck >= 0) {
+        double st;
+        if (num_field(fld[L->c_stuck], false, &st) != 0 || !(st >= 0 && st <= 1e15)) {
+            snprintf(err, errlen, "%s:%ld: column 'ss_stuck': '%s' is not a count", path,
+                     r->lineno, fld[L->c_stuck]);
+            return RWY_EINPUT;
+        }
+        /* one of the first half still holding at T: a growing queue */
+        x.undrained = x.undrained || st > 0;
+    }
+    const char *m = fld[L->col[C_MODE]];
+    if (strcmp(m, "voice") == 0)
+        x.mode = RWY_MODE_VOICE;
+    else if (strcmp(m, "datalink") == 0)
+        x.mode = RWY_MODE_DATALINK;
+    else {
+        snprintf(err, errlen, "%s:%ld: column 'mode': '%s' is not voice or "
+                 "datalink", path, r->lineno, m);
+        return RWY_EINPUT;
+    }
+    *out = x;
+    return 0;
+}
+
 int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
 {
     rwy_csv r;
@@ -341,7 +450,8 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     size_t keep = s->n;
     header_info h = { .tsep = 64 };
     rwy_params_default(&h.params);
-    int col[N_REQUIRED];
+    row_layout L = { .c_ssn = -1 };
+    int *col = L.col, *scol = L.scol;
     if ((rc = rwy_csv_header(&r, read_params_line, &h, err, errlen)) != RWY_OK &&
         strstr(err, "no header"))
         snprintf(err, errlen, "%s: no header line; not a sweep CSV", path);
@@ -361,11 +471,12 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
                  "separation rule differ from the other files'; analyse them apart", path);
         rc = RWY_EINPUT;
     }
-    bool counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
-    int scol[N_STEADY];
+    bool counts = L.counts = rc == 0 && rwy_csv_column(&r, "count_si") >= 0;
     bool steady = rc == 0 && !counts;
     for (int c = 0; steady && c < N_STEADY; c++)
         steady = (scol[c] = rwy_csv_column(&r, steady_columns[c])) >= 0;
+    L.steady = steady;
+    L.drain = h.drain;
     if (rc == 0 && !counts && !steady && (h.warmup > 0 || h.drain)) {
         snprintf(err, errlen, "%s:%ld: its header says warmup=%g%s, yet the steady-state "
                  "columns (" RWY_SWEEP_STEADY_COLUMNS ") are not all there", path, r.lineno,
@@ -373,10 +484,10 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
         rc = RWY_EINPUT;
     }
     /* a drained row whose queue did not empty: ss_n below n_downwind */
-    int c_ssn = steady ? rwy_csv_column(&r, "ss_n") : -1;
-    int c_stuck = steady ? rwy_csv_column(&r, "ss_stuck") : -1;
-    int c_ndw = steady ? rwy_csv_column(&r, "n_downwind") : -1;
-    const char *const *required = counts ? count_columns : rate_columns;
+    L.c_ssn = steady ? rwy_csv_column(&r, "ss_n") : -1;
+    L.c_stuck = steady ? rwy_csv_column(&r, "ss_stuck") : -1;
+    L.c_ndw = steady ? rwy_csv_column(&r, "n_downwind") : -1;
+    const char *const *required = L.required = counts ? count_columns : rate_columns;
     for (int c = 0; rc == 0 && c < N_REQUIRED; c++)
         if ((col[c] = rwy_csv_column(&r, required[c])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; a sweep CSV has %s",
@@ -402,108 +513,15 @@ int rwy_samples_read(rwy_samples *s, const char *path, char *err, size_t errlen)
     h.params.tsep = h.tsep;
     double ceiling = fmax(rwy_params_beta_top(&h.params, false),
                           rwy_params_beta_top(&h.params, true));
-    double top = counts ? ATC_MAX_COUNT : ceiling * (1 + 1e-9);
+    double top = L.top = counts ? ATC_MAX_COUNT : ceiling * (1 + 1e-9);
     if (rc == 0 && !(h.tsep > 0 && isfinite(top))) {
         snprintf(err, errlen, "%s: tsep %g in its header is not a separation", path, h.tsep);
         rc = RWY_EINPUT;
     }
     while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
-        char **fld = r.fld;
         rwy_sample x;
-        int bad = -1;
-        /* a count may be 0 (no aircraft of that stream), a rate may not */
-        if (num_field(fld[col[C_BSI]], false, &x.beta_si) != 0 ||
-            !(counts ? x.beta_si >= 0 : x.beta_si > 0) || !(x.beta_si <= top))
-            bad = C_BSI;
-        else if (num_field(fld[col[C_BDW]], false, &x.beta_dw) != 0 ||
-                 !(counts ? x.beta_dw >= 0 : x.beta_dw > 0) || !(x.beta_dw <= top))
-            bad = C_BDW;
-        else if (num_field(fld[col[C_PA]], false, &x.pa) != 0 || !(x.pa > 0) ||
-                 x.pa > 1)
-            bad = C_PA;
-        else if (num_field(fld[col[C_THR]], false, &x.throughput) != 0 ||
-                 x.throughput < 0 || x.throughput > 1e9)
-            bad = C_THR;
-        else if (num_field(fld[col[C_IMM]], true, &x.immediate) != 0 ||
-                 x.immediate < 0 || x.immediate > 1)
-            bad = C_IMM;
-        else if (num_field(fld[col[C_HOLD]], true, &x.hold) != 0 || x.hold < 0 ||
-                 x.hold > 1e12)
-            bad = C_HOLD;
-        if (bad >= 0) {
-            char allowed[80];
-            switch (bad) {
-            case C_BSI: case C_BDW:
-                snprintf(allowed, sizeof allowed, "a number %s 0 up to %g",
-                         counts ? "from" : "above", top);
-                break;
-            case C_PA: snprintf(allowed, sizeof allowed, "a number in (0, 1]"); break;
-            case C_THR: snprintf(allowed, sizeof allowed, "a number from 0 to 1e9"); break;
-            case C_IMM:
-                snprintf(allowed, sizeof allowed, "a number from 0 to 1, or empty");
-                break;
-            default:
-                snprintf(allowed, sizeof allowed, "a number from 0 to 1e12, or empty");
-                break;
-            }
-            snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
-                     "allowed %s", path, r.lineno, required[bad], fld[col[bad]], allowed);
-            rc = RWY_EINPUT;
+        if ((rc = samples_row(path, &r, &L, &x, err, errlen)) != 0)
             break;
-        }
-        x.ss_hold = x.ss_p95 = x.ss_growth = NAN;
-        for (int c = 0; steady && c < N_STEADY; c++) {
-            double *dst = c == S_HOLD ? &x.ss_hold : c == S_P95 ? &x.ss_p95 : &x.ss_growth;
-            if (num_field(fld[scol[c]], true, dst) != 0 || fabs(*dst) > 1e12 ||
-                (c != S_GROWTH && *dst < 0)) {
-                snprintf(err, errlen, "%s:%ld: column '%s': '%s' is not a valid value; "
-                         "allowed a number from %s to 1e12, or empty", path, r.lineno,
-                         steady_columns[c], fld[scol[c]], c == S_GROWTH ? "-1e12" : "0");
-                rc = RWY_EINPUT;
-                break;
-            }
-        }
-        if (rc != 0)
-            break;
-        /* a steady-state sweep's holding is that of the aircraft entering
-         * after the warmup (none censored when drained): what every table
-         * and figure of it shows */
-        if (steady)
-            x.hold = x.ss_hold;
-        x.undrained = false;
-        if (steady && h.drain && c_ssn >= 0 && c_ndw >= 0) {
-            double ssn, ndw;
-            if (num_field(fld[c_ssn], false, &ssn) != 0 || num_field(fld[c_ndw], false, &ndw) != 0 ||
-                !(ssn >= 0 && ndw >= 0 && ssn <= 1e15 && ndw <= 1e15)) {
-                snprintf(err, errlen, "%s:%ld: columns 'ss_n' and 'n_downwind': '%s' and '%s' "
-                         "are not counts", path, r.lineno, fld[c_ssn], fld[c_ndw]);
-                rc = RWY_EINPUT;
-                break;
-            }
-            x.undrained = ssn < ndw;
-        }
-        if (steady && c_stuck >= 0) {
-            double st;
-            if (num_field(fld[c_stuck], false, &st) != 0 || !(st >= 0 && st <= 1e15)) {
-                snprintf(err, errlen, "%s:%ld: column 'ss_stuck': '%s' is not a count", path,
-                         r.lineno, fld[c_stuck]);
-                rc = RWY_EINPUT;
-                break;
-            }
-            /* one of the first half still holding at T: a growing queue */
-            x.undrained = x.undrained || st > 0;
-        }
-        const char *m = fld[col[C_MODE]];
-        if (strcmp(m, "voice") == 0)
-            x.mode = RWY_MODE_VOICE;
-        else if (strcmp(m, "datalink") == 0)
-            x.mode = RWY_MODE_DATALINK;
-        else {
-            snprintf(err, errlen, "%s:%ld: column 'mode': '%s' is not voice or "
-                     "datalink", path, r.lineno, m);
-            rc = RWY_EINPUT;
-            break;
-        }
         if (RWY_GROW(s->v, s->n + 1, s->cap) != 0) {
             snprintf(err, errlen, "%s: out of memory", path);
             rc = RWY_ENOMEM;

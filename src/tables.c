@@ -138,6 +138,16 @@ static void note_cells(void *ctx, const char *line)
         c->steady = true;
     if (strstr(line, " pairs=fleet"))
         c->pairs = true;   /* its params are not in the table */
+    const char *t = strstr(line, " ceiling=");
+    char num[40];
+    double v;
+    size_t n = t ? strcspn(t + 9, " \t\r\n") : 0;
+    if (n > 0 && n < sizeof num) {
+        memcpy(num, t + 9, n);
+        num[n] = '\0';
+        if (rwy_parse_double(num, &v) == 0 && v > 0 && v <= 1e5)
+            c->top = v;
+    }
 }
 
 static int read_table(const char *path, const colspec *cols, size_t ncols,

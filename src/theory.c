@@ -77,9 +77,9 @@ double rwy_theory_si_saturated(const rwy_params *p)
 /* The nodes of all classes with occupancy, at most: the outer chain has
  * (straight-in classes) x (their sum) states, and its reduction is cubic
  * in them (six classes at 72 nodes each: 2592 states, seconds; at this
- * budget 864, a tenth of a second), each class getting at least BM_MINQ */
-#define BM_QTOTAL 144
-#define BM_MINQ 24
+ * budget 1296, about 0.3 s), each class getting at least BM_MINQ */
+#define BM_QTOTAL 216
+#define BM_MINQ 36
 _Static_assert((RWY_NCLASS + 1) * 3 <= BM_MINQ, "a 3-node sub-piece for every piece");
 
 typedef struct bm {
@@ -459,6 +459,7 @@ double rwy_theory_throughput_params(const rwy_params *p)
 /* ---- the tabulated curve ------------------------------------------------------- */
 
 #define CURVE_NODES 97
+#define CURVE_LOW 12      /* log-spaced below the first, down to top / 1e4 */
 
 int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
 {
@@ -467,17 +468,25 @@ int rwy_theory_curve_init(rwy_theory_curve *c, const rwy_params *p)
         return RWY_OK;
     c->top_si = rwy_params_beta_top(p, false);
     double top = rwy_params_beta_top(p, false);
-    c->n = CURVE_NODES;
+    c->n = CURVE_LOW + CURVE_NODES;
     c->beta = malloc(c->n * sizeof *c->beta);
     c->bmax = malloc(c->n * sizeof *c->bmax);
     if (!c->beta || !c->bmax) {
         rwy_theory_curve_free(c);
         return RWY_ENOMEM;
     }
-    /* nodes denser toward 1/T_sep, where Lambda grows without bound */
+    /* nodes denser toward 1/T_sep, where Lambda grows without bound, and
+     * toward 0 on a log scale (a sweep's sparse cells, each exact beyond
+     * the nodes, took a figure minutes with six classes of occupancy) */
+    double first = top * (1 - (double)CURVE_NODES * CURVE_NODES /
+                                  ((double)(CURVE_NODES + 1) * (CURVE_NODES + 1)));
     for (size_t i = 0; i < c->n; i++) {
-        double u = (double)(i + 1) / (double)(c->n + 1);
-        c->beta[i] = top * (1 - (1 - u) * (1 - u));
+        if (i < CURVE_LOW) {
+            c->beta[i] = first * pow(1e-4 * top / first, (double)(CURVE_LOW - i) / CURVE_LOW);
+        } else {
+            double u = (double)(i - CURVE_LOW + 1) / (double)(CURVE_NODES + 1);
+            c->beta[i] = top * (1 - (1 - u) * (1 - u));
+        }
         rwy_params q = *p;
         q.lambda_si = rwy_params_lambda(p, false, c->beta[i]);
         c->bmax[i] = rwy_theory_beta_max_params(&q);

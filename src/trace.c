@@ -53,7 +53,7 @@ int rwy_trace_write(FILE *f, const rwy_engine *e)
     }
     /* the separation keys set, and vref beside them: a trace of the
      * paper's model stays as it was */
-    bool any = false;
+    bool any = who && !rwy_param_key_is_default(p, rwy_param_key_find("vref"));
     for (size_t k = 0; k < PAIR_KEYS; k++)
         any = any || rwy_param_key_listed(p, rwy_param_key_find(pair_keys[k]));
     for (size_t k = 0; any && k <= PAIR_KEYS; k++) {
@@ -146,6 +146,118 @@ static void note_wake(void *ctx, const char *line)
     }
 }
 
+/* Its speeds name its table's classes and leave each a ground speed. */
+static int trace_check_pairs(const char *path, const rwy_trace *t, char *err, size_t errlen)
+{
+    double mu[RWY_NCLASS][RWY_NCLASS];
+    for (int i = 0; i < t->pairs.vapp.n; i++)
+        if (rwy_wake_find(&t->wake, t->pairs.vapp.names[i]) < 0) {
+            snprintf(err, errlen, "%s: its '# pairs:' line gives a speed to %s, no class of "
+                     "its table", path, t->pairs.vapp.names[i]);
+            return RWY_EINPUT;
+        }
+    if (rwy_pairs_table(&t->pairs, &t->wake, mu) != 0) {
+        /* the class it leaves too slow over the ground */
+        int slow = 0;
+        double v[RWY_NCLASS];
+        for (int c = 0; c < t->wake.n; c++) {
+            v[c] = t->pairs.vref;
+            for (int i = 0; i < t->pairs.vapp.n; i++)
+                if (strcmp(t->pairs.vapp.names[i], t->wake.names[c]) == 0)
+                    v[c] = t->pairs.vapp.kt[i];
+            slow = v[c] < v[slow] ? c : slow;
+        }
+        snprintf(err, errlen, "%s: its '# pairs:' line leaves %s (%g kt) %g kt over the "
+                 "ground in its headwind; at least %g kt", path, t->wake.names[slow], v[slow],
+                 v[slow] - t->pairs.headwind, RWY_MIN_GROUND_SPEED);
+        return RWY_EINPUT;
+    }
+    return 0;
+}
+
+/* One row r into *out (its stream, times, status, class and occupancy);
+ * the horizon its status bounds into t. */
+static int trace_row_read(const char *path, const rwy_csv *r, const int col[8], int col_cls,
+                          int col_rot, rwy_trace *t, rwy_aircraft *out, char *err, size_t errlen)
+{
+    char *const *f = r->fld;
+    rwy_aircraft a = { .t_clear = NAN };
+    const char *st = f[col[0]];
+    if (strcmp(st, "SI") == 0)
+        a.stream = RWY_SI;
+    else if (strcmp(st, "DW") == 0)
+        a.stream = RWY_DW;
+    else {
+        snprintf(err, errlen, "%s:%ld: stream '%s' is not SI or DW", path,
+                 r->lineno, st);
+        return RWY_EINPUT;
+    }
+    double att = 0;
+    if (time_field(f[col[1]], &a.t_entry) != 0 || isnan(a.t_entry) ||
+        time_field(f[col[2]], &a.t_turn) != 0 ||
+        time_field(f[col[3]], &a.t_merge) != 0 ||
+        time_field(f[col[4]], &a.t_hold) != 0 ||
+        rwy_parse_double(f[col[6]], &att) != 0) {
+        snprintf(err, errlen, "%s:%ld: a time or count is not a number", path,
+                 r->lineno);
+        return RWY_EINPUT;
+    }
+    if (!(att >= 0 && att <= 1e9 && att == floor(att))) {
+        snprintf(err, errlen, "%s:%ld: attempts '%s' is not a whole number from 0 "
+                 "to 1e9", path, r->lineno, f[col[6]]);
+        return RWY_EINPUT;
+    }
+    if (!(a.t_entry >= 0) || (!isnan(a.t_merge) && !(a.t_merge >= a.t_entry))) {
+        snprintf(err, errlen, "%s:%ld: entry %s, merge %s: an entry at or after 0 and a "
+                 "merge not before it", path, r->lineno, f[col[1]], f[col[3]]);
+        return RWY_EINPUT;
+    }
+    /* the status, its stream's, and what it says of the horizon */
+    static const char *const statuses[2][3] = {
+        { "landed", "after-horizon", NULL },
+        { "merged", "turning-at-horizon", "unmerged" },
+    };
+    const char *stat = f[col[7]];
+    int which = -1;
+    for (int k = 0; k < 3; k++)
+        if (statuses[a.stream][k] && strcmp(stat, statuses[a.stream][k]) == 0)
+            which = k;
+    bool has_merge = !isnan(a.t_merge);
+    if (which < 0 || has_merge != (which < 2)) {
+        snprintf(err, errlen, "%s:%ld: status '%s' is not %s", path, r->lineno, stat,
+                 a.stream == RWY_SI ? "landed or after-horizon with a merge time"
+                                    : "merged or turning-at-horizon with a merge time, "
+                                      "or unmerged without");
+        return RWY_EINPUT;
+    }
+    if (which == 0)
+        t->horizon_lo = fmax(t->horizon_lo, a.t_merge);
+    else if (which == 1)
+        t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
+    if (col_cls >= 0) {
+        int c = rwy_wake_find(&t->wake, f[col_cls]);
+        if (c < 0) {
+            char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
+            rwy_wake_names(&t->wake, names, sizeof names);
+            snprintf(err, errlen, "%s:%ld: class '%s' is not one of the wake table's "
+                     "(%s)", path, r->lineno, f[col_cls], names);
+            return RWY_EINPUT;
+        }
+        a.cls = (uint8_t)c;
+    }
+    if (col_rot >= 0 && (rwy_parse_double(f[col_rot], &a.rot) != 0 ||
+                         !(a.rot >= 0 && a.rot <= 1e4))) {
+        snprintf(err, errlen, "%s:%ld: rot '%s' is not a time from 0 to 1e4 s", path,
+                 r->lineno, f[col_rot]);
+        return RWY_EINPUT;
+    }
+    a.immediate = strcmp(f[col[5]], "1") == 0;
+    a.attempts = (uint32_t)att;
+    a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
+    *out = a;
+    return 0;
+}
+
 int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
 {
     *t = (rwy_trace){ .wake = rwy_wake_paper };
@@ -164,19 +276,8 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         snprintf(err, errlen, "%s: %s", path, wn.bad);
         rc = RWY_EINPUT;
     }
-    /* its speeds name its table's classes and leave each a ground speed */
-    double mu[RWY_NCLASS][RWY_NCLASS];
-    for (int i = 0; rc == 0 && i < t->pairs.vapp.n; i++)
-        if (rwy_wake_find(&t->wake, t->pairs.vapp.names[i]) < 0) {
-            snprintf(err, errlen, "%s: its '# pairs:' line gives a speed to %s, no class of "
-                     "its table", path, t->pairs.vapp.names[i]);
-            rc = RWY_EINPUT;
-        }
-    if (rc == 0 && rwy_pairs_table(&t->pairs, &t->wake, mu) != 0) {
-        snprintf(err, errlen, "%s: its '# pairs:' line leaves a class under %g kt over the "
-                 "ground", path, RWY_MIN_GROUND_SPEED);
-        rc = RWY_EINPUT;
-    }
+    if (rc == 0)
+        rc = trace_check_pairs(path, t, err, errlen);
     for (int k = 0; rc == 0 && k < 8; k++)
         if ((col[k] = rwy_csv_column(&r, want[k])) < 0) {
             snprintf(err, errlen, "%s:%ld: no column '%s'; a trace has "
@@ -185,93 +286,16 @@ int rwy_trace_read(const char *path, rwy_trace *t, char *err, size_t errlen)
         }
     /* optional: a fleet's class and the occupancy */
     int col_cls = rc == 0 ? rwy_csv_column(&r, "class") : -1;
+    t->classes = col_cls >= 0;
     int col_rot = rc == 0 ? rwy_csv_column(&r, "rot") : -1;
     size_t alloc = 0;
     uint32_t next_id[2] = { 1, 1 };
     t->horizon_lo = 0;
     t->horizon_hi = INFINITY;
     while (rc == 0 && rwy_csv_row(&r, true, &rc, err, errlen)) {
-        char **f = r.fld;
-        rwy_aircraft a = { .t_clear = NAN };
-        const char *st = f[col[0]];
-        if (strcmp(st, "SI") == 0)
-            a.stream = RWY_SI;
-        else if (strcmp(st, "DW") == 0)
-            a.stream = RWY_DW;
-        else {
-            snprintf(err, errlen, "%s:%ld: stream '%s' is not SI or DW", path,
-                     r.lineno, st);
-            rc = RWY_EINPUT;
+        rwy_aircraft a;
+        if ((rc = trace_row_read(path, &r, col, col_cls, col_rot, t, &a, err, errlen)) != 0)
             break;
-        }
-        double att = 0;
-        if (time_field(f[col[1]], &a.t_entry) != 0 || isnan(a.t_entry) ||
-            time_field(f[col[2]], &a.t_turn) != 0 ||
-            time_field(f[col[3]], &a.t_merge) != 0 ||
-            time_field(f[col[4]], &a.t_hold) != 0 ||
-            rwy_parse_double(f[col[6]], &att) != 0) {
-            snprintf(err, errlen, "%s:%ld: a time or count is not a number", path,
-                     r.lineno);
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (!(att >= 0 && att <= 1e9 && att == floor(att))) {
-            snprintf(err, errlen, "%s:%ld: attempts '%s' is not a whole number from 0 "
-                     "to 1e9", path, r.lineno, f[col[6]]);
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (!(a.t_entry >= 0) || (!isnan(a.t_merge) && !(a.t_merge >= a.t_entry))) {
-            snprintf(err, errlen, "%s:%ld: entry %s, merge %s: an entry at or after 0 and a "
-                     "merge not before it", path, r.lineno, f[col[1]], f[col[3]]);
-            rc = RWY_EINPUT;
-            break;
-        }
-        /* the status, its stream's, and what it says of the horizon */
-        static const char *const statuses[2][3] = {
-            { "landed", "after-horizon", NULL },
-            { "merged", "turning-at-horizon", "unmerged" },
-        };
-        const char *stat = f[col[7]];
-        int which = -1;
-        for (int k = 0; k < 3; k++)
-            if (statuses[a.stream][k] && strcmp(stat, statuses[a.stream][k]) == 0)
-                which = k;
-        bool has_merge = !isnan(a.t_merge);
-        if (which < 0 || has_merge != (which < 2)) {
-            snprintf(err, errlen, "%s:%ld: status '%s' is not %s", path, r.lineno, stat,
-                     a.stream == RWY_SI ? "landed or after-horizon with a merge time"
-                                        : "merged or turning-at-horizon with a merge time, "
-                                          "or unmerged without");
-            rc = RWY_EINPUT;
-            break;
-        }
-        if (which == 0)
-            t->horizon_lo = fmax(t->horizon_lo, a.t_merge);
-        else if (which == 1)
-            t->horizon_hi = fmin(t->horizon_hi, a.t_merge);
-        if (col_cls >= 0) {
-            int c = rwy_wake_find(&t->wake, f[col_cls]);
-            if (c < 0) {
-                char names[RWY_NCLASS * RWY_CLASS_NAME + 16];
-                rwy_wake_names(&t->wake, names, sizeof names);
-                snprintf(err, errlen, "%s:%ld: class '%s' is not one of the wake table's "
-                         "(%s)", path, r.lineno, f[col_cls], names);
-                rc = RWY_EINPUT;
-                break;
-            }
-            a.cls = (uint8_t)c;
-        }
-        if (col_rot >= 0 && (rwy_parse_double(f[col_rot], &a.rot) != 0 ||
-                             !(a.rot >= 0 && a.rot <= 1e4))) {
-            snprintf(err, errlen, "%s:%ld: rot '%s' is not a time from 0 to 1e4 s", path,
-                     r.lineno, f[col_rot]);
-            rc = RWY_EINPUT;
-            break;
-        }
-        a.immediate = strcmp(f[col[5]], "1") == 0;
-        a.attempts = (uint32_t)att;
-        a.merged = a.stream == RWY_SI || !isnan(a.t_merge);
         a.id = next_id[a.stream]++;
         if (RWY_GROW(t->v, t->n + 1, alloc) != 0) {
             rc = rwy_fail(err, errlen, RWY_ENOMEM, "%s: out of memory", path);

@@ -35,6 +35,8 @@ typedef struct rwy_trace {
     /* the classes: a "# wake: TABLE" line's, else the paper's */
     rwy_wake wake;
     bool own_wake;     /* the trace gave its table */
+    bool classes;      /* it has the class column (a run with a fleet or
+                          occupancy) */
     /* the pair rule's keys from its "# pairs:" line over the defaults
      * (fleets and occupancy aside: the rows give each aircraft's) */
     rwy_params pairs;

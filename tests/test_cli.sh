@@ -28,6 +28,11 @@ check "csv has 2 lines" test "$(wc -l < "$tmp/a.csv")" -eq 2
 h=$(head -1 "$tmp/a.csv" | awk -F, '{print NF}')
 r=$(tail -1 "$tmp/a.csv" | awk -F, '{print NF}')
 check "csv header and row have the same fields ($h, $r)" test "$h" -eq "$r"
+run --reps 2 --wake 'A=3,4;B=5,3' --fleet A=0.5,B=0.5 --format csv -o "$tmp/w.csv" || fail "csv run, own wake table"
+check "an own wake table is one quoted CSV field" grep -q ',"A=3,4;B=5,3",' "$tmp/w.csv"
+h=$(head -1 "$tmp/w.csv" | awk -F, '{print NF}')
+r=$(tail -1 "$tmp/w.csv" | sed 's/"[^"]*"/x/g' | awk -F, '{print NF}')
+check "and its row has the header's fields ($h, $r)" test "$h" -eq "$r"
 check "csv reps column" sh -c "awk -F, 'NR==1{for(i=1;i<=NF;i++) if(\$i==\"reps\") c=i} NR==2{exit !(\$c==7)}' '$tmp/a.csv'"
 
 # ---- a fleet changes only what it names; rates from the pairs; the warmup's holding -----

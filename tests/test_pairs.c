@@ -136,6 +136,10 @@ static void test_headwind(void)
     double t = rwy_params_sep_mean(&p);
     CHECK(fabs(t - 90) < 1e-9, "time-based: %.6f s, want 90", t);
     saturated("H-H, 35 kt headwind, time", p, t);
+    /* the radar minimum stays a distance: at 4 nm MRS it binds, 4 nm at 125 kt */
+    set(&p, "mrs", "4");
+    CHECK(fabs(rwy_params_sep_mean(&p) - 115.2) < 1e-9, "time-based with MRS 4 nm: %.6f s",
+          rwy_params_sep_mean(&p));
 
     /* without a fleet T_sep is 2.5 nm at vref: stretched by vref / (vref - w) */
     rwy_params_default(&p);
@@ -143,7 +147,11 @@ static void test_headwind(void)
     CHECK(fabs(rwy_params_tsep_eff(&p) - 64 * 140.0 / 115) < 1e-12, "T_sep in 25 kt: %.6f",
           rwy_params_tsep_eff(&p));
     p.separation = RWY_SEP_TIME;
-    CHECK(rwy_params_tsep_eff(&p) == 64, "time-based: T_sep stays");
+    CHECK(fabs(rwy_params_tsep_eff(&p) - 2.5 / 115 * 3600) < 1e-9,
+          "time-based: T_sep is the radar minimum, which stays a distance: 2.5 nm at 115 kt, "
+          "%.6f", rwy_params_tsep_eff(&p));
+    p.headwind = -10;
+    CHECK(rwy_params_tsep_eff(&p) == 64, "and in a tailwind T_sep keeps its time");
     /* a headwind leaving a class under 10 kt over the ground is refused;
      * the issue's ranges are admitted: 60 kt aircraft, 60 kt of wind */
     rwy_params_default(&p);

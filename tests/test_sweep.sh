@@ -130,6 +130,17 @@ cp "$f" "$tmp/ss/torn.csv"
 head -c -40 "$f" > "$tmp/ss/torn.csv"
 (cd "$tmp/ss" && "$RWYCAP" sweep $ss -o torn.csv --resume) || fail "steady resume"
 check "a steady sweep resumes to the same file" cmp -s "$f" "$tmp/ss/torn.csv"
+# a warm-up without a drain: rows whose merges all entered before the
+# warm-up have no holding (its population is the entrants after it)
+(cd "$tmp/ss" && "$RWYCAP" sweep --warmup 1800 --samples 300 --quiet -o w.csv) || fail "warmup sweep"
+check "some of its rows have merges but no holding (the headline's population)" \
+    awk -F, '/^[0-9]/ && $14 > 0 && $11 == "" { found = 1 } END { exit !found }' "$tmp/ss/w.csv"
+check "and each row's holding is its ss_hold_s" \
+    awk -F, '/^[0-9]/ && $11 != $18 { bad = 1 } END { exit bad }' "$tmp/ss/w.csv"
+head -c 20000 "$tmp/ss/w.csv" > "$tmp/ss/w2.csv"
+(cd "$tmp/ss" && "$RWYCAP" sweep --warmup 1800 --samples 300 --quiet -o w2.csv --resume) ||
+    fail "warmup sweep resumed"
+check "and it resumes to the same file" cmp -s "$tmp/ss/w.csv" "$tmp/ss/w2.csv"
 sed 's/^\(1,0,.*\),[^,]*$/\1,x/' "$f" > "$tmp/ss/bad.csv"
 check "a garbled steady-state field is refused on --resume" sh -c \
     "cd '$tmp/ss' && '$RWYCAP' sweep $ss -o bad.csv --resume 2>&1 | grep -q 'bad.csv:1[0-9]: not row .* steady-state columns'"

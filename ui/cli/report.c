@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "../../src/csv.h"
 #include "../../src/pairs.h"
 #include "../../src/theory.h"
 
@@ -321,7 +322,8 @@ static void csv_write(FILE *f, const rwy_setup *s, const rwy_batch *b)
         if (!rwy_param_key_listed(p, (int)k))
             continue;
         rwy_param_key_format(p, (int)k, val, sizeof val);
-        fprintf(f, "%s,", val);
+        rwy_csv_text(f, val);
+        fputc(',', f);
     }
     num(f, st.beta[0], "");
     fputc(',', f);
@@ -427,38 +429,62 @@ static void cell(char *buf, size_t n, const rwy_stat *st, int prec)
         snprintf(buf, n, "%.*f +- %.*f", prec, st->mean, prec, st->ci95);
 }
 
-static void text_row(FILE *f, int w, const char *label, const rwy_stat *thr, const rwy_stat *imm,
-                     const rwy_stat *hold, const rwy_stat *delay)
+/* A row of the streams' and classes' table: its label and four cells. */
+typedef struct part_row {
+    const char *label;
+    char cell[4][48];
+} part_row;
+
+static void part_fill(part_row *r, const char *label, const rwy_stat *thr, const rwy_stat *imm,
+                      const rwy_stat *hold, const rwy_stat *delay)
 {
-    char a[48], b[48], c[48], d[48];
-    cell(a, sizeof a, thr, 2);
-    cell(b, sizeof b, imm, 3);
-    cell(c, sizeof c, hold, 1);
-    cell(d, sizeof d, delay, 1);
-    fprintf(f, "  %-*s %-16s %-16s %-16s %s\n", w, label, a, b, c, d);
+    r->label = label;
+    cell(r->cell[0], sizeof r->cell[0], thr, 2);
+    cell(r->cell[1], sizeof r->cell[1], imm, 3);
+    cell(r->cell[2], sizeof r->cell[2], hold, 1);
+    cell(r->cell[3], sizeof r->cell[3], delay, 1);
+}
+
+/* Rows under a heading, every column as wide as its widest entry: a
+ * column apart by a blank at least, whatever the numbers. */
+static void part_table(FILE *f, const char *title, const part_row *r, int n, const int w[5])
+{
+    static const char *const head[4] = { "throughput [/h]", "immediate", "holding [s]",
+                                         "delay [s]" };
+    fprintf(f, "\n  %-*s  %-*s  %-*s  %-*s  %s\n", w[0], title, w[1], head[0], w[2], head[1],
+            w[3], head[2], head[3]);
+    for (int i = 0; i < n; i++)
+        fprintf(f, "  %-*s  %-*s  %-*s  %-*s  %s\n", w[0], r[i].label, w[1], r[i].cell[0], w[2],
+                r[i].cell[1], w[3], r[i].cell[2], r[i].cell[3]);
+}
+
+static void part_widths(const part_row *r, int n, int w[5])
+{
+    for (int i = 0; i < n; i++) {
+        w[0] = (int)fmax(w[0], (double)strlen(r[i].label));
+        for (int k = 0; k < 4; k++)
+            w[k + 1] = (int)fmax(w[k + 1], (double)strlen(r[i].cell[k]));
+    }
 }
 
 /* By stream and (with a fleet) by class, each with its 95% half-width. */
 static void text_parts(FILE *f, const rwy_params *p, const streams *st, const rwy_batch *b)
 {
-    static const char head[] = "throughput [/h]  immediate        holding [s]      delay [s]";
     rwy_stat none = { .mean = NAN };
-    /* the label column as wide as the longest class name */
-    int w = 12;
-    for (int c = 0; st->fleet && c < st->q.n; c++)
-        if (rwy_pairs_used(&st->q, c) && (int)strlen(p->wake.names[c]) > w)
-            w = (int)strlen(p->wake.names[c]);
-    fprintf(f, "\n  %-*s %s\n", w, "by stream", head);
-    text_row(f, w, "straight-in", &b->s_thr[0], &none, &none, &b->s_delay[0]);
-    text_row(f, w, "downwind", &b->s_thr[1], &b->immediate, &b->hold, &b->s_delay[1]);
-    text_row(f, w, "all", &b->throughput, &b->immediate, &b->hold, &b->delay);
-    if (st->fleet) {
-        fprintf(f, "\n  %-*s %s\n", w, "by class", head);
-        for (int c = 0; c < st->q.n; c++)
-            if (rwy_pairs_used(&st->q, c))
-                text_row(f, w, p->wake.names[c], &b->c_thr[c], &b->c_imm[c], &b->c_hold[c],
-                         &b->c_delay[c]);
-    }
+    part_row s[3], c[RWY_NCLASS];
+    int nc = 0, w[5] = { 11, 15, 9, 11, 9 };   /* the headings' widths */
+    part_fill(&s[0], "straight-in", &b->s_thr[0], &none, &none, &b->s_delay[0]);
+    part_fill(&s[1], "downwind", &b->s_thr[1], &b->immediate, &b->hold, &b->s_delay[1]);
+    part_fill(&s[2], "all", &b->throughput, &b->immediate, &b->hold, &b->delay);
+    for (int k = 0; st->fleet && k < st->q.n; k++)
+        if (rwy_pairs_used(&st->q, k))
+            part_fill(&c[nc++], p->wake.names[k], &b->c_thr[k], &b->c_imm[k], &b->c_hold[k],
+                      &b->c_delay[k]);
+    part_widths(s, 3, w);
+    part_widths(c, nc, w);
+    part_table(f, "by stream", s, 3, w);
+    if (nc > 0)
+        part_table(f, "by class", c, nc, w);
     fprintf(f, "  (immediate and holding: of the downwind aircraft; delay: their holding\n"
                "   per landing, straight-in landings at 0)\n");
 }

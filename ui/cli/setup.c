@@ -323,6 +323,11 @@ int rwy_setup_read_ini(rwy_setup *s, const char *cmd, const char *path)
         return RWY_EXIT_USAGE;
     }
     int wk = rwy_setup_key("wake");
+    if (rc == 0 && !c.err_line && c.wake_sections && !c.wake_line) {
+        snprintf(c.err, sizeof c.err, "[wake]: a section with no rows; give its rows NAME = "
+                 "NM, NM, ... or leave it out");
+        c.err_line = c.line;
+    }
     if (rc == 0 && !c.err_line && c.wake_line) {
         /* the section is the key written a line a row */
         char why[600];

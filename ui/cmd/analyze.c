@@ -8,6 +8,7 @@
 #include "../../src/analyze.h"
 #include "../../src/sweep_csv.h"
 #include "../../src/tables.h"
+#include "../../src/theory.h"
 #include "../cli/outfile.h"
 #include "../commands.h"
 
@@ -66,7 +67,7 @@ static void analyze_init(void *opts, rwy_setup *s)
 typedef struct tables {
     rwy_cells surf, curves;
     rwy_slopes slopes;
-    char prov[256];
+    char prov[400];
     char summary[256];      /* the validation's line, or "" */
 } tables;
 
@@ -179,6 +180,15 @@ static int analyze_exec(const rwy_call *c)
         rwy_samples_free(&s);
         return RWY_EXIT_USAGE;
     }
+    char tri[160];
+    if (o.validation && !s.counts && rwy_params_pairs(&s.params) &&
+        !rwy_theory_pairs_ok(&s.params, tri, sizeof tri)) {
+        rwy_error(c->name, "--validation: %s: its pairs break the triangle inequality the "
+                  "closed form needs (%s): there is nothing to validate against",
+                  c->operands[0], tri);
+        rwy_samples_free(&s);
+        return RWY_EXIT_USAGE;
+    }
     /* regular bins for surfaces; counts by default each its own */
     if (s.counts && !rwy_parsed_given(c->parsed, "bin"))
         o.bin = 1;
@@ -208,6 +218,11 @@ static int analyze_exec(const rwy_call *c)
                  s.steady ? " hold=steady (entering after the warmup; see ss_hold_s)" : "",
                  s.pairs ? " pairs=fleet (theory with the pairs' separations of the sweep's "
                            "header)" : "");
+    if (s.pairs && !s.counts) {
+        /* the figures' axes: the streams' ceiling */
+        size_t used = strlen(t.prov);
+        snprintf(t.prov + used, sizeof t.prov - used, " ceiling=%.17g", s.top);
+    }
     bool need_surf = o.outdir || o.validation || o.table == T_SURFACES;
     bool need_curves = o.outdir || o.table != T_SURFACES;
     int arc = 0;

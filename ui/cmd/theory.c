@@ -92,11 +92,6 @@ static rwy_params theory_params(const theory_opts *o)
     p.approach_path = o->approach_path;
     p.headwind = o->headwind;
     p.separation = (rwy_sepmode)o->separation;
-    /* no dt in the closed forms: one the checks take whatever the pairs */
-    rwy_pairs q;
-    if (rwy_pairs_init(&q, &p) == 0)
-        p.dt = fmax(3600.0 / RWY_MAX_EVALS_PER_HOUR,
-                    fmin(p.dt, fmin(p.tsep, rwy_pairs_least(&q)) / RWY_DT_PER_TSEP));
     return p;
 }
 
@@ -155,7 +150,7 @@ static int theory_exec(const rwy_call *c)
     theory_opts fit = *(const theory_opts *)c->opts, *o = &fit;
     rwy_params p = theory_params(o);
     char why[RWY_ERRLEN];
-    if (rwy_params_check(&p, why, sizeof why, NULL) != 0) {
+    if (rwy_params_check_forms(&p, why, sizeof why, NULL) != 0) {
         rwy_error(c->name, "--%s", why);
         return RWY_EXIT_USAGE;
     }
@@ -168,9 +163,11 @@ static int theory_exec(const rwy_call *c)
     rwy_beta_grid_fit(&o->grid, c->parsed, &p);
     double top_si = rwy_params_beta_top(&p, false), top_dw = rwy_params_beta_top(&p, true);
     bool plain = !rwy_params_extended(&p);
-    if (o->grid.si[1] >= top_si || o->grid.dw[1] >= top_dw) {
-        bool si = o->grid.si[1] >= top_si;
-        rwy_error(c->name, "%s: rates must stay below 3600 / %s = %g /h",
+    /* a mean over pairs is rounded: clear of it by more than rounding */
+    double clear = plain ? 1 : 1 - 1e-9;
+    if (o->grid.si[1] >= top_si * clear || o->grid.dw[1] >= top_dw * clear) {
+        bool si = o->grid.si[1] >= top_si * clear;
+        rwy_error(c->name, "%s: rates must stay below 3600 / %s = %.6g /h",
                   si ? "--grid-si" : "--grid-dw",
                   plain ? "tsep" : si ? "E[straight-in separation]" : "E[downwind separation]",
                   si ? top_si : top_dw);

@@ -547,8 +547,12 @@ static void draw_metrics(tui *t, const layout *L)
     fmt_metric(now > 0 ? all.throughput : NAN, 1, a, sizeof a);
     fmt_metric(now > 0 ? hour.throughput : NAN, 1, b, sizeof b);
     putf(y + 2, x + 1, w - 2, A_BOLD, "%-16s %8s %8s /h", "throughput", a, b);
-    putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
-         sym(t, "β", "beta"), t->theory_bmax, t->theory_demand);
+    if (isfinite(t->theory_bmax))
+        putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max %.1f /h, demand %.1f /h",
+             sym(t, "β", "beta"), t->theory_bmax, t->theory_demand);
+    else   /* pairs without the triangle inequality: no closed form */
+        putf(y + 3, x + 1, w - 2, attr_of(t, TUI_C_DIM), "  %s_max n/a, demand %.1f /h",
+             sym(t, "β", "beta"), t->theory_demand);
     fmt_metric(all.immediate_fraction, 3, a, sizeof a);
     fmt_metric(hour.immediate_fraction, 3, b, sizeof b);
     putf(y + 4, x + 1, w - 2, A_NORMAL, "%-16s %8s %8s", "immediate turns", a, b);

@@ -175,14 +175,21 @@ void tui_knob_value(const tui *t, size_t k, char *buf, size_t n)
                  rwy_params_beta(p, rate_dw(k), v));
     else if (knob_kind(k) == RWY_KEY_ENUM)
         rwy_param_key_format(p, key, buf, n);
+    else if (knob_kind(k) == RWY_KEY_FLEET && !rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw
+                                                                                  : &p->fleet_si) &&
+             rwy_params_any_fleet(p) && p->wake.ref >= 0)
+        /* the other stream's fleet makes this one all of the reference class */
+    {
+        char share[16] = "-";
+        if (knob_class(p, k))
+            snprintf(share, sizeof share, "%.2f", v);
+        snprintf(buf, n, "%s (all %s)", share, p->wake.names[p->wake.ref]);
+    }
     else if (knob_kind(k) == RWY_KEY_FLEET && !knob_class(p, k))
-        snprintf(buf, n, "- (not in the table)");
+        snprintf(buf, n, "- (no heavy class)");
     else if (knob_kind(k) == RWY_KEY_FLEET && rwy_params_has_fleet(knob_stream(k) ? &p->fleet_dw
                                                                                  : &p->fleet_si))
         snprintf(buf, n, "%.2f", v);   /* a share of the stream's fleet */
-    else if (knob_kind(k) == RWY_KEY_FLEET && rwy_params_any_fleet(p) && p->wake.ref >= 0)
-        /* the other stream's fleet makes this one all of the reference class */
-        snprintf(buf, n, "%.2f (all %s)", v, p->wake.names[p->wake.ref]);
     else if (knob_kind(k) == RWY_KEY_FLEET)
         snprintf(buf, n, "%.2f (no fleet)", v);
     else if (knob_kind(k) == RWY_KEY_ROT && isnan(v))
@@ -357,8 +364,8 @@ void tui_knob_step(tui *t, size_t k, int steps)
         return;
     }
     if (isnan(v) && knob_kind(k) == RWY_KEY_FLEET) {
-        tui_say(t, "%s: the wake table has no heavy class (heavy, H or B)",
-                tui_knob_label(t, k));
+        tui_say(t, "%s: the wake table has no class called heavy (H in ICAO's, B in "
+                "RECAT-EU's); type a whole fleet, CLASS=SHARE,...", tui_knob_label(t, k));
         return;
     }
     if (isnan(v)) {
