@@ -235,10 +235,12 @@ double rwy_params_tsep_eff(const rwy_params *p)
     /* an exact T_sep where nothing stretches it */
     if (p->headwind == 0)
         return p->tsep;
-    /* time-based: T_sep's still-air time, but the radar minimum stays a
-     * distance at ground speed */
+    /* time-based: the pair rule's, T_sep read as the distance it is at
+     * vref: its still-air time, but as much of it as the radar minimum
+     * covers stays a distance at ground speed (continuous at no wind) */
     if (p->separation == RWY_SEP_TIME)
-        return fmax(p->tsep, p->mrs / (p->vref - p->headwind) * 3600.0);
+        return fmax(p->tsep, fmin(p->tsep * p->vref / 3600.0, p->mrs) /
+                                 (p->vref - p->headwind) * 3600.0);
     return p->tsep * p->vref / (p->vref - p->headwind);
 }
 

@@ -147,9 +147,21 @@ static void test_headwind(void)
     CHECK(fabs(rwy_params_tsep_eff(&p) - 64 * 140.0 / 115) < 1e-12, "T_sep in 25 kt: %.6f",
           rwy_params_tsep_eff(&p));
     p.separation = RWY_SEP_TIME;
-    CHECK(fabs(rwy_params_tsep_eff(&p) - 2.5 / 115 * 3600) < 1e-9,
-          "time-based: T_sep is the radar minimum, which stays a distance: 2.5 nm at 115 kt, "
-          "%.6f", rwy_params_tsep_eff(&p));
+    CHECK(fabs(rwy_params_tsep_eff(&p) - 64 * 140.0 / 115) < 1e-12,
+          "time-based: T_sep, 2.49 nm at 140 kt, is within the 2.5 nm radar minimum, which "
+          "stays a distance: as under distance separation, %.6f", rwy_params_tsep_eff(&p));
+    p.headwind = 1e-6;
+    CHECK(fabs(rwy_params_tsep_eff(&p) - 64) < 1e-6, "and continuous at no wind: %.9f",
+          rwy_params_tsep_eff(&p));
+    p.headwind = 25;
+    p.tsep = 90;   /* 3.5 nm: its time, down to the 2.5 nm MRS at 115 kt (78.26 s) */
+    CHECK(rwy_params_tsep_eff(&p) == 90, "a T_sep beyond the MRS keeps its time: %.6f",
+          rwy_params_tsep_eff(&p));
+    p.mrs = 3.2;   /* 3.2 nm at 115 kt */
+    CHECK(fabs(rwy_params_tsep_eff(&p) - 3.2 / 115 * 3600) < 1e-9,
+          "and the MRS at ground speed where it binds: %.6f", rwy_params_tsep_eff(&p));
+    p.tsep = 64;
+    p.mrs = 2.5;
     p.headwind = -10;
     CHECK(rwy_params_tsep_eff(&p) == 64, "and in a tailwind T_sep keeps its time");
     /* a headwind leaving a class under 10 kt over the ground is refused;
